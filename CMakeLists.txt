@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.20)
+project(sqe VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solvers are unusably slow in a Debug build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+set(SQE_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(SQE_TOP_LEVEL ON)
+endif()
+option(SQE_BUILD_TESTS "Build the GoogleTest suite" ${SQE_TOP_LEVEL})
+option(SQE_BUILD_EXAMPLES "Build the examples" ${SQE_TOP_LEVEL})
+option(SQE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${SQE_TOP_LEVEL})
+option(SQE_BUILD_CLI "Build the sqe command-line program" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(CHOLMOD REQUIRED)
+# Ceres provides the nonlinear reference solutions; the core library does not need it.
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  message(STATUS "sqe: Ceres Solver ${Ceres_VERSION} found")
+else()
+  message(STATUS "sqe: Ceres Solver not found; nonlinear references are disabled")
+endif()
+
+add_library(sqe
+  framework/src/errors.cpp
+  framework/src/mesh.cpp
+  framework/src/mesh_io_read.cpp
+  framework/src/mesh_io_write.cpp
+  framework/src/atomic_file.cpp
+  framework/src/topology.cpp
+  framework/src/mesh_validation.cpp
+  framework/src/assembly.cpp
+  framework/src/smoothing_norm.cpp
+  framework/src/piecewise_linear_norm.cpp
+  framework/src/quadratic_problem.cpp
+  framework/src/parallelism.cpp
+  framework/src/gradient_operator.cpp
+  energies/src/deformation_gradient.cpp
+  energies/src/linear_planar_deformation.cpp
+  backends/src/linear_solver.cpp
+  backends/src/ldlt_solver.cpp
+  backends/src/cholmod_solver.cpp
+  backends/src/cg_solver.cpp
+)
+add_library(sqe::sqe ALIAS sqe)
+target_include_directories(sqe PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/framework/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/energies/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/backends/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(sqe PUBLIC Eigen3::Eigen TBB::tbb PRIVATE SuiteSparse::CHOLMOD)
+target_compile_options(sqe PRIVATE -Wall -Wextra -Wpedantic)
+
+if(SQE_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(SQE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SQE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SQE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# An installed sqe is found with find_package(sqe) and linked as sqe::sqe.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS sqe EXPORT sqeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY framework/include/ energies/include/ backends/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT sqeTargets NAMESPACE sqe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
+install(FILES cmake/FindCHOLMOD.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
+configure_package_config_file(cmake/sqeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sqeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sqeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sqeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sqeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)

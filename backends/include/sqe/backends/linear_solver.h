@@ -1,0 +1,73 @@
+#pragma once
+// Interchangeable sparse symmetric positive definite solvers behind one interface:
+// analyze (pattern) / factorize (values) / solve (several right-hand sides), created by name.
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sqe {
+
+/// Outcome of a numerical step. Failures (not positive definite, no convergence, NaN) are values,
+/// not exceptions: callers decide.
+struct SolverStatus {
+  bool success = true;
+  std::string message;  // empty on success
+  int iterations = 0;   // iterative solvers: the largest over the right-hand sides
+  double residual = 0;  // iterative solvers: the largest relative residual |A x - b| / |b|
+  static SolverStatus failure(std::string why) {
+    SolverStatus s;
+    s.success = false;
+    s.message = std::move(why);
+    return s;
+  }
+};
+
+struct SolverOptions {
+  /// "ldlt" (Eigen SimplicialLDLT, AMD ordering), "cholmod" (CHOLMOD supernodal Cholesky),
+  /// "cg" (Eigen conjugate gradients), "auto" (cholmod).
+  std::string name = "auto";
+  /// cg: relative residual tolerance |A x - b| / |b|.
+  double tolerance = 1e-12;
+  /// cg: iteration cap per right-hand side (0: 2 x the matrix size).
+  int max_iterations = 0;
+  /// cg: "ichol" (incomplete Cholesky) or "jacobi" (diagonal).
+  std::string preconditioner = "ichol";
+  /// cg: start each column from the previous solution of the same column.
+  bool warm_start = true;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  virtual std::string name() const = 0;
+  /// Symbolic step on the pattern of `matrix` (symmetric, both triangles stored). Kept until the
+  /// next analyze; factorize() may be called any number of times with the same pattern.
+  virtual SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix) = 0;
+  /// Numeric factorisation (direct) or preconditioner set-up (cg).
+  virtual SolverStatus factorize(const Eigen::SparseMatrix<double>& matrix) = 0;
+  /// X = A^{-1} B for every column of B (n x m); no refactorisation.
+  virtual SolverStatus solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) = 0;
+  /// How many numeric factorisations this solver has performed.
+  int factorization_count() const { return factorizations_; }
+
+ protected:
+  int factorizations_ = 0;
+};
+
+/// Names accepted by make_linear_solver.
+std::vector<std::string> linear_solver_names();
+
+/// Creates a solver by options.name. Throws InvalidArgument for an unknown name (the message lists
+/// the names that exist) or an invalid option.
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);
+
+/// Parses a solver config "NAME[:key=value,...]", keys tolerance, max_iterations, preconditioner,
+/// warm_start (e.g. "cg:tolerance=1e-10,preconditioner=jacobi"). Throws InvalidArgument.
+SolverOptions parse_solver_config(const std::string& config);
+
+/// True when every entry is finite; solvers use it to report NaN results.
+bool all_finite(const Eigen::MatrixXd& m);
+
+}  // namespace sqe

@@ -1,0 +1,55 @@
+#include "sqe/backends/linear_solver.h"
+
+#include <cstdlib>
+#include <sstream>
+
+#include "solvers.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+
+std::vector<std::string> linear_solver_names() { return {"auto", "ldlt", "cholmod", "cg"}; }
+
+bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
+  if (options.name == "ldlt") return make_ldlt_solver();
+  if (options.name == "cholmod" || options.name == "auto") return make_cholmod_solver();
+  if (options.name == "cg") return make_cg_solver(options);
+  std::string names;
+  for (const auto& n : linear_solver_names()) names += (names.empty() ? "" : ", ") + n;
+  throw InvalidArgument("unknown solver '" + options.name + "'; known solvers: " + names);
+}
+
+SolverOptions parse_solver_config(const std::string& config) {
+  SolverOptions options;
+  const auto colon = config.find(':');
+  options.name = config.substr(0, colon);
+  if (colon == std::string::npos) return options;
+  std::stringstream rest(config.substr(colon + 1));
+  std::string item;
+  while (std::getline(rest, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw InvalidArgument("solver config: expected key=value, got '" + item + "'");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    char* end = nullptr;
+    if (key == "tolerance") {
+      options.tolerance = std::strtod(value.c_str(), &end);
+      if (*end || !(options.tolerance > 0)) throw InvalidArgument("solver config: bad tolerance '" + value + "'");
+    } else if (key == "max_iterations") {
+      options.max_iterations = static_cast<int>(std::strtol(value.c_str(), &end, 10));
+      if (*end || options.max_iterations < 0) throw InvalidArgument("solver config: bad max_iterations '" + value + "'");
+    } else if (key == "preconditioner") {
+      options.preconditioner = value;
+    } else if (key == "warm_start") {
+      if (value != "true" && value != "false") throw InvalidArgument("solver config: warm_start must be true or false");
+      options.warm_start = value == "true";
+    } else {
+      throw InvalidArgument("solver config: unknown key '" + key +
+                            "' (known: tolerance, max_iterations, preconditioner, warm_start)");
+    }
+  }
+  return options;
+}
+
+}  // namespace sqe

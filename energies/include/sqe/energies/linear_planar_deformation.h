@@ -1,0 +1,45 @@
+#pragma once
+// Linear planar deformation energies of sec. 5.1: sum_t A_t ||F_t - T(F_t)||^2_F with a prototype
+// T linear in F_t, i.e. local energies P vec(F_t) - c_t (n = 4, coupled, d = 2).
+#include <Eigen/Core>
+
+#include "sqe/energy.h"
+
+namespace sqe {
+
+/// Base of ASAP and LARAP: local operator P H_t, constant target c_t.
+class LinearPlanarDeformationEnergy : public Energy {
+ public:
+  /// Throws MeshError when the mesh is not a planar triangle mesh (2 coordinates; see to_planar).
+  LinearPlanarDeformationEnergy(Mesh planar_mesh, const Eigen::Matrix4d& projection, const Eigen::Vector4d& target);
+
+  const Mesh& mesh() const override { return mesh_; }
+  int components() const override { return 4; }
+  int coordinates() const override { return 2; }
+  EnergyForm form() const override { return EnergyForm::coupled; }
+  void local_operator(Index t, LocalMatrix& op) const override;
+  void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+
+ private:
+  Mesh mesh_;
+  Eigen::Matrix4d projection_;
+  Eigen::Vector4d target_;
+};
+
+/// As-similar-as-possible (ASAP, sec. 5.1): F_t - S*_t with the closest similarity S*_t;
+/// P = 1/2 [1 0 0 -1; 0 1 1 0; 0 1 1 0; -1 0 0 1], c_t = 0. Zero exactly on similarity transforms.
+class AsapEnergy final : public LinearPlanarDeformationEnergy {
+ public:
+  explicit AsapEnergy(Mesh planar_mesh);
+  /// A similarity has 4 degrees of freedom: two vertices per component.
+  int constrained_vertices_needed() const override { return 2; }
+};
+
+/// Linearised as-rigid-as-possible (LARAP, sec. 5.1): F_t - R†_t with the linearised rotation;
+/// P = 1/2 [2 0 0 0; 0 1 1 0; 0 1 1 0; 0 0 0 2], c_t = (1, 0, 0, 1). Zero on the identity.
+class LarapEnergy final : public LinearPlanarDeformationEnergy {
+ public:
+  explicit LarapEnergy(Mesh planar_mesh);
+};
+
+}  // namespace sqe

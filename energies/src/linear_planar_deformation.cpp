@@ -1,0 +1,42 @@
+#include "sqe/energies/linear_planar_deformation.h"
+
+#include "sqe/energies/deformation_gradient.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+
+LinearPlanarDeformationEnergy::LinearPlanarDeformationEnergy(Mesh planar_mesh, const Eigen::Matrix4d& projection,
+                                                             const Eigen::Vector4d& target)
+    : mesh_(std::move(planar_mesh)), projection_(projection), target_(target) {
+  if (!mesh_.is_planar())
+    throw MeshError("planar deformation energies need a planar triangle mesh with 2 coordinates per vertex");
+}
+
+void LinearPlanarDeformationEnergy::local_operator(Index t, LocalMatrix& op) const {
+  op = projection_ * planar_deformation_gradient_operator(mesh_, t);
+}
+
+void LinearPlanarDeformationEnergy::local_target(Index, const Eigen::MatrixXd&, LocalMatrix& target) const {
+  target = target_;
+}
+
+namespace {
+Eigen::Matrix4d asap_projection() {
+  Eigen::Matrix4d p;
+  p << 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 1, 0, -1, 0, 0, 1;
+  return 0.5 * p;
+}
+Eigen::Matrix4d larap_projection() {
+  Eigen::Matrix4d p;
+  p << 2, 0, 0, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 0, 0, 2;
+  return 0.5 * p;
+}
+}  // namespace
+
+AsapEnergy::AsapEnergy(Mesh planar_mesh)
+    : LinearPlanarDeformationEnergy(std::move(planar_mesh), asap_projection(), Eigen::Vector4d::Zero()) {}
+
+LarapEnergy::LarapEnergy(Mesh planar_mesh)
+    : LinearPlanarDeformationEnergy(std::move(planar_mesh), larap_projection(), Eigen::Vector4d(1, 0, 0, 1)) {}
+
+}  // namespace sqe

@@ -1,0 +1,58 @@
+#pragma once
+// The Energy interface: a const, thread-safe description of a quadratic energy on a mesh by its
+// local operator and target per simplex (sec. 4.1 of the paper, E(u) = ||E u - c||^2_{A_n}).
+#include <Eigen/Core>
+
+#include "sqe/mesh.h"
+
+namespace sqe {
+
+/// How the unknowns enter the local operator.
+enum class EnergyForm {
+  /// One unknown vector u of d|V| entries, u(d*i + c) = coordinate c of vertex i; the local
+  /// operator is n x (k d) with columns (u_i, u_j, u_k, ...) in element order (eq. 13).
+  coupled,
+  /// d independent coordinate columns U (|V| x d) sharing one n x k operator; the target is
+  /// n x d (eq. 15-16).
+  per_coordinate,
+};
+
+/// Largest local operator: n <= 16 rows, k d <= 16 columns (tets with d = 3 need 12).
+inline constexpr int kMaxLocalRows = 16;
+inline constexpr int kMaxLocalColumns = 16;
+using LocalMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxLocalRows, kMaxLocalColumns>;
+
+/// A quadratic energy on the elements of a mesh. Implementations must be safe to call from
+/// several threads at once: assembly calls local_operator and local_target in parallel.
+class Energy {
+ public:
+  virtual ~Energy() = default;
+
+  /// The rest mesh; its elements are the simplices of the energy.
+  virtual const Mesh& mesh() const = 0;
+  /// n: energy components per simplex.
+  virtual int components() const = 0;
+  /// d: coordinates of the unknown per vertex.
+  virtual int coordinates() const = 0;
+  virtual EnergyForm form() const = 0;
+
+  /// E_t of element t: n x (k d) (coupled) or n x k (per-coordinate). Depends on the rest mesh
+  /// only, so E^T W_n E is factorised once.
+  virtual void local_operator(Index t, LocalMatrix& op) const = 0;
+
+  /// c_t of element t: n x 1 (coupled) or n x d (per-coordinate). `state` is the current
+  /// solution (|V| x d, may be empty): targets of iterative methods (ARAP) depend on it.
+  virtual void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const = 0;
+
+  /// Vertices each connected component needs constrained for a unique minimiser (the dimension
+  /// of the energy's kernel in vertices: 1 for translations, 2 for similarities in 2D, ...).
+  virtual int constrained_vertices_needed() const { return 1; }
+};
+
+/// Number of unknowns per right-hand side: d|V| (coupled) or |V| (per-coordinate).
+Index unknown_count(const Energy& energy);
+/// Number of right-hand-side columns of the target: 1 (coupled) or d (per-coordinate).
+Index target_columns(const Energy& energy);
+
+}  // namespace sqe

@@ -1,0 +1,71 @@
+#pragma once
+// The smoothing norm W_n of sec. 4.1 (eq. 9): W_n = (1 - beta) A_n + beta D_n^T B_n D_n.
+#include <Eigen/Sparse>
+
+#include "sqe/norm.h"
+#include "sqe/topology.h"
+
+namespace sqe {
+
+struct SmoothingNormOptions {
+  /// beta in [0, 1); 0 gives the unregularised integration A_n.
+  double beta = 0.0;
+  /// Optional per-interior-facet multipliers of B (spatially varying regularisation), |Ei|
+  /// entries >= 0 in the order of interior_facets(); empty means all ones.
+  Eigen::VectorXd facet_weights;
+  /// The paper's W_n mixes areas (length^2) and lengths, so the effect of a given beta depends
+  /// on the mesh's units. When true, B is multiplied by the mean edge length, which gives the W_n
+  /// of the mesh scaled to unit mean edge length (up to a constant factor that changes no
+  /// minimiser): beta then means the same on a mesh and on any scaled copy of it.
+  bool scale_invariant = false;
+};
+
+/// W_n of a triangle mesh (A: triangle areas, B: interior edge lengths) or tet mesh (A: tet
+/// volumes, B: interior face areas), all in the rest pose. Built once per mesh and beta, reused by
+/// every energy on that mesh (any n).
+class SmoothingNorm final : public Norm {
+ public:
+  /// Throws InvalidArgument when beta is not in [0, 1) or facet_weights has the wrong size or a
+  /// negative / non-finite entry; MeshError when the mesh is non-manifold.
+  SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& options = {});
+
+  double beta() const { return beta_; }
+  const InteriorFacets& facets() const { return facets_; }
+  /// A: element areas or volumes.                     |T|
+  const Eigen::VectorXd& element_weights() const { return areas_; }
+  /// B: interior facet lengths or areas times weights. |Ei|
+  const Eigen::VectorXd& facet_weights() const { return facet_weights_; }
+  /// D (paper, sec. 4.1): +1 at l(e), -1 at r(e).    |Ei| x |T|
+  const SparseMatrix& difference_operator() const { return difference_; }
+  /// D_n = D ⊗ I_n: rows n*e + a, columns n*t + a.     n|Ei| x n|T|
+  SparseMatrix difference_operator(int n) const;
+
+  Index sites() const override { return static_cast<Index>(areas_.size()); }
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
+  double squared_norm(const Eigen::MatrixXd& r) const override;
+  /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), which keeps D_n E as sparse as E.
+  SparseMatrix normal_matrix(const RowMatrix& E) const override;
+  /// W_n.                                                n|T| x n|T|
+  SparseMatrix matrix(int n) const override;
+
+  /// E_P = ||r||^2_{A_n}.
+  double integral_part(const Eigen::MatrixXd& r) const;
+  /// E_R = ||D_n r||^2_{B_n}.
+  double variation_part(const Eigen::MatrixXd& r) const;
+  /// A_t ||r_t||^2 for every element (summed over components and columns).   |T|
+  Eigen::VectorXd element_energies(const Eigen::MatrixXd& r) const;
+  /// D_n r.                                                 n|Ei| x columns
+  Eigen::MatrixXd differences(const Eigen::MatrixXd& r) const;
+
+ private:
+  double beta_;
+  InteriorFacets facets_;
+  Eigen::VectorXd areas_;
+  Eigen::VectorXd facet_weights_;
+  SparseMatrix difference_;
+};
+
+/// Checks beta in [0, 1) and throws InvalidArgument saying what it got otherwise.
+void check_beta(double beta);
+
+}  // namespace sqe

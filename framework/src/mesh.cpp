@@ -1,0 +1,85 @@
+#include "sqe/mesh.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+
+double bounding_box_diagonal(const Eigen::MatrixXd& vertices) {
+  if (vertices.rows() == 0) return 0.0;
+  return (vertices.colwise().maxCoeff() - vertices.colwise().minCoeff()).norm();
+}
+
+Mesh to_planar(const Mesh& mesh, double relative_tolerance) {
+  if (mesh.is_tetrahedral()) throw MeshError("a planar triangle mesh is needed, got a tetrahedral mesh");
+  if (mesh.dimension() == 2) return mesh;
+  if (mesh.dimension() != 3) throw MeshError("vertices must have 2 or 3 coordinates");
+  const double limit = relative_tolerance * bounding_box_diagonal(mesh.vertices);
+  Index worst = -1;
+  double worst_z = 0.0;
+  for (Index i = 0; i < mesh.vertex_count(); ++i) {
+    const double z = std::abs(mesh.vertices(i, 2));
+    if (z > worst_z) {
+      worst_z = z;
+      worst = i;
+    }
+  }
+  if (worst_z > limit) {
+    std::ostringstream msg;
+    msg << "mesh is not planar: vertex " << worst << " has |z| = " << worst_z << " > "
+        << relative_tolerance << " x bounding-box diagonal = " << limit;
+    throw MeshError(msg.str());
+  }
+  Mesh planar = mesh;
+  planar.vertices = mesh.vertices.leftCols(2);
+  return planar;
+}
+
+double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return 0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y()));
+}
+
+double signed_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                     const Eigen::Vector3d& d) {
+  return (b - a).dot((c - a).cross(d - a)) / 6.0;
+}
+
+namespace {
+Eigen::Vector3d position3(const Mesh& mesh, Index v) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  p.head(mesh.dimension()) = mesh.vertices.row(v).transpose();
+  return p;
+}
+}  // namespace
+
+Eigen::VectorXd element_measures(const Mesh& mesh) {
+  Eigen::VectorXd measure(mesh.element_count());
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    const Eigen::Vector3d a = position3(mesh, mesh.elements(t, 0));
+    const Eigen::Vector3d b = position3(mesh, mesh.elements(t, 1));
+    const Eigen::Vector3d c = position3(mesh, mesh.elements(t, 2));
+    if (mesh.is_tetrahedral()) {
+      measure(t) = std::abs(signed_volume(a, b, c, position3(mesh, mesh.elements(t, 3))));
+    } else {
+      measure(t) = 0.5 * (b - a).cross(c - a).norm();
+    }
+  }
+  return measure;
+}
+
+double mean_edge_length(const Mesh& mesh) {
+  const int k = mesh.simplex_size();
+  double sum = 0.0;
+  long count = 0;
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b) {
+        sum += (mesh.vertices.row(mesh.elements(t, a)) - mesh.vertices.row(mesh.elements(t, b))).norm();
+        ++count;
+      }
+  return count == 0 ? 0.0 : sum / static_cast<double>(count);
+}
+
+}  // namespace sqe

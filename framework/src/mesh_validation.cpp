@@ -1,0 +1,109 @@
+#include "sqe/mesh_validation.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sqe/errors.h"
+#include "sqe/topology.h"
+
+namespace sqe {
+
+Eigen::VectorXd element_quality(const Mesh& mesh) {
+  const Eigen::VectorXd measure = element_measures(mesh);
+  const int k = mesh.simplex_size();
+  Eigen::VectorXd quality(mesh.element_count());
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    double squared = 0.0;
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b)
+        squared += (mesh.vertices.row(mesh.elements(t, a)) - mesh.vertices.row(mesh.elements(t, b))).squaredNorm();
+    if (squared == 0.0) {
+      quality(t) = 0.0;
+    } else if (k == 3) {
+      quality(t) = 4.0 * std::sqrt(3.0) * measure(t) / squared;
+    } else {
+      const double rms = std::sqrt(squared / 6.0);
+      quality(t) = 6.0 * std::sqrt(2.0) * measure(t) / (rms * rms * rms);
+    }
+  }
+  return quality;
+}
+
+void validate_mesh(const Mesh& mesh, const std::string& source, const ValidationOptions& options) {
+  auto fail = [&](const std::string& what) { throw MeshError(located(source, what)); };
+  const int k = mesh.simplex_size();
+  if (mesh.element_count() > 0 && k != 3 && k != 4) fail("elements must be triangles (3) or tetrahedra (4)");
+  if (mesh.dimension() != 2 && mesh.dimension() != 3) fail("vertices must have 2 or 3 coordinates");
+  if (k == 4 && mesh.dimension() != 3) fail("tetrahedra need 3D vertices");
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    if (!mesh.vertices.row(v).allFinite()) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    for (int a = 0; a < k; ++a) {
+      const Index v = mesh.elements(t, a);
+      if (v < 0 || v >= mesh.vertex_count())
+        fail("element " + std::to_string(t) + " has vertex index " + std::to_string(v) + " out of range [0, " +
+             std::to_string(mesh.vertex_count()) + ")");
+      for (int b = 0; b < a; ++b)
+        if (mesh.elements(t, b) == v) fail("element " + std::to_string(t) + " repeats vertex " + std::to_string(v));
+    }
+  if (mesh.element_count() == 0) fail("mesh has no elements");
+
+  const double diag = bounding_box_diagonal(mesh.vertices);
+  const double zero = options.zero_measure_tolerance * std::pow(diag, k == 3 ? 2 : 3);
+  const Eigen::VectorXd measure = element_measures(mesh);
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    if (measure(t) <= zero) {
+      std::ostringstream msg;
+      msg << (k == 3 ? "triangle " : "tetrahedron ") << t << " has zero " << (k == 3 ? "area" : "volume") << " ("
+          << measure(t) << ")";
+      fail(msg.str());
+    }
+    if (k == 4) {
+      Eigen::Vector3d p[4];
+      for (int a = 0; a < 4; ++a) p[a] = mesh.vertices.row(mesh.elements(t, a)).transpose();
+      const double volume = signed_volume(p[0], p[1], p[2], p[3]);
+      if (volume < 0.0) {
+        std::ostringstream msg;
+        msg << "tetrahedron " << t << " is inverted (signed volume " << volume << " < 0)";
+        fail(msg.str());
+      }
+    }
+  }
+  const Eigen::VectorXd quality = element_quality(mesh);
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    if (quality(t) < options.minimum_quality) {
+      std::ostringstream msg;
+      msg << (k == 3 ? "triangle " : "tetrahedron ") << t << " is near-degenerate (quality " << quality(t) << " < "
+          << options.minimum_quality << "; a sliver or needle makes the gradient operator ill-conditioned)";
+      fail(msg.str());
+    }
+  if (!options.allow_unreferenced_vertices) {
+    std::vector<bool> used(mesh.vertex_count(), false);
+    for (Index t = 0; t < mesh.element_count(); ++t)
+      for (int a = 0; a < k; ++a) used[mesh.elements(t, a)] = true;
+    Index unused = 0, first = -1;
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      if (!used[v]) {
+        if (first < 0) first = v;
+        ++unused;
+      }
+    if (unused > 0)
+      fail(std::to_string(unused) + " unreferenced vertices (first: vertex " + std::to_string(first) +
+           "); remove them or constrain them");
+  }
+  InteriorFacets facets;
+  try {
+    facets = interior_facets(mesh);
+  } catch (const MeshError& e) {
+    fail(e.what());
+  }
+  if (k == 3) {
+    const Eigen::VectorXi fans = vertex_fan_counts(mesh, facets);
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      if (fans(v) > 1)
+        fail("non-manifold vertex " + std::to_string(v) + ": " + std::to_string(fans(v)) +
+             " separate fans of triangles meet there (bow-tie)");
+  }
+}
+
+}  // namespace sqe

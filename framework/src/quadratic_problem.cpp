@@ -1,0 +1,155 @@
+#include "sqe/quadratic_problem.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sqe/errors.h"
+#include "sqe/topology.h"
+
+namespace sqe {
+
+QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
+                                   const SolverOptions& solver_options)
+    : E_(E), norm_(norm), unknowns_(E.cols()), constraints_(constraints) {
+  norm.components_of(E.rows());
+  solver_ = make_linear_solver(solver_options);
+  if (constraints.soft.size() != constraints.soft_weights.size())
+    throw InvalidArgument("soft constraints: " + std::to_string(constraints.soft.size()) + " unknowns but " +
+                          std::to_string(constraints.soft_weights.size()) + " weights");
+  // position_: >= 0 free index, -1 - h for hard constraint h.
+  position_.assign(unknowns_, 0);
+  std::vector<int> soft_seen(unknowns_, 0);
+  auto check_range = [&](Index u, const char* kind) {
+    if (u < 0 || u >= unknowns_)
+      throw InvalidArgument(std::string(kind) + " constraint on unknown " + std::to_string(u) + ", out of range [0, " +
+                            std::to_string(unknowns_) + ")");
+  };
+  for (size_t h = 0; h < constraints.hard.size(); ++h) {
+    const Index u = constraints.hard[h];
+    check_range(u, "hard");
+    if (position_[u] < 0)
+      throw InvalidArgument("unknown " + std::to_string(u) + " has two hard constraints (entries " +
+                            std::to_string(-1 - position_[u]) + " and " + std::to_string(h) + ")");
+    position_[u] = -1 - static_cast<Index>(h);
+  }
+  for (size_t s = 0; s < constraints.soft.size(); ++s) {
+    const Index u = constraints.soft[s];
+    check_range(u, "soft");
+    if (position_[u] < 0)
+      throw InvalidArgument("conflicting constraints: unknown " + std::to_string(u) + " is both hard and soft");
+    if (soft_seen[u]++)
+      throw InvalidArgument("unknown " + std::to_string(u) + " has two soft constraints");
+    if (!(constraints.soft_weights[s] > 0.0) || !std::isfinite(constraints.soft_weights[s]))
+      throw InvalidArgument("soft constraint " + std::to_string(s) + " needs a finite weight > 0");
+  }
+  for (Index u = 0; u < unknowns_; ++u)
+    if (position_[u] >= 0) {
+      position_[u] = static_cast<Index>(free_.size());
+      free_.push_back(u);
+    }
+  if (free_.empty()) throw InvalidArgument("every unknown is fixed by a hard constraint: nothing to solve");
+
+  normal_ = norm.normal_matrix(E);
+  // Split Q into Q_ff (+ soft weights) and Q_fc.
+  std::vector<Eigen::Triplet<double>> ff, fc;
+  ff.reserve(static_cast<size_t>(normal_.nonZeros()));
+  for (Index col = 0; col < normal_.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(normal_, col); it; ++it) {
+      const Index r = position_[it.row()], c = position_[col];
+      if (r < 0) continue;
+      if (c >= 0) ff.emplace_back(r, c, it.value());
+      else fc.emplace_back(r, -1 - c, it.value());
+    }
+  for (size_t s = 0; s < constraints.soft.size(); ++s) {
+    const Index f = position_[constraints.soft[s]];
+    ff.emplace_back(f, f, constraints.soft_weights[s]);
+  }
+  const Index nf = static_cast<Index>(free_.size());
+  SparseMatrix free_free(nf, nf);
+  free_free.setFromTriplets(ff.begin(), ff.end());
+  free_fixed_.resize(nf, static_cast<Index>(constraints.hard.size()));
+  free_fixed_.setFromTriplets(fc.begin(), fc.end());
+
+  factorization_status_ = solver_->analyze(free_free);
+  if (factorization_status_.success) factorization_status_ = solver_->factorize(free_free);
+}
+
+QuadraticProblem::~QuadraticProblem() = default;
+QuadraticProblem::QuadraticProblem(QuadraticProblem&&) noexcept = default;
+
+SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::MatrixXd& hard_values,
+                                    const Eigen::MatrixXd& soft_targets) const {
+  const Index m = c.cols();
+  auto shape = [](const Eigen::MatrixXd& x) { return std::to_string(x.rows()) + " x " + std::to_string(x.cols()); };
+  if (c.rows() != E_.rows())
+    throw InvalidArgument("targets c are " + shape(c) + ", expected " + std::to_string(E_.rows()) + " rows");
+  if (hard_values.rows() != static_cast<Index>(constraints_.hard.size()) || (hard_values.size() && hard_values.cols() != m))
+    throw InvalidArgument("hard values are " + shape(hard_values) + ", expected " +
+                          std::to_string(constraints_.hard.size()) + " x " + std::to_string(m));
+  const bool soft = !constraints_.soft.empty();
+  if (soft && (soft_targets.rows() != static_cast<Index>(constraints_.soft.size()) || soft_targets.cols() != m))
+    throw InvalidArgument("soft targets are " + shape(soft_targets) + ", expected " +
+                          std::to_string(constraints_.soft.size()) + " x " + std::to_string(m));
+  if (!c.allFinite()) throw InvalidArgument("targets c contain NaN or Inf");
+  if (!hard_values.allFinite()) throw InvalidArgument("hard constraint values contain NaN or Inf");
+  if (soft && !soft_targets.allFinite()) throw InvalidArgument("soft constraint targets contain NaN or Inf");
+
+  SolveResult result;
+  if (!factorization_status_.success) {
+    result.status = factorization_status_;
+    return result;
+  }
+  const Eigen::MatrixXd full_rhs = E_.transpose() * norm_.apply(c);  // E^T N c
+  Eigen::MatrixXd rhs(static_cast<Index>(free_.size()), m);
+  for (size_t f = 0; f < free_.size(); ++f) rhs.row(static_cast<Index>(f)) = full_rhs.row(free_[f]);
+  const Eigen::MatrixXd fixed = hard_values.size() ? hard_values : Eigen::MatrixXd::Zero(0, m);
+  if (fixed.rows() > 0) rhs -= free_fixed_ * fixed;
+  for (size_t s = 0; s < constraints_.soft.size(); ++s)
+    rhs.row(position_[constraints_.soft[s]]) += constraints_.soft_weights[s] * soft_targets.row(static_cast<Index>(s));
+
+  Eigen::MatrixXd free_solution;
+  result.status = solver_->solve(rhs, free_solution);
+  if (!result.status.success) return result;
+  result.solution.resize(unknowns_, m);
+  for (size_t f = 0; f < free_.size(); ++f) result.solution.row(free_[f]) = free_solution.row(static_cast<Index>(f));
+  for (size_t h = 0; h < constraints_.hard.size(); ++h) result.solution.row(constraints_.hard[h]) = fixed.row(static_cast<Index>(h));
+  return result;
+}
+
+void check_components_constrained(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed) {
+  const Components components = connected_components(mesh);
+  std::vector<int> count(components.count, 0);
+  std::vector<bool> marked(mesh.vertex_count(), false);
+  for (Index v : constrained_vertices) {
+    if (v < 0 || v >= mesh.vertex_count())
+      throw InvalidArgument("constrained vertex " + std::to_string(v) + " out of range [0, " +
+                            std::to_string(mesh.vertex_count()) + ")");
+    if (!marked[v]) {
+      marked[v] = true;
+      ++count[components.vertex_component(v)];
+    }
+  }
+  std::vector<Index> size(components.count, 0), example(components.count, -1);
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const Index c = components.vertex_component(v);
+    ++size[c];
+    if (example[c] < 0) example[c] = v;
+  }
+  Index floating = 0, first = -1;
+  for (Index c = 0; c < components.count; ++c)
+    if (count[c] < needed) {
+      if (first < 0) first = c;
+      ++floating;
+    }
+  if (floating == 0) return;
+  std::ostringstream msg;
+  msg << floating << " of " << components.count << " connected components "
+      << (floating == 1 ? "is" : "are") << " left floating by the constraints: component " << first << " ("
+      << size[first] << " vertices, e.g. vertex " << example[first] << ") has " << count[first]
+      << " constrained vertices, the energy needs " << needed;
+  if (components.count > mesh.element_count() / 2)
+    msg << " (the mesh looks like an unwelded triangle soup: weld duplicated vertices first)";
+  throw InvalidArgument(msg.str());
+}
+
+}  // namespace sqe

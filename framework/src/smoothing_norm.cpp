@@ -1,0 +1,152 @@
+#include "sqe/smoothing_norm.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+
+void check_beta(double beta) {
+  if (!(beta >= 0.0 && beta < 1.0)) {
+    std::ostringstream msg;
+    msg << "beta must be in [0, 1), got " << beta;
+    throw InvalidArgument(msg.str());
+  }
+}
+
+int Norm::components_of(Index rows) const {
+  if (sites() == 0 || rows % sites() != 0)
+    throw InvalidArgument("residual has " + std::to_string(rows) + " rows, not a multiple of the " +
+                          std::to_string(sites()) + " sites of the norm");
+  return static_cast<int>(rows / sites());
+}
+
+namespace {
+
+/// M ⊗ I_n for a sparse M.
+SparseMatrix kron_identity(const SparseMatrix& m, int n) {
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<size_t>(m.nonZeros()) * n);
+  for (Index col = 0; col < m.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(m, col); it; ++it)
+      for (int a = 0; a < n; ++a) entries.emplace_back(n * it.row() + a, n * it.col() + a, it.value());
+  SparseMatrix result(n * m.rows(), n * m.cols());
+  result.setFromTriplets(entries.begin(), entries.end());
+  return result;
+}
+
+/// Scales row block i (n rows each) of r by w(i).
+Eigen::MatrixXd scale_blocks(const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
+  Eigen::MatrixXd out(r.rows(), r.cols());
+  for (Index i = 0; i < w.size(); ++i) out.middleRows(static_cast<Index>(n) * i, n) = w(i) * r.middleRows(static_cast<Index>(n) * i, n);
+  return out;
+}
+
+double weighted_squared_norm(const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
+  double sum = 0.0;
+  for (Index i = 0; i < w.size(); ++i) sum += w(i) * r.middleRows(static_cast<Index>(n) * i, n).squaredNorm();
+  return sum;
+}
+
+/// Scales rows of a CSR matrix in blocks of n by w.
+RowMatrix scale_rows(const Eigen::VectorXd& w, RowMatrix m, int n) {
+  for (Index row = 0; row < m.outerSize(); ++row)
+    for (RowMatrix::InnerIterator it(m, row); it; ++it) it.valueRef() *= w(row / n);
+  return m;
+}
+
+}  // namespace
+
+SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& options)
+    : beta_(options.beta), facets_(interior_facets(mesh)), areas_(element_measures(mesh)) {
+  check_beta(options.beta);
+  facet_weights_ = facet_measures(mesh, facets_);
+  if (options.facet_weights.size() != 0) {
+    if (options.facet_weights.size() != facets_.count())
+      throw InvalidArgument("facet_weights has " + std::to_string(options.facet_weights.size()) +
+                            " entries, the mesh has " + std::to_string(facets_.count()) + " interior facets");
+    for (Index e = 0; e < facets_.count(); ++e)
+      if (!std::isfinite(options.facet_weights(e)) || options.facet_weights(e) < 0.0)
+        throw InvalidArgument("facet weight " + std::to_string(e) + " must be finite and >= 0");
+    facet_weights_ = facet_weights_.cwiseProduct(options.facet_weights);
+  }
+  if (options.scale_invariant) facet_weights_ *= mean_edge_length(mesh);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(2 * static_cast<size_t>(facets_.count()));
+  for (Index e = 0; e < facets_.count(); ++e) {
+    entries.emplace_back(e, facets_.left(e), 1.0);
+    entries.emplace_back(e, facets_.right(e), -1.0);
+  }
+  difference_.resize(facets_.count(), mesh.element_count());
+  difference_.setFromTriplets(entries.begin(), entries.end());
+}
+
+SparseMatrix SmoothingNorm::difference_operator(int n) const { return kron_identity(difference_, n); }
+
+Eigen::MatrixXd SmoothingNorm::differences(const Eigen::MatrixXd& r) const {
+  const int n = components_of(r.rows());
+  Eigen::MatrixXd out(static_cast<Index>(n) * facets_.count(), r.cols());
+  for (Index e = 0; e < facets_.count(); ++e)
+    out.middleRows(static_cast<Index>(n) * e, n) =
+        r.middleRows(static_cast<Index>(n) * facets_.left(e), n) - r.middleRows(static_cast<Index>(n) * facets_.right(e), n);
+  return out;
+}
+
+Eigen::MatrixXd SmoothingNorm::apply(const Eigen::MatrixXd& r) const {
+  const int n = components_of(r.rows());
+  Eigen::MatrixXd result = (1.0 - beta_) * scale_blocks(areas_, r, n);
+  if (beta_ == 0.0) return result;
+  const Eigen::MatrixXd weighted = scale_blocks(facet_weights_, differences(r), n);
+  // D_n^T: scatter +block to l(e) and -block to r(e).
+  for (Index e = 0; e < facets_.count(); ++e) {
+    result.middleRows(static_cast<Index>(n) * facets_.left(e), n) += beta_ * weighted.middleRows(static_cast<Index>(n) * e, n);
+    result.middleRows(static_cast<Index>(n) * facets_.right(e), n) -= beta_ * weighted.middleRows(static_cast<Index>(n) * e, n);
+  }
+  return result;
+}
+
+double SmoothingNorm::integral_part(const Eigen::MatrixXd& r) const {
+  return weighted_squared_norm(areas_, r, components_of(r.rows()));
+}
+
+double SmoothingNorm::variation_part(const Eigen::MatrixXd& r) const {
+  return weighted_squared_norm(facet_weights_, differences(r), components_of(r.rows()));
+}
+
+double SmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {
+  return (1.0 - beta_) * integral_part(r) + (beta_ == 0.0 ? 0.0 : beta_ * variation_part(r));
+}
+
+Eigen::VectorXd SmoothingNorm::element_energies(const Eigen::MatrixXd& r) const {
+  const int n = components_of(r.rows());
+  Eigen::VectorXd energy(areas_.size());
+  for (Index t = 0; t < areas_.size(); ++t) energy(t) = areas_(t) * r.middleRows(static_cast<Index>(n) * t, n).squaredNorm();
+  return energy;
+}
+
+SparseMatrix SmoothingNorm::normal_matrix(const RowMatrix& E) const {
+  const int n = components_of(E.rows());
+  const RowMatrix weighted = scale_rows(areas_, E, n);
+  SparseMatrix normal = SparseMatrix(E.transpose() * weighted) * (1.0 - beta_);
+  if (beta_ == 0.0) return normal;
+  const RowMatrix DE = RowMatrix(difference_operator(n)) * E;  // D_n E
+  const RowMatrix BDE = scale_rows(facet_weights_, DE, n);
+  normal += beta_ * SparseMatrix(DE.transpose() * BDE);
+  return normal;
+}
+
+SparseMatrix SmoothingNorm::matrix(int n) const {
+  SparseMatrix A(n * areas_.size(), n * areas_.size());
+  A.reserve(Eigen::VectorXi::Constant(A.cols(), 1));
+  for (Index i = 0; i < A.cols(); ++i) A.insert(i, i) = (1.0 - beta_) * areas_(i / n);
+  A.makeCompressed();
+  if (beta_ == 0.0) return A;
+  const SparseMatrix Dn = difference_operator(n);
+  SparseMatrix B(Dn.rows(), Dn.rows());
+  B.reserve(Eigen::VectorXi::Constant(B.cols(), 1));
+  for (Index i = 0; i < B.cols(); ++i) B.insert(i, i) = facet_weights_(i / n);
+  return A + beta_ * SparseMatrix(Dn.transpose() * B * Dn);
+}
+
+}  // namespace sqe

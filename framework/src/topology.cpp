@@ -1,0 +1,190 @@
+#include "sqe/topology.h"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+namespace {
+
+/// One side of a facet: its sorted vertices, the element it belongs to and its orientation.
+struct HalfFacet {
+  std::array<Index, 3> key;  // sorted vertices, unused slot = -1
+  Index element;
+  std::array<Index, 3> oriented;
+  bool operator<(const HalfFacet& o) const { return key != o.key ? key < o.key : element < o.element; }
+};
+
+std::vector<HalfFacet> half_facets(const Mesh& mesh) {
+  std::vector<HalfFacet> result;
+  const int k = mesh.simplex_size();
+  result.reserve(static_cast<size_t>(mesh.element_count()) * k);
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    for (int a = 0; a < k; ++a) {
+      HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
+      if (k == 3) {
+        h.oriented = {mesh.elements(t, a), mesh.elements(t, (a + 1) % 3), -1};
+        h.key = {std::min(h.oriented[0], h.oriented[1]), std::max(h.oriented[0], h.oriented[1]), -1};
+      } else {
+        int slot = 0;
+        for (int b = 0; b < 4; ++b)
+          if (b != a) h.oriented[slot++] = mesh.elements(t, b);
+        h.key = h.oriented;
+        std::sort(h.key.begin(), h.key.end());
+      }
+      result.push_back(h);
+    }
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+std::string facet_name(const HalfFacet& h, int k) {
+  std::ostringstream s;
+  s << (k == 3 ? "edge (" : "face (") << h.key[0] << ", " << h.key[1];
+  if (k == 4) s << ", " << h.key[2];
+  s << ")";
+  return s.str();
+}
+
+struct UnionFind {
+  std::vector<Index> parent;
+  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  Index find(Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(Index a, Index b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+}  // namespace
+
+InteriorFacets interior_facets(const Mesh& mesh) {
+  const int k = mesh.simplex_size();
+  const auto halves = half_facets(mesh);
+  std::vector<std::array<Index, 3>> vertices;
+  std::vector<Index> left, right;
+  for (size_t i = 0; i < halves.size();) {
+    size_t j = i;
+    while (j < halves.size() && halves[j].key == halves[i].key) ++j;
+    if (j - i > 2) {
+      std::ostringstream msg;
+      msg << "non-manifold " << facet_name(halves[i], k) << ": shared by " << (j - i) << " elements (";
+      for (size_t a = i; a < j; ++a) msg << (a > i ? ", " : "") << halves[a].element;
+      msg << ")";
+      throw MeshError(msg.str());
+    }
+    if (j - i == 2) {
+      const HalfFacet &h0 = halves[i], &h1 = halves[i + 1];
+      if (k == 3 && h0.oriented[0] == h1.oriented[0]) {
+        std::ostringstream msg;
+        msg << "inconsistent orientation: triangles " << h0.element << " and " << h1.element << " both traverse "
+            << "edge " << h0.oriented[0] << " -> " << h0.oriented[1];
+        throw MeshError(msg.str());
+      }
+      // Left is the element in which a triangle edge runs from its smaller to its larger vertex.
+      const bool first_is_left = k == 3 ? h0.oriented[0] < h0.oriented[1] : true;
+      const HalfFacet& l = first_is_left ? h0 : h1;
+      vertices.push_back(l.oriented);
+      left.push_back(l.element);
+      right.push_back(first_is_left ? h1.element : h0.element);
+    }
+    i = j;
+  }
+  InteriorFacets facets;
+  facets.vertices.resize(static_cast<Index>(left.size()), k - 1);
+  facets.left = Eigen::Map<Eigen::VectorXi>(left.data(), static_cast<Index>(left.size()));
+  facets.right = Eigen::Map<Eigen::VectorXi>(right.data(), static_cast<Index>(right.size()));
+  for (size_t e = 0; e < left.size(); ++e)
+    for (int a = 0; a < k - 1; ++a) facets.vertices(static_cast<Index>(e), a) = vertices[e][a];
+  return facets;
+}
+
+Eigen::VectorXd facet_measures(const Mesh& mesh, const InteriorFacets& facets) {
+  Eigen::VectorXd measure(facets.count());
+  for (Index e = 0; e < facets.count(); ++e) {
+    if (facets.vertices.cols() == 2) {
+      measure(e) = (mesh.vertices.row(facets.vertices(e, 0)) - mesh.vertices.row(facets.vertices(e, 1))).norm();
+    } else {
+      const Eigen::Vector3d a = mesh.vertices.row(facets.vertices(e, 0)).transpose();
+      const Eigen::Vector3d b = mesh.vertices.row(facets.vertices(e, 1)).transpose();
+      const Eigen::Vector3d c = mesh.vertices.row(facets.vertices(e, 2)).transpose();
+      measure(e) = 0.5 * (b - a).cross(c - a).norm();
+    }
+  }
+  return measure;
+}
+
+std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
+  if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
+  const auto halves = half_facets(mesh);
+  std::multimap<Index, Index> next;  // boundary half-edge a -> b
+  for (size_t i = 0; i < halves.size();) {
+    size_t j = i;
+    while (j < halves.size() && halves[j].key == halves[i].key) ++j;
+    if (j - i == 1) next.emplace(halves[i].oriented[0], halves[i].oriented[1]);
+    i = j;
+  }
+  std::vector<std::vector<Index>> loops;
+  while (!next.empty()) {
+    std::vector<Index> loop;
+    const Index start = next.begin()->first;
+    Index current = start;
+    for (;;) {
+      auto it = next.find(current);
+      if (it == next.end()) break;
+      loop.push_back(current);
+      current = it->second;
+      next.erase(it);
+      if (current == start) break;
+    }
+    loops.push_back(loop);
+  }
+  return loops;
+}
+
+Components connected_components(const Mesh& mesh) {
+  UnionFind sets(mesh.vertex_count());
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    for (int a = 1; a < mesh.simplex_size(); ++a) sets.unite(mesh.elements(t, 0), mesh.elements(t, a));
+  Components c;
+  c.vertex_component.resize(mesh.vertex_count());
+  std::vector<Index> label(mesh.vertex_count(), -1);
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const Index root = sets.find(v);
+    if (label[root] < 0) label[root] = c.count++;
+    c.vertex_component(v) = label[root];
+  }
+  c.element_component.resize(mesh.element_count());
+  for (Index t = 0; t < mesh.element_count(); ++t) c.element_component(t) = c.vertex_component(mesh.elements(t, 0));
+  return c;
+}
+
+Eigen::VectorXi vertex_fan_counts(const Mesh& mesh, const InteriorFacets& facets) {
+  if (mesh.simplex_size() != 3) throw InvalidArgument("vertex_fan_counts needs a triangle mesh");
+  auto corner = [&](Index t, Index v) {
+    for (int a = 0; a < 3; ++a)
+      if (mesh.elements(t, a) == v) return 3 * t + a;
+    return Index(-1);
+  };
+  UnionFind corners(3 * mesh.element_count());
+  for (Index e = 0; e < facets.count(); ++e)
+    for (int a = 0; a < 2; ++a) {
+      const Index v = facets.vertices(e, a);
+      corners.unite(corner(facets.left(e), v), corner(facets.right(e), v));
+    }
+  Eigen::VectorXi fans = Eigen::VectorXi::Zero(mesh.vertex_count());
+  for (Index c = 0; c < 3 * mesh.element_count(); ++c)
+    if (corners.find(c) == c) ++fans(mesh.elements(c / 3, c % 3));
+  return fans;
+}
+
+}  // namespace sqe
