@@ -45,8 +45,13 @@ add_library(sqe
   framework/src/quadratic_problem.cpp
   framework/src/parallelism.cpp
   framework/src/gradient_operator.cpp
+  framework/src/mesh_generators.cpp
+  framework/src/energy_minimizer.cpp
+  framework/src/handles_io.cpp
+  framework/src/deformation_metrics.cpp
   energies/src/deformation_gradient.cpp
   energies/src/linear_planar_deformation.cpp
+  energies/src/planar_energies.cpp
   backends/src/linear_solver.cpp
   backends/src/ldlt_solver.cpp
   backends/src/cholmod_solver.cpp

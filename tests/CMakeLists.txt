@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(sqe_tests
+  test_mesh_io.cpp
+  test_bad_inputs.cpp
+  test_topology.cpp
+  test_smoothing_norm.cpp
+  test_assembly.cpp
+  test_backends.cpp
+  test_quadratic_problem.cpp
+  test_asap.cpp
+  test_giraffe_reference.cpp
+  test_cli.cpp
+)
+target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb)
+target_compile_options(sqe_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(sqe_tests PRIVATE
+  SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>"
+  SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+# Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
+gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SQE_DATA_DIR=$ENV{SQE_DATA_DIR}")

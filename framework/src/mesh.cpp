@@ -1,5 +1,7 @@
 #include "sqe/mesh.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <sstream>
 

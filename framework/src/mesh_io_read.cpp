@@ -1,5 +1,6 @@
 // Readers of OBJ, OFF, PLY, Medit and TetGen files. Each reader collects positions and elements
 // with the line each element came from; finish_mesh() then checks what every format shares.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cerrno>

@@ -1,5 +1,7 @@
 #include "sqe/topology.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <map>

@@ -1,0 +1,9 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sqe::cli {
+int deform_command(const std::vector<std::string>& args);
+int demo_command(const std::vector<std::string>& args);
+int check_command(const std::vector<std::string>& args);
+}  // namespace sqe::cli

@@ -1,0 +1,74 @@
+#pragma once
+// One object for the common case: an Energy on a mesh, its smoothing norm W_n, constraints on
+// whole vertices, a factorisation kept for any number of solves with new handle positions or
+// targets, and the energies of each solution.
+#include <memory>
+
+#include "sqe/assembly.h"
+#include "sqe/quadratic_problem.h"
+#include "sqe/smoothing_norm.h"
+
+namespace sqe {
+
+/// Constraints on all d coordinates of some vertices.
+struct VertexConstraints {
+  std::vector<Index> hard_vertices;
+  std::vector<Index> soft_vertices;
+  std::vector<double> soft_weights;  // one per soft vertex, > 0
+};
+
+struct StageTimes {
+  double assembly = 0;       // seconds: E, c
+  double factorization = 0;  // seconds: E^T W_n E, elimination, factorisation
+  double solve = 0;          // seconds: right-hand side and back-substitution
+};
+
+struct MinimizerResult {
+  SolverStatus status;
+  Eigen::MatrixXd positions;       // |V| x d solution
+  Eigen::MatrixXd residual;        // r = E u - c: n|T| x columns
+  double energy = 0;               // ||r||^2_{W_n}
+  double integral_energy = 0;      // E_P = ||r||^2_{A_n}
+  double variation_energy = 0;     // E_R = ||D_n r||^2_{B_n}
+  Eigen::VectorXd element_energy;  // A_t ||r_t||^2, |T|
+  StageTimes times;                // of this solve (assembly = target assembly)
+};
+
+class EnergyMinimizer {
+ public:
+  /// Keeps references to `energy` and `norm` (they must outlive the minimizer; the norm must be
+  /// built on the energy's mesh). Assembles E, checks that every connected component has
+  /// energy.constrained_vertices_needed() constrained vertices, and factorises.
+  /// Throws InvalidArgument (bad or conflicting constraints, floating components, unknown solver).
+  EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
+                  const SolverOptions& solver = {});
+
+  /// Solves with hard positions (|hard| x d), soft positions (|soft| x d) and the state the
+  /// targets depend on (|V| x d or empty). Throws InvalidArgument for wrong shapes or NaN.
+  MinimizerResult solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
+                        const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
+
+  const RowMatrix& energy_operator() const { return E_; }
+  const QuadraticProblem& problem() const { return *problem_; }
+  const SolverStatus& factorization_status() const { return problem_->factorization_status(); }
+  /// Times of the set-up: assembly of E, factorisation.
+  const StageTimes& setup_times() const { return setup_; }
+
+  /// Residual r = E u - c for positions U (|V| x d) and targets c from `state`.
+  Eigen::MatrixXd residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
+
+ private:
+  Eigen::MatrixXd unknowns_from_positions(const Eigen::MatrixXd& positions) const;
+  Eigen::MatrixXd positions_from_unknowns(const Eigen::MatrixXd& unknowns) const;
+  Eigen::MatrixXd constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
+                                    const char* what) const;
+
+  const Energy& energy_;
+  const SmoothingNorm& norm_;
+  VertexConstraints vertex_constraints_;
+  RowMatrix E_;
+  std::unique_ptr<QuadraticProblem> problem_;
+  StageTimes setup_;
+};
+
+}  // namespace sqe

@@ -1,0 +1,122 @@
+#include "sqe/energy_minimizer.h"
+
+#include <chrono>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled; }
+
+/// Unknown indices of whole-vertex constraints: d per vertex (coupled) or one (per-coordinate).
+std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& vertices) {
+  std::vector<Index> unknowns;
+  const int d = energy.coordinates();
+  for (Index v : vertices) {
+    if (v < 0 || v >= energy.mesh().vertex_count())
+      throw InvalidArgument("constrained vertex " + std::to_string(v) + " out of range [0, " +
+                            std::to_string(energy.mesh().vertex_count()) + ")");
+    if (coupled(energy))
+      for (int c = 0; c < d; ++c) unknowns.push_back(d * v + c);
+    else
+      unknowns.push_back(v);
+  }
+  return unknowns;
+}
+
+}  // namespace
+
+EnergyMinimizer::EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
+                                 const SolverOptions& solver)
+    : energy_(energy), norm_(norm), vertex_constraints_(constraints) {
+  if (norm.sites() != energy.mesh().element_count())
+    throw InvalidArgument("the smoothing norm has " + std::to_string(norm.sites()) + " elements, the energy's mesh " +
+                          std::to_string(energy.mesh().element_count()));
+  if (constraints.soft_vertices.size() != constraints.soft_weights.size())
+    throw InvalidArgument("soft constraints need one weight per vertex");
+  std::vector<Index> constrained = constraints.hard_vertices;
+  constrained.insert(constrained.end(), constraints.soft_vertices.begin(), constraints.soft_vertices.end());
+  check_components_constrained(energy.mesh(), constrained, energy.constrained_vertices_needed());
+
+  Constraints unknown_constraints;
+  unknown_constraints.hard = unknowns_of(energy, constraints.hard_vertices);
+  unknown_constraints.soft = unknowns_of(energy, constraints.soft_vertices);
+  const int per_vertex = coupled(energy) ? energy.coordinates() : 1;
+  for (double w : constraints.soft_weights)
+    for (int c = 0; c < per_vertex; ++c) unknown_constraints.soft_weights.push_back(w);
+
+  auto start = std::chrono::steady_clock::now();
+  E_ = assemble_operator(energy);
+  setup_.assembly = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  problem_ = std::make_unique<QuadraticProblem>(E_, norm, unknown_constraints, solver);
+  setup_.factorization = seconds_since(start);
+}
+
+Eigen::MatrixXd EnergyMinimizer::unknowns_from_positions(const Eigen::MatrixXd& positions) const {
+  if (!coupled(energy_)) return positions;
+  Eigen::MatrixXd u(positions.size(), 1);
+  for (Index v = 0; v < positions.rows(); ++v)
+    for (Index c = 0; c < positions.cols(); ++c) u(positions.cols() * v + c, 0) = positions(v, c);
+  return u;
+}
+
+Eigen::MatrixXd EnergyMinimizer::positions_from_unknowns(const Eigen::MatrixXd& unknowns) const {
+  if (!coupled(energy_)) return unknowns;
+  const int d = energy_.coordinates();
+  Eigen::MatrixXd positions(energy_.mesh().vertex_count(), d);
+  for (Index v = 0; v < positions.rows(); ++v)
+    for (int c = 0; c < d; ++c) positions(v, c) = unknowns(d * v + c, 0);
+  return positions;
+}
+
+Eigen::MatrixXd EnergyMinimizer::constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
+                                                   const char* what) const {
+  const int d = energy_.coordinates();
+  if (positions.rows() != static_cast<Index>(vertices.size()) || (positions.size() && positions.cols() != d))
+    throw InvalidArgument(std::string(what) + " positions are " + std::to_string(positions.rows()) + " x " +
+                          std::to_string(positions.cols()) + ", expected " + std::to_string(vertices.size()) + " x " +
+                          std::to_string(d));
+  if (coupled(energy_)) {
+    Eigen::MatrixXd values(positions.size(), 1);
+    for (Index h = 0; h < positions.rows(); ++h)
+      for (int c = 0; c < d; ++c) values(d * h + c, 0) = positions(h, c);
+    return values;
+  }
+  return positions.size() ? positions : Eigen::MatrixXd(0, d);
+}
+
+Eigen::MatrixXd EnergyMinimizer::residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
+  return E_ * unknowns_from_positions(positions) - assemble_target(energy_, state);
+}
+
+MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
+                                       const Eigen::MatrixXd& state) const {
+  MinimizerResult result;
+  const Eigen::MatrixXd hard = constraint_values(vertex_constraints_.hard_vertices, hard_positions, "hard");
+  const Eigen::MatrixXd soft = vertex_constraints_.soft_vertices.empty()
+                                   ? Eigen::MatrixXd()
+                                   : constraint_values(vertex_constraints_.soft_vertices, soft_positions, "soft");
+  auto start = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd c = assemble_target(energy_, state);
+  result.times.assembly = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  SolveResult solved = problem_->solve(c, hard, soft);
+  result.times.solve = seconds_since(start);
+  result.status = solved.status;
+  if (!solved.status.success) return result;
+  result.positions = positions_from_unknowns(solved.solution);
+  result.residual = E_ * solved.solution - c;
+  result.integral_energy = norm_.integral_part(result.residual);
+  result.variation_energy = norm_.variation_part(result.residual);
+  result.energy = norm_.squared_norm(result.residual);
+  result.element_energy = norm_.element_energies(result.residual);
+  return result;
+}
+
+}  // namespace sqe

@@ -1,0 +1,47 @@
+#pragma once
+// Helpers shared by the tests: the external data folder and small generated meshes.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "sqe/mesh.h"
+#include "sqe/mesh_generators.h"
+
+namespace sqe::test {
+
+/// The folder of real meshes (../shared/data in CI), from SQE_DATA_DIR; empty when absent.
+inline std::string data_dir() {
+  const char* dir = std::getenv("SQE_DATA_DIR");
+  if (!dir || !*dir || !std::filesystem::is_directory(dir)) return "";
+  return dir;
+}
+
+/// Skips the current test, saying why, when `relative` is not in the data folder.
+#define SQE_REQUIRE_DATA_FILE(variable, relative)                                                      \
+  const std::string variable = [] {                                                                    \
+    const std::string dir = ::sqe::test::data_dir();                                                   \
+    return dir.empty() ? std::string() : dir + "/" + (relative);                                       \
+  }();                                                                                                 \
+  if (variable.empty()) GTEST_SKIP() << "SQE_DATA_DIR is not set to the shared data folder; skipping"; \
+  if (!std::filesystem::exists(variable)) GTEST_SKIP() << variable << " is absent; skipping"
+
+/// A planar grid with its interior vertices jittered (so no two triangles are alike).
+inline Mesh jittered_grid(int nx, int ny, unsigned seed = 1, double amount = 0.25) {
+  Mesh mesh = planar_grid(nx, ny, 1.0 * nx, 1.0 * ny);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-amount, amount);
+  for (Index j = 1; j < ny; ++j)
+    for (Index i = 1; i < nx; ++i) {
+      const Index v = j * (nx + 1) + i;
+      mesh.vertices(v, 0) += jitter(rng);
+      mesh.vertices(v, 1) += jitter(rng);
+    }
+  return mesh;
+}
+
+inline std::string temp_path(const std::string& name) { return std::string(SQE_TEST_TMP) + "/" + name; }
+
+}  // namespace sqe::test
