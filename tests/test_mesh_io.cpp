@@ -1,1 +1,199 @@
+// Readers and writers: round trips, the OBJ face forms, binary PLY, Medit, TetGen, atomic writes.
+#include <fstream>
+
+#include "sqe/atomic_file.h"
+#include "sqe/errors.h"
+#include "sqe/mesh_io.h"
 #include "test_support.h"
+
+namespace sqe {
+namespace {
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+class RoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RoundTrip, TriangleMeshSurvivesWriteAndRead) {
+  Mesh mesh = test::jittered_grid(4, 3);
+  mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+  mesh.vertices.col(2).setLinSpaced(-1.0, 1.0);
+  const std::string path = test::temp_path("round." + GetParam());
+  write_mesh(path, mesh, {{"energy", Eigen::VectorXd::LinSpaced(mesh.element_count(), 0.0, 1.0)}});
+  const Mesh back = read_mesh(path).mesh;
+  EXPECT_EQ(back.elements, mesh.elements);
+  EXPECT_LT((back.vertices - mesh.vertices).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("obj", "off", "ply", "mesh"));
+
+TEST(MeshIo, ObjUvRoundTripAndTetMedit) {
+  Mesh mesh = planar_grid(2, 2);
+  mesh.uv = 2.0 * mesh.vertices;
+  write_obj(test::temp_path("uv.obj"), mesh);
+  const Mesh back = read_mesh(test::temp_path("uv.obj")).mesh;
+  EXPECT_EQ(back.uv, mesh.uv);
+  const Mesh box = tet_box(2, 1, 1);
+  write_medit(test::temp_path("box.mesh"), box);
+  const Mesh box_back = read_mesh(test::temp_path("box.mesh")).mesh;
+  EXPECT_TRUE(box_back.is_tetrahedral());
+  EXPECT_EQ(box_back.elements, box.elements);
+  EXPECT_EQ(box_back.vertices, box.vertices);
+}
+
+TEST(MeshIo, ObjFaceFormsNegativeIndicesAndComments) {
+  const std::string path = test::temp_path("forms.obj");
+  write_text(path,
+             "# a comment\n"
+             "v 0 0 0\nv 1 0 0\nv 1 1 0   # trailing comment\nv 0 1 0\n"
+             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+             "vn 0 0 1\n"
+             "g group\ns off\n"
+             "f 1/1/1 2/2/1 3/3/1\n"
+             "f -4//-1 -2//-1 -1//-1\n");
+  const ReadResult r = read_mesh(path);
+  ASSERT_EQ(r.mesh.element_count(), 2);
+  EXPECT_EQ(r.mesh.elements.row(0), Eigen::RowVector3i(0, 1, 2));
+  EXPECT_EQ(r.mesh.elements.row(1), Eigen::RowVector3i(0, 2, 3));
+  EXPECT_EQ(r.mesh.uv.rows(), 0);  // second face has no texture coordinates
+  EXPECT_EQ(r.notes.size(), 1u);
+}
+
+TEST(MeshIo, ObjErrorsNameLine) {
+  const std::string path = test::temp_path("bad.obj");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  EXPECT_EQ(error_of([&] { read_mesh(path); }),
+            path + ":4: vertex index 4 out of range: the file defines 3 vertices before this line");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  EXPECT_EQ(error_of([&] { read_mesh(path); }), path + ":4: vertex index 0 (OBJ indices start at 1)");
+  write_text(path, "v 0 zero 0\n");
+  EXPECT_EQ(error_of([&] { read_mesh(path); }), path + ":1: malformed coordinate 'zero'");
+  EXPECT_NE(error_of([&] { read_mesh(test::temp_path("missing.obj")); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of([&] { read_mesh(test::temp_path("mesh.xyz")); }).find("unknown mesh format"), std::string::npos);
+}
+
+TEST(MeshIo, PolygonsRefusedOrTriangulated) {
+  const std::string path = test::temp_path("quad.obj");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.2 0\nf 1 2 3 4\n");
+  EXPECT_NE(error_of([&] { read_mesh(path); }).find(":6: face 0 is a polygon with 4 vertices"), std::string::npos);
+  ReadOptions options;
+  options.triangulate_polygons = true;
+  const ReadResult r = read_mesh(path, options);
+  EXPECT_EQ(r.mesh.element_count(), 2);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_EQ(r.notes[0], "fan-triangulated 1 convex polygons");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 0.5 0.2 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 5\n");  // dent at vertex 3
+  EXPECT_NE(error_of([&] { read_mesh(path, options); }).find("non-convex polygon"), std::string::npos);
+}
+
+TEST(MeshIo, OffWithCommentsAndColours) {
+  const std::string path = test::temp_path("c.off");
+  write_text(path, "COFF\n# comment\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 1 1 1 1\n1 1 0 1 1 1 1\n0 1 0 1 1 1 1\n"
+                   "3 0 1 2 128 128 128\n3 0 2 3\n");
+  const Mesh m = read_mesh(path).mesh;
+  EXPECT_EQ(m.element_count(), 2);
+  EXPECT_EQ(m.vertices(2, 1), 1.0);
+}
+
+void put_float(std::string& s, float f, bool big) {
+  char b[4];
+  std::memcpy(b, &f, 4);
+  if (big) std::reverse(b, b + 4);
+  s.append(b, 4);
+}
+void put_int(std::string& s, int v, bool big) {
+  char b[4];
+  std::memcpy(b, &v, 4);
+  if (big) std::reverse(b, b + 4);
+  s.append(b, 4);
+}
+
+TEST(MeshIo, BinaryPlyBothEndians) {
+  for (bool big : {false, true}) {
+    std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\ncomment x\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property uchar red\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+    const float p[4][2] = {{0, 0}, {2, 0}, {2, 1}, {0, 1}};
+    for (auto& v : p) {
+      put_float(s, v[0], big);
+      put_float(s, v[1], big);
+      put_float(s, 0.0f, big);
+      s.push_back(static_cast<char>(200));
+    }
+    for (auto face : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+      s.push_back(3);
+      for (int v : face) put_int(s, v, big);
+    }
+    const std::string path = test::temp_path(big ? "big.ply" : "little.ply");
+    write_text(path, s);
+    const Mesh m = read_mesh(path).mesh;
+    ASSERT_EQ(m.element_count(), 2);
+    EXPECT_EQ(m.elements.row(1), Eigen::RowVector3i(0, 2, 3));
+    EXPECT_EQ(m.vertices(1, 0), 2.0);
+    EXPECT_EQ(m.vertices(2, 1), 1.0);
+    write_text(path, s.substr(0, s.size() - 3));  // cut inside the last face
+    EXPECT_NE(error_of([&] { read_mesh(path); }).find("truncated binary data"), std::string::npos);
+  }
+}
+
+TEST(MeshIo, TetGenPairWithOneBasedIndices) {
+  write_text(test::temp_path("t.node"), "5 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 1 1 1\n");
+  write_text(test::temp_path("t.ele"), "2 4 0\n1 1 2 3 4\n2 2 3 4 5\n");
+  const Mesh m = read_mesh(test::temp_path("t.ele")).mesh;
+  ASSERT_TRUE(m.is_tetrahedral());
+  EXPECT_EQ(m.elements.row(0), Eigen::RowVector4i(0, 1, 2, 3));
+  EXPECT_EQ(m.elements.row(1), Eigen::RowVector4i(1, 2, 3, 4));
+  EXPECT_EQ(read_mesh(test::temp_path("t.node")).mesh.elements, m.elements);
+}
+
+TEST(MeshIo, MeditTwoDimensional) {
+  write_text(test::temp_path("p.mesh"),
+             "MeshVersionFormatted 1\nDimension 2\nVertices\n3\n0 0 1\n1 0 1\n0 1 1\nEdges\n1\n1 2 0\n"
+             "Triangles\n1\n1 2 3 0\nEnd\n");
+  const Mesh m = read_mesh(test::temp_path("p.mesh")).mesh;
+  EXPECT_TRUE(m.is_planar());
+  EXPECT_EQ(m.element_count(), 1);
+}
+
+TEST(MeshIo, VtkHasCellsAndFields) {
+  const Mesh box = tet_box(1, 1, 1);
+  write_vtk(test::temp_path("box.vtk"), box, {{"volume", element_measures(box)}});
+  const std::string text = read_text(test::temp_path("box.vtk"));
+  EXPECT_NE(text.find("CELLS 6 30"), std::string::npos);
+  EXPECT_NE(text.find("CELL_DATA 6\nSCALARS volume double 1"), std::string::npos);
+  EXPECT_THROW(write_vtk(test::temp_path("bad.vtk"), box, {{"short", Eigen::VectorXd::Ones(2)}}), InvalidArgument);
+}
+
+TEST(AtomicFile, FailureLeavesTargetUntouchedAndNoTemporary) {
+  const std::string path = test::temp_path("atomic.txt");
+  write_text(path, "old");
+  EXPECT_THROW(write_file_atomically(path, [](std::ostream& out) {
+                 out << "half";
+                 throw Error("interrupted");
+               }),
+               Error);
+  EXPECT_EQ(read_text(path), "old");
+  for (const auto& entry : std::filesystem::directory_iterator(test::temp_path("")))
+    EXPECT_EQ(entry.path().string().find("atomic.txt.tmp"), std::string::npos) << entry.path();
+  EXPECT_THROW(write_obj(test::temp_path("no/such/dir/x.obj"), planar_grid(1, 1)), Error);
+}
+
+}  // namespace
+}  // namespace sqe

@@ -21,7 +21,7 @@ inline std::string data_dir() {
 
 /// Skips the current test, saying why, when `relative` is not in the data folder.
 #define SQE_REQUIRE_DATA_FILE(variable, relative)                                                      \
-  const std::string variable = [] {                                                                    \
+  const std::string variable = [&] {                                                                   \
     const std::string dir = ::sqe::test::data_dir();                                                   \
     return dir.empty() ? std::string() : dir + "/" + (relative);                                       \
   }();                                                                                                 \

@@ -121,7 +121,9 @@ long resolve_obj_index(const std::string& path, long line, const std::string& to
   const long resolved = index > 0 ? index - 1 : count + index;
   if (resolved < 0 || resolved >= count) {
     std::ostringstream msg;
-    msg << what << " index " << index << " out of range: " << count << " " << what << "s defined so far";
+    const std::string plural = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
+    msg << what << " index " << index << " out of range: the file defines " << count << " " << plural
+        << " before this line";
     fail(path, line, msg.str());
   }
   return resolved;
@@ -226,8 +228,12 @@ RawMesh read_off(const std::string& path) {
   for (long i = 0; i < nv; ++i) {
     if (!reader.next(tokens))
       fail(path, reader.line(), "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (tokens.size() < 3)
+      fail(path, reader.line(), "truncated: vertex line " + std::to_string(i + 1) + " of " + std::to_string(nv) + " has " +
+                                    std::to_string(tokens.size()) + " of 3 coordinates");
+    if (static_cast<int>(tokens.size()) < 3 + extra && (has_normal || has_texture))
+      fail(path, reader.line(), "vertex " + std::to_string(i) + " lacks the normal / texture values its header announces");
     read_position(path, reader.line(), tokens, 0, 3, raw);
-    (void)extra;
   }
   for (long f = 0; f < nf; ++f) {
     if (!reader.next(tokens))
