@@ -1,1 +1,139 @@
+// Parallel assembly: shapes, both energy forms, errors, and bit-identical results for 1 and N threads.
+#include <cstring>
+
+#include "sqe/assembly.h"
+#include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energy_minimizer.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/parallelism.h"
 #include "test_support.h"
+
+namespace sqe {
+namespace {
+
+/// Per-coordinate gradient energy (eq. 15-16 shape): n = 2, operator G_t, target = a fixed
+/// per-triangle gradient for each of d = 3 columns.
+class GradientFitEnergy final : public Energy {
+ public:
+  explicit GradientFitEnergy(Mesh mesh) : mesh_(std::move(mesh)) {}
+  const Mesh& mesh() const override { return mesh_; }
+  int components() const override { return 2; }
+  int coordinates() const override { return 3; }
+  EnergyForm form() const override { return EnergyForm::per_coordinate; }
+  void local_operator(Index t, LocalMatrix& op) const override { op = element_gradient(mesh_, t); }
+  void local_target(Index t, const Eigen::MatrixXd&, LocalMatrix& target) const override {
+    target.resize(2, 3);
+    target << 1.0 + t, 0.0, -1.0, 0.5, 2.0, 0.25 * t;
+  }
+
+ private:
+  Mesh mesh_;
+};
+
+/// An energy whose operator has the wrong shape on element 3, or NaN on element 5.
+class BrokenEnergy final : public Energy {
+ public:
+  explicit BrokenEnergy(bool nan) : mesh_(planar_grid(3, 3)), nan_(nan) {}
+  const Mesh& mesh() const override { return mesh_; }
+  int components() const override { return 1; }
+  int coordinates() const override { return 1; }
+  EnergyForm form() const override { return EnergyForm::per_coordinate; }
+  void local_operator(Index t, LocalMatrix& op) const override {
+    op = Eigen::RowVector3d(1, 2, 3);
+    if (!nan_ && t == 3) op.resize(2, 3);
+    if (nan_ && t == 5) op(0, 1) = std::nan("");
+  }
+  void local_target(Index, const Eigen::MatrixXd&, LocalMatrix& target) const override { target = Eigen::Matrix<double, 1, 1>(0.0); }
+
+ private:
+  Mesh mesh_;
+  bool nan_;
+};
+
+bool same_bits(const RowMatrix& a, const RowMatrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
+         std::memcmp(a.valuePtr(), b.valuePtr(), sizeof(double) * a.nonZeros()) == 0 &&
+         std::memcmp(a.innerIndexPtr(), b.innerIndexPtr(), sizeof(int) * a.nonZeros()) == 0 &&
+         std::memcmp(a.outerIndexPtr(), b.outerIndexPtr(), sizeof(int) * (a.outerSize() + 1)) == 0;
+}
+
+bool same_bits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+TEST(Assembly, CoupledOperatorShapeAndColumns) {
+  const AsapEnergy asap(test::jittered_grid(3, 2));
+  const RowMatrix E = assemble_operator(asap);
+  EXPECT_EQ(E.rows(), 4 * 12);
+  EXPECT_EQ(E.cols(), 2 * 12);
+  EXPECT_EQ(E.nonZeros(), 4 * 12 * 6);
+  // Row block t equals the local operator, columns d*i + c.
+  LocalMatrix op;
+  asap.local_operator(5, op);
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(E);
+  for (int a = 0; a < 4; ++a)
+    for (int j = 0; j < 3; ++j)
+      for (int c = 0; c < 2; ++c) EXPECT_EQ(dense(4 * 5 + a, 2 * asap.mesh().elements(5, j) + c), op(a, 2 * j + c));
+}
+
+TEST(Assembly, PerCoordinateOperatorIsTheGradientOperator) {
+  const GradientFitEnergy energy(test::jittered_grid(4, 3));
+  const RowMatrix E = assemble_operator(energy);
+  EXPECT_EQ((Eigen::MatrixXd(E) - Eigen::MatrixXd(gradient_operator(energy.mesh()))).norm(), 0.0);
+  const Eigen::MatrixXd c = assemble_target(energy);
+  ASSERT_EQ(c.rows(), 2 * energy.mesh().element_count());
+  ASSERT_EQ(c.cols(), 3);
+  EXPECT_EQ(c(2 * 7, 0), 8.0);
+  EXPECT_EQ(c(2 * 7 + 1, 2), 0.25 * 7);
+}
+
+TEST(Assembly, BadLocalOperatorsNameTheElement) {
+  try {
+    assemble_operator(BrokenEnergy(false));
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "local operator of element 3 is 2 x 3, expected 1 x 3");
+  }
+  try {
+    assemble_operator(BrokenEnergy(true));
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "local operator of element 5 is not finite");
+  }
+  const AsapEnergy asap(planar_grid(2, 2));
+  EXPECT_THROW(assemble_target(asap, Eigen::MatrixXd::Zero(3, 2)), InvalidArgument);
+}
+
+TEST(Assembly, BitIdenticalForOneAndManyThreads) {
+  const Mesh mesh = test::jittered_grid(120, 90, 4);  // 21600 triangles: many TBB chunks
+  const AsapEnergy asap(mesh);
+  const GradientFitEnergy fit(mesh);
+  SmoothingNormOptions options;
+  options.beta = 0.3;
+  const SmoothingNorm norm(mesh, options);
+  const std::vector<Index> handles = {0, 120, 90 * 121, 90 * 121 + 120};
+  Eigen::MatrixXd positions(4, 2);
+  positions << 0, 0, 130, 10, -5, 95, 125, 100;
+
+  auto run = [&](int threads) {
+    const ThreadLimit limit(threads);
+    const RowMatrix E = assemble_operator(asap);
+    const RowMatrix G = assemble_operator(fit);
+    const Eigen::MatrixXd c = assemble_target(fit);
+    const EnergyMinimizer minimizer(asap, norm, {handles, {}, {}}, SolverOptions{});
+    const MinimizerResult result = minimizer.solve(positions);
+    return std::make_tuple(E, G, c, result.positions);
+  };
+  const auto [E1, G1, c1, u1] = run(1);
+  for (int threads : {2, 8}) {
+    const auto [En, Gn, cn, un] = run(threads);
+    EXPECT_TRUE(same_bits(E1, En)) << threads << " threads";
+    EXPECT_TRUE(same_bits(G1, Gn)) << threads << " threads";
+    EXPECT_TRUE(same_bits(c1, cn)) << threads << " threads";
+    EXPECT_TRUE(same_bits(u1, un)) << threads << " threads";
+  }
+}
+
+}  // namespace
+}  // namespace sqe

@@ -14,15 +14,16 @@ class CgSolver final : public LinearSolver {
  public:
   explicit CgSolver(const SolverOptions& options) : options_(options) {}
   std::string name() const override { return "cg"; }
-  SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix) override {
-    cg_.analyzePattern(matrix);
+  SolverStatus analyze(const Eigen::SparseMatrix<double>&) override {
     analyzed_ = true;
     last_ = Eigen::MatrixXd();
     return {};
   }
   SolverStatus factorize(const Eigen::SparseMatrix<double>& matrix) override {
     if (!analyzed_) return SolverStatus::failure("cg: factorize called before analyze");
-    cg_.factorize(matrix);
+    // Eigen's iterative solvers keep a reference to the matrix: keep our own copy alive.
+    matrix_ = matrix;
+    cg_.compute(matrix_);
     ++factorizations_;
     factored_ = cg_.info() == Eigen::Success;
     if (!factored_) return SolverStatus::failure("cg: preconditioner set-up failed (matrix not positive definite?)");
@@ -55,6 +56,7 @@ class CgSolver final : public LinearSolver {
  private:
   SolverOptions options_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Preconditioner> cg_;
+  Eigen::SparseMatrix<double> matrix_;
   Eigen::MatrixXd last_;
   bool analyzed_ = false, factored_ = false;
 };
