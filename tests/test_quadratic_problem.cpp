@@ -1,1 +1,150 @@
+// The constrained quadratic problem against an independent dense KKT (Lagrange multiplier)
+// solution; constraint errors; floating components.
+#include <Eigen/Dense>
+
+#include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energy_minimizer.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/quadratic_problem.h"
 #include "test_support.h"
+
+namespace sqe {
+namespace {
+
+/// argmin ||E u - c||^2_W + sum_s w_s (u_s - t_s)^2 s.t. u_h = v_h, from the dense KKT system.
+Eigen::MatrixXd dense_kkt(const Eigen::MatrixXd& E, const Eigen::MatrixXd& W, const Eigen::MatrixXd& c,
+                          const Constraints& k, const Eigen::MatrixXd& values, const Eigen::MatrixXd& soft_targets) {
+  const Index N = E.cols(), H = static_cast<Index>(k.hard.size());
+  Eigen::MatrixXd Q = E.transpose() * W * E;
+  Eigen::MatrixXd b = E.transpose() * W * c;
+  for (size_t s = 0; s < k.soft.size(); ++s) {
+    Q(k.soft[s], k.soft[s]) += k.soft_weights[s];
+    b.row(k.soft[s]) += k.soft_weights[s] * soft_targets.row(static_cast<Index>(s));
+  }
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(N + H, N + H);
+  kkt.topLeftCorner(N, N) = Q;
+  for (Index h = 0; h < H; ++h) kkt(N + h, k.hard[h]) = kkt(k.hard[h], N + h) = 1.0;
+  Eigen::MatrixXd rhs(N + H, c.cols());
+  rhs << b, values;
+  return kkt.fullPivLu().solve(rhs).topRows(N);
+}
+
+Eigen::MatrixXd random_matrix(Index rows, Index cols, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd m(rows, cols);
+  for (Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
+  return m;
+}
+
+TEST(QuadraticProblem, CoupledWithInteriorHardAndSoftConstraintsMatchesKkt) {
+  const Mesh mesh = test::jittered_grid(5, 4, 2);
+  const AsapEnergy asap(mesh);
+  const SmoothingNorm norm(mesh, {0.4, {}, false});
+  const RowMatrix E = assemble_operator(asap);
+  Constraints k;
+  k.hard = {0, 1, 2 * 14, 2 * 14 + 1, 2 * 29};  // vertex 0, interior vertex 14, one coordinate of vertex 29
+  k.soft = {2 * 5, 2 * 5 + 1, 2 * 24 + 1};
+  k.soft_weights = {10.0, 10.0, 0.5};
+  const QuadraticProblem problem(E, norm, k, parse_solver_config("ldlt"));
+  const Eigen::MatrixXd c = random_matrix(E.rows(), 2, 1);
+  const Eigen::MatrixXd values = random_matrix(5, 2, 2), soft = random_matrix(3, 2, 3);
+  const SolveResult result = problem.solve(c, values, soft);
+  ASSERT_TRUE(result.status.success) << result.status.message;
+  const Eigen::MatrixXd expected = dense_kkt(Eigen::MatrixXd(E), Eigen::MatrixXd(norm.matrix(4)), c, k, values, soft);
+  EXPECT_LT((result.solution - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  for (size_t h = 0; h < k.hard.size(); ++h) EXPECT_EQ(result.solution.row(k.hard[h]), values.row(static_cast<Index>(h)));
+}
+
+TEST(QuadraticProblem, PerCoordinateColumnsShareOneFactorisation) {
+  const Mesh mesh = test::jittered_grid(6, 5, 3);
+  const SmoothingNorm norm(mesh, {0.25, {}, false});
+  const RowMatrix G = gradient_operator(mesh);  // n = 2 per triangle, unknowns = vertices
+  Constraints k;
+  k.hard = {0, 17, 41};
+  const QuadraticProblem problem(G, norm, k, parse_solver_config("cholmod"));
+  const Eigen::MatrixXd c = random_matrix(G.rows(), 3, 4), values = random_matrix(3, 3, 5);
+  const SolveResult result = problem.solve(c, values);
+  ASSERT_TRUE(result.status.success);
+  const Eigen::MatrixXd expected = dense_kkt(Eigen::MatrixXd(G), Eigen::MatrixXd(norm.matrix(2)), c, k, values, {});
+  EXPECT_LT((result.solution - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  EXPECT_EQ(problem.factorization_count(), 1);
+}
+
+TEST(QuadraticProblem, EnergiesOfTheSolutionAddUp) {
+  const Mesh mesh = test::jittered_grid(8, 6, 5);
+  const AsapEnergy asap(mesh);
+  const double beta = 0.3;
+  const SmoothingNorm norm(mesh, {beta, {}, false});
+  const EnergyMinimizer minimizer(asap, norm, {{0, 8, 62}, {}, {}});
+  Eigen::MatrixXd handles(3, 2);
+  handles << 0, 0, 8, 1, 1, 7;
+  const MinimizerResult r = minimizer.solve(handles);
+  ASSERT_TRUE(r.status.success);
+  EXPECT_GT(r.integral_energy, 0.0);
+  EXPECT_NEAR(r.element_energy.sum(), r.integral_energy, 1e-12 * r.integral_energy);
+  EXPECT_NEAR(r.energy, (1 - beta) * r.integral_energy + beta * r.variation_energy, 1e-12 * r.energy);
+  // The minimiser: perturbing a free vertex increases the energy.
+  Eigen::MatrixXd moved = r.positions;
+  moved(30, 0) += 1e-3;
+  EXPECT_GT(norm.squared_norm(minimizer.residual(moved)), r.energy);
+}
+
+TEST(QuadraticProblem, ConstraintErrors) {
+  const Mesh mesh = planar_grid(3, 3);
+  const AsapEnergy asap(mesh);
+  const SmoothingNorm norm(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  auto message = [&](const Constraints& k, const std::string& solver = "auto") {
+    try {
+      QuadraticProblem(E, norm, k, parse_solver_config(solver));
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(message({{3, 3}, {}, {}}), "unknown 3 has two hard constraints (entries 0 and 1)");
+  EXPECT_EQ(message({{3}, {3}, {1.0}}), "conflicting constraints: unknown 3 is both hard and soft");
+  EXPECT_EQ(message({{32}, {}, {}}), "hard constraint on unknown 32, out of range [0, 32)");
+  EXPECT_EQ(message({{-1}, {}, {}}), "hard constraint on unknown -1, out of range [0, 32)");
+  EXPECT_EQ(message({{}, {4}, {0.0}}), "soft constraint 0 needs a finite weight > 0");
+  EXPECT_EQ(message({{}, {4}, {}}), "soft constraints: 1 unknowns but 0 weights");
+  EXPECT_EQ(message({{0, 1}, {}, {}}, "magic"), "unknown solver 'magic'; known solvers: auto, ldlt, cholmod, cg");
+  Constraints all;
+  for (Index u = 0; u < 32; ++u) all.hard.push_back(u);
+  EXPECT_EQ(message(all), "every unknown is fixed by a hard constraint: nothing to solve");
+
+  const QuadraticProblem ok(E, norm, {{0, 1, 2, 3}, {}, {}});
+  EXPECT_THROW(ok.solve(Eigen::MatrixXd::Zero(E.rows(), 1), Eigen::MatrixXd::Zero(3, 1)), InvalidArgument);
+  Eigen::MatrixXd nan_values = Eigen::MatrixXd::Zero(4, 1);
+  nan_values(2, 0) = std::nan("");
+  EXPECT_THROW(ok.solve(Eigen::MatrixXd::Zero(E.rows(), 1), nan_values), InvalidArgument);
+}
+
+TEST(QuadraticProblem, UnderconstrainedSystemIsAStatusNotACrash) {
+  // One handle cannot fix a similarity: the reduced system is singular.
+  const Mesh mesh = planar_grid(3, 3);
+  const AsapEnergy asap(mesh);
+  const SmoothingNorm norm(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  for (const char* solver : {"ldlt", "cholmod"}) {
+    const QuadraticProblem problem(E, norm, {{0, 1}, {}, {}}, parse_solver_config(solver));
+    EXPECT_FALSE(problem.factorization_status().success) << solver;
+    const SolveResult r = problem.solve(Eigen::MatrixXd::Zero(E.rows(), 1), Eigen::MatrixXd::Zero(2, 1));
+    EXPECT_FALSE(r.status.success);
+    EXPECT_NE(r.status.message.find("not positive definite"), std::string::npos) << r.status.message;
+  }
+  // The minimizer refuses it up front, naming the component.
+  try {
+    EnergyMinimizer(asap, norm, {{0}, {}, {}});
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(),
+                 "1 of 1 connected components is left floating by the constraints: component 0 (16 vertices, e.g. "
+                 "vertex 0) has 1 constrained vertices, the energy needs 2");
+  }
+}
+
+}  // namespace
+}  // namespace sqe

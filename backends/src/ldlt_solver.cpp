@@ -1,5 +1,6 @@
 // Eigen SimplicialLDLT with AMD ordering.
 #include <Eigen/SparseCholesky>
+#include <cmath>
 #include <sstream>
 
 #include "solvers.h"
@@ -9,6 +10,7 @@ namespace {
 
 class LdltSolver final : public LinearSolver {
  public:
+  explicit LdltSolver(double singular_pivot_ratio) : singular_pivot_ratio_(singular_pivot_ratio) {}
   std::string name() const override { return "ldlt"; }
   SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix) override {
     ldlt_.analyzePattern(matrix);
@@ -30,6 +32,9 @@ class LdltSolver final : public LinearSolver {
             << "); an unconstrained component or a degenerate element?";
         return SolverStatus::failure(msg.str());
       }
+    // D = diag(L_llt)^2: the same pivot ratio CHOLMOD reports.
+    const double rcond = std::sqrt(d.minCoeff() / d.maxCoeff());
+    if (!(rcond > singular_pivot_ratio_)) return SolverStatus::failure(singular_message("ldlt", rcond));
     factored_ = true;
     return {};
   }
@@ -43,11 +48,14 @@ class LdltSolver final : public LinearSolver {
 
  private:
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  double singular_pivot_ratio_;
   bool analyzed_ = false, factored_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_ldlt_solver() { return std::make_unique<LdltSolver>(); }
+std::unique_ptr<LinearSolver> make_ldlt_solver(const SolverOptions& options) {
+  return std::make_unique<LdltSolver>(options.singular_pivot_ratio);
+}
 
 }  // namespace sqe

@@ -10,11 +10,20 @@ namespace sqe {
 
 std::vector<std::string> linear_solver_names() { return {"auto", "ldlt", "cholmod", "cg"}; }
 
+std::string singular_message(const std::string& solver, double pivot_ratio) {
+  std::ostringstream msg;
+  msg << solver << ": matrix is numerically singular, not positive definite (Cholesky pivot ratio " << pivot_ratio
+      << "); an unconstrained component, too few constraints, or a degenerate element?";
+  return msg.str();
+}
+
 bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
-  if (options.name == "ldlt") return make_ldlt_solver();
-  if (options.name == "cholmod" || options.name == "auto") return make_cholmod_solver();
+  if (!(options.singular_pivot_ratio >= 0.0 && options.singular_pivot_ratio < 1.0))
+    throw InvalidArgument("singular_pivot_ratio must be in [0, 1)");
+  if (options.name == "ldlt") return make_ldlt_solver(options);
+  if (options.name == "cholmod" || options.name == "auto") return make_cholmod_solver(options);
   if (options.name == "cg") return make_cg_solver(options);
   std::string names;
   for (const auto& n : linear_solver_names()) names += (names.empty() ? "" : ", ") + n;
@@ -39,6 +48,9 @@ SolverOptions parse_solver_config(const std::string& config) {
     } else if (key == "max_iterations") {
       options.max_iterations = static_cast<int>(std::strtol(value.c_str(), &end, 10));
       if (*end || options.max_iterations < 0) throw InvalidArgument("solver config: bad max_iterations '" + value + "'");
+    } else if (key == "singular_pivot_ratio") {
+      options.singular_pivot_ratio = std::strtod(value.c_str(), &end);
+      if (*end) throw InvalidArgument("solver config: bad singular_pivot_ratio '" + value + "'");
     } else if (key == "preconditioner") {
       options.preconditioner = value;
     } else if (key == "warm_start") {
@@ -46,7 +58,7 @@ SolverOptions parse_solver_config(const std::string& config) {
       options.warm_start = value == "true";
     } else {
       throw InvalidArgument("solver config: unknown key '" + key +
-                            "' (known: tolerance, max_iterations, preconditioner, warm_start)");
+                            "' (known: tolerance, max_iterations, preconditioner, warm_start, singular_pivot_ratio)");
     }
   }
   return options;

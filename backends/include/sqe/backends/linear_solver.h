@@ -36,6 +36,11 @@ struct SolverOptions {
   std::string preconditioner = "ichol";
   /// cg: start each column from the previous solution of the same column.
   bool warm_start = true;
+  /// ldlt, cholmod: a factorisation whose min(diag L) / max(diag L) is at most this is reported
+  /// as numerically singular (pivots at round-off level: an unconstrained component measures
+  /// about 1e-8 with ldlt and 1e-15 with cholmod; well-posed problems with 1M unknowns about
+  /// 1e-3). 0 disables the check.
+  double singular_pivot_ratio = 1e-6;
 };
 
 class LinearSolver {
@@ -64,7 +69,7 @@ std::vector<std::string> linear_solver_names();
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);
 
 /// Parses a solver config "NAME[:key=value,...]", keys tolerance, max_iterations, preconditioner,
-/// warm_start (e.g. "cg:tolerance=1e-10,preconditioner=jacobi"). Throws InvalidArgument.
+/// warm_start, singular_pivot_ratio (e.g. "cg:tolerance=1e-10,preconditioner=jacobi"). Throws InvalidArgument.
 SolverOptions parse_solver_config(const std::string& config);
 
 /// True when every entry is finite; solvers use it to report NaN results.
