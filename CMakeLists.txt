@@ -19,10 +19,14 @@ option(SQE_BUILD_TESTS "Build the GoogleTest suite" ${SQE_TOP_LEVEL})
 option(SQE_BUILD_EXAMPLES "Build the examples" ${SQE_TOP_LEVEL})
 option(SQE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${SQE_TOP_LEVEL})
 option(SQE_BUILD_CLI "Build the sqe command-line program" ON)
+# CHOLMOD's supernodal module is GPL: OFF builds a binary with permissive dependencies only.
+option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
-find_package(CHOLMOD REQUIRED)
+if(SQE_WITH_CHOLMOD)
+  find_package(CHOLMOD REQUIRED)
+endif()
 # Ceres provides the nonlinear reference solutions; the core library does not need it.
 find_package(Ceres QUIET)
 if(Ceres_FOUND)
@@ -54,7 +58,6 @@ add_library(sqe
   energies/src/planar_energies.cpp
   backends/src/linear_solver.cpp
   backends/src/ldlt_solver.cpp
-  backends/src/cholmod_solver.cpp
   backends/src/cg_solver.cpp
 )
 add_library(sqe::sqe ALIAS sqe)
@@ -63,7 +66,12 @@ target_include_directories(sqe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/energies/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/backends/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(sqe PUBLIC Eigen3::Eigen TBB::tbb PRIVATE SuiteSparse::CHOLMOD)
+target_link_libraries(sqe PUBLIC Eigen3::Eigen TBB::tbb)
+if(SQE_WITH_CHOLMOD)
+  target_sources(sqe PRIVATE backends/src/cholmod_solver.cpp)
+  target_link_libraries(sqe PRIVATE SuiteSparse::CHOLMOD)
+  target_compile_definitions(sqe PRIVATE SQE_WITH_CHOLMOD)
+endif()
 target_compile_options(sqe PRIVATE -Wall -Wextra -Wpedantic)
 
 if(SQE_BUILD_CLI)

@@ -20,4 +20,4 @@ target_compile_definitions(sqe_tests PRIVATE
   SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
-gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SQE_DATA_DIR=$ENV{SQE_DATA_DIR}")
+gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60)

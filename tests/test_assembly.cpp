@@ -44,7 +44,7 @@ class BrokenEnergy final : public Energy {
     if (!nan_ && t == 3) op.resize(2, 3);
     if (nan_ && t == 5) op(0, 1) = std::nan("");
   }
-  void local_target(Index, const Eigen::MatrixXd&, LocalMatrix& target) const override { target = Eigen::Matrix<double, 1, 1>(0.0); }
+  void local_target(Index, const Eigen::MatrixXd&, LocalMatrix& target) const override { target.setZero(1, 1); }
 
  private:
   Mesh mesh_;

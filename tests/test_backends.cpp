@@ -101,7 +101,13 @@ TEST_P(Backend, ReportsFailuresAsStatus) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBackends, Backend, ::testing::Values("ldlt", "cholmod", "cg", "auto", "cg:preconditioner=jacobi"),
+std::vector<std::string> backend_configs() {
+  std::vector<std::string> configs = linear_solver_names();
+  configs.push_back("cg:preconditioner=jacobi");
+  return configs;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, Backend, ::testing::ValuesIn(backend_configs()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param == "cg:preconditioner=jacobi" ? std::string("cg_jacobi") : info.param;
                          });
@@ -111,7 +117,9 @@ TEST(Backends, UnknownNameListsTheKnownOnes) {
     make_linear_solver(parse_solver_config("umfpack"));
     FAIL();
   } catch (const InvalidArgument& e) {
-    EXPECT_STREQ(e.what(), "unknown solver 'umfpack'; known solvers: auto, ldlt, cholmod, cg");
+    std::string names;
+    for (const auto& n : linear_solver_names()) names += (names.empty() ? "" : ", ") + n;
+    EXPECT_EQ(e.what(), "unknown solver 'umfpack'; known solvers: " + names);
   }
   EXPECT_THROW(parse_solver_config("cg:tolerance=abc"), InvalidArgument);
   EXPECT_THROW(parse_solver_config("cg:colour=red"), InvalidArgument);

@@ -1,1 +1,139 @@
+// The sqe program's contract: outputs and report on success; a clear message, exit code 1 and no
+// output file on bad input or a failed solve; exit code 2 on usage errors.
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include "sqe/handles_io.h"
+#include "sqe/mesh_io.h"
 #include "test_support.h"
+
+namespace sqe {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const std::string command = std::string(SQE_CLI_PATH) + " " + arguments + " 2>&1";
+  CliRun run{-1, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return run;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    mesh_ = test::temp_path("cli_grid.obj");
+    handles_ = test::temp_path("cli_handles.txt");
+    out_ = test::temp_path("cli_out.obj");
+    report_ = test::temp_path("cli_report.json");
+    write_obj(mesh_, planar_grid(10, 4, 5.0, 2.0));
+    std::ofstream(handles_) << "# corners\n0 0 0\n44 0 2\n10 4 1.5   # moved\n54 3 3\n";
+    std::remove(out_.c_str());
+    std::remove(report_.c_str());
+  }
+  std::string base() const { return "deform " + mesh_ + " --handles " + handles_ + " --out " + out_ + " "; }
+  std::string mesh_, handles_, out_, report_;
+};
+
+TEST_F(Cli, DeformWritesMeshAndReport) {
+  const CliRun run = run_cli(base() + "--energy asap --beta 0.2 --solver cholmod --threads 1 --report " + report_);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Mesh out = read_mesh(out_).mesh;
+  EXPECT_EQ(out.vertex_count(), 55);
+  EXPECT_NEAR(out.vertices(10, 0), 4.0, 1e-12);  // the handle is interpolated
+  EXPECT_NEAR(out.vertices(10, 1), 1.5, 1e-12);
+  const std::string report = read_text(report_);
+  for (const char* key : {"\"E_P\": ", "\"E_R\": ", "\"flips\": 0", "\"flipped\": []", "\"vertices\": 55",
+                          "\"triangles\": 80", "\"solver\": \"cholmod\"", "\"threads\": 1", "\"assembly\": ",
+                          "\"factorization\": ", "\"solve\": ", "\"beta\": 0.2"})
+    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+}
+
+TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
+  struct Case {
+    std::string arguments, message;
+    int code;
+  };
+  const std::string nan_mesh = test::temp_path("cli_nan.obj");
+  std::ofstream(nan_mesh) << "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n";
+  const std::string bad_handles = test::temp_path("cli_bad_handles.txt");
+  std::ofstream(bad_handles) << "0 0 0\n99 1 1\n";
+  const std::string twice = test::temp_path("cli_twice.txt");
+  std::ofstream(twice) << "0 0 0\n3 1 1\n0 0.5 0\n";
+  const std::vector<Case> cases = {
+      {base() + "--solver magic", "unknown solver 'magic'; known solvers: auto, ldlt, cholmod, cg", 1},
+      {base() + "--beta 1", "beta must be in [0, 1), got 1", 1},
+      {base() + "--beta -0.5", "beta must be in [0, 1), got -0.5", 1},
+      {base() + "--energy arapp", "unknown energy 'arapp'; known energies: asap, larap", 1},
+      {"deform " + nan_mesh + " --handles " + handles_ + " --out " + out_, "cli_nan.obj:3: vertex 2 has a non-finite coordinate", 1},
+      {"deform " + mesh_ + " --handles " + bad_handles + " --out " + out_, "cli_bad_handles.txt:2: vertex index 99 out of range [0, 55)", 1},
+      {"deform " + mesh_ + " --handles " + twice + " --out " + out_,
+       "cli_twice.txt:3: conflicting constraints: vertex 0 is already constrained on line 1", 1},
+      {"deform " + mesh_ + " --handles " + test::temp_path("none.txt") + " --out " + out_, "none.txt: cannot open", 1},
+      {base() + "--solver cg:max_iterations=2,preconditioner=jacobi", "cg: no convergence in 2 iterations", 1},
+      {"deform " + mesh_ + " --handles " + handles_, "missing required option --out", 2},
+      {base() + "--frobnicate", "unknown option --frobnicate", 2},
+      {base() + "--threads lots", "option --threads needs an integer, got 'lots'", 2},
+      {"transmogrify", "unknown command 'transmogrify'", 2},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = run_cli(c.arguments);
+    EXPECT_EQ(run.exit_code, c.code) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << "\n" << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out_)) << "output written by: " << c.arguments;
+  }
+}
+
+TEST_F(Cli, FailedRunLeavesExistingOutputUntouched) {
+  std::ofstream(out_) << "previous result";
+  const CliRun run = run_cli(base() + "--beta 2");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(read_text(out_), "previous result");
+}
+
+TEST_F(Cli, OneHandleLeavesTheMeshFloating) {
+  std::ofstream(handles_) << "0 0 0\n";
+  const CliRun run = run_cli(base());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("left floating by the constraints"), std::string::npos) << run.output;
+}
+
+TEST_F(Cli, EveryBadSharedFileExitsWithOneAndAMessage) {
+  SQE_REQUIRE_DATA_FILE(dir, "bad");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string path = entry.path().string();
+    const CliRun run = run_cli("deform " + path + " --handles " + handles_ + " --out " + out_);
+    EXPECT_EQ(run.exit_code, 1) << path << "\n" << run.output;
+    EXPECT_NE(run.output.find("sqe: error: "), std::string::npos) << path << "\n" << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out_)) << path;
+  }
+}
+
+TEST_F(Cli, DemoWritesThreeBetas) {
+  const std::string dir = test::temp_path("demo");
+  const CliRun run = run_cli("demo --out-dir " + dir);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* beta : {"0.0", "0.2", "0.4"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/bar_beta" + beta + ".obj")) << beta;
+    EXPECT_NE(read_text(dir + "/bar_beta" + beta + ".json").find("\"E_R\""), std::string::npos);
+  }
+  EXPECT_NE(run.output.find("flips"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace sqe

@@ -8,7 +8,13 @@
 
 namespace sqe {
 
-std::vector<std::string> linear_solver_names() { return {"auto", "ldlt", "cholmod", "cg"}; }
+std::vector<std::string> linear_solver_names() {
+#ifdef SQE_WITH_CHOLMOD
+  return {"auto", "ldlt", "cholmod", "cg"};
+#else
+  return {"auto", "ldlt", "cg"};
+#endif
+}
 
 std::string singular_message(const std::string& solver, double pivot_ratio) {
   std::ostringstream msg;
@@ -23,7 +29,13 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
   if (!(options.singular_pivot_ratio >= 0.0 && options.singular_pivot_ratio < 1.0))
     throw InvalidArgument("singular_pivot_ratio must be in [0, 1)");
   if (options.name == "ldlt") return make_ldlt_solver(options);
+#ifdef SQE_WITH_CHOLMOD
   if (options.name == "cholmod" || options.name == "auto") return make_cholmod_solver(options);
+#else
+  if (options.name == "auto") return make_ldlt_solver(options);
+  if (options.name == "cholmod")
+    throw InvalidArgument("solver 'cholmod' is not available: sqe was built with SQE_WITH_CHOLMOD=OFF");
+#endif
   if (options.name == "cg") return make_cg_solver(options);
   std::string names;
   for (const auto& n : linear_solver_names()) names += (names.empty() ? "" : ", ") + n;

@@ -26,7 +26,7 @@ struct SolverStatus {
 
 struct SolverOptions {
   /// "ldlt" (Eigen SimplicialLDLT, AMD ordering), "cholmod" (CHOLMOD supernodal Cholesky),
-  /// "cg" (Eigen conjugate gradients), "auto" (cholmod).
+  /// "cg" (Eigen conjugate gradients), "auto" (cholmod, or ldlt in a build without CHOLMOD).
   std::string name = "auto";
   /// cg: relative residual tolerance |A x - b| / |b|.
   double tolerance = 1e-12;

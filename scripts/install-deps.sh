@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages sqe needs to build, test and benchmark. Idempotent: does
+# nothing when everything is installed already. Needs root (or sudo).
+set -euo pipefail
+packages=(
+  cmake make g++ pkg-config
+  libeigen3-dev        # Eigen 3.4
+  libsuitesparse-dev   # CHOLMOD
+  libtbb-dev           # oneTBB
+  libceres-dev         # Ceres Solver (nonlinear references)
+  libgtest-dev         # GoogleTest
+  libbenchmark-dev     # Google Benchmark
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
