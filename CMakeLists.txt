@@ -51,6 +51,7 @@ add_library(sqe
   framework/src/gradient_operator.cpp
   framework/src/mesh_generators.cpp
   framework/src/energy_minimizer.cpp
+  framework/src/sparse_products.cpp
   framework/src/handles_io.cpp
   framework/src/deformation_metrics.cpp
   energies/src/deformation_gradient.cpp

@@ -1,1 +1,6 @@
-
+find_package(benchmark REQUIRED)
+add_executable(sqe_bench bench_pipeline.cpp)
+target_link_libraries(sqe_bench PRIVATE sqe::sqe benchmark::benchmark TBB::tbb)
+# Not part of the test run: build with `cmake --build build --target sqe_bench`, run
+# ./build/bench/sqe_bench (see docs/benchmarks.md).
+set_target_properties(sqe_bench PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sqe/errors.h"
+#include "sqe/sparse_products.h"
 
 namespace sqe {
 
@@ -47,13 +48,6 @@ double weighted_squared_norm(const Eigen::VectorXd& w, const Eigen::MatrixXd& r,
   double sum = 0.0;
   for (Index i = 0; i < w.size(); ++i) sum += w(i) * r.middleRows(static_cast<Index>(n) * i, n).squaredNorm();
   return sum;
-}
-
-/// Scales rows of a CSR matrix in blocks of n by w.
-RowMatrix scale_rows(const Eigen::VectorXd& w, RowMatrix m, int n) {
-  for (Index row = 0; row < m.outerSize(); ++row)
-    for (RowMatrix::InnerIterator it(m, row); it; ++it) it.valueRef() *= w(row / n);
-  return m;
 }
 
 }  // namespace
@@ -127,26 +121,21 @@ Eigen::VectorXd SmoothingNorm::element_energies(const Eigen::MatrixXd& r) const 
 
 SparseMatrix SmoothingNorm::normal_matrix(const RowMatrix& E) const {
   const int n = components_of(E.rows());
-  const RowMatrix weighted = scale_rows(areas_, E, n);
-  SparseMatrix normal = SparseMatrix(E.transpose() * weighted) * (1.0 - beta_);
-  if (beta_ == 0.0) return normal;
-  const RowMatrix DE = RowMatrix(difference_operator(n)) * E;  // D_n E
-  const RowMatrix BDE = scale_rows(facet_weights_, DE, n);
-  normal += beta_ * SparseMatrix(DE.transpose() * BDE);
-  return normal;
+  // (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E) as one weighted Gram product.
+  Eigen::VectorXd integral(E.rows());
+  for (Index r = 0; r < E.rows(); ++r) integral(r) = (1.0 - beta_) * areas_(r / n);
+  if (beta_ == 0.0) return weighted_gram({{E, integral}});
+  const RowMatrix DE = facet_differences(facets_, E, n);
+  Eigen::VectorXd variation(DE.rows());
+  for (Index r = 0; r < DE.rows(); ++r) variation(r) = beta_ * facet_weights_(r / n);
+  return weighted_gram({{E, integral}, {DE, variation}});
 }
 
 SparseMatrix SmoothingNorm::matrix(int n) const {
-  SparseMatrix A(n * areas_.size(), n * areas_.size());
-  A.reserve(Eigen::VectorXi::Constant(A.cols(), 1));
-  for (Index i = 0; i < A.cols(); ++i) A.insert(i, i) = (1.0 - beta_) * areas_(i / n);
-  A.makeCompressed();
-  if (beta_ == 0.0) return A;
-  const SparseMatrix Dn = difference_operator(n);
-  SparseMatrix B(Dn.rows(), Dn.rows());
-  B.reserve(Eigen::VectorXi::Constant(B.cols(), 1));
-  for (Index i = 0; i < B.cols(); ++i) B.insert(i, i) = facet_weights_(i / n);
-  return A + beta_ * SparseMatrix(Dn.transpose() * B * Dn);
+  // W_n = E^T W_n E for E = I.
+  RowMatrix identity(n * areas_.size(), n * areas_.size());
+  identity.setIdentity();
+  return normal_matrix(identity);
 }
 
 }  // namespace sqe

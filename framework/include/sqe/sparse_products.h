@@ -1,0 +1,26 @@
+#pragma once
+// Sparse kernels behind E^T W_n E, in parallel (oneTBB) and bit-identical for any thread count:
+// every output row or column is computed by one task in a fixed order.
+#include <Eigen/Core>
+#include <vector>
+
+#include "sqe/assembly.h"
+#include "sqe/topology.h"
+
+namespace sqe {
+
+/// One term X^T diag(w) X of a weighted Gram matrix: X is r x c (CSR), w has r entries.
+struct GramTerm {
+  const RowMatrix& rows;
+  const Eigen::VectorXd& weights;
+};
+
+/// sum over terms of X^T diag(w) X: c x c, symmetric, both triangles stored, sorted columns.
+/// Columns are summed term by term, row by row in increasing order.
+SparseMatrix weighted_gram(const std::vector<GramTerm>& terms);
+
+/// D_n X without forming D_n: row n*e + a is row n*l(e) + a minus row n*r(e) + a of X
+/// (X: n|T| x c, result n|Ei| x c, CSR with sorted columns).
+RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, int n);
+
+}  // namespace sqe

@@ -1,0 +1,143 @@
+#include "sqe/sparse_products.h"
+
+#include <algorithm>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+namespace {
+
+/// Exclusive prefix sum of counts into an outer index array (size n + 1).
+void prefix_sum(const std::vector<int>& counts, int* outer) {
+  outer[0] = 0;
+  for (size_t i = 0; i < counts.size(); ++i) outer[i + 1] = outer[i] + counts[i];
+}
+
+}  // namespace
+
+SparseMatrix weighted_gram(const std::vector<GramTerm>& terms) {
+  if (terms.empty()) throw InvalidArgument("weighted_gram: no terms");
+  const Index c = terms[0].rows.cols();
+  std::vector<SparseMatrix> columns;  // CSC of each X: for column j, the rows that touch it
+  columns.reserve(terms.size());
+  for (const GramTerm& term : terms) {
+    if (term.rows.cols() != c) throw InvalidArgument("weighted_gram: terms have different column counts");
+    if (term.weights.size() != term.rows.rows()) throw InvalidArgument("weighted_gram: one weight per row needed");
+    columns.emplace_back(term.rows);
+  }
+  struct Scratch {
+    std::vector<double> accumulator;
+    std::vector<int> marker, touched;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch([c] {
+    Scratch s;
+    s.accumulator.assign(c, 0.0);
+    s.marker.assign(c, -1);
+    return s;
+  });
+  // Visits (k, w_r x_rj x_rk) for every contribution to column j, in a fixed order.
+  auto for_each_contribution = [&](Index j, auto&& visit) {
+    for (size_t t = 0; t < terms.size(); ++t)
+      for (SparseMatrix::InnerIterator rj(columns[t], j); rj; ++rj) {
+        const double scale = terms[t].weights(rj.row()) * rj.value();
+        for (RowMatrix::InnerIterator k(terms[t].rows, rj.row()); k; ++k) visit(k.col(), scale * k.value());
+      }
+  };
+  // Pass 1: pattern size of each output column.
+  std::vector<int> counts(c, 0);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
+    Scratch& s = scratch.local();
+    for (Index j = range.begin(); j != range.end(); ++j) {
+      int count = 0;
+      for_each_contribution(j, [&](Index k, double) {
+        if (s.marker[k] != j) {
+          s.marker[k] = static_cast<int>(j);
+          ++count;
+        }
+      });
+      counts[j] = count;
+    }
+  });
+  SparseMatrix G(c, c);
+  std::vector<int> outer(c + 1);
+  prefix_sum(counts, outer.data());
+  G.resizeNonZeros(outer[c]);
+  std::copy(outer.begin(), outer.end(), G.outerIndexPtr());
+  for (auto& s : scratch) std::fill(s.marker.begin(), s.marker.end(), -1);
+  // Pass 2: values.
+  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
+    Scratch& s = scratch.local();
+    for (Index j = range.begin(); j != range.end(); ++j) {
+      s.touched.clear();
+      for_each_contribution(j, [&](Index k, double value) {
+        if (s.marker[k] != j) {
+          s.marker[k] = static_cast<int>(j);
+          s.accumulator[k] = 0.0;
+          s.touched.push_back(static_cast<int>(k));
+        }
+        s.accumulator[k] += value;
+      });
+      std::sort(s.touched.begin(), s.touched.end());
+      int* inner = G.innerIndexPtr() + outer[j];
+      double* values = G.valuePtr() + outer[j];
+      for (size_t a = 0; a < s.touched.size(); ++a) {
+        inner[a] = s.touched[a];
+        values[a] = s.accumulator[s.touched[a]];
+      }
+    }
+  });
+  return G;
+}
+
+RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, int n) {
+  const Index rows = static_cast<Index>(n) * facets.count();
+  // Merge of two sorted rows: count, then fill.
+  auto merge = [&](Index r, bool fill, int* inner, double* values) {
+    const Index e = r / n, a = r % n;
+    RowMatrix::InnerIterator p(X, n * facets.left(e) + a), q(X, n * facets.right(e) + a);
+    int count = 0;
+    while (p || q) {
+      Index col;
+      double v;
+      if (q && (!p || q.col() < p.col())) {
+        col = q.col();
+        v = -q.value();
+        ++q;
+      } else if (p && (!q || p.col() < q.col())) {
+        col = p.col();
+        v = p.value();
+        ++p;
+      } else {
+        col = p.col();
+        v = p.value() - q.value();
+        ++p;
+        ++q;
+      }
+      if (fill) {
+        inner[count] = static_cast<int>(col);
+        values[count] = v;
+      }
+      ++count;
+    }
+    return count;
+  };
+  std::vector<int> counts(rows);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, rows), [&](const tbb::blocked_range<Index>& range) {
+    for (Index r = range.begin(); r != range.end(); ++r) counts[r] = merge(r, false, nullptr, nullptr);
+  });
+  RowMatrix result(rows, X.cols());
+  std::vector<int> outer(rows + 1);
+  prefix_sum(counts, outer.data());
+  result.resizeNonZeros(outer[rows]);
+  std::copy(outer.begin(), outer.end(), result.outerIndexPtr());
+  tbb::parallel_for(tbb::blocked_range<Index>(0, rows), [&](const tbb::blocked_range<Index>& range) {
+    for (Index r = range.begin(); r != range.end(); ++r)
+      merge(r, true, result.innerIndexPtr() + outer[r], result.valuePtr() + outer[r]);
+  });
+  return result;
+}
+
+}  // namespace sqe
