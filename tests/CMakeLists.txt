@@ -12,12 +12,14 @@ add_executable(sqe_tests
   test_asap.cpp
   test_giraffe_reference.cpp
   test_cli.cpp
+  test_docs.cpp
 )
 target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb)
 target_compile_options(sqe_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(sqe_tests PRIVATE
   SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>"
-  SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  SQE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
 gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60)
