@@ -52,11 +52,14 @@ add_library(sqe
   framework/src/mesh_generators.cpp
   framework/src/energy_minimizer.cpp
   framework/src/sparse_products.cpp
+  framework/src/local_global.cpp
   framework/src/handles_io.cpp
   framework/src/deformation_metrics.cpp
   energies/src/deformation_gradient.cpp
   energies/src/linear_planar_deformation.cpp
-  energies/src/planar_energies.cpp
+  energies/src/gradient_field.cpp
+  energies/src/planar_arap.cpp
+  energies/src/planar_deformation.cpp
   backends/src/linear_solver.cpp
   backends/src/ldlt_solver.cpp
   backends/src/cg_solver.cpp

@@ -94,6 +94,7 @@ void solve(benchmark::State& state, long triangles, double beta, const std::stri
   SolverOptions options = parse_solver_config(solver);
   options.warm_start = false;  // every iteration solves from scratch
   options.tolerance = 1e-10;
+  options.max_iterations = 100000;
   const EnergyMinimizer minimizer(*s.energy, norm, {s.handles, {}, {}}, options);
   int iterations = 0;
   for (auto _ : state) {

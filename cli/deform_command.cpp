@@ -1,13 +1,13 @@
 #include "deform_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
 #include "arguments.h"
 #include "sqe/atomic_file.h"
 #include "sqe/deformation_metrics.h"
-#include "sqe/energies/planar_energies.h"
-#include "sqe/energy_minimizer.h"
+#include "sqe/energies/planar_deformation.h"
 #include "sqe/errors.h"
 #include "sqe/handles_io.h"
 #include "sqe/mesh_io.h"
@@ -26,8 +26,22 @@ DeformOutcome run_deform(const DeformRequest& request) {
   const auto start = Clock::now();
   const ThreadLimit limit(request.threads);
   check_beta(request.beta);
-  const SolverOptions solver = parse_solver_config(request.solver);
-  make_linear_solver(solver);  // an unknown name fails before any work
+  PlanarDeformOptions options;
+  options.energy = request.energy;
+  options.beta = request.beta;
+  options.scale_invariant = request.scale_invariant;
+  options.solver = parse_solver_config(request.solver);
+  options.init = request.init;
+  options.iteration.iterations = request.iterations;
+  options.iteration.tolerance = request.tolerance;
+  options.iteration.max_iterations = request.max_iterations;
+  make_linear_solver(options.solver);  // an unknown solver fails before any work
+  const auto& energies = planar_deformation_energies();
+  if (std::find(energies.begin(), energies.end(), request.energy) == energies.end()) {
+    std::string names;
+    for (const auto& n : energies) names += (names.empty() ? "" : ", ") + n;
+    throw InvalidArgument("unknown energy '" + request.energy + "'; known energies: " + names);
+  }
 
   auto t = Clock::now();
   ReadOptions read_options;
@@ -48,43 +62,33 @@ DeformOutcome run_deform(const DeformRequest& request) {
   const HandleSet handles = read_handles(request.handles_path, mesh.vertex_count(), 2);
   const double validate_seconds = since(t);
 
-  t = Clock::now();
-  SmoothingNormOptions norm_options;
-  norm_options.beta = request.beta;
-  norm_options.scale_invariant = request.scale_invariant;
-  const SmoothingNorm norm(mesh, norm_options);
-  const double norm_seconds = since(t);
-
-  const auto energy = make_planar_energy(request.energy, mesh);
-  const EnergyMinimizer minimizer(*energy, norm, VertexConstraints{handles.vertices, {}, {}}, solver);
-  if (!minimizer.factorization_status().success)
-    throw SolverError(request.mesh_path + ": " + minimizer.factorization_status().message);
-  const MinimizerResult result = minimizer.solve(handles.positions);
-  if (!result.status.success) throw SolverError(request.mesh_path + ": " + result.status.message);
-
-  const std::vector<Index> flipped = flipped_triangles(mesh, result.positions);
-  double handle_residual = 0.0;
-  for (size_t h = 0; h < handles.vertices.size(); ++h)
-    handle_residual = std::max(handle_residual, (result.positions.row(handles.vertices[h]) -
-                                                 handles.positions.row(static_cast<Index>(h))).norm());
+  const PlanarDeformResult result = deform_planar(mesh, handles, options);
 
   Mesh deformed = mesh;
-  deformed.vertices = result.positions;
+  deformed.vertices = result.result.positions;
   t = Clock::now();
-  write_mesh(request.out_path, deformed, {{"energy", result.element_energy}});
+  write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
   const double write_seconds = since(t);
 
   DeformOutcome outcome;
-  outcome.integral_energy = result.integral_energy;
-  outcome.variation_energy = result.variation_energy;
-  outcome.flips = static_cast<long>(flipped.size());
+  outcome.integral_energy = result.result.integral_energy;
+  outcome.variation_energy = result.result.variation_energy;
+  outcome.flips = static_cast<long>(result.flipped.size());
+  outcome.conformal_max = result.distortion.conformal.max;
   outcome.total_seconds = since(start);
+  auto summary = [](const Summary& s) {
+    JsonObject o;
+    o.add("min", s.min).add("mean", s.mean).add("max", s.max);
+    return o;
+  };
+  JsonObject distortion;
+  distortion.add("conformal", summary(result.distortion.conformal)).add("isometric", summary(result.distortion.isometric));
   JsonObject timings;
   timings.add("read", read_seconds)
       .add("validate", validate_seconds)
-      .add("smoothing_norm", norm_seconds)
-      .add("assembly", minimizer.setup_times().assembly + result.times.assembly)
-      .add("factorization", minimizer.setup_times().factorization)
+      .add("smoothing_norm", result.smoothing_norm_seconds)
+      .add("assembly", result.times.assembly)
+      .add("factorization", result.times.factorization)
       .add("solve", result.times.solve)
       .add("write", write_seconds)
       .add("total", outcome.total_seconds);
@@ -93,27 +97,34 @@ DeformOutcome run_deform(const DeformRequest& request) {
       .add("energy", request.energy)
       .add("beta", request.beta)
       .add("scale_invariant", request.scale_invariant)
-      .add("E_P", result.integral_energy)
-      .add("E_R", result.variation_energy)
-      .add("E", result.energy)
+      .add("E_P", result.result.integral_energy)
+      .add("E_R", result.result.variation_energy)
+      .add("E", result.result.energy)
       .add("flips", outcome.flips)
-      .add_array("flipped", flipped)
+      .add_array("flipped", result.flipped)
+      .add("distortion", distortion)
       .add("vertices", static_cast<long>(mesh.vertex_count()))
       .add("triangles", static_cast<long>(mesh.element_count()))
       .add("handles", static_cast<long>(handles.vertices.size()))
-      .add("max_handle_residual", handle_residual)
-      .add("solver", minimizer.problem().solver().name())
-      .add("solver_iterations", result.status.iterations)
+      .add("max_handle_residual", result.max_handle_residual)
+      .add("iterations", result.iterations)
+      .add("converged", result.converged)
+      .add_array("energy_history", result.energy_history)
+      .add("solver", result.solver)
+      .add("factorizations", result.factorizations)
       .add("threads", active_thread_count())
       .add("output", request.out_path)
       .add("timings", timings);
+  if (request.energy == "arap") outcome.report.add("init", request.init);
   if (!request.report_path.empty())
     write_file_atomically(request.report_path, [&](std::ostream& out) { out << outcome.report.str() << "\n"; });
   return outcome;
 }
 
 int deform_command(const std::vector<std::string>& args) {
-  const Arguments a(args, {"energy", "beta", "handles", "out", "solver", "threads", "report"},
+  const Arguments a(args,
+                    {"energy", "beta", "handles", "out", "solver", "threads", "report", "iterations", "tolerance",
+                     "max-iterations", "init"},
                     {"scale-invariant", "triangulate"});
   if (a.positionals().size() != 1) throw UsageError("deform needs exactly one MESH argument");
   DeformRequest request;
@@ -127,6 +138,11 @@ int deform_command(const std::vector<std::string>& args) {
   request.threads = a.get_int("threads", 0);
   if (request.threads < 0) throw UsageError("--threads must be >= 0");
   request.scale_invariant = a.has("scale-invariant");
+  request.iterations = a.get_int("iterations", -1);
+  if (a.has("iterations") && request.iterations < 0) throw UsageError("--iterations must be >= 0");
+  request.tolerance = a.get_double("tolerance", request.tolerance);
+  request.max_iterations = a.get_int("max-iterations", request.max_iterations);
+  request.init = a.get("init", "asap");
   request.triangulate = a.has("triangulate");
   const DeformOutcome outcome = run_deform(request);
   std::cout << request.energy << " beta=" << request.beta << ": E_P=" << outcome.integral_energy

@@ -17,6 +17,10 @@ struct DeformRequest {
   int threads = 0;  // 0: all cores
   bool scale_invariant = false;
   bool triangulate = false;
+  std::string init = "asap";   // arap start
+  int iterations = -1;         // arap: exact steps (>= 0) or until tolerance
+  double tolerance = 1e-8;     // arap: relative energy change
+  int max_iterations = 1000;   // arap: cap when iterating to tolerance
 };
 
 struct DeformOutcome {
@@ -24,6 +28,7 @@ struct DeformOutcome {
   double integral_energy = 0;
   double variation_energy = 0;
   long flips = 0;
+  double conformal_max = 0;
   double total_seconds = 0;
 };
 

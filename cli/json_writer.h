@@ -29,6 +29,16 @@ class JsonObject {
     for (size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + std::to_string(values[i]);
     return raw(key, s + "]");
   }
+  JsonObject& add_array(const std::string& key, const std::vector<double>& values) {
+    std::ostringstream s;
+    s << std::setprecision(17) << "[";
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (i) s << ", ";
+      if (std::isfinite(values[i])) s << values[i];
+      else s << "null";
+    }
+    return raw(key, s.str() + "]");
+  }
   JsonObject& add_array(const std::string& key, const std::vector<JsonObject>& values) {
     std::string s = "[";
     for (size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + values[i].str();

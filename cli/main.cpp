@@ -5,22 +5,23 @@
 #include "arguments.h"
 #include "commands.h"
 #include "sqe/backends/linear_solver.h"
-#include "sqe/energies/planar_energies.h"
+#include "sqe/energies/planar_deformation.h"
 #include "sqe/errors.h"
 
 namespace {
 
 void print_usage(std::ostream& out) {
   out << "usage:\n"
-         "  sqe deform MESH --handles FILE --out OUT.obj [--energy asap|larap] [--beta B]\n"
+         "  sqe deform MESH --handles FILE --out OUT.obj [--energy asap|larap|arap|poisson] [--beta B]\n"
          "                  [--solver NAME[:key=value,...]] [--threads N] [--report REPORT.json]\n"
+         "                  [--iterations K | --tolerance T [--max-iterations N]] [--init asap|larap|rest]\n"
          "                  [--scale-invariant] [--triangulate]\n"
          "  sqe demo [--out-dir DIR] [--energy NAME] [--solver NAME] [--threads N]\n"
          "  sqe check MESH [--triangulate] [--allow-unreferenced]\n"
          "solvers:";
   for (const auto& n : sqe::linear_solver_names()) out << " " << n;
   out << "\nenergies:";
-  for (const auto& n : sqe::planar_energy_names()) out << " " << n;
+  for (const auto& n : sqe::planar_deformation_energies()) out << " " << n;
   out << "\nhandle files: one line per vertex, 'index x y' (0-based), '#' comments\n";
 }
 

@@ -10,6 +10,7 @@ add_executable(sqe_tests
   test_backends.cpp
   test_quadratic_problem.cpp
   test_asap.cpp
+  test_arap.cpp
   test_giraffe_reference.cpp
   test_cli.cpp
   test_docs.cpp

@@ -1,10 +1,11 @@
-// ASAP and LARAP on the paper authors' giraffe reproduce the solutions of their MATLAB code
+// ASAP, LARAP and ARAP on the paper authors' giraffe reproduce the solutions of their MATLAB code
 // (../shared/data/reference/giraffe, computed with elimination and Cholesky, no scale
-// normalisation) to 1e-8 relative to the mesh's size.
+// normalisation) to 1e-8 relative to the mesh's size. Their ARAP counts 15 iterations, the first
+// being the ASAP solution of the same beta: here, an ASAP start and 14 local/global steps.
 #include <fstream>
 #include <sstream>
 
-#include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energies/planar_deformation.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/mesh_io.h"
 #include "sqe/mesh_validation.h"
@@ -50,24 +51,23 @@ TEST_P(GiraffeReference, ReproducesAuthorsSolution) {
   const Mesh mesh = to_planar(read_mesh(mesh_path).mesh);
   validate_mesh(mesh, mesh_path);
   const Handles handles = read_reference_handles(ref + "handles.txt");
-  const double beta = std::stod(beta_text);
-  SmoothingNormOptions norm_options;
-  norm_options.beta = beta;
-  const SmoothingNorm norm(mesh, norm_options);
-  std::unique_ptr<Energy> energy;
-  if (energy_name == "asap") energy = std::make_unique<AsapEnergy>(mesh);
-  else energy = std::make_unique<LarapEnergy>(mesh);
-  const EnergyMinimizer minimizer(*energy, norm, {handles.vertices, {}, {}}, SolverOptions{});
-  const MinimizerResult result = minimizer.solve(handles.positions);
-  ASSERT_TRUE(result.status.success) << result.status.message;
+  PlanarDeformOptions options;
+  options.energy = energy_name;
+  options.beta = std::stod(beta_text);
+  options.init = "asap";
+  options.iteration.iterations = 14;
+  const PlanarDeformResult deformed = deform_planar(mesh, {handles.vertices, handles.positions}, options);
+  const MinimizerResult& result = deformed.result;
+  EXPECT_TRUE(deformed.flipped.empty());
+  EXPECT_EQ(deformed.factorizations, 1);
   const Eigen::MatrixXd expected = read_positions(ref + "beta" + beta_text + "-" + energy_name + ".txt", mesh.vertex_count());
   const double size = bounding_box_diagonal(mesh.vertices);
   const double error = (result.positions - expected).rowwise().norm().maxCoeff() / size;
   EXPECT_LT(error, 1e-8) << energy_name << " beta " << beta_text;
 }
 
-INSTANTIATE_TEST_SUITE_P(AsapAndLarap, GiraffeReference,
-                         ::testing::Combine(::testing::Values("asap", "larap"),
+INSTANTIATE_TEST_SUITE_P(AsapLarapArap, GiraffeReference,
+                         ::testing::Combine(::testing::Values("asap", "larap", "arap"),
                                             ::testing::Values("0", "0.2", "0.33", "0.4")));
 
 }  // namespace

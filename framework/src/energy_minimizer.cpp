@@ -112,10 +112,24 @@ MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, co
   if (!solved.status.success) return result;
   result.positions = positions_from_unknowns(solved.solution);
   result.residual = E_ * solved.solution - c;
+  fill_energies(result);
+  return result;
+}
+
+void EnergyMinimizer::fill_energies(MinimizerResult& result) const {
   result.integral_energy = norm_.integral_part(result.residual);
   result.variation_energy = norm_.variation_part(result.residual);
   result.energy = norm_.squared_norm(result.residual);
   result.element_energy = norm_.element_energies(result.residual);
+}
+
+MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
+  if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
+    throw InvalidArgument("positions must be |V| x d");
+  MinimizerResult result;
+  result.positions = positions;
+  result.residual = residual(positions, state);
+  fill_energies(result);
   return result;
 }
 

@@ -54,10 +54,17 @@ class EnergyMinimizer {
   /// Times of the set-up: assembly of E, factorisation.
   const StageTimes& setup_times() const { return setup_; }
 
+  /// Energies of given positions (|V| x d) with the targets of `state` (status: success).
+  MinimizerResult evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
+
+  const Energy& energy() const { return energy_; }
+  const SmoothingNorm& norm() const { return norm_; }
+
   /// Residual r = E u - c for positions U (|V| x d) and targets c from `state`.
   Eigen::MatrixXd residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
 
  private:
+  void fill_energies(MinimizerResult& result) const;
   Eigen::MatrixXd unknowns_from_positions(const Eigen::MatrixXd& positions) const;
   Eigen::MatrixXd positions_from_unknowns(const Eigen::MatrixXd& unknowns) const;
   Eigen::MatrixXd constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,

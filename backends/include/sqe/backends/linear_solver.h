@@ -29,9 +29,10 @@ struct SolverOptions {
   /// "cg" (Eigen conjugate gradients), "auto" (cholmod, or ldlt in a build without CHOLMOD).
   std::string name = "auto";
   /// cg: relative residual tolerance |A x - b| / |b|.
-  double tolerance = 1e-12;
-  /// cg: iteration cap per right-hand side (0: 2 x the matrix size).
-  int max_iterations = 0;
+  double tolerance = 1e-10;
+  /// cg: iteration cap per right-hand side (0: 2 x the matrix size). The default keeps a badly
+  /// conditioned system from running for hours: it fails with a status instead.
+  int max_iterations = 10000;
   /// cg: "ichol" (incomplete Cholesky) or "jacobi" (diagonal).
   std::string preconditioner = "ichol";
   /// cg: start each column from the previous solution of the same column.

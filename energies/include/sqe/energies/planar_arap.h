@@ -1,0 +1,26 @@
+#pragma once
+// Nonlinear as-rigid-as-possible planar deformation (sec. 5.2): the local step fits the closest
+// rotation R_t (det = +1) to each deformation gradient F_t = G_t U_t; the global step is the
+// Poisson system with targets R_t, in the W_n norm, factorised once.
+#include <Eigen/Core>
+
+#include "sqe/energies/gradient_field.h"
+
+namespace sqe {
+
+/// The rotation closest to F in the Frobenius norm with det = +1 (polar decomposition by SVD;
+/// for det(U V^T) < 0 the column of the smallest singular value is negated, so inverted
+/// triangles get a rotation, never a reflection).
+Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F);
+
+/// ARAP's global step as an Energy: operator G_t (n = 2, per-coordinate, d = 2), target the
+/// closest rotation to F_t of the current state (|V| x 2); an empty state means the rest pose
+/// (target identity). Evaluated in parallel by assemble_target: that is the local step.
+class PlanarArapEnergy final : public GradientFieldEnergy {
+ public:
+  /// Throws MeshError when the mesh is not planar.
+  explicit PlanarArapEnergy(Mesh planar_mesh);
+  void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+};
+
+}  // namespace sqe

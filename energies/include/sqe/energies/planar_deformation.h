@@ -1,0 +1,49 @@
+#pragma once
+// Planar deformation end to end: energy by name (asap, larap, arap, poisson), W_n, handles,
+// factorisation, the ARAP iteration, and the quality metrics every report carries.
+#include <string>
+#include <vector>
+
+#include "sqe/deformation_metrics.h"
+#include "sqe/handles_io.h"
+#include "sqe/local_global.h"
+
+namespace sqe {
+
+struct PlanarDeformOptions {
+  /// "asap", "larap" (linear, sec. 5.1), "arap" (local/global, sec. 5.2), "poisson" (fit the
+  /// rest pose's gradients, eq. 15-16).
+  std::string energy = "asap";
+  double beta = 0.0;
+  bool scale_invariant = false;
+  SolverOptions solver;
+  /// arap: start from "asap" (default, as the paper authors' demo), "larap" or "rest", each
+  /// solved with the same beta and handles.
+  std::string init = "asap";
+  /// arap: number of steps or tolerance (see LocalGlobalOptions).
+  LocalGlobalOptions iteration;
+};
+
+struct PlanarDeformResult {
+  MinimizerResult result;              // positions, E_P, E_R, per-element energy
+  std::vector<double> energy_history;  // arap: start and every step; linear energies: one entry
+  int iterations = 0;                  // arap: local/global steps run
+  bool converged = true;
+  std::vector<Index> flipped;          // triangles with non-positive signed area
+  PlanarDistortion distortion;
+  double max_handle_residual = 0;
+  std::string solver;                  // backend that ran
+  int factorizations = 0;              // numeric factorisations of the final energy's system
+  StageTimes times;                    // assembly, factorisation, solve (all stages summed)
+  double smoothing_norm_seconds = 0;
+};
+
+/// Names accepted by PlanarDeformOptions::energy.
+std::vector<std::string> planar_deformation_energies();
+
+/// Deforms a planar mesh (validated, 2 coordinates) with hard handles. Throws InvalidArgument
+/// (unknown energy or init, beta, floating components, bad handles) or SolverError when a
+/// factorisation or solve fails (the message says which stage and why).
+PlanarDeformResult deform_planar(const Mesh& planar_mesh, const HandleSet& handles, const PlanarDeformOptions& options);
+
+}  // namespace sqe

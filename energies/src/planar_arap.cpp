@@ -1,0 +1,31 @@
+#include "sqe/energies/planar_arap.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "sqe/energies/deformation_gradient.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+
+Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F) {
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix2d U = svd.matrixU();
+  const Eigen::Matrix2d V = svd.matrixV();
+  if ((U * V.transpose()).determinant() < 0.0) U.col(1) *= -1.0;  // smallest singular value last
+  return U * V.transpose();
+}
+
+PlanarArapEnergy::PlanarArapEnergy(Mesh planar_mesh) : GradientFieldEnergy(std::move(planar_mesh), 2) {
+  if (!mesh_.is_planar()) throw MeshError("planar ARAP needs a planar triangle mesh with 2 coordinates per vertex");
+}
+
+void PlanarArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const {
+  if (state.size() == 0) {
+    target = Eigen::Matrix2d::Identity();
+    return;
+  }
+  target = closest_rotation(planar_deformation_gradient(mesh_, t, state));
+}
+
+}  // namespace sqe

@@ -1,0 +1,115 @@
+#include "sqe/energies/planar_deformation.h"
+
+#include <chrono>
+
+#include "sqe/energies/gradient_field.h"
+#include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energies/planar_arap.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+
+namespace sqe {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+/// The linear energies by name; poisson targets the rest pose's gradients (the identity).
+std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
+  if (name == "asap") return std::make_unique<AsapEnergy>(mesh);
+  if (name == "larap") return std::make_unique<LarapEnergy>(mesh);
+  if (name == "poisson") {
+    Eigen::MatrixXd identity(2 * mesh.element_count(), 2);
+    for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
+    return std::make_unique<PoissonEnergy>(mesh, identity);
+  }
+  throw InvalidArgument("unknown energy '" + name + "'; known energies: " + joined(planar_deformation_energies()));
+}
+
+void add_times(StageTimes& total, const StageTimes& more) {
+  total.assembly += more.assembly;
+  total.factorization += more.factorization;
+  total.solve += more.solve;
+}
+
+/// Solves one linear energy; throws SolverError naming the stage on failure.
+MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& handles, const std::string& stage) {
+  if (!minimizer.factorization_status().success)
+    throw SolverError(stage + ": " + minimizer.factorization_status().message);
+  MinimizerResult r = minimizer.solve(handles.positions);
+  if (!r.status.success) throw SolverError(stage + ": " + r.status.message);
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> planar_deformation_energies() { return {"asap", "larap", "arap", "poisson"}; }
+
+PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
+  if (!mesh.is_planar()) throw MeshError("planar deformation needs a planar triangle mesh with 2 coordinates");
+  if (handles.positions.cols() != 2 || handles.positions.rows() != static_cast<Index>(handles.vertices.size()))
+    throw InvalidArgument("handles need one 2D position per vertex");
+  const bool arap = options.energy == "arap";
+  if (arap && options.init != "asap" && options.init != "larap" && options.init != "rest")
+    throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: asap, larap, rest");
+  PlanarDeformResult out;
+  auto t0 = std::chrono::steady_clock::now();
+  SmoothingNormOptions norm_options;
+  norm_options.beta = options.beta;
+  norm_options.scale_invariant = options.scale_invariant;
+  const SmoothingNorm norm(mesh, norm_options);
+  out.smoothing_norm_seconds = seconds_since(t0);
+  const VertexConstraints constraints{handles.vertices, {}, {}};
+
+  if (!arap) {
+    const auto energy = make_linear(options.energy, mesh);
+    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
+    out.result = solve_linear(minimizer, handles, options.energy);
+    add_times(out.times, minimizer.setup_times());
+    add_times(out.times, out.result.times);
+    out.energy_history = {out.result.energy};
+    out.solver = minimizer.problem().solver().name();
+    out.factorizations = minimizer.problem().factorization_count();
+  } else {
+    Eigen::MatrixXd start = mesh.vertices;
+    if (options.init != "rest") {
+      const auto initial = make_linear(options.init, mesh);
+      const EnergyMinimizer init(*initial, norm, constraints, options.solver);
+      const MinimizerResult r = solve_linear(init, handles, "arap start (" + options.init + ")");
+      add_times(out.times, init.setup_times());
+      add_times(out.times, r.times);
+      start = r.positions;
+    } else {
+      for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
+    }
+    const PlanarArapEnergy energy(mesh);
+    const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
+    if (!minimizer.factorization_status().success)
+      throw SolverError("arap global step: " + minimizer.factorization_status().message);
+    LocalGlobalResult iterated = minimize_local_global(minimizer, start, handles.positions, {}, options.iteration);
+    if (!iterated.result.status.success) throw SolverError("arap global step: " + iterated.result.status.message);
+    add_times(out.times, minimizer.setup_times());
+    add_times(out.times, iterated.result.times);
+    out.result = std::move(iterated.result);
+    out.energy_history = std::move(iterated.energy_history);
+    out.iterations = iterated.iterations;
+    out.converged = iterated.converged;
+    out.solver = minimizer.problem().solver().name();
+    out.factorizations = minimizer.problem().factorization_count();
+  }
+  out.flipped = flipped_triangles(mesh, out.result.positions);
+  out.distortion = planar_distortion(mesh, out.result.positions);
+  for (size_t h = 0; h < handles.vertices.size(); ++h)
+    out.max_handle_residual = std::max(out.max_handle_residual, (out.result.positions.row(handles.vertices[h]) -
+                                                                 handles.positions.row(static_cast<Index>(h))).norm());
+  return out;
+}
+
+}  // namespace sqe

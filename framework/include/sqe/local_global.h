@@ -1,0 +1,36 @@
+#pragma once
+// Local/global iteration (sec. 5.2): targets from the current state (local step, in parallel
+// through assemble_target), then one back-substitution with the kept factorisation (global step).
+#include <vector>
+
+#include "sqe/energy_minimizer.h"
+
+namespace sqe {
+
+struct LocalGlobalOptions {
+  /// >= 0: run exactly this many local/global steps after the start. < 0: iterate until the
+  /// relative change of the energy falls below `tolerance`, at most `max_iterations` steps.
+  int iterations = -1;
+  double tolerance = 1e-8;
+  int max_iterations = 1000;
+};
+
+struct LocalGlobalResult {
+  /// Final positions and their energies, evaluated with the targets of the final state.
+  MinimizerResult result;
+  /// Energy of the start and after every step (each with the targets of its own state).
+  std::vector<double> energy_history;
+  int iterations = 0;
+  /// Tolerance reached (always true for a fixed number of iterations that all succeeded).
+  bool converged = false;
+};
+
+/// Runs the iteration from `start` (|V| x d) with the minimizer's factorisation; hard and soft
+/// positions as in EnergyMinimizer::solve. A failed solve ends the iteration; its status is in
+/// result.status. Throws InvalidArgument for bad options or shapes.
+LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
+                                        const Eigen::MatrixXd& hard_positions,
+                                        const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
+                                        const LocalGlobalOptions& options = {});
+
+}  // namespace sqe

@@ -1,0 +1,44 @@
+#include "sqe/local_global.h"
+
+#include <cmath>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+
+LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
+                                        const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
+                                        const LocalGlobalOptions& options) {
+  if (options.iterations < 0 && (!(options.tolerance > 0.0) || options.max_iterations < 1))
+    throw InvalidArgument("local/global iteration needs a tolerance > 0 and max_iterations >= 1");
+  LocalGlobalResult out;
+  Eigen::MatrixXd state = start;
+  out.result = minimizer.evaluate(state, state);
+  out.energy_history.push_back(out.result.energy);
+  const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
+  out.converged = options.iterations >= 0;
+  StageTimes times;
+  for (int k = 0; k < cap; ++k) {
+    const MinimizerResult step = minimizer.solve(hard_positions, soft_positions, state);
+    times.assembly += step.times.assembly;
+    times.solve += step.times.solve;
+    if (!step.status.success) {
+      out.result.status = step.status;
+      out.converged = false;
+      break;
+    }
+    state = step.positions;
+    out.result = minimizer.evaluate(state, state);
+    ++out.iterations;
+    const double before = out.energy_history.back(), after = out.result.energy;
+    out.energy_history.push_back(after);
+    if (options.iterations < 0 && std::abs(before - after) <= options.tolerance * std::max(std::abs(before), 1e-300)) {
+      out.converged = true;
+      break;
+    }
+  }
+  out.result.times = times;
+  return out;
+}
+
+}  // namespace sqe

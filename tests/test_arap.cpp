@@ -1,0 +1,99 @@
+// Planar ARAP (sec. 5.2): closest rotations, zero energy for rigid motions, monotone energy for
+// beta = 0, one factorisation for all iterations.
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energies/planar_deformation.h"
+#include "sqe/local_global.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+TEST(ClosestRotation, IsARotationAndFixesReflections) {
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(0.7).toRotationMatrix();
+  Eigen::Matrix2d S;
+  S << 2.0, 0.3, 0.3, 0.5;  // symmetric positive definite: F = R S has polar factor R
+  EXPECT_LT((closest_rotation(R * S) - R).norm(), 1e-14);
+  Eigen::Matrix2d reflection;
+  reflection << 1.0, 0.0, 0.0, -0.2;  // an inverted triangle: det < 0
+  const Eigen::Matrix2d Q = closest_rotation(reflection);
+  EXPECT_NEAR(Q.determinant(), 1.0, 1e-14);
+  EXPECT_LT((Q * Q.transpose() - Eigen::Matrix2d::Identity()).norm(), 1e-14);
+  // Among rotations, the identity is closest to diag(1, -0.2): |F - I|^2 = 1.44 vs |F + I|^2 = 4.64.
+  EXPECT_LT((Q - Eigen::Matrix2d::Identity()).norm(), 1e-14);
+}
+
+class ArapRigid : public ::testing::TestWithParam<double> {};
+
+TEST_P(ArapRigid, RigidMotionOfTheHandlesMovesTheMeshRigidly) {
+  const Mesh mesh = test::jittered_grid(10, 7, 8);
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(2.5).toRotationMatrix();
+  const Eigen::Vector2d shift(3.0, -1.0);
+  const Eigen::MatrixXd expected = (mesh.vertices * R.transpose()).rowwise() + shift.transpose();
+  HandleSet handles;
+  handles.vertices = {0, 40, 87};
+  handles.positions.resize(3, 2);
+  for (int h = 0; h < 3; ++h) handles.positions.row(h) = expected.row(handles.vertices[h]);
+  PlanarDeformOptions options;
+  options.energy = "arap";
+  options.beta = GetParam();
+  options.iteration.iterations = 5;
+  const PlanarDeformResult r = deform_planar(mesh, handles, options);
+  EXPECT_LT((r.result.positions - expected).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT(r.result.energy, 1e-20);
+  EXPECT_NEAR(r.distortion.isometric.max, 1.0, 1e-9);
+  // The rest pose itself has zero ARAP energy.
+  const PlanarArapEnergy arap(mesh);
+  const SmoothingNorm norm(mesh, {GetParam(), {}, false});
+  const EnergyMinimizer minimizer(arap, norm, {{0}, {}, {}});
+  EXPECT_LT(minimizer.evaluate(mesh.vertices, mesh.vertices).energy, 1e-24);
+}
+
+INSTANTIATE_TEST_SUITE_P(Betas, ArapRigid, ::testing::Values(0.0, 0.3, 0.8));
+
+TEST(Arap, EnergyNeverIncreasesForBetaZeroAndFactorisesOnce) {
+  const Mesh mesh = planar_grid(40, 5, 8.0, 1.0);
+  HandleSet handles;
+  handles.vertices = {0, 5 * 41, 40, 5 * 41 + 40};
+  handles.positions.resize(4, 2);
+  handles.positions << 0, 0, 0, 1, 5.5, 4.5, 4.5, 4.5;
+  for (const char* init : {"asap", "rest", "larap"}) {
+    PlanarDeformOptions options;
+    options.energy = "arap";
+    options.init = init;
+    options.iteration.iterations = 30;
+    const PlanarDeformResult r = deform_planar(mesh, handles, options);
+    ASSERT_EQ(r.energy_history.size(), 31u);
+    EXPECT_EQ(r.iterations, 30);
+    for (size_t k = 1; k < r.energy_history.size(); ++k)
+      EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12)) << init << " step " << k;
+    EXPECT_LT(r.energy_history.back(), r.energy_history.front()) << init;
+    EXPECT_EQ(r.factorizations, 1) << init;  // every global step is back-substitution only
+  }
+}
+
+TEST(Arap, IteratesToToleranceWithACap) {
+  const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
+  HandleSet handles;
+  handles.vertices = {0, 4 * 21, 20, 4 * 21 + 20};
+  handles.positions.resize(4, 2);
+  handles.positions << 0, 0, 0, 1, 4, 2, 3.2, 2.6;
+  PlanarDeformOptions options;
+  options.energy = "arap";
+  options.iteration.tolerance = 1e-6;
+  const PlanarDeformResult converged = deform_planar(mesh, handles, options);
+  EXPECT_TRUE(converged.converged);
+  ASSERT_GE(converged.energy_history.size(), 2u);
+  const double a = converged.energy_history[converged.energy_history.size() - 2], b = converged.energy_history.back();
+  EXPECT_LE(std::abs(a - b), 1e-6 * a);
+  options.iteration.max_iterations = 2;
+  options.iteration.tolerance = 1e-15;
+  const PlanarDeformResult capped = deform_planar(mesh, handles, options);
+  EXPECT_FALSE(capped.converged);
+  EXPECT_EQ(capped.iterations, 2);
+}
+
+}  // namespace
+}  // namespace sqe
