@@ -53,6 +53,7 @@ add_library(sqe
   framework/src/energy_minimizer.cpp
   framework/src/sparse_products.cpp
   framework/src/local_global.cpp
+  framework/src/stacked_norm.cpp
   framework/src/handles_io.cpp
   framework/src/deformation_metrics.cpp
   energies/src/deformation_gradient.cpp
@@ -60,6 +61,7 @@ add_library(sqe
   energies/src/gradient_field.cpp
   energies/src/planar_arap.cpp
   energies/src/planar_deformation.cpp
+  energies/src/tikhonov.cpp
   backends/src/linear_solver.cpp
   backends/src/ldlt_solver.cpp
   backends/src/cg_solver.cpp

@@ -8,6 +8,7 @@
 #include "sqe/atomic_file.h"
 #include "sqe/deformation_metrics.h"
 #include "sqe/energies/planar_deformation.h"
+#include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "sqe/handles_io.h"
 #include "sqe/mesh_io.h"
@@ -32,10 +33,12 @@ DeformOutcome run_deform(const DeformRequest& request) {
   options.scale_invariant = request.scale_invariant;
   options.solver = parse_solver_config(request.solver);
   options.init = request.init;
+  options.regularizer = request.regularizer;
   options.iteration.iterations = request.iterations;
   options.iteration.tolerance = request.tolerance;
   options.iteration.max_iterations = request.max_iterations;
-  make_linear_solver(options.solver);  // an unknown solver fails before any work
+  make_linear_solver(options.solver);  // an unknown solver or regulariser fails before any work
+  if (request.regularizer != "energy-smoothness" && request.regularizer != "none") parse_tikhonov(request.regularizer);
   const auto& energies = planar_deformation_energies();
   if (std::find(energies.begin(), energies.end(), request.energy) == energies.end()) {
     std::string names;
@@ -97,9 +100,11 @@ DeformOutcome run_deform(const DeformRequest& request) {
       .add("energy", request.energy)
       .add("beta", request.beta)
       .add("scale_invariant", request.scale_invariant)
+      .add("regularizer", request.regularizer)
       .add("E_P", result.result.integral_energy)
       .add("E_R", result.result.variation_energy)
       .add("E", result.result.energy)
+      .add("E_T", result.result.extra_energy)
       .add("flips", outcome.flips)
       .add_array("flipped", result.flipped)
       .add("distortion", distortion)
@@ -124,7 +129,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
 int deform_command(const std::vector<std::string>& args) {
   const Arguments a(args,
                     {"energy", "beta", "handles", "out", "solver", "threads", "report", "iterations", "tolerance",
-                     "max-iterations", "init"},
+                     "max-iterations", "init", "regularizer"},
                     {"scale-invariant", "triangulate"});
   if (a.positionals().size() != 1) throw UsageError("deform needs exactly one MESH argument");
   DeformRequest request;
@@ -143,6 +148,7 @@ int deform_command(const std::vector<std::string>& args) {
   request.tolerance = a.get_double("tolerance", request.tolerance);
   request.max_iterations = a.get_int("max-iterations", request.max_iterations);
   request.init = a.get("init", "asap");
+  request.regularizer = a.get("regularizer", "energy-smoothness");
   request.triangulate = a.has("triangulate");
   const DeformOutcome outcome = run_deform(request);
   std::cout << request.energy << " beta=" << request.beta << ": E_P=" << outcome.integral_energy

@@ -18,6 +18,7 @@ struct DeformRequest {
   bool scale_invariant = false;
   bool triangulate = false;
   std::string init = "asap";   // arap start
+  std::string regularizer = "energy-smoothness";
   int iterations = -1;         // arap: exact steps (>= 0) or until tolerance
   double tolerance = 1e-8;     // arap: relative energy change
   int max_iterations = 1000;   // arap: cap when iterating to tolerance

@@ -15,6 +15,7 @@ void print_usage(std::ostream& out) {
          "  sqe deform MESH --handles FILE --out OUT.obj [--energy asap|larap|arap|poisson] [--beta B]\n"
          "                  [--solver NAME[:key=value,...]] [--threads N] [--report REPORT.json]\n"
          "                  [--iterations K | --tolerance T [--max-iterations N]] [--init asap|larap|rest]\n"
+         "                  [--regularizer energy-smoothness|none|tikhonov-u1|u2|d1|d2|identity]\n"
          "                  [--scale-invariant] [--triangulate]\n"
          "  sqe demo [--out-dir DIR] [--energy NAME] [--solver NAME] [--threads N]\n"
          "  sqe check MESH [--triangulate] [--allow-unreferenced]\n"

@@ -11,6 +11,7 @@ add_executable(sqe_tests
   test_quadratic_problem.cpp
   test_asap.cpp
   test_arap.cpp
+  test_tikhonov.cpp
   test_giraffe_reference.cpp
   test_cli.cpp
   test_docs.cpp

@@ -5,6 +5,7 @@
 #include "sqe/energies/gradient_field.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energies/planar_arap.h"
+#include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 
@@ -59,10 +60,15 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   const bool arap = options.energy == "arap";
   if (arap && options.init != "asap" && options.init != "larap" && options.init != "rest")
     throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: asap, larap, rest");
+  check_beta(options.beta);
+  const bool smoothing = options.regularizer == "energy-smoothness";
+  const bool tikhonov = !smoothing && options.regularizer != "none";
+  TikhonovRegularizer regularizer;
+  if (tikhonov) regularizer = parse_tikhonov(options.regularizer);
   PlanarDeformResult out;
   auto t0 = std::chrono::steady_clock::now();
   SmoothingNormOptions norm_options;
-  norm_options.beta = options.beta;
+  norm_options.beta = smoothing ? options.beta : 0.0;
   norm_options.scale_invariant = options.scale_invariant;
   const SmoothingNorm norm(mesh, norm_options);
   out.smoothing_norm_seconds = seconds_since(t0);
@@ -70,7 +76,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
 
   if (!arap) {
     const auto energy = make_linear(options.energy, mesh);
-    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
+    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
+    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
     out.result = solve_linear(minimizer, handles, options.energy);
     add_times(out.times, minimizer.setup_times());
     add_times(out.times, out.result.times);
@@ -81,7 +88,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     Eigen::MatrixXd start = mesh.vertices;
     if (options.init != "rest") {
       const auto initial = make_linear(options.init, mesh);
-      const EnergyMinimizer init(*initial, norm, constraints, options.solver);
+      const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
+      const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
       const MinimizerResult r = solve_linear(init, handles, "arap start (" + options.init + ")");
       add_times(out.times, init.setup_times());
       add_times(out.times, r.times);
@@ -90,7 +98,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
       for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
     }
     const PlanarArapEnergy energy(mesh);
-    const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
+    const ExtraRows extra = tikhonov ? tikhonov_rows(energy, regularizer, options.beta) : ExtraRows{};
+    const EnergyMinimizer minimizer(energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
     if (!minimizer.factorization_status().success)
       throw SolverError("arap global step: " + minimizer.factorization_status().message);
     LocalGlobalResult iterated = minimize_local_global(minimizer, start, handles.positions, {}, options.iteration);

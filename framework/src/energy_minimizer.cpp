@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "sqe/errors.h"
+#include "sqe/sparse_products.h"
 
 namespace sqe {
 namespace {
@@ -32,7 +33,7 @@ std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& v
 }  // namespace
 
 EnergyMinimizer::EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
-                                 const SolverOptions& solver)
+                                 const SolverOptions& solver, const ExtraRows* extra)
     : energy_(energy), norm_(norm), vertex_constraints_(constraints) {
   if (norm.sites() != energy.mesh().element_count())
     throw InvalidArgument("the smoothing norm has " + std::to_string(norm.sites()) + " elements, the energy's mesh " +
@@ -54,7 +55,17 @@ EnergyMinimizer::EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm
   E_ = assemble_operator(energy);
   setup_.assembly = seconds_since(start);
   start = std::chrono::steady_clock::now();
-  problem_ = std::make_unique<QuadraticProblem>(E_, norm, unknown_constraints, solver);
+  if (extra) {
+    if (extra->rows.cols() != E_.cols() || extra->weights.size() != extra->rows.rows() ||
+        extra->target.rows() != extra->rows.rows() || extra->target.cols() != target_columns(energy))
+      throw InvalidArgument("extra rows: shapes do not match the energy (rows, weights, target)");
+    extra_ = std::make_unique<ExtraRows>(*extra);
+    system_ = stack_rows(E_, extra_->rows);
+    system_norm_ = std::make_unique<StackedNorm>(norm, E_.rows(), extra_->scale * extra_->weights);
+    problem_ = std::make_unique<QuadraticProblem>(system_, *system_norm_, unknown_constraints, solver);
+  } else {
+    problem_ = std::make_unique<QuadraticProblem>(E_, norm, unknown_constraints, solver);
+  }
   setup_.factorization = seconds_since(start);
 }
 
@@ -106,13 +117,21 @@ MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, co
   const Eigen::MatrixXd c = assemble_target(energy_, state);
   result.times.assembly = seconds_since(start);
   start = std::chrono::steady_clock::now();
-  SolveResult solved = problem_->solve(c, hard, soft);
+  SolveResult solved;
+  if (extra_) {
+    Eigen::MatrixXd stacked(c.rows() + extra_->target.rows(), c.cols());
+    stacked << c, extra_->target;
+    solved = problem_->solve(stacked, hard, soft);
+  } else {
+    solved = problem_->solve(c, hard, soft);
+  }
   result.times.solve = seconds_since(start);
   result.status = solved.status;
   if (!solved.status.success) return result;
   result.positions = positions_from_unknowns(solved.solution);
   result.residual = E_ * solved.solution - c;
   fill_energies(result);
+  if (extra_) add_extra_energy(result, solved.solution);
   return result;
 }
 
@@ -123,6 +142,12 @@ void EnergyMinimizer::fill_energies(MinimizerResult& result) const {
   result.element_energy = norm_.element_energies(result.residual);
 }
 
+void EnergyMinimizer::add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const {
+  const Eigen::MatrixXd r = extra_->rows * unknowns - extra_->target;
+  result.extra_energy = (extra_->weights.asDiagonal() * r).cwiseProduct(r).sum();
+  result.energy += extra_->scale * result.extra_energy;
+}
+
 MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
   if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
     throw InvalidArgument("positions must be |V| x d");
@@ -130,6 +155,7 @@ MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, cons
   result.positions = positions;
   result.residual = residual(positions, state);
   fill_energies(result);
+  if (extra_) add_extra_energy(result, unknowns_from_positions(positions));
   return result;
 }
 

@@ -140,4 +140,19 @@ RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, in
   return result;
 }
 
+RowMatrix stack_rows(const RowMatrix& top, const RowMatrix& bottom) {
+  if (top.cols() != bottom.cols()) throw InvalidArgument("stack_rows: column counts differ");
+  RowMatrix result(top.rows() + bottom.rows(), top.cols());
+  result.resizeNonZeros(top.nonZeros() + bottom.nonZeros());
+  std::copy(top.innerIndexPtr(), top.innerIndexPtr() + top.nonZeros(), result.innerIndexPtr());
+  std::copy(top.valuePtr(), top.valuePtr() + top.nonZeros(), result.valuePtr());
+  std::copy(bottom.innerIndexPtr(), bottom.innerIndexPtr() + bottom.nonZeros(), result.innerIndexPtr() + top.nonZeros());
+  std::copy(bottom.valuePtr(), bottom.valuePtr() + bottom.nonZeros(), result.valuePtr() + top.nonZeros());
+  int* outer = result.outerIndexPtr();
+  for (Index r = 0; r <= top.rows(); ++r) outer[r] = top.outerIndexPtr()[r];
+  for (Index r = 1; r <= bottom.rows(); ++r)
+    outer[top.rows() + r] = static_cast<int>(top.nonZeros()) + bottom.outerIndexPtr()[r];
+  return result;
+}
+
 }  // namespace sqe

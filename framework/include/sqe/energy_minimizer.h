@@ -7,6 +7,7 @@
 #include "sqe/assembly.h"
 #include "sqe/quadratic_problem.h"
 #include "sqe/smoothing_norm.h"
+#include "sqe/stacked_norm.h"
 
 namespace sqe {
 
@@ -27,10 +28,11 @@ struct MinimizerResult {
   SolverStatus status;
   Eigen::MatrixXd positions;       // |V| x d solution
   Eigen::MatrixXd residual;        // r = E u - c: n|T| x columns
-  double energy = 0;               // ||r||^2_{W_n}
+  double energy = 0;               // ||r||^2_{W_n} (+ scale * extra_energy with extra rows)
   double integral_energy = 0;      // E_P = ||r||^2_{A_n}
   double variation_energy = 0;     // E_R = ||D_n r||^2_{B_n}
   Eigen::VectorXd element_energy;  // A_t ||r_t||^2, |T|
+  double extra_energy = 0;         // sum w (X u - g)^2 of the extra rows (unscaled), 0 without
   StageTimes times;                // of this solve (assembly = target assembly)
 };
 
@@ -40,8 +42,10 @@ class EnergyMinimizer {
   /// built on the energy's mesh). Assembles E, checks that every connected component has
   /// energy.constrained_vertices_needed() constrained vertices, and factorises.
   /// Throws InvalidArgument (bad or conflicting constraints, floating components, unknown solver).
+  /// `extra`: optional rows appended to the energy's least-squares system (a Tikhonov
+  /// regulariser, for example), copied; their target must have target_columns(energy) columns.
   EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
-                  const SolverOptions& solver = {});
+                  const SolverOptions& solver = {}, const ExtraRows* extra = nullptr);
 
   /// Solves with hard positions (|hard| x d), soft positions (|soft| x d) and the state the
   /// targets depend on (|V| x d or empty). Throws InvalidArgument for wrong shapes or NaN.
@@ -65,6 +69,7 @@ class EnergyMinimizer {
 
  private:
   void fill_energies(MinimizerResult& result) const;
+  void add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const;
   Eigen::MatrixXd unknowns_from_positions(const Eigen::MatrixXd& positions) const;
   Eigen::MatrixXd positions_from_unknowns(const Eigen::MatrixXd& unknowns) const;
   Eigen::MatrixXd constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
@@ -74,6 +79,9 @@ class EnergyMinimizer {
   const SmoothingNorm& norm_;
   VertexConstraints vertex_constraints_;
   RowMatrix E_;
+  std::unique_ptr<ExtraRows> extra_;
+  RowMatrix system_;                    // [E; extra rows] when there are extra rows
+  std::unique_ptr<StackedNorm> system_norm_;
   std::unique_ptr<QuadraticProblem> problem_;
   StageTimes setup_;
 };

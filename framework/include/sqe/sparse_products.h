@@ -23,4 +23,7 @@ SparseMatrix weighted_gram(const std::vector<GramTerm>& terms);
 /// (X: n|T| x c, result n|Ei| x c, CSR with sorted columns).
 RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, int n);
 
+/// Rows of `top` followed by the rows of `bottom` (same column count).
+RowMatrix stack_rows(const RowMatrix& top, const RowMatrix& bottom);
+
 }  // namespace sqe

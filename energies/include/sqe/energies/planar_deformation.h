@@ -16,6 +16,9 @@ struct PlanarDeformOptions {
   std::string energy = "asap";
   double beta = 0.0;
   bool scale_invariant = false;
+  /// "energy-smoothness" (W_n, the default), "none" (beta ignored: A_n) or a Tikhonov baseline
+  /// "tikhonov-u1|u2|d1|d2|identity": (1-beta) E_P + beta E_R^T (see tikhonov.h).
+  std::string regularizer = "energy-smoothness";
   SolverOptions solver;
   /// arap: start from "asap" (default, as the paper authors' demo), "larap" or "rest", each
   /// solved with the same beta and handles.
@@ -25,7 +28,7 @@ struct PlanarDeformOptions {
 };
 
 struct PlanarDeformResult {
-  MinimizerResult result;              // positions, E_P, E_R, per-element energy
+  MinimizerResult result;              // positions, E_P, E_R, per-element energy, E_R^T (extra_energy)
   std::vector<double> energy_history;  // arap: start and every step; linear energies: one entry
   int iterations = 0;                  // arap: local/global steps run
   bool converged = true;
