@@ -24,6 +24,8 @@ option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(SQE_WITH_CHOLMOD)
   find_package(CHOLMOD REQUIRED)
 endif()
@@ -54,6 +56,7 @@ add_library(sqe
   framework/src/sparse_products.cpp
   framework/src/local_global.cpp
   framework/src/stacked_norm.cpp
+  framework/src/render.cpp
   framework/src/handles_io.cpp
   framework/src/deformation_metrics.cpp
   energies/src/deformation_gradient.cpp
@@ -72,7 +75,7 @@ target_include_directories(sqe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/energies/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/backends/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(sqe PUBLIC Eigen3::Eigen TBB::tbb)
+target_link_libraries(sqe PUBLIC Eigen3::Eigen TBB::tbb PRIVATE PkgConfig::CAIRO)
 if(SQE_WITH_CHOLMOD)
   target_sources(sqe PRIVATE backends/src/cholmod_solver.cpp)
   target_link_libraries(sqe PRIVATE SuiteSparse::CHOLMOD)

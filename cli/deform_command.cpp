@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <sstream>
 
 #include "arguments.h"
 #include "sqe/atomic_file.h"
@@ -14,12 +15,23 @@
 #include "sqe/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
+#include "sqe/render.h"
 
 namespace sqe::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+std::string format_number(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+namespace {
 
 }  // namespace
 
@@ -72,6 +84,16 @@ DeformOutcome run_deform(const DeformRequest& request) {
   t = Clock::now();
   write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
   const double write_seconds = since(t);
+
+  if (!request.png_path.empty()) {
+    RenderPanel panel;
+    panel.title = request.energy + ", beta = " + format_number(request.beta);
+    panel.mesh = deformed;
+    panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
+    panel.handles = handles.vertices;
+    panel.flipped = result.flipped;
+    render_panels(request.png_path, {panel});
+  }
 
   DeformOutcome outcome;
   outcome.integral_energy = result.result.integral_energy;
@@ -129,7 +151,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
 int deform_command(const std::vector<std::string>& args) {
   const Arguments a(args,
                     {"energy", "beta", "handles", "out", "solver", "threads", "report", "iterations", "tolerance",
-                     "max-iterations", "init", "regularizer"},
+                     "max-iterations", "init", "regularizer", "png"},
                     {"scale-invariant", "triangulate"});
   if (a.positionals().size() != 1) throw UsageError("deform needs exactly one MESH argument");
   DeformRequest request;
@@ -149,6 +171,7 @@ int deform_command(const std::vector<std::string>& args) {
   request.max_iterations = a.get_int("max-iterations", request.max_iterations);
   request.init = a.get("init", "asap");
   request.regularizer = a.get("regularizer", "energy-smoothness");
+  request.png_path = a.get("png");
   request.triangulate = a.has("triangulate");
   const DeformOutcome outcome = run_deform(request);
   std::cout << request.energy << " beta=" << request.beta << ": E_P=" << outcome.integral_energy

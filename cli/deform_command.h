@@ -19,6 +19,7 @@ struct DeformRequest {
   bool triangulate = false;
   std::string init = "asap";   // arap start
   std::string regularizer = "energy-smoothness";
+  std::string png_path;        // empty: no figure (.png or .svg)
   int iterations = -1;         // arap: exact steps (>= 0) or until tolerance
   double tolerance = 1e-8;     // arap: relative energy change
   int max_iterations = 1000;   // arap: cap when iterating to tolerance
@@ -36,6 +37,9 @@ struct DeformOutcome {
 /// Reads, validates, solves and writes (atomically). Throws sqe::Error for bad input or a failed
 /// solve (SolverError); nothing is written then.
 DeformOutcome run_deform(const DeformRequest& request);
+
+/// Shortest decimal form of a number, for titles and file names.
+std::string format_number(double value);
 
 /// The `deform` subcommand; returns the exit code.
 int deform_command(const std::vector<std::string>& args);

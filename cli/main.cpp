@@ -17,6 +17,9 @@ void print_usage(std::ostream& out) {
          "                  [--iterations K | --tolerance T [--max-iterations N]] [--init asap|larap|rest]\n"
          "                  [--regularizer energy-smoothness|none|tikhonov-u1|u2|d1|d2|identity]\n"
          "                  [--scale-invariant] [--triangulate]\n"
+         "                  [--png OUT.png|OUT.svg]\n"
+         "  sqe render OUT.png|OUT.svg --rest REST_MESH RESULT_MESH... [--handles FILE] [--titles a,b,...]\n"
+         "                  [--energy asap|larap|arap]\n"
          "  sqe demo [--out-dir DIR] [--energy NAME] [--solver NAME] [--threads N]\n"
          "  sqe check MESH [--triangulate] [--allow-unreferenced]\n"
          "solvers:";
@@ -40,7 +43,8 @@ int main(int argc, char** argv) {
     if (command == "deform") return sqe::cli::deform_command(args);
     if (command == "demo") return sqe::cli::demo_command(args);
     if (command == "check") return sqe::cli::check_command(args);
-    throw sqe::cli::UsageError("unknown command '" + command + "' (known: deform, demo, check)");
+    if (command == "render") return sqe::cli::render_command(args);
+    throw sqe::cli::UsageError("unknown command '" + command + "' (known: deform, demo, check, render)");
   } catch (const sqe::cli::UsageError& e) {
     std::cerr << "sqe: " << e.what() << "\n";
     print_usage(std::cerr);

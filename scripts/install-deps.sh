@@ -10,6 +10,7 @@ packages=(
   libceres-dev         # Ceres Solver (nonlinear references)
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark
+  libcairo2-dev        # PNG / SVG figures
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,11 +12,12 @@ add_executable(sqe_tests
   test_asap.cpp
   test_arap.cpp
   test_tikhonov.cpp
+  test_render.cpp
   test_giraffe_reference.cpp
   test_cli.cpp
   test_docs.cpp
 )
-target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb)
+target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO)
 target_compile_options(sqe_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(sqe_tests PRIVATE
   SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>"

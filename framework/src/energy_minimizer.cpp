@@ -69,12 +69,30 @@ EnergyMinimizer::EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm
   setup_.factorization = seconds_since(start);
 }
 
-Eigen::MatrixXd EnergyMinimizer::unknowns_from_positions(const Eigen::MatrixXd& positions) const {
-  if (!coupled(energy_)) return positions;
+Eigen::MatrixXd unknowns_from_positions(const Energy& energy, const Eigen::MatrixXd& positions) {
+  if (!coupled(energy)) return positions;
   Eigen::MatrixXd u(positions.size(), 1);
   for (Index v = 0; v < positions.rows(); ++v)
     for (Index c = 0; c < positions.cols(); ++c) u(positions.cols() * v + c, 0) = positions(v, c);
   return u;
+}
+
+Eigen::MatrixXd EnergyMinimizer::unknowns_from_positions(const Eigen::MatrixXd& positions) const {
+  return sqe::unknowns_from_positions(energy_, positions);
+}
+
+MinimizerResult evaluate_energy(const Energy& energy, const SmoothingNorm& norm, const Eigen::MatrixXd& positions,
+                                const Eigen::MatrixXd& state) {
+  if (positions.rows() != energy.mesh().vertex_count() || positions.cols() != energy.coordinates())
+    throw InvalidArgument("positions must be |V| x d");
+  MinimizerResult result;
+  result.positions = positions;
+  result.residual = assemble_operator(energy) * unknowns_from_positions(energy, positions) - assemble_target(energy, state);
+  result.integral_energy = norm.integral_part(result.residual);
+  result.variation_energy = norm.variation_part(result.residual);
+  result.energy = norm.squared_norm(result.residual);
+  result.element_energy = norm.element_energies(result.residual);
+  return result;
 }
 
 Eigen::MatrixXd EnergyMinimizer::positions_from_unknowns(const Eigen::MatrixXd& unknowns) const {

@@ -86,4 +86,13 @@ class EnergyMinimizer {
   StageTimes setup_;
 };
 
+/// Energies of positions (|V| x d) without constraints or a factorisation: assembles E and the
+/// targets of `state`, and evaluates E_P, E_R, ||r||^2_{W_n} and the per-element energy.
+MinimizerResult evaluate_energy(const Energy& energy, const SmoothingNorm& norm, const Eigen::MatrixXd& positions,
+                                const Eigen::MatrixXd& state = Eigen::MatrixXd());
+
+/// The unknown layout of an energy for positions |V| x d: d|V| x 1 interleaved (coupled) or the
+/// positions themselves (per-coordinate).
+Eigen::MatrixXd unknowns_from_positions(const Energy& energy, const Eigen::MatrixXd& positions);
+
 }  // namespace sqe

@@ -1,0 +1,46 @@
+#pragma once
+// Figures of planar results: PNG or SVG (Cairo), one panel per result side by side, triangles
+// coloured by a per-triangle value with a perceptual colour map (viridis) on a scale shared by
+// all panels, handles as dots, flipped triangles outlined in red, a colour bar.
+#include <array>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sqe/mesh.h"
+
+namespace sqe {
+
+struct RenderPanel {
+  std::string title;
+  /// Planar triangle mesh in its drawn (deformed) pose: vertices |V| x 2 (or 3, z ignored).
+  Mesh mesh;
+  /// One value per triangle for the colour (empty: light grey).
+  Eigen::VectorXd values;
+  std::vector<Index> handles;
+  std::vector<Index> flipped;
+};
+
+struct RenderOptions {
+  int panel_width = 420;
+  int panel_height = 420;
+  std::string colorbar_label = "energy density";
+  /// Colour scale [low, high] shared by all panels; NaN: 0 and the 99th percentile of all
+  /// values (isolated spikes at handles would wash out everything else). Values above clamp.
+  double low = std::numeric_limits<double>::quiet_NaN();
+  double high = std::numeric_limits<double>::quiet_NaN();
+  bool draw_edges = true;
+};
+
+/// Width and height in pixels of the image render_panels writes for `panels` panels.
+std::pair<int, int> render_size(int panels, const RenderOptions& options = {});
+
+/// Writes the panels to `path` (.png or .svg), atomically. Throws InvalidArgument for an unknown
+/// extension, no panels, or values that do not match the triangles; Error when writing fails.
+void render_panels(const std::string& path, const std::vector<RenderPanel>& panels, const RenderOptions& options = {});
+
+/// Viridis colour of t in [0, 1] (clamped) as RGB in [0, 1].
+std::array<double, 3> viridis(double t);
+
+}  // namespace sqe
