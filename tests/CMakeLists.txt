@@ -26,3 +26,13 @@ target_compile_definitions(sqe_tests PRIVATE
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
 gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60)
+
+# The examples run as smoke tests (they must exit 0 and write their figures).
+set(SQE_EXAMPLE_OUT ${CMAKE_CURRENT_BINARY_DIR}/tmp/examples)
+file(MAKE_DIRECTORY ${SQE_EXAMPLE_OUT})
+if(SQE_BUILD_EXAMPLES)
+  add_test(NAME example_custom_energy COMMAND example_custom_energy)
+  add_test(NAME example_fig1_bar COMMAND example_fig1 "" ${SQE_EXAMPLE_OUT})
+  add_test(NAME example_fig5_bar COMMAND example_fig5 "" ${SQE_EXAMPLE_OUT})
+  add_test(NAME example_fig7 COMMAND example_fig7 ${SQE_EXAMPLE_OUT})
+endif()
