@@ -130,6 +130,9 @@ DeformOutcome run_deform(const DeformRequest& request) {
       .add("flips", outcome.flips)
       .add_array("flipped", result.flipped)
       .add("distortion", distortion)
+      .add_array("element_energy", std::vector<double>(result.result.element_energy.data(),
+                                                       result.result.element_energy.data() +
+                                                           result.result.element_energy.size()))
       .add("vertices", static_cast<long>(mesh.vertex_count()))
       .add("triangles", static_cast<long>(mesh.element_count()))
       .add("handles", static_cast<long>(handles.vertices.size()))

@@ -5,6 +5,8 @@
 
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energies/planar_deformation.h"
+#include "sqe/energies/gradient_field.h"
+#include "sqe/errors.h"
 #include "sqe/local_global.h"
 #include "test_support.h"
 
@@ -93,6 +95,58 @@ TEST(Arap, IteratesToToleranceWithACap) {
   const PlanarDeformResult capped = deform_planar(mesh, handles, options);
   EXPECT_FALSE(capped.converged);
   EXPECT_EQ(capped.iterations, 2);
+}
+
+}  // namespace
+}  // namespace sqe
+
+namespace sqe {
+namespace {
+
+TEST(PlanarEnergies, HandlesAtRestGiveTheRestMeshForEveryEnergyAndBeta) {
+  const Mesh mesh = test::jittered_grid(8, 6, 3);
+  HandleSet handles;
+  handles.vertices = {0, 8, 30, 62};
+  handles.positions.resize(4, 2);
+  for (int h = 0; h < 4; ++h) handles.positions.row(h) = mesh.vertices.row(handles.vertices[h]);
+  for (const std::string& energy : planar_deformation_energies())
+    for (double beta : {0.0, 0.3, 0.7}) {
+      PlanarDeformOptions options;
+      options.energy = energy;
+      options.beta = beta;
+      options.iteration.iterations = 3;
+      const PlanarDeformResult r = deform_planar(mesh, handles, options);
+      EXPECT_LT((r.result.positions - mesh.vertices).cwiseAbs().maxCoeff(), 1e-11) << energy << " " << beta;
+      EXPECT_LT(r.result.energy, 1e-20) << energy << " " << beta;
+      EXPECT_TRUE(r.flipped.empty());
+    }
+}
+
+TEST(Poisson, FitsTheGradientsOfALinearFieldExactlyAndIsWnRegularised) {
+  // Target gradients of f(x, y) = (2x - y, x + 3y): zero energy at f for any beta; a jump in the
+  // target makes W_n matter.
+  const Mesh mesh = test::jittered_grid(6, 5, 2);
+  Eigen::Matrix2d A;
+  A << 2, 1, -1, 3;  // F = G U: row = axis, column = function
+  Eigen::MatrixXd targets(2 * mesh.element_count(), 2);
+  for (Index t = 0; t < mesh.element_count(); ++t) targets.middleRows(2 * t, 2) = A;
+  const PoissonEnergy poisson(mesh, targets);
+  const Eigen::MatrixXd f = mesh.vertices * A;
+  for (double beta : {0.0, 0.5}) {
+    const SmoothingNorm norm(mesh, {beta, {}, false});
+    const EnergyMinimizer minimizer(poisson, norm, {{0}, {}, {}});
+    const MinimizerResult r = minimizer.solve(f.row(0));
+    ASSERT_TRUE(r.status.success);
+    EXPECT_LT((r.positions - f).cwiseAbs().maxCoeff(), 1e-11) << beta;
+  }
+  for (Index t = 0; t < mesh.element_count(); t += 3) targets.middleRows(2 * t, 2) *= 1.5;
+  const PoissonEnergy jumpy(mesh, targets);
+  const SmoothingNorm plain(mesh), smooth(mesh, {0.5, {}, false});
+  const MinimizerResult a = EnergyMinimizer(jumpy, plain, {{0}, {}, {}}).solve(f.row(0));
+  const MinimizerResult b = EnergyMinimizer(jumpy, smooth, {{0}, {}, {}}).solve(f.row(0));
+  EXPECT_LT(b.variation_energy, a.variation_energy);
+  EXPECT_GT(b.integral_energy, a.integral_energy);
+  EXPECT_THROW(PoissonEnergy(mesh, Eigen::MatrixXd::Zero(3, 2)), InvalidArgument);
 }
 
 }  // namespace

@@ -64,6 +64,38 @@ TEST_F(Cli, DeformWritesMeshAndReport) {
     EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
 }
 
+TEST_F(Cli, ArapWithFigureAndTikhonovReport) {
+  const std::string png = test::temp_path("cli_arap.png");
+  std::remove(png.c_str());
+  const CliRun run = run_cli(base() + "--energy arap --beta 0.3 --iterations 7 --init larap --png " + png +
+                             " --report " + report_);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const std::string report = read_text(report_);
+  for (const char* key : {"\"iterations\": 7", "\"energy_history\": [", "\"distortion\": {\"conformal\": {\"min\": ",
+                          "\"isometric\": {", "\"init\": \"larap\"", "\"factorizations\": 1", "\"element_energy\": [",
+                          "\"max_handle_residual\": "})
+    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+  const CliRun tikhonov = run_cli(base() + "--beta 0.25 --regularizer tikhonov-d1 --report " + report_);
+  ASSERT_EQ(tikhonov.exit_code, 0) << tikhonov.output;
+  EXPECT_NE(read_text(report_).find("\"regularizer\": \"tikhonov-d1\""), std::string::npos);
+  const CliRun bad = run_cli(base() + "--regularizer smooth");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("unknown regularizer 'smooth'"), std::string::npos) << bad.output;
+}
+
+TEST_F(Cli, RenderDrawsSeveralResults) {
+  ASSERT_EQ(run_cli(base() + "--beta 0").exit_code, 0);
+  const std::string second = test::temp_path("cli_out2.obj"), png = test::temp_path("cli_render.png");
+  ASSERT_EQ(run_cli("deform " + mesh_ + " --handles " + handles_ + " --out " + second + " --beta 0.4").exit_code, 0);
+  const CliRun run = run_cli("render " + png + " --rest " + mesh_ + " --handles " + handles_ + " " + out_ + " " + second +
+                             " --titles a,b");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("2 panels"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(png));
+  EXPECT_EQ(run_cli("render " + png + " --rest " + mesh_ + " " + handles_).exit_code, 1);  // not a mesh
+}
+
 TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
   struct Case {
     std::string arguments, message;
