@@ -65,6 +65,9 @@ add_library(sqe
   energies/src/planar_arap.cpp
   energies/src/planar_deformation.cpp
   energies/src/tikhonov.cpp
+  energies/src/surface_energies.cpp
+  energies/src/parametrization.cpp
+  energies/src/surface_deformation.cpp
   backends/src/linear_solver.cpp
   backends/src/ldlt_solver.cpp
   backends/src/cg_solver.cpp

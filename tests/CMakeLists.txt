@@ -13,6 +13,7 @@ add_executable(sqe_tests
   test_arap.cpp
   test_tikhonov.cpp
   test_render.cpp
+  test_surface.cpp
   test_giraffe_reference.cpp
   test_cli.cpp
   test_docs.cpp

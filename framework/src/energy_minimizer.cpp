@@ -166,6 +166,14 @@ void EnergyMinimizer::add_extra_energy(MinimizerResult& result, const Eigen::Mat
   result.energy += extra_->scale * result.extra_energy;
 }
 
+double EnergyMinimizer::soft_penalty(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& soft_positions) const {
+  double penalty = 0.0;
+  for (size_t s = 0; s < vertex_constraints_.soft_vertices.size(); ++s)
+    penalty += vertex_constraints_.soft_weights[s] *
+               (positions.row(vertex_constraints_.soft_vertices[s]) - soft_positions.row(static_cast<Index>(s))).squaredNorm();
+  return penalty;
+}
+
 MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
   if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
     throw InvalidArgument("positions must be |V| x d");

@@ -13,8 +13,12 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     throw InvalidArgument("local/global iteration needs a tolerance > 0 and max_iterations >= 1");
   LocalGlobalResult out;
   Eigen::MatrixXd state = start;
+  const bool soft = !minimizer.constraints().soft_vertices.empty();
+  auto objective = [&](const MinimizerResult& r) {
+    return r.energy + (soft ? minimizer.soft_penalty(r.positions, soft_positions) : 0.0);
+  };
   out.result = minimizer.evaluate(state, state);
-  out.energy_history.push_back(out.result.energy);
+  out.energy_history.push_back(objective(out.result));
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   out.converged = options.iterations >= 0;
   StageTimes times;
@@ -30,7 +34,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     state = step.positions;
     out.result = minimizer.evaluate(state, state);
     ++out.iterations;
-    const double before = out.energy_history.back(), after = out.result.energy;
+    const double before = out.energy_history.back(), after = objective(out.result);
     out.energy_history.push_back(after);
     if (options.iterations < 0 && std::abs(before - after) <= options.tolerance * std::max(std::abs(before), 1e-300)) {
       out.converged = true;

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cmath>
+#include <vector>
 
 #include "sqe/errors.h"
 
@@ -61,6 +63,63 @@ Mesh tet_box(int nx, int ny, int nz, double sx, double sy, double sz) {
           mesh.elements.row(t++) << tet[0], tet[1], tet[2], tet[3];
         }
   return mesh;
+}
+
+Mesh torus(int nu, int nv, double R, double r) {
+  if (nu < 3 || nv < 3 || !(R > r) || !(r > 0)) throw InvalidArgument("torus needs nu, nv >= 3 and R > r > 0");
+  Mesh m;
+  m.vertices.resize(nu * nv, 3);
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
+      m.vertices.row(i * nv + j) << (R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b);
+    }
+  m.elements.resize(2 * nu * nv, 3);
+  Index t = 0;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const Index a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv, d = i * nv + (j + 1) % nv;
+      m.elements.row(t++) << a, b, c;
+      m.elements.row(t++) << a, c, d;
+    }
+  return m;
+}
+
+Mesh uv_sphere(int rings, int segments, double radius) {
+  if (rings < 2 || segments < 3 || !(radius > 0)) throw InvalidArgument("uv_sphere needs rings >= 2, segments >= 3");
+  Mesh m;
+  const int inner = rings - 1;
+  m.vertices.resize(2 + inner * segments, 3);
+  m.vertices.row(0) << 0, 0, radius;
+  for (int i = 0; i < inner; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double theta = M_PI * (i + 1) / rings, phi = 2 * M_PI * j / segments;
+      m.vertices.row(1 + i * segments + j) << radius * std::sin(theta) * std::cos(phi),
+          radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta);
+    }
+  const Index south = 1 + inner * segments;
+  m.vertices.row(south) << 0, 0, -radius;
+  std::vector<std::array<Index, 3>> tris;
+  auto ring = [&](int i, int j) { return 1 + i * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j) tris.push_back({0, ring(0, j), ring(0, j + 1)});
+  for (int i = 0; i + 1 < inner; ++i)
+    for (int j = 0; j < segments; ++j) {
+      tris.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      tris.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+  for (int j = 0; j < segments; ++j) tris.push_back({south, ring(inner - 1, j + 1), ring(inner - 1, j)});
+  m.elements.resize(static_cast<Index>(tris.size()), 3);
+  for (size_t t = 0; t < tris.size(); ++t) m.elements.row(static_cast<Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
+  return m;
+}
+
+Mesh curved_patch(int n, double curvature) {
+  Mesh m = planar_grid(n, n, 2.0, 2.0);
+  m.vertices.array() -= 1.0;
+  m.vertices.conservativeResize(Eigen::NoChange, 3);
+  for (Index v = 0; v < m.vertex_count(); ++v)
+    m.vertices(v, 2) = curvature * (m.vertices(v, 0) * m.vertices(v, 0) + m.vertices(v, 1) * m.vertices(v, 1));
+  return m;
 }
 
 }  // namespace sqe

@@ -62,6 +62,9 @@ class EnergyMinimizer {
   MinimizerResult evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
 
   const Energy& energy() const { return energy_; }
+  const VertexConstraints& constraints() const { return vertex_constraints_; }
+  /// sum_s w_s |U_s - t_s|^2 of the soft constraints for positions U (|V| x d).
+  double soft_penalty(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& soft_positions) const;
   const SmoothingNorm& norm() const { return norm_; }
 
   /// Residual r = E u - c for positions U (|V| x d) and targets c from `state`.

@@ -18,7 +18,8 @@ struct LocalGlobalOptions {
 struct LocalGlobalResult {
   /// Final positions and their energies, evaluated with the targets of the final state.
   MinimizerResult result;
-  /// Energy of the start and after every step (each with the targets of its own state).
+  /// Objective of the start and after every step: the energy with the targets of its own state
+  /// plus the soft-constraint penalty (the quantity every step can only lower for beta = 0).
   std::vector<double> energy_history;
   int iterations = 0;
   /// Tolerance reached (always true for a fixed number of iterations that all succeeded).

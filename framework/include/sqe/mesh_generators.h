@@ -14,4 +14,16 @@ Mesh planar_grid(int nx, int ny, double width = 1.0, double height = 1.0);
 /// tets per cube (Kuhn subdivision, conforming across cubes). |T| = 6 nx ny nz.
 Mesh tet_box(int nx, int ny, int nz, double sx = 1.0, double sy = 1.0, double sz = 1.0);
 
+/// Closed torus (genus 1) with nu x nv quads split into CCW triangles (outward normals):
+/// major radius R around the z axis, minor radius r.
+Mesh torus(int nu, int nv, double R = 1.0, double r = 0.4);
+
+/// Closed UV sphere (genus 0) of radius `radius`, `rings` latitude bands and `segments`
+/// longitudes, with single pole vertices; outward normals.
+Mesh uv_sphere(int rings, int segments, double radius = 1.0);
+
+/// A disk surface: the planar grid [-1, 1]^2 (n x n cells) lifted onto z = curvature (x^2 + y^2)
+/// (a paraboloid cap; curvature 0 gives a planar mesh with z = 0).
+Mesh curved_patch(int n, double curvature);
+
 }  // namespace sqe

@@ -1,0 +1,147 @@
+#include "sqe/energies/parametrization.h"
+
+#include <Eigen/SVD>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "sqe/energies/surface_energies.h"
+#include "sqe/errors.h"
+#include "sqe/topology.h"
+
+namespace sqe {
+
+void check_disk_topology(const Mesh& surface, const std::string& source) {
+  auto fail = [&](const std::string& what) {
+    throw MeshError(located(source, what + "; parametrisation needs a topological disk (one boundary loop, genus 0)"));
+  };
+  const Components components = connected_components(surface);
+  const auto loops = boundary_loops(surface);
+  const Index edges = interior_facets(surface).count() + [&] {
+    Index b = 0;
+    for (const auto& l : loops) b += static_cast<Index>(l.size());
+    return b;
+  }();
+  const long euler = static_cast<long>(surface.vertex_count()) - edges + surface.element_count();
+  if (components.count > 1) fail("the mesh has " + std::to_string(components.count) + " connected components");
+  if (loops.empty()) {
+    std::ostringstream s;
+    s << "the mesh is closed (no boundary), genus " << (2 - euler) / 2 << "; cut it open first";
+    fail(s.str());
+  }
+  const long genus = (2 - euler - static_cast<long>(loops.size())) / 2;
+  if (loops.size() > 1)
+    fail("the mesh has " + std::to_string(loops.size()) + " boundary loops (genus " + std::to_string(genus) + ")");
+  if (genus > 0) fail("the mesh is a disk with " + std::to_string(genus) + " handles (genus " + std::to_string(genus) + ")");
+}
+
+HandleSet default_pins(const Mesh& surface) {
+  const auto loops = boundary_loops(surface);
+  if (loops.empty()) throw MeshError("default pins need a boundary");
+  std::vector<Index> boundary;
+  for (const auto& l : loops) boundary.insert(boundary.end(), l.begin(), l.end());
+  auto farthest = [&](Index from) {
+    Index best = from;
+    double d = -1;
+    for (Index v : boundary) {
+      const double dv = (surface.vertices.row(v) - surface.vertices.row(from)).norm();
+      if (dv > d) {
+        d = dv;
+        best = v;
+      }
+    }
+    return best;
+  };
+  const Index a = farthest(boundary.front());
+  const Index b = farthest(a);
+  HandleSet pins;
+  pins.vertices = {a, b};
+  pins.positions.resize(2, 2);
+  pins.positions << 0.0, 0.0, (surface.vertices.row(a) - surface.vertices.row(b)).norm(), 0.0;
+  return pins;
+}
+
+UvDistortion uv_distortion(const Mesh& surface, const Eigen::MatrixXd& uv) {
+  UvDistortion d;
+  const Index T = surface.element_count();
+  Eigen::VectorXd conformal(T), area(T), isometric(T);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < T; ++t) {
+    const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(uv_deformation_gradient(surface, t, uv)).singularValues();
+    conformal(t) = s(1) > 0 ? s(0) / s(1) : inf;
+    area(t) = s(0) * s(1);
+    isometric(t) = s(1) > 0 ? std::max(s(0), 1.0 / s(1)) : inf;
+  }
+  const Eigen::VectorXd weights = element_measures(surface);
+  d.conformal = summarize(conformal, weights);
+  d.area = summarize(area, weights);
+  d.isometric = summarize(isometric, weights);
+  d.conformal_per_element = conformal;
+  return d;
+}
+
+std::vector<Index> uv_flipped_triangles(const Mesh& surface, const Eigen::MatrixXd& uv) {
+  std::vector<Index> flipped;
+  for (Index t = 0; t < surface.element_count(); ++t)
+    if (signed_area(uv.row(surface.elements(t, 0)), uv.row(surface.elements(t, 1)), uv.row(surface.elements(t, 2))) <= 0.0)
+      flipped.push_back(t);
+  return flipped;
+}
+
+namespace {
+void add_times(StageTimes& total, const StageTimes& more) {
+  total.assembly += more.assembly;
+  total.factorization += more.factorization;
+  total.solve += more.solve;
+}
+}  // namespace
+
+ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
+  if (surface.simplex_size() != 3 || surface.dimension() != 3)
+    throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
+  if (options.method != "lscm" && options.method != "arap")
+    throw InvalidArgument("unknown parametrisation method '" + options.method + "'; known: lscm, arap");
+  check_disk_topology(surface);
+  ParametrizeResult out;
+  out.pins = user_pins ? *user_pins : default_pins(surface);
+  if (out.pins.positions.cols() != 2 || out.pins.positions.rows() != static_cast<Index>(out.pins.vertices.size()))
+    throw InvalidArgument("pins need one (u, v) per vertex");
+  SmoothingNormOptions norm_options;
+  norm_options.beta = options.beta;
+  norm_options.scale_invariant = options.scale_invariant;
+  const SmoothingNorm norm(surface, norm_options);
+  const VertexConstraints constraints{out.pins.vertices, {}, {}};
+
+  const LscmEnergy lscm(surface);
+  const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
+  if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
+  MinimizerResult r = conformal.solve(out.pins.positions);
+  if (!r.status.success) throw SolverError("lscm: " + r.status.message);
+  add_times(out.times, conformal.setup_times());
+  add_times(out.times, r.times);
+  out.solver = conformal.problem().solver().name();
+  out.factorizations = conformal.problem().factorization_count();
+  if (options.method == "lscm") {
+    out.result = std::move(r);
+    out.energy_history = {out.result.energy};
+  } else {
+    const ArapParametrizationEnergy arap(surface);
+    const EnergyMinimizer rigid(arap, norm, constraints, options.solver);
+    if (!rigid.factorization_status().success) throw SolverError("arap: " + rigid.factorization_status().message);
+    LocalGlobalResult iterated = minimize_local_global(rigid, r.positions, out.pins.positions, {}, options.iteration);
+    if (!iterated.result.status.success) throw SolverError("arap: " + iterated.result.status.message);
+    add_times(out.times, rigid.setup_times());
+    add_times(out.times, iterated.result.times);
+    out.result = std::move(iterated.result);
+    out.energy_history = std::move(iterated.energy_history);
+    out.iterations = iterated.iterations;
+    out.converged = iterated.converged;
+    out.factorizations = rigid.problem().factorization_count();
+  }
+  out.uv = out.result.positions;
+  out.flipped = uv_flipped_triangles(surface, out.uv);
+  out.distortion = uv_distortion(surface, out.uv);
+  return out;
+}
+
+}  // namespace sqe

@@ -1,0 +1,193 @@
+// Surfaces (sec. 5.3, 5.5): LSCM against an independent complex-valued LSCM, invariances,
+// ARAP parametrisation, ARAP surface deformation, refusals of non-disk meshes.
+#include <Eigen/Dense>
+#include <complex>
+
+#include "sqe/energies/parametrization.h"
+#include "sqe/energies/surface_deformation.h"
+#include "sqe/energies/surface_energies.h"
+#include "sqe/errors.h"
+#include "sqe/mesh_validation.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+Mesh rotated(const Mesh& m, const Eigen::Matrix3d& R, double scale = 1.0) {
+  Mesh out = m;
+  out.vertices = scale * m.vertices * R.transpose();
+  return out;
+}
+
+TEST(Lscm, PlanarMeshPinnedAtItsOwnVerticesIsReproduced) {
+  Mesh mesh = test::jittered_grid(7, 5, 4);
+  mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+  mesh.vertices.col(2).setZero();
+  HandleSet pins;
+  pins.vertices = {3, 40};
+  pins.positions.resize(2, 2);
+  for (int p = 0; p < 2; ++p) pins.positions.row(p) = mesh.vertices.row(pins.vertices[p]).head<2>();
+  for (double beta : {0.0, 0.3, 0.7}) {
+    ParametrizeOptions options;
+    options.beta = beta;
+    const ParametrizeResult r = parametrize(mesh, &pins, options);
+    EXPECT_LT((r.uv - mesh.vertices.leftCols(2)).cwiseAbs().maxCoeff(), 1e-11) << beta;
+    EXPECT_LT(r.result.energy, 1e-20);
+    EXPECT_TRUE(r.flipped.empty());
+    options.method = "arap";
+    options.iteration.iterations = 3;
+    const ParametrizeResult a = parametrize(mesh, &pins, options);
+    EXPECT_LT((a.uv - mesh.vertices.leftCols(2)).cwiseAbs().maxCoeff(), 1e-11) << beta;
+  }
+}
+
+/// Classic LSCM (Levy et al. 2002) in complex form: per triangle with local complex vertex
+/// coordinates z_j, the conformality defect dU/dzbar of U = u + i v, integrated by area; pinned
+/// vertices fixed. Solved densely, independently of sqe's operators.
+Eigen::MatrixXd classic_lscm(const Mesh& mesh, const HandleSet& pins) {
+  using C = std::complex<double>;
+  const Index V = mesh.vertex_count();
+  Eigen::MatrixXcd rows = Eigen::MatrixXcd::Zero(mesh.element_count(), V);
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    const Eigen::Vector3d p0 = mesh.vertices.row(mesh.elements(t, 0)), p1 = mesh.vertices.row(mesh.elements(t, 1)),
+                          p2 = mesh.vertices.row(mesh.elements(t, 2));
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized(), e1 = (p1 - p0).normalized(), e2 = n.cross(e1);
+    const C z[3] = {C(0, 0), C((p1 - p0).dot(e1), (p1 - p0).dot(e2)), C((p2 - p0).dot(e1), (p2 - p0).dot(e2))};
+    // U = a z + b zbar + c through the three vertices: b = sum_j U_j (z_{j+1} - z_{j+2}) / den.
+    const C den = std::conj(z[0]) * (z[1] - z[2]) + std::conj(z[1]) * (z[2] - z[0]) + std::conj(z[2]) * (z[0] - z[1]);
+    const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    for (int j = 0; j < 3; ++j) rows(t, mesh.elements(t, j)) += std::sqrt(area) * (z[(j + 1) % 3] - z[(j + 2) % 3]) / den;
+  }
+  // Real least squares in (Re U, Im U) with the pins eliminated.
+  Eigen::MatrixXd A(2 * rows.rows(), 2 * V);
+  A << rows.real(), -rows.imag(), rows.imag(), rows.real();
+  std::vector<bool> pinned(V, false);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * V);
+  for (size_t p = 0; p < pins.vertices.size(); ++p) {
+    pinned[pins.vertices[p]] = true;
+    x(pins.vertices[p]) = pins.positions(static_cast<Index>(p), 0);
+    x(V + pins.vertices[p]) = pins.positions(static_cast<Index>(p), 1);
+  }
+  std::vector<Index> free;
+  for (Index k = 0; k < 2 * V; ++k)
+    if (!pinned[k % V]) free.push_back(k);
+  Eigen::MatrixXd Af(A.rows(), static_cast<Index>(free.size()));
+  for (size_t f = 0; f < free.size(); ++f) Af.col(static_cast<Index>(f)) = A.col(free[f]);
+  const Eigen::VectorXd rhs = -A * x;
+  const Eigen::VectorXd solution = Af.colPivHouseholderQr().solve(rhs);
+  for (size_t f = 0; f < free.size(); ++f) x(free[f]) = solution(static_cast<Index>(f));
+  Eigen::MatrixXd uv(V, 2);
+  uv.col(0) = x.head(V);
+  uv.col(1) = x.tail(V);
+  return uv;
+}
+
+TEST(Lscm, MatchesClassicComplexLscm) {
+  const Mesh patch = curved_patch(8, 0.6);
+  validate_mesh(patch, "patch");
+  const HandleSet pins = default_pins(patch);
+  const ParametrizeResult ours = parametrize(patch, &pins, {});
+  const Eigen::MatrixXd classic = classic_lscm(patch, pins);
+  const double size = (ours.uv.colwise().maxCoeff() - ours.uv.colwise().minCoeff()).norm();
+  EXPECT_LT((ours.uv - classic).cwiseAbs().maxCoeff(), 1e-8 * size);
+  EXPECT_TRUE(ours.flipped.empty());
+  EXPECT_GT(ours.result.energy, 1e-6);  // curved: not conformally flat with these pins... but small
+}
+
+TEST(Lscm, RotationAndUniformScalingGiveTheSameMapUpToTheSameSimilarity) {
+  const Mesh patch = curved_patch(8, 0.5);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (double beta : {0.0, 0.4}) {
+    ParametrizeOptions options;
+    options.beta = beta;
+    options.scale_invariant = beta > 0;  // beta's meaning is tied to the mesh's units otherwise
+    const ParametrizeResult base = parametrize(patch, nullptr, options);
+    const ParametrizeResult turned = parametrize(rotated(patch, R), nullptr, options);
+    const ParametrizeResult grown = parametrize(rotated(patch, R, 2.5), nullptr, options);
+    EXPECT_EQ(turned.pins.vertices, base.pins.vertices);
+    EXPECT_LT((turned.uv - base.uv).cwiseAbs().maxCoeff(), 1e-10) << beta;
+    EXPECT_LT((grown.uv - 2.5 * base.uv).cwiseAbs().maxCoeff(), 1e-9) << beta;
+  }
+}
+
+TEST(ArapParametrization, LowersTheArapEnergyOfLscmAndDecreasesMonotonically) {
+  const Mesh patch = curved_patch(10, 0.8);
+  ParametrizeOptions options;
+  options.method = "arap";
+  options.iteration.iterations = 25;
+  const ParametrizeResult r = parametrize(patch, nullptr, options);
+  ASSERT_EQ(r.energy_history.size(), 26u);
+  for (size_t k = 1; k < r.energy_history.size(); ++k) EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12));
+  const ParametrizeResult lscm = parametrize(patch, nullptr, {});
+  EXPECT_LT(r.distortion.isometric.mean, lscm.distortion.isometric.mean);
+  // ARAP keeps areas closer to the surface's than LSCM does.
+  EXPECT_LT(std::abs(r.distortion.area.mean - 1.0), std::abs(lscm.distortion.area.mean - 1.0));
+  EXPECT_EQ(r.factorizations, 1);
+}
+
+TEST(SurfaceArap, RigidMotionOfAllHandlesIsReproducedForAnyBeta) {
+  const Mesh patch = curved_patch(8, 0.7);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1, 0.5).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d shift(0.5, -2.0, 1.0);
+  const Eigen::MatrixXd expected = (patch.vertices * R.transpose()).rowwise() + shift;
+  HandleSet hard, soft;
+  hard.vertices = {0, 8, 40};  // two corners and an interior vertex
+  soft.vertices = {80};
+  hard.positions.resize(3, 3);
+  soft.positions.resize(1, 3);
+  for (int h = 0; h < 3; ++h) hard.positions.row(h) = expected.row(hard.vertices[h]);
+  soft.positions.row(0) = expected.row(80);
+  for (double beta : {0.0, 0.3, 0.7}) {
+    SurfaceDeformOptions options;
+    options.beta = beta;
+    options.iteration.iterations = 40;
+    const SurfaceDeformResult r = deform_surface(patch, hard, soft, options);
+    EXPECT_LT((r.result.positions - expected).cwiseAbs().maxCoeff(), 1e-6) << beta;
+    EXPECT_LT(r.result.energy, 1e-10) << beta;
+  }
+}
+
+TEST(SurfaceArap, EnergyDoesNotIncreaseForBetaZero) {
+  const Mesh patch = curved_patch(10, 0.5);
+  HandleSet hard, soft;
+  hard.vertices = {0, 10, 110, 120};  // the corners stay
+  hard.positions.resize(4, 3);
+  for (int h = 0; h < 4; ++h) hard.positions.row(h) = patch.vertices.row(hard.vertices[h]);
+  soft.vertices = {60};  // the centre is pulled up
+  soft.positions = patch.vertices.row(60) + Eigen::RowVector3d(0, 0, 0.8);
+  SurfaceDeformOptions options;
+  options.iteration.iterations = 20;
+  const SurfaceDeformResult r = deform_surface(patch, hard, soft, options);
+  for (size_t k = 1; k < r.energy_history.size(); ++k) EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12));
+  EXPECT_GT(r.result.positions(60, 2), patch.vertices(60, 2) + 0.5);
+  EXPECT_EQ(r.factorizations, 1);
+}
+
+TEST(Parametrization, RefusesMeshesThatAreNotDisks) {
+  auto message = [](const Mesh& m) {
+    try {
+      parametrize(m, nullptr, {});
+    } catch (const MeshError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(message(uv_sphere(6, 8)).find("the mesh is closed (no boundary), genus 0"), std::string::npos)
+      << message(uv_sphere(6, 8));
+  EXPECT_NE(message(torus(12, 8)).find("the mesh is closed (no boundary), genus 1"), std::string::npos) << message(torus(12, 8));
+  // An annulus: the grid without its middle cell has two boundary loops.
+  Mesh annulus = curved_patch(4, 0.2);
+  Mesh cut = annulus;
+  cut.elements.resize(annulus.element_count() - 2, 3);
+  Index k = 0;
+  for (Index t = 0; t < annulus.element_count(); ++t)
+    if (t / 2 != 4 * 1 + 1 && t / 2 != 9 && (t != 18 && t != 19)) {
+      if (k < cut.element_count()) cut.elements.row(k++) = annulus.elements.row(t);
+    }
+  cut.elements.conservativeResize(k, 3);
+  EXPECT_NE(message(cut).find("boundary loops"), std::string::npos) << message(cut);
+  EXPECT_THROW(parametrize(curved_patch(3, 0.1), nullptr, ParametrizeOptions{"conformal", 0.0, false, {}, {}}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace sqe
