@@ -1,4 +1,4 @@
-add_executable(sqe_cli main.cpp arguments.cpp deform_command.cpp demo_command.cpp check_command.cpp render_command.cpp)
+add_executable(sqe_cli main.cpp arguments.cpp deform_command.cpp demo_command.cpp check_command.cpp render_command.cpp parametrize_command.cpp)
 set_target_properties(sqe_cli PROPERTIES OUTPUT_NAME sqe)
 target_link_libraries(sqe_cli PRIVATE sqe::sqe)
 target_compile_options(sqe_cli PRIVATE -Wall -Wextra -Wpedantic)

@@ -9,6 +9,7 @@
 #include "sqe/atomic_file.h"
 #include "sqe/deformation_metrics.h"
 #include "sqe/energies/planar_deformation.h"
+#include "sqe/energies/surface_deformation.h"
 #include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "sqe/handles_io.h"
@@ -31,7 +32,92 @@ std::string format_number(double value) {
   return s.str();
 }
 
+JsonObject summary_json(const Summary& s) {
+  JsonObject o;
+  o.add("min", s.min).add("mean", s.mean).add("max", s.max);
+  return o;
+}
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
 namespace {
+
+/// ARAP deformation of a surface in 3D: hard handles from --handles, soft ones from
+/// --soft-handles, "index x y z" lines.
+DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh, const SolverOptions& solver,
+                                 double read_seconds, Clock::time_point start) {
+  if (request.energy != "arap")
+    throw InvalidArgument(request.mesh_path + ": energy '" + request.energy +
+                          "' is planar and the mesh is a surface in 3D; surfaces are deformed with --energy arap");
+  if (request.regularizer != "energy-smoothness" && request.regularizer != "none")
+    throw InvalidArgument("Tikhonov baselines are planar only");
+  auto t = Clock::now();
+  const HandleSet hard = read_handles(request.handles_path, mesh.vertex_count(), 3);
+  HandleSet soft;
+  soft.positions.resize(0, 3);
+  if (!request.soft_handles_path.empty()) soft = read_handles(request.soft_handles_path, mesh.vertex_count(), 3);
+  const double validate_seconds = since(t);
+  SurfaceDeformOptions options;
+  options.beta = request.regularizer == "none" ? 0.0 : request.beta;
+  options.scale_invariant = request.scale_invariant;
+  options.solver = solver;
+  options.iteration.iterations = request.iterations;
+  options.iteration.tolerance = request.tolerance;
+  options.iteration.max_iterations = request.max_iterations;
+  options.soft_weight = request.soft_weight;
+  if (request.init != "asap") options.init = request.init;  // asap is the planar default
+  const SurfaceDeformResult result = deform_surface(mesh, hard, soft, options);
+  const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
+  Mesh deformed = mesh;
+  deformed.vertices = result.result.positions;
+  t = Clock::now();
+  write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
+  const double write_seconds = since(t);
+  DeformOutcome outcome;
+  outcome.integral_energy = result.result.integral_energy;
+  outcome.variation_energy = result.result.variation_energy;
+  outcome.flips = static_cast<long>(flipped.size());
+  outcome.total_seconds = since(start);
+  JsonObject timings;
+  timings.add("read", read_seconds)
+      .add("validate", validate_seconds)
+      .add("assembly", result.times.assembly)
+      .add("factorization", result.times.factorization)
+      .add("solve", result.times.solve)
+      .add("write", write_seconds)
+      .add("total", outcome.total_seconds);
+  outcome.report.add("command", "deform")
+      .add("mesh", request.mesh_path)
+      .add("surface", true)
+      .add("energy", request.energy)
+      .add("beta", options.beta)
+      .add("scale_invariant", request.scale_invariant)
+      .add("regularizer", request.regularizer)
+      .add("E_P", result.result.integral_energy)
+      .add("E_R", result.result.variation_energy)
+      .add("E", result.result.energy)
+      .add("flips", outcome.flips)
+      .add_array("flipped", flipped)
+      .add_array("element_energy", to_vector(result.result.element_energy))
+      .add("vertices", static_cast<long>(mesh.vertex_count()))
+      .add("triangles", static_cast<long>(mesh.element_count()))
+      .add("handles", static_cast<long>(hard.vertices.size()))
+      .add("soft_handles", static_cast<long>(soft.vertices.size()))
+      .add("soft_weight", request.soft_weight)
+      .add("max_handle_residual", result.max_handle_residual)
+      .add("iterations", result.iterations)
+      .add("converged", result.converged)
+      .add_array("energy_history", result.energy_history)
+      .add("init", options.init)
+      .add("solver", result.solver)
+      .add("factorizations", result.factorizations)
+      .add("threads", active_thread_count())
+      .add("output", request.out_path)
+      .add("timings", timings);
+  if (!request.report_path.empty())
+    write_file_atomically(request.report_path, [&](std::ostream& out) { out << outcome.report.str() << "\n"; });
+  return outcome;
+}
 
 }  // namespace
 
@@ -71,8 +157,8 @@ DeformOutcome run_deform(const DeformRequest& request) {
   Mesh mesh;
   try {
     mesh = to_planar(read.mesh);
-  } catch (const MeshError& e) {
-    throw MeshError(request.mesh_path + ": " + e.what() + " (energy '" + request.energy + "' is planar)");
+  } catch (const MeshError&) {
+    return run_surface_deform(request, read.mesh, options.solver, read_seconds, start);
   }
   const HandleSet handles = read_handles(request.handles_path, mesh.vertex_count(), 2);
   const double validate_seconds = since(t);
@@ -101,13 +187,9 @@ DeformOutcome run_deform(const DeformRequest& request) {
   outcome.flips = static_cast<long>(result.flipped.size());
   outcome.conformal_max = result.distortion.conformal.max;
   outcome.total_seconds = since(start);
-  auto summary = [](const Summary& s) {
-    JsonObject o;
-    o.add("min", s.min).add("mean", s.mean).add("max", s.max);
-    return o;
-  };
   JsonObject distortion;
-  distortion.add("conformal", summary(result.distortion.conformal)).add("isometric", summary(result.distortion.isometric));
+  distortion.add("conformal", summary_json(result.distortion.conformal))
+      .add("isometric", summary_json(result.distortion.isometric));
   JsonObject timings;
   timings.add("read", read_seconds)
       .add("validate", validate_seconds)
@@ -130,9 +212,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
       .add("flips", outcome.flips)
       .add_array("flipped", result.flipped)
       .add("distortion", distortion)
-      .add_array("element_energy", std::vector<double>(result.result.element_energy.data(),
-                                                       result.result.element_energy.data() +
-                                                           result.result.element_energy.size()))
+      .add_array("element_energy", to_vector(result.result.element_energy))
       .add("vertices", static_cast<long>(mesh.vertex_count()))
       .add("triangles", static_cast<long>(mesh.element_count()))
       .add("handles", static_cast<long>(handles.vertices.size()))
@@ -154,7 +234,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
 int deform_command(const std::vector<std::string>& args) {
   const Arguments a(args,
                     {"energy", "beta", "handles", "out", "solver", "threads", "report", "iterations", "tolerance",
-                     "max-iterations", "init", "regularizer", "png"},
+                     "max-iterations", "init", "regularizer", "png", "soft-handles", "soft-weight"},
                     {"scale-invariant", "triangulate"});
   if (a.positionals().size() != 1) throw UsageError("deform needs exactly one MESH argument");
   DeformRequest request;
@@ -175,6 +255,8 @@ int deform_command(const std::vector<std::string>& args) {
   request.init = a.get("init", "asap");
   request.regularizer = a.get("regularizer", "energy-smoothness");
   request.png_path = a.get("png");
+  request.soft_handles_path = a.get("soft-handles");
+  request.soft_weight = a.get_double("soft-weight", request.soft_weight);
   request.triangulate = a.has("triangulate");
   const DeformOutcome outcome = run_deform(request);
   std::cout << request.energy << " beta=" << request.beta << ": E_P=" << outcome.integral_energy

@@ -2,7 +2,10 @@
 // `sqe deform`: one planar deformation from files, with its report.
 #include <string>
 
+#include <Eigen/Core>
+
 #include "json_writer.h"
+#include "sqe/deformation_metrics.h"
 
 namespace sqe::cli {
 
@@ -20,6 +23,8 @@ struct DeformRequest {
   std::string init = "asap";   // arap start
   std::string regularizer = "energy-smoothness";
   std::string png_path;        // empty: no figure (.png or .svg)
+  std::string soft_handles_path;  // surfaces: soft handles "index x y z"
+  double soft_weight = 1e3;
   int iterations = -1;         // arap: exact steps (>= 0) or until tolerance
   double tolerance = 1e-8;     // arap: relative energy change
   int max_iterations = 1000;   // arap: cap when iterating to tolerance
@@ -40,6 +45,10 @@ DeformOutcome run_deform(const DeformRequest& request);
 
 /// Shortest decimal form of a number, for titles and file names.
 std::string format_number(double value);
+
+/// {"min", "mean", "max"} of a summary, and an Eigen vector as a std::vector, for reports.
+JsonObject summary_json(const Summary& s);
+std::vector<double> to_vector(const Eigen::VectorXd& v);
 
 /// The `deform` subcommand; returns the exit code.
 int deform_command(const std::vector<std::string>& args);

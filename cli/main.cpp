@@ -18,6 +18,11 @@ void print_usage(std::ostream& out) {
          "                  [--regularizer energy-smoothness|none|tikhonov-u1|u2|d1|d2|identity]\n"
          "                  [--scale-invariant] [--triangulate]\n"
          "                  [--png OUT.png|OUT.svg]\n"
+         "                  surfaces (3D): --energy arap, handles 'index x y z', [--soft-handles FILE]\n"
+         "                  [--soft-weight W] [--init rigid-fit|rest]\n"
+         "  sqe parametrize MESH --out OUT.obj [--method lscm|arap] [--beta B] [--pins FILE]\n"
+         "                  [--report R.json] [--iterations K] [--solver NAME] [--png OUT.png]\n"
+         "                  [--scale-invariant]   (pins: 'index u v'; default: two far boundary vertices)\n"
          "  sqe render OUT.png|OUT.svg --rest REST_MESH RESULT_MESH... [--handles FILE] [--titles a,b,...]\n"
          "                  [--energy asap|larap|arap]\n"
          "  sqe demo [--out-dir DIR] [--energy NAME] [--solver NAME] [--threads N]\n"
@@ -44,7 +49,8 @@ int main(int argc, char** argv) {
     if (command == "demo") return sqe::cli::demo_command(args);
     if (command == "check") return sqe::cli::check_command(args);
     if (command == "render") return sqe::cli::render_command(args);
-    throw sqe::cli::UsageError("unknown command '" + command + "' (known: deform, demo, check, render)");
+    if (command == "parametrize") return sqe::cli::parametrize_command(args);
+    throw sqe::cli::UsageError("unknown command '" + command + "' (known: deform, parametrize, demo, check, render)");
   } catch (const sqe::cli::UsageError& e) {
     std::cerr << "sqe: " << e.what() << "\n";
     print_usage(std::cerr);

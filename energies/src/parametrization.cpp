@@ -125,10 +125,18 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     out.result = std::move(r);
     out.energy_history = {out.result.energy};
   } else {
+    // ARAP fixes the scale itself: with the default pins only the first is kept (a second pin
+    // at the 3D distance would force the chord length of the surface onto the map). User pins
+    // are kept as given.
+    HandleSet arap_pins = out.pins;
+    if (!user_pins) {
+      arap_pins.vertices.resize(1);
+      arap_pins.positions = r.positions.row(arap_pins.vertices[0]);
+    }
     const ArapParametrizationEnergy arap(surface);
-    const EnergyMinimizer rigid(arap, norm, constraints, options.solver);
+    const EnergyMinimizer rigid(arap, norm, {arap_pins.vertices, {}, {}}, options.solver);
     if (!rigid.factorization_status().success) throw SolverError("arap: " + rigid.factorization_status().message);
-    LocalGlobalResult iterated = minimize_local_global(rigid, r.positions, out.pins.positions, {}, options.iteration);
+    LocalGlobalResult iterated = minimize_local_global(rigid, r.positions, arap_pins.positions, {}, options.iteration);
     if (!iterated.result.status.success) throw SolverError("arap: " + iterated.result.status.message);
     add_times(out.times, rigid.setup_times());
     add_times(out.times, iterated.result.times);
@@ -137,6 +145,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     out.iterations = iterated.iterations;
     out.converged = iterated.converged;
     out.factorizations = rigid.problem().factorization_count();
+    out.pins = arap_pins;
   }
   out.uv = out.result.positions;
   out.flipped = uv_flipped_triangles(surface, out.uv);

@@ -1,5 +1,6 @@
 #include "sqe/deformation_metrics.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <limits>
 
@@ -17,6 +18,20 @@ std::vector<Index> flipped_triangles(const Mesh& rest, const Eigen::MatrixXd& po
     const double before = signed_area(rest.vertices.row(i), rest.vertices.row(j), rest.vertices.row(k));
     const double after = signed_area(positions.row(i), positions.row(j), positions.row(k));
     if ((before > 0 ? after : -after) <= 0.0) flipped.push_back(t);
+  }
+  return flipped;
+}
+
+std::vector<Index> surface_flipped_triangles(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (rest.dimension() != 3 || rest.simplex_size() != 3 || positions.cols() != 3 || positions.rows() != rest.vertex_count())
+    throw InvalidArgument("surface_flipped_triangles needs a surface and |V| x 3 positions");
+  std::vector<Index> flipped;
+  for (Index t = 0; t < rest.element_count(); ++t) {
+    auto normal = [&](const Eigen::MatrixXd& p) {
+      const Eigen::Vector3d a = p.row(rest.elements(t, 0)), b = p.row(rest.elements(t, 1)), c = p.row(rest.elements(t, 2));
+      return Eigen::Vector3d((b - a).cross(c - a));
+    };
+    if (normal(positions).dot(normal(rest.vertices)) <= 0.0) flipped.push_back(t);
   }
   return flipped;
 }

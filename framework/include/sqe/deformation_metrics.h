@@ -10,6 +10,10 @@ namespace sqe {
 /// triangle (sign(rest area) * deformed area <= 0). `positions`: |V| x 2.
 std::vector<Index> flipped_triangles(const Mesh& rest, const Eigen::MatrixXd& positions);
 
+/// Surface triangles whose deformed normal turns against the rest normal (dot <= 0).
+/// positions: |V| x 3.
+std::vector<Index> surface_flipped_triangles(const Mesh& rest, const Eigen::MatrixXd& positions);
+
 /// min, area-weighted mean and max of a per-element quantity.
 struct Summary {
   double min = 0, mean = 0, max = 0;

@@ -53,7 +53,8 @@ struct ParametrizeResult {
 };
 
 /// Parametrises a validated disk-topology surface (3 coordinates). `pins`: null for the default
-/// pair; otherwise any number (boundary or interior, at least two for LSCM). Throws MeshError
+/// pair (ARAP then keeps only the first, at its LSCM position: ARAP fixes the scale itself);
+/// otherwise any number, boundary or interior (at least two for LSCM), used by both methods. Throws MeshError
 /// (not a disk), InvalidArgument (unknown method, bad pins, beta) or SolverError.
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* pins, const ParametrizeOptions& options);
 
