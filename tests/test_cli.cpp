@@ -96,6 +96,59 @@ TEST_F(Cli, RenderDrawsSeveralResults) {
   EXPECT_EQ(run_cli("render " + png + " --rest " + mesh_ + " " + handles_).exit_code, 1);  // not a mesh
 }
 
+TEST_F(Cli, ParametrizeWritesUvsAndRefusesNonDisks) {
+  const std::string patch = test::temp_path("cli_patch.obj"), sphere = test::temp_path("cli_sphere.obj"),
+                    torus_path = test::temp_path("cli_torus.obj"), png = test::temp_path("cli_uv.png");
+  write_obj(patch, curved_patch(8, 0.4));
+  write_obj(sphere, uv_sphere(6, 10));
+  write_obj(torus_path, torus(12, 8));
+  const CliRun lscm = run_cli("parametrize " + patch + " --method arap --iterations 5 --beta 0.2 --out " + out_ +
+                              " --report " + report_ + " --png " + png);
+  ASSERT_EQ(lscm.exit_code, 0) << lscm.output;
+  const Mesh back = read_mesh(out_).mesh;
+  EXPECT_EQ(back.uv.rows(), 81);
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const std::string report = read_text(report_);
+  for (const char* key : {"\"method\": \"arap\"", "\"flips\": 0", "\"area\": {\"min\": ", "\"pins\": [",
+                          "\"energy_history\": [", "\"iterations\": 5"})
+    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+  std::remove(out_.c_str());
+  const CliRun closed = run_cli("parametrize " + sphere + " --out " + out_);
+  EXPECT_EQ(closed.exit_code, 1);
+  EXPECT_NE(closed.output.find("the mesh is closed (no boundary), genus 0"), std::string::npos) << closed.output;
+  const CliRun genus = run_cli("parametrize " + torus_path + " --out " + out_);
+  EXPECT_EQ(genus.exit_code, 1);
+  EXPECT_NE(genus.output.find("genus 1"), std::string::npos) << genus.output;
+  const std::string pins = test::temp_path("cli_pins.txt");
+  std::ofstream(pins) << "0 0 0\n";
+  const CliRun one_pin = run_cli("parametrize " + patch + " --pins " + pins + " --out " + out_);
+  EXPECT_EQ(one_pin.exit_code, 1);
+  EXPECT_NE(one_pin.output.find("the energy needs 2"), std::string::npos) << one_pin.output;
+  EXPECT_EQ(run_cli("parametrize " + patch + " --method conformal --out " + out_).exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(out_));
+}
+
+TEST_F(Cli, SurfaceDeformWithHardAndSoftHandles) {
+  const std::string patch = test::temp_path("cli_patch.obj"), hard = test::temp_path("cli_hard.txt"),
+                    soft = test::temp_path("cli_soft.txt");
+  const Mesh surface = curved_patch(8, 0.4);
+  write_obj(patch, surface);
+  std::ofstream(hard) << "0 -1 -1 0.8\n8 1 -1 0.8\n";
+  std::ofstream(soft) << "40 0 0 0.9\n";
+  const CliRun run = run_cli("deform " + patch + " --energy arap --handles " + hard + " --soft-handles " + soft +
+                             " --soft-weight 100 --beta 0.3 --iterations 10 --out " + out_ + " --report " + report_);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Mesh back = read_mesh(out_).mesh;
+  EXPECT_NEAR(back.vertices(0, 2), 0.8, 1e-9);   // hard: exact
+  EXPECT_GT(back.vertices(40, 2), 0.5);          // soft: pulled up from 0
+  const std::string report = read_text(report_);
+  EXPECT_NE(report.find("\"surface\": true"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"soft_handles\": 1"), std::string::npos) << report;
+  const CliRun planar_energy = run_cli("deform " + patch + " --energy asap --handles " + hard + " --out " + out_);
+  EXPECT_EQ(planar_energy.exit_code, 1);
+  EXPECT_NE(planar_energy.output.find("surfaces are deformed with --energy arap"), std::string::npos) << planar_energy.output;
+}
+
 TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
   struct Case {
     std::string arguments, message;

@@ -5,6 +5,7 @@
 #include <cairo.h>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "sqe/atomic_file.h"
 #include "sqe/errors.h"
@@ -76,7 +77,11 @@ void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, con
     cairo_close_path(cr);
   };
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (Index t = 0; t < mesh.element_count(); ++t) {
+  std::vector<Index> order(mesh.element_count());
+  for (Index t = 0; t < mesh.element_count(); ++t) order[t] = t;
+  if (panel.depth.size() == mesh.element_count())
+    std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return panel.depth(a) > panel.depth(b); });
+  for (Index t : order) {
     path(t);
     if (panel.values.size() == 0) {
       cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);

@@ -20,6 +20,9 @@ struct RenderPanel {
   Eigen::VectorXd values;
   std::vector<Index> handles;
   std::vector<Index> flipped;
+  /// Optional depth per triangle (larger = farther): triangles are painted far to near, for
+  /// projections of surfaces. Empty: in index order.
+  Eigen::VectorXd depth;
 };
 
 struct RenderOptions {
