@@ -202,11 +202,26 @@ TEST_F(Cli, EveryBadSharedFileExitsWithOneAndAMessage) {
   SQE_REQUIRE_DATA_FILE(dir, "bad");
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string path = entry.path().string();
-    const CliRun run = run_cli("deform " + path + " --handles " + handles_ + " --out " + out_);
-    EXPECT_EQ(run.exit_code, 1) << path << "\n" << run.output;
-    EXPECT_NE(run.output.find("sqe: error: "), std::string::npos) << path << "\n" << run.output;
-    EXPECT_FALSE(std::filesystem::exists(out_)) << path;
+    for (const std::string& command : {"deform " + path + " --handles " + handles_, "parametrize " + path}) {
+      const CliRun run = run_cli(command + " --out " + out_);
+      EXPECT_EQ(run.exit_code, 1) << command << "\n" << run.output;
+      EXPECT_NE(run.output.find("sqe: error: "), std::string::npos) << command << "\n" << run.output;
+      EXPECT_FALSE(std::filesystem::exists(out_)) << command;
+    }
   }
+}
+
+TEST_F(Cli, SharedClosedAndDiskMeshes) {
+  SQE_REQUIRE_DATA_FILE(torus_path, "public/closed_torus.obj");
+  const CliRun torus_run = run_cli("parametrize " + torus_path + " --out " + out_);
+  EXPECT_EQ(torus_run.exit_code, 1);
+  EXPECT_NE(torus_run.output.find("the mesh is closed (no boundary), genus 1"), std::string::npos) << torus_run.output;
+  const CliRun spot = run_cli("parametrize " + test::data_dir() + "/public/closed_spot_1k.obj --out " + out_);
+  EXPECT_NE(spot.output.find("the mesh is closed (no boundary), genus 0"), std::string::npos) << spot.output;
+  const CliRun mushroom = run_cli("parametrize " + test::data_dir() + "/public/disk_mushroom.off --out " + out_ +
+                                  " --report " + report_);
+  ASSERT_EQ(mushroom.exit_code, 0) << mushroom.output;
+  EXPECT_NE(read_text(report_).find("\"flips\": 0"), std::string::npos);
 }
 
 TEST_F(Cli, DemoWritesThreeBetas) {
