@@ -40,6 +40,18 @@ JsonObject summary_json(const Summary& s) {
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+JsonObject timings_json(double read, double validate, const StageTimes& stages, double write, double total) {
+  JsonObject timings;
+  timings.add("read", read)
+      .add("validate", validate)
+      .add("assembly", stages.assembly)
+      .add("factorization", stages.factorization)
+      .add("solve", stages.solve)
+      .add("write", write)
+      .add("total", total);
+  return timings;
+}
+
 namespace {
 
 /// ARAP deformation of a surface in 3D: hard handles from --handles, soft ones from
@@ -78,14 +90,7 @@ DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh,
   outcome.variation_energy = result.result.variation_energy;
   outcome.flips = static_cast<long>(flipped.size());
   outcome.total_seconds = since(start);
-  JsonObject timings;
-  timings.add("read", read_seconds)
-      .add("validate", validate_seconds)
-      .add("assembly", result.times.assembly)
-      .add("factorization", result.times.factorization)
-      .add("solve", result.times.solve)
-      .add("write", write_seconds)
-      .add("total", outcome.total_seconds);
+  JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   outcome.report.add("command", "deform")
       .add("mesh", request.mesh_path)
       .add("surface", true)
@@ -190,15 +195,8 @@ DeformOutcome run_deform(const DeformRequest& request) {
   JsonObject distortion;
   distortion.add("conformal", summary_json(result.distortion.conformal))
       .add("isometric", summary_json(result.distortion.isometric));
-  JsonObject timings;
-  timings.add("read", read_seconds)
-      .add("validate", validate_seconds)
-      .add("smoothing_norm", result.smoothing_norm_seconds)
-      .add("assembly", result.times.assembly)
-      .add("factorization", result.times.factorization)
-      .add("solve", result.times.solve)
-      .add("write", write_seconds)
-      .add("total", outcome.total_seconds);
+  JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
+  timings.add("smoothing_norm", result.smoothing_norm_seconds);
   outcome.report.add("command", "deform")
       .add("mesh", request.mesh_path)
       .add("energy", request.energy)

@@ -6,6 +6,7 @@
 
 #include "json_writer.h"
 #include "sqe/deformation_metrics.h"
+#include "sqe/energy_minimizer.h"
 
 namespace sqe::cli {
 
@@ -49,6 +50,9 @@ std::string format_number(double value);
 /// {"min", "mean", "max"} of a summary, and an Eigen vector as a std::vector, for reports.
 JsonObject summary_json(const Summary& s);
 std::vector<double> to_vector(const Eigen::VectorXd& v);
+
+/// The "timings" object of every report (seconds).
+JsonObject timings_json(double read, double validate, const StageTimes& stages, double write, double total);
 
 /// The `deform` subcommand; returns the exit code.
 int deform_command(const std::vector<std::string>& args);

@@ -85,14 +85,7 @@ int parametrize_command(const std::vector<std::string>& args) {
   distortion.add("conformal", summary_json(result.distortion.conformal))
       .add("area", summary_json(result.distortion.area))
       .add("isometric", summary_json(result.distortion.isometric));
-  JsonObject timings;
-  timings.add("read", read_seconds)
-      .add("validate", validate_seconds)
-      .add("assembly", result.times.assembly)
-      .add("factorization", result.times.factorization)
-      .add("solve", result.times.solve)
-      .add("write", write_seconds)
-      .add("total", since(start));
+  const JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, since(start));
   JsonObject report;
   report.add("command", "parametrize")
       .add("mesh", path)

@@ -30,13 +30,7 @@ Eigen::MatrixXd dense_kkt(const Eigen::MatrixXd& E, const Eigen::MatrixXd& W, co
   return kkt.fullPivLu().solve(rhs).topRows(N);
 }
 
-Eigen::MatrixXd random_matrix(Index rows, Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd m(rows, cols);
-  for (Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
-  return m;
-}
+using test::random_matrix;
 
 TEST(QuadraticProblem, CoupledWithInteriorHardAndSoftConstraintsMatchesKkt) {
   const Mesh mesh = test::jittered_grid(5, 4, 2);

@@ -10,13 +10,7 @@
 namespace sqe {
 namespace {
 
-Eigen::MatrixXd random_matrix(Index rows, Index cols, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd m(rows, cols);
-  for (Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
-  return m;
-}
+using test::random_matrix;
 
 SmoothingNorm make_norm(const Mesh& mesh, double beta) {
   SmoothingNormOptions options;

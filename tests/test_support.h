@@ -42,6 +42,15 @@ inline Mesh jittered_grid(int nx, int ny, unsigned seed = 1, double amount = 0.2
   return mesh;
 }
 
+/// A matrix of standard normal entries from a fixed seed.
+inline Eigen::MatrixXd random_matrix(Index rows, Index cols, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd m(rows, cols);
+  for (Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
+  return m;
+}
+
 inline std::string temp_path(const std::string& name) { return std::string(SQE_TEST_TMP) + "/" + name; }
 
 }  // namespace sqe::test

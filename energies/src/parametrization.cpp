@@ -89,11 +89,6 @@ std::vector<Index> uv_flipped_triangles(const Mesh& surface, const Eigen::Matrix
 }
 
 namespace {
-void add_times(StageTimes& total, const StageTimes& more) {
-  total.assembly += more.assembly;
-  total.factorization += more.factorization;
-  total.solve += more.solve;
-}
 }  // namespace
 
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
@@ -117,8 +112,8 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
   MinimizerResult r = conformal.solve(out.pins.positions);
   if (!r.status.success) throw SolverError("lscm: " + r.status.message);
-  add_times(out.times, conformal.setup_times());
-  add_times(out.times, r.times);
+  out.times += conformal.setup_times();
+  out.times += r.times;
   out.solver = conformal.problem().solver().name();
   out.factorizations = conformal.problem().factorization_count();
   if (options.method == "lscm") {
@@ -138,8 +133,8 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     if (!rigid.factorization_status().success) throw SolverError("arap: " + rigid.factorization_status().message);
     LocalGlobalResult iterated = minimize_local_global(rigid, r.positions, arap_pins.positions, {}, options.iteration);
     if (!iterated.result.status.success) throw SolverError("arap: " + iterated.result.status.message);
-    add_times(out.times, rigid.setup_times());
-    add_times(out.times, iterated.result.times);
+    out.times += rigid.setup_times();
+    out.times += iterated.result.times;
     out.result = std::move(iterated.result);
     out.energy_history = std::move(iterated.energy_history);
     out.iterations = iterated.iterations;

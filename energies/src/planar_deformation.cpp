@@ -34,11 +34,6 @@ std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
   throw InvalidArgument("unknown energy '" + name + "'; known energies: " + joined(planar_deformation_energies()));
 }
 
-void add_times(StageTimes& total, const StageTimes& more) {
-  total.assembly += more.assembly;
-  total.factorization += more.factorization;
-  total.solve += more.solve;
-}
 
 /// Solves one linear energy; throws SolverError naming the stage on failure.
 MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& handles, const std::string& stage) {
@@ -79,8 +74,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
     out.result = solve_linear(minimizer, handles, options.energy);
-    add_times(out.times, minimizer.setup_times());
-    add_times(out.times, out.result.times);
+    out.times += minimizer.setup_times();
+    out.times += out.result.times;
     out.energy_history = {out.result.energy};
     out.solver = minimizer.problem().solver().name();
     out.factorizations = minimizer.problem().factorization_count();
@@ -91,8 +86,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
       const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
       const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
       const MinimizerResult r = solve_linear(init, handles, "arap start (" + options.init + ")");
-      add_times(out.times, init.setup_times());
-      add_times(out.times, r.times);
+      out.times += init.setup_times();
+      out.times += r.times;
       start = r.positions;
     } else {
       for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
@@ -104,8 +99,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
       throw SolverError("arap global step: " + minimizer.factorization_status().message);
     LocalGlobalResult iterated = minimize_local_global(minimizer, start, handles.positions, {}, options.iteration);
     if (!iterated.result.status.success) throw SolverError("arap global step: " + iterated.result.status.message);
-    add_times(out.times, minimizer.setup_times());
-    add_times(out.times, iterated.result.times);
+    out.times += minimizer.setup_times();
+    out.times += iterated.result.times;
     out.result = std::move(iterated.result);
     out.energy_history = std::move(iterated.energy_history);
     out.iterations = iterated.iterations;

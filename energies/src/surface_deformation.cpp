@@ -58,8 +58,7 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   if (!iterated.result.status.success) throw SolverError("arap surface: " + iterated.result.status.message);
   SurfaceDeformResult out;
   out.times = minimizer.setup_times();
-  out.times.assembly += iterated.result.times.assembly;
-  out.times.solve += iterated.result.times.solve;
+  out.times += iterated.result.times;
   out.result = std::move(iterated.result);
   out.energy_history = std::move(iterated.energy_history);
   out.iterations = iterated.iterations;

@@ -3,6 +3,7 @@
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/smoothing_norm.h"
+#include "sqe/sparse_products.h"
 
 namespace sqe {
 
@@ -22,18 +23,6 @@ TikhonovRegularizer parse_tikhonov(const std::string& name) {
 }
 
 namespace {
-
-/// Gamma ⊗ I_d with unknown d*i + c and rows interleaved (row d*r + c), for coupled energies.
-RowMatrix interleave(const RowMatrix& gamma, int d) {
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<size_t>(gamma.nonZeros()) * d);
-  for (Index r = 0; r < gamma.rows(); ++r)
-    for (RowMatrix::InnerIterator it(gamma, r); it; ++it)
-      for (int c = 0; c < d; ++c) entries.emplace_back(d * r + c, d * it.col() + c, it.value());
-  RowMatrix out(d * gamma.rows(), d * gamma.cols());
-  out.setFromTriplets(entries.begin(), entries.end());
-  return out;
-}
 
 Eigen::VectorXd lumped_vertex_areas(const Mesh& mesh) {
   const Eigen::VectorXd measure = element_measures(mesh);
@@ -82,7 +71,7 @@ ExtraRows tikhonov_rows(const Energy& energy, const TikhonovRegularizer& regular
   extra.scale = beta / (1.0 - beta);
   const Eigen::MatrixXd rest = mesh.vertices.leftCols(d);  // x, for the displacement variants
   if (energy.form() == EnergyForm::coupled) {
-    extra.rows = interleave(gamma, d);
+    extra.rows = RowMatrix(kron_identity(SparseMatrix(gamma), d));  // unknown d*i + c, rows d*r + c
     extra.weights.resize(d * weights.size());
     for (Index r = 0; r < weights.size(); ++r) extra.weights.segment(d * r, d).setConstant(weights(r));
     extra.target = Eigen::MatrixXd::Zero(extra.rows.rows(), 1);

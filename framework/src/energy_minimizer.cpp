@@ -14,6 +14,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled; }
 
+/// E_P, E_R, ||r||^2_{W_n} and the per-element energy of result.residual.
+void fill_norm_energies(const SmoothingNorm& norm, MinimizerResult& result) {
+  result.integral_energy = norm.integral_part(result.residual);
+  result.variation_energy = norm.variation_part(result.residual);
+  result.energy = norm.squared_norm(result.residual);
+  result.element_energy = norm.element_energies(result.residual);
+}
+
 /// Unknown indices of whole-vertex constraints: d per vertex (coupled) or one (per-coordinate).
 std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& vertices) {
   std::vector<Index> unknowns;
@@ -88,10 +96,7 @@ MinimizerResult evaluate_energy(const Energy& energy, const SmoothingNorm& norm,
   MinimizerResult result;
   result.positions = positions;
   result.residual = assemble_operator(energy) * unknowns_from_positions(energy, positions) - assemble_target(energy, state);
-  result.integral_energy = norm.integral_part(result.residual);
-  result.variation_energy = norm.variation_part(result.residual);
-  result.energy = norm.squared_norm(result.residual);
-  result.element_energy = norm.element_energies(result.residual);
+  fill_norm_energies(norm, result);
   return result;
 }
 
@@ -153,12 +158,7 @@ MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, co
   return result;
 }
 
-void EnergyMinimizer::fill_energies(MinimizerResult& result) const {
-  result.integral_energy = norm_.integral_part(result.residual);
-  result.variation_energy = norm_.variation_part(result.residual);
-  result.energy = norm_.squared_norm(result.residual);
-  result.element_energy = norm_.element_energies(result.residual);
-}
+void EnergyMinimizer::fill_energies(MinimizerResult& result) const { fill_norm_energies(norm_, result); }
 
 void EnergyMinimizer::add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const {
   const Eigen::MatrixXd r = extra_->rows * unknowns - extra_->target;

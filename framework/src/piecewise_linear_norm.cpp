@@ -2,22 +2,10 @@
 
 #include "sqe/gradient_operator.h"
 #include "sqe/smoothing_norm.h"
+#include "sqe/sparse_products.h"
 
 namespace sqe {
 namespace {
-
-/// M ⊗ I_n for a sparse matrix of either storage order.
-template <typename Matrix>
-SparseMatrix kron_identity(const Matrix& m, int n) {
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<size_t>(m.nonZeros()) * n);
-  for (Index outer = 0; outer < m.outerSize(); ++outer)
-    for (typename Matrix::InnerIterator it(m, outer); it; ++it)
-      for (int a = 0; a < n; ++a) entries.emplace_back(n * it.row() + a, n * it.col() + a, it.value());
-  SparseMatrix result(n * m.rows(), n * m.cols());
-  result.setFromTriplets(entries.begin(), entries.end());
-  return result;
-}
 
 /// Rows of r as a |sites| x (n * columns) matrix: component a of site i, column c -> (i, a + n c).
 Eigen::MatrixXd by_site(const Eigen::MatrixXd& r, int n) {

@@ -25,18 +25,6 @@ int Norm::components_of(Index rows) const {
 
 namespace {
 
-/// M ⊗ I_n for a sparse M.
-SparseMatrix kron_identity(const SparseMatrix& m, int n) {
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<size_t>(m.nonZeros()) * n);
-  for (Index col = 0; col < m.outerSize(); ++col)
-    for (SparseMatrix::InnerIterator it(m, col); it; ++it)
-      for (int a = 0; a < n; ++a) entries.emplace_back(n * it.row() + a, n * it.col() + a, it.value());
-  SparseMatrix result(n * m.rows(), n * m.cols());
-  result.setFromTriplets(entries.begin(), entries.end());
-  return result;
-}
-
 /// Scales row block i (n rows each) of r by w(i).
 Eigen::MatrixXd scale_blocks(const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
   Eigen::MatrixXd out(r.rows(), r.cols());

@@ -140,6 +140,17 @@ RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, in
   return result;
 }
 
+SparseMatrix kron_identity(const SparseMatrix& m, int n) {
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<size_t>(m.nonZeros()) * n);
+  for (Index col = 0; col < m.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(m, col); it; ++it)
+      for (int a = 0; a < n; ++a) entries.emplace_back(n * it.row() + a, n * it.col() + a, it.value());
+  SparseMatrix result(n * m.rows(), n * m.cols());
+  result.setFromTriplets(entries.begin(), entries.end());
+  return result;
+}
+
 RowMatrix stack_rows(const RowMatrix& top, const RowMatrix& bottom) {
   if (top.cols() != bottom.cols()) throw InvalidArgument("stack_rows: column counts differ");
   RowMatrix result(top.rows() + bottom.rows(), top.cols());

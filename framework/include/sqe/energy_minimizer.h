@@ -22,6 +22,12 @@ struct StageTimes {
   double assembly = 0;       // seconds: E, c
   double factorization = 0;  // seconds: E^T W_n E, elimination, factorisation
   double solve = 0;          // seconds: right-hand side and back-substitution
+  StageTimes& operator+=(const StageTimes& more) {
+    assembly += more.assembly;
+    factorization += more.factorization;
+    solve += more.solve;
+    return *this;
+  }
 };
 
 struct MinimizerResult {

@@ -23,6 +23,9 @@ SparseMatrix weighted_gram(const std::vector<GramTerm>& terms);
 /// (X: n|T| x c, result n|Ei| x c, CSR with sorted columns).
 RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, int n);
 
+/// M ⊗ I_n: entry (i, j) of M becomes the n x n block at rows n*i .. and columns n*j .. .
+SparseMatrix kron_identity(const SparseMatrix& m, int n);
+
 /// Rows of `top` followed by the rows of `bottom` (same column count).
 RowMatrix stack_rows(const RowMatrix& top, const RowMatrix& bottom);
 
