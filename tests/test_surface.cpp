@@ -7,6 +7,7 @@
 #include "sqe/energies/surface_deformation.h"
 #include "sqe/energies/surface_energies.h"
 #include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
 #include "sqe/mesh_validation.h"
 #include "test_support.h"
 
@@ -17,6 +18,25 @@ Mesh rotated(const Mesh& m, const Eigen::Matrix3d& R, double scale = 1.0) {
   Mesh out = m;
   out.vertices = scale * m.vertices * R.transpose();
   return out;
+}
+
+TEST(SurfaceGradient, IsEquation17) {
+  // G_t = [x_j - x_i; x_k - x_i; n_t]^-1 (-1 1 0; -1 0 1; 0 0 0), written out independently.
+  const Mesh patch = curved_patch(4, 0.9);
+  for (Index t = 0; t < patch.element_count(); ++t) {
+    const Eigen::Vector3d xi = patch.vertices.row(patch.elements(t, 0)), xj = patch.vertices.row(patch.elements(t, 1)),
+                          xk = patch.vertices.row(patch.elements(t, 2));
+    Eigen::Matrix3d M;
+    M.row(0) = (xj - xi).transpose();
+    M.row(1) = (xk - xi).transpose();
+    M.row(2) = (xj - xi).cross(xk - xi).normalized().transpose();
+    Eigen::Matrix3d reference;
+    reference << -1, 1, 0, -1, 0, 1, 0, 0, 0;
+    const Eigen::Matrix3d expected = M.inverse() * reference;
+    EXPECT_LT((element_gradient(patch, t) - expected).norm(), 1e-12 * expected.norm()) << t;
+    // Gradients lie in the triangle's plane and reproduce linear functions.
+    EXPECT_LT((triangle_normal(patch, t).transpose() * element_gradient(patch, t)).norm(), 1e-12);
+  }
 }
 
 TEST(Lscm, PlanarMeshPinnedAtItsOwnVerticesIsReproduced) {
