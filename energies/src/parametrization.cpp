@@ -130,16 +130,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     }
     const ArapParametrizationEnergy arap(surface);
     const EnergyMinimizer rigid(arap, norm, {arap_pins.vertices, {}, {}}, options.solver);
-    if (!rigid.factorization_status().success) throw SolverError("arap: " + rigid.factorization_status().message);
-    LocalGlobalResult iterated = minimize_local_global(rigid, r.positions, arap_pins.positions, {}, options.iteration);
-    if (!iterated.result.status.success) throw SolverError("arap: " + iterated.result.status.message);
-    out.times += rigid.setup_times();
-    out.times += iterated.result.times;
-    out.result = std::move(iterated.result);
-    out.energy_history = std::move(iterated.energy_history);
-    out.iterations = iterated.iterations;
-    out.converged = iterated.converged;
-    out.factorizations = rigid.problem().factorization_count();
+    iterate_into(out, rigid, r.positions, arap_pins.positions, {}, options.iteration, "arap");
     out.pins = arap_pins;
   }
   out.uv = out.result.positions;

@@ -95,18 +95,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     const PlanarArapEnergy energy(mesh);
     const ExtraRows extra = tikhonov ? tikhonov_rows(energy, regularizer, options.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-    if (!minimizer.factorization_status().success)
-      throw SolverError("arap global step: " + minimizer.factorization_status().message);
-    LocalGlobalResult iterated = minimize_local_global(minimizer, start, handles.positions, {}, options.iteration);
-    if (!iterated.result.status.success) throw SolverError("arap global step: " + iterated.result.status.message);
-    out.times += minimizer.setup_times();
-    out.times += iterated.result.times;
-    out.result = std::move(iterated.result);
-    out.energy_history = std::move(iterated.energy_history);
-    out.iterations = iterated.iterations;
-    out.converged = iterated.converged;
-    out.solver = minimizer.problem().solver().name();
-    out.factorizations = minimizer.problem().factorization_count();
+    iterate_into(out, minimizer, start, handles.positions, {}, options.iteration, "arap global step");
   }
   out.flipped = flipped_triangles(mesh, out.result.positions);
   out.distortion = planar_distortion(mesh, out.result.positions);

@@ -35,8 +35,6 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   const SurfaceArapEnergy energy(surface);
   VertexConstraints constraints{hard.vertices, soft.vertices, std::vector<double>(soft.vertices.size(), options.soft_weight)};
   const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
-  if (!minimizer.factorization_status().success)
-    throw SolverError("arap surface: " + minimizer.factorization_status().message);
   if (options.init != "rigid-fit" && options.init != "rest")
     throw InvalidArgument("unknown surface ARAP start '" + options.init + "'; known: rigid-fit, rest");
   Eigen::MatrixXd start = surface.vertices;
@@ -54,17 +52,8 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
     }
   }
   for (size_t h = 0; h < hard.vertices.size(); ++h) start.row(hard.vertices[h]) = hard.positions.row(static_cast<Index>(h));
-  LocalGlobalResult iterated = minimize_local_global(minimizer, start, hard.positions, soft.positions, options.iteration);
-  if (!iterated.result.status.success) throw SolverError("arap surface: " + iterated.result.status.message);
   SurfaceDeformResult out;
-  out.times = minimizer.setup_times();
-  out.times += iterated.result.times;
-  out.result = std::move(iterated.result);
-  out.energy_history = std::move(iterated.energy_history);
-  out.iterations = iterated.iterations;
-  out.converged = iterated.converged;
-  out.solver = minimizer.problem().solver().name();
-  out.factorizations = minimizer.problem().factorization_count();
+  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, "arap surface");
   for (const HandleSet* h : {&hard, &soft})
     for (size_t k = 0; k < h->vertices.size(); ++k)
       out.max_handle_residual = std::max(

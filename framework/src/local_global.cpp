@@ -45,4 +45,20 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   return out;
 }
 
+void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
+                  const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
+                  const LocalGlobalOptions& options, const std::string& stage) {
+  if (!minimizer.factorization_status().success) throw SolverError(stage + ": " + minimizer.factorization_status().message);
+  LocalGlobalResult iterated = minimize_local_global(minimizer, start, hard_positions, soft_positions, options);
+  if (!iterated.result.status.success) throw SolverError(stage + ": " + iterated.result.status.message);
+  out.times += minimizer.setup_times();
+  out.times += iterated.result.times;
+  out.result = std::move(iterated.result);
+  out.energy_history = std::move(iterated.energy_history);
+  out.iterations = iterated.iterations;
+  out.converged = iterated.converged;
+  out.solver = minimizer.problem().solver().name();
+  out.factorizations = minimizer.problem().factorization_count();
+}
+
 }  // namespace sqe

@@ -1,6 +1,7 @@
 #pragma once
 // Local/global iteration (sec. 5.2): targets from the current state (local step, in parallel
 // through assemble_target), then one back-substitution with the kept factorisation (global step).
+#include <string>
 #include <vector>
 
 #include "sqe/energy_minimizer.h"
@@ -33,5 +34,22 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
                                         const Eigen::MatrixXd& hard_positions,
                                         const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
                                         const LocalGlobalOptions& options = {});
+
+/// What the applications (planar and surface deformation, parametrisation) report of a solve.
+struct SolveSummary {
+  MinimizerResult result;              // positions and energies
+  std::vector<double> energy_history;  // iterative methods: the objective at the start and after every step
+  int iterations = 0;                  // local/global steps run
+  bool converged = true;
+  std::string solver;                  // backend that ran
+  int factorizations = 0;              // numeric factorisations of the last system (1)
+  StageTimes times;                    // all stages summed
+};
+
+/// Runs minimize_local_global with `minimizer` and records it in `out` (times add up). Throws
+/// SolverError "stage: why" when the factorisation or a solve fails.
+void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
+                  const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
+                  const LocalGlobalOptions& options, const std::string& stage);
 
 }  // namespace sqe

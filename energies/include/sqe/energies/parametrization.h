@@ -38,18 +38,12 @@ UvDistortion uv_distortion(const Mesh& surface, const Eigen::MatrixXd& uv);
 /// Triangles whose UV image has non-positive signed area.
 std::vector<Index> uv_flipped_triangles(const Mesh& surface, const Eigen::MatrixXd& uv);
 
-struct ParametrizeResult {
+/// SolveSummary (result: UVs as positions, E_P, E_R, per-element energy) plus the UV metrics.
+struct ParametrizeResult : SolveSummary {
   Eigen::MatrixXd uv;  // |V| x 2
-  MinimizerResult result;
-  std::vector<double> energy_history;
-  int iterations = 0;
-  bool converged = true;
   std::vector<Index> flipped;
   UvDistortion distortion;
-  HandleSet pins;
-  std::string solver;
-  int factorizations = 0;
-  StageTimes times;
+  HandleSet pins;  // the pins of the last stage (ARAP with default pins: the first only)
 };
 
 /// Parametrises a validated disk-topology surface (3 coordinates). `pins`: null for the default

@@ -27,17 +27,12 @@ struct PlanarDeformOptions {
   LocalGlobalOptions iteration;
 };
 
-struct PlanarDeformResult {
-  MinimizerResult result;              // positions, E_P, E_R, per-element energy, E_R^T (extra_energy)
-  std::vector<double> energy_history;  // arap: start and every step; linear energies: one entry
-  int iterations = 0;                  // arap: local/global steps run
-  bool converged = true;
-  std::vector<Index> flipped;          // triangles with non-positive signed area
+/// SolveSummary (result: positions, E_P, E_R, per-element energy, E_R^T as extra_energy; for the
+/// linear energies energy_history has one entry) plus the planar metrics.
+struct PlanarDeformResult : SolveSummary {
+  std::vector<Index> flipped;  // triangles with non-positive signed area
   PlanarDistortion distortion;
   double max_handle_residual = 0;
-  std::string solver;                  // backend that ran
-  int factorizations = 0;              // numeric factorisations of the final energy's system
-  StageTimes times;                    // assembly, factorisation, solve (all stages summed)
   double smoothing_norm_seconds = 0;
 };
 

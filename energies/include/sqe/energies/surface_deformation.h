@@ -21,15 +21,9 @@ struct SurfaceDeformOptions {
   std::string init = "rigid-fit";
 };
 
-struct SurfaceDeformResult {
-  MinimizerResult result;  // positions |V| x 3, E_P, E_R, per-element energy
-  std::vector<double> energy_history;
-  int iterations = 0;
-  bool converged = true;
+/// SolveSummary (result: positions |V| x 3, E_P, E_R, per-element energy) plus the handles' fit.
+struct SurfaceDeformResult : SolveSummary {
   double max_handle_residual = 0;  // hard and soft handles
-  std::string solver;
-  int factorizations = 0;
-  StageTimes times;
 };
 
 /// Deforms a validated surface (3 coordinates) with hard and soft handles (3D positions). Throws InvalidArgument (bad handles, a
