@@ -40,6 +40,23 @@ JsonObject summary_json(const Summary& s) {
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+void add_solve_keys(JsonObject& report, const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped) {
+  report.add("E_P", solved.result.integral_energy)
+      .add("E_R", solved.result.variation_energy)
+      .add("E", solved.result.energy)
+      .add("flips", static_cast<long>(flipped.size()))
+      .add_array("flipped", flipped)
+      .add_array("element_energy", to_vector(solved.result.element_energy))
+      .add("vertices", static_cast<long>(mesh.vertex_count()))
+      .add("triangles", static_cast<long>(mesh.element_count()))
+      .add("iterations", solved.iterations)
+      .add("converged", solved.converged)
+      .add_array("energy_history", solved.energy_history)
+      .add("solver", solved.solver)
+      .add("factorizations", solved.factorizations)
+      .add("threads", active_thread_count());
+}
+
 JsonObject timings_json(double read, double validate, const StageTimes& stages, double write, double total) {
   JsonObject timings;
   timings.add("read", read)
@@ -97,26 +114,13 @@ DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh,
       .add("energy", request.energy)
       .add("beta", options.beta)
       .add("scale_invariant", request.scale_invariant)
-      .add("regularizer", request.regularizer)
-      .add("E_P", result.result.integral_energy)
-      .add("E_R", result.result.variation_energy)
-      .add("E", result.result.energy)
-      .add("flips", outcome.flips)
-      .add_array("flipped", flipped)
-      .add_array("element_energy", to_vector(result.result.element_energy))
-      .add("vertices", static_cast<long>(mesh.vertex_count()))
-      .add("triangles", static_cast<long>(mesh.element_count()))
-      .add("handles", static_cast<long>(hard.vertices.size()))
+      .add("regularizer", request.regularizer);
+  add_solve_keys(outcome.report, result, mesh, flipped);
+  outcome.report.add("handles", static_cast<long>(hard.vertices.size()))
       .add("soft_handles", static_cast<long>(soft.vertices.size()))
       .add("soft_weight", request.soft_weight)
       .add("max_handle_residual", result.max_handle_residual)
-      .add("iterations", result.iterations)
-      .add("converged", result.converged)
-      .add_array("energy_history", result.energy_history)
       .add("init", options.init)
-      .add("solver", result.solver)
-      .add("factorizations", result.factorizations)
-      .add("threads", active_thread_count())
       .add("output", request.out_path)
       .add("timings", timings);
   if (!request.report_path.empty())
@@ -203,24 +207,11 @@ DeformOutcome run_deform(const DeformRequest& request) {
       .add("beta", request.beta)
       .add("scale_invariant", request.scale_invariant)
       .add("regularizer", request.regularizer)
-      .add("E_P", result.result.integral_energy)
-      .add("E_R", result.result.variation_energy)
-      .add("E", result.result.energy)
-      .add("E_T", result.result.extra_energy)
-      .add("flips", outcome.flips)
-      .add_array("flipped", result.flipped)
-      .add("distortion", distortion)
-      .add_array("element_energy", to_vector(result.result.element_energy))
-      .add("vertices", static_cast<long>(mesh.vertex_count()))
-      .add("triangles", static_cast<long>(mesh.element_count()))
+      .add("E_T", result.result.extra_energy);
+  add_solve_keys(outcome.report, result, mesh, result.flipped);
+  outcome.report.add("distortion", distortion)
       .add("handles", static_cast<long>(handles.vertices.size()))
       .add("max_handle_residual", result.max_handle_residual)
-      .add("iterations", result.iterations)
-      .add("converged", result.converged)
-      .add_array("energy_history", result.energy_history)
-      .add("solver", result.solver)
-      .add("factorizations", result.factorizations)
-      .add("threads", active_thread_count())
       .add("output", request.out_path)
       .add("timings", timings);
   if (request.energy == "arap") outcome.report.add("init", request.init);

@@ -6,7 +6,7 @@
 
 #include "json_writer.h"
 #include "sqe/deformation_metrics.h"
-#include "sqe/energy_minimizer.h"
+#include "sqe/local_global.h"
 
 namespace sqe::cli {
 
@@ -50,6 +50,11 @@ std::string format_number(double value);
 /// {"min", "mean", "max"} of a summary, and an Eigen vector as a std::vector, for reports.
 JsonObject summary_json(const Summary& s);
 std::vector<double> to_vector(const Eigen::VectorXd& v);
+
+/// The keys every report shares: E_P, E_R, E, flips, flipped, element_energy, vertices,
+/// triangles, iterations, converged, energy_history, solver, factorizations, threads, appended to
+/// `report`.
+void add_solve_keys(JsonObject& report, const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped);
 
 /// The "timings" object of every report (seconds).
 JsonObject timings_json(double read, double validate, const StageTimes& stages, double write, double total);

@@ -91,23 +91,10 @@ int parametrize_command(const std::vector<std::string>& args) {
       .add("mesh", path)
       .add("method", options.method)
       .add("beta", options.beta)
-      .add("scale_invariant", options.scale_invariant)
-      .add("E_P", result.result.integral_energy)
-      .add("E_R", result.result.variation_energy)
-      .add("E", result.result.energy)
-      .add("flips", static_cast<long>(result.flipped.size()))
-      .add_array("flipped", result.flipped)
-      .add("distortion", distortion)
-      .add_array("element_energy", to_vector(result.result.element_energy))
-      .add("vertices", static_cast<long>(mesh.vertex_count()))
-      .add("triangles", static_cast<long>(mesh.element_count()))
+      .add("scale_invariant", options.scale_invariant);
+  add_solve_keys(report, result, mesh, result.flipped);
+  report.add("distortion", distortion)
       .add_array("pins", result.pins.vertices)
-      .add("iterations", result.iterations)
-      .add("converged", result.converged)
-      .add_array("energy_history", result.energy_history)
-      .add("solver", result.solver)
-      .add("factorizations", result.factorizations)
-      .add("threads", active_thread_count())
       .add("output", out)
       .add("timings", timings);
   if (a.has("report")) write_file_atomically(a.get("report"), [&](std::ostream& o) { o << report.str() << "\n"; });
