@@ -21,7 +21,7 @@ void print_usage(std::ostream& out) {
          "                  surfaces (3D): --energy arap, handles 'index x y z', [--soft-handles FILE]\n"
          "                  [--soft-weight W] [--init rigid-fit|rest]\n"
          "  sqe parametrize MESH --out OUT.obj [--method lscm|arap] [--beta B] [--pins FILE]\n"
-         "                  [--report R.json] [--iterations K] [--solver NAME] [--png OUT.png]\n"
+         "                  [--report R.json] [--iterations K] [--solver NAME] [--png OUT.png] [--init lscm|harmonic]\n"
          "                  [--scale-invariant]   (pins: 'index u v'; default: two far boundary vertices)\n"
          "  sqe render OUT.png|OUT.svg --rest REST_MESH RESULT_MESH... [--handles FILE] [--titles a,b,...]\n"
          "                  [--energy asap|larap|arap]\n"

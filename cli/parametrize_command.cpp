@@ -24,13 +24,14 @@ int parametrize_command(const std::vector<std::string>& args) {
   const auto start = Clock::now();
   const Arguments a(args,
                     {"method", "beta", "pins", "out", "report", "iterations", "tolerance", "max-iterations", "solver",
-                     "png", "threads"},
+                     "png", "threads", "init"},
                     {"scale-invariant", "triangulate"});
   if (a.positionals().size() != 1) throw UsageError("parametrize needs exactly one MESH argument");
   const std::string path = a.positionals()[0], out = a.required("out");
   const ThreadLimit limit(a.get_int("threads", 0));
   ParametrizeOptions options;
   options.method = a.get("method", "lscm");
+  options.init = a.get("init", "lscm");
   options.beta = a.get_double("beta", 0.0);
   options.scale_invariant = a.has("scale-invariant");
   options.solver = parse_solver_config(a.get("solver", "auto"));

@@ -9,6 +9,7 @@
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/mesh_validation.h"
+#include "sqe/topology.h"
 #include "test_support.h"
 
 namespace sqe {
@@ -145,6 +146,24 @@ TEST(ArapParametrization, LowersTheArapEnergyOfLscmAndDecreasesMonotonically) {
   EXPECT_EQ(r.factorizations, 1);
 }
 
+TEST(ArapParametrization, HarmonicStartIsFlipFreeAndReachesTheSameEnergy) {
+  const Mesh patch = curved_patch(10, 0.8);
+  const SmoothingNorm norm(patch);
+  const Eigen::MatrixXd harmonic = harmonic_disk_map(patch, norm, {});
+  EXPECT_TRUE(uv_flipped_triangles(patch, harmonic).empty());
+  const double radius = std::sqrt(element_measures(patch).sum() / M_PI);
+  const auto loops = boundary_loops(patch);
+  for (Index v : loops[0]) EXPECT_NEAR(harmonic.row(v).norm(), radius, 1e-12);
+  ParametrizeOptions options;
+  options.method = "arap";
+  options.iteration.iterations = 60;
+  const ParametrizeResult from_lscm = parametrize(patch, nullptr, options);
+  options.init = "harmonic";
+  const ParametrizeResult from_harmonic = parametrize(patch, nullptr, options);
+  EXPECT_NEAR(from_harmonic.result.energy, from_lscm.result.energy, 0.01 * from_lscm.result.energy);
+  EXPECT_TRUE(from_harmonic.flipped.empty());
+}
+
 TEST(SurfaceArap, RigidMotionOfAllHandlesIsReproducedForAnyBeta) {
   const Mesh patch = curved_patch(8, 0.7);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1, 0.5).normalized()).toRotationMatrix();
@@ -206,7 +225,7 @@ TEST(Parametrization, RefusesMeshesThatAreNotDisks) {
     }
   cut.elements.conservativeResize(k, 3);
   EXPECT_NE(message(cut).find("boundary loops"), std::string::npos) << message(cut);
-  EXPECT_THROW(parametrize(curved_patch(3, 0.1), nullptr, ParametrizeOptions{"conformal", 0.0, false, {}, {}}), InvalidArgument);
+  EXPECT_THROW(parametrize(curved_patch(3, 0.1), nullptr, ParametrizeOptions{"conformal", "lscm", 0.0, false, {}, {}}), InvalidArgument);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "sqe/energies/gradient_field.h"
 #include "sqe/energies/surface_energies.h"
 #include "sqe/errors.h"
 #include "sqe/topology.h"
@@ -91,11 +92,38 @@ std::vector<Index> uv_flipped_triangles(const Mesh& surface, const Eigen::Matrix
 namespace {
 }  // namespace
 
+Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm, const SolverOptions& solver) {
+  const auto loops = boundary_loops(surface);
+  if (loops.size() != 1) throw MeshError("a harmonic disk map needs exactly one boundary loop");
+  const std::vector<Index>& loop = loops[0];
+  // Boundary on a circle by arc length, radius giving the circle the surface's area.
+  std::vector<double> arc(loop.size() + 1, 0.0);
+  for (size_t k = 0; k < loop.size(); ++k)
+    arc[k + 1] = arc[k] + (surface.vertices.row(loop[(k + 1) % loop.size()]) - surface.vertices.row(loop[k])).norm();
+  const double radius = std::sqrt(element_measures(surface).sum() / M_PI);
+  HandleSet boundary;
+  boundary.vertices = loop;
+  boundary.positions.resize(static_cast<Index>(loop.size()), 2);
+  for (size_t k = 0; k < loop.size(); ++k) {
+    const double angle = 2.0 * M_PI * arc[k] / arc.back();
+    boundary.positions.row(static_cast<Index>(k)) << radius * std::cos(angle), radius * std::sin(angle);
+  }
+  // Interior: minimise the Dirichlet energy ||G U||^2 (zero target gradients).
+  const PoissonEnergy dirichlet(surface, Eigen::MatrixXd::Zero(3 * surface.element_count(), 2));
+  const EnergyMinimizer minimizer(dirichlet, norm, {boundary.vertices, {}, {}}, solver);
+  if (!minimizer.factorization_status().success) throw SolverError("harmonic start: " + minimizer.factorization_status().message);
+  const MinimizerResult r = minimizer.solve(boundary.positions);
+  if (!r.status.success) throw SolverError("harmonic start: " + r.status.message);
+  return r.positions;
+}
+
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
   if (options.method != "lscm" && options.method != "arap")
     throw InvalidArgument("unknown parametrisation method '" + options.method + "'; known: lscm, arap");
+  if (options.init != "lscm" && options.init != "harmonic")
+    throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: lscm, harmonic");
   check_disk_topology(surface);
   ParametrizeResult out;
   out.pins = user_pins ? *user_pins : default_pins(surface);
@@ -128,9 +156,14 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
       arap_pins.vertices.resize(1);
       arap_pins.positions = r.positions.row(arap_pins.vertices[0]);
     }
+    Eigen::MatrixXd start = r.positions;
+    if (options.init == "harmonic") {
+      start = harmonic_disk_map(surface, norm, options.solver);
+      if (!user_pins) arap_pins.positions = start.row(arap_pins.vertices[0]);
+    }
     const ArapParametrizationEnergy arap(surface);
     const EnergyMinimizer rigid(arap, norm, {arap_pins.vertices, {}, {}}, options.solver);
-    iterate_into(out, rigid, r.positions, arap_pins.positions, {}, options.iteration, "arap");
+    iterate_into(out, rigid, start, arap_pins.positions, {}, options.iteration, "arap");
     out.pins = arap_pins;
   }
   out.uv = out.result.positions;

@@ -19,8 +19,15 @@ void check_disk_topology(const Mesh& surface, const std::string& source = "");
 /// placed at (0, 0) and (d, 0) with d their distance in 3D.
 HandleSet default_pins(const Mesh& surface);
 
+/// Harmonic map of a disk onto a circle of the surface's area: boundary by arc length, interior
+/// minimising the Dirichlet energy (cotan weights) in the W_n norm of `norm`.   |V| x 2
+Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm, const SolverOptions& solver);
+
 struct ParametrizeOptions {
   std::string method = "lscm";  // "lscm" or "arap" (started from LSCM with the same pins and beta)
+  /// arap: start from "lscm" (default, as Liu et al.) or "harmonic" (boundary on a circle of the
+  /// surface's area, interior harmonic with cotan weights: no crushed interior).
+  std::string init = "lscm";
   double beta = 0.0;
   bool scale_invariant = false;
   SolverOptions solver;
