@@ -28,7 +28,7 @@ int local_columns(const Energy& energy) {
 
 RowMatrix assemble_operator(const Energy& energy) {
   const Mesh& mesh = energy.mesh();
-  const int n = energy.components(), d = energy.coordinates(), k = mesh.simplex_size();
+  const int n = energy.components(), d = energy.coordinates();
   const int width = local_columns(energy);
   const bool coupled = energy.form() == EnergyForm::coupled;
   if (n < 1 || n > kMaxLocalRows || width > kMaxLocalColumns)
@@ -66,7 +66,6 @@ RowMatrix assemble_operator(const Energy& energy) {
       }
     }
   });
-  (void)k;
   return E;
 }
 

@@ -206,14 +206,13 @@ RawMesh read_off(const std::string& path) {
   std::vector<std::string> tokens;
   if (!reader.next(tokens)) fail(path, 0, "empty file");
   std::string header = tokens[0];
-  bool has_color = false, has_normal = false, has_texture = false;
+  bool has_normal = false, has_texture = false;  // colours (C) follow the coordinates: ignored
   {
     std::string h = header;
     const auto pos = h.find("OFF");
     if (pos == std::string::npos) fail(path, reader.line(), "missing OFF header, found '" + header + "'");
     const std::string prefix = h.substr(0, pos);
     has_texture = prefix.find("ST") != std::string::npos;
-    has_color = prefix.find('C') != std::string::npos;
     has_normal = prefix.find('N') != std::string::npos;
     if (prefix.find('4') != std::string::npos || prefix.find('n') != std::string::npos)
       fail(path, reader.line(), "unsupported OFF variant '" + header + "'");
@@ -224,7 +223,6 @@ RawMesh read_off(const std::string& path) {
   if (tokens.size() < 2 || !parse_long(tokens[0], nv) || !parse_long(tokens[1], nf) || nv < 0 || nf < 0)
     fail(path, reader.line(), "malformed element counts");
   const int extra = (has_normal ? 3 : 0) + (has_texture ? 2 : 0);
-  (void)has_color;  // colours follow the coordinates and are ignored
   for (long i = 0; i < nv; ++i) {
     if (!reader.next(tokens))
       fail(path, reader.line(), "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
