@@ -195,6 +195,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
   outcome.variation_energy = result.result.variation_energy;
   outcome.flips = static_cast<long>(result.flipped.size());
   outcome.conformal_max = result.distortion.conformal.max;
+  outcome.isometric_max = result.distortion.isometric.max;
   outcome.total_seconds = since(start);
   JsonObject distortion;
   distortion.add("conformal", summary_json(result.distortion.conformal))

@@ -37,6 +37,7 @@ struct DeformOutcome {
   double variation_energy = 0;
   long flips = 0;
   double conformal_max = 0;
+  double isometric_max = 0;
   double total_seconds = 0;
 };
 

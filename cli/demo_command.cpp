@@ -20,24 +20,27 @@ int demo_command(const std::vector<std::string>& args) {
   const std::string dir = a.get("out-dir", "sqe-demo");
   std::filesystem::create_directories(dir);
 
-  // An 8 x 1 bar, 64 x 8 cells; the left end's corners stay, the right end's corners turn the
-  // end by 90 degrees and lift it: a bend that plain ASAP resolves with folds near the handles.
-  const int nx = 64, ny = 8;
+  // An 8 x 1 bar, 48 x 6 cells: the left end's corners stay, the right end's corners turn the
+  // end by 90 degrees and lift it, and the middle of the bottom edge is pulled down: plain
+  // energies concentrate distortion (and, for LARAP and ARAP, fold triangles) at that handle.
+  const int nx = 48, ny = 6;
   const Mesh bar = planar_grid(nx, ny, 8.0, 1.0);
   const std::string mesh_path = dir + "/bar.obj", handles_path = dir + "/bar_handles.txt";
   write_obj(mesh_path, bar);
   HandleSet handles;
-  handles.vertices = {0, ny * (nx + 1), nx, ny * (nx + 1) + nx};
-  handles.positions.resize(4, 2);
+  handles.vertices = {0, ny * (nx + 1), nx, ny * (nx + 1) + nx, ny * (nx + 1) + nx / 2};
+  handles.positions.resize(5, 2);
   handles.positions << 0.0, 0.0,  //
       0.0, 1.0,                   //
-      5.5, 4.5,                   //
-      4.5, 4.5;
+      6.0, 3.2,                   //
+      5.0, 3.6,                   //
+      4.0, -0.6;
   write_handles(handles_path, handles);
 
-  std::printf("sqe demo: %s bar, %d vertices, %d triangles, 4 handles\n", a.get("energy", "asap").c_str(),
+  std::printf("sqe demo: %s bar, %d vertices, %d triangles, 5 handles\n", a.get("energy", "asap").c_str(),
               static_cast<int>(bar.vertex_count()), static_cast<int>(bar.element_count()));
-  std::printf("%-6s %14s %14s %6s %10s  %s\n", "beta", "E_P", "E_R", "flips", "time [s]", "output");
+  std::printf("%-6s %12s %12s %6s %10s %10s  %s\n", "beta", "E_P", "E_R", "flips", "iso. max", "time [s]", "output");
+  std::vector<std::string> outputs;
   for (const double beta : {0.0, 0.2, 0.4}) {
     char name[64];
     std::snprintf(name, sizeof name, "bar_beta%.1f", beta);
@@ -51,10 +54,16 @@ int demo_command(const std::vector<std::string>& args) {
     request.solver = a.get("solver", "auto");
     request.threads = a.get_int("threads", 0);
     const DeformOutcome outcome = run_deform(request);
-    std::printf("%-6.1f %14.6g %14.6g %6ld %10.4f  %s\n", beta, outcome.integral_energy, outcome.variation_energy,
-                outcome.flips, outcome.total_seconds, request.out_path.c_str());
+    std::printf("%-6.1f %12.6g %12.6g %6ld %10.4g %10.4f  %s\n", beta, outcome.integral_energy, outcome.variation_energy,
+                outcome.flips, outcome.isometric_max, outcome.total_seconds, request.out_path.c_str());
+    outputs.push_back(request.out_path);
   }
-  return 0;
+  // One figure of the three results (sqe render).
+  std::vector<std::string> render = {dir + "/bar.png", "--rest", mesh_path, "--handles", handles_path,
+                                     "--titles", "beta = 0,beta = 0.2,beta = 0.4", "--energy", a.get("energy", "asap")};
+  if (render.back() == "poisson") render.back() = "asap";
+  render.insert(render.end(), outputs.begin(), outputs.end());
+  return render_command(render);
 }
 
 }  // namespace sqe::cli

@@ -233,6 +233,7 @@ TEST_F(Cli, DemoWritesThreeBetas) {
     EXPECT_NE(read_text(dir + "/bar_beta" + beta + ".json").find("\"E_R\""), std::string::npos);
   }
   EXPECT_NE(run.output.find("flips"), std::string::npos) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/bar.png"));
 }
 
 }  // namespace
