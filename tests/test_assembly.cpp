@@ -3,6 +3,8 @@
 
 #include "sqe/assembly.h"
 #include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energies/parametrization.h"
+#include "sqe/energies/planar_deformation.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
@@ -133,6 +135,31 @@ TEST(Assembly, BitIdenticalForOneAndManyThreads) {
     EXPECT_TRUE(same_bits(c1, cn)) << threads << " threads";
     EXPECT_TRUE(same_bits(u1, un)) << threads << " threads";
   }
+}
+
+TEST(Assembly, ArapAndParametrisationAreBitIdenticalForOneAndManyThreads) {
+  const Mesh mesh = test::jittered_grid(60, 40, 5);
+  HandleSet handles;
+  handles.vertices = {0, 60, 40 * 61, 40 * 61 + 60};
+  handles.positions.resize(4, 2);
+  handles.positions << 0, 0, 55, 20, -10, 40, 50, 55;
+  const Mesh patch = curved_patch(40, 0.7);
+  auto run = [&](int threads) {
+    const ThreadLimit limit(threads);
+    PlanarDeformOptions options;
+    options.energy = "arap";
+    options.beta = 0.3;
+    options.iteration.iterations = 10;
+    ParametrizeOptions uv;
+    uv.method = "arap";
+    uv.beta = 0.2;
+    uv.iteration.iterations = 5;
+    return std::make_pair(deform_planar(mesh, handles, options).result.positions, parametrize(patch, nullptr, uv).uv);
+  };
+  const auto one = run(1);
+  const auto many = run(2);
+  EXPECT_TRUE(same_bits(one.first, many.first));
+  EXPECT_TRUE(same_bits(one.second, many.second));
 }
 
 }  // namespace
