@@ -1,14 +1,16 @@
-add_executable(example_custom_energy custom_energy.cpp)
-target_link_libraries(example_custom_energy PRIVATE sqe::sqe)
-add_executable(example_giraffe_asap giraffe_asap.cpp)
-target_link_libraries(example_giraffe_asap PRIVATE sqe::sqe)
-add_executable(example_fig1 fig1_planar_deformation.cpp)
-target_link_libraries(example_fig1 PRIVATE sqe::sqe)
-add_executable(example_fig5 fig5_tikhonov.cpp)
-target_link_libraries(example_fig5 PRIVATE sqe::sqe)
-add_executable(example_fig7 fig7_tessellations.cpp)
-target_link_libraries(example_fig7 PRIVATE sqe::sqe)
-add_executable(example_fig2 fig2_surface_deformation.cpp)
-target_link_libraries(example_fig2 PRIVATE sqe::sqe)
-add_executable(example_fig4 fig4_parametrization.cpp)
-target_link_libraries(example_fig4 PRIVATE sqe::sqe)
+# Each example is one program: example_<name> from <file>.cpp.
+set(SQE_EXAMPLES
+  custom_energy:custom_energy
+  giraffe_asap:giraffe_asap
+  fig1:fig1_planar_deformation
+  fig2:fig2_surface_deformation
+  fig4:fig4_parametrization
+  fig5:fig5_tikhonov
+  fig7:fig7_tessellations)
+foreach(entry IN LISTS SQE_EXAMPLES)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 file)
+  add_executable(example_${name} ${file}.cpp)
+  target_link_libraries(example_${name} PRIVATE sqe::sqe)
+endforeach()
