@@ -1,6 +1,5 @@
 #include "deform_command.h"
 
-#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -10,7 +9,6 @@
 #include "sqe/deformation_metrics.h"
 #include "sqe/energies/planar_deformation.h"
 #include "sqe/energies/surface_deformation.h"
-#include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "sqe/handles_io.h"
 #include "sqe/mesh_io.h"
@@ -133,7 +131,6 @@ DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh,
 DeformOutcome run_deform(const DeformRequest& request) {
   const auto start = Clock::now();
   const ThreadLimit limit(request.threads);
-  check_beta(request.beta);
   PlanarDeformOptions options;
   options.energy = request.energy;
   options.beta = request.beta;
@@ -144,14 +141,8 @@ DeformOutcome run_deform(const DeformRequest& request) {
   options.iteration.iterations = request.iterations;
   options.iteration.tolerance = request.tolerance;
   options.iteration.max_iterations = request.max_iterations;
-  make_linear_solver(options.solver);  // an unknown solver or regulariser fails before any work
-  if (request.regularizer != "energy-smoothness" && request.regularizer != "none") parse_tikhonov(request.regularizer);
-  const auto& energies = planar_deformation_energies();
-  if (std::find(energies.begin(), energies.end(), request.energy) == energies.end()) {
-    std::string names;
-    for (const auto& n : energies) names += (names.empty() ? "" : ", ") + n;
-    throw InvalidArgument("unknown energy '" + request.energy + "'; known energies: " + names);
-  }
+  make_linear_solver(options.solver);  // unknown names fail before any work
+  check_planar_names(options);
 
   auto t = Clock::now();
   ReadOptions read_options;
@@ -194,7 +185,6 @@ DeformOutcome run_deform(const DeformRequest& request) {
   outcome.integral_energy = result.result.integral_energy;
   outcome.variation_energy = result.result.variation_energy;
   outcome.flips = static_cast<long>(result.flipped.size());
-  outcome.conformal_max = result.distortion.conformal.max;
   outcome.isometric_max = result.distortion.isometric.max;
   outcome.total_seconds = since(start);
   JsonObject distortion;

@@ -36,7 +36,6 @@ struct DeformOutcome {
   double integral_energy = 0;
   double variation_energy = 0;
   long flips = 0;
-  double conformal_max = 0;
   double isometric_max = 0;
   double total_seconds = 0;
 };

@@ -117,9 +117,7 @@ TEST(Backends, UnknownNameListsTheKnownOnes) {
     make_linear_solver(parse_solver_config("umfpack"));
     FAIL();
   } catch (const InvalidArgument& e) {
-    std::string names;
-    for (const auto& n : linear_solver_names()) names += (names.empty() ? "" : ", ") + n;
-    EXPECT_EQ(e.what(), "unknown solver 'umfpack'; known solvers: " + names);
+    EXPECT_EQ(e.what(), "unknown solver 'umfpack'; known solvers: " + join_names(linear_solver_names()));
   }
   EXPECT_THROW(parse_solver_config("cg:tolerance=abc"), InvalidArgument);
   EXPECT_THROW(parse_solver_config("cg:colour=red"), InvalidArgument);

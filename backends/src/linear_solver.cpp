@@ -37,9 +37,7 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
     throw InvalidArgument("solver 'cholmod' is not available: sqe was built with SQE_WITH_CHOLMOD=OFF");
 #endif
   if (options.name == "cg") return make_cg_solver(options);
-  std::string names;
-  for (const auto& n : linear_solver_names()) names += (names.empty() ? "" : ", ") + n;
-  throw InvalidArgument("unknown solver '" + options.name + "'; known solvers: " + names);
+  throw InvalidArgument("unknown solver '" + options.name + "'; known solvers: " + join_names(linear_solver_names()));
 }
 
 SolverOptions parse_solver_config(const std::string& config) {

@@ -1,5 +1,6 @@
 #include "sqe/energies/planar_deformation.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "sqe/energies/gradient_field.h"
@@ -16,12 +17,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 /// The linear energies by name; poisson targets the rest pose's gradients (the identity).
 std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
   if (name == "asap") return std::make_unique<AsapEnergy>(mesh);
@@ -31,7 +26,7 @@ std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
     for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
     return std::make_unique<PoissonEnergy>(mesh, identity);
   }
-  throw InvalidArgument("unknown energy '" + name + "'; known energies: " + joined(planar_deformation_energies()));
+  throw InvalidArgument("unknown energy '" + name + "'; known energies: " + join_names(planar_deformation_energies()));
 }
 
 
@@ -48,6 +43,14 @@ MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& 
 
 std::vector<std::string> planar_deformation_energies() { return {"asap", "larap", "arap", "poisson"}; }
 
+void check_planar_names(const PlanarDeformOptions& options) {
+  check_beta(options.beta);
+  const auto energies = planar_deformation_energies();
+  if (std::find(energies.begin(), energies.end(), options.energy) == energies.end())
+    throw InvalidArgument("unknown energy '" + options.energy + "'; known energies: " + join_names(energies));
+  if (options.regularizer != "energy-smoothness" && options.regularizer != "none") parse_tikhonov(options.regularizer);
+}
+
 PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
   if (!mesh.is_planar()) throw MeshError("planar deformation needs a planar triangle mesh with 2 coordinates");
   if (handles.positions.cols() != 2 || handles.positions.rows() != static_cast<Index>(handles.vertices.size()))
@@ -55,7 +58,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   const bool arap = options.energy == "arap";
   if (arap && options.init != "asap" && options.init != "larap" && options.init != "rest")
     throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: asap, larap, rest");
-  check_beta(options.beta);
+  check_planar_names(options);
   const bool smoothing = options.regularizer == "energy-smoothness";
   const bool tikhonov = !smoothing && options.regularizer != "none";
   TikhonovRegularizer regularizer;

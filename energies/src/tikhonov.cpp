@@ -17,9 +17,7 @@ TikhonovRegularizer parse_tikhonov(const std::string& name) {
   if (name == "tikhonov-d1") return {TikhonovOperator::gradient, true};
   if (name == "tikhonov-d2") return {TikhonovOperator::laplacian, true};
   if (name == "tikhonov-identity") return {TikhonovOperator::identity, false};
-  std::string names;
-  for (const auto& n : regularizer_names()) names += (names.empty() ? "" : ", ") + n;
-  throw InvalidArgument("unknown regularizer '" + name + "'; known regularizers: " + names);
+  throw InvalidArgument("unknown regularizer '" + name + "'; known regularizers: " + join_names(regularizer_names()));
 }
 
 namespace {

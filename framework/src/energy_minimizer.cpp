@@ -23,13 +23,11 @@ void fill_norm_energies(const SmoothingNorm& norm, MinimizerResult& result) {
 }
 
 /// Unknown indices of whole-vertex constraints: d per vertex (coupled) or one (per-coordinate).
+/// The vertices are in range: check_components_constrained has checked them.
 std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& vertices) {
   std::vector<Index> unknowns;
   const int d = energy.coordinates();
   for (Index v : vertices) {
-    if (v < 0 || v >= energy.mesh().vertex_count())
-      throw InvalidArgument("constrained vertex " + std::to_string(v) + " out of range [0, " +
-                            std::to_string(energy.mesh().vertex_count()) + ")");
     if (coupled(energy))
       for (int c = 0; c < d; ++c) unknowns.push_back(d * v + c);
     else

@@ -3,6 +3,7 @@
 // (see sqe::SolverStatus). Every message says what is wrong and where (file, line, element).
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sqe {
 
@@ -38,6 +39,9 @@ class SolverError : public Error {
  public:
   using Error::Error;
 };
+
+/// "a, b, c": the known names an error message lists.
+std::string join_names(const std::vector<std::string>& names);
 
 /// "where: what" with `where` omitted when empty.
 std::string located(const std::string& where, const std::string& what);

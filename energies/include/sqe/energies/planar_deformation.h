@@ -39,6 +39,10 @@ struct PlanarDeformResult : SolveSummary {
 /// Names accepted by PlanarDeformOptions::energy.
 std::vector<std::string> planar_deformation_energies();
 
+/// Throws InvalidArgument for beta outside [0, 1) or an unknown energy or regulariser name (the
+/// message lists the known ones): the checks that need no mesh.
+void check_planar_names(const PlanarDeformOptions& options);
+
 /// Deforms a planar mesh (validated, 2 coordinates) with hard handles. Throws InvalidArgument
 /// (unknown energy or init, beta, floating components, bad handles) or SolverError when a
 /// factorisation or solve fails (the message says which stage and why).
