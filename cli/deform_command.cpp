@@ -20,7 +20,6 @@ namespace sqe::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
 
@@ -83,7 +82,7 @@ DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh,
   HandleSet soft;
   soft.positions.resize(0, 3);
   if (!request.soft_handles_path.empty()) soft = read_handles(request.soft_handles_path, mesh.vertex_count(), 3);
-  const double validate_seconds = since(t);
+  const double validate_seconds = seconds_since(t);
   SurfaceDeformOptions options;
   options.beta = request.regularizer == "none" ? 0.0 : request.beta;
   options.scale_invariant = request.scale_invariant;
@@ -99,12 +98,12 @@ DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh,
   deformed.vertices = result.result.positions;
   t = Clock::now();
   write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
-  const double write_seconds = since(t);
+  const double write_seconds = seconds_since(t);
   DeformOutcome outcome;
   outcome.integral_energy = result.result.integral_energy;
   outcome.variation_energy = result.result.variation_energy;
   outcome.flips = static_cast<long>(flipped.size());
-  outcome.total_seconds = since(start);
+  outcome.total_seconds = seconds_since(start);
   JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   outcome.report.add("command", "deform")
       .add("mesh", request.mesh_path)
@@ -149,7 +148,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
   read_options.triangulate_polygons = request.triangulate;
   ReadResult read = read_mesh(request.mesh_path, read_options);
   for (const auto& note : read.notes) std::cerr << request.mesh_path << ": note: " << note << "\n";
-  const double read_seconds = since(t);
+  const double read_seconds = seconds_since(t);
 
   t = Clock::now();
   validate_mesh(read.mesh, request.mesh_path);
@@ -161,7 +160,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
     return run_surface_deform(request, read.mesh, options.solver, read_seconds, start);
   }
   const HandleSet handles = read_handles(request.handles_path, mesh.vertex_count(), 2);
-  const double validate_seconds = since(t);
+  const double validate_seconds = seconds_since(t);
 
   const PlanarDeformResult result = deform_planar(mesh, handles, options);
 
@@ -169,7 +168,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
   deformed.vertices = result.result.positions;
   t = Clock::now();
   write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
-  const double write_seconds = since(t);
+  const double write_seconds = seconds_since(t);
 
   if (!request.png_path.empty()) {
     RenderPanel panel;
@@ -186,7 +185,7 @@ DeformOutcome run_deform(const DeformRequest& request) {
   outcome.variation_energy = result.result.variation_energy;
   outcome.flips = static_cast<long>(result.flipped.size());
   outcome.isometric_max = result.distortion.isometric.max;
-  outcome.total_seconds = since(start);
+  outcome.total_seconds = seconds_since(start);
   JsonObject distortion;
   distortion.add("conformal", summary_json(result.distortion.conformal))
       .add("isometric", summary_json(result.distortion.isometric));

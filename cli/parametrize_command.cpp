@@ -17,7 +17,6 @@
 namespace sqe::cli {
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
 int parametrize_command(const std::vector<std::string>& args) {
@@ -48,7 +47,7 @@ int parametrize_command(const std::vector<std::string>& args) {
   read_options.triangulate_polygons = a.has("triangulate");
   ReadResult read = read_mesh(path, read_options);
   for (const auto& note : read.notes) std::cerr << path << ": note: " << note << "\n";
-  const double read_seconds = since(t);
+  const double read_seconds = seconds_since(t);
   t = Clock::now();
   validate_mesh(read.mesh, path);
   Mesh mesh = read.mesh;
@@ -60,7 +59,7 @@ int parametrize_command(const std::vector<std::string>& args) {
   check_disk_topology(mesh, path);
   HandleSet pins;
   if (a.has("pins")) pins = read_handles(a.get("pins"), mesh.vertex_count(), 2);
-  const double validate_seconds = since(t);
+  const double validate_seconds = seconds_since(t);
 
   const ParametrizeResult result = parametrize(mesh, a.has("pins") ? &pins : nullptr, options);
 
@@ -68,7 +67,7 @@ int parametrize_command(const std::vector<std::string>& args) {
   textured.uv = result.uv;
   t = Clock::now();
   write_mesh(out, textured, {{"energy", result.result.element_energy}, {"conformal", result.distortion.conformal_per_element}});
-  const double write_seconds = since(t);
+  const double write_seconds = seconds_since(t);
   if (a.has("png")) {
     RenderPanel panel;
     panel.title = options.method + ", beta = " + format_number(options.beta);
@@ -86,7 +85,7 @@ int parametrize_command(const std::vector<std::string>& args) {
   distortion.add("conformal", summary_json(result.distortion.conformal))
       .add("area", summary_json(result.distortion.area))
       .add("isometric", summary_json(result.distortion.isometric));
-  const JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, since(start));
+  const JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
   JsonObject report;
   report.add("command", "parametrize")
       .add("mesh", path)

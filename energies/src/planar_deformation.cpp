@@ -13,10 +13,6 @@
 namespace sqe {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 /// The linear energies by name; poisson targets the rest pose's gradients (the identity).
 std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
   if (name == "asap") return std::make_unique<AsapEnergy>(mesh);

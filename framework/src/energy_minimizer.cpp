@@ -6,11 +6,11 @@
 #include "sqe/sparse_products.h"
 
 namespace sqe {
-namespace {
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+namespace {
 
 bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled; }
 

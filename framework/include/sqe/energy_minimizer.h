@@ -2,6 +2,7 @@
 // One object for the common case: an Energy on a mesh, its smoothing norm W_n, constraints on
 // whole vertices, a factorisation kept for any number of solves with new handle positions or
 // targets, and the energies of each solution.
+#include <chrono>
 #include <memory>
 
 #include "sqe/assembly.h"
@@ -17,6 +18,9 @@ struct VertexConstraints {
   std::vector<Index> soft_vertices;
   std::vector<double> soft_weights;  // one per soft vertex, > 0
 };
+
+/// Seconds elapsed since `start` (steady clock), for stage timings.
+double seconds_since(std::chrono::steady_clock::time_point start);
 
 struct StageTimes {
   double assembly = 0;       // seconds: E, c
