@@ -135,31 +135,32 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   const SmoothingNorm norm(surface, norm_options);
   const VertexConstraints constraints{out.pins.vertices, {}, {}};
 
-  const LscmEnergy lscm(surface);
-  const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
-  if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
-  MinimizerResult r = conformal.solve(out.pins.positions);
-  if (!r.status.success) throw SolverError("lscm: " + r.status.message);
-  out.times += conformal.setup_times();
-  out.times += r.times;
-  out.solver = conformal.problem().solver().name();
-  out.factorizations = conformal.problem().factorization_count();
-  if (options.method == "lscm") {
-    out.result = std::move(r);
-    out.energy_history = {out.result.energy};
-  } else {
-    // ARAP fixes the scale itself: with the default pins only the first is kept (a second pin
-    // at the 3D distance would force the chord length of the surface onto the map). User pins
-    // are kept as given.
+  Eigen::MatrixXd start;  // of ARAP
+  if (options.method == "lscm" || options.init == "lscm") {
+    const LscmEnergy lscm(surface);
+    const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
+    if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
+    MinimizerResult r = conformal.solve(out.pins.positions);
+    if (!r.status.success) throw SolverError("lscm: " + r.status.message);
+    out.times += conformal.setup_times();
+    out.times += r.times;
+    out.solver = conformal.problem().solver().name();
+    out.factorizations = conformal.problem().factorization_count();
+    start = r.positions;
+    if (options.method == "lscm") {
+      out.result = std::move(r);
+      out.energy_history = {out.result.energy};
+    }
+  }
+  if (options.method == "arap") {
+    if (options.init == "harmonic") start = harmonic_disk_map(surface, norm, options.solver);
+    // ARAP fixes the scale itself: with the default pins only the first is kept, where the start
+    // puts it (a second pin at the 3D distance would force the chord length of the surface onto
+    // the map). User pins are kept as given.
     HandleSet arap_pins = out.pins;
     if (!user_pins) {
       arap_pins.vertices.resize(1);
-      arap_pins.positions = r.positions.row(arap_pins.vertices[0]);
-    }
-    Eigen::MatrixXd start = r.positions;
-    if (options.init == "harmonic") {
-      start = harmonic_disk_map(surface, norm, options.solver);
-      if (!user_pins) arap_pins.positions = start.row(arap_pins.vertices[0]);
+      arap_pins.positions = start.row(arap_pins.vertices[0]);
     }
     const ArapParametrizationEnergy arap(surface);
     const EnergyMinimizer rigid(arap, norm, {arap_pins.vertices, {}, {}}, options.solver);
