@@ -3,7 +3,7 @@
 
 #include "arguments.h"
 #include "commands.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/topology.h"
 

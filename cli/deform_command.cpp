@@ -5,16 +5,16 @@
 #include <sstream>
 
 #include "arguments.h"
-#include "sqe/atomic_file.h"
-#include "sqe/deformation_metrics.h"
-#include "sqe/energies/planar_deformation.h"
-#include "sqe/energies/surface_deformation.h"
+#include "sqe/io/atomic_file.h"
+#include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/planar_deformation.h"
+#include "sqe/apps/surface_deformation.h"
 #include "sqe/errors.h"
-#include "sqe/handles_io.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 
 namespace sqe::cli {
 namespace {

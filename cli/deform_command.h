@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 
 #include "json_writer.h"
-#include "sqe/deformation_metrics.h"
+#include "sqe/apps/deformation_metrics.h"
 #include "sqe/local_global.h"
 
 namespace sqe::cli {

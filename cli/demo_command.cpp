@@ -8,9 +8,9 @@
 #include "arguments.h"
 #include "commands.h"
 #include "deform_command.h"
-#include "sqe/handles_io.h"
+#include "sqe/io/handles_io.h"
 #include "sqe/mesh_generators.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/mesh_io.h"
 
 namespace sqe::cli {
 

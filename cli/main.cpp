@@ -4,8 +4,8 @@
 
 #include "arguments.h"
 #include "commands.h"
-#include "sqe/backends/linear_solver.h"
-#include "sqe/energies/planar_deformation.h"
+#include "sqe/linear_solver.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/errors.h"
 
 namespace {

@@ -6,13 +6,14 @@
 #include "arguments.h"
 #include "commands.h"
 #include "deform_command.h"
-#include "sqe/atomic_file.h"
-#include "sqe/energies/parametrization.h"
+#include "sqe/io/atomic_file.h"
+#include "sqe/apps/parametrization.h"
 #include "sqe/errors.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 
 namespace sqe::cli {
 namespace {

@@ -5,15 +5,15 @@
 
 #include "arguments.h"
 #include "commands.h"
-#include "sqe/deformation_metrics.h"
+#include "sqe/apps/deformation_metrics.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
-#include "sqe/handles_io.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 
 namespace sqe::cli {
 

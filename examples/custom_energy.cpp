@@ -3,6 +3,7 @@
 // docs/custom-energy.md quotes the regions between the snippet markers.
 #include <cstdio>
 
+#include "sqe/backends.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/mesh_generators.h"

@@ -5,12 +5,13 @@
 #include <fstream>
 #include <string>
 
-#include "sqe/energies/planar_deformation.h"
-#include "sqe/handles_io.h"
+#include "sqe/backends.h"
+#include "sqe/apps/planar_deformation.h"
+#include "sqe/io/handles_io.h"
 #include "sqe/mesh_generators.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 
 namespace sqe::examples {
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "example_scenes.h"
+#include "sqe/backends.h"
 #include "sqe/errors.h"
 
 int main(int argc, char** argv) {

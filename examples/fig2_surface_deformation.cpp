@@ -5,12 +5,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sqe/deformation_metrics.h"
-#include "sqe/energies/surface_deformation.h"
+#include "sqe/backends.h"
+#include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/surface_deformation.h"
 #include "sqe/errors.h"
 #include "sqe/mesh_generators.h"
 #include "sqe/mesh_validation.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 
 int main(int argc, char** argv) {
   using namespace sqe;

@@ -6,10 +6,11 @@
 #include <Eigen/Geometry>
 #include <cstdio>
 
-#include "sqe/energies/parametrization.h"
+#include "sqe/backends.h"
+#include "sqe/apps/parametrization.h"
 #include "sqe/errors.h"
 #include "sqe/mesh_generators.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 #include "sqe/topology.h"
 
 int main(int argc, char** argv) {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "example_scenes.h"
+#include "sqe/backends.h"
 #include "sqe/errors.h"
 
 namespace {

@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <fstream>
 
-#include "sqe/deformation_metrics.h"
+#include "sqe/backends.h"
+#include "sqe/apps/deformation_metrics.h"
 #include "sqe/errors.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"
-#include "sqe/handles_io.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 
 int main(int argc, char** argv) {

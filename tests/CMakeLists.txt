@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# test_render reads the PNGs back with Cairo.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 include(GoogleTest)
 
 add_executable(sqe_tests

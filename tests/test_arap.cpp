@@ -4,7 +4,7 @@
 #include <Eigen/SVD>
 
 #include "sqe/energies/planar_arap.h"
-#include "sqe/energies/planar_deformation.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/energies/gradient_field.h"
 #include "sqe/errors.h"
 #include "sqe/local_global.h"

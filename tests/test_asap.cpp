@@ -1,7 +1,7 @@
 // ASAP (sec. 5.1): the local operator, zero-energy solutions for every beta, an analytic energy.
 #include <Eigen/Geometry>
 
-#include "sqe/deformation_metrics.h"
+#include "sqe/apps/deformation_metrics.h"
 #include "sqe/energies/deformation_gradient.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"

@@ -3,8 +3,8 @@
 
 #include "sqe/assembly.h"
 #include "sqe/energies/linear_planar_deformation.h"
-#include "sqe/energies/parametrization.h"
-#include "sqe/energies/planar_deformation.h"
+#include "sqe/apps/parametrization.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"

@@ -1,7 +1,7 @@
 // Every backend passes the same conformance checks: agreement with the others on one constrained
 // problem (also with several right-hand sides), no refactorisation for new values, failures as
 // statuses. Tolerance: 1e-9 relative to the mesh size (cg runs to a 1e-13 relative residual).
-#include "sqe/backends/linear_solver.h"
+#include "sqe/linear_solver.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"

@@ -1,7 +1,7 @@
 // Every broken file of ../shared/data/bad/ gives its own specific error (skipped without the
 // folder). The message names the file and the line, element or vertex.
 #include "sqe/errors.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/quadratic_problem.h"
 #include "test_support.h"

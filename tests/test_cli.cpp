@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "sqe/handles_io.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/io/mesh_io.h"
 #include "test_support.h"
 
 namespace sqe {

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "sqe/energies/planar_deformation.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/energy_minimizer.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "test_support.h"
 

@@ -1,9 +1,9 @@
 // Readers and writers: round trips, the OBJ face forms, binary PLY, Medit, TetGen, atomic writes.
 #include <fstream>
 
-#include "sqe/atomic_file.h"
+#include "sqe/io/atomic_file.h"
 #include "sqe/errors.h"
-#include "sqe/mesh_io.h"
+#include "sqe/io/mesh_io.h"
 #include "test_support.h"
 
 namespace sqe {

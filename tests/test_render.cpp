@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "sqe/errors.h"
-#include "sqe/render.h"
+#include "sqe/render/render.h"
 #include "test_support.h"
 
 namespace sqe {

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "sqe/backends.h"
 #include "sqe/mesh.h"
 #include "sqe/mesh_generators.h"
 

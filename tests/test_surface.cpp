@@ -3,9 +3,12 @@
 #include <Eigen/Dense>
 #include <complex>
 
-#include "sqe/energies/parametrization.h"
-#include "sqe/energies/surface_deformation.h"
-#include "sqe/energies/surface_energies.h"
+#include "sqe/apps/parametrization.h"
+#include "sqe/apps/surface_deformation.h"
+#include "sqe/energies/arap_parametrization.h"
+#include "sqe/energies/lscm.h"
+#include "sqe/energies/surface_arap.h"
+#include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/mesh_validation.h"

@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "sqe/energies/linear_planar_deformation.h"
-#include "sqe/energies/planar_deformation.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "test_support.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Factories of the concrete backends (private to the library).
-#include "sqe/backends/linear_solver.h"
+#include "sqe/linear_solver.h"
 
 #include <string>
 

@@ -1,0 +1,3 @@
+#pragma once
+// Everything of sqe::backends; including it registers the built-in solvers.
+#include "sqe/backends/builtin_solvers.h"

@@ -1,0 +1,41 @@
+#include "sqe/backends/builtin_solvers.h"
+
+#include <mutex>
+#include <sstream>
+
+#include "solvers.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+
+bool register_builtin_solvers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    register_linear_solver("auto", [](const SolverOptions& options) {
+#ifdef SQE_WITH_CHOLMOD
+      return make_cholmod_solver(options);
+#else
+      return make_ldlt_solver(options);
+#endif
+    });
+    register_linear_solver("ldlt", make_ldlt_solver);
+#ifdef SQE_WITH_CHOLMOD
+    register_linear_solver("cholmod", make_cholmod_solver);
+#else
+    register_linear_solver("cholmod", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
+      throw InvalidArgument("solver 'cholmod' is not available: sqe was built with SQE_WITH_CHOLMOD=OFF");
+    });
+#endif
+    register_linear_solver("cg", make_cg_solver);
+  });
+  return true;
+}
+
+std::string singular_message(const std::string& solver, double pivot_ratio) {
+  std::ostringstream msg;
+  msg << solver << ": matrix is numerically singular, not positive definite (Cholesky pivot ratio " << pivot_ratio
+      << "); an unconstrained component, too few constraints, or a degenerate element?";
+  return msg.str();
+}
+
+}  // namespace sqe

@@ -1,0 +1,25 @@
+#pragma once
+// Least-squares conformal maps (sec. 5.5) with the residual in world coordinates.
+#include "sqe/energy.h"
+
+namespace sqe {
+
+/// Least-squares conformal maps (sec. 5.5): coupled, n = 3, d = 2 (u, v per vertex), residual
+/// G_t u + n_t x G_t v (zero for an orientation-preserving conformal map; NOTES.md), target 0.
+class LscmEnergy final : public Energy {
+ public:
+  explicit LscmEnergy(Mesh surface);
+  const Mesh& mesh() const override { return mesh_; }
+  int components() const override { return 3; }
+  int coordinates() const override { return 2; }
+  EnergyForm form() const override { return EnergyForm::coupled; }
+  void local_operator(Index t, LocalMatrix& op) const override;
+  void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  /// Similarities of the plane are its kernel: two pins per component.
+  int constrained_vertices_needed() const override { return 2; }
+
+ private:
+  Mesh mesh_;
+};
+
+}  // namespace sqe

@@ -1,0 +1,28 @@
+#include "sqe/energies/arap_parametrization.h"
+
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energies/surface_geometry.h"
+#include "sqe/gradient_operator.h"
+
+namespace sqe {
+
+ArapParametrizationEnergy::ArapParametrizationEnergy(Mesh surface) : GradientFieldEnergy(std::move(surface), 2) {
+  require_surface(mesh_, "ARAP parametrisation");
+}
+
+Eigen::Matrix2d uv_deformation_gradient(const Mesh& surface, Index t, const Eigen::MatrixXd& uv) {
+  Eigen::Matrix<double, 3, 2> U;
+  for (int j = 0; j < 3; ++j) U.row(j) = uv.row(surface.elements(t, j));
+  return triangle_frame(surface, t).transpose() * element_gradient(surface, t) * U;
+}
+
+void ArapParametrizationEnergy::local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const {
+  const Eigen::Matrix<double, 3, 2> B = triangle_frame(mesh_, t);
+  if (state.size() == 0) {
+    target = B;
+    return;
+  }
+  target = B * closest_rotation(uv_deformation_gradient(mesh_, t, state));
+}
+
+}  // namespace sqe

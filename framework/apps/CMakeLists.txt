@@ -1,0 +1,8 @@
+# sqe::apps — the pipelines the program runs (planar and surface deformation, parametrisation),
+# their initial guesses and quality metrics.
+sqe_add_component(apps
+  src/deformation_metrics.cpp
+  src/planar_deformation.cpp
+  src/surface_deformation.cpp
+  src/parametrization.cpp)
+target_link_libraries(sqe_apps PUBLIC sqe::energies sqe::backends sqe::core)

@@ -1,0 +1,38 @@
+#pragma once
+// ARAP surface deformation end to end (sec. 5.3): hard handles (any vertex, also interior) and
+// soft handles (weighted), W_n, local/global iteration from the rest pose.
+#include <string>
+#include <vector>
+
+#include "sqe/handles.h"
+#include "sqe/local_global.h"
+
+namespace sqe {
+
+struct SurfaceDeformOptions {
+  double beta = 0.0;
+  bool scale_invariant = false;
+  SolverOptions solver;
+  LocalGlobalOptions iteration;
+  /// Weight of each soft handle (penalty w |u_i - target_i|^2).
+  double soft_weight = 1e3;
+  /// Start: "rigid-fit" (the rest pose moved by the rigid motion that best fits all handles,
+  /// Kabsch; the default) or "rest"; the hard handles are then set to their targets.
+  std::string init = "rigid-fit";
+};
+
+/// SolveSummary (result: positions |V| x 3, E_P, E_R, per-element energy) plus the handles' fit.
+struct SurfaceDeformResult : SolveSummary {
+  double max_handle_residual = 0;  // hard and soft handles
+};
+
+/// Deforms a validated surface (3 coordinates) with hard and soft handles (3D positions). Throws InvalidArgument (bad handles, a
+/// vertex both hard and soft, floating components) or SolverError.
+SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
+                                   const SurfaceDeformOptions& options);
+
+/// The rigid motion (R, t) minimising sum |R p_i + t - q_i|^2 (Kabsch, det R = +1).
+/// points, targets: k x 3.
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> best_rigid_fit(const Eigen::MatrixXd& points, const Eigen::MatrixXd& targets);
+
+}  // namespace sqe

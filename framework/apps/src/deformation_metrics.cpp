@@ -1,0 +1,69 @@
+#include "sqe/apps/deformation_metrics.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <limits>
+
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+
+namespace sqe {
+
+std::vector<Index> flipped_triangles(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (!rest.is_planar() || positions.cols() != 2 || positions.rows() != rest.vertex_count())
+    throw InvalidArgument("flipped_triangles needs a planar mesh and |V| x 2 positions");
+  std::vector<Index> flipped;
+  for (Index t = 0; t < rest.element_count(); ++t) {
+    const Index i = rest.elements(t, 0), j = rest.elements(t, 1), k = rest.elements(t, 2);
+    const double before = signed_area(rest.vertices.row(i), rest.vertices.row(j), rest.vertices.row(k));
+    const double after = signed_area(positions.row(i), positions.row(j), positions.row(k));
+    if ((before > 0 ? after : -after) <= 0.0) flipped.push_back(t);
+  }
+  return flipped;
+}
+
+std::vector<Index> surface_flipped_triangles(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (rest.dimension() != 3 || rest.simplex_size() != 3 || positions.cols() != 3 || positions.rows() != rest.vertex_count())
+    throw InvalidArgument("surface_flipped_triangles needs a surface and |V| x 3 positions");
+  std::vector<Index> flipped;
+  for (Index t = 0; t < rest.element_count(); ++t) {
+    auto normal = [&](const Eigen::MatrixXd& p) {
+      const Eigen::Vector3d a = p.row(rest.elements(t, 0)), b = p.row(rest.elements(t, 1)), c = p.row(rest.elements(t, 2));
+      return Eigen::Vector3d((b - a).cross(c - a));
+    };
+    if (normal(positions).dot(normal(rest.vertices)) <= 0.0) flipped.push_back(t);
+  }
+  return flipped;
+}
+
+Summary summarize(const Eigen::VectorXd& values, const Eigen::VectorXd& weights) {
+  Summary s;
+  if (values.size() == 0) return s;
+  s.min = values.minCoeff();
+  s.max = values.maxCoeff();
+  s.mean = values.cwiseProduct(weights).sum() / weights.sum();
+  return s;
+}
+
+PlanarDistortion planar_distortion(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (!rest.is_planar() || positions.cols() != 2 || positions.rows() != rest.vertex_count())
+    throw InvalidArgument("planar_distortion needs a planar mesh and |V| x 2 positions");
+  PlanarDistortion d;
+  d.conformal_per_element.resize(rest.element_count());
+  d.isometric_per_element.resize(rest.element_count());
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < rest.element_count(); ++t) {
+    Eigen::Matrix<double, 3, 2> U;
+    for (int j = 0; j < 3; ++j) U.row(j) = positions.row(rest.elements(t, j));
+    const Eigen::Matrix2d F = element_gradient(rest, t) * U;
+    const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(F).singularValues();
+    d.conformal_per_element(t) = sigma(1) > 0 ? sigma(0) / sigma(1) : inf;
+    d.isometric_per_element(t) = sigma(1) > 0 ? std::max(sigma(0), 1.0 / sigma(1)) : inf;
+  }
+  const Eigen::VectorXd area = element_measures(rest);
+  d.conformal = summarize(d.conformal_per_element, area);
+  d.isometric = summarize(d.isometric_per_element, area);
+  return d;
+}
+
+}  // namespace sqe

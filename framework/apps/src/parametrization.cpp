@@ -1,0 +1,180 @@
+#include "sqe/apps/parametrization.h"
+
+#include <Eigen/SVD>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "sqe/backends.h"
+#include "sqe/energies/gradient_field.h"
+#include "sqe/energies/arap_parametrization.h"
+#include "sqe/energies/lscm.h"
+#include "sqe/energies/surface_arap.h"
+#include "sqe/energies/surface_geometry.h"
+#include "sqe/errors.h"
+#include "sqe/topology.h"
+
+namespace sqe {
+
+void check_disk_topology(const Mesh& surface, const std::string& source) {
+  auto fail = [&](const std::string& what) {
+    throw MeshError(located(source, what + "; parametrisation needs a topological disk (one boundary loop, genus 0)"));
+  };
+  const Components components = connected_components(surface);
+  const auto loops = boundary_loops(surface);
+  const Index edges = interior_facets(surface).count() + [&] {
+    Index b = 0;
+    for (const auto& l : loops) b += static_cast<Index>(l.size());
+    return b;
+  }();
+  const long euler = static_cast<long>(surface.vertex_count()) - edges + surface.element_count();
+  if (components.count > 1) fail("the mesh has " + std::to_string(components.count) + " connected components");
+  if (loops.empty()) {
+    std::ostringstream s;
+    s << "the mesh is closed (no boundary), genus " << (2 - euler) / 2 << "; cut it open first";
+    fail(s.str());
+  }
+  const long genus = (2 - euler - static_cast<long>(loops.size())) / 2;
+  if (loops.size() > 1)
+    fail("the mesh has " + std::to_string(loops.size()) + " boundary loops (genus " + std::to_string(genus) + ")");
+  if (genus > 0) fail("the mesh is a disk with " + std::to_string(genus) + " handles (genus " + std::to_string(genus) + ")");
+}
+
+HandleSet default_pins(const Mesh& surface) {
+  const auto loops = boundary_loops(surface);
+  if (loops.empty()) throw MeshError("default pins need a boundary");
+  std::vector<Index> boundary;
+  for (const auto& l : loops) boundary.insert(boundary.end(), l.begin(), l.end());
+  auto farthest = [&](Index from) {
+    Index best = from;
+    double d = -1;
+    for (Index v : boundary) {
+      const double dv = (surface.vertices.row(v) - surface.vertices.row(from)).norm();
+      if (dv > d) {
+        d = dv;
+        best = v;
+      }
+    }
+    return best;
+  };
+  const Index a = farthest(boundary.front());
+  const Index b = farthest(a);
+  HandleSet pins;
+  pins.vertices = {a, b};
+  pins.positions.resize(2, 2);
+  pins.positions << 0.0, 0.0, (surface.vertices.row(a) - surface.vertices.row(b)).norm(), 0.0;
+  return pins;
+}
+
+UvDistortion uv_distortion(const Mesh& surface, const Eigen::MatrixXd& uv) {
+  UvDistortion d;
+  const Index T = surface.element_count();
+  Eigen::VectorXd conformal(T), area(T), isometric(T);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < T; ++t) {
+    const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(uv_deformation_gradient(surface, t, uv)).singularValues();
+    conformal(t) = s(1) > 0 ? s(0) / s(1) : inf;
+    area(t) = s(0) * s(1);
+    isometric(t) = s(1) > 0 ? std::max(s(0), 1.0 / s(1)) : inf;
+  }
+  const Eigen::VectorXd weights = element_measures(surface);
+  d.conformal = summarize(conformal, weights);
+  d.area = summarize(area, weights);
+  d.isometric = summarize(isometric, weights);
+  d.conformal_per_element = conformal;
+  return d;
+}
+
+std::vector<Index> uv_flipped_triangles(const Mesh& surface, const Eigen::MatrixXd& uv) {
+  std::vector<Index> flipped;
+  for (Index t = 0; t < surface.element_count(); ++t)
+    if (signed_area(uv.row(surface.elements(t, 0)), uv.row(surface.elements(t, 1)), uv.row(surface.elements(t, 2))) <= 0.0)
+      flipped.push_back(t);
+  return flipped;
+}
+
+namespace {
+}  // namespace
+
+Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm, const SolverOptions& solver) {
+  const auto loops = boundary_loops(surface);
+  if (loops.size() != 1) throw MeshError("a harmonic disk map needs exactly one boundary loop");
+  const std::vector<Index>& loop = loops[0];
+  // Boundary on a circle by arc length, radius giving the circle the surface's area.
+  std::vector<double> arc(loop.size() + 1, 0.0);
+  for (size_t k = 0; k < loop.size(); ++k)
+    arc[k + 1] = arc[k] + (surface.vertices.row(loop[(k + 1) % loop.size()]) - surface.vertices.row(loop[k])).norm();
+  const double radius = std::sqrt(element_measures(surface).sum() / M_PI);
+  HandleSet boundary;
+  boundary.vertices = loop;
+  boundary.positions.resize(static_cast<Index>(loop.size()), 2);
+  for (size_t k = 0; k < loop.size(); ++k) {
+    const double angle = 2.0 * M_PI * arc[k] / arc.back();
+    boundary.positions.row(static_cast<Index>(k)) << radius * std::cos(angle), radius * std::sin(angle);
+  }
+  // Interior: minimise the Dirichlet energy ||G U||^2 (zero target gradients).
+  const PoissonEnergy dirichlet(surface, Eigen::MatrixXd::Zero(3 * surface.element_count(), 2));
+  const EnergyMinimizer minimizer(dirichlet, norm, {boundary.vertices, {}, {}}, solver);
+  if (!minimizer.factorization_status().success) throw SolverError("harmonic start: " + minimizer.factorization_status().message);
+  const MinimizerResult r = minimizer.solve(boundary.positions);
+  if (!r.status.success) throw SolverError("harmonic start: " + r.status.message);
+  return r.positions;
+}
+
+ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
+  if (surface.simplex_size() != 3 || surface.dimension() != 3)
+    throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
+  if (options.method != "lscm" && options.method != "arap")
+    throw InvalidArgument("unknown parametrisation method '" + options.method + "'; known: lscm, arap");
+  if (options.init != "lscm" && options.init != "harmonic")
+    throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: lscm, harmonic");
+  check_disk_topology(surface);
+  ParametrizeResult out;
+  out.pins = user_pins ? *user_pins : default_pins(surface);
+  if (out.pins.positions.cols() != 2 || out.pins.positions.rows() != static_cast<Index>(out.pins.vertices.size()))
+    throw InvalidArgument("pins need one (u, v) per vertex");
+  SmoothingNormOptions norm_options;
+  norm_options.beta = options.beta;
+  norm_options.scale_invariant = options.scale_invariant;
+  const SmoothingNorm norm(surface, norm_options);
+  const VertexConstraints constraints{out.pins.vertices, {}, {}};
+
+  Eigen::MatrixXd start;  // of ARAP
+  if (options.method == "lscm" || options.init == "lscm") {
+    const LscmEnergy lscm(surface);
+    const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
+    if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
+    MinimizerResult r = conformal.solve(out.pins.positions);
+    if (!r.status.success) throw SolverError("lscm: " + r.status.message);
+    out.times += conformal.setup_times();
+    out.times += r.times;
+    out.solver = conformal.problem().solver().name();
+    out.factorizations = conformal.problem().factorization_count();
+    start = r.positions;
+    if (options.method == "lscm") {
+      out.result = std::move(r);
+      out.energy_history = {out.result.energy};
+    }
+  }
+  if (options.method == "arap") {
+    if (options.init == "harmonic") start = harmonic_disk_map(surface, norm, options.solver);
+    // ARAP fixes the scale itself: with the default pins only the first is kept, where the start
+    // puts it (a second pin at the 3D distance would force the chord length of the surface onto
+    // the map). User pins are kept as given.
+    HandleSet arap_pins = out.pins;
+    if (!user_pins) {
+      arap_pins.vertices.resize(1);
+      arap_pins.positions = start.row(arap_pins.vertices[0]);
+    }
+    const ArapParametrizationEnergy arap(surface);
+    const EnergyMinimizer rigid(arap, norm, {arap_pins.vertices, {}, {}}, options.solver);
+    iterate_into(out, rigid, start, arap_pins.positions, {}, options.iteration, "arap");
+    out.pins = arap_pins;
+  }
+  out.uv = out.result.positions;
+  out.flipped = uv_flipped_triangles(surface, out.uv);
+  out.distortion = uv_distortion(surface, out.uv);
+  return out;
+}
+
+}  // namespace sqe

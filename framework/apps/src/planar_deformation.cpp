@@ -1,0 +1,108 @@
+#include "sqe/apps/planar_deformation.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "sqe/backends.h"
+#include "sqe/energies/gradient_field.h"
+#include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energies/tikhonov.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+
+namespace sqe {
+namespace {
+
+/// The linear energies by name; poisson targets the rest pose's gradients (the identity).
+std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
+  if (name == "asap") return std::make_unique<AsapEnergy>(mesh);
+  if (name == "larap") return std::make_unique<LarapEnergy>(mesh);
+  if (name == "poisson") {
+    Eigen::MatrixXd identity(2 * mesh.element_count(), 2);
+    for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
+    return std::make_unique<PoissonEnergy>(mesh, identity);
+  }
+  throw InvalidArgument("unknown energy '" + name + "'; known energies: " + join_names(planar_deformation_energies()));
+}
+
+
+/// Solves one linear energy; throws SolverError naming the stage on failure.
+MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& handles, const std::string& stage) {
+  if (!minimizer.factorization_status().success)
+    throw SolverError(stage + ": " + minimizer.factorization_status().message);
+  MinimizerResult r = minimizer.solve(handles.positions);
+  if (!r.status.success) throw SolverError(stage + ": " + r.status.message);
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> planar_deformation_energies() { return {"asap", "larap", "arap", "poisson"}; }
+
+void check_planar_names(const PlanarDeformOptions& options) {
+  check_beta(options.beta);
+  const auto energies = planar_deformation_energies();
+  if (std::find(energies.begin(), energies.end(), options.energy) == energies.end())
+    throw InvalidArgument("unknown energy '" + options.energy + "'; known energies: " + join_names(energies));
+  if (options.regularizer != "energy-smoothness" && options.regularizer != "none") parse_tikhonov(options.regularizer);
+}
+
+PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
+  if (!mesh.is_planar()) throw MeshError("planar deformation needs a planar triangle mesh with 2 coordinates");
+  if (handles.positions.cols() != 2 || handles.positions.rows() != static_cast<Index>(handles.vertices.size()))
+    throw InvalidArgument("handles need one 2D position per vertex");
+  const bool arap = options.energy == "arap";
+  if (arap && options.init != "asap" && options.init != "larap" && options.init != "rest")
+    throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: asap, larap, rest");
+  check_planar_names(options);
+  const bool smoothing = options.regularizer == "energy-smoothness";
+  const bool tikhonov = !smoothing && options.regularizer != "none";
+  TikhonovRegularizer regularizer;
+  if (tikhonov) regularizer = parse_tikhonov(options.regularizer);
+  PlanarDeformResult out;
+  auto t0 = std::chrono::steady_clock::now();
+  SmoothingNormOptions norm_options;
+  norm_options.beta = smoothing ? options.beta : 0.0;
+  norm_options.scale_invariant = options.scale_invariant;
+  const SmoothingNorm norm(mesh, norm_options);
+  out.smoothing_norm_seconds = seconds_since(t0);
+  const VertexConstraints constraints{handles.vertices, {}, {}};
+
+  if (!arap) {
+    const auto energy = make_linear(options.energy, mesh);
+    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
+    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
+    out.result = solve_linear(minimizer, handles, options.energy);
+    out.times += minimizer.setup_times();
+    out.times += out.result.times;
+    out.energy_history = {out.result.energy};
+    out.solver = minimizer.problem().solver().name();
+    out.factorizations = minimizer.problem().factorization_count();
+  } else {
+    Eigen::MatrixXd start = mesh.vertices;
+    if (options.init != "rest") {
+      const auto initial = make_linear(options.init, mesh);
+      const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
+      const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
+      const MinimizerResult r = solve_linear(init, handles, "arap start (" + options.init + ")");
+      out.times += init.setup_times();
+      out.times += r.times;
+      start = r.positions;
+    } else {
+      for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
+    }
+    const PlanarArapEnergy energy(mesh);
+    const ExtraRows extra = tikhonov ? tikhonov_rows(energy, regularizer, options.beta) : ExtraRows{};
+    const EnergyMinimizer minimizer(energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
+    iterate_into(out, minimizer, start, handles.positions, {}, options.iteration, "arap global step");
+  }
+  out.flipped = flipped_triangles(mesh, out.result.positions);
+  out.distortion = planar_distortion(mesh, out.result.positions);
+  for (size_t h = 0; h < handles.vertices.size(); ++h)
+    out.max_handle_residual = std::max(out.max_handle_residual, (out.result.positions.row(handles.vertices[h]) -
+                                                                 handles.positions.row(static_cast<Index>(h))).norm());
+  return out;
+}
+
+}  // namespace sqe

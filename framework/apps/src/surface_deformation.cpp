@@ -1,0 +1,68 @@
+#include "sqe/apps/surface_deformation.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "sqe/backends.h"
+#include "sqe/energies/arap_parametrization.h"
+#include "sqe/energies/lscm.h"
+#include "sqe/energies/surface_arap.h"
+#include "sqe/energies/surface_geometry.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> best_rigid_fit(const Eigen::MatrixXd& points, const Eigen::MatrixXd& targets) {
+  if (points.rows() != targets.rows() || points.cols() != 3 || targets.cols() != 3 || points.rows() == 0)
+    throw InvalidArgument("best_rigid_fit needs k x 3 points and targets, k >= 1");
+  const Eigen::RowVector3d p0 = points.colwise().mean(), q0 = targets.colwise().mean();
+  const Eigen::Matrix3d H = (points.rowwise() - p0).transpose() * (targets.rowwise() - q0);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1.0;
+  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
+  return {R, q0.transpose() - R * p0.transpose()};
+}
+
+SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
+                                   const SurfaceDeformOptions& options) {
+  if (surface.simplex_size() != 3 || surface.dimension() != 3)
+    throw MeshError("surface deformation needs a triangle mesh with 3 coordinates per vertex");
+  for (const HandleSet* h : {&hard, &soft})
+    if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != 3))
+      throw InvalidArgument("surface handles need one 3D position per vertex");
+  if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
+  SmoothingNormOptions norm_options;
+  norm_options.beta = options.beta;
+  norm_options.scale_invariant = options.scale_invariant;
+  const SmoothingNorm norm(surface, norm_options);
+  const SurfaceArapEnergy energy(surface);
+  VertexConstraints constraints{hard.vertices, soft.vertices, std::vector<double>(soft.vertices.size(), options.soft_weight)};
+  const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
+  if (options.init != "rigid-fit" && options.init != "rest")
+    throw InvalidArgument("unknown surface ARAP start '" + options.init + "'; known: rigid-fit, rest");
+  Eigen::MatrixXd start = surface.vertices;
+  if (options.init == "rigid-fit") {
+    Eigen::MatrixXd from(hard.vertices.size() + soft.vertices.size(), 3), to(from.rows(), 3);
+    Index k = 0;
+    for (const HandleSet* h : {&hard, &soft})
+      for (size_t i = 0; i < h->vertices.size(); ++i, ++k) {
+        from.row(k) = surface.vertices.row(h->vertices[i]);
+        to.row(k) = h->positions.row(static_cast<Index>(i));
+      }
+    if (k > 0) {
+      const auto [R, t] = best_rigid_fit(from, to);
+      start = (surface.vertices * R.transpose()).rowwise() + t.transpose();
+    }
+  }
+  for (size_t h = 0; h < hard.vertices.size(); ++h) start.row(hard.vertices[h]) = hard.positions.row(static_cast<Index>(h));
+  SurfaceDeformResult out;
+  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, "arap surface");
+  for (const HandleSet* h : {&hard, &soft})
+    for (size_t k = 0; k < h->vertices.size(); ++k)
+      out.max_handle_residual = std::max(
+          out.max_handle_residual, (out.result.positions.row(h->vertices[k]) - h->positions.row(static_cast<Index>(k))).norm());
+  return out;
+}
+
+}  // namespace sqe

@@ -1,0 +1,79 @@
+#pragma once
+// The constrained quadratic problem of the paper (eq. 10):
+//   minimise ||E u - c||^2_N + sum_s w_s (u_s - t_s)^2   subject to u_h = value_h,
+// with N = W_n (or any Norm). E^T N E is formed and the free block factorised once; every solve
+// with new targets c, constraint values or soft targets is back-substitution only.
+#include <memory>
+#include <vector>
+
+#include "sqe/linear_solver.h"
+#include "sqe/norm.h"
+
+namespace sqe {
+
+/// Constraints on unknowns. An unknown is a column of E: d*i + c for coupled energies (vertex i,
+/// coordinate c), vertex i for per-coordinate energies (the constraint then holds for every
+/// right-hand-side column).
+struct Constraints {
+  /// Unknowns fixed exactly (hard constraints, boundary or interior).
+  std::vector<Index> hard;
+  /// Unknowns pulled towards a target by a weighted penalty (soft constraints).
+  std::vector<Index> soft;
+  /// w_s > 0, one per soft unknown.
+  std::vector<double> soft_weights;
+};
+
+struct SolveResult {
+  Eigen::MatrixXd solution;  // unknowns x columns (including the fixed ones)
+  SolverStatus status;
+};
+
+class QuadraticProblem {
+ public:
+  /// E: R x N energy operator with R = n * norm.sites(); the norm is kept by reference and must
+  /// outlive the problem. Forms E^T N E, eliminates the hard unknowns and factorises.
+  /// Throws InvalidArgument for shapes that do not match, out-of-range or repeated constraint
+  /// indices, an unknown both hard and soft (conflicting), non-positive soft weights, no free
+  /// unknown left, or an unknown solver name. A numerical failure of the factorisation is not
+  /// thrown: see factorization_status().
+  QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
+                   const SolverOptions& solver = {});
+  ~QuadraticProblem();
+  QuadraticProblem(QuadraticProblem&&) noexcept;
+
+  /// Success, or why E^T N E restricted to the free unknowns could not be factorised.
+  const SolverStatus& factorization_status() const { return factorization_status_; }
+
+  /// Solves for targets c (R x m), hard values (|hard| x m, in the order of Constraints::hard) and
+  /// soft targets (|soft| x m, may be empty when there are no soft constraints). Throws
+  /// InvalidArgument for mismatched shapes or non-finite values; solver failures are in the status.
+  SolveResult solve(const Eigen::MatrixXd& c, const Eigen::MatrixXd& hard_values,
+                    const Eigen::MatrixXd& soft_targets = Eigen::MatrixXd()) const;
+
+  Index unknowns() const { return unknowns_; }
+  const LinearSolver& solver() const { return *solver_; }
+  /// Number of numeric factorisations so far (1 after construction).
+  int factorization_count() const { return solver_->factorization_count(); }
+  /// E^T N E (before elimination and without soft terms).          N x N
+  const SparseMatrix& normal_matrix() const { return normal_; }
+
+ private:
+  const RowMatrix& E_;
+  const Norm& norm_;
+  Index unknowns_;
+  Constraints constraints_;
+  SparseMatrix normal_;
+  std::vector<Index> free_;           // free unknown -> unknown
+  std::vector<Index> position_;       // unknown -> index among free (or among hard, encoded -1 - k)
+  SparseMatrix free_fixed_;           // Q_fc: |free| x |hard|
+  std::unique_ptr<LinearSolver> solver_;
+  SolverStatus factorization_status_;
+};
+
+/// Throws InvalidArgument when a connected component of `mesh` has fewer than `needed` vertices
+/// with a hard or soft constraint (it would float: the system is singular). `constrained_vertices`
+/// lists vertex indices (any order, duplicates allowed). The message names the component, its
+/// size and one of its vertices.
+void check_components_constrained(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed);
+
+}  // namespace sqe

@@ -1,0 +1,7 @@
+# sqe::io — mesh files (OBJ, OFF, PLY, Medit, TetGen, VTK), handle files, atomic writes.
+sqe_add_component(io
+  src/atomic_file.cpp
+  src/mesh_io_read.cpp
+  src/mesh_io_write.cpp
+  src/handles_io.cpp)
+target_link_libraries(sqe_io PUBLIC sqe::core)

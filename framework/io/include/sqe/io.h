@@ -1,0 +1,5 @@
+#pragma once
+// Everything of sqe::io: mesh and handle files.
+#include "sqe/io/mesh_io.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/io/atomic_file.h"

@@ -1,0 +1,145 @@
+#include <algorithm>
+
+#include "sqe/io/atomic_file.h"
+#include "sqe/errors.h"
+#include "sqe/io/mesh_io.h"
+
+namespace sqe {
+namespace {
+
+void require_triangles(const std::string& path, const Mesh& mesh) {
+  if (mesh.simplex_size() != 3) throw InvalidArgument(path + ": this format stores triangle meshes only");
+}
+
+void check_fields(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
+  for (const auto& f : fields)
+    if (f.values.size() != mesh.element_count())
+      throw InvalidArgument(path + ": field '" + f.name + "' has " + std::to_string(f.values.size()) +
+                            " values for " + std::to_string(mesh.element_count()) + " elements");
+}
+
+void write_position(std::ostream& out, const Mesh& mesh, Index v) {
+  for (int a = 0; a < 3; ++a) out << (a ? " " : "") << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
+}
+
+std::string extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
+void write_obj(const std::string& path, const Mesh& mesh) {
+  require_triangles(path, mesh);
+  const bool has_uv = mesh.uv.rows() == mesh.vertex_count() && mesh.uv.cols() == 2;
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "# written by sqe\n";
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      out << "v ";
+      write_position(out, mesh, v);
+      out << "\n";
+    }
+    if (has_uv)
+      for (Index v = 0; v < mesh.vertex_count(); ++v) out << "vt " << mesh.uv(v, 0) << " " << mesh.uv(v, 1) << "\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      out << "f";
+      for (int a = 0; a < 3; ++a) {
+        const Index v = mesh.elements(t, a) + 1;
+        out << " " << v;
+        if (has_uv) out << "/" << v;
+      }
+      out << "\n";
+    }
+  });
+}
+
+void write_off(const std::string& path, const Mesh& mesh) {
+  require_triangles(path, mesh);
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "OFF\n" << mesh.vertex_count() << " " << mesh.element_count() << " 0\n";
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      write_position(out, mesh, v);
+      out << "\n";
+    }
+    for (Index t = 0; t < mesh.element_count(); ++t)
+      out << "3 " << mesh.elements(t, 0) << " " << mesh.elements(t, 1) << " " << mesh.elements(t, 2) << "\n";
+  });
+}
+
+void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields) {
+  require_triangles(path, mesh);
+  check_fields(path, mesh, face_fields);
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "ply\nformat ascii 1.0\ncomment written by sqe\nelement vertex " << mesh.vertex_count()
+        << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.element_count()
+        << "\nproperty list uchar int vertex_indices\n";
+    for (const auto& f : face_fields) out << "property double " << f.name << "\n";
+    out << "end_header\n";
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      write_position(out, mesh, v);
+      out << "\n";
+    }
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      out << "3 " << mesh.elements(t, 0) << " " << mesh.elements(t, 1) << " " << mesh.elements(t, 2);
+      for (const auto& f : face_fields) out << " " << f.values(t);
+      out << "\n";
+    }
+  });
+}
+
+void write_medit(const std::string& path, const Mesh& mesh) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    const int dim = mesh.is_tetrahedral() ? 3 : std::max(2, mesh.dimension());
+    out << "MeshVersionFormatted 2\nDimension " << dim << "\nVertices\n" << mesh.vertex_count() << "\n";
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      for (int a = 0; a < dim; ++a) out << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0) << " ";
+      out << "0\n";
+    }
+    out << (mesh.is_tetrahedral() ? "Tetrahedra\n" : "Triangles\n") << mesh.element_count() << "\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      for (int a = 0; a < mesh.simplex_size(); ++a) out << mesh.elements(t, a) + 1 << " ";
+      out << "0\n";
+    }
+    out << "End\n";
+  });
+}
+
+void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields) {
+  check_fields(path, mesh, cell_fields);
+  write_file_atomically(path, [&](std::ostream& out) {
+    const int k = mesh.simplex_size();
+    out << "# vtk DataFile Version 3.0\nwritten by sqe\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
+        << mesh.vertex_count() << " double\n";
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      write_position(out, mesh, v);
+      out << "\n";
+    }
+    out << "CELLS " << mesh.element_count() << " " << mesh.element_count() * (k + 1) << "\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      out << k;
+      for (int a = 0; a < k; ++a) out << " " << mesh.elements(t, a);
+      out << "\n";
+    }
+    out << "CELL_TYPES " << mesh.element_count() << "\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) out << (k == 4 ? 10 : 5) << "\n";  // VTK_TETRA, VTK_TRIANGLE
+    if (!cell_fields.empty()) out << "CELL_DATA " << mesh.element_count() << "\n";
+    for (const auto& f : cell_fields) {
+      out << "SCALARS " << f.name << " double 1\nLOOKUP_TABLE default\n";
+      for (Index t = 0; t < mesh.element_count(); ++t) out << f.values(t) << "\n";
+    }
+  });
+}
+
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
+  const std::string ext = extension(path);
+  if (ext == "obj") write_obj(path, mesh);
+  else if (ext == "off") write_off(path, mesh);
+  else if (ext == "ply") write_ply(path, mesh, fields);
+  else if (ext == "mesh") write_medit(path, mesh);
+  else if (ext == "vtk") write_vtk(path, mesh, fields);
+  else throw InvalidArgument(path + ": unknown output format '." + ext + "' (known: .obj .off .ply .mesh .vtk)");
+}
+
+}  // namespace sqe

@@ -1,0 +1,3 @@
+#pragma once
+// Everything of sqe::render: figures with Cairo.
+#include "sqe/render/render.h"

@@ -1,0 +1,212 @@
+#include "sqe/render/render.h"
+
+#include <algorithm>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "sqe/io/atomic_file.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+namespace {
+
+constexpr int kTitleHeight = 34;
+constexpr int kMargin = 16;
+constexpr int kColorbarWidth = 90;
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+std::string extension_of(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+std::pair<double, double> colour_scale(const std::vector<RenderPanel>& panels, const RenderOptions& options) {
+  std::vector<double> all;
+  for (const auto& p : panels)
+    for (Index t = 0; t < p.values.size(); ++t)
+      if (std::isfinite(p.values(t))) all.push_back(p.values(t));
+  double low = options.low, high = options.high;
+  if (std::isnan(low)) low = 0.0;
+  if (std::isnan(high)) {
+    if (all.empty()) {
+      high = 1.0;
+    } else {
+      const size_t k = static_cast<size_t>(0.99 * static_cast<double>(all.size() - 1));
+      std::nth_element(all.begin(), all.begin() + static_cast<long>(k), all.end());
+      high = all[k];
+    }
+  }
+  if (!(high > low)) high = low + 1.0;
+  return {low, high};
+}
+
+void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, const RenderOptions& options,
+                std::pair<double, double> scale) {
+  const Mesh& mesh = panel.mesh;
+  // Title.
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, 15);
+  cairo_text_extents_t extents;
+  cairo_text_extents(cr, panel.title.c_str(), &extents);
+  cairo_move_to(cr, x0 + (options.panel_width - extents.width) / 2, y0 + 22);
+  cairo_show_text(cr, panel.title.c_str());
+  // Fit the mesh into the panel, y up.
+  const Eigen::Vector2d lo = mesh.vertices.leftCols(2).colwise().minCoeff().transpose();
+  const Eigen::Vector2d hi = mesh.vertices.leftCols(2).colwise().maxCoeff().transpose();
+  const double box_w = options.panel_width - 2.0 * kMargin, box_h = options.panel_height - kTitleHeight - 2.0 * kMargin;
+  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
+  const double s = std::min(box_w / std::max(hi.x() - lo.x(), extent * 1e-6), box_h / std::max(hi.y() - lo.y(), extent * 1e-6));
+  const double cx = x0 + kMargin + box_w / 2, cy = y0 + kTitleHeight + kMargin + box_h / 2;
+  const Eigen::Vector2d mid = (lo + hi) / 2;
+  auto px = [&](Index v) { return cx + s * (mesh.vertices(v, 0) - mid.x()); };
+  auto py = [&](Index v) { return cy - s * (mesh.vertices(v, 1) - mid.y()); };
+  auto path = [&](Index t) {
+    cairo_move_to(cr, px(mesh.elements(t, 0)), py(mesh.elements(t, 0)));
+    cairo_line_to(cr, px(mesh.elements(t, 1)), py(mesh.elements(t, 1)));
+    cairo_line_to(cr, px(mesh.elements(t, 2)), py(mesh.elements(t, 2)));
+    cairo_close_path(cr);
+  };
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  std::vector<Index> order(mesh.element_count());
+  for (Index t = 0; t < mesh.element_count(); ++t) order[t] = t;
+  if (panel.depth.size() == mesh.element_count())
+    std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return panel.depth(a) > panel.depth(b); });
+  for (Index t : order) {
+    path(t);
+    if (panel.values.size() == 0) {
+      cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    } else {
+      const auto c = viridis((panel.values(t) - scale.first) / (scale.second - scale.first));
+      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    }
+    cairo_fill_preserve(cr);
+    if (options.draw_edges) {
+      cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.18);
+      cairo_set_line_width(cr, 0.4);
+      cairo_stroke(cr);
+    } else {
+      cairo_new_path(cr);
+    }
+  }
+  cairo_set_source_rgb(cr, 0.9, 0.05, 0.05);
+  cairo_set_line_width(cr, 1.6);
+  for (Index t : panel.flipped) {
+    path(t);
+    cairo_stroke(cr);
+  }
+  for (Index v : panel.handles) {
+    cairo_arc(cr, px(v), py(v), 4.0, 0, 2 * M_PI);
+    cairo_set_source_rgb(cr, 0.95, 0.3, 0.1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+  }
+}
+
+void draw_colorbar(cairo_t* cr, double x0, double height, const RenderOptions& options, std::pair<double, double> scale) {
+  const double top = kTitleHeight + kMargin, bottom = height - kMargin, w = 18;
+  const int steps = 128;
+  for (int i = 0; i < steps; ++i) {
+    const auto c = viridis((i + 0.5) / steps);
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    const double y = bottom - (bottom - top) * (i + 1) / steps;
+    cairo_rectangle(cr, x0, y, w, (bottom - top) / steps + 0.5);
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, x0, top, w, bottom - top);
+  cairo_stroke(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11);
+  auto label = [&](double value, double y) {
+    std::ostringstream s;
+    s.precision(3);
+    s << value;
+    cairo_move_to(cr, x0 + w + 4, y + 4);
+    cairo_show_text(cr, s.str().c_str());
+  };
+  label(scale.second, top);
+  label((scale.first + scale.second) / 2, (top + bottom) / 2);
+  label(scale.first, bottom);
+  cairo_move_to(cr, x0 - 6, top - 10);
+  cairo_show_text(cr, options.colorbar_label.c_str());
+}
+
+void draw_all(cairo_t* cr, const std::vector<RenderPanel>& panels, const RenderOptions& options, int width, int height) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const auto scale = colour_scale(panels, options);
+  for (size_t i = 0; i < panels.size(); ++i)
+    draw_panel(cr, panels[i], static_cast<double>(i) * options.panel_width, 0.0, options, scale);
+  draw_colorbar(cr, width - kColorbarWidth + 12.0, height, options, scale);
+}
+
+}  // namespace
+
+std::array<double, 3> viridis(double t) {
+  // Viridis at 9 evenly spaced stops (matplotlib's table), linearly interpolated.
+  static const double stops[9][3] = {{0.267004, 0.004874, 0.329415}, {0.278826, 0.175490, 0.483397},
+                                     {0.229739, 0.322361, 0.545706}, {0.172719, 0.448791, 0.557885},
+                                     {0.127568, 0.566949, 0.550556}, {0.157851, 0.683765, 0.501686},
+                                     {0.369214, 0.788888, 0.382914}, {0.678489, 0.863742, 0.189503},
+                                     {0.993248, 0.906157, 0.143936}};
+  if (!std::isfinite(t)) t = t > 0 ? 1.0 : 0.0;
+  t = std::clamp(t, 0.0, 1.0) * 8.0;
+  const int i = std::min(7, static_cast<int>(t));
+  const double f = t - i;
+  return {stops[i][0] + f * (stops[i + 1][0] - stops[i][0]), stops[i][1] + f * (stops[i + 1][1] - stops[i][1]),
+          stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
+}
+
+std::pair<int, int> render_size(int panels, const RenderOptions& options) {
+  return {panels * options.panel_width + kColorbarWidth, options.panel_height};
+}
+
+void render_panels(const std::string& path, const std::vector<RenderPanel>& panels, const RenderOptions& options) {
+  if (panels.empty()) throw InvalidArgument(path + ": nothing to render");
+  for (const auto& p : panels) {
+    if (p.mesh.simplex_size() != 3 || p.mesh.vertex_count() == 0)
+      throw InvalidArgument(path + ": panel '" + p.title + "' is not a triangle mesh");
+    if (p.values.size() != 0 && p.values.size() != p.mesh.element_count())
+      throw InvalidArgument(path + ": panel '" + p.title + "' has " + std::to_string(p.values.size()) +
+                            " values for " + std::to_string(p.mesh.element_count()) + " triangles");
+  }
+  const auto [width, height] = render_size(static_cast<int>(panels.size()), options);
+  const std::string ext = extension_of(path);
+  std::string bytes;
+  if (ext == "png") {
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
+    cairo_t* cr = cairo_create(surface);
+    draw_all(cr, panels, options, width, height);
+    cairo_destroy(cr);
+    const cairo_status_t status = cairo_surface_write_to_png_stream(surface, append_to_string, &bytes);
+    cairo_surface_destroy(surface);
+    if (status != CAIRO_STATUS_SUCCESS) throw Error(path + ": PNG encoding failed: " + cairo_status_to_string(status));
+  } else if (ext == "svg") {
+    cairo_surface_t* surface = cairo_svg_surface_create_for_stream(append_to_string, &bytes, width, height);
+    cairo_t* cr = cairo_create(surface);
+    draw_all(cr, panels, options, width, height);
+    cairo_destroy(cr);
+    cairo_surface_finish(surface);
+    const cairo_status_t status = cairo_surface_status(surface);
+    cairo_surface_destroy(surface);
+    if (status != CAIRO_STATUS_SUCCESS) throw Error(path + ": SVG output failed: " + cairo_status_to_string(status));
+  } else {
+    throw InvalidArgument(path + ": unknown image format '." + ext + "' (known: .png .svg)");
+  }
+  write_file_atomically(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+}
+
+}  // namespace sqe
