@@ -44,6 +44,15 @@ std::vector<std::string> linear_solver_names() {
   return names;
 }
 
+std::string solver_config_string(const SolverOptions& options) {
+  std::ostringstream out;
+  out.precision(17);
+  out << options.name << ":tolerance=" << options.tolerance << ",max_iterations=" << options.max_iterations
+      << ",preconditioner=" << options.preconditioner << ",warm_start=" << (options.warm_start ? "true" : "false")
+      << ",singular_pivot_ratio=" << options.singular_pivot_ratio;
+  return out.str();
+}
+
 bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {

@@ -83,6 +83,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);
 /// warm_start, singular_pivot_ratio (e.g. "cg:tolerance=1e-10,preconditioner=jacobi"). Throws InvalidArgument.
 SolverOptions parse_solver_config(const std::string& config);
 
+/// The config string of `options` in the form parse_solver_config reads; parse_solver_config of
+/// it gives back the same options (the program records it in run reports).
+std::string solver_config_string(const SolverOptions& options);
+
 /// True when every entry is finite; solvers use it to report NaN results.
 bool all_finite(const Eigen::MatrixXd& m);
 
