@@ -6,7 +6,9 @@ set(SQE_EXAMPLES
   fig2:fig2_surface_deformation
   fig4:fig4_parametrization
   fig5:fig5_tikhonov
-  fig7:fig7_tessellations)
+  fig7:fig7_tessellations
+  readme:consumer/readme
+  harmonic_core:consumer/harmonic_core)
 foreach(entry IN LISTS SQE_EXAMPLES)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -41,4 +41,22 @@ if(SQE_BUILD_EXAMPLES)
   add_test(NAME example_fig7 COMMAND example_fig7 ${SQE_EXAMPLE_OUT})
   add_test(NAME example_fig2 COMMAND example_fig2 ${SQE_EXAMPLE_OUT})
   add_test(NAME example_fig4 COMMAND example_fig4 ${SQE_EXAMPLE_OUT})
+  add_test(NAME example_readme COMMAND example_readme WORKING_DIRECTORY ${SQE_EXAMPLE_OUT})
+  add_test(NAME example_harmonic_core COMMAND example_harmonic_core)
+endif()
+
+# examples/consumer built out of tree against `cmake --install` output: once with the components
+# core + backends only (pkg-config disabled, so nothing may need Cairo), once with sqe::sqe.
+if(SQE_BUILD_EXAMPLES)
+  foreach(parts IN ITEMS "core,backends" "")
+    string(REPLACE "," "_" suffix "${parts}")
+    if(suffix STREQUAL "")
+      set(suffix umbrella)
+    endif()
+    add_test(NAME consumer_project_${suffix}
+      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/consumer_${suffix} -DPARTS=${parts}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_project.cmake)
+    set_tests_properties(consumer_project_${suffix} PROPERTIES TIMEOUT 600)
+  endforeach()
 endif()

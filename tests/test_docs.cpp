@@ -31,8 +31,11 @@ std::string source_region(const std::string& path, const std::string& name) {
 TEST(Docs, SnippetsMatchTheirSources) {
   const std::string root = SQE_SOURCE_DIR;
   int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(root + "/docs")) {
-    if (entry.path().extension() != ".md") continue;
+  std::vector<std::filesystem::path> pages{root + "/README.md"};
+  for (const auto& entry : std::filesystem::directory_iterator(root + "/docs"))
+    if (entry.path().extension() == ".md") pages.push_back(entry.path());
+  for (const auto& page : pages) {
+    const std::filesystem::directory_entry entry(page);
     const auto lines = lines_of(entry.path().string());
     for (size_t i = 0; i < lines.size(); ++i) {
       const std::string marker = "<!-- snippet: ";
@@ -50,7 +53,7 @@ TEST(Docs, SnippetsMatchTheirSources) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 2);
+  EXPECT_GE(checked, 3);
 }
 
 }  // namespace

@@ -12,11 +12,26 @@
 
 namespace sqe {
 
-/// Constraints on all d coordinates of some vertices.
+/// Constraints on all d coordinates of some vertices: hard (positions met exactly, boundary or
+/// interior) and soft (pulled towards their targets with weight w: w |u_i - target_i|^2). Build it
+/// by name: VertexConstraints::hard(handles.vertices).add_soft(other.vertices, 1e3).
 struct VertexConstraints {
   std::vector<Index> hard_vertices;
   std::vector<Index> soft_vertices;
   std::vector<double> soft_weights;  // one per soft vertex, > 0
+
+  /// Only hard constraints on `vertices`.
+  static VertexConstraints hard(std::vector<Index> vertices) {
+    VertexConstraints c;
+    c.hard_vertices = std::move(vertices);
+    return c;
+  }
+  /// Adds soft constraints on `vertices`, all with `weight`.
+  VertexConstraints& add_soft(const std::vector<Index>& vertices, double weight) {
+    soft_vertices.insert(soft_vertices.end(), vertices.begin(), vertices.end());
+    soft_weights.insert(soft_weights.end(), vertices.size(), weight);
+    return *this;
+  }
 };
 
 /// Seconds elapsed since `start` (steady clock), for stage timings.
