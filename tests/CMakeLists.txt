@@ -20,6 +20,7 @@ add_executable(sqe_tests
   test_giraffe_reference.cpp
   test_cli.cpp
   test_docs.cpp
+  test_energy_interface.cpp
 )
 target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO)
 target_compile_options(sqe_tests PRIVATE -Wall -Wextra)

@@ -105,7 +105,8 @@ TEST(Larap, IdentityHasZeroEnergyRotationDoesNot) {
   const Mesh mesh = test::jittered_grid(5, 5);
   const LarapEnergy larap(mesh);
   const SmoothingNorm norm(mesh, {0.3, {}, false});
-  const EnergyMinimizer minimizer(larap, norm, {{0}, {}, {}});
+  // Two handles: one would leave LARAP's infinitesimal rotation free (refused).
+  const EnergyMinimizer minimizer(larap, norm, VertexConstraints::hard({0, 35}));
   EXPECT_LT(norm.squared_norm(minimizer.residual(mesh.vertices)), 1e-26);
   // A 90 degree rotation is far from the linearised rotation around the identity: |F - R†|^2 = 2
   // per unit area (f11 = f22 = 0, the antisymmetric part is matched): 2 * 25.

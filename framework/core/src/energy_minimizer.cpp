@@ -15,11 +15,29 @@ namespace {
 bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled; }
 
 /// E_P, E_R, ||r||^2_{W_n} and the per-element energy of result.residual.
-void fill_norm_energies(const SmoothingNorm& norm, MinimizerResult& result) {
+void fill_norm_energies(const Norm& norm, MinimizerResult& result) {
   result.integral_energy = norm.integral_part(result.residual);
   result.variation_energy = norm.variation_part(result.residual);
   result.energy = norm.squared_norm(result.residual);
-  result.element_energy = norm.element_energies(result.residual);
+  result.element_energy = norm.site_energies(result.residual);
+}
+
+const char* name_of(Discretization d) {
+  return d == Discretization::piecewise_constant ? "piecewise-constant" : "piecewise-linear";
+}
+
+/// Throws InvalidArgument unless `norm` integrates `energy`'s residuals: same discretisation,
+/// same number of sites, built on the same mesh.
+void check_norm_matches(const Energy& energy, const Norm& norm) {
+  if (norm.discretization() != energy.discretization())
+    throw InvalidArgument(std::string("the energy is ") + name_of(energy.discretization()) + " but the norm is " +
+                          name_of(norm.discretization()) +
+                          " (use SmoothingNorm for per-element energies, PiecewiseLinearSmoothingNorm for per-vertex ones)");
+  if (norm.sites() != energy.site_count())
+    throw InvalidArgument("the norm has " + std::to_string(norm.sites()) + " sites, the energy " +
+                          std::to_string(energy.site_count()));
+  if (norm.mesh_fingerprint() != mesh_fingerprint(energy.mesh()))
+    throw InvalidArgument("the norm was built on another mesh than the energy's (same size, other vertices or elements)");
 }
 
 /// Unknown indices of whole-vertex constraints: d per vertex (coupled) or one (per-coordinate).
@@ -38,17 +56,15 @@ std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& v
 
 }  // namespace
 
-EnergyMinimizer::EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
+EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const VertexConstraints& constraints,
                                  const SolverOptions& solver, const ExtraRows* extra)
     : energy_(energy), norm_(norm), vertex_constraints_(constraints) {
-  if (norm.sites() != energy.mesh().element_count())
-    throw InvalidArgument("the smoothing norm has " + std::to_string(norm.sites()) + " elements, the energy's mesh " +
-                          std::to_string(energy.mesh().element_count()));
+  check_norm_matches(energy, norm);
   if (constraints.soft_vertices.size() != constraints.soft_weights.size())
     throw InvalidArgument("soft constraints need one weight per vertex");
   std::vector<Index> constrained = constraints.hard_vertices;
   constrained.insert(constrained.end(), constraints.soft_vertices.begin(), constraints.soft_vertices.end());
-  check_components_constrained(energy.mesh(), constrained, energy.constrained_vertices_needed());
+  check_constraints_fix_kernel(energy.mesh(), constrained, energy.constrained_vertices_needed());
 
   Constraints unknown_constraints;
   unknown_constraints.hard = unknowns_of(energy, constraints.hard_vertices);
@@ -87,8 +103,9 @@ Eigen::MatrixXd EnergyMinimizer::unknowns_from_positions(const Eigen::MatrixXd& 
   return sqe::unknowns_from_positions(energy_, positions);
 }
 
-MinimizerResult evaluate_energy(const Energy& energy, const SmoothingNorm& norm, const Eigen::MatrixXd& positions,
+MinimizerResult evaluate_energy(const Energy& energy, const Norm& norm, const Eigen::MatrixXd& positions,
                                 const Eigen::MatrixXd& state) {
+  check_norm_matches(energy, norm);
   if (positions.rows() != energy.mesh().vertex_count() || positions.cols() != energy.coordinates())
     throw InvalidArgument("positions must be |V| x d");
   MinimizerResult result;
@@ -127,17 +144,31 @@ Eigen::MatrixXd EnergyMinimizer::residual(const Eigen::MatrixXd& positions, cons
   return E_ * unknowns_from_positions(positions) - assemble_target(energy_, state);
 }
 
+Eigen::MatrixXd EnergyMinimizer::targets(const Eigen::MatrixXd& state) const { return assemble_target(energy_, state); }
+
 MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
                                        const Eigen::MatrixXd& state) const {
+  // Shapes first: a bad call must not cost a local step.
+  constraint_values(vertex_constraints_.hard_vertices, hard_positions, "hard");
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd c = targets(state);
+  const double assembly = seconds_since(start);
+  MinimizerResult result = solve_with_targets(c, hard_positions, soft_positions);
+  result.times.assembly = assembly;
+  return result;
+}
+
+MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, const Eigen::MatrixXd& hard_positions,
+                                                    const Eigen::MatrixXd& soft_positions, bool with_energies) const {
   MinimizerResult result;
+  if (c.rows() != E_.rows() || c.cols() != target_columns(energy_))
+    throw InvalidArgument("targets are " + std::to_string(c.rows()) + " x " + std::to_string(c.cols()) + ", expected " +
+                          std::to_string(E_.rows()) + " x " + std::to_string(target_columns(energy_)));
   const Eigen::MatrixXd hard = constraint_values(vertex_constraints_.hard_vertices, hard_positions, "hard");
   const Eigen::MatrixXd soft = vertex_constraints_.soft_vertices.empty()
                                    ? Eigen::MatrixXd()
                                    : constraint_values(vertex_constraints_.soft_vertices, soft_positions, "soft");
-  auto start = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd c = assemble_target(energy_, state);
-  result.times.assembly = seconds_since(start);
-  start = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
   SolveResult solved;
   if (extra_) {
     Eigen::MatrixXd stacked(c.rows() + extra_->target.rows(), c.cols());
@@ -150,6 +181,7 @@ MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, co
   result.status = solved.status;
   if (!solved.status.success) return result;
   result.positions = positions_from_unknowns(solved.solution);
+  if (!with_energies) return result;
   result.residual = E_ * solved.solution - c;
   fill_energies(result);
   if (extra_) add_extra_energy(result, solved.solution);
@@ -175,9 +207,16 @@ double EnergyMinimizer::soft_penalty(const Eigen::MatrixXd& positions, const Eig
 MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
   if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
     throw InvalidArgument("positions must be |V| x d");
+  return evaluate_with_targets(positions, targets(state));
+}
+
+MinimizerResult EnergyMinimizer::evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
+  if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
+    throw InvalidArgument("positions must be |V| x d");
+  if (c.rows() != E_.rows() || c.cols() != target_columns(energy_)) throw InvalidArgument("targets have the wrong shape");
   MinimizerResult result;
   result.positions = positions;
-  result.residual = residual(positions, state);
+  result.residual = E_ * unknowns_from_positions(positions) - c;
   fill_energies(result);
   if (extra_) add_extra_energy(result, unknowns_from_positions(positions));
   return result;

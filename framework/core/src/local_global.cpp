@@ -1,5 +1,6 @@
 #include "sqe/local_global.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "sqe/errors.h"
@@ -17,14 +18,22 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   auto objective = [&](const MinimizerResult& r) {
     return r.energy + (soft ? minimizer.soft_penalty(r.positions, soft_positions) : 0.0);
   };
-  out.result = minimizer.evaluate(state, state);
+  // One local step per iteration: the targets of a new state serve both its evaluation and the
+  // next global step.
+  StageTimes times;
+  auto local_step = [&](const Eigen::MatrixXd& x) {
+    const auto start = std::chrono::steady_clock::now();
+    Eigen::MatrixXd c = minimizer.targets(x);
+    times.assembly += seconds_since(start);
+    return c;
+  };
+  Eigen::MatrixXd targets = local_step(state);
+  out.result = minimizer.evaluate_with_targets(state, targets);
   out.energy_history.push_back(objective(out.result));
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   out.converged = options.iterations >= 0;
-  StageTimes times;
   for (int k = 0; k < cap; ++k) {
-    const MinimizerResult step = minimizer.solve(hard_positions, soft_positions, state);
-    times.assembly += step.times.assembly;
+    const MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false);
     times.solve += step.times.solve;
     if (!step.status.success) {
       out.result.status = step.status;
@@ -32,7 +41,8 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       break;
     }
     state = step.positions;
-    out.result = minimizer.evaluate(state, state);
+    targets = local_step(state);
+    out.result = minimizer.evaluate_with_targets(state, targets);
     ++out.iterations;
     const double before = out.energy_history.back(), after = objective(out.result);
     out.energy_history.push_back(after);

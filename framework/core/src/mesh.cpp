@@ -84,4 +84,17 @@ double mean_edge_length(const Mesh& mesh) {
   return count == 0 ? 0.0 : sum / static_cast<double>(count);
 }
 
+std::uint64_t mesh_fingerprint(const Mesh& mesh) {
+  std::uint64_t hash = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t bytes) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+  };
+  const std::int64_t shape[4] = {mesh.vertices.rows(), mesh.vertices.cols(), mesh.elements.rows(), mesh.elements.cols()};
+  mix(shape, sizeof(shape));
+  mix(mesh.vertices.data(), sizeof(double) * static_cast<size_t>(mesh.vertices.size()));
+  mix(mesh.elements.data(), sizeof(int) * static_cast<size_t>(mesh.elements.size()));
+  return hash;
+}
+
 }  // namespace sqe

@@ -27,7 +27,7 @@ Eigen::MatrixXd from_site(const Eigen::MatrixXd& s, int n, Index columns) {
 }  // namespace
 
 PiecewiseLinearSmoothingNorm::PiecewiseLinearSmoothingNorm(const Mesh& mesh, double beta)
-    : beta_(beta), mass_(mass_matrix(mesh)), gradient_(gradient_operator(mesh)) {
+    : Norm(sqe::mesh_fingerprint(mesh)), beta_(beta), mass_(mass_matrix(mesh)), gradient_(gradient_operator(mesh)) {
   check_beta(beta);
   const Eigen::VectorXd measure = element_measures(mesh);
   const int m = mesh.dimension();
@@ -43,6 +43,11 @@ double PiecewiseLinearSmoothingNorm::integral_part(const Eigen::MatrixXd& r) con
 double PiecewiseLinearSmoothingNorm::variation_part(const Eigen::MatrixXd& r) const {
   const Eigen::MatrixXd g = gradient_ * by_site(r, components_of(r.rows()));
   return (g.transpose() * gradient_weights_.asDiagonal() * g).trace();
+}
+
+Eigen::VectorXd PiecewiseLinearSmoothingNorm::site_energies(const Eigen::MatrixXd& r) const {
+  const Eigen::MatrixXd s = by_site(r, components_of(r.rows()));
+  return s.cwiseProduct(mass_ * s).rowwise().sum();
 }
 
 double PiecewiseLinearSmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {

@@ -1,5 +1,7 @@
 #include "sqe/quadratic_problem.h"
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <sstream>
 
@@ -150,6 +152,39 @@ void check_components_constrained(const Mesh& mesh, const std::vector<Index>& co
   if (components.count > mesh.element_count() / 2)
     msg << " (the mesh looks like an unwelded triangle soup: weld duplicated vertices first)";
   throw InvalidArgument(msg.str());
+}
+
+void check_constraints_fix_kernel(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed) {
+  check_components_constrained(mesh, constrained_vertices, needed);
+  // A kernel that needs k vertices (translations: 1; similarities or infinitesimal rotations in
+  // the plane: 2; rigid motions in space: 3) is fixed only by vertices whose rest positions span
+  // an affine space of dimension k - 1: two coincident or three collinear handles are not enough.
+  const int dimension = std::min(needed - 1, mesh.dimension());
+  if (dimension < 1) return;
+  const Components components = connected_components(mesh);
+  std::vector<std::vector<Index>> by_component(components.count);
+  std::vector<bool> marked(mesh.vertex_count(), false);
+  for (Index v : constrained_vertices)
+    if (!marked[v]) {
+      marked[v] = true;
+      by_component[components.vertex_component(v)].push_back(v);
+    }
+  const double tolerance = 1e-9 * std::max(bounding_box_diagonal(mesh.vertices), 1e-300);
+  for (Index c = 0; c < components.count; ++c) {
+    const auto& vertices = by_component[c];
+    Eigen::MatrixXd spread(mesh.dimension(), vertices.size() - 1);
+    for (size_t i = 1; i < vertices.size(); ++i)
+      spread.col(static_cast<Index>(i - 1)) = (mesh.vertices.row(vertices[i]) - mesh.vertices.row(vertices[0])).transpose();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(spread);
+    int rank = 0;
+    for (Index i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > tolerance;
+    if (rank >= dimension) continue;
+    throw InvalidArgument("the " + std::to_string(vertices.size()) + " constrained vertices of component " +
+                          std::to_string(c) + " (e.g. vertex " + std::to_string(vertices[0]) + ") are " +
+                          (rank == 0 ? "at one rest position" : "collinear in the rest pose") +
+                          ": they do not fix the energy's kernel, which needs " + std::to_string(needed) +
+                          (dimension == 1 ? " distinct" : " non-collinear") + " constrained vertices");
+  }
 }
 
 }  // namespace sqe

@@ -41,7 +41,7 @@ double weighted_squared_norm(const Eigen::VectorXd& w, const Eigen::MatrixXd& r,
 }  // namespace
 
 SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& options)
-    : beta_(options.beta), facets_(interior_facets(mesh)), areas_(element_measures(mesh)) {
+    : Norm(sqe::mesh_fingerprint(mesh)), beta_(options.beta), facets_(interior_facets(mesh)), areas_(element_measures(mesh)) {
   check_beta(options.beta);
   facet_weights_ = facet_measures(mesh, facets_);
   if (options.facet_weights.size() != 0) {

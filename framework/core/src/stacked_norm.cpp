@@ -6,7 +6,7 @@
 namespace sqe {
 
 StackedNorm::StackedNorm(const Norm& top, Index top_rows, Eigen::VectorXd bottom_weights)
-    : top_(top), top_rows_(top_rows), bottom_(std::move(bottom_weights)) {
+    : Norm(top.mesh_fingerprint()), top_(top), top_rows_(top_rows), bottom_(std::move(bottom_weights)) {
   if ((bottom_.array() < 0.0).any() || !bottom_.allFinite()) throw InvalidArgument("extra row weights must be finite and >= 0");
 }
 

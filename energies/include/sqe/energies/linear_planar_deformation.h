@@ -40,6 +40,8 @@ class AsapEnergy final : public LinearPlanarDeformationEnergy {
 class LarapEnergy final : public LinearPlanarDeformationEnergy {
  public:
   explicit LarapEnergy(Mesh planar_mesh);
+  /// Translations and the infinitesimal rotation are its kernel: two vertices per component.
+  int constrained_vertices_needed() const override { return 2; }
 };
 
 }  // namespace sqe

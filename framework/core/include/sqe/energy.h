@@ -2,6 +2,7 @@
 // The Energy interface: a const, thread-safe description of a quadratic energy on a mesh by its
 // local operator and target per simplex (sec. 4.1 of the paper, E(u) = ||E u - c||^2_{A_n}).
 #include <Eigen/Core>
+#include <array>
 
 #include "sqe/mesh.h"
 
@@ -17,14 +18,32 @@ enum class EnergyForm {
   per_coordinate,
 };
 
+/// Where the energy components live (the paper's two settings); the norm must match.
+enum class Discretization {
+  /// Constant per element (sec. 4.1): sites are the elements, integrated with A_n, regularised
+  /// across interior facets by SmoothingNorm.
+  piecewise_constant,
+  /// Nodal values at the vertices, linear on each element (sec. 4.2): sites are the vertices,
+  /// integrated with the FEM mass matrix M_n, regularised by PiecewiseLinearSmoothingNorm.
+  piecewise_linear,
+};
+
 /// Largest local operator: n <= 16 rows, k d <= 16 columns (tets with d = 3 need 12).
 inline constexpr int kMaxLocalRows = 16;
 inline constexpr int kMaxLocalColumns = 16;
 using LocalMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxLocalRows, kMaxLocalColumns>;
 
-/// A quadratic energy on the elements of a mesh. Implementations must be safe to call from
-/// several threads at once: assembly calls local_operator and local_target in parallel.
+/// The vertices a local operator acts on, in the order of its columns (at most kMaxLocalColumns).
+struct Stencil {
+  std::array<Index, kMaxLocalColumns> vertices{};
+  int size = 0;
+  void push_back(Index v) { vertices[static_cast<size_t>(size++)] = v; }
+};
+
+/// A quadratic energy on the sites of a mesh: its elements (piecewise constant, the common case)
+/// or its vertices (piecewise linear). Implementations must be safe to call from several threads
+/// at once: assembly calls local_operator and local_target in parallel.
 class Energy {
  public:
   virtual ~Energy() = default;
@@ -36,12 +55,21 @@ class Energy {
   /// d: coordinates of the unknown per vertex.
   virtual int coordinates() const = 0;
   virtual EnergyForm form() const = 0;
+  /// Piecewise constant (the default) or piecewise linear.
+  virtual Discretization discretization() const { return Discretization::piecewise_constant; }
+  /// Residual sites: |T| (piecewise constant) or |V| (piecewise linear).
+  Index site_count() const;
 
-  /// E_t of element t: n x (k d) (coupled) or n x k (per-coordinate). Depends on the rest mesh
-  /// only, so E^T W_n E is factorised once.
+  /// Vertices whose unknowns the local operator of `site` acts on, in column order. Piecewise
+  /// constant energies: the element's vertices (not called: assembly reads the mesh). Piecewise
+  /// linear ones: the vertex alone by default; override for wider stencils (e.g. a 1-ring).
+  virtual void stencil(Index site, Stencil& vertices) const;
+
+  /// E_t of site t: n x (k d) (coupled) or n x k (per-coordinate), k the element's vertices (or
+  /// the stencil's, piecewise linear). Depends on the rest mesh only, so E^T W_n E is factorised once.
   virtual void local_operator(Index t, LocalMatrix& op) const = 0;
 
-  /// c_t of element t: n x 1 (coupled) or n x d (per-coordinate). `state` is the current
+  /// c_t of site t: n x 1 (coupled) or n x d (per-coordinate). `state` is the current
   /// solution (|V| x d, may be empty): targets of iterative methods (ARAP) depend on it.
   virtual void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const = 0;
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "sqe/assembly.h"
+#include "sqe/norm.h"
 #include "sqe/quadratic_problem.h"
 #include "sqe/smoothing_norm.h"
 #include "sqe/stacked_norm.h"
@@ -52,30 +53,52 @@ struct StageTimes {
 struct MinimizerResult {
   SolverStatus status;
   Eigen::MatrixXd positions;       // |V| x d solution
-  Eigen::MatrixXd residual;        // r = E u - c: n|T| x columns
+  Eigen::MatrixXd residual;        // r = E u - c: n sites x columns
   double energy = 0;               // ||r||^2_{W_n} (+ scale * extra_energy with extra rows)
   double integral_energy = 0;      // E_P = ||r||^2_{A_n}
   double variation_energy = 0;     // E_R = ||D_n r||^2_{B_n}
-  Eigen::VectorXd element_energy;  // A_t ||r_t||^2, |T|
+  Eigen::VectorXd element_energy;  // each site's share of E_P (A_t ||r_t||^2 per element), sites
   double extra_energy = 0;         // sum w (X u - g)^2 of the extra rows (unscaled), 0 without
   StageTimes times;                // of this solve (assembly = target assembly)
 };
 
 class EnergyMinimizer {
  public:
-  /// Keeps references to `energy` and `norm` (they must outlive the minimizer; the norm must be
-  /// built on the energy's mesh). Assembles E, checks that every connected component has
-  /// energy.constrained_vertices_needed() constrained vertices, and factorises.
-  /// Throws InvalidArgument (bad or conflicting constraints, floating components, unknown solver).
+  /// Keeps references to `energy` and `norm`: they must outlive the minimizer, and binding a
+  /// temporary to either does not compile. The norm must be built on the energy's mesh (same
+  /// fingerprint) for the energy's discretisation: SmoothingNorm for piecewise-constant energies,
+  /// PiecewiseLinearSmoothingNorm for piecewise-linear ones. Assembles E, checks that every
+  /// connected component has constrained vertices that fix the energy's kernel
+  /// (check_components_constrained), and factorises.
+  /// Throws InvalidArgument (norm of another mesh or discretisation, bad or conflicting or
+  /// degenerate constraints, floating components, unknown solver).
   /// `extra`: optional rows appended to the energy's least-squares system (a Tikhonov
   /// regulariser, for example), copied; their target must have target_columns(energy) columns.
-  EnergyMinimizer(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
+  EnergyMinimizer(const Energy& energy, const Norm& norm, const VertexConstraints& constraints,
                   const SolverOptions& solver = {}, const ExtraRows* extra = nullptr);
+  // Temporaries would dangle: the minimizer keeps references.
+  EnergyMinimizer(const Energy&& energy, const Norm& norm, const VertexConstraints& constraints,
+                  const SolverOptions& solver = {}, const ExtraRows* extra = nullptr) = delete;
+  EnergyMinimizer(const Energy& energy, const Norm&& norm, const VertexConstraints& constraints,
+                  const SolverOptions& solver = {}, const ExtraRows* extra = nullptr) = delete;
+  EnergyMinimizer(const Energy&& energy, const Norm&& norm, const VertexConstraints& constraints,
+                  const SolverOptions& solver = {}, const ExtraRows* extra = nullptr) = delete;
 
   /// Solves with hard positions (|hard| x d), soft positions (|soft| x d) and the state the
   /// targets depend on (|V| x d or empty). Throws InvalidArgument for wrong shapes or NaN.
   MinimizerResult solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
                         const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
+
+  /// The targets c of `state` (the local step, in parallel): n sites x target_columns(energy).
+  Eigen::MatrixXd targets(const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
+  /// solve() with targets computed already (targets()): the global step alone. With
+  /// `with_energies` false only status, positions and times are filled (an iteration that
+  /// evaluates its new state anyway needs no energies of the step).
+  MinimizerResult solve_with_targets(const Eigen::MatrixXd& targets, const Eigen::MatrixXd& hard_positions,
+                                     const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
+                                     bool with_energies = true) const;
+  /// evaluate() with targets computed already.
+  MinimizerResult evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
 
   const RowMatrix& energy_operator() const { return E_; }
   const QuadraticProblem& problem() const { return *problem_; }
@@ -90,7 +113,7 @@ class EnergyMinimizer {
   const VertexConstraints& constraints() const { return vertex_constraints_; }
   /// sum_s w_s |U_s - t_s|^2 of the soft constraints for positions U (|V| x d).
   double soft_penalty(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& soft_positions) const;
-  const SmoothingNorm& norm() const { return norm_; }
+  const Norm& norm() const { return norm_; }
 
   /// Residual r = E u - c for positions U (|V| x d) and targets c from `state`.
   Eigen::MatrixXd residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
@@ -104,7 +127,7 @@ class EnergyMinimizer {
                                     const char* what) const;
 
   const Energy& energy_;
-  const SmoothingNorm& norm_;
+  const Norm& norm_;
   VertexConstraints vertex_constraints_;
   RowMatrix E_;
   std::unique_ptr<ExtraRows> extra_;
@@ -116,7 +139,7 @@ class EnergyMinimizer {
 
 /// Energies of positions (|V| x d) without constraints or a factorisation: assembles E and the
 /// targets of `state`, and evaluates E_P, E_R, ||r||^2_{W_n} and the per-element energy.
-MinimizerResult evaluate_energy(const Energy& energy, const SmoothingNorm& norm, const Eigen::MatrixXd& positions,
+MinimizerResult evaluate_energy(const Energy& energy, const Norm& norm, const Eigen::MatrixXd& positions,
                                 const Eigen::MatrixXd& state = Eigen::MatrixXd());
 
 /// The unknown layout of an energy for positions |V| x d: d|V| x 1 interleaved (coupled) or the

@@ -1,6 +1,7 @@
 #pragma once
 // The simplicial meshes sqe works on: triangle meshes (planar or surfaces) and tetrahedral meshes.
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ Eigen::VectorXd element_measures(const Mesh& mesh);
 /// Signed volume (b-a).((c-a)x(d-a))/6 of a tetrahedron.
 double signed_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                      const Eigen::Vector3d& d);
+
+/// A 64-bit hash of the vertex positions and elements (bit patterns, FNV-1a): equal meshes give
+/// equal fingerprints, so objects built on a mesh can check that they were built on the same one.
+std::uint64_t mesh_fingerprint(const Mesh& mesh);
 
 /// Mean length of the edges of all elements (each element edge counted once per element).
 double mean_edge_length(const Mesh& mesh);

@@ -4,6 +4,8 @@
 // (sec. 4.1) and piecewise-linear (sec. 4.2) variants.
 #include <Eigen/Sparse>
 
+#include <cstdint>
+
 #include "sqe/assembly.h"
 
 namespace sqe {
@@ -11,6 +13,12 @@ namespace sqe {
 class Norm {
  public:
   virtual ~Norm() = default;
+
+  /// The energies this norm integrates: constant per element or linear (nodal at vertices).
+  virtual Discretization discretization() const = 0;
+  /// mesh_fingerprint() of the mesh the norm was built on (EnergyMinimizer compares it with the
+  /// energy's mesh).
+  std::uint64_t mesh_fingerprint() const { return mesh_fingerprint_; }
 
   /// Number of residual rows per energy component: |T| (piecewise constant) or |V| (piecewise linear).
   virtual Index sites() const = 0;
@@ -20,6 +28,12 @@ class Norm {
 
   /// Tr(r^T N r).
   virtual double squared_norm(const Eigen::MatrixXd& r) const = 0;
+  /// E_P: the unregularised integral of the squared residual (A_n, or the mass matrix M_n).
+  virtual double integral_part(const Eigen::MatrixXd& r) const = 0;
+  /// E_R: the integrated squared variation of the residual (||D_n r||^2_{B_n}, or ||G_n r||^2_{A_mn}).
+  virtual double variation_part(const Eigen::MatrixXd& r) const = 0;
+  /// The share of E_P of every site (element: A_t ||r_t||^2; vertex: r_i . (M_n r)_i); sums to E_P.   sites()
+  virtual Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const = 0;
 
   /// E^T N E for E of n*sites() rows: N x N symmetric, both triangles stored.
   virtual SparseMatrix normal_matrix(const RowMatrix& E) const = 0;
@@ -29,6 +43,12 @@ class Norm {
 
   /// n from the row count of a residual; throws InvalidArgument when it is not a multiple of sites().
   int components_of(Index rows) const;
+
+ protected:
+  explicit Norm(std::uint64_t mesh_fingerprint) : mesh_fingerprint_(mesh_fingerprint) {}
+
+ private:
+  std::uint64_t mesh_fingerprint_;
 };
 
 }  // namespace sqe

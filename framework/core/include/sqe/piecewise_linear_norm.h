@@ -17,6 +17,7 @@ class PiecewiseLinearSmoothingNorm final : public Norm {
   /// G: world-space gradient operator.                  m|T| x |V|
   const RowMatrix& gradient() const { return gradient_; }
 
+  Discretization discretization() const override { return Discretization::piecewise_linear; }
   Index sites() const override { return mass_.rows(); }
   Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
   double squared_norm(const Eigen::MatrixXd& r) const override;
@@ -25,9 +26,11 @@ class PiecewiseLinearSmoothingNorm final : public Norm {
   SparseMatrix matrix(int n) const override;
 
   /// ||r||^2_{M_n}.
-  double integral_part(const Eigen::MatrixXd& r) const;
+  double integral_part(const Eigen::MatrixXd& r) const override;
   /// ||G_n r||^2_{A_mn}.
-  double variation_part(const Eigen::MatrixXd& r) const;
+  double variation_part(const Eigen::MatrixXd& r) const override;
+  /// r_i . (M_n r)_i for every vertex: sums to ||r||^2_{M_n}.   |V|
+  Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const override;
 
  private:
   double beta_;

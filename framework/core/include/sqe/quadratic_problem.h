@@ -38,6 +38,11 @@ class QuadraticProblem {
   /// thrown: see factorization_status().
   QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
                    const SolverOptions& solver = {});
+  // E and the norm are kept by reference: temporaries would dangle.
+  QuadraticProblem(const RowMatrix&& E, const Norm& norm, const Constraints& constraints,
+                   const SolverOptions& solver = {}) = delete;
+  QuadraticProblem(const RowMatrix& E, const Norm&& norm, const Constraints& constraints,
+                   const SolverOptions& solver = {}) = delete;
   ~QuadraticProblem();
   QuadraticProblem(QuadraticProblem&&) noexcept;
 
@@ -75,5 +80,12 @@ class QuadraticProblem {
 /// lists vertex indices (any order, duplicates allowed). The message names the component, its
 /// size and one of its vertices.
 void check_components_constrained(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed);
+
+/// check_components_constrained, and the constrained vertices of every component must span an
+/// affine space of dimension min(needed - 1, mesh dimension) in the rest pose (coincident or
+/// collinear handles leave a similarity or a rotation free). Throws InvalidArgument naming the
+/// component. Decided from the energy's kernel and the constraints, so every backend refuses
+/// the same sets before any factorisation.
+void check_constraints_fix_kernel(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed);
 
 }  // namespace sqe

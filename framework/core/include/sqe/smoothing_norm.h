@@ -40,6 +40,7 @@ class SmoothingNorm final : public Norm {
   /// D_n = D ⊗ I_n: rows n*e + a, columns n*t + a.     n|Ei| x n|T|
   SparseMatrix difference_operator(int n) const;
 
+  Discretization discretization() const override { return Discretization::piecewise_constant; }
   Index sites() const override { return static_cast<Index>(areas_.size()); }
   Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
   double squared_norm(const Eigen::MatrixXd& r) const override;
@@ -49,11 +50,12 @@ class SmoothingNorm final : public Norm {
   SparseMatrix matrix(int n) const override;
 
   /// E_P = ||r||^2_{A_n}.
-  double integral_part(const Eigen::MatrixXd& r) const;
+  double integral_part(const Eigen::MatrixXd& r) const override;
   /// E_R = ||D_n r||^2_{B_n}.
-  double variation_part(const Eigen::MatrixXd& r) const;
+  double variation_part(const Eigen::MatrixXd& r) const override;
   /// A_t ||r_t||^2 for every element (summed over components and columns).   |T|
   Eigen::VectorXd element_energies(const Eigen::MatrixXd& r) const;
+  Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const override { return element_energies(r); }
   /// D_n r.                                                 n|Ei| x columns
   Eigen::MatrixXd differences(const Eigen::MatrixXd& r) const;
 

@@ -21,10 +21,15 @@ class StackedNorm final : public Norm {
  public:
   /// `top` (kept by reference) measures the first top_rows rows; `bottom_weights` the rest.
   StackedNorm(const Norm& top, Index top_rows, Eigen::VectorXd bottom_weights);
+  Discretization discretization() const override { return top_.discretization(); }
   Index sites() const override { return top_rows_ + bottom_.size(); }
   Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
   double squared_norm(const Eigen::MatrixXd& r) const override;
   SparseMatrix normal_matrix(const RowMatrix& E) const override;
+  /// The top norm's parts of the first top_rows rows (the extra rows are neither).
+  double integral_part(const Eigen::MatrixXd& r) const override { return top_.integral_part(r.topRows(top_rows_)); }
+  double variation_part(const Eigen::MatrixXd& r) const override { return top_.variation_part(r.topRows(top_rows_)); }
+  Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const override { return top_.site_energies(r.topRows(top_rows_)); }
   /// Not available for a stacked norm (throws InvalidArgument).
   SparseMatrix matrix(int n) const override;
 
