@@ -4,3 +4,8 @@ target_link_libraries(sqe_bench PRIVATE sqe::sqe benchmark::benchmark TBB::tbb)
 # Not part of the test run: build with `cmake --build build --target sqe_bench`, run
 # ./build/bench/sqe_bench (see docs/benchmarks.md).
 set_target_properties(sqe_bench PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Time per ARAP local/global iteration (planar, surface, parametrisation; 20k and 160k triangles).
+add_executable(sqe_bench_arap_iteration bench_arap_iteration.cpp)
+target_link_libraries(sqe_bench_arap_iteration PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_arap_iteration PROPERTIES EXCLUDE_FROM_ALL ON)

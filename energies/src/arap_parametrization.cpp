@@ -22,7 +22,9 @@ void ArapParametrizationEnergy::local_target(Index t, const Eigen::MatrixXd& sta
     target = B;
     return;
   }
-  target = B * closest_rotation(uv_deformation_gradient(mesh_, t, state));
+  Eigen::Matrix<double, 3, 2> U;
+  for (int j = 0; j < 3; ++j) U.row(j) = state.row(mesh_.elements(t, j));
+  target = B * closest_rotation(B.transpose() * gradients_.fixed<3, 3>(t) * U);
 }
 
 }  // namespace sqe

@@ -8,9 +8,10 @@ namespace sqe {
 GradientFieldEnergy::GradientFieldEnergy(Mesh mesh, int coordinates)
     : mesh_(std::move(mesh)), coordinates_(coordinates) {
   if (coordinates < 1) throw InvalidArgument("a gradient-field energy needs at least one coordinate");
+  gradients_ = ElementGradients(mesh_);
 }
 
-void GradientFieldEnergy::local_operator(Index t, LocalMatrix& op) const { op = element_gradient(mesh_, t); }
+void GradientFieldEnergy::local_operator(Index t, LocalMatrix& op) const { op = gradients_[t]; }
 
 PoissonEnergy::PoissonEnergy(Mesh mesh, Eigen::MatrixXd target_gradients)
     : GradientFieldEnergy(std::move(mesh), static_cast<int>(target_gradients.cols())), targets_(std::move(target_gradients)) {

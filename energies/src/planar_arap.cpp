@@ -25,7 +25,9 @@ void PlanarArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, Local
     target = Eigen::Matrix2d::Identity();
     return;
   }
-  target = closest_rotation(planar_deformation_gradient(mesh_, t, state));
+  Eigen::Matrix<double, 3, 2> U;
+  for (int j = 0; j < 3; ++j) U.row(j) = state.row(mesh_.elements(t, j)).head<2>();
+  target = closest_rotation(gradients_.fixed<2, 3>(t) * U);
 }
 
 }  // namespace sqe

@@ -20,7 +20,7 @@ void SurfaceArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, Loca
   }
   Eigen::Matrix3d U;
   for (int j = 0; j < 3; ++j) U.row(j) = state.row(mesh_.elements(t, j));
-  const Eigen::Matrix3d F = element_gradient(mesh_, t) * U;
+  const Eigen::Matrix3d F = gradients_.fixed<3, 3>(t) * U;
   const Eigen::Vector3d a = U.row(0).transpose(), b = U.row(1).transpose(), c = U.row(2).transpose();
   Eigen::Vector3d deformed = (b - a).cross(c - a);
   deformed = deformed.norm() > 0 ? deformed.normalized() : n;

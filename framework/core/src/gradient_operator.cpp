@@ -1,6 +1,9 @@
 #include "sqe/gradient_operator.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <vector>
 
 #include "sqe/errors.h"
@@ -21,6 +24,18 @@ Eigen::MatrixXd element_gradient(const Mesh& mesh, Index t) {
   // Surface triangle: the gradient lies in the triangle's plane: pseudo-inverse of the edge rows.
   const Eigen::MatrixXd gram = edges * edges.transpose();  // 2 x 2
   return edges.transpose() * gram.inverse() * reference;    // 3 x 3
+}
+
+ElementGradients::ElementGradients(const Mesh& mesh)
+    : rows_(mesh.dimension()), cols_(mesh.simplex_size()),
+      values_(static_cast<size_t>(mesh.element_count()) * mesh.dimension() * mesh.simplex_size()) {
+  const size_t block = static_cast<size_t>(rows_) * cols_;
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count()), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t) {
+      const Eigen::MatrixXd g = element_gradient(mesh, t);
+      std::copy(g.data(), g.data() + block, values_.begin() + static_cast<std::ptrdiff_t>(block * t));
+    }
+  });
 }
 
 RowMatrix gradient_operator(const Mesh& mesh) {

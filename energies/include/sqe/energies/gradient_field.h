@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "sqe/energy.h"
+#include "sqe/gradient_operator.h"
 
 namespace sqe {
 
@@ -21,10 +22,13 @@ class GradientFieldEnergy : public Energy {
   EnergyForm form() const override { return EnergyForm::per_coordinate; }
   /// G_t: m x k (eq. 12).
   void local_operator(Index t, LocalMatrix& op) const override;
+  /// G_t of every element, computed once with the energy (local steps read it).
+  const ElementGradients& gradients() const { return gradients_; }
 
  protected:
   Mesh mesh_;
   int coordinates_;
+  ElementGradients gradients_;
 };
 
 /// Fits d functions to prescribed per-element gradients.
