@@ -42,6 +42,7 @@ add_library(sqe
   framework/src/mesh.cpp
   framework/src/mesh_io_read.cpp
   framework/src/mesh_io_write.cpp
+  framework/src/text_tokenizer.cpp
   framework/src/atomic_file.cpp
   framework/src/topology.cpp
   framework/src/mesh_validation.cpp

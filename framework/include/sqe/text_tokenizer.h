@@ -1,0 +1,62 @@
+#pragma once
+// The lexer shared by the text mesh readers (OBJ, OFF, PLY ascii, Medit, TetGen): lines split into
+// whitespace-separated tokens, '#' comments stripped where the format has them, and strict number
+// parsing. Failures are ParseErrors that start with "FILE:LINE:".
+#include <cstdint>
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace sqe {
+
+/// Parses all of `token` as a base-10 integer: an optional sign and digits only, so "2.0", "1e3",
+/// "0x10", "nan" and "" are not integers. False when it is not one or lies outside [min, max].
+bool parse_integer(const std::string& token, long long min, long long max, long long& value);
+
+/// Parses all of `token` as a double (strtod syntax, so "nan" and "inf" parse; "1e400" gives inf).
+/// False on trailing characters or an empty token.
+bool parse_double(const std::string& token, double& value);
+
+/// parse_double that also refuses NaN, infinities and overflow.
+bool parse_finite_double(const std::string& token, double& value);
+
+/// Lines and tokens of one text file, with the line number and byte offset of what was read last.
+/// Reads the stream with std::getline only, so a binary payload after a text header (PLY) can be
+/// read from the same stream afterwards.
+class TextTokenizer {
+ public:
+  /// `in` must outlive the tokenizer; `path` names the file in messages. With `strip_comments`,
+  /// text from '#' to the end of a line is ignored.
+  TextTokenizer(std::istream& in, std::string path, bool strip_comments = true);
+
+  /// The tokens of the next line that has any; false at end of file.
+  bool next_line(std::vector<std::string>& tokens);
+  /// The next token, across line ends (for formats where line breaks mean nothing: Medit).
+  bool next_token(std::string& token);
+
+  /// 1-based number of the last line read (0 before the first).
+  long line() const { return line_; }
+  /// Bytes of all lines read so far, line ends included.
+  std::uint64_t bytes_read() const { return bytes_read_; }
+  const std::string& path() const { return path_; }
+
+  /// Throws ParseError "PATH:LINE: what" (without ":LINE" before the first line).
+  [[noreturn]] void fail(const std::string& what) const;
+  /// `token` as an integer in [min, max]; otherwise throws ParseError
+  /// "PATH:LINE: WHAT 'TOKEN' is not an integer" or "... is out of range [MIN, MAX]".
+  long long integer(const std::string& token, long long min, long long max, const std::string& what) const;
+  /// `token` as a finite double; otherwise throws ParseError "PATH:LINE: malformed WHAT 'TOKEN'" or
+  /// "PATH:LINE: non-finite WHAT 'TOKEN'".
+  double finite_double(const std::string& token, const std::string& what) const;
+
+ private:
+  std::istream& in_;
+  std::string path_;
+  bool strip_comments_;
+  long line_ = 0;
+  std::uint64_t bytes_read_ = 0;
+  std::vector<std::string> pending_;  // tokens of the current line not yet taken by next_token
+  size_t cursor_ = 0;
+};
+
+}  // namespace sqe

@@ -1,0 +1,93 @@
+#include "sqe/text_tokenizer.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+
+bool parse_integer(const std::string& token, long long min, long long max, long long& value) {
+  const char* begin = token.data();
+  const char* end = begin + token.size();
+  if (begin != end && *begin == '+') ++begin;  // from_chars takes '-' but not '+'
+  if (begin == end || !(std::isdigit(static_cast<unsigned char>(*begin)) || *begin == '-')) return false;
+  long long parsed = 0;
+  const auto [stop, error] = std::from_chars(begin, end, parsed);
+  if (error != std::errc() || stop != end) return false;  // result_out_of_range lands here too
+  if (parsed < min || parsed > max) return false;
+  value = parsed;
+  return true;
+}
+
+bool parse_double(const std::string& token, double& value) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  value = std::strtod(begin, &end);
+  return end != begin && *end == '\0';
+}
+
+bool parse_finite_double(const std::string& token, double& value) {
+  return parse_double(token, value) && std::isfinite(value);
+}
+
+TextTokenizer::TextTokenizer(std::istream& in, std::string path, bool strip_comments)
+    : in_(in), path_(std::move(path)), strip_comments_(strip_comments) {}
+
+bool TextTokenizer::next_line(std::vector<std::string>& tokens) {
+  std::string text;
+  while (std::getline(in_, text)) {
+    ++line_;
+    bytes_read_ += text.size() + 1;
+    if (strip_comments_) {
+      const auto hash = text.find('#');
+      if (hash != std::string::npos) text.resize(hash);
+    }
+    tokens.clear();
+    size_t a = 0;
+    while (a < text.size()) {
+      while (a < text.size() && std::isspace(static_cast<unsigned char>(text[a]))) ++a;
+      size_t b = a;
+      while (b < text.size() && !std::isspace(static_cast<unsigned char>(text[b]))) ++b;
+      if (b > a) tokens.emplace_back(text, a, b - a);
+      a = b;
+    }
+    if (!tokens.empty()) return true;
+  }
+  return false;
+}
+
+bool TextTokenizer::next_token(std::string& token) {
+  while (cursor_ >= pending_.size()) {
+    if (!next_line(pending_)) return false;
+    cursor_ = 0;
+  }
+  token = pending_[cursor_++];
+  return true;
+}
+
+void TextTokenizer::fail(const std::string& what) const {
+  throw ParseError(path_ + (line_ > 0 ? ":" + std::to_string(line_) : std::string()) + ": " + what);
+}
+
+long long TextTokenizer::integer(const std::string& token, long long min, long long max, const std::string& what) const {
+  long long value = 0;
+  if (parse_integer(token, min, max, value)) return value;
+  // Tell "not an integer" from "an integer out of range" (a sign and digits, however many).
+  const size_t digits = token.empty() || (token[0] != '+' && token[0] != '-') ? 0 : 1;
+  if (token.size() > digits && token.find_first_not_of("0123456789", digits) == std::string::npos)
+    fail(what + " '" + token + "' is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  fail(what + " '" + token + "' is not an integer");
+}
+
+double TextTokenizer::finite_double(const std::string& token, const std::string& what) const {
+  double value = 0.0;
+  if (!parse_double(token, value)) fail("malformed " + what + " '" + token + "'");
+  if (!std::isfinite(value)) fail("non-finite " + what + " '" + token + "'");
+  return value;
+}
+
+}  // namespace sqe
