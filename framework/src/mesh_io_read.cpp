@@ -9,11 +9,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "sqe/errors.h"
 #include "sqe/mesh_io.h"
+#include "sqe/text_tokenizer.h"
 
 namespace sqe {
 namespace {
@@ -52,123 +54,82 @@ struct RawMesh {
   throw ParseError(msg.str());
 }
 
-bool parse_double(const std::string& token, double& value) {
-  const char* begin = token.c_str();
-  char* end = nullptr;
-  value = std::strtod(begin, &end);
-  return end != begin && *end == '\0';
-}
+/// Indices are parsed within the range of Index whatever the format's base, so that shifting
+/// them by the base (1 for OBJ, Medit, TetGen) cannot overflow; finish_mesh checks the real range.
+constexpr long long kIndexMin = -static_cast<long long>(kMaxMeshCount);
+constexpr long long kIndexMax = kMaxMeshCount;
 
-bool parse_long(const std::string& token, long& value) {
-  const char* begin = token.c_str();
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtol(begin, &end, 10);
-  return end != begin && *end == '\0' && errno == 0;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> tokens;
-  std::istringstream in(line);
-  std::string token;
-  while (in >> token) tokens.push_back(token);
-  return tokens;
-}
-
-/// Yields the non-empty lines of a text file with their numbers, without '#' comments.
-class LineReader {
- public:
-  LineReader(std::istream& in, bool strip_comments = true) : in_(in), strip_(strip_comments) {}
-  bool next(std::vector<std::string>& tokens) {
-    std::string line;
-    while (std::getline(in_, line)) {
-      ++number_;
-      if (strip_) {
-        const auto hash = line.find('#');
-        if (hash != std::string::npos) line.resize(hash);
-      }
-      tokens = split(line);
-      if (!tokens.empty()) return true;
-    }
-    return false;
-  }
-  long line() const { return number_; }
-
- private:
-  std::istream& in_;
-  bool strip_;
-  long number_ = 0;
-};
-
-void read_position(const std::string& path, long line, const std::vector<std::string>& tokens,
-                   size_t first, int count, RawMesh& raw) {
+/// A position from `count` coordinate tokens; NaN and Inf are refused here, with the vertex.
+void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
+                   RawMesh& raw) {
   if (tokens.size() < first + static_cast<size_t>(count))
-    fail(path, line, "vertex line has fewer than " + std::to_string(count) + " coordinates");
+    text.fail("vertex line has fewer than " + std::to_string(count) + " coordinates");
   std::array<double, 3> p{0.0, 0.0, 0.0};
-  for (int a = 0; a < count; ++a)
-    if (!parse_double(tokens[first + a], p[a])) fail(path, line, "malformed coordinate '" + tokens[first + a] + "'");
+  for (int a = 0; a < count; ++a) {
+    if (!parse_double(tokens[first + a], p[a])) text.fail("malformed coordinate '" + tokens[first + a] + "'");
+    if (!std::isfinite(p[a]))
+      text.fail("vertex " + std::to_string(raw.positions.size()) + " has a non-finite coordinate (NaN or Inf)");
+  }
   raw.positions.push_back(p);
-  raw.position_lines.push_back(line);
+  raw.position_lines.push_back(text.line());
 }
 
 // --- OBJ ------------------------------------------------------------------------------------
 
-long resolve_obj_index(const std::string& path, long line, const std::string& token, long count,
-                       const char* what) {
-  long index = 0;
-  if (!parse_long(token, index)) fail(path, line, std::string("malformed ") + what + " index '" + token + "'");
-  if (index == 0) fail(path, line, std::string(what) + " index 0 (OBJ indices start at 1)");
-  const long resolved = index > 0 ? index - 1 : count + index;
-  if (resolved < 0 || resolved >= count) {
-    std::ostringstream msg;
-    const std::string plural = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
-    msg << what << " index " << index << " out of range: the file defines " << count << " " << plural
-        << " before this line";
-    fail(path, line, msg.str());
+long resolve_obj_index(const TextTokenizer& text, const std::string& token, long count, const char* what) {
+  const std::string plural = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
+  const std::string out_of_range = std::string(what) + " index " + token + " out of range: the file defines " +
+                                   std::to_string(count) + " " + plural + " before this line";
+  long long index = 0;
+  if (!parse_integer(token, kIndexMin, kIndexMax, index)) {
+    const size_t sign = !token.empty() && (token[0] == '-' || token[0] == '+') ? 1 : 0;
+    const bool digits_only = token.size() > sign && token.find_first_not_of("0123456789", sign) == std::string::npos;
+    text.fail(digits_only ? out_of_range : std::string("malformed ") + what + " index '" + token + "'");
   }
-  return resolved;
+  if (index == 0) text.fail(std::string(what) + " index 0 (OBJ indices start at 1)");
+  const long long resolved = index > 0 ? index - 1 : count + index;
+  if (resolved < 0 || resolved >= count) text.fail(out_of_range);
+  return static_cast<long>(resolved);
 }
 
 RawMesh read_obj(const std::string& path) {
   std::ifstream in = open_or_throw(path);
   RawMesh raw;
-  LineReader reader(in);
+  TextTokenizer text(in, path);
   std::vector<std::string> tokens;
   std::vector<std::array<double, 2>> texcoords;
   std::vector<std::vector<long>> corner_texcoords;  // per element, -1 when absent
   long normal_count = 0;
-  while (reader.next(tokens)) {
+  while (text.next_line(tokens)) {
     const std::string& key = tokens[0];
     if (key == "v") {
-      read_position(path, reader.line(), tokens, 1, 3, raw);
+      read_position(text, tokens, 1, 3, raw);
     } else if (key == "vt") {
-      std::array<double, 2> t{0.0, 0.0};
-      if (tokens.size() < 3 || !parse_double(tokens[1], t[0]) || !parse_double(tokens[2], t[1]))
-        fail(path, reader.line(), "malformed texture coordinate line");
-      texcoords.push_back(t);
+      if (tokens.size() < 3) text.fail("malformed texture coordinate line");
+      texcoords.push_back({text.finite_double(tokens[1], "texture coordinate"),
+                           text.finite_double(tokens[2], "texture coordinate")});
     } else if (key == "vn") {
       ++normal_count;
     } else if (key == "f") {
-      if (tokens.size() < 4) fail(path, reader.line(), "face with fewer than 3 vertices");
+      if (tokens.size() < 4) text.fail("face with fewer than 3 vertices");
       std::vector<long> face, face_uv;
       for (size_t a = 1; a < tokens.size(); ++a) {
         const std::string& corner = tokens[a];
         const auto slash = corner.find('/');
-        face.push_back(resolve_obj_index(path, reader.line(), corner.substr(0, slash),
-                                         static_cast<long>(raw.positions.size()), "vertex"));
+        face.push_back(resolve_obj_index(text, corner.substr(0, slash), static_cast<long>(raw.positions.size()), "vertex"));
         long uv_index = -1;
         if (slash != std::string::npos) {
           const auto slash2 = corner.find('/', slash + 1);
           const std::string vt = corner.substr(slash + 1, slash2 == std::string::npos ? std::string::npos : slash2 - slash - 1);
           if (!vt.empty())
-            uv_index = resolve_obj_index(path, reader.line(), vt, static_cast<long>(texcoords.size()), "texture coordinate");
+            uv_index = resolve_obj_index(text, vt, static_cast<long>(texcoords.size()), "texture coordinate");
           if (slash2 != std::string::npos && slash2 + 1 < corner.size())
-            resolve_obj_index(path, reader.line(), corner.substr(slash2 + 1), normal_count, "normal");
+            resolve_obj_index(text, corner.substr(slash2 + 1), normal_count, "normal");
         }
         face_uv.push_back(uv_index);
       }
       raw.elements.push_back(face);
-      raw.element_lines.push_back(reader.line());
+      raw.element_lines.push_back(text.line());
       corner_texcoords.push_back(face_uv);
     }
     // o, g, s, usemtl, mtllib, l, p: not geometry sqe uses.
@@ -202,54 +163,51 @@ RawMesh read_obj(const std::string& path) {
 RawMesh read_off(const std::string& path) {
   std::ifstream in = open_or_throw(path);
   RawMesh raw;
-  LineReader reader(in);
+  TextTokenizer text(in, path);
   std::vector<std::string> tokens;
-  if (!reader.next(tokens)) fail(path, 0, "empty file");
-  std::string header = tokens[0];
+  if (!text.next_line(tokens)) fail(path, 0, "empty file");
+  const std::string header = tokens[0];
   bool has_normal = false, has_texture = false;  // colours (C) follow the coordinates: ignored
   {
-    std::string h = header;
-    const auto pos = h.find("OFF");
-    if (pos == std::string::npos) fail(path, reader.line(), "missing OFF header, found '" + header + "'");
-    const std::string prefix = h.substr(0, pos);
+    const auto pos = header.find("OFF");
+    if (pos == std::string::npos) text.fail("missing OFF header, found '" + header + "'");
+    const std::string prefix = header.substr(0, pos);
     has_texture = prefix.find("ST") != std::string::npos;
     has_normal = prefix.find('N') != std::string::npos;
     if (prefix.find('4') != std::string::npos || prefix.find('n') != std::string::npos)
-      fail(path, reader.line(), "unsupported OFF variant '" + header + "'");
+      text.fail("unsupported OFF variant '" + header + "'");
   }
   tokens.erase(tokens.begin());
-  if (tokens.empty() && !reader.next(tokens)) fail(path, reader.line(), "truncated: missing element counts");
-  long nv = 0, nf = 0;
-  if (tokens.size() < 2 || !parse_long(tokens[0], nv) || !parse_long(tokens[1], nf) || nv < 0 || nf < 0)
-    fail(path, reader.line(), "malformed element counts");
+  if (tokens.empty() && !text.next_line(tokens)) text.fail("truncated: missing element counts");
+  if (tokens.size() < 2) text.fail("malformed element counts");
+  const long nv = static_cast<long>(text.integer(tokens[0], 0, kMaxMeshCount, "vertex count"));
+  const long nf = static_cast<long>(text.integer(tokens[1], 0, kMaxMeshCount, "face count"));
   const int extra = (has_normal ? 3 : 0) + (has_texture ? 2 : 0);
   for (long i = 0; i < nv; ++i) {
-    if (!reader.next(tokens))
-      fail(path, reader.line(), "truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (!text.next_line(tokens))
+      text.fail("truncated: " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
     if (tokens.size() < 3)
-      fail(path, reader.line(), "truncated: vertex line " + std::to_string(i + 1) + " of " + std::to_string(nv) + " has " +
-                                    std::to_string(tokens.size()) + " of 3 coordinates");
+      text.fail("truncated: vertex line " + std::to_string(i + 1) + " of " + std::to_string(nv) + " has " +
+                std::to_string(tokens.size()) + " of 3 coordinates");
     if (static_cast<int>(tokens.size()) < 3 + extra && (has_normal || has_texture))
-      fail(path, reader.line(), "vertex " + std::to_string(i) + " lacks the normal / texture values its header announces");
-    read_position(path, reader.line(), tokens, 0, 3, raw);
+      text.fail("vertex " + std::to_string(i) + " lacks the normal / texture values its header announces");
+    read_position(text, tokens, 0, 3, raw);
   }
   for (long f = 0; f < nf; ++f) {
-    if (!reader.next(tokens))
-      fail(path, reader.line(), "truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
-    long k = 0;
-    if (!parse_long(tokens[0], k) || k < 1) fail(path, reader.line(), "bad face line: malformed vertex count");
-    if (static_cast<long>(tokens.size()) < k + 1) {
+    if (!text.next_line(tokens))
+      text.fail("truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    const long long k = text.integer(tokens[0], 0, kMaxMeshCount, "face vertex count");
+    if (static_cast<long long>(tokens.size()) < k + 1) {
       std::string line_text;
       for (const auto& t : tokens) line_text += (line_text.empty() ? "" : " ") + t;
-      fail(path, reader.line(), "bad face line '" + line_text + "': " + std::to_string(k) +
-                                    " indices announced, " + std::to_string(tokens.size() - 1) + " given");
+      text.fail("bad face line '" + line_text + "': " + std::to_string(k) + " indices announced, " +
+                std::to_string(tokens.size() - 1) + " given");
     }
-    if (k < 3) fail(path, reader.line(), "face with fewer than 3 vertices");
-    std::vector<long> face(k);
-    for (long a = 0; a < k; ++a)
-      if (!parse_long(tokens[a + 1], face[a])) fail(path, reader.line(), "malformed index '" + tokens[a + 1] + "'");
+    if (k < 3) text.fail("face with fewer than 3 vertices");
+    std::vector<long> face(static_cast<size_t>(k));
+    for (long a = 0; a < k; ++a) face[a] = static_cast<long>(text.integer(tokens[a + 1], kIndexMin, kIndexMax, "vertex index"));
     raw.elements.push_back(face);
-    raw.element_lines.push_back(reader.line());
+    raw.element_lines.push_back(text.line());
   }
   return raw;
 }
@@ -263,7 +221,7 @@ struct PlyProperty {
 };
 struct PlyElement {
   std::string name;
-  long count = 0;
+  long long count = 0;
   std::vector<PlyProperty> properties;
 };
 
@@ -275,14 +233,35 @@ int ply_type_size(const std::string& type) {
   return 0;
 }
 
+bool ply_type_is_integer(const std::string& type) {
+  return type != "float" && type != "float32" && type != "double" && type != "float64";
+}
+
+/// The first of `names` among the element's scalar properties, or -1.
+int find_property(const PlyElement& e, std::initializer_list<const char*> names) {
+  for (const char* name : names)
+    for (size_t p = 0; p < e.properties.size(); ++p)
+      if (!e.properties[p].is_list && e.properties[p].name == name) return static_cast<int>(p);
+  return -1;
+}
+
+/// Where a PLY value came from, for messages: a line (ascii) or a byte offset (binary).
+std::string ply_location(const std::string& path, bool ascii, long line, std::uint64_t byte) {
+  return path + (ascii ? (line > 0 ? ":" + std::to_string(line) : std::string()) : ": byte " + std::to_string(byte)) + ": ";
+}
+
 class PlyBinaryReader {
  public:
   PlyBinaryReader(std::istream& in, bool big_endian, const std::string& path) : in_(in), big_(big_endian), path_(path) {}
-  double read(const std::string& type, const std::string& element, long index) {
+  /// Offset of the next byte to read, for messages.
+  std::uint64_t offset() const { return static_cast<std::uint64_t>(in_.tellg()); }
+  double read(const std::string& type, const std::string& element, long long index) {
     unsigned char bytes[8];
     const int size = ply_type_size(type);
+    const std::uint64_t at = offset();
     if (!in_.read(reinterpret_cast<char*>(bytes), size))
-      fail(path_, 0, "truncated binary data in element '" + element + "' " + std::to_string(index));
+      throw ParseError(path_ + ": byte " + std::to_string(at) + ": truncated binary data in element '" + element + "' " +
+                       std::to_string(index));
     const bool host_little = [] { const std::uint16_t one = 1; return *reinterpret_cast<const unsigned char*>(&one) == 1; }();
     if (big_ == host_little) std::reverse(bytes, bytes + size);
     auto as = [&](auto value) { std::memcpy(&value, bytes, sizeof(value)); return static_cast<double>(value); };
@@ -302,189 +281,249 @@ class PlyBinaryReader {
   const std::string& path_;
 };
 
+std::uint64_t bytes_left(std::istream& in) {
+  const auto here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto end = in.tellg();
+  in.seekg(here);
+  return end > here ? static_cast<std::uint64_t>(end - here) : 0;
+}
+
 RawMesh read_ply(const std::string& path) {
   std::ifstream in = open_or_throw(path, std::ios::in | std::ios::binary);
   RawMesh raw;
-  std::string line;
-  long line_number = 0;
+  TextTokenizer text(in, path, false);
+  std::vector<std::string> tokens;
   auto header_line = [&]() {
-    if (!std::getline(in, line)) fail(path, line_number, "truncated header (no end_header)");
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return split(line);
+    if (!text.next_line(tokens)) text.fail("truncated header (no end_header)");
   };
-  auto tokens = header_line();
-  if (tokens.empty() || tokens[0] != "ply") fail(path, 1, "missing 'ply' magic");
+  if (!text.next_line(tokens) || tokens[0] != "ply" || text.line() != 1) fail(path, 1, "missing 'ply' magic");
   std::string format;
   std::vector<PlyElement> elements;
   for (;;) {
-    tokens = header_line();
-    if (tokens.empty() || tokens[0] == "comment" || tokens[0] == "obj_info") continue;
+    header_line();
+    if (tokens[0] == "comment" || tokens[0] == "obj_info") continue;
     if (tokens[0] == "end_header") break;
     if (tokens[0] == "format") {
-      if (tokens.size() < 2) fail(path, line_number, "malformed format line");
+      if (tokens.size() < 2) text.fail("malformed format line");
       format = tokens[1];
     } else if (tokens[0] == "element") {
       PlyElement e;
-      if (tokens.size() < 3 || !parse_long(tokens[2], e.count) || e.count < 0) fail(path, line_number, "malformed element line");
+      if (tokens.size() < 3) text.fail("malformed element line");
       e.name = tokens[1];
+      // Vertices and faces become Index-sized arrays; other elements are only skipped.
+      const bool kept = e.name == "vertex" || e.name == "face";
+      e.count = text.integer(tokens[2], 0, kept ? kMaxMeshCount : std::numeric_limits<long long>::max(),
+                             "count of element '" + e.name + "'");
       elements.push_back(e);
     } else if (tokens[0] == "property") {
-      if (elements.empty()) fail(path, line_number, "property before any element");
+      if (elements.empty()) text.fail("property before any element");
       PlyProperty p;
       if (tokens.size() >= 5 && tokens[1] == "list") {
         p.is_list = true;
         p.count_type = tokens[2];
         p.value_type = tokens[3];
         p.name = tokens[4];
-        if (!ply_type_size(p.count_type) || !ply_type_size(p.value_type)) fail(path, line_number, "unknown property type");
+        if (!ply_type_size(p.count_type) || !ply_type_size(p.value_type)) text.fail("unknown property type");
+        if (!ply_type_is_integer(p.count_type)) text.fail("list count type '" + p.count_type + "' is not an integer type");
       } else if (tokens.size() >= 3) {
         p.value_type = tokens[1];
         p.name = tokens[2];
-        if (!ply_type_size(p.value_type)) fail(path, line_number, "unknown property type '" + tokens[1] + "'");
+        if (!ply_type_size(p.value_type)) text.fail("unknown property type '" + tokens[1] + "'");
       } else {
-        fail(path, line_number, "malformed property line");
+        text.fail("malformed property line");
       }
       elements.back().properties.push_back(p);
     } else {
-      fail(path, line_number, "unknown header line '" + tokens[0] + "'");
+      text.fail("unknown header line '" + tokens[0] + "'");
     }
   }
   const bool ascii = format == "ascii";
   if (!ascii && format != "binary_little_endian" && format != "binary_big_endian")
-    fail(path, line_number, "unknown PLY format '" + format + "'");
+    text.fail("unknown PLY format '" + format + "'");
+  long long vertex_count = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") {
+      vertex_count = e.count;
+      if (e.count > 0 && (find_property(e, {"x"}) < 0 || find_property(e, {"y"}) < 0))
+        text.fail("element 'vertex' has no x and y properties");
+    }
   PlyBinaryReader binary(in, format == "binary_big_endian", path);
-  LineReader text(in, false);
+  std::vector<std::array<double, 2>> uv;
+  bool has_uv = false;
   for (const PlyElement& e : elements) {
+    // An element without properties holds no data; reading "each" of them would never advance.
+    if (e.properties.empty()) continue;
     const bool is_vertex = e.name == "vertex";
     const bool is_face = e.name == "face";
-    for (long i = 0; i < e.count; ++i) {
+    const int x = find_property(e, {"x"}), y = find_property(e, {"y"}), z = find_property(e, {"z"});
+    const int u = find_property(e, {"u", "s", "texture_u", "texture_s"});
+    const int v = find_property(e, {"v", "t", "texture_v", "texture_t"});
+    if (is_vertex && u >= 0 && v >= 0) has_uv = true;
+    // Text elements take a line each, so a count beyond the data ends at the last line; binary
+    // ones are checked against the bytes left before the loop.
+    if (!ascii) {
+      long long least_bytes = 0;  // per element: scalars plus list counts
+      for (const PlyProperty& p : e.properties) least_bytes += ply_type_size(p.is_list ? p.count_type : p.value_type);
+      const std::uint64_t left = bytes_left(in);
+      if (static_cast<std::uint64_t>(e.count) > left / static_cast<std::uint64_t>(least_bytes))
+        throw ParseError(path + ": byte " + std::to_string(binary.offset()) + ": truncated binary data: " + std::to_string(e.count) +
+                         " '" + e.name + "' elements announced (at least " + std::to_string(least_bytes) +
+                         " bytes each), but only " + std::to_string(left) + " bytes are left");
+    }
+    for (long long i = 0; i < e.count; ++i) {
       std::vector<std::string> values;
       size_t cursor = 0;
-      if (ascii && !text.next(values))
-        fail(path, 0, "truncated: " + std::to_string(i) + " of " + std::to_string(e.count) + " " + e.name + " elements");
-      const long here = ascii ? line_number + text.line() : 0;
+      if (ascii && !text.next_line(values))
+        text.fail("truncated: " + std::to_string(i) + " of " + std::to_string(e.count) + " " + e.name + " elements");
+      const long here = ascii ? text.line() : 0;
+      const std::uint64_t start = ascii ? 0 : binary.offset();
+      auto where = [&] { return ply_location(path, ascii, here, start); };
       auto next_value = [&](const std::string& type) -> double {
         if (!ascii) return binary.read(type, e.name, i);
-        double v = 0.0;
-        if (cursor >= values.size()) fail(path, here, "too few values in " + e.name + " " + std::to_string(i));
-        if (!parse_double(values[cursor], v)) fail(path, here, "malformed value '" + values[cursor] + "'");
-        ++cursor;
-        return v;
+        if (cursor >= values.size()) text.fail("too few values in " + e.name + " " + std::to_string(i));
+        const std::string& token = values[cursor++];
+        double value = 0.0;
+        long long integer = 0;
+        if (ply_type_is_integer(type)) {
+          if (!parse_integer(token, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max(), integer))
+            text.fail("value '" + token + "' of " + e.name + " " + std::to_string(i) + " is not an integer (type " + type + ")");
+          return static_cast<double>(integer);
+        }
+        if (!parse_double(token, value)) text.fail("malformed value '" + token + "'");
+        return value;
+      };
+      // Indices and counts arrive as doubles (binary floats too): integral and in range, or refused.
+      auto as_integer = [&](double value, double min, double max, const std::string& what) -> long long {
+        if (!(value >= min && value <= max) || value != std::floor(value)) {
+          std::ostringstream msg;
+          msg.precision(17);
+          msg << where() << what << " " << value << " of " << e.name << " " << i << " is not an integer in [" << min
+              << ", " << max << "]";
+          throw ParseError(msg.str());
+        }
+        return static_cast<long long>(value);
       };
       std::array<double, 3> p{0.0, 0.0, 0.0};
+      std::array<double, 2> t{0.0, 0.0};
       std::vector<long> face;
-      for (const PlyProperty& prop : e.properties) {
+      for (size_t q = 0; q < e.properties.size(); ++q) {
+        const PlyProperty& prop = e.properties[q];
         if (prop.is_list) {
-          const double count = next_value(prop.count_type);
-          if (count < 0 || count > 1e6) fail(path, here, "bad list length in " + e.name + " " + std::to_string(i));
-          std::vector<long> list(static_cast<size_t>(count));
-          for (auto& entry : list) entry = static_cast<long>(next_value(prop.value_type));
-          if (is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index")) face = list;
+          const double length = next_value(prop.count_type);
+          long long count = 0;
+          if (ascii) {
+            count = as_integer(length, 0.0, static_cast<double>(values.size() - cursor), "list length");
+          } else {  // checked against the bytes left before the list is allocated
+            count = as_integer(length, 0.0, 4294967295.0, "list length");  // count types are integers of at most 32 bits
+            const std::uint64_t left = bytes_left(in), size = ply_type_size(prop.value_type);
+            if (static_cast<std::uint64_t>(count) > left / size)
+              throw ParseError(path + ": byte " + std::to_string(binary.offset()) + ": truncated binary data in element '" +
+                               e.name + "' " + std::to_string(i) + ": a list of " + std::to_string(count) + " values needs " +
+                               std::to_string(count * size) + " bytes, " + std::to_string(left) + " are left");
+          }
+          const bool indices = is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index");
+          if (indices) face.resize(static_cast<size_t>(count));
+          for (long long a = 0; a < count; ++a) {
+            const double value = next_value(prop.value_type);
+            if (indices)
+              face[a] = static_cast<long>(as_integer(value, 0.0, static_cast<double>(vertex_count - 1), "vertex index"));
+          }
         } else {
-          const double v = next_value(prop.value_type);
-          if (is_vertex && prop.name == "x") p[0] = v;
-          if (is_vertex && prop.name == "y") p[1] = v;
-          if (is_vertex && prop.name == "z") p[2] = v;
+          const double value = next_value(prop.value_type);
+          const int index = static_cast<int>(q);
+          if (index == x) p[0] = value;
+          if (index == y) p[1] = value;
+          if (index == z) p[2] = value;
+          if (index == u) t[0] = value;
+          if (index == v) t[1] = value;
         }
       }
       if (is_vertex) {
         raw.positions.push_back(p);
         raw.position_lines.push_back(here);
+        uv.push_back(t);
       } else if (is_face) {
-        if (face.size() < 3) fail(path, here, "face " + std::to_string(i) + " with fewer than 3 vertices");
+        if (face.size() < 3)
+          throw ParseError(where() + "face " + std::to_string(i) + " with fewer than 3 vertices");
         raw.elements.push_back(face);
         raw.element_lines.push_back(here);
       }
     }
+  }
+  if (has_uv) {
+    for (size_t i = 0; i < uv.size(); ++i)
+      if (!std::isfinite(uv[i][0]) || !std::isfinite(uv[i][1]))
+        fail(path, raw.position_lines[i], "vertex " + std::to_string(i) + " has a non-finite texture coordinate");
+    raw.uv = uv;
   }
   return raw;
 }
 
 // --- Medit .mesh ----------------------------------------------------------------------------
 
-/// Token stream over a whole text file that remembers the line of the last token.
-class TokenReader {
- public:
-  explicit TokenReader(std::istream& in) : lines_(in) {}
-  bool next(std::string& token) {
-    while (cursor_ >= tokens_.size()) {
-      if (!lines_.next(tokens_)) return false;
-      cursor_ = 0;
-    }
-    token = tokens_[cursor_++];
-    return true;
-  }
-  long line() const { return lines_.line(); }
-
- private:
-  LineReader lines_;
-  std::vector<std::string> tokens_;
-  size_t cursor_ = 0;
-};
-
 RawMesh read_medit(const std::string& path) {
   std::ifstream in = open_or_throw(path);
   RawMesh raw;
-  TokenReader reader(in);
+  TextTokenizer text(in, path);
   std::string token;
   int dimension = 3;
   std::vector<std::vector<long>> triangles, tets;
   std::vector<long> triangle_lines, tet_lines;
-  auto number = [&](const std::string& section, long i, long n) {
+  auto next = [&](const std::string& section, long long i, long long n) {
     std::string t;
-    double v = 0.0;
-    if (!reader.next(t))
-      fail(path, reader.line(), "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " " + section);
-    if (!parse_double(t, v)) fail(path, reader.line(), "malformed number '" + t + "' in " + section);
-    return v;
+    if (!text.next_token(t))
+      text.fail("truncated: " + std::to_string(i) + " of " + std::to_string(n) + " " + section);
+    return t;
   };
-  auto count = [&](const std::string& section) {
+  auto skip_number = [&](const std::string& section, long long i, long long n) {  // references, skipped sections
+    const std::string t = next(section, i, n);
+    double ignored = 0.0;
+    if (!parse_double(t, ignored)) text.fail("malformed number '" + t + "' in " + section);
+  };
+  auto count = [&](const std::string& section, long long max) {
     std::string t;
-    long n = 0;
-    if (!reader.next(t) || !parse_long(t, n) || n < 0) fail(path, reader.line(), "malformed count of " + section);
-    return n;
+    if (!text.next_token(t)) text.fail("truncated: missing count of " + section);
+    return text.integer(t, 0, max, "count of " + section);
   };
   static const std::map<std::string, int> skipped = {
       {"Edges", 3}, {"Corners", 1}, {"RequiredVertices", 1}, {"Ridges", 1}, {"RequiredEdges", 1},
       {"Quadrilaterals", 5}, {"Hexahedra", 9}, {"Normals", 3}, {"NormalAtVertices", 2}, {"Tangents", 3},
       {"TangentAtVertices", 2}, {"RequiredTriangles", 1}, {"RequiredQuadrilaterals", 1}};
-  while (reader.next(token)) {
+  while (text.next_token(token)) {
     if (token == "MeshVersionFormatted") {
-      count("MeshVersionFormatted");
+      count("MeshVersionFormatted", std::numeric_limits<long long>::max());
     } else if (token == "Dimension") {
-      dimension = static_cast<int>(count("Dimension"));
-      if (dimension != 2 && dimension != 3) fail(path, reader.line(), "Dimension must be 2 or 3");
+      std::string t;
+      if (!text.next_token(t)) text.fail("truncated: missing Dimension");
+      dimension = static_cast<int>(text.integer(t, 2, 3, "Dimension"));
     } else if (token == "Vertices") {
-      const long n = count("Vertices");
-      for (long i = 0; i < n; ++i) {
-        std::array<double, 3> p{0.0, 0.0, 0.0};
-        for (int a = 0; a < dimension; ++a) p[a] = number("Vertices", i, n);
-        number("Vertices", i, n);  // reference
-        raw.positions.push_back(p);
-        raw.position_lines.push_back(reader.line());
+      const long long n = count("Vertices", kMaxMeshCount);
+      for (long long i = 0; i < n; ++i) {
+        std::vector<std::string> coordinates;
+        for (int a = 0; a < dimension; ++a) coordinates.push_back(next("Vertices", i, n));
+        skip_number("Vertices", i, n);  // reference
+        read_position(text, coordinates, 0, dimension, raw);
       }
     } else if (token == "Triangles" || token == "Tetrahedra") {
       const bool tet = token == "Tetrahedra";
-      const long n = count(token);
-      for (long i = 0; i < n; ++i) {
+      const long long n = count(token, kMaxMeshCount);
+      for (long long i = 0; i < n; ++i) {
         std::vector<long> e(tet ? 4 : 3);
-        for (auto& v : e) {
-          const double x = number(token, i, n);
-          v = static_cast<long>(x) - 1;
-          if (x != std::floor(x)) fail(path, reader.line(), "non-integer index in " + token);
-        }
-        number(token, i, n);  // reference
+        for (auto& v : e) v = static_cast<long>(text.integer(next(token, i, n), kIndexMin, kIndexMax, "vertex index")) - 1;
+        skip_number(token, i, n);  // reference
         (tet ? tets : triangles).push_back(e);
-        (tet ? tet_lines : triangle_lines).push_back(reader.line());
+        (tet ? tet_lines : triangle_lines).push_back(text.line());
       }
     } else if (token == "End") {
       break;
     } else if (skipped.count(token)) {
-      const long n = count(token);
-      for (long i = 0; i < n * skipped.at(token); ++i) number(token, i / skipped.at(token), n);
+      const long long n = count(token, std::numeric_limits<long long>::max());
+      const int each = skipped.at(token);
+      for (long long i = 0; i < n; ++i)  // not i < n * each: that product can overflow
+        for (int a = 0; a < each; ++a) skip_number(token, i, n);
     } else {
-      fail(path, reader.line(), "unknown Medit keyword '" + token + "'");
+      text.fail("unknown Medit keyword '" + token + "'");
     }
   }
   raw.dimension = dimension;
@@ -511,40 +550,36 @@ RawMesh read_tetgen(const std::string& path) {
   long base = 0;
   {
     std::ifstream in = open_or_throw(node_path);
-    LineReader reader(in);
+    TextTokenizer text(in, node_path);
     std::vector<std::string> tokens;
-    long n = 0, dim = 0;
-    if (!reader.next(tokens) || tokens.size() < 2 || !parse_long(tokens[0], n) || !parse_long(tokens[1], dim) || n < 0)
-      fail(node_path, reader.line(), "malformed header");
-    if (dim != 3 && dim != 2) fail(node_path, reader.line(), "dimension must be 2 or 3");
-    raw.dimension = static_cast<int>(dim);
-    for (long i = 0; i < n; ++i) {
-      if (!reader.next(tokens))
-        fail(node_path, reader.line(), "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " nodes");
-      long id = 0;
-      if (!parse_long(tokens[0], id)) fail(node_path, reader.line(), "malformed node index");
-      if (i == 0) base = id;
-      if (id != base + i) fail(node_path, reader.line(), "node indices must be consecutive");
-      read_position(node_path, reader.line(), tokens, 1, static_cast<int>(dim), raw);
+    if (!text.next_line(tokens) || tokens.size() < 2) text.fail("malformed header");
+    const long long n = text.integer(tokens[0], 0, kMaxMeshCount, "node count");
+    const int dim = static_cast<int>(text.integer(tokens[1], 2, 3, "dimension"));
+    raw.dimension = dim;
+    for (long long i = 0; i < n; ++i) {
+      if (!text.next_line(tokens))
+        text.fail("truncated: " + std::to_string(i) + " of " + std::to_string(n) + " nodes");
+      // TetGen numbers from 0 or 1; ids stay within Index, so base + i cannot overflow.
+      const long long id = text.integer(tokens[0], i == 0 ? 0 : base, i == 0 ? 1 : kMaxMeshCount, "node index");
+      if (i == 0) base = static_cast<long>(id);
+      if (id != base + i) text.fail("node indices must be consecutive");
+      read_position(text, tokens, 1, dim, raw);
     }
   }
   std::ifstream in = open_or_throw(ele_path);
-  LineReader reader(in);
+  TextTokenizer text(in, ele_path);
   std::vector<std::string> tokens;
-  long n = 0, per = 0;
-  if (!reader.next(tokens) || tokens.size() < 2 || !parse_long(tokens[0], n) || !parse_long(tokens[1], per) || n < 0)
-    fail(ele_path, reader.line(), "malformed header");
-  if (per != 4 && per != 10) fail(ele_path, reader.line(), "only linear tetrahedra (4 or 10 nodes) are supported");
-  for (long i = 0; i < n; ++i) {
-    if (!reader.next(tokens) || static_cast<long>(tokens.size()) < 1 + per)
-      fail(ele_path, reader.line(), "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " tetrahedra");
+  if (!text.next_line(tokens) || tokens.size() < 2) text.fail("malformed header");
+  const long long n = text.integer(tokens[0], 0, kMaxMeshCount, "tetrahedron count");
+  const long long per = text.integer(tokens[1], 0, std::numeric_limits<long long>::max(), "nodes per tetrahedron");
+  if (per != 4 && per != 10) text.fail("only linear tetrahedra (4 or 10 nodes) are supported");
+  for (long long i = 0; i < n; ++i) {
+    if (!text.next_line(tokens) || static_cast<long long>(tokens.size()) < 1 + per)
+      text.fail("truncated: " + std::to_string(i) + " of " + std::to_string(n) + " tetrahedra");
     std::vector<long> e(4);
-    for (int a = 0; a < 4; ++a) {
-      if (!parse_long(tokens[1 + a], e[a])) fail(ele_path, reader.line(), "malformed index '" + tokens[1 + a] + "'");
-      e[a] -= base;
-    }
+    for (int a = 0; a < 4; ++a) e[a] = static_cast<long>(text.integer(tokens[1 + a], kIndexMin, kIndexMax, "vertex index")) - base;
     raw.elements.push_back(e);
-    raw.element_lines.push_back(reader.line());
+    raw.element_lines.push_back(text.line());
   }
   return raw;
 }

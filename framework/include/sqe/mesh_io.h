@@ -10,6 +10,10 @@
 
 namespace sqe {
 
+/// Largest vertex or element count a reader accepts (the range of sqe::Index). Every count in a
+/// file is also checked against what the rest of the file can hold before anything is allocated.
+inline constexpr long long kMaxMeshCount = 2147483647;
+
 struct ReadOptions {
   /// Fan-triangulate convex polygons instead of refusing them; each one is reported in
   /// ReadResult::notes. Non-convex polygons are always refused.
@@ -26,7 +30,11 @@ struct ReadResult {
 /// Reads a mesh, format by extension: .obj (v, vt, vn, f with v, v/vt, v//vn, v/vt/vn forms and
 /// negative indices), .off (also COFF/NOFF headers), .ply (ascii, binary_little_endian,
 /// binary_big_endian), .mesh (Medit: Triangles or Tetrahedra, 1-based), .node/.ele (TetGen; either
-/// name of the pair; index base taken from the first node). Throws ParseError.
+/// name of the pair; index base 0 or 1, taken from the first node). Indices and counts must be
+/// integers written as integers ("2.0", "1e3", "nan" are refused) within kMaxMeshCount; PLY
+/// vertex properties u/v (or s/t, texture_u/texture_v) become mesh.uv.
+/// Throws ParseError whose message starts with the file and the line ("FILE:LINE: ") or, in binary
+/// PLY, the byte offset ("FILE: byte N: ").
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 
 /// Named per-element scalar field, for PLY and VTK output.      values: |T|
