@@ -181,6 +181,46 @@ TEST(MeshIo, VtkHasCellsAndFields) {
   EXPECT_THROW(write_vtk(test::temp_path("bad.vtk"), box, {{"short", Eigen::VectorXd::Ones(2)}}), InvalidArgument);
 }
 
+TEST(MeshIo, UvSurvivesPlyAndVtk) {
+  Mesh mesh = planar_grid(2, 2);
+  mesh.uv = 0.5 * mesh.vertices;
+  mesh.uv(4, 1) = 1.0 / 3.0;  // full precision, not a short decimal
+  write_ply(test::temp_path("uv.ply"), mesh);
+  const Mesh back = read_mesh(test::temp_path("uv.ply")).mesh;
+  EXPECT_EQ(back.uv, mesh.uv);
+  write_vtk(test::temp_path("uv.vtk"), mesh);
+  const std::string vtk = read_text(test::temp_path("uv.vtk"));
+  EXPECT_NE(vtk.find("POINT_DATA 9\nFIELD FieldData 1\nuv 2 9 double\n0 0\n"), std::string::npos) << vtk;
+}
+
+TEST(MeshIo, PlyReaderTakesTheUsualTextureCoordinateNames) {
+  for (const auto& names : {std::pair<std::string, std::string>{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}}) {
+    const std::string path = test::temp_path("st.ply");
+    write_text(path, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float " +
+                         names.first + "\nproperty float " + names.second +
+                         "\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                         "0 0 0.5 0.25\n1 0 1 0\n0 1 0 1\n3 0 1 2\n");
+    const Mesh m = read_mesh(path).mesh;
+    ASSERT_EQ(m.uv.rows(), 3) << names.first;
+    EXPECT_EQ(m.uv.row(0), Eigen::RowVector2d(0.5, 0.25)) << names.first;
+  }
+}
+
+TEST(MeshIo, FormatsWithoutUvRefuseToDropThemUnlessTold) {
+  Mesh mesh = planar_grid(1, 1);
+  mesh.uv = mesh.vertices;
+  const std::string off = test::temp_path("uv.off");
+  EXPECT_EQ(error_of([&] { write_off(off, mesh); }),
+            off + ": OFF cannot store the mesh's texture coordinates (uv); write .obj, .ply or .vtk to keep them");
+  EXPECT_THROW(write_mesh(off, mesh, {}, UnstorableUv::refuse), InvalidArgument);
+  EXPECT_THROW(write_medit(test::temp_path("uv.mesh"), mesh), InvalidArgument);
+  write_mesh(off, mesh);  // default: a deformed copy of a textured input keeps its geometry
+  EXPECT_EQ(read_mesh(off).mesh.elements, mesh.elements);
+  write_off(off, mesh, UnstorableUv::drop);
+  mesh.uv.resize(0, 0);
+  write_off(off, mesh);
+}
+
 TEST(AtomicFile, FailureLeavesTargetUntouchedAndNoTemporary) {
   const std::string path = test::temp_path("atomic.txt");
   write_text(path, "old");

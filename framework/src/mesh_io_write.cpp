@@ -18,6 +18,15 @@ void check_fields(const std::string& path, const Mesh& mesh, const std::vector<E
                             " values for " + std::to_string(mesh.element_count()) + " elements");
 }
 
+bool has_uv(const Mesh& mesh) { return mesh.uv.rows() == mesh.vertex_count() && mesh.uv.cols() == 2 && mesh.uv.rows() > 0; }
+
+/// Formats without texture coordinates refuse a mesh that has them, unless told to drop them.
+void check_uv_storable(const std::string& path, const Mesh& mesh, UnstorableUv uv, const char* format) {
+  if (uv == UnstorableUv::refuse && has_uv(mesh))
+    throw InvalidArgument(path + ": " + format +
+                          " cannot store the mesh's texture coordinates (uv); write .obj, .ply or .vtk to keep them");
+}
+
 void write_position(std::ostream& out, const Mesh& mesh, Index v) {
   for (int a = 0; a < 3; ++a) out << (a ? " " : "") << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
 }
@@ -33,7 +42,7 @@ std::string extension(const std::string& path) {
 
 void write_obj(const std::string& path, const Mesh& mesh) {
   require_triangles(path, mesh);
-  const bool has_uv = mesh.uv.rows() == mesh.vertex_count() && mesh.uv.cols() == 2;
+  const bool with_uv = has_uv(mesh);
   write_file_atomically(path, [&](std::ostream& out) {
     out << "# written by sqe\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
@@ -41,22 +50,23 @@ void write_obj(const std::string& path, const Mesh& mesh) {
       write_position(out, mesh, v);
       out << "\n";
     }
-    if (has_uv)
+    if (with_uv)
       for (Index v = 0; v < mesh.vertex_count(); ++v) out << "vt " << mesh.uv(v, 0) << " " << mesh.uv(v, 1) << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) {
       out << "f";
       for (int a = 0; a < 3; ++a) {
         const Index v = mesh.elements(t, a) + 1;
         out << " " << v;
-        if (has_uv) out << "/" << v;
+        if (with_uv) out << "/" << v;
       }
       out << "\n";
     }
   });
 }
 
-void write_off(const std::string& path, const Mesh& mesh) {
+void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv) {
   require_triangles(path, mesh);
+  check_uv_storable(path, mesh, uv, "OFF");
   write_file_atomically(path, [&](std::ostream& out) {
     out << "OFF\n" << mesh.vertex_count() << " " << mesh.element_count() << " 0\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
@@ -71,14 +81,17 @@ void write_off(const std::string& path, const Mesh& mesh) {
 void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields) {
   require_triangles(path, mesh);
   check_fields(path, mesh, face_fields);
+  const bool with_uv = has_uv(mesh);
   write_file_atomically(path, [&](std::ostream& out) {
     out << "ply\nformat ascii 1.0\ncomment written by sqe\nelement vertex " << mesh.vertex_count()
-        << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.element_count()
-        << "\nproperty list uchar int vertex_indices\n";
+        << "\nproperty double x\nproperty double y\nproperty double z\n";
+    if (with_uv) out << "property double u\nproperty double v\n";
+    out << "element face " << mesh.element_count() << "\nproperty list uchar int vertex_indices\n";
     for (const auto& f : face_fields) out << "property double " << f.name << "\n";
     out << "end_header\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       write_position(out, mesh, v);
+      if (with_uv) out << " " << mesh.uv(v, 0) << " " << mesh.uv(v, 1);
       out << "\n";
     }
     for (Index t = 0; t < mesh.element_count(); ++t) {
@@ -89,7 +102,8 @@ void write_ply(const std::string& path, const Mesh& mesh, const std::vector<Elem
   });
 }
 
-void write_medit(const std::string& path, const Mesh& mesh) {
+void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv) {
+  check_uv_storable(path, mesh, uv, "Medit");
   write_file_atomically(path, [&](std::ostream& out) {
     const int dim = mesh.is_tetrahedral() ? 3 : std::max(2, mesh.dimension());
     out << "MeshVersionFormatted 2\nDimension " << dim << "\nVertices\n" << mesh.vertex_count() << "\n";
@@ -124,6 +138,10 @@ void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<Elem
     }
     out << "CELL_TYPES " << mesh.element_count() << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) out << (k == 4 ? 10 : 5) << "\n";  // VTK_TETRA, VTK_TRIANGLE
+    if (has_uv(mesh)) {  // a FIELD array: meshio's legacy reader refuses TEXTURE_COORDINATES
+      out << "POINT_DATA " << mesh.vertex_count() << "\nFIELD FieldData 1\nuv 2 " << mesh.vertex_count() << " double\n";
+      for (Index v = 0; v < mesh.vertex_count(); ++v) out << mesh.uv(v, 0) << " " << mesh.uv(v, 1) << "\n";
+    }
     if (!cell_fields.empty()) out << "CELL_DATA " << mesh.element_count() << "\n";
     for (const auto& f : cell_fields) {
       out << "SCALARS " << f.name << " double 1\nLOOKUP_TABLE default\n";
@@ -132,12 +150,12 @@ void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<Elem
   });
 }
 
-void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv) {
   const std::string ext = extension(path);
   if (ext == "obj") write_obj(path, mesh);
-  else if (ext == "off") write_off(path, mesh);
+  else if (ext == "off") write_off(path, mesh, uv);
   else if (ext == "ply") write_ply(path, mesh, fields);
-  else if (ext == "mesh") write_medit(path, mesh);
+  else if (ext == "mesh") write_medit(path, mesh, uv);
   else if (ext == "vtk") write_vtk(path, mesh, fields);
   else throw InvalidArgument(path + ": unknown output format '." + ext + "' (known: .obj .off .ply .mesh .vtk)");
 }

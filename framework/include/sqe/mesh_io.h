@@ -43,18 +43,35 @@ struct ElementField {
   Eigen::VectorXd values;
 };
 
+/// What a writer does with mesh.uv when its format cannot store texture coordinates (OFF, Medit).
+enum class UnstorableUv {
+  refuse,  ///< throw InvalidArgument naming the formats that can (OBJ, PLY, VTK)
+  drop,    ///< write the geometry only (e.g. a deformed copy of a textured input)
+};
+
 /// OBJ with `v` (deformed or rest positions, z = 0 for planar), optional `vt` from mesh.uv and
-/// faces `f a/a b/b c/c` when uv is present. Triangle meshes only.
+/// faces `f a/a b/b c/c` when uv is present. Triangle meshes only. Throws InvalidArgument.
 void write_obj(const std::string& path, const Mesh& mesh);
-/// OFF, triangle meshes only.
-void write_off(const std::string& path, const Mesh& mesh);
-/// ASCII PLY with optional per-face scalars (`property double NAME` in the face element).
+/// OFF, triangle meshes only. OFF has no texture coordinates: a mesh with uv is refused
+/// (InvalidArgument) unless `uv` is UnstorableUv::drop.
+void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
+/// ASCII PLY: vertex x y z, plus u v when mesh.uv is present (the names VTK's and meshio's PLY
+/// readers take as texture coordinates); faces as `vertex_indices` with one `property double NAME`
+/// per field. VTK's vtkPLYReader (ParaView) reads no other face properties than intensity and
+/// colours, so open fields in ParaView from the VTK output. Triangle meshes only. Throws
+/// InvalidArgument (not triangles, field of the wrong size).
 void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields = {});
-/// Medit .mesh (1-based) with Triangles or Tetrahedra.
-void write_medit(const std::string& path, const Mesh& mesh);
-/// Legacy ASCII VTK unstructured grid with per-cell scalar fields (opens in ParaView).
+/// Medit .mesh (1-based) with Triangles or Tetrahedra. Medit has no texture coordinates: a mesh
+/// with uv is refused (InvalidArgument) unless `uv` is UnstorableUv::drop.
+void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
+/// Legacy ASCII VTK unstructured grid with per-cell scalar fields (CELL_DATA SCALARS) and, when
+/// mesh.uv is present, POINT_DATA with a 2-component array `uv` (opens in ParaView and meshio).
+/// Throws InvalidArgument (field of the wrong size).
 void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields = {});
 /// Picks the writer by extension (.obj .off .ply .mesh .vtk); throws InvalidArgument otherwise.
-void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields = {});
+/// `fields` go to PLY and VTK only. `uv` applies to OFF and Medit; the default drops texture
+/// coordinates there, for outputs where they are incidental (pass refuse where they are the result).
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields = {},
+                UnstorableUv uv = UnstorableUv::drop);
 
 }  // namespace sqe

@@ -1,0 +1,102 @@
+// What the writers produce, read back by an independent reader: meshio (Debian's python3-meshio).
+// Skipped, saying why, when python3 or meshio is absent.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sqe/mesh_io.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+/// A python3 that can import meshio, or "" (tries /usr/bin/python3 first: Debian's package lives there).
+std::string python_with_meshio() {
+  for (const char* python : {"/usr/bin/python3", "python3"})
+    if (std::system((std::string(python) + " -c 'import meshio' > /dev/null 2>&1").c_str()) == 0) return python;
+  return "";
+}
+
+/// meshio's view of a file: sections by header line ("points", "cells triangle", "point_data uv",
+/// "cell_data energy"), each with its rows of numbers.
+struct MeshioView {
+  std::map<std::string, std::vector<std::vector<double>>> sections;
+  std::string raw;
+};
+
+MeshioView read_with_meshio(const std::string& python, const std::string& path) {
+  const std::string command = python + " " + SQE_SOURCE_DIR + "/tests/tools/meshio_summary.py '" + path + "' 2>&1";
+  MeshioView view;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return view;
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe)) view.raw += buffer;
+  pclose(pipe);
+  std::istringstream in(view.raw);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    if (first == "points" || first == "cells" || first == "point_data" || first == "cell_data") {
+      std::string name;
+      words >> name;
+      section = first == "points" ? "points" : first + " " + name;
+      view.sections[section];
+      continue;
+    }
+    std::istringstream numbers(line);
+    std::vector<double> row;
+    for (double x; numbers >> x;) row.push_back(x);
+    view.sections[section].push_back(row);
+  }
+  return view;
+}
+
+Mesh textured_surface() {
+  Mesh mesh = test::jittered_grid(3, 2);
+  mesh.uv = 0.25 * mesh.vertices;
+  mesh.uv.col(1).array() += 0.125;
+  mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+  mesh.vertices.col(2).setLinSpaced(-1.0, 1.0);
+  return mesh;
+}
+
+void expect_rows(const MeshioView& view, const std::string& section, const Eigen::MatrixXd& expected) {
+  const auto it = view.sections.find(section);
+  ASSERT_NE(it, view.sections.end()) << "meshio reports no '" << section << "':\n" << view.raw;
+  ASSERT_EQ(it->second.size(), static_cast<size_t>(expected.rows())) << section;
+  for (Index r = 0; r < expected.rows(); ++r) {
+    ASSERT_EQ(it->second[r].size(), static_cast<size_t>(expected.cols())) << section << " row " << r;
+    for (Index c = 0; c < expected.cols(); ++c) EXPECT_NEAR(it->second[r][c], expected(r, c), 1e-12) << section << " " << r;
+  }
+}
+
+class MeshIoMeshio : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MeshIoMeshio, ReadsGeometryUvAndFields) {
+  const std::string python = python_with_meshio();
+  if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
+  const Mesh mesh = textured_surface();
+  const Eigen::VectorXd energy = Eigen::VectorXd::LinSpaced(mesh.element_count(), 0.5, 2.0);
+  const std::string format = GetParam();
+  const std::string path = test::temp_path("meshio." + format);
+  write_mesh(path, mesh, {{"energy", energy}});
+  const MeshioView view = read_with_meshio(python, path);
+  expect_rows(view, "points", mesh.vertices);
+  expect_rows(view, "cells triangle", mesh.elements.cast<double>());
+  if (format == "ply") {  // u and v come as two scalar point arrays
+    expect_rows(view, "point_data u", mesh.uv.col(0));
+    expect_rows(view, "point_data v", mesh.uv.col(1));
+  } else {
+    expect_rows(view, format == "obj" ? "point_data obj:vt" : "point_data uv", mesh.uv);
+  }
+  if (format != "obj") expect_rows(view, "cell_data energy", energy);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshIoMeshio, ::testing::Values("obj", "ply", "vtk"));
+
+}  // namespace
+}  // namespace sqe
