@@ -19,6 +19,8 @@ option(SQE_BUILD_TESTS "Build the GoogleTest suite" ${SQE_TOP_LEVEL})
 option(SQE_BUILD_EXAMPLES "Build the examples" ${SQE_TOP_LEVEL})
 option(SQE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${SQE_TOP_LEVEL})
 option(SQE_BUILD_CLI "Build the sqe command-line program" ON)
+# libFuzzer targets of the mesh readers; need clang (see fuzz/README.md). Not run by ctest.
+option(SQE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 # CHOLMOD's supernodal module is GPL: OFF builds a binary with permissive dependencies only.
 option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
 
@@ -92,6 +94,9 @@ if(SQE_BUILD_CLI)
 endif()
 if(SQE_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(SQE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(SQE_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,14 @@
+# libFuzzer target over the mesh readers (configure with clang: CXX=clang++ and
+# -DSQE_BUILD_FUZZERS=ON). Only the reader sources are compiled with the fuzzer and sanitizer
+# instrumentation, so the target builds in seconds and fuzzes what it feeds.
+add_executable(sqe_fuzz_mesh_readers
+  fuzz_mesh_readers.cpp
+  ${PROJECT_SOURCE_DIR}/framework/src/mesh_io_read.cpp
+  ${PROJECT_SOURCE_DIR}/framework/src/text_tokenizer.cpp
+  ${PROJECT_SOURCE_DIR}/framework/src/errors.cpp
+  ${PROJECT_SOURCE_DIR}/framework/src/mesh.cpp)
+target_include_directories(sqe_fuzz_mesh_readers PRIVATE ${PROJECT_SOURCE_DIR}/framework/include)
+target_link_libraries(sqe_fuzz_mesh_readers PRIVATE Eigen3::Eigen)
+set(SQE_FUZZ_FLAGS -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+target_compile_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})
+target_link_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})

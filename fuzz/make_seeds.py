@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Writes fuzzing seeds: small valid meshes in every format the readers know, each prefixed with
+the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele)."""
+import os
+import struct
+import sys
+
+out = sys.argv[1] if len(sys.argv) > 1 else "corpus"
+os.makedirs(out, exist_ok=True)
+
+# A 2 x 2 grid of squares, each split in two triangles; a unit cube split in 5 tetrahedra.
+grid = [(i * 0.5, j * 0.5, 0.1 * i * j) for j in range(3) for i in range(3)]
+tris = []
+for j in range(2):
+    for i in range(2):
+        a, b, c, d = 3 * j + i, 3 * j + i + 1, 3 * (j + 1) + i + 1, 3 * (j + 1) + i
+        tris += [(a, b, c), (a, c, d)]
+cube = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+tets = [(0, 1, 3, 5), (0, 3, 2, 6), (0, 5, 4, 6), (3, 5, 6, 7), (0, 3, 5, 6)]
+
+
+def seed(name, selector, data):
+    with open(os.path.join(out, name), "wb") as f:
+        f.write(bytes([selector]) + data)
+
+
+p = lambda v: " ".join(repr(x) for x in v)
+obj = "".join(f"v {p(v)}\n" for v in grid) + "".join(f"vt {v[0]} {v[1]}\n" for v in grid)
+obj += "".join("f " + " ".join(f"{i + 1}/{i + 1}" for i in t) + "\n" for t in tris)
+seed("grid.obj", 0, obj.encode())
+seed("grid_negative.obj", 0, ("".join(f"v {p(v)}\n" for v in grid) + "vn 0 0 1\nf -9//1 -8//1 -5//1\n").encode())
+off = f"OFF\n{len(grid)} {len(tris)} 0\n" + "".join(p(v) + "\n" for v in grid)
+off += "".join("3 " + " ".join(map(str, t)) + "\n" for t in tris)
+seed("grid.off", 1, off.encode())
+header = lambda fmt, uv: (f"ply\nformat {fmt} 1.0\nelement vertex {len(grid)}\nproperty float x\nproperty float y\n"
+                          f"property float z\n" + ("property float u\nproperty float v\n" if uv else "") +
+                          f"element face {len(tris)}\nproperty list uchar int vertex_indices\n"
+                          "property float energy\nend_header\n")
+ply = header("ascii", True) + "".join(f"{p(v)} {v[0]} {v[1]}\n" for v in grid)
+ply += "".join("3 " + " ".join(map(str, t)) + " 0.5\n" for t in tris)
+seed("grid_ascii.ply", 2, ply.encode())
+for fmt, e in (("binary_little_endian", "<"), ("binary_big_endian", ">")):
+    data = header(fmt, False).encode()
+    data += b"".join(struct.pack(e + "3f", *v) for v in grid)
+    data += b"".join(struct.pack(e + "B3if", 3, *t, 0.5) for t in tris)
+    seed(f"grid_{fmt}.ply", 2, data)
+medit = f"MeshVersionFormatted 2\nDimension 3\nVertices\n{len(cube)}\n" + "".join(p(v) + " 0\n" for v in cube)
+medit += "Edges\n1\n1 2 0\nTetrahedra\n5\n" + "".join(" ".join(str(i + 1) for i in t) + " 0\n" for t in tets)
+medit += "Triangles\n1\n1 2 3 0\nEnd\n"
+seed("cube.mesh", 3, medit.encode())
+medit2 = f"MeshVersionFormatted 1\nDimension 2\nVertices\n{len(grid)}\n" + "".join(f"{v[0]} {v[1]} 1\n" for v in grid)
+medit2 += f"Triangles\n{len(tris)}\n" + "".join(" ".join(str(i + 1) for i in t) + " 0\n" for t in tris) + "End\n"
+seed("grid2d.mesh", 3, medit2.encode())
+node = f"{len(cube)} 3 0 0\n" + "".join(f"{i + 1} {p(v)}\n" for i, v in enumerate(cube))
+ele = f"{len(tets)} 4 0\n" + "".join(f"{k + 1} " + " ".join(str(i + 1) for i in t) + "\n" for k, t in enumerate(tets))
+seed("cube.node", 4, node.encode() + b"\0" + ele.encode())
