@@ -77,18 +77,20 @@ void read_position(const TextTokenizer& text, const std::vector<std::string>& to
 // --- OBJ ------------------------------------------------------------------------------------
 
 long resolve_obj_index(const TextTokenizer& text, const std::string& token, long count, const char* what) {
-  const std::string plural = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
-  const std::string out_of_range = std::string(what) + " index " + token + " out of range: the file defines " +
-                                   std::to_string(count) + " " + plural + " before this line";
+  auto out_of_range = [&] {
+    const std::string plural = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
+    text.fail(std::string(what) + " index " + token + " out of range: the file defines " + std::to_string(count) + " " +
+              plural + " before this line");
+  };
   long long index = 0;
   if (!parse_integer(token, kIndexMin, kIndexMax, index)) {
     const size_t sign = !token.empty() && (token[0] == '-' || token[0] == '+') ? 1 : 0;
-    const bool digits_only = token.size() > sign && token.find_first_not_of("0123456789", sign) == std::string::npos;
-    text.fail(digits_only ? out_of_range : std::string("malformed ") + what + " index '" + token + "'");
+    if (token.size() > sign && token.find_first_not_of("0123456789", sign) == std::string::npos) out_of_range();
+    text.fail(std::string("malformed ") + what + " index '" + token + "'");
   }
   if (index == 0) text.fail(std::string(what) + " index 0 (OBJ indices start at 1)");
   const long long resolved = index > 0 ? index - 1 : count + index;
-  if (resolved < 0 || resolved >= count) text.fail(out_of_range);
+  if (resolved < 0 || resolved >= count) out_of_range();
   return static_cast<long>(resolved);
 }
 

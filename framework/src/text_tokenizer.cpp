@@ -9,6 +9,12 @@
 #include "sqe/errors.h"
 
 namespace sqe {
+namespace {
+
+// The C locale's white space, without a call per character.
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+
+}  // namespace
 
 bool parse_integer(const std::string& token, long long min, long long max, long long& value) {
   const char* begin = token.data();
@@ -49,9 +55,9 @@ bool TextTokenizer::next_line(std::vector<std::string>& tokens) {
     tokens.clear();
     size_t a = 0;
     while (a < text.size()) {
-      while (a < text.size() && std::isspace(static_cast<unsigned char>(text[a]))) ++a;
+      while (a < text.size() && is_space(text[a])) ++a;
       size_t b = a;
-      while (b < text.size() && !std::isspace(static_cast<unsigned char>(text[b]))) ++b;
+      while (b < text.size() && !is_space(text[b])) ++b;
       if (b > a) tokens.emplace_back(text, a, b - a);
       a = b;
     }
