@@ -252,18 +252,28 @@ std::string ply_location(const std::string& path, bool ascii, long line, std::ui
   return path + (ascii ? (line > 0 ? ":" + std::to_string(line) : std::string()) : ": byte " + std::to_string(byte)) + ": ";
 }
 
+/// The binary payload after the header. Tracks its offset and the bytes left itself: tellg and
+/// seekg cost a system call each, too many for one per value.
 class PlyBinaryReader {
  public:
-  PlyBinaryReader(std::istream& in, bool big_endian, const std::string& path) : in_(in), big_(big_endian), path_(path) {}
+  PlyBinaryReader(std::istream& in, bool big_endian, const std::string& path) : in_(in), big_(big_endian), path_(path) {
+    const auto start = in_.tellg();
+    in_.seekg(0, std::ios::end);
+    const auto end = in_.tellg();
+    in_.seekg(start);
+    offset_ = start == std::streampos(-1) ? 0 : static_cast<std::uint64_t>(start);
+    size_ = end == std::streampos(-1) || end < start ? offset_ : static_cast<std::uint64_t>(end);
+  }
   /// Offset of the next byte to read, for messages.
-  std::uint64_t offset() const { return static_cast<std::uint64_t>(in_.tellg()); }
+  std::uint64_t offset() const { return offset_; }
+  std::uint64_t bytes_left() const { return size_ > offset_ ? size_ - offset_ : 0; }
   double read(const std::string& type, const std::string& element, long long index) {
     unsigned char bytes[8];
     const int size = ply_type_size(type);
-    const std::uint64_t at = offset();
     if (!in_.read(reinterpret_cast<char*>(bytes), size))
-      throw ParseError(path_ + ": byte " + std::to_string(at) + ": truncated binary data in element '" + element + "' " +
+      throw ParseError(path_ + ": byte " + std::to_string(offset_) + ": truncated binary data in element '" + element + "' " +
                        std::to_string(index));
+    offset_ += static_cast<std::uint64_t>(size);
     const bool host_little = [] { const std::uint16_t one = 1; return *reinterpret_cast<const unsigned char*>(&one) == 1; }();
     if (big_ == host_little) std::reverse(bytes, bytes + size);
     auto as = [&](auto value) { std::memcpy(&value, bytes, sizeof(value)); return static_cast<double>(value); };
@@ -281,15 +291,8 @@ class PlyBinaryReader {
   std::istream& in_;
   bool big_;
   const std::string& path_;
+  std::uint64_t offset_ = 0, size_ = 0;
 };
-
-std::uint64_t bytes_left(std::istream& in) {
-  const auto here = in.tellg();
-  in.seekg(0, std::ios::end);
-  const auto end = in.tellg();
-  in.seekg(here);
-  return end > here ? static_cast<std::uint64_t>(end - here) : 0;
-}
 
 RawMesh read_ply(const std::string& path) {
   std::ifstream in = open_or_throw(path, std::ios::in | std::ios::binary);
@@ -367,7 +370,7 @@ RawMesh read_ply(const std::string& path) {
     if (!ascii) {
       long long least_bytes = 0;  // per element: scalars plus list counts
       for (const PlyProperty& p : e.properties) least_bytes += ply_type_size(p.is_list ? p.count_type : p.value_type);
-      const std::uint64_t left = bytes_left(in);
+      const std::uint64_t left = binary.bytes_left();
       if (static_cast<std::uint64_t>(e.count) > left / static_cast<std::uint64_t>(least_bytes))
         throw ParseError(path + ": byte " + std::to_string(binary.offset()) + ": truncated binary data: " + std::to_string(e.count) +
                          " '" + e.name + "' elements announced (at least " + std::to_string(least_bytes) +
@@ -396,7 +399,7 @@ RawMesh read_ply(const std::string& path) {
         return value;
       };
       // Indices and counts arrive as doubles (binary floats too): integral and in range, or refused.
-      auto as_integer = [&](double value, double min, double max, const std::string& what) -> long long {
+      auto as_integer = [&](double value, double min, double max, const char* what) -> long long {
         if (!(value >= min && value <= max) || value != std::floor(value)) {
           std::ostringstream msg;
           msg.precision(17);
@@ -418,7 +421,7 @@ RawMesh read_ply(const std::string& path) {
             count = as_integer(length, 0.0, static_cast<double>(values.size() - cursor), "list length");
           } else {  // checked against the bytes left before the list is allocated
             count = as_integer(length, 0.0, 4294967295.0, "list length");  // count types are integers of at most 32 bits
-            const std::uint64_t left = bytes_left(in), size = ply_type_size(prop.value_type);
+            const std::uint64_t left = binary.bytes_left(), size = ply_type_size(prop.value_type);
             if (static_cast<std::uint64_t>(count) > left / size)
               throw ParseError(path + ": byte " + std::to_string(binary.offset()) + ": truncated binary data in element '" +
                                e.name + "' " + std::to_string(i) + ": a list of " + std::to_string(count) + " values needs " +
