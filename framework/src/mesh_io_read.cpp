@@ -11,7 +11,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <new>
 #include <sstream>
+#include <stdexcept>
 
 #include "sqe/errors.h"
 #include "sqe/mesh_io.h"
@@ -676,13 +678,21 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = lowercase_extension(path);
   RawMesh raw;
-  if (ext == "obj") raw = read_obj(path);
-  else if (ext == "off") raw = read_off(path);
-  else if (ext == "ply") raw = read_ply(path);
-  else if (ext == "mesh") raw = read_medit(path);
-  else if (ext == "node" || ext == "ele") raw = read_tetgen(path);
-  else throw ParseError(path + ": unknown mesh format '." + ext + "' (known: .obj .off .ply .mesh .node/.ele)");
-  return finish_mesh(path, std::move(raw), options);
+  // Counts are bounded before anything is allocated, so running out of memory means a file too
+  // large for this machine; say which file rather than "std::bad_alloc".
+  try {
+    if (ext == "obj") raw = read_obj(path);
+    else if (ext == "off") raw = read_off(path);
+    else if (ext == "ply") raw = read_ply(path);
+    else if (ext == "mesh") raw = read_medit(path);
+    else if (ext == "node" || ext == "ele") raw = read_tetgen(path);
+    else throw ParseError(path + ": unknown mesh format '." + ext + "' (known: .obj .off .ply .mesh .node/.ele)");
+    return finish_mesh(path, std::move(raw), options);
+  } catch (const std::bad_alloc&) {
+    throw ParseError(path + ": out of memory while reading the mesh");
+  } catch (const std::length_error&) {
+    throw ParseError(path + ": out of memory while reading the mesh");
+  }
 }
 
 }  // namespace sqe

@@ -34,7 +34,7 @@ struct ReadResult {
 /// integers written as integers ("2.0", "1e3", "nan" are refused) within kMaxMeshCount; PLY
 /// vertex properties u/v (or s/t, texture_u/texture_v) become mesh.uv.
 /// Throws ParseError whose message starts with the file and the line ("FILE:LINE: ") or, in binary
-/// PLY, the byte offset ("FILE: byte N: ").
+/// PLY, the byte offset ("FILE: byte N: "); running out of memory is a ParseError naming the file too.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 
 /// Named per-element scalar field, for PLY and VTK output.      values: |T|
