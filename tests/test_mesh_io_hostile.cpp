@@ -104,6 +104,22 @@ TEST(MeshIoHostile, BinaryPlyIndicesAreIntegersInRangeAndNamedByByte) {
   }
 }
 
+TEST(MeshIoHostile, BinaryPlyMeshChecksNameTheElementsByte) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string s = header;
+  for (float c : {0.f, 0.f, 1.f, std::numeric_limits<float>::infinity(), 0.f, 1.f}) put_float(s, c);
+  s.push_back(3);
+  for (int v : {0, 1, 1}) s.append(reinterpret_cast<const char*>(&v), 4);
+  const std::string path = write_temp("checks.ply", s);
+  EXPECT_EQ(read_error(path), path + ": byte " + std::to_string(header.size() + 8) +
+                                  ": vertex 1 has a non-finite coordinate (NaN or Inf)");
+  s.replace(header.size() + 12, 4, std::string(4, '\0'));  // a finite y for vertex 1
+  write_temp("checks.ply", s);
+  EXPECT_EQ(read_error(path), path + ": byte " + std::to_string(header.size() + 24) + ": element 0 repeats vertex 1");
+}
+
 TEST(MeshIoHostile, MeditIndicesCountsAndDimension) {
   const struct {
     std::string text;

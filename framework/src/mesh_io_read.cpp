@@ -39,13 +39,14 @@ std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = s
 /// Raw content of a file before the shared checks.
 struct RawMesh {
   std::vector<std::array<double, 3>> positions;
-  std::vector<long> position_lines;
+  std::vector<long> position_lines;  // where each came from: a line, or a byte offset (below)
   int dimension = 3;
   bool tetrahedral = false;
   std::vector<std::vector<long>> elements;  // 0-based indices, any count
   std::vector<long> element_lines;
   std::vector<std::array<double, 2>> uv;  // per vertex, when known
   std::vector<std::string> notes;
+  bool locations_are_bytes = false;  // binary PLY: *_lines hold byte offsets
 };
 
 [[noreturn]] void fail(const std::string& path, long line, const std::string& what) {
@@ -54,6 +55,12 @@ struct RawMesh {
   if (line > 0) msg << ":" << line;
   msg << ": " << what;
   throw ParseError(msg.str());
+}
+
+/// fail() at a recorded location of `raw`: "FILE:LINE: " or, for binary PLY, "FILE: byte N: ".
+[[noreturn]] void fail_at(const std::string& path, const RawMesh& raw, long where, const std::string& what) {
+  if (raw.locations_are_bytes) throw ParseError(path + ": byte " + std::to_string(where) + ": " + what);
+  fail(path, where, what);
 }
 
 /// Indices are parsed within the range of Index whatever the format's base, so that shifting
@@ -250,8 +257,8 @@ int find_property(const PlyElement& e, std::initializer_list<const char*> names)
 }
 
 /// Where a PLY value came from, for messages: a line (ascii) or a byte offset (binary).
-std::string ply_location(const std::string& path, bool ascii, long line, std::uint64_t byte) {
-  return path + (ascii ? (line > 0 ? ":" + std::to_string(line) : std::string()) : ": byte " + std::to_string(byte)) + ": ";
+std::string ply_location(const std::string& path, bool ascii, long where) {
+  return path + (ascii ? ":" + std::to_string(where) : ": byte " + std::to_string(where)) + ": ";
 }
 
 /// The binary payload after the header. Tracks its offset and the bytes left itself: tellg and
@@ -356,6 +363,7 @@ RawMesh read_ply(const std::string& path) {
         text.fail("element 'vertex' has no x and y properties");
     }
   PlyBinaryReader binary(in, format == "binary_big_endian", path);
+  raw.locations_are_bytes = !ascii;
   std::vector<std::array<double, 2>> uv;
   bool has_uv = false;
   for (const PlyElement& e : elements) {
@@ -383,9 +391,8 @@ RawMesh read_ply(const std::string& path) {
       size_t cursor = 0;
       if (ascii && !text.next_line(values))
         text.fail("truncated: " + std::to_string(i) + " of " + std::to_string(e.count) + " " + e.name + " elements");
-      const long here = ascii ? text.line() : 0;
-      const std::uint64_t start = ascii ? 0 : binary.offset();
-      auto where = [&] { return ply_location(path, ascii, here, start); };
+      const long here = ascii ? text.line() : static_cast<long>(binary.offset());
+      auto where = [&] { return ply_location(path, ascii, here); };
       auto next_value = [&](const std::string& type) -> double {
         if (!ascii) return binary.read(type, e.name, i);
         if (cursor >= values.size()) text.fail("too few values in " + e.name + " " + std::to_string(i));
@@ -461,7 +468,7 @@ RawMesh read_ply(const std::string& path) {
   if (has_uv) {
     for (size_t i = 0; i < uv.size(); ++i)
       if (!std::isfinite(uv[i][0]) || !std::isfinite(uv[i][1]))
-        fail(path, raw.position_lines[i], "vertex " + std::to_string(i) + " has a non-finite texture coordinate");
+        fail_at(path, raw, raw.position_lines[i], "vertex " + std::to_string(i) + " has a non-finite texture coordinate");
     raw.uv = uv;
   }
   return raw;
@@ -615,7 +622,7 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
   for (long i = 0; i < nv; ++i)
     for (int a = 0; a < 3; ++a)
       if (!std::isfinite(raw.positions[i][a]))
-        fail(path, raw.position_lines[i], "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or Inf)");
+        fail_at(path, raw, raw.position_lines[i], "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or Inf)");
   if (raw.elements.empty()) fail(path, 0, "no faces or elements: the file has " + std::to_string(nv) + " vertices only");
   if (raw.tetrahedral && raw.dimension != 3) fail(path, 0, "tetrahedra need 3D vertices");
   const size_t k = raw.tetrahedral ? 4 : 3;
@@ -629,11 +636,11 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
       if (v < 0 || v >= nv) {
         std::ostringstream msg;
         msg << "element " << f << " has vertex index " << v << " out of range [0, " << nv << ")";
-        fail(path, line, msg.str());
+        fail_at(path, raw, line, msg.str());
       }
     for (size_t a = 0; a < e.size(); ++a)
       for (size_t b = a + 1; b < e.size(); ++b)
-        if (e[a] == e[b]) fail(path, line, "element " + std::to_string(f) + " repeats vertex " + std::to_string(e[a]));
+        if (e[a] == e[b]) fail_at(path, raw, line, "element " + std::to_string(f) + " repeats vertex " + std::to_string(e[a]));
     if (k == 4) {
       elements.push_back({e[0], e[1], e[2], e[3]});
       lines.push_back(line);
@@ -641,10 +648,10 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
     }
     if (e.size() > 3) {
       if (!options.triangulate_polygons)
-        fail(path, line, "face " + std::to_string(f) + " is a polygon with " + std::to_string(e.size()) +
+        fail_at(path, raw, line, "face " + std::to_string(f) + " is a polygon with " + std::to_string(e.size()) +
                              " vertices; sqe needs triangles (enable polygon triangulation to fan-split convex polygons)");
       if (!fan_is_convex(raw, e))
-        fail(path, line, "face " + std::to_string(f) + " is a non-convex polygon with " + std::to_string(e.size()) +
+        fail_at(path, raw, line, "face " + std::to_string(f) + " is a non-convex polygon with " + std::to_string(e.size()) +
                              " vertices; triangulate it before loading");
       ++polygons;
       for (size_t a = 1; a + 1 < e.size(); ++a) {
