@@ -5,6 +5,7 @@ add_executable(sqe_tests
   test_mesh_io.cpp
   test_mesh_io_hostile.cpp
   test_mesh_io_meshio.cpp
+  test_text_tokenizer.cpp
   test_bad_inputs.cpp
   test_topology.cpp
   test_smoothing_norm.cpp

@@ -299,7 +299,7 @@ class PlyBinaryReader {
  private:
   std::istream& in_;
   bool big_;
-  const std::string& path_;
+  std::string path_;  // a copy: a reference here could bind a temporary
   std::uint64_t offset_ = 0, size_ = 0;
 };
 

@@ -19,7 +19,10 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' |
 bool parse_integer(const std::string& token, long long min, long long max, long long& value) {
   const char* begin = token.data();
   const char* end = begin + token.size();
-  if (begin != end && *begin == '+') ++begin;  // from_chars takes '-' but not '+'
+  if (begin != end && *begin == '+') {  // from_chars takes '-' but not '+'
+    ++begin;
+    if (begin == end || *begin == '-') return false;
+  }
   if (begin == end || !(std::isdigit(static_cast<unsigned char>(*begin)) || *begin == '-')) return false;
   long long parsed = 0;
   const auto [stop, error] = std::from_chars(begin, end, parsed);
@@ -36,10 +39,6 @@ bool parse_double(const std::string& token, double& value) {
   return end != begin && *end == '\0';
 }
 
-bool parse_finite_double(const std::string& token, double& value) {
-  return parse_double(token, value) && std::isfinite(value);
-}
-
 TextTokenizer::TextTokenizer(std::istream& in, std::string path, bool strip_comments)
     : in_(in), path_(std::move(path)), strip_comments_(strip_comments) {}
 
@@ -47,7 +46,6 @@ bool TextTokenizer::next_line(std::vector<std::string>& tokens) {
   std::string text;
   while (std::getline(in_, text)) {
     ++line_;
-    bytes_read_ += text.size() + 1;
     if (strip_comments_) {
       const auto hash = text.find('#');
       if (hash != std::string::npos) text.resize(hash);

@@ -2,7 +2,6 @@
 // The lexer shared by the text mesh readers (OBJ, OFF, PLY ascii, Medit, TetGen): lines split into
 // whitespace-separated tokens, '#' comments stripped where the format has them, and strict number
 // parsing. Failures are ParseErrors that start with "FILE:LINE:".
-#include <cstdint>
 #include <istream>
 #include <string>
 #include <vector>
@@ -17,10 +16,7 @@ bool parse_integer(const std::string& token, long long min, long long max, long 
 /// False on trailing characters or an empty token.
 bool parse_double(const std::string& token, double& value);
 
-/// parse_double that also refuses NaN, infinities and overflow.
-bool parse_finite_double(const std::string& token, double& value);
-
-/// Lines and tokens of one text file, with the line number and byte offset of what was read last.
+/// Lines and tokens of one text file, with the number of the line read last.
 /// Reads the stream with std::getline only, so a binary payload after a text header (PLY) can be
 /// read from the same stream afterwards.
 class TextTokenizer {
@@ -36,8 +32,6 @@ class TextTokenizer {
 
   /// 1-based number of the last line read (0 before the first).
   long line() const { return line_; }
-  /// Bytes of all lines read so far, line ends included.
-  std::uint64_t bytes_read() const { return bytes_read_; }
   const std::string& path() const { return path_; }
 
   /// Throws ParseError "PATH:LINE: what" (without ":LINE" before the first line).
@@ -54,7 +48,6 @@ class TextTokenizer {
   std::string path_;
   bool strip_comments_;
   long line_ = 0;
-  std::uint64_t bytes_read_ = 0;
   std::vector<std::string> pending_;  // tokens of the current line not yet taken by next_token
   size_t cursor_ = 0;
 };
