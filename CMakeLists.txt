@@ -22,6 +22,8 @@ option(SQE_BUILD_CLI "Build the sqe command-line program" ON)
 # CHOLMOD's supernodal module is GPL: OFF builds a binary with permissive dependencies only.
 option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
 
+# libFuzzer targets of the mesh readers; need clang (see fuzz/README.md). Not run by ctest.
+option(SQE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 option(SQE_WITH_RENDER "Build sqe::render (PNG / SVG figures, needs Cairo)" ON)
 
 include(GNUInstallDirs)
@@ -58,6 +60,9 @@ if(SQE_BUILD_TESTS)
 endif()
 if(SQE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SQE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # An installed sqe is found with find_package(sqe [COMPONENTS core backends ...]).

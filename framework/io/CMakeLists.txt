@@ -3,5 +3,6 @@ sqe_add_component(io
   src/atomic_file.cpp
   src/mesh_io_read.cpp
   src/mesh_io_write.cpp
+  src/text_tokenizer.cpp
   src/handles_io.cpp)
 target_link_libraries(sqe_io PUBLIC sqe::core)

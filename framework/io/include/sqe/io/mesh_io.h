@@ -10,6 +10,10 @@
 
 namespace sqe {
 
+/// Largest vertex or element count a reader accepts (the range of sqe::Index). Every count in a
+/// file is also checked against what the rest of the file can hold before anything is allocated.
+inline constexpr long long kMaxMeshCount = 2147483647;
+
 struct ReadOptions {
   /// Fan-triangulate convex polygons instead of refusing them; each one is reported in
   /// ReadResult::notes. Non-convex polygons are always refused.
@@ -26,7 +30,11 @@ struct ReadResult {
 /// Reads a mesh, format by extension: .obj (v, vt, vn, f with v, v/vt, v//vn, v/vt/vn forms and
 /// negative indices), .off (also COFF/NOFF headers), .ply (ascii, binary_little_endian,
 /// binary_big_endian), .mesh (Medit: Triangles or Tetrahedra, 1-based), .node/.ele (TetGen; either
-/// name of the pair; index base taken from the first node). Throws ParseError.
+/// name of the pair; index base 0 or 1, taken from the first node). Indices and counts must be
+/// integers written as integers ("2.0", "1e3", "nan" are refused) within kMaxMeshCount; PLY
+/// vertex properties u/v (or s/t, texture_u/texture_v) become mesh.uv.
+/// Throws ParseError whose message starts with the file and the line ("FILE:LINE: ") or, in binary
+/// PLY, the byte offset ("FILE: byte N: "); running out of memory is a ParseError naming the file too.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 
 /// Named per-element scalar field, for PLY and VTK output.      values: |T|
@@ -35,18 +43,35 @@ struct ElementField {
   Eigen::VectorXd values;
 };
 
+/// What a writer does with mesh.uv when its format cannot store texture coordinates (OFF, Medit).
+enum class UnstorableUv {
+  refuse,  ///< throw InvalidArgument naming the formats that can (OBJ, PLY, VTK)
+  drop,    ///< write the geometry only (e.g. a deformed copy of a textured input)
+};
+
 /// OBJ with `v` (deformed or rest positions, z = 0 for planar), optional `vt` from mesh.uv and
-/// faces `f a/a b/b c/c` when uv is present. Triangle meshes only.
+/// faces `f a/a b/b c/c` when uv is present. Triangle meshes only. Throws InvalidArgument.
 void write_obj(const std::string& path, const Mesh& mesh);
-/// OFF, triangle meshes only.
-void write_off(const std::string& path, const Mesh& mesh);
-/// ASCII PLY with optional per-face scalars (`property double NAME` in the face element).
+/// OFF, triangle meshes only. OFF has no texture coordinates: a mesh with uv is refused
+/// (InvalidArgument) unless `uv` is UnstorableUv::drop.
+void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
+/// ASCII PLY: vertex x y z, plus u v when mesh.uv is present (the names VTK's and meshio's PLY
+/// readers take as texture coordinates); faces as `vertex_indices` with one `property double NAME`
+/// per field. VTK's vtkPLYReader (ParaView) reads no other face properties than intensity and
+/// colours, so open fields in ParaView from the VTK output. Triangle meshes only. Throws
+/// InvalidArgument (not triangles, field of the wrong size).
 void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields = {});
-/// Medit .mesh (1-based) with Triangles or Tetrahedra.
-void write_medit(const std::string& path, const Mesh& mesh);
-/// Legacy ASCII VTK unstructured grid with per-cell scalar fields (opens in ParaView).
+/// Medit .mesh (1-based) with Triangles or Tetrahedra. Medit has no texture coordinates: a mesh
+/// with uv is refused (InvalidArgument) unless `uv` is UnstorableUv::drop.
+void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
+/// Legacy ASCII VTK unstructured grid with per-cell scalar fields (CELL_DATA SCALARS) and, when
+/// mesh.uv is present, POINT_DATA with a 2-component array `uv` (opens in ParaView and meshio).
+/// Throws InvalidArgument (field of the wrong size).
 void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields = {});
 /// Picks the writer by extension (.obj .off .ply .mesh .vtk); throws InvalidArgument otherwise.
-void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields = {});
+/// `fields` go to PLY and VTK only. `uv` applies to OFF and Medit; the default drops texture
+/// coordinates there, for outputs where they are incidental (pass refuse where they are the result).
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields = {},
+                UnstorableUv uv = UnstorableUv::drop);
 
 }  // namespace sqe
