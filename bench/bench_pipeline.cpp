@@ -92,9 +92,9 @@ void solve(benchmark::State& state, long triangles, double beta, const std::stri
   const Scene& s = scene(triangles);
   const SmoothingNorm norm(s.mesh, {beta, {}, false});
   SolverOptions options = parse_solver_config(solver);
-  options.warm_start = false;  // every iteration solves from scratch
-  options.tolerance = 1e-10;
-  options.max_iterations = 100000;
+  options.iterative.warm_start = false;  // every iteration solves from scratch
+  options.iterative.tolerance = 1e-10;
+  options.iterative.max_iterations = 100000;
   const EnergyMinimizer minimizer(*s.energy, norm, {s.handles, {}, {}}, options);
   int iterations = 0;
   for (auto _ : state) {

@@ -11,6 +11,7 @@ add_executable(sqe_tests
   test_smoothing_norm.cpp
   test_assembly.cpp
   test_backends.cpp
+  test_backend_conformance.cpp
   test_quadratic_problem.cpp
   test_asap.cpp
   test_arap.cpp
@@ -36,6 +37,7 @@ set(SQE_EXAMPLE_OUT ${CMAKE_CURRENT_BINARY_DIR}/tmp/examples)
 file(MAKE_DIRECTORY ${SQE_EXAMPLE_OUT})
 if(SQE_BUILD_EXAMPLES)
   add_test(NAME example_custom_energy COMMAND example_custom_energy)
+  add_test(NAME example_custom_backend COMMAND example_custom_backend)
   add_test(NAME example_fig1_bar COMMAND example_fig1 "" ${SQE_EXAMPLE_OUT})
   add_test(NAME example_fig5_bar COMMAND example_fig5 "" ${SQE_EXAMPLE_OUT})
   add_test(NAME example_fig7 COMMAND example_fig7 ${SQE_EXAMPLE_OUT})

@@ -12,7 +12,7 @@ namespace {
 
 SolverOptions options_for(const std::string& name) {
   SolverOptions options = parse_solver_config(name);
-  options.tolerance = 1e-13;
+  options.iterative.tolerance = 1e-13;
   return options;
 }
 
@@ -124,10 +124,10 @@ TEST(Backends, UnknownNameListsTheKnownOnes) {
   EXPECT_THROW(make_linear_solver(parse_solver_config("cg:preconditioner=amg")), InvalidArgument);
   const SolverOptions o = parse_solver_config("cg:tolerance=1e-6,max_iterations=50,preconditioner=jacobi,warm_start=false");
   EXPECT_EQ(o.name, "cg");
-  EXPECT_EQ(o.tolerance, 1e-6);
-  EXPECT_EQ(o.max_iterations, 50);
-  EXPECT_EQ(o.preconditioner, "jacobi");
-  EXPECT_FALSE(o.warm_start);
+  EXPECT_EQ(o.iterative.tolerance, 1e-6);
+  EXPECT_EQ(o.iterative.max_iterations, 50);
+  EXPECT_EQ(o.iterative.preconditioner, "jacobi");
+  EXPECT_FALSE(o.iterative.warm_start);
 }
 
 TEST(Backends, CgReportsNonConvergenceAndWarmStarts) {
@@ -140,10 +140,131 @@ TEST(Backends, CgReportsNonConvergenceAndWarmStarts) {
 
   const EnergyMinimizer warm(f.energy, f.norm, {f.handles, {}, {}}, options_for("cg"));
   const MinimizerResult first = warm.solve(f.positions(3.0));
-  const MinimizerResult again = warm.solve(f.positions(3.0));
+  // The warm start is explicit: the state (here the previous solution; ASAP's targets do not
+  // depend on it) is where cg starts.
+  const MinimizerResult again = warm.solve(f.positions(3.0), Eigen::MatrixXd(), first.positions);
   ASSERT_TRUE(first.status.success && again.status.success);
   EXPECT_GT(first.status.iterations, 5);
   EXPECT_LE(again.status.iterations, 1);  // started from the previous solution
+}
+
+TEST(Backends, OptionsSayWhichOneIsWrong) {
+  SolverOptions options;
+  EXPECT_TRUE(options.is_valid());
+  std::string error = "unchanged";
+  EXPECT_TRUE(options.is_valid(&error));
+  EXPECT_EQ(error, "");
+  options.iterative.tolerance = 1e300;
+  EXPECT_EQ(options.validate(), "iterative.tolerance must be in (0, 1), got 1e+300");
+  EXPECT_FALSE(options.is_valid(&error));
+  EXPECT_EQ(error, options.validate());
+  options = SolverOptions{};
+  options.iterative.max_iterations = 0;
+  EXPECT_EQ(options.validate(), "iterative.max_iterations must be >= 1, got 0");
+  options = SolverOptions{};
+  options.direct.singular_pivot_ratio = 1.0;
+  EXPECT_EQ(options.validate(), "direct.singular_pivot_ratio must be in [0, 1), got 1");
+  options = SolverOptions{};
+  options.iterative.preconditioner = "amg";
+  EXPECT_EQ(options.validate(), "iterative.preconditioner must be ichol or jacobi, got 'amg'");
+  EXPECT_THROW(make_linear_solver(options), InvalidArgument);
+
+  auto parse_error = [](const std::string& config) {
+    try {
+      parse_solver_config(config);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(parse_error("cg:tolerance=1e300"), "solver config 'cg:tolerance=1e300': iterative.tolerance must be in (0, 1), got 1e+300");
+  EXPECT_EQ(parse_error("cg:max_iterations=0"), "solver config: bad max_iterations '0' (an integer >= 1)");
+  EXPECT_EQ(parse_error("cg:tolerance="), "solver config: bad tolerance '' (a number)");
+  EXPECT_EQ(parse_error("cg:colour=red"),
+            "solver config: unknown key 'colour' (known: tolerance, max_iterations, preconditioner, warm_start, "
+            "singular_pivot_ratio)");
+}
+
+TEST(Backends, ConfigStringRoundTrips) {
+  for (const std::string config : {"auto", "ldlt:singular_pivot_ratio=1e-9", "cg:tolerance=1e-10,preconditioner=jacobi",
+                                   "cg:tolerance=0.1,max_iterations=7,warm_start=false", "cholmod:singular_pivot_ratio=0"}) {
+    const SolverOptions options = parse_solver_config(config);
+    const std::string written = solver_config_string(options);
+    EXPECT_EQ(parse_solver_config(written), options) << config << " -> " << written;
+    EXPECT_EQ(solver_config_string(parse_solver_config(written)), written);
+  }
+  SolverOptions odd;
+  odd.name = "cg";
+  odd.iterative.tolerance = 1.0 / 3.0;
+  odd.direct.singular_pivot_ratio = 2.0 / 7.0 * 1e-12;
+  EXPECT_EQ(parse_solver_config(solver_config_string(odd)), odd);
+  EXPECT_EQ(solver_config_string(SolverOptions{}),
+            "auto:tolerance=1e-10,max_iterations=10000,preconditioner=ichol,warm_start=true,singular_pivot_ratio=1e-12");
+}
+
+/// A user's backend with its own option: ldlt under another name that records its 'fill' key.
+class RecordingSolver final : public LinearSolver {
+ public:
+  explicit RecordingSolver(const SolverOptions& options)
+      : fill(options.backend.count("fill") ? options.backend.at("fill") : "default"), inner_(make_linear_solver(parse_solver_config("ldlt"))) {}
+  std::string name() const override { return "recording"; }
+  std::string fill;
+
+ private:
+  SolverStatus do_analyze(const Eigen::SparseMatrix<double>& m) override { return inner_->analyze(m); }
+  SolverStatus do_factorize(const Eigen::SparseMatrix<double>& m) override { return inner_->factorize(m); }
+  SolverStatus do_solve(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const override { return inner_->solve(b, x); }
+  std::unique_ptr<LinearSolver> inner_;
+};
+
+TEST(Backends, UserBackendsDeclareTheirOwnOptionKeys) {
+  register_linear_solver(
+      "test_recording", [](const SolverOptions& o) { return std::make_unique<RecordingSolver>(o); }, {"fill"});
+  struct Unregister {  // other tests list the registry's names
+    ~Unregister() { unregister_linear_solver("test_recording"); }
+  } unregister;
+  EXPECT_EQ(linear_solver_names().back(), "test_recording");
+  EXPECT_EQ(linear_solver_option_keys("test_recording"), std::vector<std::string>{"fill"});
+  const SolverOptions options = parse_solver_config("test_recording:fill=10,tolerance=1e-6");
+  EXPECT_EQ(options.backend.at("fill"), "10");
+  EXPECT_EQ(parse_solver_config(solver_config_string(options)), options);
+  auto solver = make_linear_solver(options);
+  EXPECT_EQ(dynamic_cast<RecordingSolver&>(*solver).fill, "10");
+  // The key is the backend's own: other solvers do not take it.
+  EXPECT_THROW(parse_solver_config("ldlt:fill=10"), InvalidArgument);
+  SolverOptions stray = parse_solver_config("ldlt");
+  stray.backend["fill"] = "10";
+  EXPECT_THROW(make_linear_solver(stray), InvalidArgument);
+  EXPECT_THROW(register_linear_solver("bad", [](const SolverOptions& o) { return std::make_unique<RecordingSolver>(o); },
+                                      {"tolerance"}),
+               InvalidArgument);
+  EXPECT_FALSE(unregister_linear_solver("bad"));
+  // The non-virtual interface counts the user's factorisations too.
+  const Eigen::SparseMatrix<double> A = Eigen::MatrixXd::Identity(3, 3).sparseView();
+  ASSERT_TRUE(solver->analyze(A).success);
+  ASSERT_TRUE(solver->factorize(A).success && solver->factorize(A).success);
+  EXPECT_EQ(solver->factorization_count(), 2);
+}
+
+TEST(Backends, QuadraticProblemTakesAUserSolver) {
+  const Fixture f;
+  const RowMatrix E = assemble_operator(f.energy);
+  Constraints constraints;
+  for (Index v : f.handles)
+    for (int c = 0; c < 2; ++c) constraints.hard.push_back(2 * v + c);
+  EXPECT_THROW(QuadraticProblem(E, f.norm, constraints, std::unique_ptr<LinearSolver>()), InvalidArgument);
+  const QuadraticProblem mine(E, f.norm, constraints, std::make_unique<RecordingSolver>(SolverOptions{}));
+  const QuadraticProblem builtin(E, f.norm, constraints, options_for("ldlt"));
+  ASSERT_TRUE(mine.factorization_status().success);
+  EXPECT_EQ(mine.solver().name(), "recording");
+  EXPECT_EQ(mine.factorization_count(), 1);
+  Eigen::MatrixXd values(10, 1);
+  const Eigen::MatrixXd p = f.positions(3.0);
+  for (int h = 0; h < 5; ++h) values.block(2 * h, 0, 2, 1) = p.row(h).transpose();
+  const Eigen::MatrixXd c = Eigen::MatrixXd::Zero(E.rows(), 1);
+  EXPECT_EQ(mine.solve(c, values).solution, builtin.solve(c, values).solution);
+  // An initial guess of the wrong shape is misuse.
+  EXPECT_THROW(mine.solve(c, values, Eigen::MatrixXd(), Eigen::MatrixXd::Zero(3, 1)), InvalidArgument);
 }
 
 }  // namespace

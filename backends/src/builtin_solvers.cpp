@@ -31,11 +31,21 @@ bool register_builtin_solvers() {
   return true;
 }
 
-std::string singular_message(const std::string& solver, double pivot_ratio) {
+SolverStatus singular_status(const std::string& solver, double pivot_ratio, double threshold) {
   std::ostringstream msg;
-  msg << solver << ": matrix is numerically singular, not positive definite (Cholesky pivot ratio " << pivot_ratio
+  msg << solver << ": matrix is numerically singular, not positive definite (pivot ratio min D / max D " << pivot_ratio
+      << ", at most singular_pivot_ratio " << threshold
       << "); an unconstrained component, too few constraints, or a degenerate element?";
-  return msg.str();
+  SolverStatus status = SolverStatus::failure(msg.str());
+  status.pivot_ratio = pivot_ratio;
+  return status;
+}
+
+SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, double threshold) {
+  if (threshold > 0.0 && !(pivot_ratio > threshold)) return singular_status(solver, pivot_ratio, threshold);
+  SolverStatus status;
+  status.pivot_ratio = pivot_ratio;
+  return status;
 }
 
 }  // namespace sqe

@@ -1,5 +1,6 @@
 // CHOLMOD supernodal Cholesky through Eigen's CholmodSupport; CHOLMOD's headers stay in this file.
 #include <Eigen/CholmodSupport>
+#include <mutex>
 
 #include "solvers.h"
 
@@ -10,52 +11,48 @@ namespace {
 /// matrix (round-off pivots) from a positive definite one.
 class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
  public:
-  /// min(diag L) / max(diag L).
-  double reciprocal_condition_estimate() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
+  /// (min diag L / max diag L)^2 of the LL^T factor (cholmod_rcond), which is min D / max D of
+  /// the equivalent LDL^T factor: the measure the ldlt backend reports.
+  double pivot_ratio() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
 };
 
 class CholmodSolver final : public LinearSolver {
  public:
-  explicit CholmodSolver(double singular_pivot_ratio) : singular_pivot_ratio_(singular_pivot_ratio) {}
-  std::string name() const override { return "cholmod"; }
-  SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix) override {
-    llt_.analyzePattern(matrix);
-    analyzed_ = llt_.info() == Eigen::Success;
-    return analyzed_ ? SolverStatus{} : SolverStatus::failure("cholmod: symbolic analysis failed");
+  explicit CholmodSolver(const DirectOptions& options) : options_(options) {
+    llt_.cholmod().print = 1;  // errors only: a refused matrix is a status, not a warning on stderr
   }
-  SolverStatus factorize(const Eigen::SparseMatrix<double>& matrix) override {
-    if (!analyzed_) return SolverStatus::failure("cholmod: factorize called before analyze");
+  std::string name() const override { return "cholmod"; }
+
+ private:
+  SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
+    llt_.analyzePattern(matrix);
+    return llt_.info() == Eigen::Success ? SolverStatus{} : SolverStatus::failure("cholmod: symbolic analysis failed");
+  }
+  SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
     llt_.factorize(matrix);
-    ++factorizations_;
-    factored_ = llt_.info() == Eigen::Success;
-    if (!factored_)
+    if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(
           "cholmod: matrix is not positive definite; an unconstrained component or a degenerate element?");
-    const double rcond = llt_.reciprocal_condition_estimate();
-    if (!(rcond > singular_pivot_ratio_)) {
-      factored_ = false;
-      return SolverStatus::failure(singular_message("cholmod", rcond));
-    }
-    return {};
+    return pivot_ratio_status("cholmod", llt_.pivot_ratio(), options_.singular_pivot_ratio);
   }
-  SolverStatus solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) override {
-    if (!factored_) return SolverStatus::failure("cholmod: no valid factorisation");
+  SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {
+    // cholmod_solve writes to the cholmod_common (status, workspace) and Eigen's wrapper to its
+    // info flag: one solve at a time.
+    std::lock_guard<std::mutex> lock(solve_mutex_);
     solution = llt_.solve(rhs);
     if (llt_.info() != Eigen::Success) return SolverStatus::failure("cholmod: solve failed");
-    if (!all_finite(solution)) return SolverStatus::failure("cholmod: solution has NaN or Inf entries");
     return {};
   }
 
- private:
+  DirectOptions options_;
   SupernodalLlt llt_;
-  double singular_pivot_ratio_;
-  bool analyzed_ = false, factored_ = false;
+  mutable std::mutex solve_mutex_;
 };
 
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options) {
-  return std::make_unique<CholmodSolver>(options.singular_pivot_ratio);
+  return std::make_unique<CholmodSolver>(options.direct);
 }
 
 }  // namespace sqe

@@ -1,6 +1,5 @@
 // Eigen SimplicialLDLT with AMD ordering.
 #include <Eigen/SparseCholesky>
-#include <cmath>
 #include <sstream>
 
 #include "solvers.h"
@@ -10,18 +9,16 @@ namespace {
 
 class LdltSolver final : public LinearSolver {
  public:
-  explicit LdltSolver(double singular_pivot_ratio) : singular_pivot_ratio_(singular_pivot_ratio) {}
+  explicit LdltSolver(const DirectOptions& options) : options_(options) {}
   std::string name() const override { return "ldlt"; }
-  SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix) override {
+
+ private:
+  SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
     ldlt_.analyzePattern(matrix);
-    analyzed_ = ldlt_.info() == Eigen::Success;
-    return analyzed_ ? SolverStatus{} : SolverStatus::failure("ldlt: symbolic analysis failed");
+    return ldlt_.info() == Eigen::Success ? SolverStatus{} : SolverStatus::failure("ldlt: symbolic analysis failed");
   }
-  SolverStatus factorize(const Eigen::SparseMatrix<double>& matrix) override {
-    if (!analyzed_) return SolverStatus::failure("ldlt: factorize called before analyze");
+  SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
     ldlt_.factorize(matrix);
-    ++factorizations_;
-    factored_ = false;
     if (ldlt_.info() != Eigen::Success) return SolverStatus::failure("ldlt: numerical factorisation failed");
     // LDLT also factorises indefinite matrices: positive definiteness needs D > 0.
     const Eigen::VectorXd d = ldlt_.vectorD();
@@ -32,30 +29,24 @@ class LdltSolver final : public LinearSolver {
             << "); an unconstrained component or a degenerate element?";
         return SolverStatus::failure(msg.str());
       }
-    // D = diag(L_llt)^2: the same pivot ratio CHOLMOD reports.
-    const double rcond = std::sqrt(d.minCoeff() / d.maxCoeff());
-    if (!(rcond > singular_pivot_ratio_)) return SolverStatus::failure(singular_message("ldlt", rcond));
-    factored_ = true;
-    return {};
+    // min D / max D, no square root: the number cholmod_rcond gives for CHOLMOD's LL^T factor.
+    return pivot_ratio_status("ldlt", d.minCoeff() / d.maxCoeff(), options_.singular_pivot_ratio);
   }
-  SolverStatus solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) override {
-    if (!factored_) return SolverStatus::failure("ldlt: no valid factorisation");
+  // SimplicialLDLT's solve only reads the factor: safe concurrently.
+  SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {
     solution = ldlt_.solve(rhs);
     if (ldlt_.info() != Eigen::Success) return SolverStatus::failure("ldlt: solve failed");
-    if (!all_finite(solution)) return SolverStatus::failure("ldlt: solution has NaN or Inf entries");
     return {};
   }
 
- private:
+  DirectOptions options_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
-  double singular_pivot_ratio_;
-  bool analyzed_ = false, factored_ = false;
 };
 
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_ldlt_solver(const SolverOptions& options) {
-  return std::make_unique<LdltSolver>(options.singular_pivot_ratio);
+  return std::make_unique<LdltSolver>(options.direct);
 }
 
 }  // namespace sqe

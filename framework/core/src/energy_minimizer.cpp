@@ -138,13 +138,16 @@ MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, co
   const Eigen::MatrixXd c = assemble_target(energy_, state);
   result.times.assembly = seconds_since(start);
   start = std::chrono::steady_clock::now();
+  // The state (the previous iterate in local/global) is where an iterative solver starts.
+  const bool state_is_positions = state.rows() == energy_.mesh().vertex_count() && state.cols() == energy_.coordinates();
+  const Eigen::MatrixXd guess = state_is_positions ? unknowns_from_positions(state) : Eigen::MatrixXd();
   SolveResult solved;
   if (extra_) {
     Eigen::MatrixXd stacked(c.rows() + extra_->target.rows(), c.cols());
     stacked << c, extra_->target;
-    solved = problem_->solve(stacked, hard, soft);
+    solved = problem_->solve(stacked, hard, soft, guess);
   } else {
-    solved = problem_->solve(c, hard, soft);
+    solved = problem_->solve(c, hard, soft, guess);
   }
   result.times.solve = seconds_since(start);
   result.status = solved.status;

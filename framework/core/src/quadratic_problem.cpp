@@ -10,9 +10,13 @@ namespace sqe {
 
 QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
                                    const SolverOptions& solver_options)
-    : E_(E), norm_(norm), unknowns_(E.cols()), constraints_(constraints) {
+    : QuadraticProblem(E, norm, constraints, make_linear_solver(solver_options)) {}
+
+QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
+                                   std::unique_ptr<LinearSolver> solver)
+    : E_(E), norm_(norm), unknowns_(E.cols()), constraints_(constraints), solver_(std::move(solver)) {
+  if (!solver_) throw InvalidArgument("QuadraticProblem: no solver (null)");
   norm.components_of(E.rows());
-  solver_ = make_linear_solver(solver_options);
   if (constraints.soft.size() != constraints.soft_weights.size())
     throw InvalidArgument("soft constraints: " + std::to_string(constraints.soft.size()) + " unknowns but " +
                           std::to_string(constraints.soft_weights.size()) + " weights");
@@ -78,7 +82,7 @@ QuadraticProblem::~QuadraticProblem() = default;
 QuadraticProblem::QuadraticProblem(QuadraticProblem&&) noexcept = default;
 
 SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::MatrixXd& hard_values,
-                                    const Eigen::MatrixXd& soft_targets) const {
+                                    const Eigen::MatrixXd& soft_targets, const Eigen::MatrixXd& initial_guess) const {
   const Index m = c.cols();
   auto shape = [](const Eigen::MatrixXd& x) { return std::to_string(x.rows()) + " x " + std::to_string(x.cols()); };
   if (c.rows() != E_.rows())
@@ -93,6 +97,10 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
   if (!c.allFinite()) throw InvalidArgument("targets c contain NaN or Inf");
   if (!hard_values.allFinite()) throw InvalidArgument("hard constraint values contain NaN or Inf");
   if (soft && !soft_targets.allFinite()) throw InvalidArgument("soft constraint targets contain NaN or Inf");
+  if (initial_guess.size() && (initial_guess.rows() != unknowns_ || initial_guess.cols() != m))
+    throw InvalidArgument("initial guess is " + shape(initial_guess) + ", expected " + std::to_string(unknowns_) + " x " +
+                          std::to_string(m));
+  if (!initial_guess.allFinite()) throw InvalidArgument("initial guess contains NaN or Inf");
 
   SolveResult result;
   if (!factorization_status_.success) {
@@ -107,7 +115,12 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
   for (size_t s = 0; s < constraints_.soft.size(); ++s)
     rhs.row(position_[constraints_.soft[s]]) += constraints_.soft_weights[s] * soft_targets.row(static_cast<Index>(s));
 
+  // The guess's free rows; an empty matrix tells the solver to start from zero.
   Eigen::MatrixXd free_solution;
+  if (initial_guess.size()) {
+    free_solution.resize(rhs.rows(), m);
+    for (size_t f = 0; f < free_.size(); ++f) free_solution.row(static_cast<Index>(f)) = initial_guess.row(free_[f]);
+  }
   result.status = solver_->solve(rhs, free_solution);
   if (!result.status.success) return result;
   result.solution.resize(unknowns_, m);

@@ -58,7 +58,8 @@ class EnergyMinimizer {
                   const SolverOptions& solver = {}, const ExtraRows* extra = nullptr);
 
   /// Solves with hard positions (|hard| x d), soft positions (|soft| x d) and the state the
-  /// targets depend on (|V| x d or empty). Throws InvalidArgument for wrong shapes or NaN.
+  /// targets depend on (|V| x d or empty; also where an iterative solver with warm_start
+  /// starts). Throws InvalidArgument for wrong shapes or NaN.
   MinimizerResult solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
                         const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
 

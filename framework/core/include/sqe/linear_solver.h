@@ -4,7 +4,9 @@
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,11 @@ struct SolverStatus {
   std::string message;  // empty on success
   int iterations = 0;   // iterative solvers: the largest over the right-hand sides
   double residual = 0;  // iterative solvers: the largest relative residual |A x - b| / |b|
+  /// Direct solvers, after factorize: min(D) / max(D) over the pivots D of A = P^T L D L^T P
+  /// (for an LL^T factor, (min diag L / max diag L)^2: the same number). It is the measure that
+  /// DirectOptions::singular_pivot_ratio is compared with. Empty when not measured (cg, or a
+  /// factorisation that failed before the pivots were known).
+  std::optional<double> pivot_ratio;
   static SolverStatus failure(std::string why) {
     SolverStatus s;
     s.success = false;
@@ -25,66 +32,142 @@ struct SolverStatus {
   }
 };
 
-struct SolverOptions {
-  /// "ldlt" (Eigen SimplicialLDLT, AMD ordering), "cholmod" (CHOLMOD supernodal Cholesky),
-  /// "cg" (Eigen conjugate gradients), "auto" (cholmod, or ldlt in a build without CHOLMOD).
-  std::string name = "auto";
-  /// cg: relative residual tolerance |A x - b| / |b|.
-  double tolerance = 1e-10;
-  /// cg: iteration cap per right-hand side (0: 2 x the matrix size). The default keeps a badly
-  /// conditioned system from running for hours: it fails with a status instead.
-  int max_iterations = 10000;
-  /// cg: "ichol" (incomplete Cholesky) or "jacobi" (diagonal).
-  std::string preconditioner = "ichol";
-  /// cg: start each column from the previous solution of the same column.
-  bool warm_start = true;
-  /// ldlt, cholmod: a factorisation whose min(diag L) / max(diag L) is at most this is reported
-  /// as numerically singular (pivots at round-off level: an unconstrained component measures
-  /// about 1e-8 with ldlt and 1e-15 with cholmod; well-posed problems with 1M unknowns about
-  /// 1e-3). 0 disables the check.
-  double singular_pivot_ratio = 1e-6;
+/// Options of the direct solvers (ldlt, cholmod).
+struct DirectOptions {
+  /// A factorisation whose pivot ratio min(D) / max(D) (see SolverStatus::pivot_ratio) is at most
+  /// this is reported as numerically singular. A matrix with an exact kernel (a Laplacian with
+  /// no constraint) measures 1e-15..1e-17 (its last pivot is round-off); well-posed but
+  /// ill-conditioned systems measure far above the default: a Poisson problem with one soft pin
+  /// of weight 1e6 about 1e-8, LSCM on 640k faces 1e-7. In [0, 1); 0 disables the check.
+  double singular_pivot_ratio = 1e-12;
+  bool operator==(const DirectOptions& other) const { return singular_pivot_ratio == other.singular_pivot_ratio; }
 };
 
+/// Options of the iterative solver (cg).
+struct IterativeOptions {
+  /// Relative residual tolerance |A x - b| / |b|, in (0, 1).
+  double tolerance = 1e-10;
+  /// Iteration cap per right-hand side, >= 1. The default keeps a badly conditioned system from
+  /// running for hours: it fails with a status instead.
+  int max_iterations = 10000;
+  /// "ichol" (incomplete Cholesky) or "jacobi" (diagonal).
+  std::string preconditioner = "ichol";
+  /// When true, a `solution` passed to LinearSolver::solve with the shape of the right-hand side
+  /// is the initial guess of each column (the caller keeps the previous solution, not the
+  /// solver); when false, or for another shape, every column starts from zero.
+  bool warm_start = true;
+  bool operator==(const IterativeOptions& other) const {
+    return tolerance == other.tolerance && max_iterations == other.max_iterations &&
+           preconditioner == other.preconditioner && warm_start == other.warm_start;
+  }
+};
+
+struct SolverOptions {
+  /// A registered solver: "ldlt" (Eigen SimplicialLDLT, AMD ordering), "cholmod" (CHOLMOD
+  /// supernodal Cholesky), "cg" (Eigen conjugate gradients), "auto" (cholmod, or ldlt in a build
+  /// without CHOLMOD), or a user's (register_linear_solver).
+  std::string name = "auto";
+  DirectOptions direct;
+  IterativeOptions iterative;
+  /// key=value options of a user's backend: the keys it declared when it was registered.
+  std::map<std::string, std::string> backend;
+
+  /// Empty when every option is valid, otherwise which option is wrong and why (the first one),
+  /// e.g. "iterative.tolerance must be in (0, 1), got 1e+300". Does not look the name up.
+  std::string validate() const;
+  /// validate() as a bool; the message goes to `error` when it is not null (Ceres' IsValid).
+  bool is_valid(std::string* error = nullptr) const;
+  bool operator==(const SolverOptions& other) const {
+    return name == other.name && direct == other.direct && iterative == other.iterative && backend == other.backend;
+  }
+  bool operator!=(const SolverOptions& other) const { return !(*this == other); }
+};
+
+/// A sparse SPD solver. The public calls check their input and count factorisations, then call
+/// the backend's private do_analyze / do_factorize / do_solve (non-virtual interface): a backend
+/// implements the numerics only.
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   virtual std::string name() const = 0;
-  /// Symbolic step on the pattern of `matrix` (symmetric, both triangles stored). Kept until the
-  /// next analyze; factorize() may be called any number of times with the same pattern.
-  virtual SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix) = 0;
-  /// Numeric factorisation (direct) or preconditioner set-up (cg).
-  virtual SolverStatus factorize(const Eigen::SparseMatrix<double>& matrix) = 0;
-  /// X = A^{-1} B for every column of B (n x m); no refactorisation.
-  virtual SolverStatus solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) = 0;
+
+  /// Symbolic step on the pattern of `matrix` (n x n, symmetric, both triangles stored). Kept
+  /// until the next analyze; factorize() may be called any number of times with that pattern.
+  /// Throws InvalidArgument for a non-square matrix.
+  SolverStatus analyze(const Eigen::SparseMatrix<double>& matrix);
+  /// Numeric factorisation (direct) or preconditioner set-up (cg) of `matrix` (n x n, the pattern
+  /// given to analyze). Counted in factorization_count() whenever it reaches the backend. A
+  /// failure status when analyze has not succeeded or the values are not finite. Throws
+  /// InvalidArgument when the shape differs from the analysed one.
+  SolverStatus factorize(const Eigen::SparseMatrix<double>& matrix);
+  /// X = A^{-1} B for every column of `rhs` (n x m) into `solution` (n x m on success); no
+  /// refactorisation. An iterative backend with warm_start uses a `solution` of shape n x m on
+  /// entry as its initial guess. Const and safe to call from several threads at once. A failure
+  /// status without a valid factorisation, for non-finite `rhs` or a non-finite result. Throws
+  /// InvalidArgument when rhs does not have n rows.
+  SolverStatus solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const;
+
   /// How many numeric factorisations this solver has performed.
   int factorization_count() const { return factorizations_; }
+  /// n of the analysed matrix, -1 before analyze.
+  Eigen::Index size() const { return size_; }
 
- protected:
+ private:
+  /// Called with a square matrix.
+  virtual SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) = 0;
+  /// Called after a successful do_analyze, with a finite matrix of the analysed shape.
+  virtual SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) = 0;
+  /// Called after a successful do_factorize with finite rhs of n rows; `solution` as given to
+  /// solve(). Must not mutate shared state without a lock: solve() may run concurrently.
+  virtual SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const = 0;
+
   int factorizations_ = 0;
+  Eigen::Index size_ = -1;
+  bool analyzed_ = false, factored_ = false;
 };
 
-/// Makes a solver from its options; registered under a name with register_linear_solver.
+/// Makes a solver from its options (already validated, name already looked up).
 using LinearSolverFactory = std::function<std::unique_ptr<LinearSolver>(const SolverOptions&)>;
 
-/// Adds (or replaces) a solver in the process-wide registry that make_linear_solver, the
-/// pipelines and the program's --solver option look names up in. The built-in backends register
-/// themselves the same way (sqe/backends.h). Thread-safe. Throws InvalidArgument for an empty name
-/// or a name with ':' or ',' (the config syntax uses them).
-void register_linear_solver(const std::string& name, LinearSolverFactory factory);
+/// Adds (or replaces) a solver in the process-wide registry that make_linear_solver,
+/// parse_solver_config, the pipelines and the program's --solver option look names up in. The
+/// built-in backends register themselves the same way (sqe/backends.h). `option_keys`: keys the
+/// backend reads from SolverOptions::backend, which parse_solver_config then accepts after its
+/// name ("mysolver:fill=10"). Thread-safe. Throws InvalidArgument for an empty name or a name with
+/// ':', ',', '=' or spaces, no factory, or an option key that is empty, has one of those
+/// characters or is a built-in key.
+void register_linear_solver(const std::string& name, LinearSolverFactory factory,
+                            std::vector<std::string> option_keys = {});
+
+/// Removes `name` from the registry (a plug-in unloading, a test cleaning up); returns whether
+/// it was there. Solvers already made are unaffected. Thread-safe.
+bool unregister_linear_solver(const std::string& name);
 
 /// Names in the registry, in registration order.
 std::vector<std::string> linear_solver_names();
 
-/// Creates a solver by options.name from the registry. Throws InvalidArgument for an unknown name
-/// (the message lists the names that exist) or an invalid option.
+/// The option keys `name` declared at registration (empty for an unknown name).
+std::vector<std::string> linear_solver_option_keys(const std::string& name);
+
+/// The keys every solver config accepts: tolerance, max_iterations, preconditioner, warm_start
+/// (IterativeOptions) and singular_pivot_ratio (DirectOptions).
+std::vector<std::string> builtin_solver_option_keys();
+
+/// Creates a solver by options.name from the registry. Throws InvalidArgument for invalid options
+/// (the message of validate()), an unknown name (the message lists the names that exist), a
+/// backend key the solver did not declare, or whatever the solver's factory throws.
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);
 
-/// Parses a solver config "NAME[:key=value,...]", keys tolerance, max_iterations, preconditioner,
-/// warm_start, singular_pivot_ratio (e.g. "cg:tolerance=1e-10,preconditioner=jacobi"). Throws InvalidArgument.
+/// Parses a solver config "NAME[:key=value,...]" with the built-in keys (see
+/// builtin_solver_option_keys) and the keys NAME declared at registration, e.g.
+/// "cg:tolerance=1e-10,preconditioner=jacobi", and validates the result. Throws InvalidArgument for
+/// a malformed item, a value that does not parse, an unknown key (the message lists the known
+/// ones) or an invalid option. NAME itself is looked up by make_linear_solver.
 SolverOptions parse_solver_config(const std::string& config);
 
-/// The config string of `options` in the form parse_solver_config reads; parse_solver_config of
-/// it gives back the same options (the program records it in run reports).
+/// The config string of `options` in the form parse_solver_config reads, every built-in key
+/// included; parse_solver_config of it gives back equal options (the program records it in run
+/// reports).
 std::string solver_config_string(const SolverOptions& options);
 
 /// True when every entry is finite; solvers use it to report NaN results.

@@ -31,13 +31,19 @@ struct SolveResult {
 class QuadraticProblem {
  public:
   /// E: R x N energy operator with R = n * norm.sites(); the norm is kept by reference and must
-  /// outlive the problem. Forms E^T N E, eliminates the hard unknowns and factorises.
+  /// outlive the problem. Forms E^T N E, eliminates the hard unknowns and factorises with the
+  /// solver registered under solver.name.
   /// Throws InvalidArgument for shapes that do not match, out-of-range or repeated constraint
   /// indices, an unknown both hard and soft (conflicting), non-positive soft weights, no free
-  /// unknown left, or an unknown solver name. A numerical failure of the factorisation is not
-  /// thrown: see factorization_status().
+  /// unknown left, or invalid solver options / an unknown solver name. A numerical failure of the
+  /// factorisation is not thrown: see factorization_status().
   QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
                    const SolverOptions& solver = {});
+  /// The same with a solver the caller made (a user's LinearSolver, or one from
+  /// make_linear_solver); the problem owns it and analyses and factorises it here. Throws
+  /// InvalidArgument as above, and for a null solver.
+  QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
+                   std::unique_ptr<LinearSolver> solver);
   ~QuadraticProblem();
   QuadraticProblem(QuadraticProblem&&) noexcept;
 
@@ -45,10 +51,14 @@ class QuadraticProblem {
   const SolverStatus& factorization_status() const { return factorization_status_; }
 
   /// Solves for targets c (R x m), hard values (|hard| x m, in the order of Constraints::hard) and
-  /// soft targets (|soft| x m, may be empty when there are no soft constraints). Throws
-  /// InvalidArgument for mismatched shapes or non-finite values; solver failures are in the status.
+  /// soft targets (|soft| x m, may be empty when there are no soft constraints). `initial_guess`
+  /// (N x m, or empty): a starting point for an iterative solver with warm_start (its free rows
+  /// are used; direct solvers ignore it), e.g. the previous solution. Const and safe to call from
+  /// several threads at once. Throws InvalidArgument for mismatched shapes or non-finite values;
+  /// solver failures are in the status.
   SolveResult solve(const Eigen::MatrixXd& c, const Eigen::MatrixXd& hard_values,
-                    const Eigen::MatrixXd& soft_targets = Eigen::MatrixXd()) const;
+                    const Eigen::MatrixXd& soft_targets = Eigen::MatrixXd(),
+                    const Eigen::MatrixXd& initial_guess = Eigen::MatrixXd()) const;
 
   Index unknowns() const { return unknowns_; }
   const LinearSolver& solver() const { return *solver_; }

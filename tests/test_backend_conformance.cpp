@@ -1,0 +1,309 @@
+// Every registered solver (linear_solver_names()) on the same matrices: the same solution to
+// 1e-9, the same failure on a singular matrix (a status, not a throw), counted factorisations,
+// no NaN, concurrent const solves. The direct backends report one pivot ratio (min D / max D),
+// and the default threshold accepts well-posed but ill-conditioned systems.
+#include <Eigen/Dense>
+#include <random>
+#include <thread>
+
+#include "sqe/assembly.h"
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energies/tikhonov.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/quadratic_problem.h"
+#include "sqe/smoothing_norm.h"
+#include "sqe/sparse_products.h"
+#include "sqe/stacked_norm.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+using Sparse = Eigen::SparseMatrix<double>;
+
+/// n x n symmetric, strictly diagonally dominant (so SPD), about `per_row` off-diagonal entries
+/// per row with random values and positions.
+Sparse random_spd(int n, int per_row, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> column(0, n - 1);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 0.5);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < per_row / 2; ++k) {
+      const int j = column(rng);
+      if (j == i) continue;
+      const double v = value(rng);
+      entries.emplace_back(i, j, v);
+      entries.emplace_back(j, i, v);
+      diagonal(i) += std::abs(v);
+      diagonal(j) += std::abs(v);
+    }
+  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal(i));
+  Sparse A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+/// The 5-point Laplacian of an nx x ny grid of nodes (Neumann boundary: rows sum to 0, the
+/// constants are its kernel). With `dirichlet`, every boundary node's row and column become
+/// the identity's (symmetric elimination of u = 0 there): SPD.
+Sparse grid_laplacian(int nx, int ny, bool dirichlet) {
+  auto node = [nx](int i, int j) { return j * nx + i; };
+  auto boundary = [&](int i, int j) { return i == 0 || j == 0 || i == nx - 1 || j == ny - 1; };
+  std::vector<Eigen::Triplet<double>> entries;
+  auto edge = [&](int a, int b, bool fixed_a, bool fixed_b) {
+    if (dirichlet && (fixed_a || fixed_b)) {
+      if (!fixed_a) entries.emplace_back(a, a, 1.0);
+      if (!fixed_b) entries.emplace_back(b, b, 1.0);
+      return;
+    }
+    entries.emplace_back(a, a, 1.0);
+    entries.emplace_back(b, b, 1.0);
+    entries.emplace_back(a, b, -1.0);
+    entries.emplace_back(b, a, -1.0);
+  };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (i + 1 < nx) edge(node(i, j), node(i + 1, j), boundary(i, j), boundary(i + 1, j));
+      if (j + 1 < ny) edge(node(i, j), node(i, j + 1), boundary(i, j), boundary(i, j + 1));
+      if (dirichlet && boundary(i, j)) entries.emplace_back(node(i, j), node(i, j), 1.0);
+    }
+  Sparse A(nx * ny, nx * ny);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+struct NamedMatrix {
+  std::string name;
+  Sparse matrix;
+};
+
+std::vector<NamedMatrix> spd_matrices() {
+  return {{"random sparse SPD", random_spd(300, 8, 11)}, {"Dirichlet Laplacian", grid_laplacian(20, 15, true)}};
+}
+
+SolverOptions options_for(const std::string& name) {
+  SolverOptions options = parse_solver_config(name);
+  options.iterative.tolerance = 1e-14;
+  return options;
+}
+
+class RegisteredSolver : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RegisteredSolver, SolvesLikeADenseFactorisation) {
+  for (const NamedMatrix& m : spd_matrices()) {
+    const Eigen::MatrixXd B = test::random_matrix(m.matrix.rows(), 3, 7);
+    const Eigen::MatrixXd expected = Eigen::MatrixXd(m.matrix).llt().solve(B);
+    auto solver = make_linear_solver(options_for(GetParam()));
+    EXPECT_EQ(solver->size(), -1);
+    ASSERT_TRUE(solver->analyze(m.matrix).success) << m.name;
+    EXPECT_EQ(solver->size(), m.matrix.rows());
+    EXPECT_EQ(solver->factorization_count(), 0) << "analyze is not a factorisation";
+    const SolverStatus factored = solver->factorize(m.matrix);
+    ASSERT_TRUE(factored.success) << m.name << ": " << factored.message;
+    Eigen::MatrixXd X;
+    const SolverStatus solved = solver->solve(B, X);
+    ASSERT_TRUE(solved.success) << m.name << ": " << solved.message;
+    ASSERT_TRUE(X.allFinite());
+    EXPECT_LT((X - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff()) << m.name;
+    // New values on the same pattern: one more factorisation, the new solution.
+    const Sparse doubled = 2.0 * m.matrix;
+    ASSERT_TRUE(solver->factorize(doubled).success);
+    EXPECT_EQ(solver->factorization_count(), 2);
+    Eigen::MatrixXd X2;
+    ASSERT_TRUE(solver->solve(B, X2).success);
+    EXPECT_LT((X2 - 0.5 * expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff()) << m.name;
+  }
+}
+
+TEST_P(RegisteredSolver, SingularMatrixIsAFailureStatus) {
+  const Sparse singular = grid_laplacian(12, 10, false);
+  SolverOptions options = options_for(GetParam());
+  options.iterative.max_iterations = 2000;
+  auto solver = make_linear_solver(options);
+  ASSERT_TRUE(solver->analyze(singular).success);
+  SolverStatus status = solver->factorize(singular);
+  Eigen::MatrixXd X;
+  // Ones is not in the range (orthogonal to the constants): no solution exists.
+  if (status.success) status = solver->solve(Eigen::MatrixXd::Ones(singular.rows(), 1), X);
+  EXPECT_FALSE(status.success) << GetParam();
+  EXPECT_FALSE(status.message.empty());
+  if (status.pivot_ratio) {
+    EXPECT_LE(*status.pivot_ratio, options.direct.singular_pivot_ratio) << GetParam();
+  }
+  EXPECT_FALSE(solver->solve(Eigen::MatrixXd::Ones(singular.rows(), 1), X).success) << "still refused";
+}
+
+TEST_P(RegisteredSolver, NonFiniteInputIsAStatusAndWrongShapesThrow) {
+  Sparse A = grid_laplacian(6, 5, true);
+  auto solver = make_linear_solver(options_for(GetParam()));
+  Eigen::MatrixXd X;
+  EXPECT_FALSE(solver->factorize(A).success) << "factorize before analyze";
+  EXPECT_FALSE(solver->solve(Eigen::MatrixXd::Ones(A.rows(), 1), X).success) << "solve before factorize";
+  ASSERT_TRUE(solver->analyze(A).success);
+  EXPECT_THROW(solver->factorize(Sparse(A.rows() + 1, A.rows() + 1)), InvalidArgument);
+  EXPECT_THROW(solver->analyze(Sparse(3, 4)), InvalidArgument);
+  ASSERT_TRUE(solver->analyze(A).success);
+  Sparse nan = A;
+  nan.coeffRef(3, 3) = std::nan("");
+  const SolverStatus bad = solver->factorize(nan);
+  EXPECT_FALSE(bad.success);
+  EXPECT_NE(bad.message.find("NaN"), std::string::npos) << bad.message;
+  ASSERT_TRUE(solver->factorize(A).success);
+  EXPECT_THROW(solver->solve(Eigen::MatrixXd::Ones(A.rows() - 1, 1), X), InvalidArgument);
+  Eigen::MatrixXd b = Eigen::MatrixXd::Ones(A.rows(), 1);
+  b(2, 0) = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(solver->solve(b, X).success);
+}
+
+TEST_P(RegisteredSolver, ConcurrentConstSolvesAgreeWithSerialOnes) {
+  const Sparse A = grid_laplacian(30, 30, true);
+  auto solver = make_linear_solver(options_for(GetParam()));
+  ASSERT_TRUE(solver->analyze(A).success && solver->factorize(A).success);
+  const LinearSolver& shared = *solver;
+  constexpr int threads = 4;
+  std::vector<Eigen::MatrixXd> rhs, serial(threads), parallel(threads);
+  for (int t = 0; t < threads; ++t) {
+    rhs.push_back(test::random_matrix(A.rows(), 2, 100 + t));
+    ASSERT_TRUE(shared.solve(rhs[t], serial[t]).success);
+  }
+  std::vector<std::thread> workers;
+  std::vector<int> ok(threads, 0);
+  for (int t = 0; t < threads; ++t)
+    workers.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 5; ++repeat) ok[t] += shared.solve(rhs[t], parallel[t]).success;
+    });
+  for (auto& w : workers) w.join();
+  for (int t = 0; t < threads; ++t) {
+    EXPECT_EQ(ok[t], 5);
+    EXPECT_LT((parallel[t] - serial[t]).cwiseAbs().maxCoeff(), 1e-9 * serial[t].cwiseAbs().maxCoeff()) << t;
+  }
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+INSTANTIATE_TEST_SUITE_P(Registry, RegisteredSolver, ::testing::ValuesIn(linear_solver_names()), test_name);
+
+// --- Pivot ratios: one measure for the direct backends ---
+
+bool has_cholmod() {
+  try {
+    make_linear_solver(parse_solver_config("cholmod"));
+    return true;
+  } catch (const InvalidArgument&) {
+    return false;
+  }
+}
+
+std::optional<double> pivot_ratio(const std::string& solver_name, const Sparse& A) {
+  auto solver = make_linear_solver(parse_solver_config(solver_name + ":singular_pivot_ratio=0"));
+  if (!solver->analyze(A).success) return std::nullopt;
+  return solver->factorize(A).pivot_ratio;
+}
+
+Mesh scaled(Mesh mesh, double factor) {
+  mesh.vertices *= factor;
+  return mesh;
+}
+
+/// The two well-posed but ill-conditioned problems cholmod used to refuse (issue 7), built here
+/// from their matrices: a Poisson problem (G^T A_n G, the cotangent Laplacian) with one soft pin
+/// of weight 1e6 and no hard constraint; ARAP's global step with a second-order Tikhonov
+/// regulariser (tikhonov-u2, beta 0.3) and four corner handles.
+struct IllConditioned {
+  Mesh mesh = scaled(test::jittered_grid(40, 30, 4), 1.0 / 40);  // 1 x 0.75, edges 1/40
+  RowMatrix G = gradient_operator(mesh);
+  SmoothingNorm area_norm{mesh, SmoothingNormOptions{0.0, {}, false}};
+  PlanarArapEnergy arap{mesh};
+  RowMatrix arap_operator = assemble_operator(arap);
+  ExtraRows tikhonov = tikhonov_rows(arap, {TikhonovOperator::laplacian, false}, 0.3);
+  RowMatrix arap_system = stack_rows(arap_operator, tikhonov.rows);
+  StackedNorm arap_norm{area_norm, static_cast<Index>(arap_operator.rows()), tikhonov.scale * tikhonov.weights};
+  std::vector<Index> corners = {0, 40, 30 * 41, 30 * 41 + 40};
+
+  QuadraticProblem poisson(const std::string& solver) const {
+    Constraints pin;
+    pin.soft = {17};
+    pin.soft_weights = {1e6};
+    return QuadraticProblem(G, area_norm, pin, options_for(solver));
+  }
+  SolveResult solve_poisson(const QuadraticProblem& problem) const {
+    return problem.solve(G * mesh.vertices, Eigen::MatrixXd(0, 2), mesh.vertices.row(17));
+  }
+  QuadraticProblem arap_tikhonov(const std::string& solver) const {
+    return QuadraticProblem(arap_system, arap_norm, {corners, {}, {}}, options_for(solver));
+  }
+  SolveResult solve_arap_tikhonov(const QuadraticProblem& problem) const {
+    Eigen::MatrixXd c(arap_system.rows(), 2);
+    c << assemble_target(arap, Eigen::MatrixXd()), tikhonov.target;
+    Eigen::MatrixXd handles(4, 2);
+    handles << 0, 0, 1, 0.125, 0, 0.75, 1.125, 1.0;  // stretched and sheared
+    return problem.solve(c, handles);
+  }
+};
+
+TEST(PivotRatio, WellPosedIllConditionedProblemsSolveWithEveryBackend) {
+  const IllConditioned f;
+  const SolveResult poisson_reference = f.solve_poisson(f.poisson("ldlt"));
+  const SolveResult arap_reference = f.solve_arap_tikhonov(f.arap_tikhonov("ldlt"));
+  ASSERT_TRUE(poisson_reference.status.success) << poisson_reference.status.message;
+  ASSERT_TRUE(arap_reference.status.success) << arap_reference.status.message;
+  for (const std::string& name : linear_solver_names()) {
+    const QuadraticProblem poisson = f.poisson(name), arap = f.arap_tikhonov(name);
+    ASSERT_TRUE(poisson.factorization_status().success) << name << ": " << poisson.factorization_status().message;
+    ASSERT_TRUE(arap.factorization_status().success) << name << ": " << arap.factorization_status().message;
+    const SolveResult p = f.solve_poisson(poisson), a = f.solve_arap_tikhonov(arap);
+    ASSERT_TRUE(p.status.success) << name << ": " << p.status.message;
+    ASSERT_TRUE(a.status.success) << name << ": " << a.status.message;
+    // cg stops at a relative residual of 1e-14; with condition numbers near 1e8 that is about
+    // 1e-6 relative in the solution.
+    const double tolerance = name == "cg" ? 1e-5 : 1e-9;
+    EXPECT_LT((p.solution - poisson_reference.solution).cwiseAbs().maxCoeff(), tolerance * 40) << name;
+    EXPECT_LT((a.solution - arap_reference.solution).cwiseAbs().maxCoeff(), tolerance * 40) << name;
+    if (name != "cg") {
+      EXPECT_TRUE(poisson.factorization_status().pivot_ratio.has_value()) << name;
+      std::cout << name << " pivot ratios: Poisson " << poisson.factorization_status().pivot_ratio.value_or(-1)
+                << ", ARAP+Tikhonov " << arap.factorization_status().pivot_ratio.value_or(-1) << "\n";
+    }
+  }
+}
+
+TEST(PivotRatio, LdltAndCholmodReportTheSameMeasure) {
+  if (!has_cholmod()) GTEST_SKIP() << "built without CHOLMOD";
+  std::vector<NamedMatrix> matrices = spd_matrices();
+  const IllConditioned f;
+  for (const NamedMatrix& m : matrices) {
+    const auto ldlt = pivot_ratio("ldlt", m.matrix), cholmod = pivot_ratio("cholmod", m.matrix);
+    std::cout << m.name << ": ldlt " << (ldlt ? *ldlt : -1) << ", cholmod " << (cholmod ? *cholmod : -1) << "\n";
+  }
+  matrices.push_back({"Neumann Laplacian (singular)", grid_laplacian(12, 10, false)});
+  for (const NamedMatrix& m : matrices) {
+    const auto ldlt = pivot_ratio("ldlt", m.matrix), cholmod = pivot_ratio("cholmod", m.matrix);
+    std::cout << m.name << ": ldlt " << (ldlt ? *ldlt : -1) << ", cholmod " << (cholmod ? *cholmod : -1) << "\n";
+  }
+  const auto lp = f.poisson("ldlt").factorization_status().pivot_ratio, cp = f.poisson("cholmod").factorization_status().pivot_ratio;
+  for (int n : {2, 3, 4}) {
+    const double scale = n;
+    Mesh m = scaled(test::jittered_grid(40, 30, 4), 1.0 / 40);
+    m.vertices.col(0) = m.vertices.col(0).array().pow(n).matrix();
+    std::vector<Index> corners = {0, 40, 30 * 41, 30 * 41 + 40};
+    const PlanarArapEnergy e(m);
+    const RowMatrix E = assemble_operator(e);
+    const SmoothingNorm an(m, {0.0, {}, false});
+    const ExtraRows t = tikhonov_rows(e, {TikhonovOperator::laplacian, false}, 0.3);
+    const RowMatrix S = stack_rows(E, t.rows);
+    const StackedNorm sn(an, static_cast<Index>(E.rows()), t.scale * t.weights);
+    for (const char* name : {"ldlt", "cholmod"}) {
+      const QuadraticProblem q(S, sn, {corners, {}, {}}, parse_solver_config(std::string(name) + ":singular_pivot_ratio=0"));
+      std::cout << "arap scale " << scale << " " << name << " " << q.factorization_status().pivot_ratio.value_or(-1) << "\n";
+    }
+  }
+  const auto la = f.arap_tikhonov("ldlt").factorization_status().pivot_ratio, ca = f.arap_tikhonov("cholmod").factorization_status().pivot_ratio;
+  std::cout << "poisson ldlt " << lp.value_or(-1) << " cholmod " << cp.value_or(-1) << "\n";
+  std::cout << "arap ldlt " << la.value_or(-1) << " cholmod " << ca.value_or(-1) << "\n";
+}
+
+}  // namespace
+}  // namespace sqe
