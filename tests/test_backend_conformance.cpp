@@ -3,8 +3,11 @@
 // no NaN, concurrent const solves. The direct backends report one pivot ratio (min D / max D),
 // and the default threshold accepts well-posed but ill-conditioned systems.
 #include <Eigen/Dense>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
+#include <tuple>
 
 #include "sqe/assembly.h"
 #include "sqe/energies/planar_arap.h"
@@ -189,18 +192,21 @@ INSTANTIATE_TEST_SUITE_P(Registry, RegisteredSolver, ::testing::ValuesIn(linear_
 // --- Pivot ratios: one measure for the direct backends ---
 
 bool has_cholmod() {
+  const auto names = linear_solver_names();
+  if (std::find(names.begin(), names.end(), "cholmod") == names.end()) return false;
   try {
     make_linear_solver(parse_solver_config("cholmod"));
     return true;
-  } catch (const InvalidArgument&) {
+  } catch (const InvalidArgument&) {  // registered, but the build has no CHOLMOD
     return false;
   }
 }
 
-std::optional<double> pivot_ratio(const std::string& solver_name, const Sparse& A) {
+/// The factorisation status of `solver_name` on A with the singularity check off.
+SolverStatus unchecked_factorization(const std::string& solver_name, const Sparse& A) {
   auto solver = make_linear_solver(parse_solver_config(solver_name + ":singular_pivot_ratio=0"));
-  if (!solver->analyze(A).success) return std::nullopt;
-  return solver->factorize(A).pivot_ratio;
+  const SolverStatus analyzed = solver->analyze(A);
+  return analyzed.success ? solver->factorize(A) : analyzed;
 }
 
 Mesh scaled(Mesh mesh, double factor) {
@@ -208,12 +214,21 @@ Mesh scaled(Mesh mesh, double factor) {
   return mesh;
 }
 
-/// The two well-posed but ill-conditioned problems cholmod used to refuse (issue 7), built here
-/// from their matrices: a Poisson problem (G^T A_n G, the cotangent Laplacian) with one soft pin
-/// of weight 1e6 and no hard constraint; ARAP's global step with a second-order Tikhonov
-/// regulariser (tikhonov-u2, beta 0.3) and four corner handles.
+/// A 1 x 0.75 mesh (40 x 30 squares) graded in x (x -> x^2): triangles from 6e-4 to 5e-2 wide.
+Mesh graded_mesh() {
+  Mesh mesh = scaled(test::jittered_grid(40, 30, 4), 1.0 / 40);
+  mesh.vertices.col(0) = mesh.vertices.col(0).array().square().matrix();
+  return mesh;
+}
+
+/// The two well-posed but ill-conditioned problems cholmod used to refuse (issue 7), built from
+/// their matrices: a Poisson problem (G^T A_n G, the cotangent Laplacian) with one soft pin of
+/// weight 1e6 and no hard constraint (pivot ratio 5e-7); ARAP's global step with a second-order
+/// Tikhonov regulariser (tikhonov-u2, beta 0.3) and four corner handles on a graded mesh (1e-7).
+/// Before the fix, ldlt measured the square root of these and cholmod refused both at its
+/// threshold 1e-6.
 struct IllConditioned {
-  Mesh mesh = scaled(test::jittered_grid(40, 30, 4), 1.0 / 40);  // 1 x 0.75, edges 1/40
+  Mesh mesh = graded_mesh();
   RowMatrix G = gradient_operator(mesh);
   SmoothingNorm area_norm{mesh, SmoothingNormOptions{0.0, {}, false}};
   PlanarArapEnergy arap{mesh};
@@ -230,7 +245,9 @@ struct IllConditioned {
     return QuadraticProblem(G, area_norm, pin, options_for(solver));
   }
   SolveResult solve_poisson(const QuadraticProblem& problem) const {
-    return problem.solve(G * mesh.vertices, Eigen::MatrixXd(0, 2), mesh.vertices.row(17));
+    // The gradients of a smooth function that is no linear map.
+    const Eigen::MatrixXd u = mesh.vertices.col(0).array().sin() * (1.0 + mesh.vertices.col(1).array());
+    return problem.solve(G * u, Eigen::MatrixXd(0, 1), u.row(17));
   }
   QuadraticProblem arap_tikhonov(const std::string& solver) const {
     return QuadraticProblem(arap_system, arap_norm, {corners, {}, {}}, options_for(solver));
@@ -257,52 +274,72 @@ TEST(PivotRatio, WellPosedIllConditionedProblemsSolveWithEveryBackend) {
     const SolveResult p = f.solve_poisson(poisson), a = f.solve_arap_tikhonov(arap);
     ASSERT_TRUE(p.status.success) << name << ": " << p.status.message;
     ASSERT_TRUE(a.status.success) << name << ": " << a.status.message;
-    // cg stops at a relative residual of 1e-14; with condition numbers near 1e8 that is about
-    // 1e-6 relative in the solution.
-    const double tolerance = name == "cg" ? 1e-5 : 1e-9;
-    EXPECT_LT((p.solution - poisson_reference.solution).cwiseAbs().maxCoeff(), tolerance * 40) << name;
-    EXPECT_LT((a.solution - arap_reference.solution).cwiseAbs().maxCoeff(), tolerance * 40) << name;
-    if (name != "cg") {
-      EXPECT_TRUE(poisson.factorization_status().pivot_ratio.has_value()) << name;
-      std::cout << name << " pivot ratios: Poisson " << poisson.factorization_status().pivot_ratio.value_or(-1)
-                << ", ARAP+Tikhonov " << arap.factorization_status().pivot_ratio.value_or(-1) << "\n";
-    }
+    // Condition numbers near 1e8: the direct solvers agree to about 1e8 eps (measured 8e-9),
+    // cg, stopped at a relative residual of 1e-14, to about 1e-7.
+    const double tolerance = name == "cg" ? 1e-6 : 1e-7;
+    EXPECT_LT((p.solution - poisson_reference.solution).cwiseAbs().maxCoeff(),
+              tolerance * poisson_reference.solution.cwiseAbs().maxCoeff())
+        << name;
+    EXPECT_LT((a.solution - arap_reference.solution).cwiseAbs().maxCoeff(),
+              tolerance * arap_reference.solution.cwiseAbs().maxCoeff())
+        << name;
   }
+  // The regime of the issue: below the old threshold 1e-6, above the round-off of singular ones.
+  const auto poisson_ratio = f.poisson("ldlt").factorization_status().pivot_ratio;
+  const auto arap_ratio = f.arap_tikhonov("ldlt").factorization_status().pivot_ratio;
+  ASSERT_TRUE(poisson_ratio && arap_ratio);
+  EXPECT_LT(*poisson_ratio, 1e-6);
+  EXPECT_LT(*arap_ratio, 1e-6);
+  EXPECT_GT(*arap_ratio, 1e-9);
 }
 
 TEST(PivotRatio, LdltAndCholmodReportTheSameMeasure) {
   if (!has_cholmod()) GTEST_SKIP() << "built without CHOLMOD";
-  std::vector<NamedMatrix> matrices = spd_matrices();
   const IllConditioned f;
+  std::vector<NamedMatrix> matrices = spd_matrices();
   for (const NamedMatrix& m : matrices) {
-    const auto ldlt = pivot_ratio("ldlt", m.matrix), cholmod = pivot_ratio("cholmod", m.matrix);
-    std::cout << m.name << ": ldlt " << (ldlt ? *ldlt : -1) << ", cholmod " << (cholmod ? *cholmod : -1) << "\n";
+    const SolverStatus ldlt = unchecked_factorization("ldlt", m.matrix);
+    const SolverStatus cholmod = unchecked_factorization("cholmod", m.matrix);
+    ASSERT_TRUE(ldlt.pivot_ratio && cholmod.pivot_ratio) << m.name;
+    // The pivots depend on the fill-reducing ordering (Eigen's AMD; CHOLMOD's own AMD or METIS,
+    // postordered), so the two agree to a factor, not to round-off: measured within 1.5x here,
+    // where the square root the ldlt adapter used to take put them up to 1500x apart.
+    EXPECT_LT(std::abs(std::log2(*ldlt.pivot_ratio / *cholmod.pivot_ratio)), 1.0)
+        << m.name << ": ldlt " << *ldlt.pivot_ratio << ", cholmod " << *cholmod.pivot_ratio;
   }
-  matrices.push_back({"Neumann Laplacian (singular)", grid_laplacian(12, 10, false)});
-  for (const NamedMatrix& m : matrices) {
-    const auto ldlt = pivot_ratio("ldlt", m.matrix), cholmod = pivot_ratio("cholmod", m.matrix);
-    std::cout << m.name << ": ldlt " << (ldlt ? *ldlt : -1) << ", cholmod " << (cholmod ? *cholmod : -1) << "\n";
+  for (const auto& [name, ldlt, cholmod] :
+       {std::tuple{"Poisson, soft pin 1e6", f.poisson("ldlt").factorization_status(), f.poisson("cholmod").factorization_status()},
+        std::tuple{"ARAP + tikhonov-u2", f.arap_tikhonov("ldlt").factorization_status(),
+                   f.arap_tikhonov("cholmod").factorization_status()}}) {
+    ASSERT_TRUE(ldlt.pivot_ratio && cholmod.pivot_ratio) << name;
+    EXPECT_LT(std::abs(std::log2(*ldlt.pivot_ratio / *cholmod.pivot_ratio)), 1.0)
+        << name << ": ldlt " << *ldlt.pivot_ratio << ", cholmod " << *cholmod.pivot_ratio;
   }
-  const auto lp = f.poisson("ldlt").factorization_status().pivot_ratio, cp = f.poisson("cholmod").factorization_status().pivot_ratio;
-  for (int n : {2, 3, 4}) {
-    const double scale = n;
-    Mesh m = scaled(test::jittered_grid(40, 30, 4), 1.0 / 40);
-    m.vertices.col(0) = m.vertices.col(0).array().pow(n).matrix();
-    std::vector<Index> corners = {0, 40, 30 * 41, 30 * 41 + 40};
-    const PlanarArapEnergy e(m);
-    const RowMatrix E = assemble_operator(e);
-    const SmoothingNorm an(m, {0.0, {}, false});
-    const ExtraRows t = tikhonov_rows(e, {TikhonovOperator::laplacian, false}, 0.3);
-    const RowMatrix S = stack_rows(E, t.rows);
-    const StackedNorm sn(an, static_cast<Index>(E.rows()), t.scale * t.weights);
-    for (const char* name : {"ldlt", "cholmod"}) {
-      const QuadraticProblem q(S, sn, {corners, {}, {}}, parse_solver_config(std::string(name) + ":singular_pivot_ratio=0"));
-      std::cout << "arap scale " << scale << " " << name << " " << q.factorization_status().pivot_ratio.value_or(-1) << "\n";
+}
+
+TEST(PivotRatio, SingularMatricesAreStillRefused) {
+  // Laplacians with no constraint: the kernel is the constants, the last pivot round-off (or
+  // negative: "not positive definite" before any ratio). 90k unknowns measure 4e-12 with ldlt,
+  // above the fixed 1e-12: the n-dependent part of the threshold refuses them.
+  for (int n : {12, 100, 300}) {
+    const Sparse singular = grid_laplacian(n, n, false);
+    for (const char* solver : {"ldlt", "cholmod"}) {
+      if (std::string(solver) == "cholmod" && !has_cholmod()) continue;
+      const SolverStatus unchecked = unchecked_factorization(solver, singular);
+      if (unchecked.pivot_ratio) {
+        EXPECT_LT(*unchecked.pivot_ratio, 1e-11) << solver << " n " << n;
+        EXPECT_LE(*unchecked.pivot_ratio, singular_pivot_threshold(DirectOptions{}, singular.rows()));
+      }
+      auto checked = make_linear_solver(parse_solver_config(solver));
+      ASSERT_TRUE(checked->analyze(singular).success);
+      const SolverStatus status = checked->factorize(singular);
+      EXPECT_FALSE(status.success) << solver << " n " << n << " pivot ratio " << status.pivot_ratio.value_or(-1);
+      EXPECT_NE(status.message.find("not positive definite"), std::string::npos) << status.message;
     }
   }
-  const auto la = f.arap_tikhonov("ldlt").factorization_status().pivot_ratio, ca = f.arap_tikhonov("cholmod").factorization_status().pivot_ratio;
-  std::cout << "poisson ldlt " << lp.value_or(-1) << " cholmod " << cp.value_or(-1) << "\n";
-  std::cout << "arap ldlt " << la.value_or(-1) << " cholmod " << ca.value_or(-1) << "\n";
+  EXPECT_EQ(singular_pivot_threshold(DirectOptions{}, 100), 1e-12);
+  EXPECT_DOUBLE_EQ(singular_pivot_threshold(DirectOptions{}, 1000000), 1e7 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(singular_pivot_threshold(DirectOptions{0.0}, 1000000), 0.0);
 }
 
 }  // namespace

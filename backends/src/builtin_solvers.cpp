@@ -31,19 +31,17 @@ bool register_builtin_solvers() {
   return true;
 }
 
-SolverStatus singular_status(const std::string& solver, double pivot_ratio, double threshold) {
-  std::ostringstream msg;
-  msg << solver << ": matrix is numerically singular, not positive definite (pivot ratio min D / max D " << pivot_ratio
-      << ", at most singular_pivot_ratio " << threshold
-      << "); an unconstrained component, too few constraints, or a degenerate element?";
-  SolverStatus status = SolverStatus::failure(msg.str());
-  status.pivot_ratio = pivot_ratio;
-  return status;
-}
-
-SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, double threshold) {
-  if (threshold > 0.0 && !(pivot_ratio > threshold)) return singular_status(solver, pivot_ratio, threshold);
+SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, const DirectOptions& options,
+                                Eigen::Index n) {
   SolverStatus status;
+  const double threshold = singular_pivot_threshold(options, n);
+  if (threshold > 0.0 && !(pivot_ratio > threshold)) {
+    std::ostringstream msg;
+    msg << solver << ": matrix is numerically singular, not positive definite (pivot ratio min D / max D "
+        << pivot_ratio << ", at most " << threshold
+        << "); an unconstrained component, too few constraints, or a degenerate element?";
+    status = SolverStatus::failure(msg.str());
+  }
   status.pivot_ratio = pivot_ratio;
   return status;
 }

@@ -19,7 +19,7 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
 class CholmodSolver final : public LinearSolver {
  public:
   explicit CholmodSolver(const DirectOptions& options) : options_(options) {
-    llt_.cholmod().print = 1;  // errors only: a refused matrix is a status, not a warning on stderr
+    llt_.cholmod().print = 0;  // a refused matrix is a status, not a message on stderr
   }
   std::string name() const override { return "cholmod"; }
 
@@ -33,7 +33,7 @@ class CholmodSolver final : public LinearSolver {
     if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(
           "cholmod: matrix is not positive definite; an unconstrained component or a degenerate element?");
-    return pivot_ratio_status("cholmod", llt_.pivot_ratio(), options_.singular_pivot_ratio);
+    return pivot_ratio_status("cholmod", llt_.pivot_ratio(), options_, matrix.rows());
   }
   SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {
     // cholmod_solve writes to the cholmod_common (status, workspace) and Eigen's wrapper to its

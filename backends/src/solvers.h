@@ -6,12 +6,11 @@
 
 namespace sqe {
 
-/// The failure status of a factorisation whose pivot ratio (min D / max D, see
-/// SolverStatus::pivot_ratio) is at most the threshold, carrying the ratio.
-SolverStatus singular_status(const std::string& solver, double pivot_ratio, double threshold);
-
-/// Success carrying `pivot_ratio`, or singular_status when it is at most `threshold` (> 0).
-SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, double threshold);
+/// Success carrying `pivot_ratio` (min D / max D, see SolverStatus::pivot_ratio) of an n x n
+/// factorisation, or the "numerically singular" failure carrying it when it is at most
+/// singular_pivot_threshold(options, n).
+SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, const DirectOptions& options,
+                                Eigen::Index n);
 
 std::unique_ptr<LinearSolver> make_ldlt_solver(const SolverOptions& options);
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <utility>
@@ -140,6 +141,14 @@ bool SolverOptions::is_valid(std::string* error) const {
   std::string why = validate();
   if (error) *error = why;
   return why.empty();
+}
+
+double singular_pivot_threshold(const DirectOptions& options, Eigen::Index n) {
+  if (options.singular_pivot_ratio == 0.0) return 0.0;
+  // Measured: round-off pivots of singular grid Laplacians are about 0.2 n eps; 10 n eps leaves
+  // a margin of 50 below and, at n = 640k, of 70 above the smallest well-posed ratio seen (1e-7).
+  const double round_off = 10.0 * static_cast<double>(n) * std::numeric_limits<double>::epsilon();
+  return std::max(options.singular_pivot_ratio, round_off);
 }
 
 // --- Registry ---

@@ -35,13 +35,20 @@ struct SolverStatus {
 /// Options of the direct solvers (ldlt, cholmod).
 struct DirectOptions {
   /// A factorisation whose pivot ratio min(D) / max(D) (see SolverStatus::pivot_ratio) is at most
-  /// this is reported as numerically singular. A matrix with an exact kernel (a Laplacian with
-  /// no constraint) measures 1e-15..1e-17 (its last pivot is round-off); well-posed but
-  /// ill-conditioned systems measure far above the default: a Poisson problem with one soft pin
-  /// of weight 1e6 about 1e-8, LSCM on 640k faces 1e-7. In [0, 1); 0 disables the check.
+  /// singular_pivot_threshold(*this, n) = max(singular_pivot_ratio, 10 n eps) is reported as
+  /// numerically singular: its smallest pivot is round-off. In [0, 1); 0 disables the check.
+  /// The n-dependent part is there because round-off pivots grow with n: a Laplacian with no
+  /// constraint measures 1e-16..1e-14 at n <= 1e4 but 4e-12 at n = 9e4 (ldlt). Well-posed but
+  /// ill-conditioned systems measure far above both: a Poisson problem with one soft pin of
+  /// weight 1e6 5e-7, ARAP with a Tikhonov regulariser on a graded mesh 1e-7, LSCM on 640k faces
+  /// 1e-7 (threshold 1.4e-9 there).
   double singular_pivot_ratio = 1e-12;
   bool operator==(const DirectOptions& other) const { return singular_pivot_ratio == other.singular_pivot_ratio; }
 };
+
+/// max(options.singular_pivot_ratio, 10 n eps) for an n x n matrix, or 0 (no check) when
+/// singular_pivot_ratio is 0: the threshold every direct backend compares its pivot ratio with.
+double singular_pivot_threshold(const DirectOptions& options, Eigen::Index n);
 
 /// Options of the iterative solver (cg).
 struct IterativeOptions {
