@@ -93,7 +93,17 @@ SolverOptions options_for(const std::string& name) {
   return options;
 }
 
-class RegisteredSolver : public ::testing::TestWithParam<std::string> {};
+class RegisteredSolver : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    // "cholmod" stays registered in a build without CHOLMOD, with a factory that says so.
+    try {
+      make_linear_solver(parse_solver_config(GetParam()));
+    } catch (const InvalidArgument& e) {
+      GTEST_SKIP() << e.what();
+    }
+  }
+};
 
 TEST_P(RegisteredSolver, SolvesLikeADenseFactorisation) {
   for (const NamedMatrix& m : spd_matrices()) {
@@ -268,6 +278,7 @@ TEST(PivotRatio, WellPosedIllConditionedProblemsSolveWithEveryBackend) {
   ASSERT_TRUE(poisson_reference.status.success) << poisson_reference.status.message;
   ASSERT_TRUE(arap_reference.status.success) << arap_reference.status.message;
   for (const std::string& name : linear_solver_names()) {
+    if (name == "cholmod" && !has_cholmod()) continue;
     const QuadraticProblem poisson = f.poisson(name), arap = f.arap_tikhonov(name);
     ASSERT_TRUE(poisson.factorization_status().success) << name << ": " << poisson.factorization_status().message;
     ASSERT_TRUE(arap.factorization_status().success) << name << ": " << arap.factorization_status().message;

@@ -1,6 +1,7 @@
 // The constrained quadratic problem against an independent dense KKT (Lagrange multiplier)
 // solution; constraint errors; floating components.
 #include <Eigen/Dense>
+#include <thread>
 
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"
@@ -137,6 +138,45 @@ TEST(QuadraticProblem, UnderconstrainedSystemIsAStatusNotACrash) {
     EXPECT_STREQ(e.what(),
                  "1 of 1 connected components is left floating by the constraints: component 0 (16 vertices, e.g. "
                  "vertex 0) has 1 constrained vertices, the energy needs 2");
+  }
+}
+
+TEST(QuadraticProblem, ConstSolveIsThreadSafeAndTheWarmStartExplicit) {
+  const Mesh mesh = test::jittered_grid(20, 15, 6);
+  const SmoothingNorm norm(mesh, {0.3, {}, false});
+  const RowMatrix G = gradient_operator(mesh);
+  Constraints k;
+  k.hard = {0, 20, 15 * 21};
+  SolverOptions cg = parse_solver_config("cg:tolerance=1e-12");
+  for (const SolverOptions& options : {parse_solver_config("ldlt"), cg}) {
+    const QuadraticProblem problem(G, norm, k, options);
+    constexpr int threads = 4;
+    std::vector<Eigen::MatrixXd> c, serial(threads), parallel(threads);
+    const Eigen::MatrixXd values = random_matrix(3, 2, 8);
+    for (int t = 0; t < threads; ++t) {
+      c.push_back(random_matrix(G.rows(), 2, 20 + t));
+      serial[t] = problem.solve(c[t], values).solution;
+    }
+    std::vector<std::thread> workers;
+    for (int t = 0; t < threads; ++t)
+      workers.emplace_back([&, t] {
+        for (int repeat = 0; repeat < 5; ++repeat) parallel[t] = problem.solve(c[t], values).solution;
+      });
+    for (auto& w : workers) w.join();
+    for (int t = 0; t < threads; ++t)
+      EXPECT_LT((parallel[t] - serial[t]).cwiseAbs().maxCoeff(), 1e-9 * serial[t].cwiseAbs().maxCoeff())
+          << options.name << " thread " << t;
+    // The same solve twice does the same work: nothing is remembered between calls...
+    const SolveResult first = problem.solve(c[0], values), again = problem.solve(c[0], values);
+    EXPECT_EQ(first.status.iterations, again.status.iterations);
+    // ...unless the caller passes the previous solution as the initial guess.
+    const SolveResult warm = problem.solve(c[0], values, Eigen::MatrixXd(), first.solution);
+    ASSERT_TRUE(warm.status.success);
+    if (options.name == "cg") {
+      EXPECT_GT(first.status.iterations, 5);
+      EXPECT_LE(warm.status.iterations, 1);
+    }
+    EXPECT_LT((warm.solution - first.solution).cwiseAbs().maxCoeff(), 1e-9 * first.solution.cwiseAbs().maxCoeff());
   }
 }
 
