@@ -39,14 +39,14 @@ class SparseLuSolver final : public sqe::LinearSolver {
 
 // Registered like the built-ins; "pivot_threshold" arrives in SolverOptions::backend.
 void register_sparselu() {
-  sqe::register_linear_solver(
-      "sparselu",
-      [](const sqe::SolverOptions& options) {
-        const auto key = options.backend.find("pivot_threshold");
-        const double threshold = key == options.backend.end() ? 1.0 : std::atof(key->second.c_str());
-        return std::make_unique<SparseLuSolver>(threshold);
-      },
-      {"pivot_threshold"});
+  sqe::register_linear_solver("sparselu",
+                              [](const sqe::SolverOptions& options) {
+                                const auto key = options.backend.find("pivot_threshold");
+                                const double threshold =
+                                    key == options.backend.end() ? 1.0 : std::atof(key->second.c_str());
+                                return std::make_unique<SparseLuSolver>(threshold);
+                              },
+                              {"pivot_threshold"});
 }
 // [/snippet:backend]
 

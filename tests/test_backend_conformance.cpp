@@ -245,7 +245,7 @@ struct IllConditioned {
   RowMatrix arap_operator = assemble_operator(arap);
   ExtraRows tikhonov = tikhonov_rows(arap, {TikhonovOperator::laplacian, false}, 0.3);
   RowMatrix arap_system = stack_rows(arap_operator, tikhonov.rows);
-  StackedNorm arap_norm{area_norm, static_cast<Index>(arap_operator.rows()), tikhonov.scale * tikhonov.weights};
+  StackedNorm arap_norm{area_norm, static_cast<Index>(arap_operator.rows()), tikhonov.scale* tikhonov.weights};
   std::vector<Index> corners = {0, 40, 30 * 41, 30 * 41 + 40};
 
   QuadraticProblem poisson(const std::string& solver) const {
@@ -319,7 +319,8 @@ TEST(PivotRatio, LdltAndCholmodReportTheSameMeasure) {
         << m.name << ": ldlt " << *ldlt.pivot_ratio << ", cholmod " << *cholmod.pivot_ratio;
   }
   for (const auto& [name, ldlt, cholmod] :
-       {std::tuple{"Poisson, soft pin 1e6", f.poisson("ldlt").factorization_status(), f.poisson("cholmod").factorization_status()},
+       {std::tuple{"Poisson, soft pin 1e6", f.poisson("ldlt").factorization_status(),
+                   f.poisson("cholmod").factorization_status()},
         std::tuple{"ARAP + tikhonov-u2", f.arap_tikhonov("ldlt").factorization_status(),
                    f.arap_tikhonov("cholmod").factorization_status()}}) {
     ASSERT_TRUE(ldlt.pivot_ratio && cholmod.pivot_ratio) << name;

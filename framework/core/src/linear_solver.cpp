@@ -106,7 +106,8 @@ SolverStatus LinearSolver::solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& so
   SolverStatus status = do_solve(rhs, solution);
   if (status.success && (solution.rows() != rhs.rows() || solution.cols() != rhs.cols()))
     return SolverStatus::failure(name() + ": backend returned a solution of the wrong shape");
-  if (status.success && !all_finite(solution)) return SolverStatus::failure(name() + ": solution has NaN or Inf entries");
+  if (status.success && !all_finite(solution))
+    return SolverStatus::failure(name() + ": solution has NaN or Inf entries");
   return status;
 }
 
@@ -130,7 +131,8 @@ std::string SolverOptions::validate() const {
   if (iterative.preconditioner != "ichol" && iterative.preconditioner != "jacobi")
     return "iterative.preconditioner must be ichol or jacobi, got '" + iterative.preconditioner + "'";
   for (const auto& [key, value] : backend) {
-    if (!usable_in_config(key)) return "backend option key '" + key + "' must be non-empty without ':', ',', '=' or spaces";
+    if (!usable_in_config(key))
+      return "backend option key '" + key + "' must be non-empty without ':', ',', '=' or spaces";
     if (contains(builtin_solver_option_keys(), key)) return "backend option '" + key + "' is a built-in key";
     if (value.find(',') != std::string::npos) return "backend option " + key + ": value '" + value + "' has a ','";
   }
@@ -157,13 +159,15 @@ std::vector<std::string> builtin_solver_option_keys() {
   return {"tolerance", "max_iterations", "preconditioner", "warm_start", "singular_pivot_ratio"};
 }
 
-void register_linear_solver(const std::string& name, LinearSolverFactory factory, std::vector<std::string> option_keys) {
+void register_linear_solver(const std::string& name, LinearSolverFactory factory,
+                            std::vector<std::string> option_keys) {
   if (!usable_in_config(name))
     throw InvalidArgument("solver name '" + name + "' must be non-empty without ':', ',', '=' or spaces");
   if (!factory) throw InvalidArgument("solver '" + name + "': no factory");
   for (const auto& key : option_keys) {
     if (!usable_in_config(key))
-      throw InvalidArgument("solver '" + name + "': option key '" + key + "' must be non-empty without ':', ',', '=' or spaces");
+      throw InvalidArgument("solver '" + name + "': option key '" + key +
+                            "' must be non-empty without ':', ',', '=' or spaces");
     if (contains(builtin_solver_option_keys(), key))
       throw InvalidArgument("solver '" + name + "': option key '" + key + "' is a built-in key");
   }
@@ -247,7 +251,8 @@ SolverOptions parse_solver_config(const std::string& config) {
       if (eq == std::string::npos) throw InvalidArgument("solver config: expected key=value, got '" + item + "'");
       const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
       auto bad = [&](const std::string& what) {
-        return InvalidArgument("solver config: bad " + key + " '" + value + "'" + (what.empty() ? "" : " (" + what + ")"));
+        return InvalidArgument("solver config: bad " + key + " '" + value + "'" +
+                               (what.empty() ? "" : " (" + what + ")"));
       };
       char* end = nullptr;
       if (key == "tolerance") {
@@ -263,7 +268,8 @@ SolverOptions parse_solver_config(const std::string& config) {
       } else if (key == "preconditioner") {
         options.iterative.preconditioner = value;
       } else if (key == "warm_start") {
-        if (value != "true" && value != "false") throw InvalidArgument("solver config: warm_start must be true or false");
+        if (value != "true" && value != "false")
+          throw InvalidArgument("solver config: warm_start must be true or false");
         options.iterative.warm_start = value == "true";
       } else if (contains(declared, key)) {
         options.backend[key] = value;
