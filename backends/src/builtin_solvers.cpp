@@ -31,11 +31,19 @@ bool register_builtin_solvers() {
   return true;
 }
 
-std::string singular_message(const std::string& solver, double pivot_ratio) {
-  std::ostringstream msg;
-  msg << solver << ": matrix is numerically singular, not positive definite (Cholesky pivot ratio " << pivot_ratio
-      << "); an unconstrained component, too few constraints, or a degenerate element?";
-  return msg.str();
+SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, const DirectOptions& options,
+                                Eigen::Index n) {
+  SolverStatus status;
+  const double threshold = singular_pivot_threshold(options, n);
+  if (threshold > 0.0 && !(pivot_ratio > threshold)) {
+    std::ostringstream msg;
+    msg << solver << ": matrix is numerically singular, not positive definite (pivot ratio min D / max D "
+        << pivot_ratio << ", at most " << threshold
+        << "); an unconstrained component, too few constraints, or a degenerate element?";
+    status = SolverStatus::failure(msg.str());
+  }
+  status.pivot_ratio = pivot_ratio;
+  return status;
 }
 
 }  // namespace sqe

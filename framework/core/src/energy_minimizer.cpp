@@ -153,13 +153,14 @@ MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, co
   const auto start = std::chrono::steady_clock::now();
   const Eigen::MatrixXd c = targets(state);
   const double assembly = seconds_since(start);
-  MinimizerResult result = solve_with_targets(c, hard_positions, soft_positions);
+  MinimizerResult result = solve_with_targets(c, hard_positions, soft_positions, true, state);
   result.times.assembly = assembly;
   return result;
 }
 
 MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, const Eigen::MatrixXd& hard_positions,
-                                                    const Eigen::MatrixXd& soft_positions, bool with_energies) const {
+                                                    const Eigen::MatrixXd& soft_positions, bool with_energies,
+                                                    const Eigen::MatrixXd& initial_positions) const {
   MinimizerResult result;
   if (c.rows() != E_.rows() || c.cols() != target_columns(energy_))
     throw InvalidArgument("targets are " + std::to_string(c.rows()) + " x " + std::to_string(c.cols()) + ", expected " +
@@ -169,13 +170,17 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
                                    ? Eigen::MatrixXd()
                                    : constraint_values(vertex_constraints_.soft_vertices, soft_positions, "soft");
   const auto start = std::chrono::steady_clock::now();
+  // The previous iterate (local/global) is where an iterative solver starts.
+  const bool guess_is_positions =
+      initial_positions.rows() == energy_.mesh().vertex_count() && initial_positions.cols() == energy_.coordinates();
+  const Eigen::MatrixXd guess = guess_is_positions ? unknowns_from_positions(initial_positions) : Eigen::MatrixXd();
   SolveResult solved;
   if (extra_) {
     Eigen::MatrixXd stacked(c.rows() + extra_->target.rows(), c.cols());
     stacked << c, extra_->target;
-    solved = problem_->solve(stacked, hard, soft);
+    solved = problem_->solve(stacked, hard, soft, guess);
   } else {
-    solved = problem_->solve(c, hard, soft);
+    solved = problem_->solve(c, hard, soft, guess);
   }
   result.times.solve = seconds_since(start);
   result.status = solved.status;

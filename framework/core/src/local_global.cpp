@@ -33,7 +33,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   out.converged = options.iterations >= 0;
   for (int k = 0; k < cap; ++k) {
-    const MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false);
+    const MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false, state);
     times.solve += step.times.solve;
     if (!step.status.success) {
       out.result.status = step.status;

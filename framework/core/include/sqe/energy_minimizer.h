@@ -85,7 +85,8 @@ class EnergyMinimizer {
                   const SolverOptions& solver = {}, const ExtraRows* extra = nullptr) = delete;
 
   /// Solves with hard positions (|hard| x d), soft positions (|soft| x d) and the state the
-  /// targets depend on (|V| x d or empty). Throws InvalidArgument for wrong shapes or NaN.
+  /// targets depend on (|V| x d or empty; also where an iterative solver with warm_start
+  /// starts). Throws InvalidArgument for wrong shapes or NaN.
   MinimizerResult solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
                         const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
 
@@ -93,10 +94,12 @@ class EnergyMinimizer {
   Eigen::MatrixXd targets(const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
   /// solve() with targets computed already (targets()): the global step alone. With
   /// `with_energies` false only status, positions and times are filled (an iteration that
-  /// evaluates its new state anyway needs no energies of the step).
+  /// evaluates its new state anyway needs no energies of the step). `initial_positions`
+  /// (|V| x d, or empty): where an iterative solver with warm_start begins.
   MinimizerResult solve_with_targets(const Eigen::MatrixXd& targets, const Eigen::MatrixXd& hard_positions,
                                      const Eigen::MatrixXd& soft_positions = Eigen::MatrixXd(),
-                                     bool with_energies = true) const;
+                                     bool with_energies = true,
+                                     const Eigen::MatrixXd& initial_positions = Eigen::MatrixXd()) const;
   /// evaluate() with targets computed already.
   MinimizerResult evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
 
