@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
       for (const double beta : {0.0, 0.01, 0.03, 0.1, 0.3}) {
         // [snippet:fig4]
         ParametrizeOptions options;
-        options.method = method;
+        options.method = parse_name<ParametrizeMethod>(method);
         options.beta = beta;
         options.iteration.iterations = 50;
         const ParametrizeResult r = parametrize(surface, &pins, options);

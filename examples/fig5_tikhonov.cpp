@@ -16,14 +16,14 @@ int main(int argc, char** argv) {
     std::printf("Fig. 5 on the %s (ASAP)\n", scene.name.c_str());
     examples::print_header();
     PlanarDeformOptions options;
-    options.regularizer = "none";
+    options.regularizer = Regularizer::none;
     const PlanarDeformResult plain = deform_planar(scene.mesh, scene.handles, options);
     examples::print_row("none", 0.0, plain);
     for (double beta : {0.25, 0.5}) {
       std::vector<RenderPanel> panels;
       for (const char* regularizer : {"energy-smoothness", "tikhonov-u1", "tikhonov-u2", "tikhonov-d1", "tikhonov-d2"}) {
         options.beta = beta;
-        options.regularizer = regularizer;
+        options.regularizer = parse_name<Regularizer>(regularizer);
         const PlanarDeformResult r = deform_planar(scene.mesh, scene.handles, options);
         examples::print_row(regularizer, beta, r);
         char title[64];

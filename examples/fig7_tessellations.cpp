@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
         std::vector<Eigen::MatrixXd> images;
         for (int k = 0; k < 3; ++k) {
           PlanarDeformOptions options;
-          options.energy = energy;
+          options.energy = parse_name<PlanarEnergy>(energy);
           options.beta = beta;
           options.iteration.iterations = 14;
           const HandleSet handles = corner_handles(meshes[k]);

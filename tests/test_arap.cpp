@@ -39,7 +39,7 @@ TEST_P(ArapRigid, RigidMotionOfTheHandlesMovesTheMeshRigidly) {
   handles.positions.resize(3, 2);
   for (int h = 0; h < 3; ++h) handles.positions.row(h) = expected.row(handles.vertices[h]);
   PlanarDeformOptions options;
-  options.energy = "arap";
+  options.energy = PlanarEnergy::arap;
   options.beta = GetParam();
   options.iteration.iterations = 5;
   const PlanarDeformResult r = deform_planar(mesh, handles, options);
@@ -63,8 +63,8 @@ TEST(Arap, EnergyNeverIncreasesForBetaZeroAndFactorisesOnce) {
   handles.positions << 0, 0, 0, 1, 5.5, 4.5, 4.5, 4.5;
   for (const char* init : {"asap", "rest", "larap"}) {
     PlanarDeformOptions options;
-    options.energy = "arap";
-    options.init = init;
+    options.energy = PlanarEnergy::arap;
+    options.init = parse_name<ArapStart>(init);
     options.iteration.iterations = 30;
     const PlanarDeformResult r = deform_planar(mesh, handles, options);
     ASSERT_EQ(r.energy_history.size(), 31u);
@@ -83,7 +83,7 @@ TEST(Arap, IteratesToToleranceWithACap) {
   handles.positions.resize(4, 2);
   handles.positions << 0, 0, 0, 1, 4, 2, 3.2, 2.6;
   PlanarDeformOptions options;
-  options.energy = "arap";
+  options.energy = PlanarEnergy::arap;
   options.iteration.tolerance = 1e-6;
   const PlanarDeformResult converged = deform_planar(mesh, handles, options);
   EXPECT_TRUE(converged.converged);
@@ -112,7 +112,7 @@ TEST(PlanarEnergies, HandlesAtRestGiveTheRestMeshForEveryEnergyAndBeta) {
   for (const std::string& energy : planar_deformation_energies())
     for (double beta : {0.0, 0.3, 0.7}) {
       PlanarDeformOptions options;
-      options.energy = energy;
+      options.energy = parse_name<PlanarEnergy>(energy);
       options.beta = beta;
       options.iteration.iterations = 3;
       const PlanarDeformResult r = deform_planar(mesh, handles, options);

@@ -147,11 +147,11 @@ TEST(Assembly, ArapAndParametrisationAreBitIdenticalForOneAndManyThreads) {
   auto run = [&](int threads) {
     const ThreadLimit limit(threads);
     PlanarDeformOptions options;
-    options.energy = "arap";
+    options.energy = PlanarEnergy::arap;
     options.beta = 0.3;
     options.iteration.iterations = 10;
     ParametrizeOptions uv;
-    uv.method = "arap";
+    uv.method = ParametrizeMethod::arap;
     uv.beta = 0.2;
     uv.iteration.iterations = 5;
     return std::make_pair(deform_planar(mesh, handles, options).result.positions, parametrize(patch, nullptr, uv).uv);

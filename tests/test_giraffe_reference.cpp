@@ -52,9 +52,9 @@ TEST_P(GiraffeReference, ReproducesAuthorsSolution) {
   validate_mesh(mesh, mesh_path);
   const Handles handles = read_reference_handles(ref + "handles.txt");
   PlanarDeformOptions options;
-  options.energy = energy_name;
+  options.energy = parse_name<PlanarEnergy>(energy_name);
   options.beta = std::stod(beta_text);
-  options.init = "asap";
+  options.init = ArapStart::asap;
   options.iteration.iterations = 14;
   const PlanarDeformResult deformed = deform_planar(mesh, {handles.vertices, handles.positions}, options);
   const MinimizerResult& result = deformed.result;

@@ -58,7 +58,7 @@ TEST(Lscm, PlanarMeshPinnedAtItsOwnVerticesIsReproduced) {
     EXPECT_LT((r.uv - mesh.vertices.leftCols(2)).cwiseAbs().maxCoeff(), 1e-11) << beta;
     EXPECT_LT(r.result.energy, 1e-20);
     EXPECT_TRUE(r.flipped.empty());
-    options.method = "arap";
+    options.method = ParametrizeMethod::arap;
     options.iteration.iterations = 3;
     const ParametrizeResult a = parametrize(mesh, &pins, options);
     EXPECT_LT((a.uv - mesh.vertices.leftCols(2)).cwiseAbs().maxCoeff(), 1e-11) << beta;
@@ -137,7 +137,7 @@ TEST(Lscm, RotationAndUniformScalingGiveTheSameMapUpToTheSameSimilarity) {
 TEST(ArapParametrization, LowersTheArapEnergyOfLscmAndDecreasesMonotonically) {
   const Mesh patch = curved_patch(10, 0.8);
   ParametrizeOptions options;
-  options.method = "arap";
+  options.method = ParametrizeMethod::arap;
   options.iteration.iterations = 25;
   const ParametrizeResult r = parametrize(patch, nullptr, options);
   ASSERT_EQ(r.energy_history.size(), 26u);
@@ -158,10 +158,10 @@ TEST(ArapParametrization, HarmonicStartIsFlipFreeAndReachesTheSameEnergy) {
   const auto loops = boundary_loops(patch);
   for (Index v : loops[0]) EXPECT_NEAR(harmonic.row(v).norm(), radius, 1e-12);
   ParametrizeOptions options;
-  options.method = "arap";
+  options.method = ParametrizeMethod::arap;
   options.iteration.iterations = 60;
   const ParametrizeResult from_lscm = parametrize(patch, nullptr, options);
-  options.init = "harmonic";
+  options.init = ParametrizeStart::harmonic;
   const ParametrizeResult from_harmonic = parametrize(patch, nullptr, options);
   EXPECT_NEAR(from_harmonic.result.energy, from_lscm.result.energy, 0.01 * from_lscm.result.energy);
   EXPECT_TRUE(from_harmonic.flipped.empty());
@@ -228,7 +228,7 @@ TEST(Parametrization, RefusesMeshesThatAreNotDisks) {
     }
   cut.elements.conservativeResize(k, 3);
   EXPECT_NE(message(cut).find("boundary loops"), std::string::npos) << message(cut);
-  EXPECT_THROW(parametrize(curved_patch(3, 0.1), nullptr, ParametrizeOptions{"conformal", "lscm", 0.0, false, {}, {}}), InvalidArgument);
+  EXPECT_THROW(parse_name<ParametrizeMethod>("conformal"), InvalidArgument);  // an enum cannot hold an unknown method
 }
 
 }  // namespace

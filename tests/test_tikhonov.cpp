@@ -28,9 +28,9 @@ TEST_P(Tikhonov, MinimisesItsCombinedEnergy) {
   const double beta = 0.25;
   PlanarDeformOptions options;
   options.beta = beta;
-  options.regularizer = GetParam();
+  options.regularizer = parse_name<Regularizer>(GetParam());
   const PlanarDeformResult regularised = deform_planar(bar.mesh, bar.handles, options);
-  options.regularizer = "none";
+  options.regularizer = Regularizer::none;
   const PlanarDeformResult plain = deform_planar(bar.mesh, bar.handles, options);
   ASSERT_TRUE(std::isfinite(regularised.result.extra_energy));
   EXPECT_GT(regularised.result.extra_energy, 0.0);
@@ -67,10 +67,10 @@ TEST(Tikhonov, FirstOrderChangesAZeroEnergySolutionEnergySmoothnessDoesNot) {
   for (int h = 0; h < 4; ++h) handles.positions.row(h) = expected.row(handles.vertices[h]);
   PlanarDeformOptions options;
   options.beta = 0.5;
-  options.regularizer = "energy-smoothness";
+  options.regularizer = Regularizer::energy_smoothness;
   const PlanarDeformResult ours = deform_planar(bar.mesh, handles, options);
   EXPECT_LT((ours.result.positions - expected).cwiseAbs().maxCoeff(), 1e-10);
-  options.regularizer = "tikhonov-u1";
+  options.regularizer = Regularizer::tikhonov_u1;
   const PlanarDeformResult u1 = deform_planar(bar.mesh, handles, options);
   EXPECT_GT((u1.result.positions - expected).cwiseAbs().maxCoeff(), 1e-2);
   EXPECT_GT(u1.result.integral_energy, 1e-6);
@@ -94,10 +94,7 @@ TEST(Tikhonov, LaplacianVanishesOnLinearFunctionsInTheInterior) {
       EXPECT_NEAR(lap(2 * v + 1), 0.0, 1e-10) << v;
     }
   EXPECT_THROW(parse_tikhonov("tikhonov-u3"), InvalidArgument);
-  PlanarDeformOptions options;
-  options.regularizer = "smoothest";
-  const Bar bar;
-  EXPECT_THROW(deform_planar(bar.mesh, bar.handles, options), InvalidArgument);
+  EXPECT_THROW(parse_name<Regularizer>("smoothest"), InvalidArgument);
 }
 
 }  // namespace

@@ -124,10 +124,6 @@ Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
-  if (options.method != "lscm" && options.method != "arap")
-    throw InvalidArgument("unknown parametrisation method '" + options.method + "'; known: lscm, arap");
-  if (options.init != "lscm" && options.init != "harmonic")
-    throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: lscm, harmonic");
   check_disk_topology(surface);
   ParametrizeResult out;
   out.pins = user_pins ? *user_pins : default_pins(surface);
@@ -140,7 +136,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   const VertexConstraints constraints{out.pins.vertices, {}, {}};
 
   Eigen::MatrixXd start;  // of ARAP
-  if (options.method == "lscm" || options.init == "lscm") {
+  if (options.method == ParametrizeMethod::lscm || options.init == ParametrizeStart::lscm) {
     const LscmEnergy lscm(surface);
     const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
     if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
@@ -151,13 +147,13 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     out.solver = conformal.problem().solver().name();
     out.factorizations = conformal.problem().factorization_count();
     start = r.positions;
-    if (options.method == "lscm") {
+    if (options.method == ParametrizeMethod::lscm) {
       out.result = std::move(r);
       out.energy_history = {out.result.energy};
     }
   }
-  if (options.method == "arap") {
-    if (options.init == "harmonic") start = harmonic_disk_map(surface, norm, options.solver);
+  if (options.method == ParametrizeMethod::arap) {
+    if (options.init == ParametrizeStart::harmonic) start = harmonic_disk_map(surface, norm, options.solver);
     // ARAP fixes the scale itself: with the default pins only the first is kept, where the start
     // puts it (a second pin at the 3D distance would force the chord length of the surface onto
     // the map). User pins are kept as given.

@@ -15,15 +15,15 @@ namespace sqe {
 namespace {
 
 /// The linear energies by name; poisson targets the rest pose's gradients (the identity).
-std::unique_ptr<Energy> make_linear(const std::string& name, const Mesh& mesh) {
-  if (name == "asap") return std::make_unique<AsapEnergy>(mesh);
-  if (name == "larap") return std::make_unique<LarapEnergy>(mesh);
-  if (name == "poisson") {
+std::unique_ptr<Energy> make_linear(PlanarEnergy energy, const Mesh& mesh) {
+  if (energy == PlanarEnergy::asap) return std::make_unique<AsapEnergy>(mesh);
+  if (energy == PlanarEnergy::larap) return std::make_unique<LarapEnergy>(mesh);
+  if (energy == PlanarEnergy::poisson) {
     Eigen::MatrixXd identity(2 * mesh.element_count(), 2);
     for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
     return std::make_unique<PoissonEnergy>(mesh, identity);
   }
-  throw InvalidArgument("unknown energy '" + name + "'; known energies: " + join_names(planar_deformation_energies()));
+  throw InvalidArgument("energy '" + to_string(energy) + "' is not linear");
 }
 
 
@@ -38,28 +38,20 @@ MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& 
 
 }  // namespace
 
-std::vector<std::string> planar_deformation_energies() { return {"asap", "larap", "arap", "poisson"}; }
+std::vector<std::string> planar_deformation_energies() { return names<PlanarEnergy>(); }
 
-void check_planar_names(const PlanarDeformOptions& options) {
-  check_beta(options.beta);
-  const auto energies = planar_deformation_energies();
-  if (std::find(energies.begin(), energies.end(), options.energy) == energies.end())
-    throw InvalidArgument("unknown energy '" + options.energy + "'; known energies: " + join_names(energies));
-  if (options.regularizer != "energy-smoothness" && options.regularizer != "none") parse_tikhonov(options.regularizer);
-}
+void check_planar_names(const PlanarDeformOptions& options) { check_beta(options.beta); }
 
 PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
   if (!mesh.is_planar()) throw MeshError("planar deformation needs a planar triangle mesh with 2 coordinates");
   if (handles.positions.cols() != 2 || handles.positions.rows() != static_cast<Index>(handles.vertices.size()))
     throw InvalidArgument("handles need one 2D position per vertex");
-  const bool arap = options.energy == "arap";
-  if (arap && options.init != "asap" && options.init != "larap" && options.init != "rest")
-    throw InvalidArgument("unknown ARAP start '" + options.init + "'; known: asap, larap, rest");
+  const bool arap = options.energy == PlanarEnergy::arap;
   check_planar_names(options);
-  const bool smoothing = options.regularizer == "energy-smoothness";
-  const bool tikhonov = !smoothing && options.regularizer != "none";
+  const bool smoothing = options.regularizer == Regularizer::energy_smoothness;
+  const bool tikhonov = !smoothing && options.regularizer != Regularizer::none;
   TikhonovRegularizer regularizer;
-  if (tikhonov) regularizer = parse_tikhonov(options.regularizer);
+  if (tikhonov) regularizer = parse_tikhonov(to_string(options.regularizer));
   PlanarDeformResult out;
   auto t0 = std::chrono::steady_clock::now();
   SmoothingNormOptions norm_options;
@@ -73,7 +65,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     const auto energy = make_linear(options.energy, mesh);
     const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-    out.result = solve_linear(minimizer, handles, options.energy);
+    out.result = solve_linear(minimizer, handles, to_string(options.energy));
     out.times += minimizer.setup_times();
     out.times += out.result.times;
     out.energy_history = {out.result.energy};
@@ -81,11 +73,11 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     out.factorizations = minimizer.problem().factorization_count();
   } else {
     Eigen::MatrixXd start = mesh.vertices;
-    if (options.init != "rest") {
-      const auto initial = make_linear(options.init, mesh);
+    if (options.init != ArapStart::rest) {
+      const auto initial = make_linear(options.init == ArapStart::asap ? PlanarEnergy::asap : PlanarEnergy::larap, mesh);
       const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
       const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-      const MinimizerResult r = solve_linear(init, handles, "arap start (" + options.init + ")");
+      const MinimizerResult r = solve_linear(init, handles, "arap start (" + to_string(options.init) + ")");
       out.times += init.setup_times();
       out.times += r.times;
       start = r.positions;

@@ -39,10 +39,8 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   const SurfaceArapEnergy energy(surface);
   VertexConstraints constraints{hard.vertices, soft.vertices, std::vector<double>(soft.vertices.size(), options.soft_weight)};
   const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
-  if (options.init != "rigid-fit" && options.init != "rest")
-    throw InvalidArgument("unknown surface ARAP start '" + options.init + "'; known: rigid-fit, rest");
   Eigen::MatrixXd start = surface.vertices;
-  if (options.init == "rigid-fit") {
+  if (options.init == SurfaceStart::rigid_fit) {
     Eigen::MatrixXd from(hard.vertices.size() + soft.vertices.size(), 3), to(from.rows(), 3);
     Index k = 0;
     for (const HandleSet* h : {&hard, &soft})

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/option_names.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
 
@@ -24,10 +25,10 @@ HandleSet default_pins(const Mesh& surface);
 Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm, const SolverOptions& solver);
 
 struct ParametrizeOptions {
-  std::string method = "lscm";  // "lscm" or "arap" (started from LSCM with the same pins and beta)
-  /// arap: start from "lscm" (default, as Liu et al.) or "harmonic" (boundary on a circle of the
-  /// surface's area, interior harmonic with cotan weights: no crushed interior).
-  std::string init = "lscm";
+  ParametrizeMethod method = ParametrizeMethod::lscm;  // lscm, or arap started from `init`
+  /// arap: start from lscm (default, as Liu et al.; same pins and beta) or harmonic (boundary on
+  /// a circle of the surface's area, interior harmonic with cotan weights: no crushed interior).
+  ParametrizeStart init = ParametrizeStart::lscm;
   double beta = 0.0;
   bool scale_invariant = false;
   SolverOptions solver;
@@ -56,7 +57,7 @@ struct ParametrizeResult : SolveSummary {
 /// Parametrises a validated disk-topology surface (3 coordinates). `pins`: null for the default
 /// pair (ARAP then keeps only the first, at its LSCM position: ARAP fixes the scale itself);
 /// otherwise any number, boundary or interior (at least two for LSCM), used by both methods. Throws MeshError
-/// (not a disk), InvalidArgument (unknown method, bad pins, beta) or SolverError.
+/// (not a disk), InvalidArgument (bad pins, beta) or SolverError.
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* pins, const ParametrizeOptions& options);
 
 }  // namespace sqe

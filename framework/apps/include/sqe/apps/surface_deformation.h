@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sqe/apps/option_names.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
 
@@ -16,9 +17,9 @@ struct SurfaceDeformOptions {
   LocalGlobalOptions iteration;
   /// Weight of each soft handle (penalty w |u_i - target_i|^2).
   double soft_weight = 1e3;
-  /// Start: "rigid-fit" (the rest pose moved by the rigid motion that best fits all handles,
-  /// Kabsch; the default) or "rest"; the hard handles are then set to their targets.
-  std::string init = "rigid-fit";
+  /// Start: rigid-fit (the rest pose moved by the rigid motion that best fits all handles,
+  /// Kabsch; the default) or rest; the hard handles are then set to their targets.
+  SurfaceStart init = SurfaceStart::rigid_fit;
 };
 
 /// SolveSummary (result: positions |V| x 3, E_P, E_R, per-element energy) plus the handles' fit.
