@@ -1,33 +1,146 @@
-// `sqe check MESH`: read and validate a mesh, print what it is.
-#include <iostream>
+// `sqe check MESH`: read and validate a mesh, print what it is: sizes, components, boundary
+// loops, genus, and whether it looks like a triangle soup (nothing shared: weld first).
+#include <map>
 
-#include "arguments.h"
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include "commands.h"
+#include "report.h"
+#include "run_options.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/topology.h"
 
 namespace sqe::cli {
+namespace {
 
-int check_command(const std::vector<std::string>& args) {
-  const Arguments a(args, {}, {"triangulate", "allow-unreferenced"});
-  if (a.positionals().size() != 1) throw UsageError("check needs exactly one MESH argument");
-  const std::string path = a.positionals()[0];
-  ReadOptions read_options;
-  read_options.triangulate_polygons = a.has("triangulate");
-  const ReadResult read = read_mesh(path, read_options);
-  for (const auto& note : read.notes) std::cout << path << ": note: " << note << "\n";
-  ValidationOptions options;
-  options.allow_unreferenced_vertices = a.has("allow-unreferenced");
-  validate_mesh(read.mesh, path, options);
-  const Mesh& mesh = read.mesh;
-  const Components components = connected_components(mesh);
-  std::cout << path << ": " << mesh.vertex_count() << " vertices, " << mesh.element_count()
-            << (mesh.is_tetrahedral() ? " tetrahedra" : " triangles") << ", " << components.count << " component(s)";
-  if (!mesh.is_tetrahedral()) std::cout << ", " << boundary_loops(mesh).size() << " boundary loop(s)";
-  std::cout << ", " << interior_facets(mesh).count() << (mesh.is_tetrahedral() ? " interior faces" : " interior edges")
-            << ", minimum quality " << element_quality(mesh).minCoeff() << ": ok\n";
-  return 0;
+/// Components with at least one element (an unreferenced vertex is a component of its own in
+/// connected_components, but no part of the surface).
+Index element_components(const Mesh& mesh) {
+  const Components c = connected_components(mesh);
+  std::vector<bool> used(static_cast<size_t>(c.count), false);
+  for (Index t = 0; t < c.element_component.size(); ++t) used[static_cast<size_t>(c.element_component(t))] = true;
+  return static_cast<Index>(std::count(used.begin(), used.end(), true));
 }
+
+/// Euler characteristic V - E + F of a triangle mesh, counting referenced vertices only.
+Index euler_characteristic(const Mesh& triangles) {
+  std::vector<bool> referenced(static_cast<size_t>(triangles.vertex_count()), false);
+  std::map<std::pair<Index, Index>, int> edges;
+  for (Index t = 0; t < triangles.element_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Index a = triangles.elements(t, k), b = triangles.elements(t, (k + 1) % 3);
+      referenced[static_cast<size_t>(a)] = true;
+      edges[{std::min(a, b), std::max(a, b)}] = 1;
+    }
+  const auto vertices = static_cast<Index>(std::count(referenced.begin(), referenced.end(), true));
+  return vertices - static_cast<Index>(edges.size()) + triangles.element_count();
+}
+
+/// The boundary surface of a tet mesh: faces of one tet only (orientation not needed here).
+Mesh boundary_surface(const Mesh& tets) {
+  std::map<std::array<Index, 3>, std::pair<int, std::array<Index, 3>>> faces;
+  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  for (Index t = 0; t < tets.element_count(); ++t)
+    for (const auto& f : kFace) {
+      std::array<Index, 3> face{tets.elements(t, f[0]), tets.elements(t, f[1]), tets.elements(t, f[2])};
+      std::array<Index, 3> key = face;
+      std::sort(key.begin(), key.end());
+      auto& entry = faces[key];
+      entry.first += 1;
+      entry.second = face;
+    }
+  Mesh surface;
+  surface.vertices = tets.vertices;
+  std::vector<std::array<Index, 3>> kept;
+  for (const auto& [key, entry] : faces)
+    if (entry.first == 1) kept.push_back(entry.second);
+  surface.elements.resize(static_cast<Index>(kept.size()), 3);
+  for (size_t i = 0; i < kept.size(); ++i)
+    for (int k = 0; k < 3; ++k) surface.elements(static_cast<Index>(i), k) = static_cast<int>(kept[i][k]);
+  return surface;
+}
+
+struct CheckRequest {
+  std::string mesh_path, report_path;
+  bool triangulate = false, allow_unreferenced = false;
+};
+
+class CheckCommand : public Command {
+ public:
+  explicit CheckCommand(CLI::App& program)
+      : app_(program.add_subcommand("check", "read and validate a mesh; print its topology")), options_(app_) {
+    options_.add("mesh", r_.mesh_path, "mesh to check", "MESH", true);
+    options_.add("report", r_.report_path, "the same as JSON", "REPORT.json");
+    options_.add_flag("triangulate", r_.triangulate, "fan-split convex polygons");
+    options_.add_flag("allow-unreferenced", r_.allow_unreferenced, "accept vertices no element uses");
+    app_->allow_extras();
+  }
+  const CLI::App& app() const override { return *app_; }
+
+  int run() override {
+    options_.resolve();
+    if (r_.mesh_path.empty()) throw UsageError("check needs exactly one MESH argument");
+    const std::string& path = r_.mesh_path;
+    ReadOptions read_options;
+    read_options.triangulate_polygons = r_.triangulate;
+    const ReadResult read = read_mesh(path, read_options);
+    for (const auto& note : read.notes) spdlog::info("{}: note: {}", path, note);
+    ValidationOptions validation;
+    validation.allow_unreferenced_vertices = r_.allow_unreferenced;
+    validate_mesh(read.mesh, path, validation);
+    const Mesh& mesh = read.mesh;
+    const bool tets = mesh.is_tetrahedral();
+    const Index components = element_components(mesh);
+    const Index interior = interior_facets(mesh).count();
+    // Triangles: the surface itself. Tets: its boundary surface (closed: no loops).
+    const Mesh surface = tets ? boundary_surface(mesh) : mesh;
+    const Index surface_components = tets ? element_components(surface) : components;
+    const Index loops = static_cast<Index>(boundary_loops(surface).size());
+    // Sum over components of the genus g_c = (2 - chi_c - b_c) / 2.
+    const Index genus = (2 * surface_components - euler_characteristic(surface) - loops) / 2;
+    const bool soup = interior == 0 && components > 1;
+    const double quality = element_quality(mesh).minCoeff();
+
+    Json report;
+    report["command"] = "check";
+    report["mesh"] = path;
+    report["vertices"] = mesh.vertex_count();
+    report["elements"] = mesh.element_count();
+    report["element_type"] = tets ? "tetrahedra" : "triangles";
+    report["components"] = components;
+    report[tets ? "interior_faces" : "interior_edges"] = interior;
+    if (tets) report["boundary_faces"] = surface.element_count();
+    report["boundary_loops"] = loops;
+    report["genus"] = genus;
+    report["minimum_quality"] = quality;
+    report["soup"] = soup;
+    report["config"] = options_.config();
+    if (!r_.report_path.empty()) write_report(r_.report_path, report);
+
+    std::string line = fmt::format("{}: {} vertices, {} {}, {} component(s)", path, mesh.vertex_count(),
+                                   mesh.element_count(), tets ? "tetrahedra" : "triangles", components);
+    if (tets) line += fmt::format(", boundary surface of {} triangles", surface.element_count());
+    line += fmt::format(", {} boundary loop(s), genus {}, {} {}, minimum quality {:g}", loops, genus, interior,
+                        tets ? "interior faces" : "interior edges", quality);
+    if (soup)
+      line += fmt::format(": a soup ({} elements share no {}); weld duplicate vertices", mesh.element_count(),
+                          tets ? "face" : "edge");
+    else
+      line += ": ok";
+    fmt::print("{}\n", line);
+    return 0;
+  }
+
+ private:
+  CLI::App* app_;
+  CheckRequest r_;
+  RunOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_check_command(CLI::App& program) { return std::make_unique<CheckCommand>(program); }
 
 }  // namespace sqe::cli

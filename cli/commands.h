@@ -1,11 +1,26 @@
 #pragma once
-#include <string>
-#include <vector>
+// The program's subcommands. Each registers its options on the CLI11 app when it is created and
+// runs after parsing when it was the one chosen.
+#include <memory>
+
+#include <CLI/CLI.hpp>
 
 namespace sqe::cli {
-int deform_command(const std::vector<std::string>& args);
-int demo_command(const std::vector<std::string>& args);
-int check_command(const std::vector<std::string>& args);
-int render_command(const std::vector<std::string>& args);
-int parametrize_command(const std::vector<std::string>& args);
+
+class Command {
+ public:
+  virtual ~Command() = default;
+  /// The chosen subcommand's work; returns the exit code. Throws UsageError (exit 2) or
+  /// sqe::Error (exit 1).
+  virtual int run() = 0;
+  /// The subcommand this object registered.
+  virtual const CLI::App& app() const = 0;
+};
+
+std::unique_ptr<Command> add_deform_command(CLI::App& program);
+std::unique_ptr<Command> add_parametrize_command(CLI::App& program);
+std::unique_ptr<Command> add_render_command(CLI::App& program);
+std::unique_ptr<Command> add_demo_command(CLI::App& program);
+std::unique_ptr<Command> add_check_command(CLI::App& program);
+
 }  // namespace sqe::cli

@@ -1,11 +1,12 @@
 #include "deform_command.h"
 
 #include <chrono>
-#include <iostream>
-#include <sstream>
 
-#include "arguments.h"
-#include "sqe/io/atomic_file.h"
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "choices.h"
+#include "commands.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/apps/surface_deformation.h"
@@ -17,167 +18,186 @@
 #include "sqe/render/render.h"
 
 namespace sqe::cli {
+
+void bind_deform_options(RunOptions& o, DeformRequest& r) {
+  o.add("mesh", r.mesh_path, "rest mesh (.obj .off .ply .mesh .node); planar or a surface in 3D", "MESH", true);
+  o.add("handles", r.handles_path, "hard handles, lines 'index x y' (planar) or 'index x y z' (surface)", "FILE");
+  o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields)", "OUT");
+  o.add("report", r.report_path, "JSON report, with the resolved configuration as \"config\"", "REPORT.json");
+  o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
+  o.add("energy", r.energy, "energy (surfaces: arap)", choices<PlanarEnergy>());
+  o.add("beta", r.beta, "smoothness weight in [0, 1)");
+  o.add("regularizer", r.regularizer, "regularisation (surfaces: energy-smoothness|none)", choices<Regularizer>());
+  o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
+  o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
+  o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+  o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
+  o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface " + choices<SurfaceStart>() +
+                            " (rigid-fit)", "NAME");
+  o.add("png", r.png_path, "planar meshes: figure of the result coloured by energy density", "OUT.png|OUT.svg");
+  o.add("soft-handles", r.soft_handles_path, "surfaces: soft handles, lines 'index x y z'", "FILE");
+  o.add("soft-weight", r.soft_weight, "surfaces: weight of each soft handle");
+  o.add("iterations", r.iterations, "arap: exactly K local/global steps");
+  o.add("tolerance", r.tolerance, "arap: iterate until the relative change of the energy is below T");
+  o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance");
+  o.exclusive("iterations", {"tolerance", "max-iterations"});
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-}  // namespace
-
-std::string format_number(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
+LocalGlobalOptions iteration_options(const DeformRequest& r) {
+  if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
+  LocalGlobalOptions iteration;
+  iteration.iterations = r.iterations;
+  iteration.tolerance = r.tolerance;
+  iteration.max_iterations = r.max_iterations;
+  return iteration;
 }
 
-JsonObject summary_json(const Summary& s) {
-  JsonObject o;
-  o.add("min", s.min).add("mean", s.mean).add("max", s.max);
-  return o;
+/// The keys of an ARAP run's stopping rule that take part: steps, or tolerance and cap.
+void keep_iteration_keys(RunOptions& o, const DeformRequest& r) {
+  if (r.iterations >= 0) {
+    o.omit("tolerance");
+    o.omit("max-iterations");
+  } else {
+    o.omit("iterations");
+  }
 }
-
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
-void add_solve_keys(JsonObject& report, const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped) {
-  report.add("E_P", solved.result.integral_energy)
-      .add("E_R", solved.result.variation_energy)
-      .add("E", solved.result.energy)
-      .add("flips", static_cast<long>(flipped.size()))
-      .add_array("flipped", flipped)
-      .add_array("element_energy", to_vector(solved.result.element_energy))
-      .add("vertices", static_cast<long>(mesh.vertex_count()))
-      .add("triangles", static_cast<long>(mesh.element_count()))
-      .add("iterations", solved.iterations)
-      .add("converged", solved.converged)
-      .add_array("energy_history", solved.energy_history)
-      .add("solver", solved.solver)
-      .add("factorizations", solved.factorizations)
-      .add("threads", active_thread_count());
-}
-
-JsonObject timings_json(double read, double validate, const StageTimes& stages, double write, double total) {
-  JsonObject timings;
-  timings.add("read", read)
-      .add("validate", validate)
-      .add("assembly", stages.assembly)
-      .add("factorization", stages.factorization)
-      .add("solve", stages.solve)
-      .add("write", write)
-      .add("total", total);
-  return timings;
-}
-
-namespace {
 
 /// ARAP deformation of a surface in 3D: hard handles from --handles, soft ones from
 /// --soft-handles, "index x y z" lines.
-DeformOutcome run_surface_deform(const DeformRequest& request, const Mesh& mesh, const SolverOptions& solver,
+DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& mesh, const SolverOptions& solver,
                                  double read_seconds, Clock::time_point start) {
-  if (request.energy != "arap")
-    throw InvalidArgument(request.mesh_path + ": energy '" + request.energy +
+  if (r.energy != "arap")
+    throw InvalidArgument(r.mesh_path + ": energy '" + r.energy +
                           "' is planar and the mesh is a surface in 3D; surfaces are deformed with --energy arap");
-  if (request.regularizer != "energy-smoothness" && request.regularizer != "none")
+  const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
+  if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
+  o.refuse("png", "to a surface mesh (figures are drawn of planar meshes)");
+  if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
+  if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
+  keep_iteration_keys(o, r);
+
   auto t = Clock::now();
-  const HandleSet hard = read_handles(request.handles_path, mesh.vertex_count(), 3);
+  const HandleSet hard = read_handles(r.handles_path, mesh.vertex_count(), 3);
   HandleSet soft;
   soft.positions.resize(0, 3);
-  if (!request.soft_handles_path.empty()) soft = read_handles(request.soft_handles_path, mesh.vertex_count(), 3);
+  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh.vertex_count(), 3);
   const double validate_seconds = seconds_since(t);
   SurfaceDeformOptions options;
-  options.beta = request.regularizer == "none" ? 0.0 : request.beta;
-  options.scale_invariant = request.scale_invariant;
+  options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
+  options.scale_invariant = r.scale_invariant;
   options.solver = solver;
-  options.iteration.iterations = request.iterations;
-  options.iteration.tolerance = request.tolerance;
-  options.iteration.max_iterations = request.max_iterations;
-  options.soft_weight = request.soft_weight;
-  if (request.init != "asap") options.init = request.init;  // asap is the planar default
+  options.iteration = iteration_options(r);
+  options.soft_weight = r.soft_weight;
+  options.init = parse_name<SurfaceStart>(r.init);
   const SurfaceDeformResult result = deform_surface(mesh, hard, soft, options);
+  log_solve("arap surface", result);
   const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
-  write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
+  write_mesh(r.out_path, deformed,
+             {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
   const double write_seconds = seconds_since(t);
+
   DeformOutcome outcome;
   outcome.integral_energy = result.result.integral_energy;
   outcome.variation_energy = result.result.variation_energy;
   outcome.flips = static_cast<long>(flipped.size());
   outcome.total_seconds = seconds_since(start);
-  JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
-  outcome.report.add("command", "deform")
-      .add("mesh", request.mesh_path)
-      .add("surface", true)
-      .add("energy", request.energy)
-      .add("beta", options.beta)
-      .add("scale_invariant", request.scale_invariant)
-      .add("regularizer", request.regularizer);
-  add_solve_keys(outcome.report, result, mesh, flipped);
-  outcome.report.add("handles", static_cast<long>(hard.vertices.size()))
-      .add("soft_handles", static_cast<long>(soft.vertices.size()))
-      .add("soft_weight", request.soft_weight)
-      .add("max_handle_residual", result.max_handle_residual)
-      .add("init", options.init)
-      .add("output", request.out_path)
-      .add("timings", timings);
-  if (!request.report_path.empty())
-    write_file_atomically(request.report_path, [&](std::ostream& out) { out << outcome.report.str() << "\n"; });
+  Json& report = outcome.report;
+  report["command"] = "deform";
+  report["mesh"] = r.mesh_path;
+  report["surface"] = true;
+  report["energy"] = r.energy;
+  report["beta"] = options.beta;
+  report["scale_invariant"] = r.scale_invariant;
+  report["regularizer"] = r.regularizer;
+  add_solve_keys(report, result, mesh, flipped, r.report_elements);
+  report["handles"] = hard.vertices.size();
+  report["soft_handles"] = soft.vertices.size();
+  report["soft_weight"] = r.soft_weight;
+  report["max_handle_residual"] = result.max_handle_residual;
+  report["init"] = r.init;
+  report["output"] = r.out_path;
+  report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
+  report["config"] = o.config();
+  outcome.summary = fmt::format("arap surface beta={}: E_P={:g} E_R={:g} flips={}{} -> {}", options.beta,
+                                outcome.integral_energy, outcome.variation_energy, outcome.flips,
+                                iteration_note(result, options.iteration, true), r.out_path);
+  if (!r.report_path.empty()) write_report(r.report_path, report);
   return outcome;
 }
 
 }  // namespace
 
-DeformOutcome run_deform(const DeformRequest& request) {
+DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   const auto start = Clock::now();
-  const ThreadLimit limit(request.threads);
+  const ThreadLimit limit(r.threads);
   PlanarDeformOptions options;
-  options.energy = request.energy;
-  options.beta = request.beta;
-  options.scale_invariant = request.scale_invariant;
-  options.solver = parse_solver_config(request.solver);
-  options.init = request.init;
-  options.regularizer = request.regularizer;
-  options.iteration.iterations = request.iterations;
-  options.iteration.tolerance = request.tolerance;
-  options.iteration.max_iterations = request.max_iterations;
-  make_linear_solver(options.solver);  // unknown names fail before any work
+  options.energy = parse_name<PlanarEnergy>(r.energy);
+  options.beta = r.beta;
+  options.scale_invariant = r.scale_invariant;
+  options.regularizer = parse_name<Regularizer>(r.regularizer);
+  options.solver = parse_solver_config(r.solver);
+  r.solver = solver_config_string(options.solver);  // the report records the resolved form
+  make_linear_solver(options.solver);               // unknown names fail before any work
   check_planar_names(options);
+  if (r.threads < 0) throw UsageError("--threads must be >= 0");
 
   auto t = Clock::now();
   ReadOptions read_options;
-  read_options.triangulate_polygons = request.triangulate;
-  ReadResult read = read_mesh(request.mesh_path, read_options);
-  for (const auto& note : read.notes) std::cerr << request.mesh_path << ": note: " << note << "\n";
+  read_options.triangulate_polygons = r.triangulate;
+  ReadResult read = read_mesh(r.mesh_path, read_options);
+  for (const auto& note : read.notes) spdlog::info("{}: note: {}", r.mesh_path, note);
   const double read_seconds = seconds_since(t);
 
   t = Clock::now();
-  validate_mesh(read.mesh, request.mesh_path);
-  if (read.mesh.is_tetrahedral()) throw MeshError(request.mesh_path + ": planar deformation needs a triangle mesh");
+  validate_mesh(read.mesh, r.mesh_path);
+  if (read.mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": planar deformation needs a triangle mesh");
   Mesh mesh;
   try {
     mesh = to_planar(read.mesh);
   } catch (const MeshError&) {
-    return run_surface_deform(request, read.mesh, options.solver, read_seconds, start);
+    return run_surface_deform(r, o, read.mesh, options.solver, read_seconds, start);
   }
-  const HandleSet handles = read_handles(request.handles_path, mesh.vertex_count(), 2);
+  o.refuse("soft-handles", "to a planar mesh (soft handles are for surfaces)");
+  o.refuse("soft-weight", "to a planar mesh (soft handles are for surfaces)");
+  const bool arap = options.energy == PlanarEnergy::arap;
+  if (arap) {
+    if (r.init.empty()) r.init = to_string(ArapStart::asap);
+    options.init = parse_name<ArapStart>(r.init);
+    options.iteration = iteration_options(r);
+    keep_iteration_keys(o, r);
+  } else {
+    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
+      o.refuse(key, "to --energy " + r.energy + " (a linear solve; only arap iterates)");
+  }
+  const HandleSet handles = read_handles(r.handles_path, mesh.vertex_count(), 2);
   const double validate_seconds = seconds_since(t);
 
   const PlanarDeformResult result = deform_planar(mesh, handles, options);
+  log_solve(r.energy, result);
 
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
-  write_mesh(request.out_path, deformed, {{"energy", result.result.element_energy}});
+  write_mesh(r.out_path, deformed,
+             {{"energy", result.result.element_energy}, {"flipped", flipped_field(result.flipped, mesh.element_count())}});
   const double write_seconds = seconds_since(t);
 
-  if (!request.png_path.empty()) {
+  if (!r.png_path.empty()) {
     RenderPanel panel;
-    panel.title = request.energy + ", beta = " + format_number(request.beta);
+    panel.title = fmt::format("{}, beta = {}", r.energy, r.beta);
     panel.mesh = deformed;
     panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
     panel.handles = handles.vertices;
     panel.flipped = result.flipped;
-    render_panels(request.png_path, {panel});
+    render_panels(r.png_path, {panel});
   }
 
   DeformOutcome outcome;
@@ -186,61 +206,60 @@ DeformOutcome run_deform(const DeformRequest& request) {
   outcome.flips = static_cast<long>(result.flipped.size());
   outcome.isometric_max = result.distortion.isometric.max;
   outcome.total_seconds = seconds_since(start);
-  JsonObject distortion;
-  distortion.add("conformal", summary_json(result.distortion.conformal))
-      .add("isometric", summary_json(result.distortion.isometric));
-  JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
-  timings.add("smoothing_norm", result.smoothing_norm_seconds);
-  outcome.report.add("command", "deform")
-      .add("mesh", request.mesh_path)
-      .add("energy", request.energy)
-      .add("beta", request.beta)
-      .add("scale_invariant", request.scale_invariant)
-      .add("regularizer", request.regularizer)
-      .add("E_T", result.result.extra_energy);
-  add_solve_keys(outcome.report, result, mesh, result.flipped);
-  outcome.report.add("distortion", distortion)
-      .add("handles", static_cast<long>(handles.vertices.size()))
-      .add("max_handle_residual", result.max_handle_residual)
-      .add("output", request.out_path)
-      .add("timings", timings);
-  if (request.energy == "arap") outcome.report.add("init", request.init);
-  if (!request.report_path.empty())
-    write_file_atomically(request.report_path, [&](std::ostream& out) { out << outcome.report.str() << "\n"; });
+  Json timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
+  timings["smoothing_norm"] = result.smoothing_norm_seconds;
+  Json& report = outcome.report;
+  report["command"] = "deform";
+  report["mesh"] = r.mesh_path;
+  report["energy"] = r.energy;
+  report["beta"] = r.beta;
+  report["scale_invariant"] = r.scale_invariant;
+  report["regularizer"] = r.regularizer;
+  report["E_T"] = result.result.extra_energy;
+  add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
+  report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
+                              {"isometric", summary_json(result.distortion.isometric)}};
+  report["handles"] = handles.vertices.size();
+  report["max_handle_residual"] = result.max_handle_residual;
+  report["output"] = r.out_path;
+  report["timings"] = timings;
+  if (arap) report["init"] = r.init;
+  report["config"] = o.config();
+  outcome.summary = fmt::format("{} beta={}: E_P={:g} E_R={:g} flips={}{} -> {}", r.energy, r.beta,
+                                outcome.integral_energy, outcome.variation_energy, outcome.flips,
+                                iteration_note(result, options.iteration, arap), r.out_path);
+  if (!r.report_path.empty()) write_report(r.report_path, report);
   return outcome;
 }
 
-int deform_command(const std::vector<std::string>& args) {
-  const Arguments a(args,
-                    {"energy", "beta", "handles", "out", "solver", "threads", "report", "iterations", "tolerance",
-                     "max-iterations", "init", "regularizer", "png", "soft-handles", "soft-weight"},
-                    {"scale-invariant", "triangulate"});
-  if (a.positionals().size() != 1) throw UsageError("deform needs exactly one MESH argument");
-  DeformRequest request;
-  request.mesh_path = a.positionals()[0];
-  request.energy = a.get("energy", "asap");
-  request.beta = a.get_double("beta", 0.0);
-  request.handles_path = a.required("handles");
-  request.out_path = a.required("out");
-  request.report_path = a.get("report");
-  request.solver = a.get("solver", "auto");
-  request.threads = a.get_int("threads", 0);
-  if (request.threads < 0) throw UsageError("--threads must be >= 0");
-  request.scale_invariant = a.has("scale-invariant");
-  request.iterations = a.get_int("iterations", -1);
-  if (a.has("iterations") && request.iterations < 0) throw UsageError("--iterations must be >= 0");
-  request.tolerance = a.get_double("tolerance", request.tolerance);
-  request.max_iterations = a.get_int("max-iterations", request.max_iterations);
-  request.init = a.get("init", "asap");
-  request.regularizer = a.get("regularizer", "energy-smoothness");
-  request.png_path = a.get("png");
-  request.soft_handles_path = a.get("soft-handles");
-  request.soft_weight = a.get_double("soft-weight", request.soft_weight);
-  request.triangulate = a.has("triangulate");
-  const DeformOutcome outcome = run_deform(request);
-  std::cout << request.energy << " beta=" << request.beta << ": E_P=" << outcome.integral_energy
-            << " E_R=" << outcome.variation_energy << " flips=" << outcome.flips << " -> " << request.out_path << "\n";
-  return 0;
-}
+namespace {
+
+class DeformCommand : public Command {
+ public:
+  explicit DeformCommand(CLI::App& program)
+      : app_(program.add_subcommand("deform", "deform a planar mesh or a surface with handles")), options_(app_) {
+    bind_deform_options(options_, request_);
+    app_->allow_extras();  // left-overs are refused by RunOptions::resolve in the program's words
+  }
+  int run() override {
+    options_.resolve();
+    if (request_.mesh_path.empty()) throw UsageError("deform needs exactly one MESH argument");
+    options_.require("handles");
+    options_.require("out");
+    const DeformOutcome outcome = run_deform(request_, options_);
+    fmt::print("{}\n", outcome.summary);
+    return 0;
+  }
+  const CLI::App& app() const override { return *app_; }
+
+ private:
+  CLI::App* app_;
+  DeformRequest request_;
+  RunOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_deform_command(CLI::App& program) { return std::make_unique<DeformCommand>(program); }
 
 }  // namespace sqe::cli

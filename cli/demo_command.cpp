@@ -1,69 +1,98 @@
 // `sqe demo`: the README's main job. A planar bar the project generates itself, bent by four
-// point handles, deformed with ASAP for beta in {0, 0.2, 0.4}; writes meshes and reports and
-// prints a table.
-#include <cstdio>
+// point handles, deformed for beta in {0, 0.2, 0.4}; writes meshes, reports (each a run file of
+// `sqe deform`) and a figure, and prints a table.
 #include <filesystem>
-#include <iostream>
 
-#include "arguments.h"
+#include <fmt/format.h>
+
+#include "choices.h"
 #include "commands.h"
 #include "deform_command.h"
+#include "render_command.h"
 #include "sqe/io/handles_io.h"
-#include "sqe/mesh_generators.h"
 #include "sqe/io/mesh_io.h"
+#include "sqe/mesh_generators.h"
 
 namespace sqe::cli {
+namespace {
 
-int demo_command(const std::vector<std::string>& args) {
-  const Arguments a(args, {"out-dir", "solver", "threads", "energy"}, {});
-  if (!a.positionals().empty()) throw UsageError("demo takes no positional arguments");
-  const std::string dir = a.get("out-dir", "sqe-demo");
-  std::filesystem::create_directories(dir);
-
-  // An 8 x 1 bar, 48 x 6 cells: the left end's corners stay, the right end's corners turn the
-  // end by 90 degrees and lift it, and the middle of the bottom edge is pulled down: plain
-  // energies concentrate distortion (and, for LARAP and ARAP, fold triangles) at that handle.
-  const int nx = 48, ny = 6;
-  const Mesh bar = planar_grid(nx, ny, 8.0, 1.0);
-  const std::string mesh_path = dir + "/bar.obj", handles_path = dir + "/bar_handles.txt";
-  write_obj(mesh_path, bar);
-  HandleSet handles;
-  handles.vertices = {0, ny * (nx + 1), nx, ny * (nx + 1) + nx, ny * (nx + 1) + nx / 2};
-  handles.positions.resize(5, 2);
-  handles.positions << 0.0, 0.0,  //
-      0.0, 1.0,                   //
-      6.0, 3.2,                   //
-      5.0, 3.6,                   //
-      4.0, -0.6;
-  write_handles(handles_path, handles);
-
-  std::printf("sqe demo: %s bar, %d vertices, %d triangles, 5 handles\n", a.get("energy", "asap").c_str(),
-              static_cast<int>(bar.vertex_count()), static_cast<int>(bar.element_count()));
-  std::printf("%-6s %12s %12s %6s %10s %10s  %s\n", "beta", "E_P", "E_R", "flips", "iso. max", "time [s]", "output");
-  std::vector<std::string> outputs;
-  for (const double beta : {0.0, 0.2, 0.4}) {
-    char name[64];
-    std::snprintf(name, sizeof name, "bar_beta%.1f", beta);
-    DeformRequest request;
-    request.mesh_path = mesh_path;
-    request.handles_path = handles_path;
-    request.energy = a.get("energy", "asap");
-    request.beta = beta;
-    request.out_path = dir + "/" + name + ".obj";
-    request.report_path = dir + "/" + name + ".json";
-    request.solver = a.get("solver", "auto");
-    request.threads = a.get_int("threads", 0);
-    const DeformOutcome outcome = run_deform(request);
-    std::printf("%-6.1f %12.6g %12.6g %6ld %10.4g %10.4f  %s\n", beta, outcome.integral_energy, outcome.variation_energy,
-                outcome.flips, outcome.isometric_max, outcome.total_seconds, request.out_path.c_str());
-    outputs.push_back(request.out_path);
+class DemoCommand : public Command {
+ public:
+  explicit DemoCommand(CLI::App& program)
+      : app_(program.add_subcommand("demo", "deform a generated bar for three betas and draw the results")),
+        options_(app_) {
+    options_.add("out-dir", dir_, "folder for the meshes, reports and figure", "DIR");
+    options_.add("energy", energy_, "energy", choices<PlanarEnergy>());
+    options_.add("solver", solver_, solver_help(), "NAME[:key=value,...]");
+    options_.add("threads", threads_, "oneTBB threads, 0: all cores");
+    app_->allow_extras();
   }
-  // One figure of the three results (sqe render).
-  std::vector<std::string> render = {dir + "/bar.png", "--rest", mesh_path, "--handles", handles_path,
-                                     "--titles", "beta = 0,beta = 0.2,beta = 0.4", "--energy", a.get("energy", "asap")};
-  if (render.back() == "poisson") render.back() = "asap";
-  render.insert(render.end(), outputs.begin(), outputs.end());
-  return render_command(render);
-}
+  const CLI::App& app() const override { return *app_; }
+
+  int run() override {
+    options_.resolve();
+    std::filesystem::create_directories(dir_);
+    // An 8 x 1 bar, 48 x 6 cells: the left end's corners stay, the right end's corners turn the
+    // end by 90 degrees and lift it, and the middle of the bottom edge is pulled down: plain
+    // energies concentrate distortion (and, for LARAP and ARAP, fold triangles) at that handle.
+    const int nx = 48, ny = 6;
+    const Mesh bar = planar_grid(nx, ny, 8.0, 1.0);
+    const std::string mesh_path = dir_ + "/bar.obj", handles_path = dir_ + "/bar_handles.txt";
+    write_obj(mesh_path, bar);
+    HandleSet handles;
+    handles.vertices = {0, ny * (nx + 1), nx, ny * (nx + 1) + nx, ny * (nx + 1) + nx / 2};
+    handles.positions.resize(5, 2);
+    handles.positions << 0.0, 0.0,  //
+        0.0, 1.0,                   //
+        6.0, 3.2,                   //
+        5.0, 3.6,                   //
+        4.0, -0.6;
+    write_handles(handles_path, handles);
+
+    fmt::print("sqe demo: {} bar, {} vertices, {} triangles, 5 handles\n", energy_, bar.vertex_count(),
+               bar.element_count());
+    fmt::print("{:<6} {:>12} {:>12} {:>6} {:>10} {:>10}  {}\n", "beta", "E_P", "E_R", "flips", "iso. max", "time [s]",
+               "output");
+    RenderRequest figure;
+    figure.out_path = dir_ + "/bar.png";
+    figure.rest_path = mesh_path;
+    figure.handles_path = handles_path;
+    figure.titles = "beta = 0,beta = 0.2,beta = 0.4";
+    figure.energy = energy_ == "poisson" ? "asap" : energy_;
+    for (const double beta : {0.0, 0.2, 0.4}) {
+      const std::string name = fmt::format("bar_beta{:.1f}", beta);
+      DeformRequest request;
+      RunOptions run;  // built in code: its config() makes each report a run file
+      bind_deform_options(run, request);
+      request.mesh_path = mesh_path;
+      request.handles_path = handles_path;
+      request.energy = energy_;
+      request.beta = beta;
+      request.out_path = dir_ + "/" + name + ".obj";
+      request.report_path = dir_ + "/" + name + ".json";
+      request.solver = solver_;
+      request.threads = threads_;
+      const DeformOutcome outcome = run_deform(request, run);
+      fmt::print("{:<6.1f} {:>12.6g} {:>12.6g} {:>6} {:>10.4g} {:>10.4f}  {}\n", beta, outcome.integral_energy,
+                 outcome.variation_energy, outcome.flips, outcome.isometric_max, outcome.total_seconds,
+                 request.out_path);
+      figure.result_paths.push_back(request.out_path);
+    }
+    fmt::print("{}\n", render_results(figure));
+    return 0;
+  }
+
+ private:
+  CLI::App* app_;
+  RunOptions options_;
+  std::string dir_ = "sqe-demo";
+  std::string energy_ = "asap";
+  std::string solver_ = "auto";
+  int threads_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_demo_command(CLI::App& program) { return std::make_unique<DemoCommand>(program); }
 
 }  // namespace sqe::cli

@@ -2,64 +2,68 @@
 #include <exception>
 #include <iostream>
 
-#include "arguments.h"
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
 #include "commands.h"
-#include "sqe/linear_solver.h"
-#include "sqe/apps/planar_deformation.h"
+#include "usage_error.h"
 #include "sqe/errors.h"
 
 namespace {
 
-void print_usage(std::ostream& out) {
-  out << "usage:\n"
-         "  sqe deform MESH --handles FILE --out OUT.obj [--energy asap|larap|arap|poisson] [--beta B]\n"
-         "                  [--solver NAME[:key=value,...]] [--threads N] [--report REPORT.json]\n"
-         "                  [--iterations K | --tolerance T [--max-iterations N]] [--init asap|larap|rest]\n"
-         "                  [--regularizer energy-smoothness|none|tikhonov-u1|u2|d1|d2|identity]\n"
-         "                  [--scale-invariant] [--triangulate]\n"
-         "                  [--png OUT.png|OUT.svg]\n"
-         "                  surfaces (3D): --energy arap, handles 'index x y z', [--soft-handles FILE]\n"
-         "                  [--soft-weight W] [--init rigid-fit|rest]\n"
-         "  sqe parametrize MESH --out OUT.obj [--method lscm|arap] [--beta B] [--pins FILE]\n"
-         "                  [--report R.json] [--iterations K] [--solver NAME] [--png OUT.png] [--init lscm|harmonic]\n"
-         "                  [--scale-invariant]   (pins: 'index u v'; default: two far boundary vertices)\n"
-         "  sqe render OUT.png|OUT.svg --rest REST_MESH RESULT_MESH... [--handles FILE] [--titles a,b,...]\n"
-         "                  [--energy asap|larap|arap]\n"
-         "  sqe demo [--out-dir DIR] [--energy NAME] [--solver NAME] [--threads N]\n"
-         "  sqe check MESH [--triangulate] [--allow-unreferenced]\n"
-         "solvers:";
-  for (const auto& n : sqe::linear_solver_names()) out << " " << n;
-  out << "\nenergies:";
-  for (const auto& n : sqe::planar_deformation_energies()) out << " " << n;
-  out << "\nhandle files: one line per vertex, 'index x y' (0-based), '#' comments\n";
-}
+constexpr const char* kFooter =
+    "Every command also reads its options from a JSON run file (--config FILE, the same keys as the long\n"
+    "options; options given on the command line override it). A report's \"config\" object is such a\n"
+    "file: `sqe deform --config report.json` repeats a run. Handle files: one line per vertex,\n"
+    "'index x y' (0-based; surfaces 'index x y z'), '#' comments.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> all(argv + 1, argv + argc);
-  if (all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help") {
-    print_usage(all.empty() ? std::cerr : std::cout);
-    return all.empty() ? 2 : 0;
-  }
-  const std::string command = all[0];
-  const std::vector<std::string> args(all.begin() + 1, all.end());
+  // Notes and progress go to stderr through spdlog, results to stdout.
+  auto logger = spdlog::stderr_logger_st("sqe");
+  logger->set_pattern("%v");
+  spdlog::set_default_logger(logger);
+
+  CLI::App program("sqe: smoothed quadratic energies on meshes", "sqe");
+  program.footer(kFooter);
+  program.allow_extras();  // an unknown command is refused below, in the program's words
+  program.require_subcommand(0, 1);
+  std::vector<std::unique_ptr<sqe::cli::Command>> commands;
+  commands.push_back(sqe::cli::add_deform_command(program));
+  commands.push_back(sqe::cli::add_parametrize_command(program));
+  commands.push_back(sqe::cli::add_render_command(program));
+  commands.push_back(sqe::cli::add_demo_command(program));
+  commands.push_back(sqe::cli::add_check_command(program));
+  std::string known;
+  for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c->app().get_name();
+
   try {
-    if (command == "deform") return sqe::cli::deform_command(args);
-    if (command == "demo") return sqe::cli::demo_command(args);
-    if (command == "check") return sqe::cli::check_command(args);
-    if (command == "render") return sqe::cli::render_command(args);
-    if (command == "parametrize") return sqe::cli::parametrize_command(args);
-    throw sqe::cli::UsageError("unknown command '" + command + "' (known: deform, parametrize, demo, check, render)");
+    try {
+      program.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return program.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return program.exit(e);
+    } catch (const CLI::ParseError& e) {
+      throw sqe::cli::UsageError(e.what());
+    }
+    for (const auto& c : commands)
+      if (c->app().parsed()) return c->run();
+    if (!program.remaining().empty())
+      throw sqe::cli::UsageError(fmt::format("unknown command '{}' (known: {})", program.remaining().front(), known));
+    std::cerr << program.help();
+    return 2;
   } catch (const sqe::cli::UsageError& e) {
-    std::cerr << "sqe: " << e.what() << "\n";
-    print_usage(std::cerr);
+    fmt::print(stderr, "sqe: {}\nsqe: run 'sqe --help' or 'sqe COMMAND --help' for the options\n", e.what());
     return 2;
   } catch (const sqe::Error& e) {
-    std::cerr << "sqe: error: " << e.what() << "\n";
+    fmt::print(stderr, "sqe: error: {}\n", e.what());
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "sqe: error: " << e.what() << "\n";
+    fmt::print(stderr, "sqe: error: {}\n", e.what());
     return 1;
   }
 }

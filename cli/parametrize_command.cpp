@@ -1,12 +1,14 @@
 // `sqe parametrize MESH --method lscm|arap --beta B [--pins FILE] --out OUT.obj ...`: a UV map of
 // a disk-topology surface; OBJ output carries the 3D positions and the UVs as vt.
 #include <chrono>
-#include <iostream>
 
-#include "arguments.h"
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "choices.h"
 #include "commands.h"
-#include "deform_command.h"
-#include "sqe/io/atomic_file.h"
+#include "report.h"
+#include "run_options.h"
 #include "sqe/apps/parametrization.h"
 #include "sqe/errors.h"
 #include "sqe/io/handles_io.h"
@@ -17,92 +19,162 @@
 
 namespace sqe::cli {
 namespace {
+
 using Clock = std::chrono::steady_clock;
+
+struct ParametrizeRequest {
+  std::string mesh_path, out_path, report_path, pins_path, png_path;
+  bool report_elements = false;
+  std::string method = "lscm";
+  std::string init = "lscm";
+  double beta = 0.0;
+  bool scale_invariant = false;
+  bool triangulate = false;
+  std::string solver = "auto";
+  int threads = 0;
+  int iterations = -1;
+  double tolerance = 1e-8;
+  int max_iterations = 1000;
+};
+
+class ParametrizeCommand : public Command {
+ public:
+  explicit ParametrizeCommand(CLI::App& program)
+      : app_(program.add_subcommand("parametrize", "UV map of a disk-topology surface (LSCM or ARAP)")),
+        options_(app_) {
+    ParametrizeRequest& r = request_;
+    RunOptions& o = options_;
+    o.add("mesh", r.mesh_path, "disk-topology triangle mesh (a planar mesh is a surface in z = 0)", "MESH", true);
+    o.add("out", r.out_path, "textured mesh: OBJ (vt), PLY / VTK (also 'energy' and 'conformal' face fields)", "OUT");
+    o.add("report", r.report_path, "JSON report, with the resolved configuration as \"config\"", "REPORT.json");
+    o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
+    o.add("method", r.method, "parametrisation method", choices<ParametrizeMethod>());
+    o.add("init", r.init, "arap: start", choices<ParametrizeStart>());
+    o.add("beta", r.beta, "smoothness weight in [0, 1)");
+    o.add("pins", r.pins_path, "pinned vertices, lines 'index u v' (default: two far boundary vertices)", "FILE");
+    o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+    o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
+    o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
+    o.add("threads", r.threads, "oneTBB threads, 0: all cores");
+    o.add("png", r.png_path, "figure of the UV layout coloured by conformal distortion", "OUT.png|OUT.svg");
+    o.add("iterations", r.iterations, "arap: exactly K local/global steps");
+    o.add("tolerance", r.tolerance, "arap: iterate until the relative change of the energy is below T");
+    o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance");
+    o.exclusive("iterations", {"tolerance", "max-iterations"});
+    app_->allow_extras();
+  }
+
+  const CLI::App& app() const override { return *app_; }
+
+  int run() override {
+    const auto start = Clock::now();
+    ParametrizeRequest& r = request_;
+    options_.resolve();
+    if (r.mesh_path.empty()) throw UsageError("parametrize needs exactly one MESH argument");
+    options_.require("out");
+    if (r.threads < 0) throw UsageError("--threads must be >= 0");
+    if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
+    const ThreadLimit limit(r.threads);
+    ParametrizeOptions options;
+    options.method = parse_name<ParametrizeMethod>(r.method);
+    options.beta = r.beta;
+    options.scale_invariant = r.scale_invariant;
+    options.solver = parse_solver_config(r.solver);
+    r.solver = solver_config_string(options.solver);
+    options.iteration.iterations = r.iterations;
+    options.iteration.tolerance = r.tolerance;
+    options.iteration.max_iterations = r.max_iterations;
+    const bool arap = options.method == ParametrizeMethod::arap;
+    if (arap) {
+      options.init = parse_name<ParametrizeStart>(r.init);
+      if (r.iterations >= 0) {
+        options_.omit("tolerance");
+        options_.omit("max-iterations");
+      } else {
+        options_.omit("iterations");
+      }
+    } else {
+      for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
+        options_.refuse(key, "to --method lscm (a linear solve; only arap iterates)");
+    }
+    check_beta(options.beta);
+    make_linear_solver(options.solver);
+
+    auto t = Clock::now();
+    ReadOptions read_options;
+    read_options.triangulate_polygons = r.triangulate;
+    ReadResult read = read_mesh(r.mesh_path, read_options);
+    for (const auto& note : read.notes) spdlog::info("{}: note: {}", r.mesh_path, note);
+    const double read_seconds = seconds_since(t);
+    t = Clock::now();
+    validate_mesh(read.mesh, r.mesh_path);
+    Mesh mesh = read.mesh;
+    if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": parametrisation needs a triangle mesh, got tetrahedra");
+    if (mesh.dimension() == 2) {  // a planar mesh is a surface in z = 0
+      mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+      mesh.vertices.col(2).setZero();
+    }
+    check_disk_topology(mesh, r.mesh_path);
+    HandleSet pins;
+    if (!r.pins_path.empty()) pins = read_handles(r.pins_path, mesh.vertex_count(), 2);
+    const double validate_seconds = seconds_since(t);
+
+    const ParametrizeResult result = parametrize(mesh, r.pins_path.empty() ? nullptr : &pins, options);
+    log_solve(r.method, result);
+
+    Mesh textured = mesh;
+    textured.uv = result.uv;
+    t = Clock::now();
+    write_mesh(r.out_path, textured,
+               {{"energy", result.result.element_energy},
+                {"conformal", result.distortion.conformal_per_element},
+                {"flipped", flipped_field(result.flipped, mesh.element_count())}});
+    const double write_seconds = seconds_since(t);
+    if (!r.png_path.empty()) {
+      RenderPanel panel;
+      panel.title = fmt::format("{}, beta = {}", r.method, r.beta);
+      panel.mesh = mesh;
+      panel.mesh.vertices = result.uv;
+      panel.values = result.distortion.conformal_per_element;
+      panel.handles = result.pins.vertices;
+      panel.flipped = result.flipped;
+      RenderOptions render;
+      render.colorbar_label = "conformal distortion";
+      render.low = 1.0;
+      render_panels(r.png_path, {panel}, render);
+    }
+    Json report;
+    report["command"] = "parametrize";
+    report["mesh"] = r.mesh_path;
+    report["method"] = r.method;
+    report["beta"] = r.beta;
+    report["scale_invariant"] = r.scale_invariant;
+    add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
+    report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
+                                {"area", summary_json(result.distortion.area)},
+                                {"isometric", summary_json(result.distortion.isometric)}};
+    report["pins"] = result.pins.vertices;
+    report["output"] = r.out_path;
+    report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
+    if (arap) report["init"] = r.init;
+    report["config"] = options_.config();
+    if (!r.report_path.empty()) write_report(r.report_path, report);
+    fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{} -> {}\n", r.method, r.beta, result.flipped.size(),
+               result.distortion.conformal.mean, result.distortion.conformal.max,
+               iteration_note(result, options.iteration, arap), r.out_path);
+    return 0;
+  }
+
+ private:
+  CLI::App* app_;
+  ParametrizeRequest request_;
+  RunOptions options_;
+};
+
 }  // namespace
 
-int parametrize_command(const std::vector<std::string>& args) {
-  const auto start = Clock::now();
-  const Arguments a(args,
-                    {"method", "beta", "pins", "out", "report", "iterations", "tolerance", "max-iterations", "solver",
-                     "png", "threads", "init"},
-                    {"scale-invariant", "triangulate"});
-  if (a.positionals().size() != 1) throw UsageError("parametrize needs exactly one MESH argument");
-  const std::string path = a.positionals()[0], out = a.required("out");
-  const ThreadLimit limit(a.get_int("threads", 0));
-  ParametrizeOptions options;
-  options.method = a.get("method", "lscm");
-  options.init = a.get("init", "lscm");
-  options.beta = a.get_double("beta", 0.0);
-  options.scale_invariant = a.has("scale-invariant");
-  options.solver = parse_solver_config(a.get("solver", "auto"));
-  options.iteration.iterations = a.get_int("iterations", -1);
-  options.iteration.tolerance = a.get_double("tolerance", 1e-8);
-  options.iteration.max_iterations = a.get_int("max-iterations", 1000);
-  check_beta(options.beta);
-  make_linear_solver(options.solver);
-  if (options.method != "lscm" && options.method != "arap")
-    throw InvalidArgument("unknown method '" + options.method + "'; known methods: lscm, arap");
-
-  auto t = Clock::now();
-  ReadOptions read_options;
-  read_options.triangulate_polygons = a.has("triangulate");
-  ReadResult read = read_mesh(path, read_options);
-  for (const auto& note : read.notes) std::cerr << path << ": note: " << note << "\n";
-  const double read_seconds = seconds_since(t);
-  t = Clock::now();
-  validate_mesh(read.mesh, path);
-  Mesh mesh = read.mesh;
-  if (mesh.is_tetrahedral()) throw MeshError(path + ": parametrisation needs a triangle mesh, got tetrahedra");
-  if (mesh.dimension() == 2) {  // a planar mesh is a surface in z = 0
-    mesh.vertices.conservativeResize(Eigen::NoChange, 3);
-    mesh.vertices.col(2).setZero();
-  }
-  check_disk_topology(mesh, path);
-  HandleSet pins;
-  if (a.has("pins")) pins = read_handles(a.get("pins"), mesh.vertex_count(), 2);
-  const double validate_seconds = seconds_since(t);
-
-  const ParametrizeResult result = parametrize(mesh, a.has("pins") ? &pins : nullptr, options);
-
-  Mesh textured = mesh;
-  textured.uv = result.uv;
-  t = Clock::now();
-  write_mesh(out, textured, {{"energy", result.result.element_energy}, {"conformal", result.distortion.conformal_per_element}});
-  const double write_seconds = seconds_since(t);
-  if (a.has("png")) {
-    RenderPanel panel;
-    panel.title = options.method + ", beta = " + format_number(options.beta);
-    panel.mesh = mesh;
-    panel.mesh.vertices = result.uv;
-    panel.values = result.distortion.conformal_per_element;
-    panel.handles = result.pins.vertices;
-    panel.flipped = result.flipped;
-    RenderOptions render;
-    render.colorbar_label = "conformal distortion";
-    render.low = 1.0;
-    render_panels(a.get("png"), {panel}, render);
-  }
-  JsonObject distortion;
-  distortion.add("conformal", summary_json(result.distortion.conformal))
-      .add("area", summary_json(result.distortion.area))
-      .add("isometric", summary_json(result.distortion.isometric));
-  const JsonObject timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
-  JsonObject report;
-  report.add("command", "parametrize")
-      .add("mesh", path)
-      .add("method", options.method)
-      .add("beta", options.beta)
-      .add("scale_invariant", options.scale_invariant);
-  add_solve_keys(report, result, mesh, result.flipped);
-  report.add("distortion", distortion)
-      .add_array("pins", result.pins.vertices)
-      .add("output", out)
-      .add("timings", timings);
-  if (a.has("report")) write_file_atomically(a.get("report"), [&](std::ostream& o) { o << report.str() << "\n"; });
-  std::cout << options.method << " beta=" << options.beta << ": flips=" << result.flipped.size()
-            << " conformal mean=" << result.distortion.conformal.mean << " max=" << result.distortion.conformal.max
-            << " -> " << out << "\n";
-  return 0;
+std::unique_ptr<Command> add_parametrize_command(CLI::App& program) {
+  return std::make_unique<ParametrizeCommand>(program);
 }
 
 }  // namespace sqe::cli

@@ -1,10 +1,13 @@
 // `sqe render OUT.png --rest REST --handles H RESULT...`: several results of one rest mesh side
 // by side, coloured by the energy density of each result (on a shared scale), flips outlined.
-#include <iostream>
 #include <sstream>
 
-#include "arguments.h"
+#include <fmt/format.h>
+
+#include "choices.h"
 #include "commands.h"
+#include "render_command.h"
+#include "run_options.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energies/planar_arap.h"
@@ -17,37 +20,43 @@
 
 namespace sqe::cli {
 
-int render_command(const std::vector<std::string>& args) {
-  const Arguments a(args, {"rest", "handles", "titles", "energy"}, {});
-  if (a.positionals().size() < 2) throw UsageError("render needs OUT.png and at least one RESULT mesh");
-  const std::string out = a.positionals()[0];
-  const Mesh rest = to_planar(read_mesh(a.required("rest")).mesh);
-  validate_mesh(rest, a.required("rest"));
+void bind_render_options(RunOptions& o, RenderRequest& r) {
+  o.add("output", r.out_path, "figure to write", "OUT.png|OUT.svg", true);
+  o.add_list("results", r.result_paths, "deformed meshes of the rest mesh, one panel each");
+  o.add("rest", r.rest_path, "the rest mesh (planar)", "REST_MESH");
+  o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
+  o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
+  o.add("energy", r.energy, "colour by this energy's density (poisson: not drawn)", "asap|larap|arap");
+}
+
+std::string render_results(const RenderRequest& r) {
+  const Mesh rest = to_planar(read_mesh(r.rest_path).mesh);
+  validate_mesh(rest, r.rest_path);
   std::vector<Index> handle_vertices;
-  if (a.has("handles")) handle_vertices = read_handles(a.get("handles"), rest.vertex_count(), 2).vertices;
+  if (!r.handles_path.empty()) handle_vertices = read_handles(r.handles_path, rest.vertex_count(), 2).vertices;
   std::vector<std::string> titles;
   {
-    std::stringstream s(a.get("titles"));
+    std::stringstream s(r.titles);
     std::string t;
     while (std::getline(s, t, ',')) titles.push_back(t);
   }
-  const std::string energy_name = a.get("energy", "asap");
+  const PlanarEnergy energy_kind = parse_name<PlanarEnergy>(r.energy);
   std::unique_ptr<Energy> energy;
-  if (energy_name == "asap") energy = std::make_unique<AsapEnergy>(rest);
-  else if (energy_name == "larap") energy = std::make_unique<LarapEnergy>(rest);
-  else if (energy_name == "arap") energy = std::make_unique<PlanarArapEnergy>(rest);
-  else throw InvalidArgument("render colours by asap, larap or arap energy density, not '" + energy_name + "'");
+  if (energy_kind == PlanarEnergy::asap) energy = std::make_unique<AsapEnergy>(rest);
+  else if (energy_kind == PlanarEnergy::larap) energy = std::make_unique<LarapEnergy>(rest);
+  else if (energy_kind == PlanarEnergy::arap) energy = std::make_unique<PlanarArapEnergy>(rest);
+  else throw InvalidArgument("render colours by asap, larap or arap energy density, not '" + r.energy + "'");
   const SmoothingNorm norm(rest);
   const Eigen::VectorXd area = element_measures(rest);
   std::vector<RenderPanel> panels;
-  for (size_t i = 1; i < a.positionals().size(); ++i) {
-    const std::string path = a.positionals()[i];
+  for (size_t i = 0; i < r.result_paths.size(); ++i) {
+    const std::string& path = r.result_paths[i];
     Mesh result = read_mesh(path).mesh;
     if (result.vertex_count() != rest.vertex_count() || result.elements != rest.elements)
       throw InvalidArgument(path + ": not a deformation of the rest mesh (different vertices or triangles)");
     result = to_planar(result);
     RenderPanel panel;
-    panel.title = i - 1 < titles.size() ? titles[i - 1] : path;
+    panel.title = i < titles.size() ? titles[i] : path;
     panel.values = evaluate_energy(*energy, norm, result.vertices, result.vertices).element_energy.cwiseQuotient(area);
     panel.flipped = flipped_triangles(rest, result.vertices);
     panel.handles = handle_vertices;
@@ -55,10 +64,38 @@ int render_command(const std::vector<std::string>& args) {
     panels.push_back(std::move(panel));
   }
   RenderOptions options;
-  options.colorbar_label = energy_name + " density";
-  render_panels(out, panels, options);
-  std::cout << "wrote " << out << " (" << panels.size() << " panels)\n";
-  return 0;
+  options.colorbar_label = r.energy + " density";
+  render_panels(r.out_path, panels, options);
+  return fmt::format("wrote {} ({} panels)", r.out_path, panels.size());
 }
+
+namespace {
+
+class RenderCommand : public Command {
+ public:
+  explicit RenderCommand(CLI::App& program)
+      : app_(program.add_subcommand("render", "draw results of one rest mesh side by side")), options_(app_) {
+    bind_render_options(options_, request_);
+    app_->allow_extras();
+  }
+  int run() override {
+    options_.resolve();
+    if (request_.out_path.empty() || request_.result_paths.empty())
+      throw UsageError("render needs OUT.png and at least one RESULT mesh");
+    options_.require("rest");
+    fmt::print("{}\n", render_results(request_));
+    return 0;
+  }
+  const CLI::App& app() const override { return *app_; }
+
+ private:
+  CLI::App* app_;
+  RenderRequest request_;
+  RunOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_render_command(CLI::App& program) { return std::make_unique<RenderCommand>(program); }
 
 }  // namespace sqe::cli

@@ -11,6 +11,10 @@ packages=(
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark
   libcairo2-dev        # PNG / SVG figures
+  libcli11-dev         # the program's command line (CLI11, header-only)
+  nlohmann-json3-dev   # the program's run files and reports
+  libfmt-dev           # the program's messages
+  libspdlog-dev        # the program's notes and progress
 )
 missing=()
 for p in "${packages[@]}"; do

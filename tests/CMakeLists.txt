@@ -21,7 +21,9 @@ add_executable(sqe_tests
   test_cli.cpp
   test_docs.cpp
 )
-target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO)
+# The CLI tests read its JSON reports.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 target_compile_options(sqe_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(sqe_tests PRIVATE
   SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>"

@@ -4,8 +4,12 @@
 #include <cstdio>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "sqe/apps/option_names.h"
 #include "sqe/io/handles_io.h"
 #include "sqe/io/mesh_io.h"
+#include "sqe/linear_solver.h"
 #include "test_support.h"
 
 namespace sqe {
@@ -16,8 +20,10 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-CliRun run_cli(const std::string& arguments) {
-  const std::string command = std::string(SQE_CLI_PATH) + " " + arguments + " 2>&1";
+/// Runs the program with `arguments` (in `dir` when given); stdout and stderr together.
+CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
+  const std::string command =
+      (dir.empty() ? "" : "cd '" + dir + "' && ") + std::string(SQE_CLI_PATH) + " " + arguments + " 2>&1";
   CliRun run{-1, ""};
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
@@ -32,6 +38,18 @@ CliRun run_cli(const std::string& arguments) {
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+using Json = nlohmann::ordered_json;
+
+/// The report at `path`; a null value (and a test failure) when it is not JSON.
+Json read_json(const std::string& path) {
+  try {
+    return Json::parse(read_text(path));
+  } catch (const Json::exception& e) {
+    ADD_FAILURE() << path << ": " << e.what();
+    return Json();
+  }
 }
 
 class Cli : public ::testing::Test {
@@ -57,28 +75,40 @@ TEST_F(Cli, DeformWritesMeshAndReport) {
   EXPECT_EQ(out.vertex_count(), 55);
   EXPECT_NEAR(out.vertices(10, 0), 4.0, 1e-12);  // the handle is interpolated
   EXPECT_NEAR(out.vertices(10, 1), 1.5, 1e-12);
-  const std::string report = read_text(report_);
-  for (const char* key : {"\"E_P\": ", "\"E_R\": ", "\"flips\": 0", "\"flipped\": []", "\"vertices\": 55",
-                          "\"triangles\": 80", "\"solver\": \"cholmod\"", "\"threads\": 1", "\"assembly\": ",
-                          "\"factorization\": ", "\"solve\": ", "\"beta\": 0.2"})
-    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+  const Json report = read_json(report_);
+  EXPECT_TRUE(report["E_P"].is_number());
+  EXPECT_TRUE(report["E_R"].is_number());
+  EXPECT_EQ(report["flips"], 0);
+  EXPECT_EQ(report["flipped"], Json::array());
+  EXPECT_EQ(report["vertices"], 55);
+  EXPECT_EQ(report["triangles"], 80);
+  EXPECT_EQ(report["solver"], "cholmod");
+  EXPECT_EQ(report["threads"], 1);
+  for (const char* stage : {"assembly", "factorization", "solve"}) EXPECT_TRUE(report["timings"][stage].is_number()) << stage;
+  EXPECT_EQ(report["beta"], 0.2);
+  EXPECT_FALSE(report.contains("element_energy"));  // opt-in: --report-elements
 }
 
 TEST_F(Cli, ArapWithFigureAndTikhonovReport) {
   const std::string png = test::temp_path("cli_arap.png");
   std::remove(png.c_str());
   const CliRun run = run_cli(base() + "--energy arap --beta 0.3 --iterations 7 --init larap --png " + png +
-                             " --report " + report_);
+                             " --report " + report_ + " --report-elements");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(std::filesystem::exists(png));
-  const std::string report = read_text(report_);
-  for (const char* key : {"\"iterations\": 7", "\"energy_history\": [", "\"distortion\": {\"conformal\": {\"min\": ",
-                          "\"isometric\": {", "\"init\": \"larap\"", "\"factorizations\": 1", "\"element_energy\": [",
-                          "\"max_handle_residual\": "})
-    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+  const Json report = read_json(report_);
+  EXPECT_EQ(report["iterations"], 7);
+  EXPECT_TRUE(report["energy_history"].is_array());
+  EXPECT_TRUE(report["distortion"]["conformal"]["min"].is_number());
+  EXPECT_TRUE(report["distortion"]["isometric"].is_object());
+  EXPECT_EQ(report["init"], "larap");
+  EXPECT_EQ(report["factorizations"], 1);
+  EXPECT_EQ(report["element_energy"].size(), 80u);
+  EXPECT_TRUE(report["max_handle_residual"].is_number());
+  EXPECT_NE(run.output.find("iterations=7"), std::string::npos) << run.output;
   const CliRun tikhonov = run_cli(base() + "--beta 0.25 --regularizer tikhonov-d1 --report " + report_);
   ASSERT_EQ(tikhonov.exit_code, 0) << tikhonov.output;
-  EXPECT_NE(read_text(report_).find("\"regularizer\": \"tikhonov-d1\""), std::string::npos);
+  EXPECT_EQ(read_json(report_)["regularizer"], "tikhonov-d1");
   const CliRun bad = run_cli(base() + "--regularizer smooth");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.output.find("unknown regularizer 'smooth'"), std::string::npos) << bad.output;
@@ -108,10 +138,13 @@ TEST_F(Cli, ParametrizeWritesUvsAndRefusesNonDisks) {
   const Mesh back = read_mesh(out_).mesh;
   EXPECT_EQ(back.uv.rows(), 81);
   EXPECT_TRUE(std::filesystem::exists(png));
-  const std::string report = read_text(report_);
-  for (const char* key : {"\"method\": \"arap\"", "\"flips\": 0", "\"area\": {\"min\": ", "\"pins\": [",
-                          "\"energy_history\": [", "\"iterations\": 5"})
-    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+  const Json report = read_json(report_);
+  EXPECT_EQ(report["method"], "arap");
+  EXPECT_EQ(report["flips"], 0);
+  EXPECT_TRUE(report["distortion"]["area"]["min"].is_number());
+  EXPECT_TRUE(report["pins"].is_array());
+  EXPECT_TRUE(report["energy_history"].is_array());
+  EXPECT_EQ(report["iterations"], 5);
   std::remove(out_.c_str());
   const CliRun closed = run_cli("parametrize " + sphere + " --out " + out_);
   EXPECT_EQ(closed.exit_code, 1);
@@ -141,9 +174,9 @@ TEST_F(Cli, SurfaceDeformWithHardAndSoftHandles) {
   const Mesh back = read_mesh(out_).mesh;
   EXPECT_NEAR(back.vertices(0, 2), 0.8, 1e-9);   // hard: exact
   EXPECT_GT(back.vertices(40, 2), 0.5);          // soft: pulled up from 0
-  const std::string report = read_text(report_);
-  EXPECT_NE(report.find("\"surface\": true"), std::string::npos) << report;
-  EXPECT_NE(report.find("\"soft_handles\": 1"), std::string::npos) << report;
+  const Json report = read_json(report_);
+  EXPECT_EQ(report["surface"], true);
+  EXPECT_EQ(report["soft_handles"], 1);
   const CliRun planar_energy = run_cli("deform " + patch + " --energy asap --handles " + hard + " --out " + out_);
   EXPECT_EQ(planar_energy.exit_code, 1);
   EXPECT_NE(planar_energy.output.find("surfaces are deformed with --energy arap"), std::string::npos) << planar_energy.output;
@@ -221,7 +254,7 @@ TEST_F(Cli, SharedClosedAndDiskMeshes) {
   const CliRun mushroom = run_cli("parametrize " + test::data_dir() + "/public/disk_mushroom.off --out " + out_ +
                                   " --report " + report_);
   ASSERT_EQ(mushroom.exit_code, 0) << mushroom.output;
-  EXPECT_NE(read_text(report_).find("\"flips\": 0"), std::string::npos);
+  EXPECT_EQ(read_json(report_)["flips"], 0);
 }
 
 TEST_F(Cli, DemoWritesThreeBetas) {
@@ -230,10 +263,191 @@ TEST_F(Cli, DemoWritesThreeBetas) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* beta : {"0.0", "0.2", "0.4"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/bar_beta" + beta + ".obj")) << beta;
-    EXPECT_NE(read_text(dir + "/bar_beta" + beta + ".json").find("\"E_R\""), std::string::npos);
+    EXPECT_TRUE(read_json(dir + "/bar_beta" + beta + ".json").contains("E_R"));
   }
   EXPECT_NE(run.output.find("flips"), std::string::npos) << run.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/bar.png"));
+}
+
+// --config of a report repeats its run: the same mesh file, byte for byte, and the same config.
+TEST_F(Cli, RunReproducedFromItsReportIsByteIdentical) {
+  const std::string run_file = test::temp_path("cli_run.json");
+  for (const std::string& arguments :
+       {base() + "--energy arap --beta 0.3 --tolerance 1e-6 --init larap --solver ldlt --threads 1 --report " + report_,
+        "parametrize " + mesh_ + " --method arap --iterations 4 --beta 0.1 --out " + out_ + " --report " + report_}) {
+    const std::string command = arguments.substr(0, arguments.find(' '));
+    ASSERT_EQ(run_cli(arguments).exit_code, 0) << arguments;
+    const std::string mesh = read_text(out_);
+    const Json config = read_json(report_)["config"];
+    ASSERT_TRUE(config.is_object()) << read_text(report_);
+    std::filesystem::copy_file(report_, run_file, std::filesystem::copy_options::overwrite_existing);
+    std::remove(out_.c_str());
+    std::remove(report_.c_str());
+    const CliRun again = run_cli(command + " --config " + run_file);
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_EQ(read_text(out_), mesh) << arguments;
+    EXPECT_EQ(read_json(report_)["config"].dump(), config.dump()) << arguments;
+  }
+}
+
+TEST_F(Cli, RunFilesAreCheckedAndOverriddenByFlags) {
+  const std::string run_file = test::temp_path("cli_run.json");
+  std::ofstream(run_file) << Json{{"mesh", mesh_}, {"handles", handles_}, {"out", out_}, {"report", report_},
+                                  {"beta", 0.4}, {"energy", "larap"}}.dump();
+  const CliRun run = run_cli("deform --config " + run_file + " --beta 0.1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Json report = read_json(report_);
+  EXPECT_EQ(report["beta"], 0.1);  // the flag wins
+  EXPECT_EQ(report["energy"], "larap");
+  EXPECT_EQ(report["config"]["beta"], 0.1);
+  std::remove(out_.c_str());
+  std::ofstream(run_file) << Json{{"mesh", mesh_}, {"handles", handles_}, {"out", out_}, {"smoothness", 0.4}}.dump();
+  const CliRun unknown = run_cli("deform --config " + run_file);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("unknown key 'smoothness'"), std::string::npos) << unknown.output;
+  std::ofstream(run_file) << Json{{"mesh", mesh_}, {"handles", handles_}, {"out", out_}, {"beta", "high"}}.dump();
+  const CliRun wrong = run_cli("deform --config " + run_file);
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.output.find("key 'beta' needs a number"), std::string::npos) << wrong.output;
+  std::ofstream(run_file) << "{\"mesh\": ";
+  EXPECT_EQ(run_cli("deform --config " + run_file).exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(out_));
+}
+
+TEST_F(Cli, OptionsThatDoNotApplyAreRefused) {
+  const std::string patch = test::temp_path("cli_patch.obj"), hard = test::temp_path("cli_hard.txt");
+  write_obj(patch, curved_patch(8, 0.4));
+  std::ofstream(hard) << "0 -1 -1 0.8\n8 1 -1 0.8\n";
+  struct Case {
+    std::string arguments, message;
+    int code;
+  };
+  const std::vector<Case> cases = {
+      {"deform " + patch + " --energy arap --handles " + hard + " --out " + out_ + " --png " + test::temp_path("x.png"),
+       "--png does not apply to a surface mesh", 1},
+      {base() + "--soft-handles " + hard, "--soft-handles does not apply to a planar mesh", 1},
+      {base() + "--energy asap --iterations 3", "--iterations does not apply to --energy asap", 1},
+      {base() + "--energy arap --iterations 3 --tolerance 1e-6", "--iterations excludes --tolerance", 2},
+      {"parametrize " + patch + " --init harmonic --out " + out_, "--init does not apply to --method lscm", 1},
+      {base() + "--energy arap --init harmonic", "unknown ARAP start 'harmonic'; known ARAP starts: asap, larap, rest", 1},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = run_cli(c.arguments);
+    EXPECT_EQ(run.exit_code, c.code) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << "\n" << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out_)) << "output written by: " << c.arguments;
+  }
+}
+
+TEST_F(Cli, IterationCapIsOnTheSummaryLine) {
+  const CliRun run = run_cli(base() + "--energy arap --tolerance 1e-300 --max-iterations 2 --report " + report_);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("iterations=2 (stopped at the cap of 2 steps"), std::string::npos) << run.output;
+  EXPECT_EQ(read_json(report_)["converged"], false);
+  const CliRun verbose = run_cli(base() + "--energy arap --iterations 2 --verbose");
+  EXPECT_NE(verbose.output.find("arap: step 2: objective"), std::string::npos) << verbose.output;
+}
+
+TEST_F(Cli, HelpListsTheNamesTheParserAccepts) {
+  const CliRun help = run_cli("deform --help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const std::string& name : names<Regularizer>()) EXPECT_NE(help.output.find(name), std::string::npos) << name;
+  EXPECT_NE(help.output.find("asap|larap|arap|poisson"), std::string::npos) << help.output;
+  for (const std::string& name : linear_solver_names()) EXPECT_NE(help.output.find(name), std::string::npos) << name;
+}
+
+TEST_F(Cli, CheckReportsTopologyAndSoups) {
+  const std::string torus_path = test::temp_path("cli_torus.obj"), patch = test::temp_path("cli_patch.obj"),
+                    soup = test::temp_path("cli_soup.obj"), tets = test::temp_path("cli_tets.mesh");
+  write_obj(torus_path, torus(12, 8));
+  write_obj(patch, curved_patch(8, 0.4));
+  std::ofstream(soup) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 4 5 6\n";
+  write_mesh(tets, tet_box(2, 2, 2));
+  struct Case {
+    std::string path;
+    int components, loops, genus;
+    bool soup;
+  };
+  for (const Case& c : {Case{torus_path, 1, 0, 1, false}, Case{patch, 1, 1, 0, false}, Case{soup, 2, 2, 0, true},
+                        Case{tets, 1, 0, 0, false}}) {
+    const CliRun run = run_cli("check " + c.path + " --report " + report_);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const Json report = read_json(report_);
+    EXPECT_EQ(report["components"], c.components) << c.path;
+    EXPECT_EQ(report["boundary_loops"], c.loops) << c.path;
+    EXPECT_EQ(report["genus"], c.genus) << c.path;
+    EXPECT_EQ(report["soup"], c.soup) << c.path;
+    EXPECT_EQ(run.output.find("weld duplicate vertices") != std::string::npos, c.soup) << run.output;
+  }
+  EXPECT_EQ(read_json(report_)["element_type"], "tetrahedra");
+}
+
+/// The lines of ```sh blocks of a Markdown file.
+std::vector<std::string> shell_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("```", 0) == 0) inside = !inside && line == "```sh";
+    else if (inside && !line.empty() && line[0] != '#') lines.push_back(line);
+  }
+  return lines;
+}
+
+/// A fresh folder in which the documented commands and example run files run: `examples` is the
+/// source tree's, the meshes are those `sqe demo --out-dir demo` writes.
+std::string documented_workspace(const std::string& name) {
+  const std::string dir = test::temp_path(name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directory_symlink(std::string(SQE_SOURCE_DIR) + "/examples", dir + "/examples");
+  return dir;
+}
+
+TEST(CliDocs, EveryDocumentedCommandRuns) {
+  const std::vector<std::string> lines = shell_lines(std::string(SQE_SOURCE_DIR) + "/docs/cli.md");
+  ASSERT_GE(lines.size(), 5u);
+  EXPECT_EQ(lines.front().rfind("sqe demo", 0), 0u) << "the first command makes the inputs of the others";
+  const std::string dir = documented_workspace("docs_cli");
+  for (const std::string& line : lines) {
+    ASSERT_EQ(line.rfind("sqe ", 0), 0u) << "docs/cli.md: not an sqe command: " << line;
+    const CliRun run = run_cli(line.substr(4), dir);
+    EXPECT_EQ(run.exit_code, 0) << line << "\n" << run.output;
+  }
+}
+
+template <typename Enum>
+std::string alternatives() {
+  std::string out;
+  for (const std::string& name : names<Enum>()) out += (out.empty() ? "" : "|") + name;
+  return out;
+}
+
+TEST(CliDocs, SynopsisListsTheNameTables) {
+  const std::string docs = read_text(std::string(SQE_SOURCE_DIR) + "/docs/cli.md");
+  for (const std::string& option :
+       {"--energy " + alternatives<PlanarEnergy>(), "--regularizer " + alternatives<Regularizer>(),
+        "--init " + alternatives<ArapStart>(), "--init " + alternatives<SurfaceStart>(),
+        "--method " + alternatives<ParametrizeMethod>(), "--init " + alternatives<ParametrizeStart>()})
+    EXPECT_NE(docs.find(option), std::string::npos) << "docs/cli.md does not list " << option;
+  for (const std::string& solver : linear_solver_names())
+    EXPECT_NE(docs.find("`" + solver + "`"), std::string::npos) << solver;
+}
+
+TEST(CliDocs, ExampleRunFilesRun) {
+  const std::string dir = documented_workspace("example_runs");
+  ASSERT_EQ(run_cli("demo --out-dir demo", dir).exit_code, 0);
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SQE_SOURCE_DIR) + "/examples/runs")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().filename().string();
+    const std::string command = name.substr(0, name.find('-'));  // deform-*.json, parametrize-*.json, ...
+    const CliRun run = run_cli(command + " --config examples/runs/" + name, dir);
+    EXPECT_EQ(run.exit_code, 0) << name << "\n" << run.output;
+    ++count;
+  }
+  EXPECT_GE(count, 3);
 }
 
 }  // namespace

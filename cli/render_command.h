@@ -1,0 +1,25 @@
+#pragma once
+// `sqe render`: a figure of several results of one rest mesh (also drawn by `sqe demo`).
+#include <string>
+#include <vector>
+
+#include "run_options.h"
+
+namespace sqe::cli {
+
+struct RenderRequest {
+  std::string out_path;                   // .png or .svg
+  std::vector<std::string> result_paths;  // one panel each
+  std::string rest_path;
+  std::string handles_path;  // empty: no handles marked
+  std::string titles;        // comma-separated; missing ones: the file names
+  std::string energy = "asap";
+};
+
+/// Declares render's options bound to `request`.
+void bind_render_options(RunOptions& options, RenderRequest& request);
+
+/// Draws the figure; returns the summary line. Throws sqe::Error for bad input.
+std::string render_results(const RenderRequest& request);
+
+}  // namespace sqe::cli

@@ -1,0 +1,41 @@
+#pragma once
+// The pieces every JSON report shares (nlohmann-json, keys in insertion order).
+#include <string>
+#include <vector>
+
+#include "run_options.h"
+#include "sqe/apps/deformation_metrics.h"
+#include "sqe/local_global.h"
+
+namespace sqe::cli {
+
+/// How many flipped element indices a report lists without --report-elements (a 1M-triangle
+/// run must not write megabytes of indices by default; the mesh output has them as a field).
+constexpr size_t kFlippedListed = 20;
+
+/// {"min", "mean", "max"} of a summary.
+Json summary_json(const Summary& s);
+
+/// The keys every report shares: E_P, E_R, E, flips, flipped (the first kFlippedListed, all
+/// with `all_elements`), element_energy (only with `all_elements`), vertices, triangles,
+/// iterations, converged, energy_history, solver, factorizations, threads, appended to `report`.
+void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped,
+                    bool all_elements);
+
+/// The "timings" object of every report (seconds).
+Json timings_json(double read, double validate, const StageTimes& stages, double write, double total);
+
+/// Writes `report` (pretty-printed) atomically to `path`.
+void write_report(const std::string& path, const Json& report);
+
+/// 1 for every element in `flipped`, 0 elsewhere: the "flipped" face field of mesh outputs.
+Eigen::VectorXd flipped_field(const std::vector<Index>& flipped, Index element_count);
+
+/// The summary line's iteration part: "" for linear solves, " iterations=K" for a local/global
+/// run, plus " (stopped at the cap of N steps before the tolerance)" when it did not converge.
+std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions& iteration, bool iterative);
+
+/// Per-iteration progress (debug level: --verbose) and stage timings of a finished solve.
+void log_solve(const std::string& what, const SolveSummary& solved);
+
+}  // namespace sqe::cli

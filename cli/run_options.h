@@ -1,0 +1,95 @@
+#pragma once
+// One command's options, each declared once and then usable three ways: as a CLI11 flag (or
+// positional), as a key of a JSON run file (`--config FILE`, same key as the long flag), and as
+// an entry of the report's `config` object, which is itself a run file that reproduces the run.
+//
+// Precedence: command line > run file > the default in the bound variable. A run file that is a
+// report (it has a top-level "config" object) is read through that object.
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "usage_error.h"
+
+namespace sqe::cli {
+
+using Json = nlohmann::ordered_json;  // keys stay in declaration order, so reports read well
+
+class RunOptions {
+ public:
+  /// Registers --config, --verbose and --quiet on `command`. Without a command (a run built in
+  /// code, e.g. by `sqe demo`) nothing is ever "given" and the bound variables are the values.
+  explicit RunOptions(CLI::App* command = nullptr);
+  RunOptions(const RunOptions&) = delete;  // CLI11 holds pointers into the entries
+  RunOptions& operator=(const RunOptions&) = delete;
+
+  /// "--key VALUE" (or, with `positional`, a positional argument named `key`) bound to `value`.
+  /// `value_names` is what --help shows as the value, e.g. "asap|larap|arap|poisson".
+  CLI::Option* add(const std::string& key, std::string& value, const std::string& help,
+                   const std::string& value_names = "TEXT", bool positional = false);
+  CLI::Option* add(const std::string& key, double& value, const std::string& help);
+  CLI::Option* add(const std::string& key, int& value, const std::string& help);
+  /// "--key" without a value (true when present).
+  CLI::Option* add_flag(const std::string& key, bool& value, const std::string& help);
+  /// The remaining positionals, e.g. the result meshes of `sqe render`.
+  CLI::Option* add_list(const std::string& key, std::vector<std::string>& values, const std::string& help);
+
+  /// `first` and any of `others` cannot be given together on the command line (CLI11 refuses)
+  /// or together in a run file (UsageError); one given on the command line drops the others of
+  /// the run file (flags override the file).
+  void exclusive(const std::string& first, const std::vector<std::string>& others);
+
+  /// Merges the run file (if --config was given) and the command line into the bound variables.
+  /// Throws UsageError for an unknown key (naming it and the file), a value of the wrong type,
+  /// text that is not a number, arguments CLI11 left over, or exclusive options given together;
+  /// InvalidArgument when the run file cannot be read or parsed.
+  void resolve();
+
+  /// True when `key` was given on the command line or in the run file.
+  bool given(const std::string& key) const;
+  /// Throws UsageError "missing required option --key" unless `key` has a non-empty value.
+  void require(const std::string& key) const;
+  /// Throws InvalidArgument "--key does not apply <why>" when `key` was given; either way `key`
+  /// is left out of config() (it plays no part in this run).
+  void refuse(const std::string& key, const std::string& why);
+  /// Leaves `key` out of config() (it plays no part in this run; given or not).
+  void omit(const std::string& key);
+
+  /// The resolved configuration: every option that takes part in the run, with the value it
+  /// ran with (empty optional paths left out), in declaration order. `--config` of it
+  /// reproduces the run.
+  Json config() const;
+
+  /// -1 for --quiet, 1 for --verbose, 0 otherwise.
+  int verbosity() const { return verbose_ ? 1 : quiet_ ? -1 : 0; }
+
+ private:
+  enum class Source { fallback, file, command_line };
+  using Target = std::variant<std::string*, double*, int*, bool*, std::vector<std::string>*>;
+  struct Entry {
+    std::string key;
+    Target target;
+    CLI::Option* option = nullptr;
+    std::string text;  // the command line's value before conversion
+    Source source = Source::fallback;
+    bool in_config = true;
+  };
+  static std::unique_ptr<Entry> new_entry(const std::string& key, Target target);
+  Entry& entry(const std::string& key);
+  const Entry* find(const std::string& key) const;
+  CLI::Option* attach(Entry& e, const std::string& help, const std::string& value_names, bool positional);
+  void read_run_file(const std::string& path);
+  void from_command_line(Entry& e);
+
+  CLI::App* command_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses: CLI11 binds to `text`
+  std::vector<std::pair<std::string, std::vector<std::string>>> exclusive_;
+  std::string config_path_;
+  bool verbose_ = false, quiet_ = false;
+};
+
+}  // namespace sqe::cli
