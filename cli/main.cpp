@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
 
   try {
     try {
+      if (argc == 2 && std::string(argv[1]) == "help") {  // "sqe help", as before CLI11
+        std::cout << program.help();
+        return 0;
+      }
       program.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
       return program.exit(e);

@@ -43,7 +43,8 @@ class RunOptions {
   /// the run file (flags override the file).
   void exclusive(const std::string& first, const std::vector<std::string>& others);
 
-  /// Merges the run file (if --config was given) and the command line into the bound variables.
+  /// Merges the run file (if --config was given) and the command line into the bound variables,
+  /// and sets the log level from --verbose / --quiet.
   /// Throws UsageError for an unknown key (naming it and the file), a value of the wrong type,
   /// text that is not a number, arguments CLI11 left over, or exclusive options given together;
   /// InvalidArgument when the run file cannot be read or parsed.
@@ -63,9 +64,6 @@ class RunOptions {
   /// ran with (empty optional paths left out), in declaration order. `--config` of it
   /// reproduces the run.
   Json config() const;
-
-  /// -1 for --quiet, 1 for --verbose, 0 otherwise.
-  int verbosity() const { return verbose_ ? 1 : quiet_ ? -1 : 0; }
 
  private:
   enum class Source { fallback, file, command_line };

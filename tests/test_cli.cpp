@@ -271,21 +271,28 @@ TEST_F(Cli, DemoWritesThreeBetas) {
 
 // --config of a report repeats its run: the same mesh file, byte for byte, and the same config.
 TEST_F(Cli, RunReproducedFromItsReportIsByteIdentical) {
-  const std::string run_file = test::temp_path("cli_run.json");
+  const std::string run_file = test::temp_path("cli_run.json"), patch = test::temp_path("cli_patch.obj"),
+                    hard = test::temp_path("cli_hard.txt"), soft = test::temp_path("cli_soft.txt");
+  write_obj(patch, curved_patch(8, 0.4));
+  std::ofstream(hard) << "0 -1 -1 0.8\n8 1 -1 0.8\n";
+  std::ofstream(soft) << "40 0 0 0.9\n";
   for (const std::string& arguments :
        {base() + "--energy arap --beta 0.3 --tolerance 1e-6 --init larap --solver ldlt --threads 1 --report " + report_,
-        "parametrize " + mesh_ + " --method arap --iterations 4 --beta 0.1 --out " + out_ + " --report " + report_}) {
+        "parametrize " + mesh_ + " --method arap --iterations 4 --beta 0.1 --out " + out_ + " --report " + report_,
+        "deform " + patch + " --energy arap --handles " + hard + " --soft-handles " + soft + " --soft-weight 50 --iterations 6 --out " +
+            test::temp_path("cli_out.ply") + " --report " + report_}) {
     const std::string command = arguments.substr(0, arguments.find(' '));
     ASSERT_EQ(run_cli(arguments).exit_code, 0) << arguments;
-    const std::string mesh = read_text(out_);
     const Json config = read_json(report_)["config"];
+    const std::string out = config["out"];
+    const std::string mesh = read_text(out);
     ASSERT_TRUE(config.is_object()) << read_text(report_);
     std::filesystem::copy_file(report_, run_file, std::filesystem::copy_options::overwrite_existing);
-    std::remove(out_.c_str());
+    std::remove(out.c_str());
     std::remove(report_.c_str());
     const CliRun again = run_cli(command + " --config " + run_file);
     ASSERT_EQ(again.exit_code, 0) << again.output;
-    EXPECT_EQ(read_text(out_), mesh) << arguments;
+    EXPECT_EQ(read_text(out), mesh) << arguments;
     EXPECT_EQ(read_json(report_)["config"].dump(), config.dump()) << arguments;
   }
 }
@@ -351,6 +358,8 @@ TEST_F(Cli, IterationCapIsOnTheSummaryLine) {
 TEST_F(Cli, HelpListsTheNamesTheParserAccepts) {
   const CliRun help = run_cli("deform --help");
   EXPECT_EQ(help.exit_code, 0);
+  EXPECT_EQ(run_cli("help").exit_code, 0);
+  EXPECT_EQ(run_cli("").exit_code, 2);
   for (const std::string& name : names<Regularizer>()) EXPECT_NE(help.output.find(name), std::string::npos) << name;
   EXPECT_NE(help.output.find("asap|larap|arap|poisson"), std::string::npos) << help.output;
   for (const std::string& name : linear_solver_names()) EXPECT_NE(help.output.find(name), std::string::npos) << name;
