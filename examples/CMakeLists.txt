@@ -1,6 +1,7 @@
 # Each example is one program: example_<name> from <file>.cpp.
 set(SQE_EXAMPLES
   custom_energy:custom_energy
+  custom_energy_akap:custom_energy_akap
   custom_backend:custom_backend
   giraffe_asap:giraffe_asap
   fig1:fig1_planar_deformation

@@ -8,6 +8,8 @@
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/local_energy.h"
 #include "sqe/piecewise_linear_norm.h"
 #include "sqe/topology.h"
 #include "test_support.h"
@@ -84,6 +86,74 @@ std::vector<Index> boundary_vertices(const Mesh& mesh) {
   std::vector<Index> out;
   for (const auto& loop : boundary_loops(mesh)) out.insert(out.end(), loop.begin(), loop.end());
   return out;
+}
+
+/// ASAP written as a residual, P vec(G_t U_t) with the projection of sec. 5.1: automatic
+/// differentiation must give AsapEnergy's hand-written operator.
+class ResidualAsap final : public ResidualEnergy<ResidualAsap, 4, 3, 2> {
+ public:
+  explicit ResidualAsap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {
+    projection_ << 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 1, 0, -1, 0, 0, 1;
+    projection_ *= 0.5;
+  }
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 4, 1>& r) const {
+    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
+    r = projection_.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 4, 1>>(F.data());
+  }
+
+ private:
+  ElementGradients gradients_;
+  Eigen::Matrix4d projection_;
+};
+
+/// Per-coordinate residual with a target: Poisson towards a constant gradient g per column.
+class ResidualPoisson final : public ResidualEnergy<ResidualPoisson, 2, 3, 2, EnergyForm::per_coordinate> {
+ public:
+  explicit ResidualPoisson(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {}
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 2, 2>& r) const {
+    Eigen::Matrix2d goal;
+    goal << 1.0, 0.5, -2.0, 3.0;
+    r = gradients_.fixed<2, 3>(t).cast<T>() * U - goal.cast<T>();
+  }
+
+ private:
+  ElementGradients gradients_;
+};
+
+TEST(EnergyInterface, AutomaticDifferentiationGivesTheHandWrittenOperator) {
+  const Mesh mesh = test::jittered_grid(7, 5, 9);
+  const RowMatrix expected = assemble_operator(AsapEnergy(mesh));
+  const RowMatrix derived = assemble_operator(ResidualAsap(mesh));
+  ASSERT_EQ(derived.rows(), expected.rows());
+  ASSERT_EQ(derived.cols(), expected.cols());
+  const double scale = Eigen::MatrixXd(expected).cwiseAbs().maxCoeff();
+  EXPECT_LT((Eigen::MatrixXd(derived) - Eigen::MatrixXd(expected)).cwiseAbs().maxCoeff(), 1e-14 * scale);
+  EXPECT_EQ(assemble_target(ResidualAsap(mesh)).norm(), 0.0);
+
+  // Per-coordinate: the operator is G_t for each column, the target the goal gradient.
+  const ResidualPoisson poisson(mesh);
+  const RowMatrix G = assemble_operator(poisson);
+  EXPECT_LT((Eigen::MatrixXd(G) - Eigen::MatrixXd(gradient_operator(mesh))).cwiseAbs().maxCoeff(), 1e-13 * scale);
+  const Eigen::MatrixXd c = assemble_target(poisson);
+  ASSERT_EQ(c.cols(), 2);
+  EXPECT_EQ(c(0, 0), 1.0);
+  EXPECT_EQ(c(1, 1), 3.0);
+  EXPECT_EQ(c(2 * 5 + 1, 0), -2.0);
+  // A linear function with that gradient has zero energy: it is reproduced exactly.
+  const SmoothingNorm norm(mesh, {0.3});
+  const EnergyMinimizer minimizer(poisson, norm, VertexConstraints::hard({0}), parse_solver_config("ldlt"));
+  const Eigen::Vector2d p0 = mesh.vertices.row(0).transpose();
+  Eigen::MatrixXd at0(1, 2);
+  at0 << 0.0, 0.0;
+  const MinimizerResult r = minimizer.solve(at0);
+  ASSERT_TRUE(r.status.success);
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const Eigen::Vector2d d = mesh.vertices.row(v).transpose() - p0;
+    EXPECT_NEAR(r.positions(v, 0), d.x() * 1.0 + d.y() * -2.0, 1e-9);
+    EXPECT_NEAR(r.positions(v, 1), d.x() * 0.5 + d.y() * 3.0, 1e-9);
+  }
 }
 
 TEST(EnergyInterface, VariableStencilsAssembleTheirRows) {

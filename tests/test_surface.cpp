@@ -24,6 +24,20 @@ Mesh rotated(const Mesh& m, const Eigen::Matrix3d& R, double scale = 1.0) {
   return out;
 }
 
+TEST(SurfaceDeformation, BestRigidFitRecoversARigidMotionAndNeverAReflection) {
+  const Eigen::MatrixXd points = test::random_matrix(7, 3, 11);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.3, -1.0, 2.0);
+  const Eigen::MatrixXd moved = (points * R.transpose()).rowwise() + t.transpose();
+  const auto [fitted_R, fitted_t] = best_rigid_fit(points, moved);
+  EXPECT_LT((fitted_R - R).norm(), 1e-12);
+  EXPECT_LT((fitted_t - t).norm(), 1e-12);
+  // Mirrored targets: the best rotation, not the reflection that would fit them exactly.
+  Eigen::MatrixXd mirrored = points;
+  mirrored.col(2) *= -1.0;
+  EXPECT_NEAR(best_rigid_fit(points, mirrored).first.determinant(), 1.0, 1e-12);
+}
+
 TEST(SurfaceGradient, IsEquation17) {
   // G_t = [x_j - x_i; x_k - x_i; n_t]^-1 (-1 1 0; -1 0 1; 0 0 0), written out independently.
   const Mesh patch = curved_patch(4, 0.9);

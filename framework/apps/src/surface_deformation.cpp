@@ -1,5 +1,7 @@
 #include "sqe/apps/surface_deformation.h"
 
+#include <Eigen/Geometry>
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
@@ -15,13 +17,9 @@ namespace sqe {
 std::pair<Eigen::Matrix3d, Eigen::Vector3d> best_rigid_fit(const Eigen::MatrixXd& points, const Eigen::MatrixXd& targets) {
   if (points.rows() != targets.rows() || points.cols() != 3 || targets.cols() != 3 || points.rows() == 0)
     throw InvalidArgument("best_rigid_fit needs k x 3 points and targets, k >= 1");
-  const Eigen::RowVector3d p0 = points.colwise().mean(), q0 = targets.colwise().mean();
-  const Eigen::Matrix3d H = (points.rowwise() - p0).transpose() * (targets.rowwise() - q0);
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1.0;
-  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
-  return {R, q0.transpose() - R * p0.transpose()};
+  // Umeyama's least-squares rigid motion (no scaling, det R = +1), points as columns.
+  const Eigen::Matrix4d T = Eigen::umeyama(points.transpose(), targets.transpose(), /*with_scaling=*/false);
+  return {T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>()};
 }
 
 SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,

@@ -17,18 +17,11 @@
 
 #include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
+#include "sqe/io/file_names.h"
 #include "sqe/io/text_tokenizer.h"
 
 namespace sqe {
 namespace {
-
-std::string lowercase_extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos) return "";
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = std::ios::in) {
   std::ifstream in(path, mode);

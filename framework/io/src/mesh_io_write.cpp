@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "sqe/io/atomic_file.h"
+#include "sqe/io/file_names.h"
 #include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
 
@@ -29,13 +30,6 @@ void check_uv_storable(const std::string& path, const Mesh& mesh, UnstorableUv u
 
 void write_position(std::ostream& out, const Mesh& mesh, Index v) {
   for (int a = 0; a < 3; ++a) out << (a ? " " : "") << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
-}
-
-std::string extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
 }
 
 }  // namespace
@@ -151,7 +145,7 @@ void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<Elem
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv) {
-  const std::string ext = extension(path);
+  const std::string ext = lowercase_extension(path);
   if (ext == "obj") write_obj(path, mesh);
   else if (ext == "off") write_off(path, mesh, uv);
   else if (ext == "ply") write_ply(path, mesh, fields);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sqe/io/atomic_file.h"
+#include "sqe/io/file_names.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -20,13 +21,6 @@ constexpr int kColorbarWidth = 90;
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
-}
-
-std::string extension_of(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
 }
 
 std::pair<double, double> colour_scale(const std::vector<RenderPanel>& panels, const RenderOptions& options) {
@@ -184,7 +178,7 @@ void render_panels(const std::string& path, const std::vector<RenderPanel>& pane
                             " values for " + std::to_string(p.mesh.element_count()) + " triangles");
   }
   const auto [width, height] = render_size(static_cast<int>(panels.size()), options);
-  const std::string ext = extension_of(path);
+  const std::string ext = lowercase_extension(path);
   std::string bytes;
   if (ext == "png") {
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);

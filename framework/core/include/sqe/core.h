@@ -8,6 +8,7 @@
 #include "sqe/mesh_generators.h"
 #include "sqe/handles.h"
 #include "sqe/energy.h"
+#include "sqe/local_energy.h"
 #include "sqe/assembly.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/norm.h"

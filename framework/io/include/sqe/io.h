@@ -3,3 +3,4 @@
 #include "sqe/io/mesh_io.h"
 #include "sqe/io/handles_io.h"
 #include "sqe/io/atomic_file.h"
+#include "sqe/io/file_names.h"

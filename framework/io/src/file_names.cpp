@@ -1,0 +1,16 @@
+#include "sqe/io/file_names.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace sqe {
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace sqe
