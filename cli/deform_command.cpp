@@ -7,6 +7,7 @@
 
 #include "choices.h"
 #include "commands.h"
+#include "progress.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/apps/surface_deformation.h"
@@ -53,6 +54,7 @@ LocalGlobalOptions iteration_options(const DeformRequest& r) {
   iteration.iterations = r.iterations;
   iteration.tolerance = r.tolerance;
   iteration.max_iterations = r.max_iterations;
+  iteration.on_iteration = terminal_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
   return iteration;
 }
 
@@ -95,6 +97,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& me
   options.soft_weight = r.soft_weight;
   options.init = parse_name<SurfaceStart>(r.init);
   const SurfaceDeformResult result = deform_surface(mesh, hard, soft, options);
+  end_terminal_progress();
   log_solve("arap surface", result);
   const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
   Mesh deformed = mesh;
@@ -181,6 +184,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   const double validate_seconds = seconds_since(t);
 
   const PlanarDeformResult result = deform_planar(mesh, handles, options);
+  end_terminal_progress();
   log_solve(r.energy, result);
 
   Mesh deformed = mesh;

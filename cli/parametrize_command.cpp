@@ -7,6 +7,7 @@
 
 #include "choices.h"
 #include "commands.h"
+#include "progress.h"
 #include "report.h"
 #include "run_options.h"
 #include "sqe/apps/parametrization.h"
@@ -84,6 +85,7 @@ class ParametrizeCommand : public Command {
     options.iteration.iterations = r.iterations;
     options.iteration.tolerance = r.tolerance;
     options.iteration.max_iterations = r.max_iterations;
+    options.iteration.on_iteration = terminal_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
     const bool arap = options.method == ParametrizeMethod::arap;
     if (arap) {
       options.init = parse_name<ParametrizeStart>(r.init);
@@ -120,6 +122,7 @@ class ParametrizeCommand : public Command {
     const double validate_seconds = seconds_since(t);
 
     const ParametrizeResult result = parametrize(mesh, r.pins_path.empty() ? nullptr : &pins, options);
+    end_terminal_progress();
     log_solve(r.method, result);
 
     Mesh textured = mesh;

@@ -29,6 +29,7 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
   report["energy_history"] = solved.energy_history;
   report["solver"] = solved.solver;
   report["factorizations"] = solved.factorizations;
+  if (solved.pivot_ratio) report["pivot_ratio"] = *solved.pivot_ratio;
   report["threads"] = active_thread_count();
 }
 

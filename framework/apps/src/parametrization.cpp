@@ -144,8 +144,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     if (!r.status.success) throw SolverError("lscm: " + r.status.message);
     out.times += conformal.setup_times();
     out.times += r.times;
-    out.solver = conformal.problem().solver().name();
-    out.factorizations = conformal.problem().factorization_count();
+    record_solver(out, conformal);
     start = r.positions;
     if (options.method == ParametrizeMethod::lscm) {
       out.result = std::move(r);

@@ -69,8 +69,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     out.times += minimizer.setup_times();
     out.times += out.result.times;
     out.energy_history = {out.result.energy};
-    out.solver = minimizer.problem().solver().name();
-    out.factorizations = minimizer.problem().factorization_count();
+    record_solver(out, minimizer);
   } else {
     Eigen::MatrixXd start = mesh.vertices;
     if (options.init != ArapStart::rest) {

@@ -46,6 +46,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     ++out.iterations;
     const double before = out.energy_history.back(), after = objective(out.result);
     out.energy_history.push_back(after);
+    if (options.on_iteration) options.on_iteration(out.iterations, after);
     if (options.iterations < 0 && std::abs(before - after) <= options.tolerance * std::max(std::abs(before), 1e-300)) {
       out.converged = true;
       break;
@@ -67,8 +68,13 @@ void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eig
   out.energy_history = std::move(iterated.energy_history);
   out.iterations = iterated.iterations;
   out.converged = iterated.converged;
+  record_solver(out, minimizer);
+}
+
+void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer) {
   out.solver = minimizer.problem().solver().name();
   out.factorizations = minimizer.problem().factorization_count();
+  out.pivot_ratio = minimizer.factorization_status().pivot_ratio;
 }
 
 }  // namespace sqe

@@ -1,6 +1,8 @@
 #pragma once
 // Local/global iteration (sec. 5.2): targets from the current state (local step, in parallel
 // through assemble_target), then one back-substitution with the kept factorisation (global step).
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,9 @@ struct LocalGlobalOptions {
   int iterations = -1;
   double tolerance = 1e-8;
   int max_iterations = 1000;
+  /// Called after every step with the number of steps done and the objective (progress
+  /// reporting); empty: nothing is called. Runs on the calling thread.
+  std::function<void(int iteration, double objective)> on_iteration;
 };
 
 struct LocalGlobalResult {
@@ -43,8 +48,12 @@ struct SolveSummary {
   bool converged = true;
   std::string solver;                  // backend that ran
   int factorizations = 0;              // numeric factorisations of the last system (1)
+  std::optional<double> pivot_ratio;   // direct backends: min D / max D of the last factorisation
   StageTimes times;                    // all stages summed
 };
+
+/// Records which backend solved `minimizer`'s system in `out`: solver, factorizations, pivot_ratio.
+void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer);
 
 /// Runs minimize_local_global with `minimizer` and records it in `out` (times add up). Throws
 /// SolverError "stage: why" when the factorisation or a solve fails.
