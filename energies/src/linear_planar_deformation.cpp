@@ -7,17 +7,13 @@ namespace sqe {
 
 LinearPlanarDeformationEnergy::LinearPlanarDeformationEnergy(Mesh planar_mesh, const Eigen::Matrix4d& projection,
                                                              const Eigen::Vector4d& target)
-    : mesh_(std::move(planar_mesh)), projection_(projection), target_(target) {
+    : LocalEnergy(std::move(planar_mesh)), projection_(projection), target_(target) {
   if (!mesh_.is_planar())
     throw MeshError("planar deformation energies need a planar triangle mesh with 2 coordinates per vertex");
 }
 
-void LinearPlanarDeformationEnergy::local_operator(Index t, LocalMatrix& op) const {
-  op = projection_ * planar_deformation_gradient_operator(mesh_, t);
-}
-
-void LinearPlanarDeformationEnergy::local_target(Index, const Eigen::MatrixXd&, LocalMatrix& target) const {
-  target = target_;
+LinearPlanarDeformationEnergy::Operator LinearPlanarDeformationEnergy::element_operator(Index t) const {
+  return projection_ * planar_deformation_gradient_operator(mesh_, t);
 }
 
 namespace {

@@ -3,25 +3,21 @@
 // T linear in F_t, i.e. local energies P vec(F_t) - c_t (n = 4, coupled, d = 2).
 #include <Eigen/Core>
 
-#include "sqe/energy.h"
+#include "sqe/local_energy.h"
 
 namespace sqe {
 
-/// Base of ASAP and LARAP: local operator P H_t, constant target c_t.
-class LinearPlanarDeformationEnergy : public Energy {
+/// Base of ASAP and LARAP: local operator P H_t (4 x 6), constant target c_t (4 x 1), written on
+/// the typed helper (shapes checked at compile time).
+class LinearPlanarDeformationEnergy : public LocalEnergy<LinearPlanarDeformationEnergy, 4, 3, 2> {
  public:
   /// Throws MeshError when the mesh is not a planar triangle mesh (2 coordinates; see to_planar).
   LinearPlanarDeformationEnergy(Mesh planar_mesh, const Eigen::Matrix4d& projection, const Eigen::Vector4d& target);
-
-  const Mesh& mesh() const override { return mesh_; }
-  int components() const override { return 4; }
-  int coordinates() const override { return 2; }
-  EnergyForm form() const override { return EnergyForm::coupled; }
-  void local_operator(Index t, LocalMatrix& op) const override;
-  void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  /// P H_t with H_t the 4 x 6 map from the element's unknowns to vec(F_t).
+  Operator element_operator(Index t) const;
+  Target element_target(Index, const Eigen::MatrixXd&) const { return target_; }
 
  private:
-  Mesh mesh_;
   Eigen::Matrix4d projection_;
   Eigen::Vector4d target_;
 };
