@@ -44,7 +44,8 @@ int main() {
     const sqe::SmoothingNorm norm(mesh, norm_options);  // W_n: once per mesh and beta
     for (const char* solver : {"ldlt", "cholmod", "cg"}) {
       // Pin u = 0 at the bottom-left corner; the constant is the energy's only kernel.
-      const sqe::EnergyMinimizer minimizer(energy, norm, {{0}, {}, {}}, sqe::parse_solver_config(solver));
+      const sqe::EnergyMinimizer minimizer(energy, norm, sqe::VertexConstraints::hard({0}),
+                                           sqe::parse_solver_config(solver));
       const sqe::MinimizerResult r = minimizer.solve(Eigen::MatrixXd::Zero(1, 1));
       if (!r.status.success) {
         std::fprintf(stderr, "%s failed: %s\n", solver, r.status.message.c_str());

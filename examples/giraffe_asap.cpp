@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
       sqe::SmoothingNormOptions options;
       options.beta = std::stod(beta);
       const sqe::SmoothingNorm norm(rest, options);
-      const sqe::EnergyMinimizer minimizer(asap, norm, {handles.vertices, {}, {}});
+      const sqe::EnergyMinimizer minimizer(asap, norm, sqe::VertexConstraints::of(handles));
       const sqe::MinimizerResult r = minimizer.solve(handles.positions);
       // [/snippet:giraffe]
       std::ifstream ref(data + "/reference/giraffe/beta" + beta + "-asap.txt");

@@ -133,7 +133,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   norm_options.beta = options.beta;
   norm_options.scale_invariant = options.scale_invariant;
   const SmoothingNorm norm(surface, norm_options);
-  const VertexConstraints constraints{out.pins.vertices, {}, {}};
+  const VertexConstraints constraints = VertexConstraints::of(out.pins);
 
   Eigen::MatrixXd start;  // of ARAP
   if (options.method == ParametrizeMethod::lscm || options.init == ParametrizeStart::lscm) {

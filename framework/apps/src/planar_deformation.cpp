@@ -59,7 +59,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   norm_options.scale_invariant = options.scale_invariant;
   const SmoothingNorm norm(mesh, norm_options);
   out.smoothing_norm_seconds = seconds_since(t0);
-  const VertexConstraints constraints{handles.vertices, {}, {}};
+  const VertexConstraints constraints = VertexConstraints::of(handles);
 
   if (!arap) {
     const auto energy = make_linear(options.energy, mesh);

@@ -35,7 +35,7 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   norm_options.scale_invariant = options.scale_invariant;
   const SmoothingNorm norm(surface, norm_options);
   const SurfaceArapEnergy energy(surface);
-  VertexConstraints constraints{hard.vertices, soft.vertices, std::vector<double>(soft.vertices.size(), options.soft_weight)};
+  const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
   const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
   Eigen::MatrixXd start = surface.vertices;
   if (options.init == SurfaceStart::rigid_fit) {

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "sqe/assembly.h"
+#include "sqe/handles.h"
 #include "sqe/norm.h"
 #include "sqe/quadratic_problem.h"
 #include "sqe/smoothing_norm.h"
@@ -25,6 +26,13 @@ struct VertexConstraints {
   static VertexConstraints hard(std::vector<Index> vertices) {
     VertexConstraints c;
     c.hard_vertices = std::move(vertices);
+    return c;
+  }
+  /// The vertices of handle sets as read from handle files (sqe/io/handles_io.h): `hard` exact,
+  /// `soft` pulled with `soft_weight`. Their positions go to EnergyMinimizer::solve.
+  static VertexConstraints of(const HandleSet& hard, const HandleSet& soft = {}, double soft_weight = 1.0) {
+    VertexConstraints c = VertexConstraints::hard(hard.vertices);
+    c.add_soft(soft.vertices, soft_weight);
     return c;
   }
   /// Adds soft constraints on `vertices`, all with `weight`.
