@@ -83,6 +83,8 @@ class CheckCommand : public Command {
     options_.resolve();
     if (r_.mesh_path.empty()) throw UsageError("check needs exactly one MESH argument");
     const std::string& path = r_.mesh_path;
+    OutputFiles outputs;
+    claim_outputs(outputs, {{path, "mesh"}}, "", "", r_.report_path);
     ReadOptions read_options;
     read_options.triangulate_polygons = r_.triangulate;
     const ReadResult read = read_mesh(path, read_options);
@@ -117,7 +119,10 @@ class CheckCommand : public Command {
     report["minimum_quality"] = quality;
     report["soup"] = soup;
     report["config"] = options_.config();
-    if (!r_.report_path.empty()) write_report(r_.report_path, report);
+    if (!r_.report_path.empty()) {
+      write_report(outputs, r_.report_path, report);
+      outputs.commit();
+    }
 
     std::string line = fmt::format("{}: {} vertices, {} {}, {} component(s)", path, mesh.vertex_count(),
                                    mesh.element_count(), tets ? "tetrahedra" : "triangles", components);

@@ -1,6 +1,7 @@
 #include "deform_command.h"
 
 #include <chrono>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -49,6 +50,7 @@ using Clock = std::chrono::steady_clock;
 
 LocalGlobalOptions iteration_options(const DeformRequest& r) {
   if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
+  check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
   LocalGlobalOptions iteration;
   iteration.iterations = r.iterations;
   iteration.tolerance = r.tolerance;
@@ -68,8 +70,8 @@ void keep_iteration_keys(RunOptions& o, const DeformRequest& r) {
 
 /// ARAP deformation of a surface in 3D: hard handles from --handles, soft ones from
 /// --soft-handles, "index x y z" lines.
-DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& mesh, const SolverOptions& solver,
-                                 double read_seconds, Clock::time_point start) {
+DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
+                                 const SolverOptions& solver, double read_seconds, Clock::time_point start) {
   if (r.energy != "arap")
     throw InvalidArgument(r.mesh_path + ": energy '" + r.energy +
                           "' is planar and the mesh is a surface in 3D; surfaces are deformed with --energy arap");
@@ -78,6 +80,8 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& me
     throw InvalidArgument("Tikhonov baselines are planar only");
   o.refuse("png", "to a surface mesh (figures are drawn of planar meshes)");
   if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
+  if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
+    throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
   if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
   keep_iteration_keys(o, r);
 
@@ -100,7 +104,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& me
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
-  write_mesh(r.out_path, deformed,
+  write_mesh(outputs, r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
   const double write_seconds = seconds_since(t);
 
@@ -126,10 +130,13 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& me
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   report["config"] = o.config();
-  outcome.summary = fmt::format("arap surface beta={}: E_P={:g} E_R={:g} flips={}{} -> {}", options.beta,
+  outcome.summary = fmt::format("arap surface beta={}: E_P={:g} E_R={:g} flips={}{} -> {}{}", options.beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
-                                iteration_note(result, options.iteration, true), r.out_path);
-  if (!r.report_path.empty()) write_report(r.report_path, report);
+                                iteration_note(result, options.iteration, true), r.out_path,
+                                result_warning(flipped.size(), mesh.element_count(),
+                                               std::isfinite(outcome.integral_energy), result.converged));
+  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
+  outputs.commit();
   return outcome;
 }
 
@@ -137,6 +144,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, const Mesh& me
 
 DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   const auto start = Clock::now();
+  r.threads = checked_thread_count(r.threads);
   const ThreadLimit limit(r.threads);
   PlanarDeformOptions options;
   options.energy = parse_name<PlanarEnergy>(r.energy);
@@ -147,7 +155,13 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   r.solver = solver_config_string(options.solver);  // the report records the resolved form
   make_linear_solver(options.solver);               // unknown names fail before any work
   check_planar_names(options);
-  if (r.threads < 0) throw UsageError("--threads must be >= 0");
+  // Every output is checked (and its temporary created) before any work; they are renamed into
+  // place together at the end, or not at all. The run file is not an input here: it is read
+  // whole first, and `--config report.json` rewriting its own report is how a run is repeated.
+  OutputFiles outputs;
+  claim_outputs(outputs,
+                {{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
+                r.out_path, r.png_path, r.report_path);
 
   auto t = Clock::now();
   ReadOptions read_options;
@@ -163,7 +177,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   try {
     mesh = to_planar(read.mesh);
   } catch (const MeshError&) {
-    return run_surface_deform(r, o, read.mesh, options.solver, read_seconds, start);
+    return run_surface_deform(r, o, outputs, read.mesh, options.solver, read_seconds, start);
   }
   o.refuse("soft-handles", "to a planar mesh (soft handles are for surfaces)");
   o.refuse("soft-weight", "to a planar mesh (soft handles are for surfaces)");
@@ -186,7 +200,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
-  write_mesh(r.out_path, deformed,
+  write_mesh(outputs, r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(result.flipped, mesh.element_count())}});
   const double write_seconds = seconds_since(t);
 
@@ -197,7 +211,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
     panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
     panel.handles = handles.vertices;
     panel.flipped = result.flipped;
-    render_panels(r.png_path, {panel});
+    render_panels(outputs, r.png_path, {panel});
   }
 
   DeformOutcome outcome;
@@ -225,10 +239,14 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   report["timings"] = timings;
   if (arap) report["init"] = r.init;
   report["config"] = o.config();
-  outcome.summary = fmt::format("{} beta={}: E_P={:g} E_R={:g} flips={}{} -> {}", r.energy, r.beta,
+  const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&
+                      std::isfinite(result.distortion.conformal.mean) && std::isfinite(result.distortion.isometric.mean);
+  outcome.summary = fmt::format("{} beta={}: E_P={:g} E_R={:g} flips={}{} -> {}{}", r.energy, r.beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
-                                iteration_note(result, options.iteration, arap), r.out_path);
-  if (!r.report_path.empty()) write_report(r.report_path, report);
+                                iteration_note(result, options.iteration, arap), r.out_path,
+                                result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
+  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
+  outputs.commit();
   return outcome;
 }
 

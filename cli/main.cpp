@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "usage_error.h"
 #include "sqe/errors.h"
+#include "sqe/io/atomic_file.h"
 
 namespace {
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_logger_st("sqe");
   logger->set_pattern("%v");
   spdlog::set_default_logger(logger);
+  sqe::remove_temporaries_on_signals();  // an interrupted run leaves no .NAME.sqe-XXXXXX behind
 
   CLI::App program("sqe: smoothed quadratic energies on meshes", "sqe");
   program.footer(kFooter);

@@ -1,6 +1,7 @@
 // `sqe parametrize MESH --method lscm|arap --beta B [--pins FILE] --out OUT.obj ...`: a UV map of
 // a disk-topology surface; OBJ output carries the 3D positions and the UVs as vt.
 #include <chrono>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -72,7 +73,7 @@ class ParametrizeCommand : public Command {
     options_.resolve();
     if (r.mesh_path.empty()) throw UsageError("parametrize needs exactly one MESH argument");
     options_.require("out");
-    if (r.threads < 0) throw UsageError("--threads must be >= 0");
+    r.threads = checked_thread_count(r.threads);
     if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
     const ThreadLimit limit(r.threads);
     ParametrizeOptions options;
@@ -99,6 +100,12 @@ class ParametrizeCommand : public Command {
     }
     check_beta(options.beta);
     make_linear_solver(options.solver);
+    if (arap) check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
+    // Every output is checked (and its temporary created) before any work; they are renamed
+    // into place together at the end, or not at all (the run file may be rewritten: it is read
+    // whole first, and `--config report.json` repeating a run rewrites its report).
+    OutputFiles outputs;
+    claim_outputs(outputs, {{r.mesh_path, "mesh"}, {r.pins_path, "--pins"}}, r.out_path, r.png_path, r.report_path);
 
     auto t = Clock::now();
     ReadOptions read_options;
@@ -125,7 +132,7 @@ class ParametrizeCommand : public Command {
     Mesh textured = mesh;
     textured.uv = result.uv;
     t = Clock::now();
-    write_mesh(r.out_path, textured,
+    write_mesh(outputs, r.out_path, textured,
                {{"energy", result.result.element_energy},
                 {"conformal", result.distortion.conformal_per_element},
                 {"flipped", flipped_field(result.flipped, mesh.element_count())}});
@@ -141,7 +148,7 @@ class ParametrizeCommand : public Command {
       RenderOptions render;
       render.colorbar_label = "conformal distortion";
       render.low = 1.0;
-      render_panels(r.png_path, {panel}, render);
+      render_panels(outputs, r.png_path, {panel}, render);
     }
     Json report;
     report["command"] = "parametrize";
@@ -158,10 +165,15 @@ class ParametrizeCommand : public Command {
     report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
     if (arap) report["init"] = r.init;
     report["config"] = options_.config();
-    if (!r.report_path.empty()) write_report(r.report_path, report);
-    fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{} -> {}\n", r.method, r.beta, result.flipped.size(),
+    if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
+    outputs.commit();
+    const auto& d = result.distortion;
+    const bool finite = std::isfinite(d.conformal.mean) && std::isfinite(d.conformal.max) && std::isfinite(d.area.mean) &&
+                        std::isfinite(d.area.max) && std::isfinite(d.isometric.mean) && std::isfinite(d.isometric.max);
+    fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{} -> {}{}\n", r.method, r.beta, result.flipped.size(),
                result.distortion.conformal.mean, result.distortion.conformal.max,
-               iteration_note(result, options.iteration, arap), r.out_path);
+               iteration_note(result, options.iteration, arap), r.out_path,
+               result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
     return 0;
   }
 

@@ -30,6 +30,12 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
 }
 
 std::string render_results(const RenderRequest& r) {
+  OutputFiles outputs;
+  std::vector<std::pair<std::string, std::string>> inputs = {{r.rest_path, "--rest"}, {r.handles_path, "--handles"}};
+  for (const auto& path : r.result_paths) inputs.emplace_back(path, "result");
+  for (const auto& [path, role] : inputs) outputs.add_input(path, role);
+  check_image_format(r.out_path);
+  outputs.add_output(r.out_path, "figure");
   const Mesh rest = to_planar(read_mesh(r.rest_path).mesh);
   validate_mesh(rest, r.rest_path);
   std::vector<Index> handle_vertices;
@@ -65,7 +71,8 @@ std::string render_results(const RenderRequest& r) {
   }
   RenderOptions options;
   options.colorbar_label = r.energy + " density";
-  render_panels(r.out_path, panels, options);
+  render_panels(outputs, r.out_path, panels, options);
+  outputs.commit();
   return fmt::format("wrote {} ({} panels)", r.out_path, panels.size());
 }
 

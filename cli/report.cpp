@@ -1,10 +1,17 @@
 #include "report.h"
 
+#include "usage_error.h"
+
+#include <cmath>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "sqe/errors.h"
 #include "sqe/io/atomic_file.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/parallelism.h"
+#include "sqe/render/render.h"
 
 namespace sqe::cli {
 
@@ -40,6 +47,50 @@ Json timings_json(double read, double validate, const StageTimes& stages, double
 
 void write_report(const std::string& path, const Json& report) {
   write_file_atomically(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+}
+
+void write_report(OutputFiles& files, const std::string& path, const Json& report) {
+  files.write(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+}
+
+void claim_outputs(OutputFiles& files, const std::vector<std::pair<std::string, std::string>>& inputs,
+                   const std::string& out, const std::string& png, const std::string& report) {
+  for (const auto& [path, role] : inputs) files.add_input(path, role);
+  if (!out.empty()) {
+    check_mesh_output_format(out);
+    files.add_output(out, "--out");
+  }
+  if (!png.empty()) {
+    check_image_format(png);
+    files.add_output(png, "--png");
+  }
+  if (!report.empty()) files.add_output(report, "--report");
+}
+
+void check_stopping_rule(int iterations, double tolerance, int max_iterations) {
+  if (iterations >= 0) return;
+  if (!(std::isfinite(tolerance) && tolerance > 0))
+    throw InvalidArgument(fmt::format("--tolerance must be a finite number > 0, got {}", tolerance));
+  if (max_iterations < 1) throw InvalidArgument(fmt::format("--max-iterations must be >= 1, got {}", max_iterations));
+}
+
+int checked_thread_count(int requested) {
+  if (requested < 0) throw UsageError("--threads must be >= 0");
+  const int hardware = hardware_thread_count();
+  if (requested <= hardware) return requested;
+  spdlog::info("note: --threads {} is more than the {} hardware threads; using {}", requested, hardware, hardware);
+  return hardware;
+}
+
+std::string result_warning(size_t flips, Index elements, bool finite_distortion, bool converged) {
+  std::vector<std::string> problems;
+  if (flips > 0) problems.push_back(fmt::format("{} of {} elements flipped", flips, elements));
+  if (!finite_distortion) problems.push_back("distortion is infinite or NaN (degenerate elements)");
+  if (!converged) problems.push_back("did not converge");
+  if (problems.empty()) return "";
+  std::string text = " WARNING: ";
+  for (size_t i = 0; i < problems.size(); ++i) text += (i ? "; " : "") + problems[i];
+  return text;
 }
 
 Eigen::VectorXd flipped_field(const std::vector<Index>& flipped, Index element_count) {

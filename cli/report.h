@@ -5,6 +5,7 @@
 
 #include "run_options.h"
 #include "sqe/apps/deformation_metrics.h"
+#include "sqe/io/atomic_file.h"
 #include "sqe/local_global.h"
 
 namespace sqe::cli {
@@ -27,6 +28,28 @@ Json timings_json(double read, double validate, const StageTimes& stages, double
 
 /// Writes `report` (pretty-printed) atomically to `path`.
 void write_report(const std::string& path, const Json& report);
+/// The same, as one output of `files` (in place at files.commit()).
+void write_report(OutputFiles& files, const std::string& path, const Json& report);
+
+/// Claims a command's outputs before any work, so a bad one fails in a second and not after the
+/// solve: `inputs` (path, role; empty paths skipped) may not be overwritten, `out` must have a
+/// mesh extension, `png` .png or .svg, and every non-empty one must be creatable in its folder
+/// and distinct from the others. Throws InvalidArgument naming the path and its option.
+void claim_outputs(OutputFiles& files, const std::vector<std::pair<std::string, std::string>>& inputs,
+                   const std::string& out, const std::string& png, const std::string& report);
+
+/// An ARAP stopping rule, checked before any work: with `iterations` < 0 (iterate to the
+/// tolerance) the tolerance must be finite and > 0 and the cap >= 1 (InvalidArgument).
+void check_stopping_rule(int iterations, double tolerance, int max_iterations);
+
+/// --threads checked (UsageError below 0) and clamped to the hardware threads, with a note.
+/// Returns the count to run with (0: all cores).
+int checked_thread_count(int requested);
+
+/// " WARNING: ..." when a result should not pass as one unremarked: `flips` flipped elements,
+/// a non-finite distortion measure, or an iteration that stopped before its tolerance;
+/// "" otherwise.
+std::string result_warning(size_t flips, Index elements, bool finite_distortion, bool converged);
 
 /// 1 for every element in `flipped`, 0 elsewhere: the "flipped" face field of mesh outputs.
 Eigen::VectorXd flipped_field(const std::vector<Index>& flipped, Index element_count);

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <functional>
 
 #include "sqe/io/atomic_file.h"
 #include "sqe/errors.h"
@@ -38,12 +39,16 @@ std::string extension(const std::string& path) {
   return ext;
 }
 
-}  // namespace
+/// Writes through `files` (committed by the caller) or, without, as one atomic file.
+void emit(OutputFiles* files, const std::string& path, const std::function<void(std::ostream&)>& write) {
+  if (files) files->write(path, write);
+  else write_file_atomically(path, write);
+}
 
-void write_obj(const std::string& path, const Mesh& mesh) {
+void obj(OutputFiles* files, const std::string& path, const Mesh& mesh) {
   require_triangles(path, mesh);
   const bool with_uv = has_uv(mesh);
-  write_file_atomically(path, [&](std::ostream& out) {
+  emit(files, path, [&](std::ostream& out) {
     out << "# written by sqe\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       out << "v ";
@@ -64,10 +69,10 @@ void write_obj(const std::string& path, const Mesh& mesh) {
   });
 }
 
-void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv) {
+void off(OutputFiles* files, const std::string& path, const Mesh& mesh, UnstorableUv uv) {
   require_triangles(path, mesh);
   check_uv_storable(path, mesh, uv, "OFF");
-  write_file_atomically(path, [&](std::ostream& out) {
+  emit(files, path, [&](std::ostream& out) {
     out << "OFF\n" << mesh.vertex_count() << " " << mesh.element_count() << " 0\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       write_position(out, mesh, v);
@@ -78,11 +83,11 @@ void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv) {
   });
 }
 
-void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields) {
+void ply(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields) {
   require_triangles(path, mesh);
   check_fields(path, mesh, face_fields);
   const bool with_uv = has_uv(mesh);
-  write_file_atomically(path, [&](std::ostream& out) {
+  emit(files, path, [&](std::ostream& out) {
     out << "ply\nformat ascii 1.0\ncomment written by sqe\nelement vertex " << mesh.vertex_count()
         << "\nproperty double x\nproperty double y\nproperty double z\n";
     if (with_uv) out << "property double u\nproperty double v\n";
@@ -102,9 +107,9 @@ void write_ply(const std::string& path, const Mesh& mesh, const std::vector<Elem
   });
 }
 
-void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv) {
+void medit(OutputFiles* files, const std::string& path, const Mesh& mesh, UnstorableUv uv) {
   check_uv_storable(path, mesh, uv, "Medit");
-  write_file_atomically(path, [&](std::ostream& out) {
+  emit(files, path, [&](std::ostream& out) {
     const int dim = mesh.is_tetrahedral() ? 3 : std::max(2, mesh.dimension());
     out << "MeshVersionFormatted 2\nDimension " << dim << "\nVertices\n" << mesh.vertex_count() << "\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
@@ -120,9 +125,9 @@ void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv) {
   });
 }
 
-void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields) {
+void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields) {
   check_fields(path, mesh, cell_fields);
-  write_file_atomically(path, [&](std::ostream& out) {
+  emit(files, path, [&](std::ostream& out) {
     const int k = mesh.simplex_size();
     out << "# vtk DataFile Version 3.0\nwritten by sqe\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
         << mesh.vertex_count() << " double\n";
@@ -150,14 +155,42 @@ void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<Elem
   });
 }
 
-void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv) {
+void dispatch(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields,
+              UnstorableUv uv) {
+  check_mesh_output_format(path);
   const std::string ext = extension(path);
-  if (ext == "obj") write_obj(path, mesh);
-  else if (ext == "off") write_off(path, mesh, uv);
-  else if (ext == "ply") write_ply(path, mesh, fields);
-  else if (ext == "mesh") write_medit(path, mesh, uv);
-  else if (ext == "vtk") write_vtk(path, mesh, fields);
-  else throw InvalidArgument(path + ": unknown output format '." + ext + "' (known: .obj .off .ply .mesh .vtk)");
+  if (ext == "obj") obj(files, path, mesh);
+  else if (ext == "off") off(files, path, mesh, uv);
+  else if (ext == "ply") ply(files, path, mesh, fields);
+  else if (ext == "mesh") medit(files, path, mesh, uv);
+  else vtk(files, path, mesh, fields);
+}
+
+}  // namespace
+
+void write_obj(const std::string& path, const Mesh& mesh) { obj(nullptr, path, mesh); }
+void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv) { off(nullptr, path, mesh, uv); }
+void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields) {
+  ply(nullptr, path, mesh, face_fields);
+}
+void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv) { medit(nullptr, path, mesh, uv); }
+void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields) {
+  vtk(nullptr, path, mesh, cell_fields);
+}
+
+void check_mesh_output_format(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext != "obj" && ext != "off" && ext != "ply" && ext != "mesh" && ext != "vtk")
+    throw InvalidArgument(path + ": unknown output format '." + ext + "' (known: .obj .off .ply .mesh .vtk)");
+}
+
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv) {
+  dispatch(nullptr, path, mesh, fields, uv);
+}
+
+void write_mesh(OutputFiles& files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields,
+                UnstorableUv uv) {
+  dispatch(&files, path, mesh, fields, uv);
 }
 
 }  // namespace sqe

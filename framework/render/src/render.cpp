@@ -174,7 +174,16 @@ std::pair<int, int> render_size(int panels, const RenderOptions& options) {
   return {panels * options.panel_width + kColorbarWidth, options.panel_height};
 }
 
-void render_panels(const std::string& path, const std::vector<RenderPanel>& panels, const RenderOptions& options) {
+void check_image_format(const std::string& path) {
+  const std::string ext = extension_of(path);
+  if (ext != "png" && ext != "svg") throw InvalidArgument(path + ": unknown image format '." + ext + "' (known: .png .svg)");
+}
+
+namespace {
+
+void render(OutputFiles* files, const std::string& path, const std::vector<RenderPanel>& panels,
+            const RenderOptions& options) {
+  check_image_format(path);
   if (panels.empty()) throw InvalidArgument(path + ": nothing to render");
   for (const auto& p : panels) {
     if (p.mesh.simplex_size() != 3 || p.mesh.vertex_count() == 0)
@@ -206,7 +215,20 @@ void render_panels(const std::string& path, const std::vector<RenderPanel>& pane
   } else {
     throw InvalidArgument(path + ": unknown image format '." + ext + "' (known: .png .svg)");
   }
-  write_file_atomically(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+  const auto write = [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); };
+  if (files) files->write(path, write);
+  else write_file_atomically(path, write);
+}
+
+}  // namespace
+
+void render_panels(const std::string& path, const std::vector<RenderPanel>& panels, const RenderOptions& options) {
+  render(nullptr, path, panels, options);
+}
+
+void render_panels(OutputFiles& files, const std::string& path, const std::vector<RenderPanel>& panels,
+                   const RenderOptions& options) {
+  render(&files, path, panels, options);
 }
 
 }  // namespace sqe

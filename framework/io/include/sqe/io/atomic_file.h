@@ -1,16 +1,67 @@
 #pragma once
-// Atomic output: write to a temporary file beside the target, then rename over it, so a failure
-// never leaves a half-written file behind.
+// Atomic output: every output is written to a temporary file beside it, created exclusively, and
+// renamed over it only when everything succeeded, so a failure never leaves a half-written file
+// behind and never replaces one output of a run without the others.
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace sqe {
 
-/// Calls `write(stream)` on a temporary file in the directory of `path` and renames it to `path`
-/// when `write` returns and the stream is good. On any failure the temporary file is removed,
-/// `path` is left untouched and an Error naming `path` is thrown (exceptions of `write` propagate
-/// after the cleanup).
+/// The output files of one run, written all or nothing:
+///
+///     OutputFiles files;
+///     files.add_input(mesh_path, "mesh");        // outputs may not be the same file
+///     files.add_output(out_path, "--out");       // checked, temporary created: fails now
+///     ... the long computation ...
+///     files.write(out_path, [&](std::ostream& out) { ... });
+///     files.commit();                            // all renamed into place
+///
+/// Temporaries are `.NAME.sqe-XXXXXX` in the output's folder (mkstemp: O_CREAT|O_EXCL, so a
+/// planted file or symlink is never followed). An object destroyed without commit() removes its
+/// temporaries and leaves every output untouched; so do SIGINT, SIGTERM and SIGHUP once
+/// remove_temporaries_on_signals() has been called. Not thread-safe (one run, one thread).
+class OutputFiles {
+ public:
+  OutputFiles();
+  ~OutputFiles();
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+
+  /// A file the run reads (`role` names it in messages, e.g. "mesh", "--handles"): no output may
+  /// be the same file. Missing inputs are not an error here (their reader says so).
+  void add_input(const std::string& path, const std::string& role);
+
+  /// Claims `path` as an output before any work: refuses (InvalidArgument naming `path` and
+  /// `role`) a path that is empty, a folder, not a regular file, in a folder that does not exist,
+  /// the same file as an input or as another output (device and inode when the file exists, the
+  /// canonical path otherwise), or in a folder where its temporary cannot be created.
+  void add_output(const std::string& path, const std::string& role);
+
+  /// Writes the temporary of `path` (claimed now if add_output was not called) with `write`.
+  /// Throws Error naming `path` when writing fails; exceptions of `write` propagate. Either way
+  /// nothing is renamed until commit().
+  void write(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+  /// Renames every temporary over its output. A replaced file keeps its permission bits; a new
+  /// one gets 0666 minus the umask. Throws Error (and renames nothing) when a claimed output has
+  /// not been written.
+  void commit();
+
+ private:
+  struct Output;
+  std::vector<std::unique_ptr<Output>> outputs_;
+  std::vector<std::pair<std::string, std::string>> inputs_;  // path, role
+};
+
+/// Writes one file all or nothing: `OutputFiles` with this one output. Throws Error naming
+/// `path` (exceptions of `write` propagate after the cleanup).
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove the temporaries of every live
+/// OutputFiles, then end the process by the signal as before. For programs, once, early.
+void remove_temporaries_on_signals();
 
 }  // namespace sqe

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sqe/io/atomic_file.h"
 #include "sqe/mesh.h"
 
 namespace sqe {
@@ -73,5 +74,11 @@ void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<Elem
 /// coordinates there, for outputs where they are incidental (pass refuse where they are the result).
 void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields = {},
                 UnstorableUv uv = UnstorableUv::drop);
+/// The same, as one output of `files`: written to its temporary, in place at files.commit().
+void write_mesh(OutputFiles& files, const std::string& path, const Mesh& mesh,
+                const std::vector<ElementField>& fields = {}, UnstorableUv uv = UnstorableUv::drop);
+/// Throws InvalidArgument unless `path` has an extension write_mesh writes (.obj .off .ply .mesh
+/// .vtk): for checking an output before the work that produces it.
+void check_mesh_output_format(const std::string& path);
 
 }  // namespace sqe

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "sqe/io/atomic_file.h"
 #include "sqe/mesh.h"
 
 namespace sqe {
@@ -42,6 +43,12 @@ std::pair<int, int> render_size(int panels, const RenderOptions& options = {});
 /// Writes the panels to `path` (.png or .svg), atomically. Throws InvalidArgument for an unknown
 /// extension, no panels, or values that do not match the triangles; Error when writing fails.
 void render_panels(const std::string& path, const std::vector<RenderPanel>& panels, const RenderOptions& options = {});
+/// The same, as one output of `files`: written to its temporary, in place at files.commit().
+void render_panels(OutputFiles& files, const std::string& path, const std::vector<RenderPanel>& panels,
+                   const RenderOptions& options = {});
+/// Throws InvalidArgument unless `path` ends in .png or .svg: for checking an output before the
+/// work that produces it.
+void check_image_format(const std::string& path);
 
 /// Viridis colour of t in [0, 1] (clamped) as RGB in [0, 1].
 std::array<double, 3> viridis(double t);
