@@ -4,6 +4,7 @@
 sqe_add_component(core
   src/errors.cpp
   src/mesh.cpp
+  src/handles.cpp
   src/topology.cpp
   src/mesh_validation.cpp
   src/mesh_generators.cpp

@@ -138,6 +138,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   Eigen::MatrixXd start;  // of ARAP
   if (options.method == ParametrizeMethod::lscm || options.init == ParametrizeStart::lscm) {
     const LscmEnergy lscm(surface);
+    check_targets_distinct(out.pins, lscm.constrained_vertices_needed(), "pins", "lscm");
     const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
     if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
     MinimizerResult r = conformal.solve(out.pins.positions);

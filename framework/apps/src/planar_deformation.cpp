@@ -63,6 +63,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
 
   if (!arap) {
     const auto energy = make_linear(options.energy, mesh);
+    check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", to_string(options.energy));
     const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
     out.result = solve_linear(minimizer, handles, to_string(options.energy));
@@ -75,6 +76,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     Eigen::MatrixXd start = mesh.vertices;
     if (options.init != ArapStart::rest) {
       const auto initial = make_linear(options.init == ArapStart::asap ? PlanarEnergy::asap : PlanarEnergy::larap, mesh);
+      check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles",
+                             "the arap start (" + to_string(options.init) + ")");
       const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
       const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
       const MinimizerResult r = solve_linear(init, handles, "arap start (" + to_string(options.init) + ")");

@@ -51,9 +51,22 @@ void validate_mesh(const Mesh& mesh, const std::string& source, const Validation
   if (mesh.element_count() == 0) fail("mesh has no elements");
 
   const double diag = bounding_box_diagonal(mesh.vertices);
-  const double zero = options.zero_measure_tolerance * std::pow(diag, k == 3 ? 2 : 3);
+  const double scale = std::pow(diag, k == 3 ? 2 : 3);
+  if (!std::isfinite(scale)) {
+    std::ostringstream msg;
+    msg << "coordinates too large: the bounding-box diagonal (" << diag << ") overflows when "
+        << (k == 3 ? "areas" : "volumes") << " are computed; rescale the mesh";
+    fail(msg.str());
+  }
+  const double zero = options.zero_measure_tolerance * scale;
   const Eigen::VectorXd measure = element_measures(mesh);
   for (Index t = 0; t < mesh.element_count(); ++t) {
+    if (!std::isfinite(measure(t))) {
+      std::ostringstream msg;
+      msg << (k == 3 ? "triangle " : "tetrahedron ") << t << ": its " << (k == 3 ? "area" : "volume")
+          << " overflows (" << measure(t) << "); rescale the mesh";
+      fail(msg.str());
+    }
     if (measure(t) <= zero) {
       std::ostringstream msg;
       msg << (k == 3 ? "triangle " : "tetrahedron ") << t << " has zero " << (k == 3 ? "area" : "volume") << " ("

@@ -1,5 +1,7 @@
 #include "sqe/parallelism.h"
 
+#include <algorithm>
+
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
@@ -16,6 +18,8 @@ ThreadLimit::ThreadLimit(int threads) : impl_(std::make_unique<Impl>()) {
 }
 
 ThreadLimit::~ThreadLimit() = default;
+
+int hardware_thread_count() { return std::max(1, tbb::info::default_concurrency()); }
 
 int active_thread_count() {
   return static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));

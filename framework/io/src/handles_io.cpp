@@ -7,12 +7,16 @@
 #include <map>
 #include <sstream>
 
+#include <filesystem>
+
 #include "sqe/io/atomic_file.h"
 #include "sqe/errors.h"
 
 namespace sqe {
 
 HandleSet read_handles(const std::string& path, Index vertex_count, int dimension) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a handle file");
   std::ifstream in(path);
   if (!in) throw ParseError(path + ": cannot open: " + std::strerror(errno));
   auto fail = [&](long line, const std::string& what) {

@@ -2,6 +2,7 @@
 // with the line each element came from; finish_mesh() then checks what every format shares.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <filesystem>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -31,6 +32,8 @@ std::string lowercase_extension(const std::string& path) {
 }
 
 std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = std::ios::in) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a mesh file");
   std::ifstream in(path, mode);
   if (!in) throw ParseError(path + ": cannot open: " + std::strerror(errno));
   return in;

@@ -17,6 +17,8 @@ class ThreadLimit {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Number of hardware threads this process may run on (its CPU affinity), at least 1.
+int hardware_thread_count();
 /// Number of threads oneTBB would use now.
 int active_thread_count();
 

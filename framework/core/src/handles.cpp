@@ -1,0 +1,26 @@
+#include "sqe/handles.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+
+void check_targets_distinct(const HandleSet& handles, int needed, const std::string& what, const std::string& energy) {
+  if (needed < 2 || handles.positions.rows() < 2) return;  // too few: check_constraints_fix_kernel says so
+  const Eigen::RowVectorXd first = handles.positions.row(0);
+  double spread = 0.0, magnitude = first.norm();
+  for (Index i = 1; i < handles.positions.rows(); ++i) {
+    spread = std::max(spread, (handles.positions.row(i) - first).norm());
+    magnitude = std::max(magnitude, handles.positions.row(i).norm());
+  }
+  if (spread > 1e-12 * magnitude) return;
+  std::ostringstream msg;
+  msg << "the " << handles.positions.rows() << " " << what << " all have the same target (";
+  for (Index c = 0; c < first.size(); ++c) msg << (c ? ", " : "") << first(c);
+  msg << "): " << energy << " needs " << needed << " distinct targets (with coincident ones it collapses the mesh to a point)";
+  throw InvalidArgument(msg.str());
+}
+
+}  // namespace sqe
