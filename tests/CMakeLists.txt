@@ -23,6 +23,7 @@ add_executable(sqe_tests
   test_surface.cpp
   test_giraffe_reference.cpp
   test_cli.cpp
+  test_cli_reliability.cpp
   test_docs.cpp
   test_energy_interface.cpp
 )

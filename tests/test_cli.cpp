@@ -10,47 +10,11 @@
 #include "sqe/io/handles_io.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/linear_solver.h"
+#include "test_cli_support.h"
 #include "test_support.h"
 
 namespace sqe {
 namespace {
-
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-/// Runs the program with `arguments` (in `dir` when given); stdout and stderr together.
-CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
-  const std::string command =
-      (dir.empty() ? "" : "cd '" + dir + "' && ") + std::string(SQE_CLI_PATH) + " " + arguments + " 2>&1";
-  CliRun run{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return run;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-using Json = nlohmann::ordered_json;
-
-/// The report at `path`; a null value (and a test failure) when it is not JSON.
-Json read_json(const std::string& path) {
-  try {
-    return Json::parse(read_text(path));
-  } catch (const Json::exception& e) {
-    ADD_FAILURE() << path << ": " << e.what();
-    return Json();
-  }
-}
 
 class Cli : public ::testing::Test {
  protected:

@@ -52,6 +52,18 @@ inline Eigen::MatrixXd random_matrix(Index rows, Index cols, unsigned seed) {
   return m;
 }
 
-inline std::string temp_path(const std::string& name) { return std::string(SQE_TEST_TMP) + "/" + name; }
+/// A path in the current test's own folder, build/tests/tmp/SUITE.NAME/ (created on first use),
+/// so tests run in parallel (ctest -j) never share a file; outside a test, build/tests/tmp/.
+inline std::string temp_path(const std::string& name) {
+  std::string dir = SQE_TEST_TMP;
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    std::string test = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : test)
+      if (c == '/') c = '_';  // parameterised tests: Prefix/Suite.Name/0
+    dir += "/" + test;
+    std::filesystem::create_directories(dir);
+  }
+  return dir + "/" + name;
+}
 
 }  // namespace sqe::test
