@@ -10,5 +10,5 @@ if [ -z "${SQE_DATA_DIR:-}" ] && [ -d ../shared/data ]; then
 fi
 export SQE_DATA_DIR="${SQE_DATA_DIR:-}"
 echo "run-tests: SQE_DATA_DIR=${SQE_DATA_DIR:-(unset: data-driven tests skip)}"
-# One test process at a time: the CLI tests share files in build/tests/tmp.
-ctest --test-dir build --output-on-failure --timeout 600
+# Two test processes at a time: every test writes into its own folder of build/tests/tmp.
+ctest --test-dir build --output-on-failure --timeout 600 -j2

@@ -84,6 +84,11 @@ TEST_F(CliOutputs, ABadOutputLeavesEveryExistingOutputUntouched) {
   const CliRun bad_mesh_format = run_cli("deform " + mesh_ + " --handles " + handles_ + " --out " + test::temp_path("x.stl"));
   EXPECT_EQ(bad_mesh_format.exit_code, 1);
   EXPECT_NE(bad_mesh_format.output.find("unknown output format '.stl'"), std::string::npos) << bad_mesh_format.output;
+  std::filesystem::create_directories(dir_ + "/folder.v2");
+  const CliRun no_extension =
+      run_cli("deform " + mesh_ + " --handles " + handles_ + " --out " + dir_ + "/folder.v2/result");
+  EXPECT_EQ(no_extension.exit_code, 1);
+  EXPECT_NE(no_extension.output.find("result: no extension (known: .obj"), std::string::npos) << no_extension.output;
 }
 
 TEST_F(CliOutputs, AllOutputsAreWrittenTogether) {

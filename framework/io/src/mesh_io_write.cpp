@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 
 #include "sqe/io/atomic_file.h"
@@ -33,8 +34,8 @@ void write_position(std::ostream& out, const Mesh& mesh, Index v) {
 }
 
 std::string extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::string ext = std::filesystem::path(path).extension().string();  // of the file name, not a folder
+  if (!ext.empty()) ext.erase(0, 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
@@ -181,7 +182,8 @@ void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<Elem
 void check_mesh_output_format(const std::string& path) {
   const std::string ext = extension(path);
   if (ext != "obj" && ext != "off" && ext != "ply" && ext != "mesh" && ext != "vtk")
-    throw InvalidArgument(path + ": unknown output format '." + ext + "' (known: .obj .off .ply .mesh .vtk)");
+    throw InvalidArgument(path + ": " + (ext.empty() ? std::string("no extension") : "unknown output format '." + ext + "'") +
+                          " (known: .obj .off .ply .mesh .vtk)");
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv) {

@@ -4,6 +4,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -23,8 +24,8 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 }
 
 std::string extension_of(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::string ext = std::filesystem::path(path).extension().string();  // of the file name, not a folder
+  if (!ext.empty()) ext.erase(0, 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
@@ -176,7 +177,9 @@ std::pair<int, int> render_size(int panels, const RenderOptions& options) {
 
 void check_image_format(const std::string& path) {
   const std::string ext = extension_of(path);
-  if (ext != "png" && ext != "svg") throw InvalidArgument(path + ": unknown image format '." + ext + "' (known: .png .svg)");
+  if (ext != "png" && ext != "svg")
+    throw InvalidArgument(path + ": " + (ext.empty() ? std::string("no extension") : "unknown image format '." + ext + "'") +
+                          " (known: .png .svg)");
 }
 
 namespace {
