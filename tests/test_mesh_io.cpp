@@ -231,8 +231,42 @@ TEST(AtomicFile, FailureLeavesTargetUntouchedAndNoTemporary) {
                Error);
   EXPECT_EQ(read_text(path), "old");
   for (const auto& entry : std::filesystem::directory_iterator(test::temp_path("")))
-    EXPECT_EQ(entry.path().string().find("atomic.txt.tmp"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".sqe-"), std::string::npos) << entry.path();  // no temporary left
   EXPECT_THROW(write_obj(test::temp_path("no/such/dir/x.obj"), planar_grid(1, 1)), Error);
+}
+
+TEST(AtomicFile, OutputFilesAreCommittedTogetherOrNotAtAll) {
+  const std::string first = test::temp_path("first.txt"), second = test::temp_path("second.txt");
+  write_text(first, "old 1");
+  write_text(second, "old 2");
+  {
+    OutputFiles files;
+    files.add_output(first, "--first");
+    files.add_output(second, "--second");
+    files.write(first, [](std::ostream& out) { out << "new 1"; });
+    EXPECT_THROW(files.write(second, [](std::ostream&) { throw Error("the second output failed"); }), Error);
+  }
+  EXPECT_EQ(read_text(first), "old 1");
+  EXPECT_EQ(read_text(second), "old 2");
+  {
+    OutputFiles files;
+    files.add_output(first, "--first");
+    files.add_output(second, "--second");
+    files.write(first, [](std::ostream& out) { out << "new 1"; });
+    EXPECT_THROW(files.commit(), Error);  // --second never written
+  }
+  EXPECT_EQ(read_text(first), "old 1");
+  OutputFiles files;
+  files.add_input(first, "input");
+  EXPECT_THROW(files.add_output(test::temp_path("./first.txt"), "--out"), InvalidArgument);
+  files.add_output(second, "--second");
+  EXPECT_THROW(files.add_output(second, "--again"), InvalidArgument);
+  files.write(second, [](std::ostream& out) { out << "new 2"; });
+  files.commit();
+  EXPECT_EQ(read_text(second), "new 2");
+  EXPECT_EQ(read_text(first), "old 1");
+  for (const auto& entry : std::filesystem::directory_iterator(test::temp_path("")))
+    EXPECT_EQ(entry.path().filename().string().find(".sqe-"), std::string::npos) << entry.path();
 }
 
 }  // namespace
