@@ -2,7 +2,8 @@
 # The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (no recovery: the first
 # report fails the run), then a short libFuzzer run of the mesh readers and a replay of its
 # corpus when clang is present (skipped, saying so, otherwise). Separate build folders:
-# build-asan (gcc or the default compiler) and build-fuzz (clang). Run by scripts/run-tests.sh.
+# build-asan (gcc or the default compiler) and build-fuzz (clang). Not called by run-tests.sh:
+# its build alone took 35 min on a loaded 2-core machine, so CI runs it as a separate job.
 #
 #   scripts/run-sanitizers.sh                 # sanitized unit tests + 60 s of fuzzing
 #   SQE_FUZZ_SECONDS=300 scripts/run-sanitizers.sh
