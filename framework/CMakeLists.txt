@@ -1,8 +1,14 @@
 # The framework's parts, each its own target; dependencies point one way:
-#   core <- backends, energies, io <- apps, render;  sqe::sqe = all of them.
+#   core <- backends, energies, io <- apps, render;  core <- references (with Ceres);
+#   sqe::sqe = all of them but references.
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(apps)
+# Nonlinear references (Ceres Solver): not part of the umbrella sqe::sqe, so that consumers of it
+# need no Ceres; link sqe::references explicitly.
+if(Ceres_FOUND)
+  add_subdirectory(references)
+endif()
 if(SQE_WITH_RENDER)
   add_subdirectory(render)
 endif()

@@ -1,0 +1,154 @@
+// sqe::references: Ceres on the residual blocks of W_n reproduces the backends' solution of
+// quadratic energies written as a ResidualEnergy (coupled ASAP, per-coordinate Poisson), for
+// beta = 0 and beta > 0, and its cost is half their energy.
+#include <Eigen/Dense>
+
+#include "sqe/energy_minimizer.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/local_energy.h"
+#include "sqe/references/ceres_minimizer.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+/// ASAP as a residual, P vec(G_t U_t) (the pattern of test_energy_interface.cpp).
+class CeresAsap final : public ResidualEnergy<CeresAsap, 4, 3, 2> {
+ public:
+  explicit CeresAsap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {
+    projection_ << 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 1, 0, -1, 0, 0, 1;
+    projection_ *= 0.5;
+  }
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 4, 1>& r) const {
+    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
+    r = projection_.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 4, 1>>(F.data());
+  }
+
+ private:
+  ElementGradients gradients_;
+  Eigen::Matrix4d projection_;
+};
+
+/// Per-coordinate Poisson towards a gradient that varies per element: G_t U_t - g_t.
+class CeresPoisson final : public ResidualEnergy<CeresPoisson, 2, 3, 2, EnergyForm::per_coordinate> {
+ public:
+  explicit CeresPoisson(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {}
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 2, 2>& r) const {
+    const double s = 0.3 * static_cast<double>(t % 7);
+    Eigen::Matrix2d goal;
+    goal << 1.0 + s, 0.5, -2.0, 3.0 - s;
+    r = gradients_.fixed<2, 3>(t).cast<T>() * U - goal.cast<T>();
+  }
+
+ private:
+  ElementGradients gradients_;
+};
+
+SmoothingNorm norm_of(const Mesh& mesh, double beta) {
+  SmoothingNormOptions options;
+  options.beta = beta;
+  return SmoothingNorm(mesh, options);
+}
+
+struct Agreement {
+  double position = 0;  // max |u - u_ref| / bbox diagonal
+  double energy = 0;    // |2 cost - energy| / energy
+};
+
+template <class E>
+Agreement compare_with_ldlt(const E& energy, double beta, const std::vector<Index>& handles,
+                            const Eigen::MatrixXd& targets) {
+  const Mesh& mesh = energy.mesh();
+  const SmoothingNorm norm = norm_of(mesh, beta);
+  const VertexConstraints constraints = VertexConstraints::hard(handles);
+  const EnergyMinimizer minimizer(energy, norm, constraints, parse_solver_config("ldlt"));
+  const MinimizerResult expected = minimizer.solve(targets);
+  EXPECT_TRUE(expected.status.success);
+  const ReferenceResult ceres = minimize_with_ceres(energy, norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices);
+  EXPECT_TRUE(ceres.converged) << ceres.full_report;
+  EXPECT_EQ(ceres.energy, 2 * ceres.cost);
+  Agreement a;
+  a.position = (ceres.positions - expected.positions).cwiseAbs().maxCoeff() / bounding_box_diagonal(mesh.vertices);
+  a.energy = std::abs(ceres.energy - expected.energy) / expected.energy;
+  std::cout << "beta " << beta << ": position " << a.position << ", energy " << a.energy << " (" << ceres.iterations
+            << " iterations, " << ceres.message << ")\n";
+  return a;
+}
+
+TEST(CeresReference, ReproducesCoupledAsapWithHardHandles) {
+  const Mesh mesh = test::jittered_grid(8, 6, 5);
+  const CeresAsap asap(mesh);
+  // Two corners held, one interior vertex pulled: a non-trivial deformation.
+  const std::vector<Index> handles{0, 8, 3 * 9 + 4};
+  Eigen::MatrixXd targets(3, 2);
+  targets.row(0) = mesh.vertices.row(0);
+  targets.row(1) = mesh.vertices.row(8) + Eigen::RowVector2d(0.5, 1.0);
+  targets.row(2) = mesh.vertices.row(3 * 9 + 4) + Eigen::RowVector2d(-1.0, 2.0);
+  for (const double beta : {0.0, 0.3}) {
+    const Agreement a = compare_with_ldlt(asap, beta, handles, targets);
+    EXPECT_LT(a.position, 1e-8) << "beta " << beta;
+    EXPECT_LT(a.energy, 1e-8) << "beta " << beta;
+  }
+}
+
+TEST(CeresReference, ReproducesPerCoordinatePoissonWithHardHandles) {
+  const Mesh mesh = test::jittered_grid(7, 5, 11);
+  const CeresPoisson poisson(mesh);
+  const std::vector<Index> handles{0, 7, 5 * 8 + 3};
+  Eigen::MatrixXd targets(3, 2);
+  targets << 0.0, 0.0, 3.0, -1.0, 1.0, 4.0;
+  for (const double beta : {0.0, 0.3}) {
+    const Agreement a = compare_with_ldlt(poisson, beta, handles, targets);
+    EXPECT_LT(a.position, 1e-8) << "beta " << beta;
+    EXPECT_LT(a.energy, 1e-8) << "beta " << beta;
+  }
+}
+
+TEST(CeresReference, SoftHandlesAddHalfTheirPenaltyToTheCost) {
+  const Mesh mesh = test::jittered_grid(6, 4, 2);
+  const CeresAsap asap(mesh);
+  const SmoothingNorm norm = norm_of(mesh, 0.2);
+  VertexConstraints constraints = VertexConstraints::hard({0, 6});
+  constraints.add_soft({2 * 7 + 3}, 10.0);
+  Eigen::MatrixXd hard(2, 2), soft(1, 2);
+  hard.row(0) = mesh.vertices.row(0);
+  hard.row(1) = mesh.vertices.row(6);
+  soft.row(0) = mesh.vertices.row(2 * 7 + 3) + Eigen::RowVector2d(0.0, 1.5);
+  const EnergyMinimizer minimizer(asap, norm, constraints, parse_solver_config("ldlt"));
+  const MinimizerResult expected = minimizer.solve(hard, soft);
+  const ReferenceResult ceres = minimize_with_ceres(asap, norm, constraints, hard, soft, mesh.vertices);
+  ASSERT_TRUE(ceres.converged) << ceres.full_report;
+  EXPECT_LT((ceres.positions - expected.positions).cwiseAbs().maxCoeff() / bounding_box_diagonal(mesh.vertices), 1e-8);
+  const double total = expected.energy + minimizer.soft_penalty(expected.positions, soft);
+  EXPECT_NEAR(ceres.energy, total, 1e-8 * total);
+}
+
+TEST(CeresReference, RefusesBadInputsAndOptions) {
+  const Mesh mesh = test::jittered_grid(4, 3, 1);
+  const CeresAsap asap(mesh);
+  const SmoothingNorm norm = norm_of(mesh, 0.1);
+  const SmoothingNorm other = norm_of(test::jittered_grid(5, 3, 1), 0.1);
+  const VertexConstraints constraints = VertexConstraints::hard({0, 4});
+  const Eigen::MatrixXd hard = mesh.vertices.topRows(2);
+  EXPECT_THROW(minimize_with_ceres(asap, other, constraints, hard, Eigen::MatrixXd(), mesh.vertices), InvalidArgument);
+  EXPECT_THROW(minimize_with_ceres(asap, norm, constraints, hard.topRows(1), Eigen::MatrixXd(), mesh.vertices),
+               InvalidArgument);
+  EXPECT_THROW(minimize_with_ceres(asap, norm, VertexConstraints::hard({0, 99}), hard, Eigen::MatrixXd(), mesh.vertices),
+               InvalidArgument);
+  CeresOptions options;
+  options.linear_solver = "BOGUS";
+  std::string error;
+  EXPECT_FALSE(options.is_valid(&error));
+  EXPECT_NE(error.find("linear_solver 'BOGUS'"), std::string::npos) << error;
+  EXPECT_THROW(minimize_with_ceres(asap, norm, constraints, hard, Eigen::MatrixXd(), mesh.vertices, options),
+               InvalidArgument);
+  options = CeresOptions();
+  options.threads = 0;
+  EXPECT_EQ(options.validate(), "threads must be >= 1, got 0");
+}
+
+}  // namespace
+}  // namespace sqe
