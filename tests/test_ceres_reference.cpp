@@ -3,10 +3,12 @@
 // beta = 0 and beta > 0, and its cost is half their energy.
 #include <Eigen/Dense>
 
+#include "sqe/energies/planar_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/local_energy.h"
+#include "sqe/local_global.h"
 #include "sqe/references/ceres_minimizer.h"
 #include "test_support.h"
 
@@ -52,6 +54,30 @@ SmoothingNorm norm_of(const Mesh& mesh, double beta) {
   options.beta = beta;
   return SmoothingNorm(mesh, options);
 }
+
+// [snippet:ceres-arap]
+/// Planar ARAP with the rotation eliminated in closed form: r_t = F_t - R(F_t), F_t = G_t U_t
+/// (per coordinate, as PlanarArapEnergy), R(F) the closest rotation with det +1, which in 2D is
+/// [a -b; b a] / sqrt(a^2 + b^2) with a = F00 + F11, b = F10 - F01. Nonlinear: only for Ceres
+/// (its linearisation at U = 0, which ResidualEnergy's operator would take, is undefined).
+class CeresPlanarArap final : public ResidualEnergy<CeresPlanarArap, 2, 3, 2, EnergyForm::per_coordinate> {
+ public:
+  explicit CeresPlanarArap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {}
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 2, 2>& r) const {
+    using std::sqrt;
+    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
+    const T a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1);
+    const T length = sqrt(a * a + b * b);
+    Eigen::Matrix<T, 2, 2> R;
+    R << a / length, -b / length, b / length, a / length;
+    r = F - R;
+  }
+
+ private:
+  ElementGradients gradients_;
+};
+// [/snippet:ceres-arap]
 
 struct Agreement {
   double position = 0;  // max |u - u_ref| / bbox diagonal
@@ -104,6 +130,58 @@ TEST(CeresReference, ReproducesPerCoordinatePoissonWithHardHandles) {
     const Agreement a = compare_with_ldlt(poisson, beta, handles, targets);
     EXPECT_LT(a.position, 1e-8) << "beta " << beta;
     EXPECT_LT(a.energy, 1e-8) << "beta " << beta;
+  }
+}
+
+TEST(CeresReference, ClosedFormRotationMatchesClosestRotation) {
+  const Mesh mesh = test::jittered_grid(3, 2, 4);
+  const CeresPlanarArap arap(mesh);
+  const Eigen::MatrixXd U = mesh.vertices * (Eigen::Matrix2d() << 1.3, -0.4, 0.7, -0.9).finished();  // inverts
+  const ElementGradients gradients(mesh);
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    Eigen::Matrix<double, 3, 2> Ut;
+    for (int j = 0; j < 3; ++j) Ut.row(j) = U.row(mesh.elements(t, j));
+    Eigen::Matrix2d r;
+    arap.residual(t, Ut, Eigen::MatrixXd(), r);
+    const Eigen::Matrix2d F = gradients.fixed<2, 3>(t) * Ut;
+    EXPECT_LT((r - (F - closest_rotation(F))).cwiseAbs().maxCoeff(), 1e-13) << t;
+  }
+}
+
+// Local/global ARAP converges to the Ceres optimum of the same energy, ||F - R(F)||^2_{W_n}.
+TEST(CeresReference, LocalGlobalArapReachesTheCeresOptimum) {
+  const Mesh mesh = test::jittered_grid(8, 4, 3);
+  const PlanarArapEnergy arap(mesh);
+  const CeresPlanarArap reference(mesh);
+  // Left column held, right column lifted and turned: a bend.
+  std::vector<Index> handles;
+  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 2);
+  const double angle = 0.8;
+  const Eigen::Matrix2d turn = (Eigen::Matrix2d() << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle)).finished();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-1.0, 3.0))).transpose();
+  }
+  for (const double beta : {0.0, 0.2}) {
+    const SmoothingNorm norm = norm_of(mesh, beta);
+    const VertexConstraints constraints = VertexConstraints::hard(handles);
+    const EnergyMinimizer minimizer(arap, norm, constraints, parse_solver_config("ldlt"));
+    LocalGlobalOptions iteration;
+    iteration.tolerance = 1e-15;
+    iteration.max_iterations = 20000;
+    const LocalGlobalResult local_global = minimize_local_global(minimizer, mesh.vertices, targets, Eigen::MatrixXd(), iteration);
+    const ReferenceResult ceres = minimize_with_ceres(reference, norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices);
+    EXPECT_TRUE(ceres.converged) << ceres.full_report;
+    const double energy = local_global.result.energy;
+    const double gap = (energy - ceres.energy) / ceres.energy;
+    const double distance = (local_global.result.positions - ceres.positions).cwiseAbs().maxCoeff() /
+                            bounding_box_diagonal(mesh.vertices);
+    std::cout << "ARAP beta " << beta << ": local/global " << local_global.iterations << " iterations, energy " << energy
+              << "; Ceres " << ceres.iterations << " iterations, energy " << ceres.energy << "; gap " << gap
+              << ", distance " << distance << "\n";
+    EXPECT_GT(gap, -1e-9) << "local/global went below the Ceres optimum";
+    EXPECT_LT(gap, 1e-6) << "beta " << beta;
   }
 }
 
