@@ -93,7 +93,13 @@ Agreement compare_with_ldlt(const E& energy, double beta, const std::vector<Inde
   const EnergyMinimizer minimizer(energy, norm, constraints, parse_solver_config("ldlt"));
   const MinimizerResult expected = minimizer.solve(targets);
   EXPECT_TRUE(expected.status.success);
-  const ReferenceResult ceres = minimize_with_ceres(energy, norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices);
+  // A quadratic's cost converges to 1e-16 while the positions still move by 1e-8: stop on the
+  // step size only.
+  CeresOptions options;
+  options.function_tolerance = 0;
+  options.gradient_tolerance = 0;
+  const ReferenceResult ceres =
+      minimize_with_ceres(energy, norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices, options);
   EXPECT_TRUE(ceres.converged) << ceres.full_report;
   EXPECT_EQ(ceres.energy, 2 * ceres.cost);
   Agreement a;
@@ -148,7 +154,10 @@ TEST(CeresReference, ClosedFormRotationMatchesClosestRotation) {
   }
 }
 
-// Local/global ARAP converges to the Ceres optimum of the same energy, ||F - R(F)||^2_{W_n}.
+// Local/global ARAP against the Ceres optimum of ||F - R(F)||^2_{W_n}, R(F) the closest rotation.
+// beta = 0: local/global converges to it. beta > 0: its fixed point is not a stationary point of
+// that energy (the local step fits each R_t alone, but W_n couples neighbouring R_t), so it stops
+// above the optimum (measured 1.5e-3 relative on this mesh), never below it.
 TEST(CeresReference, LocalGlobalArapReachesTheCeresOptimum) {
   const Mesh mesh = test::jittered_grid(8, 4, 3);
   const PlanarArapEnergy arap(mesh);
@@ -181,7 +190,12 @@ TEST(CeresReference, LocalGlobalArapReachesTheCeresOptimum) {
               << "; Ceres " << ceres.iterations << " iterations, energy " << ceres.energy << "; gap " << gap
               << ", distance " << distance << "\n";
     EXPECT_GT(gap, -1e-9) << "local/global went below the Ceres optimum";
-    EXPECT_LT(gap, 1e-6) << "beta " << beta;
+    if (beta == 0) {
+      EXPECT_LT(gap, 1e-10);
+      EXPECT_LT(distance, 1e-6);
+    } else {
+      EXPECT_LT(gap, 1e-2);
+    }
   }
 }
 
