@@ -1,0 +1,246 @@
+// sqe::references: Ceres on the residual blocks of W_n reproduces the backends' solution of
+// quadratic energies written as a ResidualEnergy (coupled ASAP, per-coordinate Poisson), for
+// beta = 0 and beta > 0, and its cost is half their energy.
+#include <Eigen/Dense>
+
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energy_minimizer.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/local_energy.h"
+#include "sqe/local_global.h"
+#include "sqe/references/ceres_minimizer.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+/// ASAP as a residual, P vec(G_t U_t) (the pattern of test_energy_interface.cpp).
+class CeresAsap final : public ResidualEnergy<CeresAsap, 4, 3, 2> {
+ public:
+  explicit CeresAsap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {
+    projection_ << 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 1, 0, -1, 0, 0, 1;
+    projection_ *= 0.5;
+  }
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 4, 1>& r) const {
+    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
+    r = projection_.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 4, 1>>(F.data());
+  }
+
+ private:
+  ElementGradients gradients_;
+  Eigen::Matrix4d projection_;
+};
+
+/// Per-coordinate Poisson towards a gradient that varies per element: G_t U_t - g_t.
+class CeresPoisson final : public ResidualEnergy<CeresPoisson, 2, 3, 2, EnergyForm::per_coordinate> {
+ public:
+  explicit CeresPoisson(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {}
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 2, 2>& r) const {
+    const double s = 0.3 * static_cast<double>(t % 7);
+    Eigen::Matrix2d goal;
+    goal << 1.0 + s, 0.5, -2.0, 3.0 - s;
+    r = gradients_.fixed<2, 3>(t).cast<T>() * U - goal.cast<T>();
+  }
+
+ private:
+  ElementGradients gradients_;
+};
+
+SmoothingNorm norm_of(const Mesh& mesh, double beta) {
+  SmoothingNormOptions options;
+  options.beta = beta;
+  return SmoothingNorm(mesh, options);
+}
+
+// [snippet:ceres-arap]
+/// Planar ARAP with the rotation eliminated in closed form: r_t = F_t - R(F_t), F_t = G_t U_t
+/// (per coordinate, as PlanarArapEnergy), R(F) the closest rotation with det +1, which in 2D is
+/// [a -b; b a] / sqrt(a^2 + b^2) with a = F00 + F11, b = F10 - F01. Nonlinear: only for Ceres
+/// (its linearisation at U = 0, which ResidualEnergy's operator would take, is undefined).
+class CeresPlanarArap final : public ResidualEnergy<CeresPlanarArap, 2, 3, 2, EnergyForm::per_coordinate> {
+ public:
+  explicit CeresPlanarArap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {}
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 2, 2>& r) const {
+    using std::sqrt;
+    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
+    const T a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1);
+    const T length = sqrt(a * a + b * b);
+    Eigen::Matrix<T, 2, 2> R;
+    R << a / length, -b / length, b / length, a / length;
+    r = F - R;
+  }
+
+ private:
+  ElementGradients gradients_;
+};
+// [/snippet:ceres-arap]
+
+struct Agreement {
+  double position = 0;  // max |u - u_ref| / bbox diagonal
+  double energy = 0;    // |2 cost - energy| / energy
+};
+
+template <class E>
+Agreement compare_with_ldlt(const E& energy, double beta, const std::vector<Index>& handles,
+                            const Eigen::MatrixXd& targets) {
+  const Mesh& mesh = energy.mesh();
+  const SmoothingNorm norm = norm_of(mesh, beta);
+  const VertexConstraints constraints = VertexConstraints::hard(handles);
+  const EnergyMinimizer minimizer(energy, norm, constraints, parse_solver_config("ldlt"));
+  const MinimizerResult expected = minimizer.solve(targets);
+  EXPECT_TRUE(expected.status.success);
+  // A quadratic's cost converges to 1e-16 while the positions still move by 1e-8: stop on the
+  // step size only.
+  CeresOptions options;
+  options.function_tolerance = 0;
+  options.gradient_tolerance = 0;
+  const ReferenceResult ceres =
+      minimize_with_ceres(energy, norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices, options);
+  EXPECT_TRUE(ceres.converged) << ceres.full_report;
+  EXPECT_EQ(ceres.energy, 2 * ceres.cost);
+  Agreement a;
+  a.position = (ceres.positions - expected.positions).cwiseAbs().maxCoeff() / bounding_box_diagonal(mesh.vertices);
+  a.energy = std::abs(ceres.energy - expected.energy) / expected.energy;
+  std::cout << "beta " << beta << ": position " << a.position << ", energy " << a.energy << " (" << ceres.iterations
+            << " iterations, " << ceres.message << ")\n";
+  return a;
+}
+
+TEST(CeresReference, ReproducesCoupledAsapWithHardHandles) {
+  const Mesh mesh = test::jittered_grid(8, 6, 5);
+  const CeresAsap asap(mesh);
+  // Two corners held, one interior vertex pulled: a non-trivial deformation.
+  const std::vector<Index> handles{0, 8, 3 * 9 + 4};
+  Eigen::MatrixXd targets(3, 2);
+  targets.row(0) = mesh.vertices.row(0);
+  targets.row(1) = mesh.vertices.row(8) + Eigen::RowVector2d(0.5, 1.0);
+  targets.row(2) = mesh.vertices.row(3 * 9 + 4) + Eigen::RowVector2d(-1.0, 2.0);
+  for (const double beta : {0.0, 0.3}) {
+    const Agreement a = compare_with_ldlt(asap, beta, handles, targets);
+    EXPECT_LT(a.position, 1e-8) << "beta " << beta;
+    EXPECT_LT(a.energy, 1e-8) << "beta " << beta;
+  }
+}
+
+TEST(CeresReference, ReproducesPerCoordinatePoissonWithHardHandles) {
+  const Mesh mesh = test::jittered_grid(7, 5, 11);
+  const CeresPoisson poisson(mesh);
+  const std::vector<Index> handles{0, 7, 5 * 8 + 3};
+  Eigen::MatrixXd targets(3, 2);
+  targets << 0.0, 0.0, 3.0, -1.0, 1.0, 4.0;
+  for (const double beta : {0.0, 0.3}) {
+    const Agreement a = compare_with_ldlt(poisson, beta, handles, targets);
+    EXPECT_LT(a.position, 1e-8) << "beta " << beta;
+    EXPECT_LT(a.energy, 1e-8) << "beta " << beta;
+  }
+}
+
+TEST(CeresReference, ClosedFormRotationMatchesClosestRotation) {
+  const Mesh mesh = test::jittered_grid(3, 2, 4);
+  const CeresPlanarArap arap(mesh);
+  const Eigen::MatrixXd U = mesh.vertices * (Eigen::Matrix2d() << 1.3, -0.4, 0.7, -0.9).finished();  // inverts
+  const ElementGradients gradients(mesh);
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    Eigen::Matrix<double, 3, 2> Ut;
+    for (int j = 0; j < 3; ++j) Ut.row(j) = U.row(mesh.elements(t, j));
+    Eigen::Matrix2d r;
+    arap.residual(t, Ut, Eigen::MatrixXd(), r);
+    const Eigen::Matrix2d F = gradients.fixed<2, 3>(t) * Ut;
+    EXPECT_LT((r - (F - closest_rotation(F))).cwiseAbs().maxCoeff(), 1e-13) << t;
+  }
+}
+
+// Local/global ARAP against the Ceres optimum of ||F - R(F)||^2_{W_n}, R(F) the closest rotation.
+// beta = 0: local/global converges to it. beta > 0: its fixed point is not a stationary point of
+// that energy (the local step fits each R_t alone, but W_n couples neighbouring R_t), so it stops
+// above the optimum (measured 1.5e-3 relative on this mesh), never below it.
+TEST(CeresReference, LocalGlobalArapReachesTheCeresOptimum) {
+  const Mesh mesh = test::jittered_grid(8, 4, 3);
+  const PlanarArapEnergy arap(mesh);
+  const CeresPlanarArap reference(mesh);
+  // Left column held, right column lifted and turned: a bend.
+  std::vector<Index> handles;
+  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 2);
+  const double angle = 0.8;
+  const Eigen::Matrix2d turn = (Eigen::Matrix2d() << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle)).finished();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-1.0, 3.0))).transpose();
+  }
+  for (const double beta : {0.0, 0.2}) {
+    const SmoothingNorm norm = norm_of(mesh, beta);
+    const VertexConstraints constraints = VertexConstraints::hard(handles);
+    const EnergyMinimizer minimizer(arap, norm, constraints, parse_solver_config("ldlt"));
+    LocalGlobalOptions iteration;
+    iteration.tolerance = 1e-15;
+    iteration.max_iterations = 20000;
+    const LocalGlobalResult local_global = minimize_local_global(minimizer, mesh.vertices, targets, Eigen::MatrixXd(), iteration);
+    const ReferenceResult ceres = minimize_with_ceres(reference, norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices);
+    EXPECT_TRUE(ceres.converged) << ceres.full_report;
+    const double energy = local_global.result.energy;
+    const double gap = (energy - ceres.energy) / ceres.energy;
+    const double distance = (local_global.result.positions - ceres.positions).cwiseAbs().maxCoeff() /
+                            bounding_box_diagonal(mesh.vertices);
+    std::cout << "ARAP beta " << beta << ": local/global " << local_global.iterations << " iterations, energy " << energy
+              << "; Ceres " << ceres.iterations << " iterations, energy " << ceres.energy << "; gap " << gap
+              << ", distance " << distance << "\n";
+    EXPECT_GT(gap, -1e-9) << "local/global went below the Ceres optimum";
+    if (beta == 0) {
+      EXPECT_LT(gap, 1e-10);
+      EXPECT_LT(distance, 1e-6);
+    } else {
+      EXPECT_LT(gap, 1e-2);
+    }
+  }
+}
+
+TEST(CeresReference, SoftHandlesAddHalfTheirPenaltyToTheCost) {
+  const Mesh mesh = test::jittered_grid(6, 4, 2);
+  const CeresAsap asap(mesh);
+  const SmoothingNorm norm = norm_of(mesh, 0.2);
+  VertexConstraints constraints = VertexConstraints::hard({0, 6});
+  constraints.add_soft({2 * 7 + 3}, 10.0);
+  Eigen::MatrixXd hard(2, 2), soft(1, 2);
+  hard.row(0) = mesh.vertices.row(0);
+  hard.row(1) = mesh.vertices.row(6);
+  soft.row(0) = mesh.vertices.row(2 * 7 + 3) + Eigen::RowVector2d(0.0, 1.5);
+  const EnergyMinimizer minimizer(asap, norm, constraints, parse_solver_config("ldlt"));
+  const MinimizerResult expected = minimizer.solve(hard, soft);
+  const ReferenceResult ceres = minimize_with_ceres(asap, norm, constraints, hard, soft, mesh.vertices);
+  ASSERT_TRUE(ceres.converged) << ceres.full_report;
+  EXPECT_LT((ceres.positions - expected.positions).cwiseAbs().maxCoeff() / bounding_box_diagonal(mesh.vertices), 1e-8);
+  const double total = expected.energy + minimizer.soft_penalty(expected.positions, soft);
+  EXPECT_NEAR(ceres.energy, total, 1e-8 * total);
+}
+
+TEST(CeresReference, RefusesBadInputsAndOptions) {
+  const Mesh mesh = test::jittered_grid(4, 3, 1);
+  const CeresAsap asap(mesh);
+  const SmoothingNorm norm = norm_of(mesh, 0.1);
+  const SmoothingNorm other = norm_of(test::jittered_grid(5, 3, 1), 0.1);
+  const VertexConstraints constraints = VertexConstraints::hard({0, 4});
+  const Eigen::MatrixXd hard = mesh.vertices.topRows(2);
+  EXPECT_THROW(minimize_with_ceres(asap, other, constraints, hard, Eigen::MatrixXd(), mesh.vertices), InvalidArgument);
+  EXPECT_THROW(minimize_with_ceres(asap, norm, constraints, hard.topRows(1), Eigen::MatrixXd(), mesh.vertices),
+               InvalidArgument);
+  EXPECT_THROW(minimize_with_ceres(asap, norm, VertexConstraints::hard({0, 99}), hard, Eigen::MatrixXd(), mesh.vertices),
+               InvalidArgument);
+  CeresOptions options;
+  options.linear_solver = "BOGUS";
+  std::string error;
+  EXPECT_FALSE(options.is_valid(&error));
+  EXPECT_NE(error.find("linear_solver 'BOGUS'"), std::string::npos) << error;
+  EXPECT_THROW(minimize_with_ceres(asap, norm, constraints, hard, Eigen::MatrixXd(), mesh.vertices, options),
+               InvalidArgument);
+  options = CeresOptions();
+  options.threads = 0;
+  EXPECT_EQ(options.validate(), "threads must be >= 1, got 0");
+}
+
+}  // namespace
+}  // namespace sqe
