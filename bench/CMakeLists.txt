@@ -9,3 +9,9 @@ set_target_properties(sqe_bench PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_arap_iteration bench_arap_iteration.cpp)
 target_link_libraries(sqe_bench_arap_iteration PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_arap_iteration PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Set-up (E^T N E, handle elimination) and right-hand side of QuadraticProblem at 160k triangles,
+# the factorisation excluded (a solver that does nothing).
+add_executable(sqe_bench_setup bench_setup.cpp)
+target_link_libraries(sqe_bench_setup PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_setup PROPERTIES EXCLUDE_FROM_ALL ON)
