@@ -180,5 +180,80 @@ TEST(QuadraticProblem, ConstSolveIsThreadSafeAndTheWarmStartExplicit) {
   }
 }
 
+/// The split as the problem did it before split_free_fixed: triplets of the free-free and
+/// free-fixed entries (the soft weights appended), then setFromTriplets.
+FreeFixedBlocks reference_split(const SparseMatrix& Q, const Constraints& k) {
+  std::vector<Index> position(Q.cols(), 0);
+  for (size_t h = 0; h < k.hard.size(); ++h) position[k.hard[h]] = -1 - static_cast<Index>(h);
+  Index free = 0;
+  for (Index& p : position)
+    if (p >= 0) p = free++;
+  std::vector<Eigen::Triplet<double>> ff, fc;
+  for (Index col = 0; col < Q.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
+      const Index r = position[it.row()], c = position[col];
+      if (r < 0) continue;
+      if (c >= 0) ff.emplace_back(r, c, it.value());
+      else fc.emplace_back(r, -1 - c, it.value());
+    }
+  for (size_t s = 0; s < k.soft.size(); ++s) ff.emplace_back(position[k.soft[s]], position[k.soft[s]], k.soft_weights[s]);
+  FreeFixedBlocks blocks;
+  blocks.free_free.resize(free, free);
+  blocks.free_free.setFromTriplets(ff.begin(), ff.end());
+  blocks.free_fixed.resize(free, static_cast<Index>(k.hard.size()));
+  blocks.free_fixed.setFromTriplets(fc.begin(), fc.end());
+  return blocks;
+}
+
+/// Same shape, same stored pattern (explicit zeros included) and bit-identical values.
+void expect_identical(const SparseMatrix& a, const SparseMatrix& b, const char* what) {
+  ASSERT_EQ(a.rows(), b.rows()) << what;
+  ASSERT_EQ(a.cols(), b.cols()) << what;
+  ASSERT_EQ(a.nonZeros(), b.nonZeros()) << what;
+  for (Index j = 0; j <= a.cols(); ++j) ASSERT_EQ(a.outerIndexPtr()[j], b.outerIndexPtr()[j]) << what << " column " << j;
+  for (Index k = 0; k < a.nonZeros(); ++k) {
+    ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]) << what << " entry " << k;
+    ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << what << " entry " << k;
+  }
+}
+
+TEST(QuadraticProblem, SplitFreeFixedEqualsTheTripletSplit) {
+  const Mesh mesh = test::jittered_grid(7, 5, 9);
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  for (double beta : {0.0, 0.4}) {
+    const SmoothingNorm norm(mesh, {beta, {}, false});
+    const SparseMatrix Q = norm.normal_matrix(E);
+    Constraints k;
+    k.hard = {2 * 30 + 1, 0, 1, 2 * 17, 2 * 17 + 1, 2 * 47};  // unsorted, interior, one coordinate
+    k.soft = {2 * 5, 2 * 5 + 1, 2 * 24 + 1, 2 * 30};
+    k.soft_weights = {10.0, 10.0, 0.5, 3.0};
+    const FreeFixedBlocks blocks = split_free_fixed(Q, k), reference = reference_split(Q, k);
+    expect_identical(blocks.free_free, reference.free_free, "Q_ff");
+    expect_identical(blocks.free_fixed, reference.free_fixed, "Q_fc");
+  }
+  // A soft unknown without a stored diagonal (column 1 is empty, column 3 holds only row 0, and an
+  // explicit zero at (2, 2)) gets the weight alone, in row order; hard columns keep their zeros.
+  std::vector<Eigen::Triplet<double>> entries = {{0, 0, 2.0}, {2, 0, -1.0}, {0, 2, -1.0}, {2, 2, 0.0},
+                                                 {0, 3, 0.5}, {3, 0, 0.5},  {4, 4, 1.0}, {2, 4, 0.0},
+                                                 {4, 2, 0.0}, {3, 4, 7.0},  {4, 3, 7.0}};
+  SparseMatrix Q(5, 5);
+  Q.setFromTriplets(entries.begin(), entries.end());
+  Constraints k;
+  k.hard = {4};
+  k.soft = {3, 1, 2};
+  k.soft_weights = {1.5, 2.5, 4.0};
+  const FreeFixedBlocks blocks = split_free_fixed(Q, k), reference = reference_split(Q, k);
+  expect_identical(blocks.free_free, reference.free_free, "small Q_ff");
+  expect_identical(blocks.free_fixed, reference.free_fixed, "small Q_fc");
+  EXPECT_EQ(blocks.free_free.coeff(1, 1), 2.5);
+  EXPECT_EQ(blocks.free_fixed.nonZeros(), 2);  // rows 2 (explicit zero) and 3 of column 4
+
+  EXPECT_THROW(split_free_fixed(SparseMatrix(3, 4), {}), InvalidArgument);
+  EXPECT_THROW(split_free_fixed(Q, {{5}, {}, {}}), InvalidArgument);
+  EXPECT_THROW(split_free_fixed(Q, {{1, 1}, {}, {}}), InvalidArgument);
+  EXPECT_THROW(split_free_fixed(Q, {{1}, {1}, {1.0}}), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace sqe

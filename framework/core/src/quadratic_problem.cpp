@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -9,6 +10,103 @@
 #include "sqe/topology.h"
 
 namespace sqe {
+namespace {
+
+/// A CSC matrix from its arrays.
+SparseMatrix from_arrays(Index rows, Index cols, const std::vector<int>& outer, const std::vector<int>& inner,
+                         const std::vector<double>& values) {
+  SparseMatrix result(rows, cols);
+  result.resizeNonZeros(static_cast<Index>(values.size()));
+  std::copy(outer.begin(), outer.end(), result.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), result.innerIndexPtr());
+  std::copy(values.begin(), values.end(), result.valuePtr());
+  return result;
+}
+
+}  // namespace
+
+FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& constraints) {
+  const Index n = Q.cols();
+  if (Q.rows() != n)
+    throw InvalidArgument("split_free_fixed: the matrix is " + std::to_string(Q.rows()) + " x " + std::to_string(n) +
+                          ", not square");
+  auto check_range = [&](Index u, const char* kind) {
+    if (u < 0 || u >= n)
+      throw InvalidArgument(std::string("split_free_fixed: ") + kind + " unknown " + std::to_string(u) +
+                            " out of range [0, " + std::to_string(n) + ")");
+  };
+  // position: >= 0 free index, -1 - h for hard constraint h.
+  std::vector<Index> position(n, 0);
+  for (size_t h = 0; h < constraints.hard.size(); ++h) {
+    const Index u = constraints.hard[h];
+    check_range(u, "hard");
+    if (position[u] < 0) throw InvalidArgument("split_free_fixed: unknown " + std::to_string(u) + " is hard twice");
+    position[u] = -1 - static_cast<Index>(h);
+  }
+  Index free = 0;
+  for (Index u = 0; u < n; ++u)
+    if (position[u] >= 0) position[u] = free++;
+  if (constraints.soft.size() != constraints.soft_weights.size())
+    throw InvalidArgument("split_free_fixed: soft unknowns and weights differ in number");
+  // The soft weight added to each free diagonal, in the order of Constraints::soft.
+  std::vector<double> added(free, 0.0);
+  std::vector<char> soft(free, 0);
+  for (size_t s = 0; s < constraints.soft.size(); ++s) {
+    const Index u = constraints.soft[s];
+    check_range(u, "soft");
+    if (position[u] < 0) throw InvalidArgument("split_free_fixed: unknown " + std::to_string(u) + " is hard and soft");
+    added[position[u]] += constraints.soft_weights[s];
+    soft[position[u]] = 1;
+  }
+  // Q_ff: the free columns come in increasing order of free index, so one pass fills them.
+  std::vector<int> outer(free + 1, 0), inner;
+  std::vector<double> values;
+  inner.reserve(static_cast<size_t>(Q.nonZeros()) + constraints.soft.size());
+  values.reserve(inner.capacity());
+  for (Index col = 0; col < n; ++col) {
+    const Index c = position[col];
+    if (c < 0) continue;
+    bool diagonal_pending = soft[c];
+    for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
+      const Index r = position[it.row()];
+      if (r < 0) continue;
+      double value = it.value();
+      if (diagonal_pending && r >= c) {
+        diagonal_pending = false;
+        if (r == c) {
+          value += added[c];
+        } else {  // no stored diagonal: the soft weight alone, before the rows below it
+          inner.push_back(static_cast<int>(c));
+          values.push_back(added[c]);
+        }
+      }
+      inner.push_back(static_cast<int>(r));
+      values.push_back(value);
+    }
+    if (diagonal_pending) {
+      inner.push_back(static_cast<int>(c));
+      values.push_back(added[c]);
+    }
+    outer[c + 1] = static_cast<int>(inner.size());
+  }
+  FreeFixedBlocks blocks;
+  blocks.free_free = from_arrays(free, free, outer, inner, values);
+  // Q_fc: column h is the free rows of column hard[h].
+  const Index hard = static_cast<Index>(constraints.hard.size());
+  outer.assign(hard + 1, 0);
+  inner.clear();
+  values.clear();
+  for (Index h = 0; h < hard; ++h) {
+    for (SparseMatrix::InnerIterator it(Q, constraints.hard[h]); it; ++it)
+      if (position[it.row()] >= 0) {
+        inner.push_back(static_cast<int>(position[it.row()]));
+        values.push_back(it.value());
+      }
+    outer[h + 1] = static_cast<int>(inner.size());
+  }
+  blocks.free_fixed = from_arrays(free, hard, outer, inner, values);
+  return blocks;
+}
 
 QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
                                    const SolverOptions& solver_options)
@@ -56,25 +154,9 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
   if (free_.empty()) throw InvalidArgument("every unknown is fixed by a hard constraint: nothing to solve");
 
   normal_ = norm.normal_matrix(E);
-  // Split Q into Q_ff (+ soft weights) and Q_fc.
-  std::vector<Eigen::Triplet<double>> ff, fc;
-  ff.reserve(static_cast<size_t>(normal_.nonZeros()));
-  for (Index col = 0; col < normal_.outerSize(); ++col)
-    for (SparseMatrix::InnerIterator it(normal_, col); it; ++it) {
-      const Index r = position_[it.row()], c = position_[col];
-      if (r < 0) continue;
-      if (c >= 0) ff.emplace_back(r, c, it.value());
-      else fc.emplace_back(r, -1 - c, it.value());
-    }
-  for (size_t s = 0; s < constraints.soft.size(); ++s) {
-    const Index f = position_[constraints.soft[s]];
-    ff.emplace_back(f, f, constraints.soft_weights[s]);
-  }
-  const Index nf = static_cast<Index>(free_.size());
-  SparseMatrix free_free(nf, nf);
-  free_free.setFromTriplets(ff.begin(), ff.end());
-  free_fixed_.resize(nf, static_cast<Index>(constraints.hard.size()));
-  free_fixed_.setFromTriplets(fc.begin(), fc.end());
+  FreeFixedBlocks blocks = split_free_fixed(normal_, constraints);
+  free_fixed_ = std::move(blocks.free_fixed);
+  const SparseMatrix& free_free = blocks.free_free;
 
   factorization_status_ = solver_->analyze(free_free);
   if (factorization_status_.success) factorization_status_ = solver_->factorize(free_free);

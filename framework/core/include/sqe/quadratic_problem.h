@@ -23,6 +23,22 @@ struct Constraints {
   std::vector<double> soft_weights;
 };
 
+/// A matrix over all unknowns split by the constraints into the block the solve factorises and
+/// the block that carries the hard values to the right-hand side.
+struct FreeFixedBlocks {
+  /// Q_ff + diag(soft weights): rows and columns of the free unknowns, in increasing order of
+  /// unknown.                                                            |free| x |free|
+  SparseMatrix free_free;
+  /// Q_fc: rows of the free unknowns, columns in the order of Constraints::hard. |free| x |hard|
+  SparseMatrix free_fixed;
+};
+
+/// Splits `Q` (N x N, compressed with sorted rows in every column, e.g. E^T N E) in one pass over
+/// its columns; the blocks keep Q's pattern (explicit zeros included), plus a diagonal entry for
+/// every soft unknown. Throws InvalidArgument for a non-square Q, a constraint index out of
+/// [0, N), a repeated hard index or a soft index that is also hard.
+FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& constraints);
+
 struct SolveResult {
   Eigen::MatrixXd solution;  // unknowns x columns (including the fixed ones)
   SolverStatus status;
@@ -31,7 +47,8 @@ struct SolveResult {
 class QuadraticProblem {
  public:
   /// E: R x N energy operator with R = n * norm.sites(); the norm is kept by reference and must
-  /// outlive the problem. Forms E^T N E, eliminates the hard unknowns and factorises with the
+  /// outlive the problem. Forms E^T N E, eliminates the hard unknowns (split_free_fixed) and
+  /// factorises with the
   /// solver registered under solver.name.
   /// Throws InvalidArgument for shapes that do not match, out-of-range or repeated constraint
   /// indices, an unknown both hard and soft (conflicting), non-positive soft weights, no free
