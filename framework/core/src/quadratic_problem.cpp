@@ -213,8 +213,11 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
   return result;
 }
 
-void check_components_constrained(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed) {
-  const Components components = connected_components(mesh);
+namespace {
+
+/// check_components_constrained on components computed already.
+void check_constrained_counts(const Mesh& mesh, const Components& components,
+                              const std::vector<Index>& constrained_vertices, int needed) {
   std::vector<int> count(components.count, 0);
   std::vector<bool> marked(mesh.vertex_count(), false);
   for (Index v : constrained_vertices) {
@@ -249,14 +252,20 @@ void check_components_constrained(const Mesh& mesh, const std::vector<Index>& co
   throw InvalidArgument(msg.str());
 }
 
+}  // namespace
+
+void check_components_constrained(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed) {
+  check_constrained_counts(mesh, connected_components(mesh), constrained_vertices, needed);
+}
+
 void check_constraints_fix_kernel(const Mesh& mesh, const std::vector<Index>& constrained_vertices, int needed) {
-  check_components_constrained(mesh, constrained_vertices, needed);
+  const Components components = connected_components(mesh);  // once, for both checks
+  check_constrained_counts(mesh, components, constrained_vertices, needed);
   // A kernel that needs k vertices (translations: 1; similarities or infinitesimal rotations in
   // the plane: 2; rigid motions in space: 3) is fixed only by vertices whose rest positions span
   // an affine space of dimension k - 1: two coincident or three collinear handles are not enough.
   const int dimension = std::min(needed - 1, mesh.dimension());
   if (dimension < 1) return;
-  const Components components = connected_components(mesh);
   std::vector<std::vector<Index>> by_component(components.count);
   std::vector<bool> marked(mesh.vertex_count(), false);
   for (Index v : constrained_vertices)
