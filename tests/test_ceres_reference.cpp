@@ -10,28 +10,11 @@
 #include "sqe/local_energy.h"
 #include "sqe/local_global.h"
 #include "sqe/references/ceres_minimizer.h"
+#include "test_residual_energies.h"
 #include "test_support.h"
 
 namespace sqe {
 namespace {
-
-/// ASAP as a residual, P vec(G_t U_t) (the pattern of test_energy_interface.cpp).
-class CeresAsap final : public ResidualEnergy<CeresAsap, 4, 3, 2> {
- public:
-  explicit CeresAsap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {
-    projection_ << 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 1, 0, -1, 0, 0, 1;
-    projection_ *= 0.5;
-  }
-  template <class T>
-  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 4, 1>& r) const {
-    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
-    r = projection_.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 4, 1>>(F.data());
-  }
-
- private:
-  ElementGradients gradients_;
-  Eigen::Matrix4d projection_;
-};
 
 /// Per-coordinate Poisson towards a gradient that varies per element: G_t U_t - g_t.
 class CeresPoisson final : public ResidualEnergy<CeresPoisson, 2, 3, 2, EnergyForm::per_coordinate> {
@@ -112,7 +95,7 @@ Agreement compare_with_ldlt(const E& energy, double beta, const std::vector<Inde
 
 TEST(CeresReference, ReproducesCoupledAsapWithHardHandles) {
   const Mesh mesh = test::jittered_grid(8, 6, 5);
-  const CeresAsap asap(mesh);
+  const test::ResidualAsap asap(mesh);
   // Two corners held, one interior vertex pulled: a non-trivial deformation.
   const std::vector<Index> handles{0, 8, 3 * 9 + 4};
   Eigen::MatrixXd targets(3, 2);
@@ -201,7 +184,7 @@ TEST(CeresReference, LocalGlobalArapReachesTheCeresOptimum) {
 
 TEST(CeresReference, SoftHandlesAddHalfTheirPenaltyToTheCost) {
   const Mesh mesh = test::jittered_grid(6, 4, 2);
-  const CeresAsap asap(mesh);
+  const test::ResidualAsap asap(mesh);
   const SmoothingNorm norm = norm_of(mesh, 0.2);
   VertexConstraints constraints = VertexConstraints::hard({0, 6});
   constraints.add_soft({2 * 7 + 3}, 10.0);
@@ -220,7 +203,7 @@ TEST(CeresReference, SoftHandlesAddHalfTheirPenaltyToTheCost) {
 
 TEST(CeresReference, RefusesBadInputsAndOptions) {
   const Mesh mesh = test::jittered_grid(4, 3, 1);
-  const CeresAsap asap(mesh);
+  const test::ResidualAsap asap(mesh);
   const SmoothingNorm norm = norm_of(mesh, 0.1);
   const SmoothingNorm other = norm_of(test::jittered_grid(5, 3, 1), 0.1);
   const VertexConstraints constraints = VertexConstraints::hard({0, 4});

@@ -12,6 +12,7 @@
 #include "sqe/local_energy.h"
 #include "sqe/piecewise_linear_norm.h"
 #include "sqe/topology.h"
+#include "test_residual_energies.h"
 #include "test_support.h"
 
 namespace sqe {
@@ -88,25 +89,6 @@ std::vector<Index> boundary_vertices(const Mesh& mesh) {
   return out;
 }
 
-/// ASAP written as a residual, P vec(G_t U_t) with the projection of sec. 5.1: automatic
-/// differentiation must give AsapEnergy's hand-written operator.
-class ResidualAsap final : public ResidualEnergy<ResidualAsap, 4, 3, 2> {
- public:
-  explicit ResidualAsap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {
-    projection_ << 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 1, 0, -1, 0, 0, 1;
-    projection_ *= 0.5;
-  }
-  template <class T>
-  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 4, 1>& r) const {
-    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
-    r = projection_.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 4, 1>>(F.data());
-  }
-
- private:
-  ElementGradients gradients_;
-  Eigen::Matrix4d projection_;
-};
-
 /// Per-coordinate residual with a target: Poisson towards a constant gradient g per column.
 class ResidualPoisson final : public ResidualEnergy<ResidualPoisson, 2, 3, 2, EnergyForm::per_coordinate> {
  public:
@@ -125,12 +107,12 @@ class ResidualPoisson final : public ResidualEnergy<ResidualPoisson, 2, 3, 2, En
 TEST(EnergyInterface, AutomaticDifferentiationGivesTheHandWrittenOperator) {
   const Mesh mesh = test::jittered_grid(7, 5, 9);
   const RowMatrix expected = assemble_operator(AsapEnergy(mesh));
-  const RowMatrix derived = assemble_operator(ResidualAsap(mesh));
+  const RowMatrix derived = assemble_operator(test::ResidualAsap(mesh));
   ASSERT_EQ(derived.rows(), expected.rows());
   ASSERT_EQ(derived.cols(), expected.cols());
   const double scale = Eigen::MatrixXd(expected).cwiseAbs().maxCoeff();
   EXPECT_LT((Eigen::MatrixXd(derived) - Eigen::MatrixXd(expected)).cwiseAbs().maxCoeff(), 1e-14 * scale);
-  EXPECT_EQ(assemble_target(ResidualAsap(mesh)).norm(), 0.0);
+  EXPECT_EQ(assemble_target(test::ResidualAsap(mesh)).norm(), 0.0);
 
   // Per-coordinate: the operator is G_t for each column, the target the goal gradient.
   const ResidualPoisson poisson(mesh);
