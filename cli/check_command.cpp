@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
+#include "input_mesh.h"
 #include "report.h"
 #include "run_options.h"
 #include "sqe/io/mesh_io.h"
@@ -85,10 +86,7 @@ class CheckCommand : public Command {
     const std::string& path = r_.mesh_path;
     OutputFiles outputs;
     claim_outputs(outputs, {{path, "mesh"}}, "", "", r_.report_path);
-    ReadOptions read_options;
-    read_options.triangulate_polygons = r_.triangulate;
-    const ReadResult read = read_mesh(path, read_options);
-    for (const auto& note : read.notes) spdlog::info("{}: note: {}", path, note);
+    const ReadResult read = read_input_mesh(path, r_.triangulate);
     ValidationOptions validation;
     validation.allow_unreferenced_vertices = r_.allow_unreferenced;
     validate_mesh(read.mesh, path, validation);

@@ -8,6 +8,7 @@
 
 #include "choices.h"
 #include "commands.h"
+#include "input_mesh.h"
 #include "progress.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
@@ -167,10 +168,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
                 r.out_path, r.png_path, r.report_path);
 
   auto t = Clock::now();
-  ReadOptions read_options;
-  read_options.triangulate_polygons = r.triangulate;
-  ReadResult read = read_mesh(r.mesh_path, read_options);
-  for (const auto& note : read.notes) spdlog::info("{}: note: {}", r.mesh_path, note);
+  ReadResult read = read_input_mesh(r.mesh_path, r.triangulate);
   const double read_seconds = seconds_since(t);
 
   t = Clock::now();
