@@ -37,7 +37,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
   o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface " + choices<SurfaceStart>() +
                             " (rigid-fit)", "NAME");
-  o.add("png", r.png_path, "planar meshes: figure of the result coloured by energy density", "OUT.png|OUT.svg");
+  o.add("png", r.png_path, "figure of the result coloured by energy density (surfaces: shaded, seen from azimuth 30, elevation 20 degrees)", "OUT.png|OUT.svg");
   o.add("soft-handles", r.soft_handles_path, "surfaces: soft handles, lines 'index x y z'", "FILE");
   o.add("soft-weight", r.soft_weight, "surfaces: weight of each soft handle");
   o.add("iterations", r.iterations, "arap: exactly K local/global steps");
@@ -81,7 +81,6 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
   if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
-  o.refuse("png", "to a surface mesh (figures are drawn of planar meshes)");
   if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
   if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
     throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
@@ -110,6 +109,15 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   t = Clock::now();
   write_mesh(outputs, r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
+  if (!r.png_path.empty()) {
+    RenderPanel panel;
+    panel.title = fmt::format("arap surface, beta = {}", options.beta);
+    panel.mesh = deformed;
+    panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
+    panel.handles = hard.vertices;
+    panel.flipped = flipped;
+    render_panels(outputs, r.png_path, {panel});
+  }
   const double write_seconds = seconds_since(t);
 
   DeformOutcome outcome;

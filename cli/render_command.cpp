@@ -1,5 +1,6 @@
 // `sqe render OUT.png --rest REST --handles H RESULT...`: several results of one rest mesh side
 // by side, coloured by the energy density of each result (on a shared scale), flips outlined.
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energies/planar_arap.h"
+#include "sqe/energies/surface_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/io/handles_io.h"
@@ -23,10 +25,12 @@ namespace sqe::cli {
 void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("output", r.out_path, "figure to write", "OUT.png|OUT.svg", true);
   o.add_list("results", r.result_paths, "deformed meshes of the rest mesh, one panel each");
-  o.add("rest", r.rest_path, "the rest mesh (planar)", "REST_MESH");
+  o.add("rest", r.rest_path, "the rest mesh (planar, or a surface: drawn shaded)", "REST_MESH");
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
-  o.add("energy", r.energy, "colour by this energy's density (poisson: not drawn)", "asap|larap|arap");
+  o.add("energy", r.energy, "colour by this energy's density (poisson: not drawn; surfaces: arap)", "asap|larap|arap");
+  o.add("azimuth", r.azimuth_degrees, "surfaces: camera turn about the y axis, degrees");
+  o.add("elevation", r.elevation_degrees, "surfaces: camera tilt above the xz-plane, degrees");
 }
 
 std::string render_results(const RenderRequest& r) {
@@ -36,10 +40,20 @@ std::string render_results(const RenderRequest& r) {
   for (const auto& [path, role] : inputs) outputs.add_input(path, role);
   check_image_format(r.out_path);
   outputs.add_output(r.out_path, "figure");
-  const Mesh rest = to_planar(read_mesh(r.rest_path).mesh);
+  Mesh rest = read_mesh(r.rest_path).mesh;
   validate_mesh(rest, r.rest_path);
+  if (rest.is_tetrahedral()) throw MeshError(r.rest_path + ": render draws triangle meshes (planar or surfaces)");
+  bool surface = false;
+  try {
+    rest = to_planar(rest);
+  } catch (const MeshError&) {
+    surface = true;
+  }
+  if (!(std::isfinite(r.azimuth_degrees) && std::isfinite(r.elevation_degrees)))
+    throw InvalidArgument("--azimuth and --elevation must be finite numbers of degrees");
   std::vector<Index> handle_vertices;
-  if (!r.handles_path.empty()) handle_vertices = read_handles(r.handles_path, rest.vertex_count(), 2).vertices;
+  if (!r.handles_path.empty())
+    handle_vertices = read_handles(r.handles_path, rest.vertex_count(), surface ? 3 : 2).vertices;
   std::vector<std::string> titles;
   {
     std::stringstream s(r.titles);
@@ -48,10 +62,19 @@ std::string render_results(const RenderRequest& r) {
   }
   const PlanarEnergy energy_kind = parse_name<PlanarEnergy>(r.energy);
   std::unique_ptr<Energy> energy;
-  if (energy_kind == PlanarEnergy::asap) energy = std::make_unique<AsapEnergy>(rest);
-  else if (energy_kind == PlanarEnergy::larap) energy = std::make_unique<LarapEnergy>(rest);
-  else if (energy_kind == PlanarEnergy::arap) energy = std::make_unique<PlanarArapEnergy>(rest);
-  else throw InvalidArgument("render colours by asap, larap or arap energy density, not '" + r.energy + "'");
+  if (surface) {
+    if (energy_kind != PlanarEnergy::arap)
+      throw InvalidArgument(r.rest_path + ": a surface is coloured by the arap energy density, not '" + r.energy + "'");
+    energy = std::make_unique<SurfaceArapEnergy>(rest);
+  } else if (energy_kind == PlanarEnergy::asap) {
+    energy = std::make_unique<AsapEnergy>(rest);
+  } else if (energy_kind == PlanarEnergy::larap) {
+    energy = std::make_unique<LarapEnergy>(rest);
+  } else if (energy_kind == PlanarEnergy::arap) {
+    energy = std::make_unique<PlanarArapEnergy>(rest);
+  } else {
+    throw InvalidArgument("render colours by asap, larap or arap energy density, not '" + r.energy + "'");
+  }
   const SmoothingNorm norm(rest);
   const Eigen::VectorXd area = element_measures(rest);
   std::vector<RenderPanel> panels;
@@ -60,17 +83,23 @@ std::string render_results(const RenderRequest& r) {
     Mesh result = read_mesh(path).mesh;
     if (result.vertex_count() != rest.vertex_count() || result.elements != rest.elements)
       throw InvalidArgument(path + ": not a deformation of the rest mesh (different vertices or triangles)");
-    result = to_planar(result);
+    if (surface) {
+      if (result.dimension() != 3) throw InvalidArgument(path + ": a deformed surface needs 3 coordinates per vertex");
+    } else {
+      result = to_planar(result);
+    }
     RenderPanel panel;
     panel.title = i < titles.size() ? titles[i] : path;
     panel.values = evaluate_energy(*energy, norm, result.vertices, result.vertices).element_energy.cwiseQuotient(area);
-    panel.flipped = flipped_triangles(rest, result.vertices);
+    panel.flipped = surface ? surface_flipped_triangles(rest, result.vertices) : flipped_triangles(rest, result.vertices);
     panel.handles = handle_vertices;
     panel.mesh = std::move(result);
     panels.push_back(std::move(panel));
   }
   RenderOptions options;
   options.colorbar_label = r.energy + " density";
+  options.azimuth_degrees = r.azimuth_degrees;
+  options.elevation_degrees = r.elevation_degrees;
   render_panels(outputs, r.out_path, panels, options);
   outputs.commit();
   return fmt::format("wrote {} ({} panels)", r.out_path, panels.size());

@@ -14,6 +14,8 @@ struct RenderRequest {
   std::string handles_path;  // empty: no handles marked
   std::string titles;        // comma-separated; missing ones: the file names
   std::string energy = "asap";
+  double azimuth_degrees = 30.0;    // surfaces: the camera (see RenderOptions)
+  double elevation_degrees = 20.0;
 };
 
 /// Declares render's options bound to `request`.

@@ -294,8 +294,6 @@ TEST_F(Cli, OptionsThatDoNotApplyAreRefused) {
     int code;
   };
   const std::vector<Case> cases = {
-      {"deform " + patch + " --energy arap --handles " + hard + " --out " + out_ + " --png " + test::temp_path("x.png"),
-       "--png does not apply to a surface mesh", 1},
       {base() + "--soft-handles " + hard, "--soft-handles does not apply to a planar mesh", 1},
       {base() + "--energy asap --iterations 3", "--iterations does not apply to --energy asap", 1},
       {base() + "--energy arap --iterations 3 --tolerance 1e-6", "--iterations excludes --tolerance", 2},
@@ -308,6 +306,29 @@ TEST_F(Cli, OptionsThatDoNotApplyAreRefused) {
     EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << "\n" << run.output;
     EXPECT_FALSE(std::filesystem::exists(out_)) << "output written by: " << c.arguments;
   }
+}
+
+// A surface result is drawn shaded: the figure is written with the mesh and is not a flat
+// silhouette (the Lambert shade spreads the colours of the faces).
+TEST_F(Cli, SurfaceDeformationDrawsAShadedFigure) {
+  const std::string patch = test::temp_path("cli_patch.obj"), hard = test::temp_path("cli_hard.txt");
+  const std::string png = test::temp_path("surface.png");
+  write_obj(patch, curved_patch(8, 0.4));
+  std::ofstream(hard) << "0 -1 -1 0.8\n8 1 -1 0.8\n80 1 1 1.2\n";
+  const CliRun run = run_cli("deform " + patch + " --energy arap --iterations 3 --handles " + hard + " --out " + out_ +
+                             " --png " + png);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(out_));
+  EXPECT_GT(std::filesystem::file_size(png), 2000u);
+  const std::string figure = test::temp_path("surfaces.png");
+  const CliRun render = run_cli("render " + figure + " --rest " + patch + " --handles " + hard + " " + out_ + " " + patch +
+                                " --titles deformed,rest --energy arap --azimuth 10 --elevation 60");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  EXPECT_NE(render.output.find("2 panels"), std::string::npos) << render.output;
+  const CliRun planar_energy = run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy asap");
+  EXPECT_EQ(planar_energy.exit_code, 1);
+  EXPECT_NE(planar_energy.output.find("a surface is coloured by the arap energy density"), std::string::npos)
+      << planar_energy.output;
 }
 
 TEST_F(Cli, IterationCapIsOnTheSummaryLine) {

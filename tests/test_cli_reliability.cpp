@@ -57,20 +57,17 @@ TEST_F(CliOutputs, ABadOutputLeavesEveryExistingOutputUntouched) {
   std::filesystem::create_directories(folder_report);
   struct Case {
     std::string options, message;
-    bool planar_only;  // --png is refused for surfaces anyway
   };
   const std::vector<Case> cases = {
-      {"--report /proc/x.json", "/proc/x.json (--report): cannot create a file in folder '/proc'", false},
-      {"--report " + test::temp_path("no/such/folder/r.json"), "(--report): folder '", false},
-      {"--report " + folder_report, "(--report): is a folder, not a file", false},
-      {"--report " + report_ + " --png " + test::temp_path("figure.bmp"), "unknown image format '.bmp'", true},
-      {"--report " + report_ + " --png /proc/x.png", "/proc/x.png (--png): cannot create a file", true},
-      {"--report " + report_ + " --png " + test::temp_path("none/x.png"), "(--png): folder '", true},
+      {"--report /proc/x.json", "/proc/x.json (--report): cannot create a file in folder '/proc'"},
+      {"--report " + test::temp_path("no/such/folder/r.json"), "(--report): folder '"},
+      {"--report " + folder_report, "(--report): is a folder, not a file"},
+      {"--report " + report_ + " --png " + test::temp_path("figure.bmp"), "unknown image format '.bmp'"},
+      {"--report " + report_ + " --png /proc/x.png", "/proc/x.png (--png): cannot create a file"},
+      {"--report " + report_ + " --png " + test::temp_path("none/x.png"), "(--png): folder '"},
   };
   for (const std::string& command : commands()) {
-    const bool planar = command.find(mesh_) != std::string::npos;
     for (const Case& c : cases) {
-      if (c.planar_only && !planar && command.rfind("deform", 0) == 0) continue;
       std::ofstream(out_) << "OLD";
       std::ofstream(report_) << "OLD REPORT";
       const CliRun run = run_cli(command + " " + c.options);

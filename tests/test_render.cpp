@@ -76,5 +76,61 @@ TEST(Render, SvgAndErrors) {
   EXPECT_NEAR(c1[1], 0.906157, 1e-6);
 }
 
+// Surfaces: painted far to near (the near hemisphere hides the far one) and Lambert-shaded (a
+// face turned to the light is brighter than one turned away from it).
+TEST(Render, SurfaceIsDepthSortedAndShaded) {
+  RenderPanel panel;
+  panel.mesh = uv_sphere(24, 48, 1.0);
+  ASSERT_TRUE(is_drawn_as_surface(panel.mesh));
+  const Index triangles = panel.mesh.element_count();
+  panel.values.resize(triangles);
+  for (Index t = 0; t < triangles; ++t) {
+    double z = 0;
+    for (int j = 0; j < 3; ++j) z += panel.mesh.vertices(panel.mesh.elements(t, j), 2);
+    panel.values(t) = z > 0 ? 1.0 : 0.0;  // near hemisphere yellow, far one purple
+  }
+  RenderOptions options;
+  options.azimuth_degrees = 0;
+  options.elevation_degrees = 0;
+  options.draw_edges = false;
+  options.low = 0;
+  options.high = 1;
+  const std::string path = test::temp_path("render_sphere.png");
+  render_panels(path, {panel}, options);
+  cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
+  cairo_surface_flush(image);
+  // Panel geometry: 34 px title, 16 px margins; the unit sphere spans 2 * 177 px.
+  const int cx = options.panel_width / 2, cy = 34 + 16 + (options.panel_height - 34 - 32) / 2;
+  const double radius = 177;
+  const Pixel centre = pixel(image, cx, cy);
+  EXPECT_GT(centre.r, 180);  // viridis(1) = (253, 231, 37) times the shade 0.90 of a face-on triangle
+  EXPECT_GT(centre.g, 160);
+  EXPECT_LT(centre.b, 80);
+  // The light comes from the upper left (-0.4, 0.5, 1): at 0.6 radius towards it the normal faces
+  // the light (shade ~1), at 0.6 radius the other way it makes |n . l| ~ 0.35 (shade ~0.58).
+  const Eigen::Vector2d towards = Eigen::Vector2d(-0.4, 0.5).normalized() * 0.6 * radius;
+  const Pixel lit = pixel(image, cx + static_cast<int>(towards.x()), cy - static_cast<int>(towards.y()));
+  const Pixel dim = pixel(image, cx - static_cast<int>(towards.x()), cy + static_cast<int>(towards.y()));
+  EXPECT_GT(lit.r, 230);
+  EXPECT_GT(lit.r, 1.5 * dim.r);
+  EXPECT_LT(dim.r, 170);
+  cairo_surface_destroy(image);
+}
+
+TEST(Render, ViewRotationTurnsThenTilts) {
+  RenderOptions options;
+  options.azimuth_degrees = 90;
+  options.elevation_degrees = 0;
+  EXPECT_LT((view_rotation(options) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  options.azimuth_degrees = 0;
+  options.elevation_degrees = 90;  // from above: +y faces the viewer
+  EXPECT_LT((view_rotation(options) * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  Mesh flat = planar_grid(2, 2);
+  flat.vertices.conservativeResize(Eigen::NoChange, 3);
+  flat.vertices.col(2).setZero();
+  EXPECT_FALSE(is_drawn_as_surface(flat));
+}
+
 }  // namespace
 }  // namespace sqe

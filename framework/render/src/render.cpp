@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cairo-svg.h>
 #include <cairo.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -55,49 +57,80 @@ void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, con
   cairo_text_extents(cr, panel.title.c_str(), &extents);
   cairo_move_to(cr, x0 + (options.panel_width - extents.width) / 2, y0 + 22);
   cairo_show_text(cr, panel.title.c_str());
+  // Screen coordinates: planar meshes as they are, surfaces through the camera rotation.
+  const bool surface = is_drawn_as_surface(mesh);
+  Eigen::MatrixXd screen(mesh.vertex_count(), 3);
+  if (surface) {
+    screen = mesh.vertices * view_rotation(options).transpose();
+  } else {
+    screen.leftCols(2) = mesh.vertices.leftCols(2);
+    screen.col(2).setZero();
+  }
   // Fit the mesh into the panel, y up.
-  const Eigen::Vector2d lo = mesh.vertices.leftCols(2).colwise().minCoeff().transpose();
-  const Eigen::Vector2d hi = mesh.vertices.leftCols(2).colwise().maxCoeff().transpose();
+  const Eigen::Vector2d lo = screen.leftCols(2).colwise().minCoeff().transpose();
+  const Eigen::Vector2d hi = screen.leftCols(2).colwise().maxCoeff().transpose();
   const double box_w = options.panel_width - 2.0 * kMargin, box_h = options.panel_height - kTitleHeight - 2.0 * kMargin;
   const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
   const double s = std::min(box_w / std::max(hi.x() - lo.x(), extent * 1e-6), box_h / std::max(hi.y() - lo.y(), extent * 1e-6));
   const double cx = x0 + kMargin + box_w / 2, cy = y0 + kTitleHeight + kMargin + box_h / 2;
   const Eigen::Vector2d mid = (lo + hi) / 2;
-  auto px = [&](Index v) { return cx + s * (mesh.vertices(v, 0) - mid.x()); };
-  auto py = [&](Index v) { return cy - s * (mesh.vertices(v, 1) - mid.y()); };
+  auto px = [&](Index v) { return cx + s * (screen(v, 0) - mid.x()); };
+  auto py = [&](Index v) { return cy - s * (screen(v, 1) - mid.y()); };
   auto path = [&](Index t) {
     cairo_move_to(cr, px(mesh.elements(t, 0)), py(mesh.elements(t, 0)));
     cairo_line_to(cr, px(mesh.elements(t, 1)), py(mesh.elements(t, 1)));
     cairo_line_to(cr, px(mesh.elements(t, 2)), py(mesh.elements(t, 2)));
     cairo_close_path(cr);
   };
+  // Painter's order: far to near (screen z points at the viewer, so depth is -z).
+  const Index triangles = mesh.element_count();
+  Eigen::VectorXd depth = panel.depth;
+  if (depth.size() != triangles && surface) {
+    depth.resize(triangles);
+    for (Index t = 0; t < triangles; ++t)
+      depth(t) = -(screen(mesh.elements(t, 0), 2) + screen(mesh.elements(t, 1), 2) + screen(mesh.elements(t, 2), 2));
+  }
+  std::vector<Index> order(static_cast<size_t>(triangles));
+  for (Index t = 0; t < triangles; ++t) order[static_cast<size_t>(t)] = t;
+  if (depth.size() == triangles)
+    std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return depth(a) > depth(b); });
+  std::vector<char> is_flipped(static_cast<size_t>(triangles), 0);
+  for (Index t : panel.flipped)
+    if (t >= 0 && t < triangles) is_flipped[static_cast<size_t>(t)] = 1;
+  // Light from the viewer's upper left, in screen coordinates.
+  const Eigen::Vector3d light = Eigen::Vector3d(-0.4, 0.5, 1.0).normalized();
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  std::vector<Index> order(mesh.element_count());
-  for (Index t = 0; t < mesh.element_count(); ++t) order[t] = t;
-  if (panel.depth.size() == mesh.element_count())
-    std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return panel.depth(a) > panel.depth(b); });
   for (Index t : order) {
-    path(t);
-    if (panel.values.size() == 0) {
-      cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-    } else {
-      const auto c = viridis((panel.values(t) - scale.first) / (scale.second - scale.first));
-      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    std::array<double, 3> colour = {0.85, 0.85, 0.85};
+    if (panel.values.size() != 0) colour = viridis((panel.values(t) - scale.first) / (scale.second - scale.first));
+    if (surface) {
+      const Eigen::Vector3d a = screen.row(mesh.elements(t, 0)), b = screen.row(mesh.elements(t, 1)),
+                            c = screen.row(mesh.elements(t, 2));
+      const Eigen::Vector3d n = (b - a).cross(c - a);
+      const double length = n.norm();
+      const double lambert = length > 0 ? std::abs(n.dot(light)) / length : 1.0;
+      const double shade = options.ambient + (1.0 - options.ambient) * lambert;
+      for (double& channel : colour) channel *= shade;
     }
+    path(t);
+    cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
     cairo_fill_preserve(cr);
     if (options.draw_edges) {
       cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.18);
       cairo_set_line_width(cr, 0.4);
       cairo_stroke(cr);
     } else {
-      cairo_new_path(cr);
+      // A hairline of the face's own colour closes the anti-aliasing seams between neighbours.
+      cairo_set_line_width(cr, 0.6);
+      cairo_stroke(cr);
     }
-  }
-  cairo_set_source_rgb(cr, 0.9, 0.05, 0.05);
-  cairo_set_line_width(cr, 1.6);
-  for (Index t : panel.flipped) {
-    path(t);
-    cairo_stroke(cr);
+    // Outlined in painting order, so that nearer faces hide the outlines behind them.
+    if (is_flipped[static_cast<size_t>(t)]) {
+      path(t);
+      cairo_set_source_rgb(cr, 0.9, 0.05, 0.05);
+      cairo_set_line_width(cr, 1.6);
+      cairo_stroke(cr);
+    }
   }
   for (Index v : panel.handles) {
     cairo_arc(cr, px(v), py(v), 4.0, 0, 2 * M_PI);
@@ -163,6 +196,18 @@ std::array<double, 3> viridis(double t) {
   const double f = t - i;
   return {stops[i][0] + f * (stops[i + 1][0] - stops[i][0]), stops[i][1] + f * (stops[i + 1][1] - stops[i][1]),
           stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
+}
+
+Eigen::Matrix3d view_rotation(const RenderOptions& options) {
+  const double azimuth = options.azimuth_degrees * M_PI / 180.0, elevation = options.elevation_degrees * M_PI / 180.0;
+  // World -> camera: turn by -azimuth about y, then tilt by elevation about the camera's x.
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(-azimuth, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(elevation, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return tilt * turn;
+}
+
+bool is_drawn_as_surface(const Mesh& mesh) {
+  return mesh.dimension() == 3 && mesh.vertex_count() > 0 && mesh.vertices.col(2).cwiseAbs().maxCoeff() > 0.0;
 }
 
 std::pair<int, int> render_size(int panels, const RenderOptions& options) {

@@ -1,7 +1,9 @@
 #pragma once
-// Figures of planar results: PNG or SVG (Cairo), one panel per result side by side, triangles
-// coloured by a per-triangle value with a perceptual colour map (viridis) on a scale shared by
-// all panels, handles as dots, flipped triangles outlined in red, a colour bar.
+// Figures of results: PNG or SVG (Cairo), one panel per result side by side, triangles coloured
+// by a per-triangle value with a perceptual colour map (viridis) on a scale shared by all panels,
+// handles as dots, flipped triangles outlined in red, a colour bar. Planar meshes are drawn flat;
+// surfaces (and the boundary of a tet mesh) are projected orthographically from a view direction,
+// painted far to near and Lambert-shaded by a light at the viewer's upper left.
 #include <array>
 #include <limits>
 #include <string>
@@ -15,14 +17,15 @@ namespace sqe {
 
 struct RenderPanel {
   std::string title;
-  /// Planar triangle mesh in its drawn (deformed) pose: vertices |V| x 2 (or 3, z ignored).
+  /// Triangle mesh in its drawn (deformed) pose: vertices |V| x 2 (planar) or |V| x 3 (a surface;
+  /// drawn flat when every z is 0).
   Mesh mesh;
   /// One value per triangle for the colour (empty: light grey).
   Eigen::VectorXd values;
   std::vector<Index> handles;
   std::vector<Index> flipped;
-  /// Optional depth per triangle (larger = farther): triangles are painted far to near, for
-  /// projections of surfaces. Empty: in index order.
+  /// Optional depth per triangle (larger = farther): triangles are painted far to near. Empty:
+  /// the depth of the projected centroid for surfaces, index order for planar meshes.
   Eigen::VectorXd depth;
 };
 
@@ -35,7 +38,21 @@ struct RenderOptions {
   double low = std::numeric_limits<double>::quiet_NaN();
   double high = std::numeric_limits<double>::quiet_NaN();
   bool draw_edges = true;
+  /// Surfaces: the camera turns by azimuth about the y axis, then by elevation about its x axis,
+  /// and looks along -z (azimuth = elevation = 0: the xy-plane as a planar mesh is drawn).
+  double azimuth_degrees = 30.0;
+  double elevation_degrees = 20.0;
+  /// Surfaces: fraction of the colour kept on faces turned away from the light (two-sided Lambert:
+  /// shade = ambient + (1 - ambient) |n . l|).
+  double ambient = 0.35;
 };
+
+/// The camera rotation of `options`: rows are the screen x, screen y and towards-viewer axes in
+/// world coordinates.
+Eigen::Matrix3d view_rotation(const RenderOptions& options);
+
+/// True when the panel's mesh is drawn as a surface (3 coordinates, some z non-zero).
+bool is_drawn_as_surface(const Mesh& mesh);
 
 /// Width and height in pixels of the image render_panels writes for `panels` panels.
 std::pair<int, int> render_size(int panels, const RenderOptions& options = {});
