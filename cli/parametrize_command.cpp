@@ -15,6 +15,7 @@
 #include "sqe/apps/parametrization.h"
 #include "sqe/errors.h"
 #include "sqe/io/handles_io.h"
+#include "sqe/io/file_names.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
@@ -109,6 +110,11 @@ class ParametrizeCommand : public Command {
     // whole first, and `--config report.json` repeating a run rewrites its report).
     OutputFiles outputs;
     claim_outputs(outputs, {{r.mesh_path, "mesh"}, {r.pins_path, "--pins"}}, r.out_path, r.png_path, r.report_path);
+    // The texture coordinates are the result: a format without them would write the input back.
+    const std::string out_format = lowercase_extension(r.out_path);
+    if (out_format == "off" || out_format == "mesh")
+      throw InvalidArgument(r.out_path + " (--out): ." + out_format +
+                            " cannot store texture coordinates, the result of parametrize (write .obj, .ply or .vtk)");
 
     auto t = Clock::now();
     ReadResult read = read_input_mesh(r.mesh_path, r.triangulate);
@@ -136,7 +142,8 @@ class ParametrizeCommand : public Command {
     write_mesh(outputs, r.out_path, textured,
                {{"energy", result.result.element_energy},
                 {"conformal", result.distortion.conformal_per_element},
-                {"flipped", flipped_field(result.flipped, mesh.element_count())}});
+                {"flipped", flipped_field(result.flipped, mesh.element_count())}},
+               UnstorableUv::refuse);
     const double write_seconds = seconds_since(t);
     if (!r.png_path.empty()) {
       RenderPanel panel;

@@ -298,6 +298,8 @@ TEST_F(Cli, OptionsThatDoNotApplyAreRefused) {
       {base() + "--energy asap --iterations 3", "--iterations does not apply to --energy asap", 1},
       {base() + "--energy arap --iterations 3 --tolerance 1e-6", "--iterations excludes --tolerance", 2},
       {"parametrize " + patch + " --init harmonic --out " + out_, "--init does not apply to --method lscm", 1},
+      {"parametrize " + patch + " --out " + test::temp_path("uv.off"),
+       "uv.off (--out): .off cannot store texture coordinates, the result of parametrize", 1},
       {base() + "--energy arap --init harmonic", "unknown ARAP start 'harmonic'; known ARAP starts: asap, larap, rest", 1},
   };
   for (const Case& c : cases) {
