@@ -10,6 +10,7 @@
 #include "sqe/local_energy.h"
 #include "sqe/local_global.h"
 #include "sqe/references/ceres_minimizer.h"
+#include "sqe/references/planar_arap_reference.h"
 #include "test_residual_energies.h"
 #include "test_support.h"
 
@@ -38,29 +39,8 @@ SmoothingNorm norm_of(const Mesh& mesh, double beta) {
   return SmoothingNorm(mesh, options);
 }
 
-// [snippet:ceres-arap]
-/// Planar ARAP with the rotation eliminated in closed form: r_t = F_t - R(F_t), F_t = G_t U_t
-/// (per coordinate, as PlanarArapEnergy), R(F) the closest rotation with det +1, which in 2D is
-/// [a -b; b a] / sqrt(a^2 + b^2) with a = F00 + F11, b = F10 - F01. Nonlinear: only for Ceres
-/// (its linearisation at U = 0, which ResidualEnergy's operator would take, is undefined).
-class CeresPlanarArap final : public ResidualEnergy<CeresPlanarArap, 2, 3, 2, EnergyForm::per_coordinate> {
- public:
-  explicit CeresPlanarArap(Mesh mesh) : ResidualEnergy(std::move(mesh)), gradients_(mesh_) {}
-  template <class T>
-  void residual(Index t, const Eigen::Matrix<T, 3, 2>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 2, 2>& r) const {
-    using std::sqrt;
-    const Eigen::Matrix<T, 2, 2> F = gradients_.fixed<2, 3>(t).cast<T>() * U;
-    const T a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1);
-    const T length = sqrt(a * a + b * b);
-    Eigen::Matrix<T, 2, 2> R;
-    R << a / length, -b / length, b / length, a / length;
-    r = F - R;
-  }
-
- private:
-  ElementGradients gradients_;
-};
-// [/snippet:ceres-arap]
+/// The nonlinear reference of planar ARAP, from the library (sqe/references/planar_arap_reference.h).
+using CeresPlanarArap = PlanarArapResidual;
 
 struct Agreement {
   double position = 0;  // max |u - u_ref| / bbox diagonal

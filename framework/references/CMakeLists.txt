@@ -2,5 +2,6 @@
 # energy written as a ResidualEnergy (header template, so Ceres is a public dependency).
 # Built only when Ceres is found.
 sqe_add_component(references
-  src/ceres_minimizer.cpp)
+  src/ceres_minimizer.cpp
+  src/injective_deformation.cpp)
 target_link_libraries(sqe_references PUBLIC sqe::core Ceres::ceres)

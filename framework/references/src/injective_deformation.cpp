@@ -1,0 +1,223 @@
+#include "sqe/references/injective_deformation.h"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+
+namespace sqe {
+namespace {
+
+/// The energy density ||F||^2 + ||F^-1||^2 = ||F||^2 (1 + 1 / det^2) of a 2 x 2 gradient and, when
+/// `gradient` is not null, its derivative 2 F (1 + 1 / det^2) - 2 ||F||^2 det^-3 cof(F) (cof(F) is
+/// the derivative of det). False when det F <= 0: the barrier, not a value.
+bool density(const Eigen::Matrix2d& F, double& value, Eigen::Matrix2d* gradient) {
+  const double det = F.determinant();
+  if (!(det > 0)) return false;
+  const double frobenius = F.squaredNorm(), inverse_det2 = 1.0 / (det * det);
+  value = frobenius * (1.0 + inverse_det2);
+  if (!std::isfinite(value)) return false;
+  if (gradient) {
+    Eigen::Matrix2d cofactor;
+    cofactor << F(1, 1), -F(1, 0), -F(0, 1), F(0, 0);
+    *gradient = 2.0 * (1.0 + inverse_det2) * F - 2.0 * frobenius * inverse_det2 / det * cofactor;
+  }
+  return true;
+}
+
+/// Per-element data: the gradient operators G_t (2 x 3) and the weights A_t / sum A.
+struct Elements {
+  const Mesh& mesh;
+  ElementGradients gradients;
+  Eigen::VectorXd weights;
+  explicit Elements(const Mesh& m) : mesh(m), gradients(m) {
+    weights = element_measures(m);
+    weights /= weights.sum();
+  }
+  Eigen::Matrix2d gradient_of(Index t, const Eigen::MatrixXd& positions) const {
+    Eigen::Matrix<double, 3, 2> U;
+    for (int j = 0; j < 3; ++j) U.row(j) = positions.row(mesh.elements(t, j));
+    return gradients.fixed<2, 3>(t) * U;
+  }
+  /// E_SD, or +inf at an inverted or degenerate triangle. Summed in element order: deterministic.
+  double energy(const Eigen::MatrixXd& positions) const {
+    double sum = 0, value = 0;
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      if (!density(gradient_of(t, positions), value, nullptr)) return std::numeric_limits<double>::infinity();
+      sum += weights(t) * value;
+    }
+    return sum;
+  }
+};
+
+/// E_SD as a function of the free vertices' coordinates (x = (u_f0, v_f0, u_f1, ...)), the hard
+/// handles held where `positions` has them.
+class SymmetricDirichlet final : public ceres::FirstOrderFunction {
+ public:
+  SymmetricDirichlet(const Elements& elements, const Eigen::MatrixXd& positions, const std::vector<Index>& free_index)
+      : elements_(elements), positions_(positions), free_index_(free_index) {
+    for (Index v = 0; v < static_cast<Index>(free_index.size()); ++v)
+      if (free_index[static_cast<size_t>(v)] >= 0) ++free_count_;
+  }
+  int NumParameters() const override { return static_cast<int>(2 * free_count_); }
+
+  bool Evaluate(const double* x, double* cost, double* gradient) const override {
+    Eigen::MatrixXd U = positions_;
+    scatter(x, U);
+    if (gradient) std::fill(gradient, gradient + NumParameters(), 0.0);
+    const Mesh& mesh = elements_.mesh;
+    double sum = 0, value = 0;
+    Eigen::Matrix2d dF;
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      if (!density(elements_.gradient_of(t, U), value, gradient ? &dF : nullptr)) return false;  // backtrack
+      sum += elements_.weights(t) * value;
+      if (!gradient) continue;
+      // dE/dU_t = G_t^T dE/dF_t: 3 x 2, row j = vertex j of the element.
+      const Eigen::Matrix<double, 3, 2> dU = elements_.weights(t) * elements_.gradients.fixed<2, 3>(t).transpose() * dF;
+      for (int j = 0; j < 3; ++j) {
+        const Index f = free_index_[static_cast<size_t>(mesh.elements(t, j))];
+        if (f < 0) continue;
+        gradient[2 * f] += dU(j, 0);
+        gradient[2 * f + 1] += dU(j, 1);
+      }
+    }
+    *cost = sum;
+    return std::isfinite(sum);
+  }
+
+  void gather(const Eigen::MatrixXd& U, double* x) const {
+    for (size_t v = 0; v < free_index_.size(); ++v)
+      if (free_index_[v] >= 0) {
+        x[2 * free_index_[v]] = U(static_cast<Index>(v), 0);
+        x[2 * free_index_[v] + 1] = U(static_cast<Index>(v), 1);
+      }
+  }
+  void scatter(const double* x, Eigen::MatrixXd& U) const {
+    for (size_t v = 0; v < free_index_.size(); ++v)
+      if (free_index_[v] >= 0) {
+        U(static_cast<Index>(v), 0) = x[2 * free_index_[v]];
+        U(static_cast<Index>(v), 1) = x[2 * free_index_[v] + 1];
+      }
+  }
+
+ private:
+  const Elements& elements_;
+  const Eigen::MatrixXd positions_;  // the handles' current places (free entries are overwritten)
+  const std::vector<Index>& free_index_;
+  Index free_count_ = 0;
+};
+
+double min_area_ratio(const Elements& elements, const Eigen::MatrixXd& positions) {
+  double ratio = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < elements.mesh.element_count(); ++t)
+    ratio = std::min(ratio, elements.gradient_of(t, positions).determinant());
+  return ratio;
+}
+
+}  // namespace
+
+std::string InjectiveOptions::validate() const {
+  std::ostringstream out;
+  if (!(max_stage_step > 0 && max_stage_step <= 1)) out << "max_stage_step must be in (0, 1], got " << max_stage_step;
+  else if (!(min_stage_step > 0 && min_stage_step < 1)) out << "min_stage_step must be in (0, 1), got " << min_stage_step;
+  else if (iterations_per_stage < 1) out << "iterations_per_stage must be >= 1, got " << iterations_per_stage;
+  else if (final_iterations < 1) out << "final_iterations must be >= 1, got " << final_iterations;
+  else if (!(function_tolerance >= 0 && function_tolerance < 1))
+    out << "function_tolerance must be in [0, 1), got " << function_tolerance;
+  else if (!(gradient_tolerance >= 0 && std::isfinite(gradient_tolerance)))
+    out << "gradient_tolerance must be finite and >= 0, got " << gradient_tolerance;
+  return out.str();
+}
+
+double symmetric_dirichlet_energy(const Mesh& planar_rest, const Eigen::MatrixXd& positions) {
+  if (!planar_rest.is_planar() || positions.rows() != planar_rest.vertex_count() || positions.cols() != 2)
+    throw InvalidArgument("symmetric_dirichlet_energy needs a planar triangle mesh and |V| x 2 positions");
+  return Elements(planar_rest).energy(positions);
+}
+
+InjectiveResult injective_planar_deformation(const Mesh& rest, const HandleSet& handles, const InjectiveOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  if (const std::string error = options.validate(); !error.empty()) throw InvalidArgument("injective reference: " + error);
+  if (!rest.is_planar()) throw InvalidArgument("the injective reference needs a planar triangle mesh");
+  if (handles.positions.rows() != static_cast<Index>(handles.vertices.size()) ||
+      (!handles.vertices.empty() && handles.positions.cols() != 2))
+    throw InvalidArgument("the injective reference needs one 2D target per handle");
+  const Elements elements(rest);
+  for (Index t = 0; t < rest.element_count(); ++t)
+    if (!(signed_area(rest.vertices.row(rest.elements(t, 0)), rest.vertices.row(rest.elements(t, 1)),
+                      rest.vertices.row(rest.elements(t, 2))) > 0))
+      throw InvalidArgument("the injective reference needs counter-clockwise rest triangles; triangle " +
+                            std::to_string(t) + " is not");
+  std::vector<Index> free_index(static_cast<size_t>(rest.vertex_count()), 0);
+  for (Index v : handles.vertices) {
+    if (v < 0 || v >= rest.vertex_count()) throw InvalidArgument("handle vertex " + std::to_string(v) + " is out of range");
+    free_index[static_cast<size_t>(v)] = -1;
+  }
+  Index free_count = 0;
+  for (Index& f : free_index)
+    if (f == 0) f = free_count++;
+  Eigen::MatrixXd from(static_cast<Index>(handles.vertices.size()), 2);
+  for (size_t h = 0; h < handles.vertices.size(); ++h) from.row(static_cast<Index>(h)) = rest.vertices.row(handles.vertices[h]);
+
+  InjectiveResult result;
+  Eigen::MatrixXd positions = rest.vertices;
+  double fraction = 0, step = options.max_stage_step;
+  while (true) {
+    const double next = std::min(1.0, fraction + step);
+    Eigen::MatrixXd trial = positions;
+    for (size_t h = 0; h < handles.vertices.size(); ++h) {
+      const Index row = static_cast<Index>(h);
+      trial.row(handles.vertices[h]) =
+          next >= 1.0 ? handles.positions.row(row)  // exactly on target, not within round-off
+                      : Eigen::RowVector2d(from.row(row) + next * (handles.positions.row(row) - from.row(row)));
+    }
+    if (!std::isfinite(elements.energy(trial))) {
+      step /= 2;
+      if (step < options.min_stage_step)
+        throw SolverError("injective reference: the handles cannot move past " + std::to_string(fraction) +
+                          " of their way without inverting a triangle");
+      continue;
+    }
+    positions = std::move(trial);
+    fraction = next;
+    ++result.stages;
+    const bool last = fraction >= 1.0;
+    if (free_count > 0) {
+      auto* function = new SymmetricDirichlet(elements, positions, free_index);  // owned by the problem
+      const ceres::GradientProblem problem(function);
+      std::vector<double> x(static_cast<size_t>(2 * free_count));
+      function->gather(positions, x.data());
+      ceres::GradientProblemSolver::Options solver;
+      solver.line_search_direction_type = ceres::LBFGS;
+      solver.max_num_iterations = last ? options.final_iterations : options.iterations_per_stage;
+      solver.function_tolerance = options.function_tolerance;
+      solver.gradient_tolerance = options.gradient_tolerance;
+      solver.logging_type = ceres::SILENT;
+      ceres::GradientProblemSolver::Summary summary;
+      ceres::Solve(solver, problem, x.data(), &summary);
+      function->scatter(x.data(), positions);
+      result.iterations += static_cast<int>(summary.iterations.size());
+      if (last) {
+        result.converged = summary.termination_type == ceres::CONVERGENCE;
+        result.message = summary.message;
+      }
+    } else if (last) {
+      result.converged = true;
+      result.message = "every vertex is a handle";
+    }
+    if (last) break;
+    step = std::min(options.max_stage_step, 2 * step);
+  }
+  result.positions = std::move(positions);
+  result.energy = elements.energy(result.positions);
+  result.min_area_ratio = min_area_ratio(elements, result.positions);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace sqe
