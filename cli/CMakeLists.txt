@@ -15,5 +15,11 @@ else()  # header-only; some distributions ship no CMake config
   target_include_directories(sqe_cli SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 endif()
 target_link_libraries(sqe_cli PRIVATE sqe::sqe nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
+# `sqe compare` runs the Ceres references: only in a build that has them.
+if(TARGET sqe::references)
+  target_sources(sqe_cli PRIVATE compare_command.cpp method_spec.cpp)
+  target_link_libraries(sqe_cli PRIVATE sqe::references)
+  target_compile_definitions(sqe_cli PRIVATE SQE_WITH_REFERENCES)
+endif()
 target_compile_options(sqe_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS sqe_cli RUNTIME DESTINATION bin)

@@ -22,5 +22,8 @@ std::unique_ptr<Command> add_parametrize_command(CLI::App& program);
 std::unique_ptr<Command> add_render_command(CLI::App& program);
 std::unique_ptr<Command> add_demo_command(CLI::App& program);
 std::unique_ptr<Command> add_check_command(CLI::App& program);
+#ifdef SQE_WITH_REFERENCES
+std::unique_ptr<Command> add_compare_command(CLI::App& program);
+#endif
 
 }  // namespace sqe::cli

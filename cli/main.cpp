@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   commands.push_back(sqe::cli::add_render_command(program));
   commands.push_back(sqe::cli::add_demo_command(program));
   commands.push_back(sqe::cli::add_check_command(program));
+#ifdef SQE_WITH_REFERENCES
+  commands.push_back(sqe::cli::add_compare_command(program));
+#endif
   std::string known;
   for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c->app().get_name();
 

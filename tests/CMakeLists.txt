@@ -32,7 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 # Nonlinear references (sqe::references) exist only when Ceres was found.
 if(TARGET sqe::references)
-  target_sources(sqe_tests PRIVATE test_ceres_reference.cpp test_injective_reference.cpp)
+  target_sources(sqe_tests PRIVATE test_ceres_reference.cpp test_injective_reference.cpp test_cli_compare.cpp)
   target_link_libraries(sqe_tests PRIVATE sqe::references)
 endif()
 target_compile_options(sqe_tests PRIVATE -Wall -Wextra)

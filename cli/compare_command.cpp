@@ -1,0 +1,270 @@
+// `sqe compare MESH --handles FILE --methods asap:beta=0,arap:beta=0.2,ceres-arap,ceres-injective`:
+// every method on the same planar input, one table row each (the paper's Fig. 6 comparison):
+// the method's own E_P / E_R, the nonlinear ARAP energy they approximate, flips, distortion, the
+// distance to the Ceres optimum and the time.
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.h"
+#include "input_mesh.h"
+#include "method_spec.h"
+#include "report.h"
+#include "run_options.h"
+#include "usage_error.h"
+#include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/planar_deformation.h"
+#include "sqe/backends.h"
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energy_minimizer.h"
+#include "sqe/errors.h"
+#include "sqe/io/handles_io.h"
+#include "sqe/mesh_validation.h"
+#include "sqe/parallelism.h"
+#include "sqe/references/ceres_minimizer.h"
+#include "sqe/references/injective_deformation.h"
+#include "sqe/references/planar_arap_reference.h"
+#include "sqe/render/render.h"
+
+namespace sqe::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct CompareRequest {
+  std::string mesh_path, handles_path, out_dir, report_path;
+  std::string methods = "asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective";
+  std::string solver = "auto";
+  int threads = 0;
+  int ceres_threads = 1;
+  int ceres_iterations = 200;
+  std::string ceres_linear_solver = "SPARSE_NORMAL_CHOLESKY";
+  bool triangulate = false;
+};
+
+/// One method's result and its measures.
+struct Row {
+  MethodSpec spec;
+  Eigen::MatrixXd positions;  // |V| x 2
+  double own_integral = NAN, own_variation = NAN;  // the method's E_P, E_R (NaN: not a W_n energy)
+  double arap_energy = 0;                           // ||F - R(F)||^2_{A}: the nonlinear reference energy
+  double symmetric_dirichlet = 0;                   // E_SD (inf when a triangle is flipped)
+  std::vector<Index> flipped;
+  PlanarDistortion distortion;
+  double distance = NAN;  // max |u - u_ceres| / bbox diagonal
+  double seconds = 0;
+  int iterations = 0;
+  bool converged = true;
+};
+
+Row run_method(const MethodSpec& spec, const Mesh& mesh, const HandleSet& handles, const CompareRequest& r,
+               const SolverOptions& solver) {
+  Row row;
+  row.spec = spec;
+  const auto start = Clock::now();
+  if (spec.name == "ceres-injective") {
+    InjectiveOptions options;
+    if (spec.iterations > 0) options.final_iterations = spec.iterations;
+    const InjectiveResult result = injective_planar_deformation(mesh, handles, options);
+    row.positions = result.positions;
+    row.iterations = result.iterations;
+    row.converged = result.converged;
+  } else if (spec.name == "ceres-arap") {
+    // Started from ASAP of the same beta and handles, as local/global ARAP is.
+    PlanarDeformOptions asap;
+    asap.beta = spec.beta;
+    asap.solver = solver;
+    const PlanarDeformResult start_pose = deform_planar(mesh, handles, asap);
+    SmoothingNormOptions norm_options;
+    norm_options.beta = spec.beta;
+    const SmoothingNorm norm(mesh, norm_options);
+    CeresOptions options;
+    options.threads = r.ceres_threads;
+    options.max_iterations = spec.iterations > 0 ? spec.iterations : r.ceres_iterations;
+    options.linear_solver = r.ceres_linear_solver;
+    const ReferenceResult result = minimize_with_ceres(PlanarArapResidual(mesh), norm, VertexConstraints::hard(handles.vertices),
+                                                       handles.positions, Eigen::MatrixXd(), start_pose.result.positions, options);
+    row.positions = result.positions;
+    row.iterations = result.iterations;
+    row.converged = result.converged;
+    const MinimizerResult own = evaluate_energy(PlanarArapEnergy(mesh), norm, row.positions, row.positions);
+    row.own_integral = own.integral_energy;
+    row.own_variation = own.variation_energy;
+  } else {
+    PlanarDeformOptions options;
+    options.energy = parse_name<PlanarEnergy>(spec.name);
+    options.beta = spec.beta;
+    options.solver = solver;
+    if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
+    const PlanarDeformResult result = deform_planar(mesh, handles, options);
+    row.positions = result.result.positions;
+    row.own_integral = result.result.integral_energy;
+    row.own_variation = result.result.variation_energy;
+    row.iterations = result.iterations;
+    row.converged = result.converged;
+  }
+  row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const SmoothingNorm plain(mesh);  // beta = 0: the energy itself, not its smoothed norm
+  row.arap_energy = evaluate_energy(PlanarArapEnergy(mesh), plain, row.positions, row.positions).integral_energy;
+  row.symmetric_dirichlet = symmetric_dirichlet_energy(mesh, row.positions);
+  row.flipped = flipped_triangles(mesh, row.positions);
+  row.distortion = planar_distortion(mesh, row.positions);
+  return row;
+}
+
+/// The Ceres optimum a row is measured against: ceres-arap of the same beta, else the first one.
+const Row* reference_for(const Row& row, const std::vector<Row>& rows) {
+  const Row* first = nullptr;
+  for (const Row& other : rows) {
+    if (other.spec.name != "ceres-arap") continue;
+    if (other.spec.beta == row.spec.beta) return &other;
+    if (!first) first = &other;
+  }
+  return first;
+}
+
+std::string cell(double x) { return std::isnan(x) ? "-" : fmt::format("{:.4g}", x); }
+
+Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+int run_compare(CompareRequest& r, RunOptions& o) {
+  const auto start = Clock::now();
+  r.threads = checked_thread_count(r.threads);
+  const ThreadLimit limit(r.threads);
+  const std::vector<MethodSpec> specs = parse_method_specs(r.methods);
+  const SolverOptions solver = parse_solver_config(r.solver);
+  r.solver = solver_config_string(solver);
+  make_linear_solver(solver);
+  if (r.ceres_threads < 1) throw InvalidArgument(fmt::format("--ceres-threads must be >= 1, got {}", r.ceres_threads));
+  if (r.ceres_iterations < 1)
+    throw InvalidArgument(fmt::format("--ceres-iterations must be >= 1, got {}", r.ceres_iterations));
+  CeresOptions ceres_check;
+  ceres_check.linear_solver = r.ceres_linear_solver;
+  if (const std::string error = ceres_check.validate(); !error.empty()) throw InvalidArgument("--ceres-linear-solver: " + error);
+
+  // Every output is claimed before any work and written together at the end.
+  OutputFiles outputs;
+  outputs.add_input(r.mesh_path, "mesh");
+  outputs.add_input(r.handles_path, "--handles");
+  auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
+  if (!r.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(r.out_dir, ec);
+    if (ec) throw InvalidArgument(r.out_dir + " (--out-dir): cannot create the folder: " + ec.message());
+    for (const MethodSpec& spec : specs) outputs.add_output(file_of(spec.text + ".obj"), "--out-dir result");
+    outputs.add_output(file_of("compare.json"), "--out-dir table");
+    outputs.add_output(file_of("compare.png"), "--out-dir figure");
+  }
+  if (!r.report_path.empty()) outputs.add_output(r.report_path, "--report");
+
+  Mesh mesh = read_input_mesh(r.mesh_path, r.triangulate).mesh;
+  validate_mesh(mesh, r.mesh_path);
+  if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": compare needs a planar triangle mesh");
+  mesh = to_planar(mesh);
+  const HandleSet handles = read_handles(r.handles_path, mesh.vertex_count(), 2);
+
+  std::vector<Row> rows;
+  for (const MethodSpec& spec : specs) {
+    spdlog::info("compare: {}", spec.text);
+    rows.push_back(run_method(spec, mesh, handles, r, solver));
+  }
+  const double diagonal = bounding_box_diagonal(mesh.vertices);
+  for (Row& row : rows)
+    if (const Row* reference = reference_for(row, rows))
+      row.distance = (row.positions - reference->positions).cwiseAbs().maxCoeff() / diagonal;
+
+  fmt::print("{:<28} {:>11} {:>11} {:>11} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8}\n", "method", "E_P", "E_R",
+             "E_arap", "flips", "iso max", "iso mean", "conf max", "conf mean", "to ceres", "seconds");
+  Json table = Json::array();
+  for (const Row& row : rows) {
+    fmt::print("{:<28} {:>11} {:>11} {:>11} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8.3f}\n", row.spec.text,
+               cell(row.own_integral), cell(row.own_variation), cell(row.arap_energy), row.flipped.size(),
+               cell(row.distortion.isometric.max), cell(row.distortion.isometric.mean), cell(row.distortion.conformal.max),
+               cell(row.distortion.conformal.mean), cell(row.distance), row.seconds);
+    table.push_back(Json{{"method", row.spec.text},
+                         {"name", row.spec.name},
+                         {"beta", row.spec.beta},
+                         {"E_P", number_or_null(row.own_integral)},
+                         {"E_R", number_or_null(row.own_variation)},
+                         {"E_arap", row.arap_energy},
+                         {"E_symmetric_dirichlet", number_or_null(row.symmetric_dirichlet)},
+                         {"flips", row.flipped.size()},
+                         {"isometric", summary_json(row.distortion.isometric)},
+                         {"conformal", summary_json(row.distortion.conformal)},
+                         {"distance_to_ceres", number_or_null(row.distance)},
+                         {"iterations", row.iterations},
+                         {"converged", row.converged},
+                         {"seconds", row.seconds}});
+  }
+  Json report{{"command", "compare"}, {"mesh", r.mesh_path}, {"handles", r.handles_path}, {"methods", table},
+              {"total_seconds", std::chrono::duration<double>(Clock::now() - start).count()}, {"config", o.config()}};
+  if (!r.out_dir.empty()) {
+    std::vector<RenderPanel> panels;
+    const SmoothingNorm plain(mesh);
+    const Eigen::VectorXd area = element_measures(mesh);
+    for (const Row& row : rows) {
+      Mesh result = mesh;
+      result.vertices = row.positions;
+      write_mesh(outputs, file_of(row.spec.text + ".obj"), result);
+      RenderPanel panel;
+      panel.title = row.spec.text;
+      panel.mesh = result;
+      panel.values =
+          evaluate_energy(PlanarArapEnergy(mesh), plain, row.positions, row.positions).element_energy.cwiseQuotient(area);
+      panel.flipped = row.flipped;
+      panel.handles = handles.vertices;
+      panels.push_back(std::move(panel));
+    }
+    RenderOptions render;
+    render.colorbar_label = "arap density";
+    render_panels(outputs, file_of("compare.png"), panels, render);
+    write_report(outputs, file_of("compare.json"), report);
+  }
+  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
+  outputs.commit();
+  return 0;
+}
+
+class CompareCommand : public Command {
+ public:
+  explicit CompareCommand(CLI::App& program)
+      : app_(program.add_subcommand("compare", "run several methods on one planar deformation and tabulate them")),
+        options_(app_) {
+    RunOptions& o = options_;
+    CompareRequest& r = request_;
+    std::string names;
+    for (const auto& n : compare_method_names()) names += (names.empty() ? "" : "|") + n;
+    o.add("mesh", r.mesh_path, "rest mesh (planar)", "MESH", true);
+    o.add("handles", r.handles_path, "hard handles, lines 'index x y'", "FILE");
+    o.add("methods", r.methods, "comma-separated methods NAME[:beta=B][:iterations=K], NAME one of " + names, "LIST");
+    o.add("out-dir", r.out_dir, "write DIR/<method>.obj, DIR/compare.json and DIR/compare.png", "DIR");
+    o.add("report", r.report_path, "the table as JSON", "R.json");
+    o.add("solver", r.solver, "linear backend of the sqe methods", "NAME[:key=value,...]");
+    o.add("threads", r.threads, "threads of the sqe methods (0: all cores)");
+    o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)");
+    o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)");
+    o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
+    o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
+    app_->allow_extras();
+  }
+  int run() override {
+    options_.resolve();
+    if (request_.mesh_path.empty()) throw UsageError("compare needs exactly one MESH argument");
+    options_.require("handles");
+    return run_compare(request_, options_);
+  }
+  const CLI::App& app() const override { return *app_; }
+
+ private:
+  CLI::App* app_;
+  CompareRequest request_;
+  RunOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_compare_command(CLI::App& program) { return std::make_unique<CompareCommand>(program); }
+
+}  // namespace sqe::cli

@@ -1,0 +1,85 @@
+#include "method_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "sqe/errors.h"
+
+namespace sqe::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator)) parts.push_back(part);
+  if (!text.empty() && text.back() == separator) parts.emplace_back();
+  return parts;
+}
+
+double number(const std::string& spec, const std::string& key, const std::string& value) {
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (value.empty() || used != value.size() || !std::isfinite(x))
+    throw InvalidArgument("method '" + spec + "': " + key + " needs a finite number, got '" + value + "'");
+  return x;
+}
+
+}  // namespace
+
+const std::vector<std::string>& compare_method_names() {
+  static const std::vector<std::string> names{"asap", "larap", "arap", "poisson", "ceres-arap", "ceres-injective"};
+  return names;
+}
+
+std::vector<MethodSpec> parse_method_specs(const std::string& list) {
+  std::vector<MethodSpec> specs;
+  std::set<std::string> seen;
+  for (const std::string& text : split(list, ',')) {
+    if (text.empty()) throw InvalidArgument("--methods: empty method in '" + list + "'");
+    const std::vector<std::string> parts = split(text, ':');
+    MethodSpec spec;
+    spec.text = text;
+    spec.name = parts.front();
+    const auto& names = compare_method_names();
+    if (std::find(names.begin(), names.end(), spec.name) == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw InvalidArgument("method '" + text + "': unknown method '" + spec.name + "'; known methods: " + known);
+    }
+    for (size_t i = 1; i < parts.size(); ++i) {
+      const size_t equals = parts[i].find('=');
+      if (equals == std::string::npos) throw InvalidArgument("method '" + text + "': '" + parts[i] + "' is not key=value");
+      const std::string key = parts[i].substr(0, equals), value = parts[i].substr(equals + 1);
+      if (key == "beta") {
+        if (spec.name == "ceres-injective")
+          throw InvalidArgument("method '" + text + "': beta does not apply to ceres-injective (no W_n in its energy)");
+        spec.beta = number(text, key, value);
+        if (!(spec.beta >= 0 && spec.beta < 1))
+          throw InvalidArgument("method '" + text + "': beta must be in [0, 1), got " + value);
+      } else if (key == "iterations") {
+        if (spec.name != "arap" && spec.name.rfind("ceres-", 0) != 0)
+          throw InvalidArgument("method '" + text + "': iterations does not apply to " + spec.name + " (a linear solve)");
+        const double k = number(text, key, value);
+        if (k < 1 || k != std::floor(k) || k > 1e7)
+          throw InvalidArgument("method '" + text + "': iterations must be a whole number in [1, 1e7], got " + value);
+        spec.iterations = static_cast<int>(k);
+      } else {
+        throw InvalidArgument("method '" + text + "': unknown key '" + key + "' (known: beta, iterations)");
+      }
+    }
+    if (!seen.insert(text).second) throw InvalidArgument("method '" + text + "' is given twice");
+    specs.push_back(spec);
+  }
+  if (specs.empty()) throw InvalidArgument("--methods: no method given");
+  return specs;
+}
+
+}  // namespace sqe::cli

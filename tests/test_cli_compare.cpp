@@ -1,0 +1,91 @@
+// `sqe compare`: every method on one input, a table whose numbers agree with what the methods are
+// (Ceres' ARAP optimum is where local/global ARAP converges at beta 0; the injective reference has
+// no flips where ARAP folds), outputs written together, bad method lists refused before any work.
+#include <filesystem>
+#include <fstream>
+
+#include "sqe/io/mesh_io.h"
+#include "sqe/mesh_generators.h"
+#include "test_cli_support.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+class CliCompare : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    mesh_ = test::temp_path("square.obj");
+    handles_ = test::temp_path("dragged.txt");
+    write_obj(mesh_, planar_grid(16, 16));
+    // Left side held, the centre vertex dragged to (1.5, 0.5): local/global ARAP folds 8 triangles.
+    std::ofstream handles(handles_);
+    for (int j = 0; j <= 16; ++j) handles << j * 17 << " 0 " << j / 16.0 << "\n";
+    handles << 8 * 17 + 8 << " 1.5 0.5\n";
+  }
+  std::string mesh_, handles_;
+};
+
+const Json* row_of(const Json& report, const std::string& method) {
+  for (const Json& row : report["methods"])
+    if (row["method"] == method) return &row;
+  ADD_FAILURE() << "no row " << method;
+  return nullptr;
+}
+
+TEST_F(CliCompare, TableAgreesWithWhatTheMethodsAre) {
+  const std::string dir = test::temp_path("compare");
+  const CliRun run = run_cli("compare " + mesh_ + " --handles " + handles_ +
+                             " --methods asap,asap:beta=0.4,arap:iterations=400,ceres-arap,ceres-injective --out-dir " + dir);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("ceres-injective"), std::string::npos) << run.output;
+  for (const char* file : {"asap.obj", "asap:beta=0.4.obj", "arap:iterations=400.obj", "ceres-arap.obj",
+                           "ceres-injective.obj", "compare.json", "compare.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  const Json report = read_json(dir + "/compare.json");
+  const Json* arap = row_of(report, "arap:iterations=400");
+  const Json* ceres = row_of(report, "ceres-arap");
+  const Json* injective = row_of(report, "ceres-injective");
+  const Json* asap = row_of(report, "asap");
+  ASSERT_TRUE(arap && ceres && injective && asap);
+  EXPECT_EQ((*ceres)["distance_to_ceres"], 0.0);
+  // Local/global ARAP at beta 0 converges to the Ceres optimum of the same energy.
+  EXPECT_LT((*arap)["distance_to_ceres"].get<double>(), 1e-3);
+  EXPECT_NEAR((*arap)["E_arap"].get<double>(), (*ceres)["E_arap"].get<double>(), 1e-6 * (*ceres)["E_arap"].get<double>());
+  // ARAP's own E_P at beta 0 is the nonlinear ARAP energy.
+  EXPECT_NEAR((*arap)["E_P"].get<double>(), (*arap)["E_arap"].get<double>(), 1e-9);
+  EXPECT_GE((*arap)["flips"].get<int>(), 8);
+  EXPECT_EQ((*injective)["flips"], 0);
+  EXPECT_TRUE((*injective)["E_symmetric_dirichlet"].is_number());
+  EXPECT_TRUE((*arap)["E_symmetric_dirichlet"].is_null());  // inverted triangles: the barrier is infinite
+  // The Ceres ARAP optimum is the lowest ARAP energy of all methods (up to its tolerance).
+  for (const Json& row : report["methods"])
+    EXPECT_GE(row["E_arap"].get<double>(), (*ceres)["E_arap"].get<double>() * (1 - 1e-9)) << row["method"];
+  EXPECT_EQ(report["config"]["methods"], "asap,asap:beta=0.4,arap:iterations=400,ceres-arap,ceres-injective");
+}
+
+TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
+  const std::string dir = test::temp_path("compare_bad");
+  struct Case {
+    std::string methods, message;
+  };
+  const std::vector<Case> cases = {
+      {"asap,bogus", "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective"},
+      {"asap:beta=1", "method 'asap:beta=1': beta must be in [0, 1), got 1"},
+      {"asap:beta=x", "method 'asap:beta=x': beta needs a finite number, got 'x'"},
+      {"asap:iterations=3", "iterations does not apply to asap (a linear solve)"},
+      {"ceres-injective:beta=0.2", "beta does not apply to ceres-injective"},
+      {"arap:smooth=2", "unknown key 'smooth' (known: beta, iterations)"},
+      {"arap,arap", "method 'arap' is given twice"},
+      {"asap,,arap", "--methods: empty method"},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = run_cli("compare " + mesh_ + " --handles " + handles_ + " --methods " + c.methods + " --out-dir " + dir);
+    EXPECT_EQ(run.exit_code, 1) << c.methods << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.methods << "\n" << run.output;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/compare.json")) << c.methods;
+  }
+}
+
+}  // namespace
+}  // namespace sqe
