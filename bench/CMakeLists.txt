@@ -15,3 +15,10 @@ set_target_properties(sqe_bench_arap_iteration PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_setup bench_setup.cpp)
 target_link_libraries(sqe_bench_setup PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_setup PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Time to the Ceres optimum of planar ARAP vs local/global to the same energy (10k, 100k triangles).
+if(TARGET sqe::references)
+  add_executable(sqe_bench_references bench_references.cpp)
+  target_link_libraries(sqe_bench_references PRIVATE sqe::sqe sqe::references)
+  set_target_properties(sqe_bench_references PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
