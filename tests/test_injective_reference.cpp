@@ -4,7 +4,9 @@
 #include <Eigen/Geometry>
 
 #include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/parametrization.h"
 #include "sqe/apps/planar_deformation.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/errors.h"
 #include "sqe/references/injective_deformation.h"
 #include "test_support.h"
@@ -83,6 +85,46 @@ TEST(InjectiveReference, EnergyIsInfiniteWhenATriangleInverts) {
   through.positions = mesh.vertices(through.vertices, Eigen::all);
   through.positions.row(8) << 3.0, 0.5;
   EXPECT_THROW(injective_planar_deformation(mesh, through), SolverError);
+}
+
+// A flat disk (curved_patch with curvature 0, as a surface): it flattens isometrically, so the
+// reference must find E_SD = 4 (rigid) from Tutte's map, which is far from rigid.
+TEST(InjectiveReference, FlatDiskParametrizesIsometrically) {
+  const Mesh disk = curved_patch(10, 0.0);
+  const Eigen::MatrixXd tutte = tutte_disk_map(disk);
+  EXPECT_TRUE(uv_flipped_triangles(disk, tutte).empty() ||
+              uv_flipped_triangles(disk, tutte).size() == static_cast<size_t>(disk.element_count()));  // up to a mirror
+  const InjectiveResult result = injective_parametrization(disk);
+  EXPECT_TRUE(uv_flipped_triangles(disk, result.positions).empty());
+  EXPECT_NEAR(result.energy, 4.0, 1e-8) << result.message;
+  EXPECT_GT(result.min_area_ratio, 0.99);
+}
+
+// A strongly curved cap cannot flatten isometrically: the reference stays flip-free with a finite
+// E_SD above 4, below the E_SD of Tutte's map it starts from.
+TEST(InjectiveReference, CurvedDiskParametrizationIsFlipFree) {
+  const Mesh disk = curved_patch(16, 1.5);
+  const InjectiveResult result = injective_parametrization(disk);
+  EXPECT_TRUE(uv_flipped_triangles(disk, result.positions).empty());
+  EXPECT_GT(result.energy, 4.0);
+  EXPECT_TRUE(std::isfinite(result.energy));
+  EXPECT_GT(result.min_area_ratio, 0.0);
+  std::cout << "curved cap: E_SD " << result.energy << " in " << result.iterations << " iterations (" << result.message
+            << ")\n";
+}
+
+// The camel head, where local/global ARAP parametrisation folds 700+ triangles (issue notes):
+// the injective reference has none.
+TEST(InjectiveReference, CamelHeadParametrizationIsFlipFree) {
+  SQE_REQUIRE_DATA_FILE(path, "public/disk_camelhead.off");
+  const Mesh disk = read_mesh(path).mesh;
+  InjectiveOptions options;
+  options.final_iterations = 3000;
+  const InjectiveResult result = injective_parametrization(disk, options);
+  std::cout << "camel head: E_SD " << result.energy << ", min det " << result.min_area_ratio << ", " << result.iterations
+            << " iterations, " << result.seconds << " s (" << result.message << ")\n";
+  EXPECT_TRUE(uv_flipped_triangles(disk, result.positions).empty());
+  EXPECT_TRUE(std::isfinite(result.energy));
 }
 
 }  // namespace

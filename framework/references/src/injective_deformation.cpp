@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,9 @@
 
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
+#include "sqe/topology.h"
+
+#include <Eigen/SparseCholesky>
 
 namespace sqe {
 namespace {
@@ -30,19 +34,43 @@ bool density(const Eigen::Matrix2d& F, double& value, Eigen::Matrix2d* gradient)
   return true;
 }
 
-/// Per-element data: the gradient operators G_t (2 x 3) and the weights A_t / sum A.
+/// Per-element data: the gradient operators G_t (2 x 3, in the plane or in the triangle's own
+/// frame) and the weights A_t / sum A.
 struct Elements {
   const Mesh& mesh;
-  ElementGradients gradients;
+  std::vector<Eigen::Matrix<double, 2, 3>> gradients;
   Eigen::VectorXd weights;
-  explicit Elements(const Mesh& m) : mesh(m), gradients(m) {
-    weights = element_measures(m);
+  /// A planar mesh: G_t in the plane's coordinates.
+  explicit Elements(const Mesh& planar) : mesh(planar) {
+    const ElementGradients all(planar);
+    gradients.resize(static_cast<size_t>(planar.element_count()));
+    for (Index t = 0; t < planar.element_count(); ++t) gradients[static_cast<size_t>(t)] = all.fixed<2, 3>(t);
+    weights = element_measures(planar);
     weights /= weights.sum();
   }
+  /// A surface: G_t in the frame (e1, e2) of each triangle, e1 along its first edge, e2 = n x e1,
+  /// so a UV map with det F_t > 0 keeps the triangle's orientation (counter-clockwise about n).
+  Elements(const Mesh& surface, bool /*own_frames*/) : mesh(surface) {
+    gradients.resize(static_cast<size_t>(surface.element_count()));
+    for (Index t = 0; t < surface.element_count(); ++t) {
+      const Eigen::Vector3d a = surface.vertices.row(surface.elements(t, 0)), b = surface.vertices.row(surface.elements(t, 1)),
+                            c = surface.vertices.row(surface.elements(t, 2));
+      const Eigen::Vector3d e1 = (b - a).normalized(), n = (b - a).cross(c - a);
+      const Eigen::Vector3d e2 = n.cross(e1).normalized();
+      Eigen::Matrix2d edges;  // columns: the two edges from vertex 0 in the frame
+      edges << (b - a).dot(e1), (c - a).dot(e1), 0.0, (c - a).dot(e2);
+      Eigen::Matrix<double, 2, 3> d;
+      d << -1, 1, 0, -1, 0, 1;
+      gradients[static_cast<size_t>(t)] = edges.transpose().inverse() * d;
+    }
+    weights = element_measures(surface);
+    weights /= weights.sum();
+  }
+  const Eigen::Matrix<double, 2, 3>& gradient_operator(Index t) const { return gradients[static_cast<size_t>(t)]; }
   Eigen::Matrix2d gradient_of(Index t, const Eigen::MatrixXd& positions) const {
     Eigen::Matrix<double, 3, 2> U;
     for (int j = 0; j < 3; ++j) U.row(j) = positions.row(mesh.elements(t, j));
-    return gradients.fixed<2, 3>(t) * U;
+    return gradient_operator(t) * U;
   }
   /// E_SD, or +inf at an inverted or degenerate triangle. Summed in element order: deterministic.
   double energy(const Eigen::MatrixXd& positions) const {
@@ -78,7 +106,7 @@ class SymmetricDirichlet final : public ceres::FirstOrderFunction {
       sum += elements_.weights(t) * value;
       if (!gradient) continue;
       // dE/dU_t = G_t^T dE/dF_t: 3 x 2, row j = vertex j of the element.
-      const Eigen::Matrix<double, 3, 2> dU = elements_.weights(t) * elements_.gradients.fixed<2, 3>(t).transpose() * dF;
+      const Eigen::Matrix<double, 3, 2> dU = elements_.weights(t) * elements_.gradient_operator(t).transpose() * dF;
       for (int j = 0; j < 3; ++j) {
         const Index f = free_index_[static_cast<size_t>(mesh.elements(t, j))];
         if (f < 0) continue;
@@ -214,6 +242,96 @@ InjectiveResult injective_planar_deformation(const Mesh& rest, const HandleSet& 
     step = std::min(options.max_stage_step, 2 * step);
   }
   result.positions = std::move(positions);
+  result.energy = elements.energy(result.positions);
+  result.min_area_ratio = min_area_ratio(elements, result.positions);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+Eigen::MatrixXd tutte_disk_map(const Mesh& disk) {
+  const std::vector<std::vector<Index>> loops = boundary_loops(disk);
+  if (loops.size() != 1) throw MeshError("a Tutte map needs a disk: one boundary loop, got " + std::to_string(loops.size()));
+  const std::vector<Index>& loop = loops.front();
+  const Index n = disk.vertex_count();
+  // Boundary on the unit circle by arc length.
+  std::vector<double> arc(loop.size() + 1, 0.0);
+  for (size_t i = 0; i < loop.size(); ++i)
+    arc[i + 1] = arc[i] + (disk.vertices.row(loop[(i + 1) % loop.size()]) - disk.vertices.row(loop[i])).norm();
+  Eigen::MatrixXd uv = Eigen::MatrixXd::Zero(n, 2);
+  std::vector<char> on_boundary(static_cast<size_t>(n), 0);
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const double angle = 2 * M_PI * arc[i] / arc.back();
+    uv.row(loop[i]) << std::cos(angle), std::sin(angle);
+    on_boundary[static_cast<size_t>(loop[i])] = 1;
+  }
+  // Interior: every vertex the mean of its neighbours (uniform weights: a convex combination,
+  // so the map is a bijection onto the disk, Tutte 1963 / Floater 2003).
+  std::vector<Index> interior_index(static_cast<size_t>(n), -1);
+  Index interior = 0;
+  for (Index v = 0; v < n; ++v)
+    if (!on_boundary[static_cast<size_t>(v)]) interior_index[static_cast<size_t>(v)] = interior++;
+  if (interior == 0) return uv;
+  std::vector<std::pair<Index, Index>> edges;
+  for (Index t = 0; t < disk.element_count(); ++t)
+    for (int j = 0; j < 3; ++j) {
+      const Index a = disk.elements(t, j), b = disk.elements(t, (j + 1) % 3);
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(interior, 2);
+  for (const auto& [a, b] : edges)
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      const Index row = interior_index[static_cast<size_t>(from)];
+      if (row < 0) continue;
+      entries.emplace_back(row, row, 1.0);
+      const Index column = interior_index[static_cast<size_t>(to)];
+      if (column >= 0) entries.emplace_back(row, column, -1.0);
+      else rhs.row(row) += uv.row(to);
+    }
+  SparseMatrix L(interior, interior);
+  L.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<SparseMatrix> solver(L);
+  if (solver.info() != Eigen::Success) throw SolverError("Tutte map: the graph Laplacian could not be factorised");
+  const Eigen::MatrixXd inner = solver.solve(rhs);
+  for (Index v = 0; v < n; ++v)
+    if (interior_index[static_cast<size_t>(v)] >= 0) uv.row(v) = inner.row(interior_index[static_cast<size_t>(v)]);
+  return uv;
+}
+
+InjectiveResult injective_parametrization(const Mesh& disk, const InjectiveOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  if (const std::string error = options.validate(); !error.empty()) throw InvalidArgument("injective reference: " + error);
+  if (disk.simplex_size() != 3 || disk.dimension() != 3)
+    throw InvalidArgument("the injective parametrisation needs a triangle mesh with 3 coordinates per vertex");
+  const Elements elements(disk, true);
+  Eigen::MatrixXd uv = tutte_disk_map(disk);
+  // The circle's orientation is the loop's: mirror when it makes the triangles negative.
+  if (elements.gradient_of(0, uv).determinant() < 0) uv.col(1) *= -1;
+  if (!std::isfinite(elements.energy(uv)))
+    throw SolverError("injective reference: the Tutte map inverts a triangle (is the surface consistently oriented?)");
+  std::vector<Index> free_index(static_cast<size_t>(disk.vertex_count()));
+  for (Index v = 0; v < disk.vertex_count(); ++v) free_index[static_cast<size_t>(v)] = v;
+  InjectiveResult result;
+  auto* function = new SymmetricDirichlet(elements, uv, free_index);  // owned by the problem
+  const ceres::GradientProblem problem(function);
+  std::vector<double> x(static_cast<size_t>(2 * disk.vertex_count()));
+  function->gather(uv, x.data());
+  ceres::GradientProblemSolver::Options solver;
+  solver.line_search_direction_type = ceres::LBFGS;
+  solver.max_num_iterations = options.final_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.gradient_tolerance = options.gradient_tolerance;
+  solver.logging_type = ceres::SILENT;
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(solver, problem, x.data(), &summary);
+  function->scatter(x.data(), uv);
+  result.stages = 1;
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  result.message = summary.message;
+  result.positions = std::move(uv);
   result.energy = elements.energy(result.positions);
   result.min_area_ratio = min_area_ratio(elements, result.positions);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();

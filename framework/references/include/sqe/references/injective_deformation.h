@@ -1,5 +1,5 @@
 #pragma once
-// An injective (flip-free) nonlinear reference for planar deformation, the role bounded-distortion
+// An injective (flip-free) nonlinear reference for planar deformation and disk parametrisation, the role bounded-distortion
 // maps play in the paper's Fig. 6: the symmetric Dirichlet energy
 //   E_SD(u) = sum_t A_t (||F_t||^2 + ||F_t^{-1}||^2) / sum_t A_t      (4 for a rigid motion)
 // is minimised by L-BFGS (Ceres' GradientProblemSolver) with every evaluation at an inverted or
@@ -53,5 +53,18 @@ double symmetric_dirichlet_energy(const Mesh& planar_rest, const Eigen::MatrixXd
 /// SolverError when the handles cannot reach their targets without inverting a triangle.
 InjectiveResult injective_planar_deformation(const Mesh& planar_rest, const HandleSet& handles,
                                              const InjectiveOptions& options = {});
+
+/// Tutte's embedding of a disk: boundary loop on the unit circle by arc length, every interior
+/// vertex the mean of its neighbours. Flip-free for any disk triangulation (up to one global
+/// mirror: the circle follows the loop's orientation).   |V| x 2
+/// Throws MeshError when the mesh has not exactly one boundary loop.
+Eigen::MatrixXd tutte_disk_map(const Mesh& disk);
+
+/// The injective parametrisation reference: E_SD of a disk surface's UV map (each triangle's
+/// F_t in its own frame), minimised by L-BFGS behind the same barrier from Tutte's map, with no
+/// pins (E_SD is invariant under rigid motions of the UVs). positions: the UVs, |V| x 2;
+/// min_area_ratio: min det F_t (> 0: no flip). Throws InvalidArgument (not a surface), MeshError
+/// (not a disk) or SolverError (a start that inverts: an inconsistently oriented surface).
+InjectiveResult injective_parametrization(const Mesh& disk, const InjectiveOptions& options = {});
 
 }  // namespace sqe
