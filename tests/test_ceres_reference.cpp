@@ -2,6 +2,7 @@
 // quadratic energies written as a ResidualEnergy (coupled ASAP, per-coordinate Poisson), for
 // beta = 0 and beta > 0, and its cost is half their energy.
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energy_minimizer.h"
@@ -11,6 +12,8 @@
 #include "sqe/local_global.h"
 #include "sqe/references/ceres_minimizer.h"
 #include "sqe/references/planar_arap_reference.h"
+#include "sqe/references/surface_arap_reference.h"
+#include "sqe/energies/surface_arap.h"
 #include "test_residual_energies.h"
 #include "test_support.h"
 
@@ -158,6 +161,68 @@ TEST(CeresReference, LocalGlobalArapReachesTheCeresOptimum) {
       EXPECT_LT(distance, 1e-6);
     } else {
       EXPECT_LT(gap, 1e-2);
+    }
+  }
+}
+
+TEST(CeresReference, SurfaceResidualIsTheLocalStepsProjectedRotation) {
+  const Mesh patch = curved_patch(4, 0.9);
+  const SurfaceArapEnergy arap(patch);
+  const SurfaceArapResidual reference(patch);
+  Eigen::Matrix3d A;
+  A << 1.2, -0.3, 0.4, 0.5, 0.9, -0.2, 0.1, 0.3, 1.1;
+  const Eigen::MatrixXd U = patch.vertices * A.transpose();
+  const ElementGradients gradients(patch);
+  LocalMatrix target;
+  for (Index t = 0; t < patch.element_count(); ++t) {
+    Eigen::Matrix3d Ut;
+    for (int j = 0; j < 3; ++j) Ut.row(j) = U.row(patch.elements(t, j));
+    Eigen::Matrix3d r;
+    reference.residual(t, Ut, Eigen::MatrixXd(), r);
+    arap.local_target(t, U, target);
+    const Eigen::Matrix3d F = gradients.fixed<3, 3>(t) * Ut;
+    EXPECT_LT((r - (F - target)).cwiseAbs().maxCoeff(), 1e-12) << t;
+  }
+}
+
+// Surface ARAP: local/global reaches the Ceres optimum of ||F - P R(F)||^2_{W_n} at beta 0 and
+// never goes below it for beta > 0.
+TEST(CeresReference, LocalGlobalSurfaceArapReachesTheCeresOptimum) {
+  const Mesh patch = curved_patch(8, 0.6);
+  const SurfaceArapEnergy arap(patch);
+  const SurfaceArapResidual reference(patch);
+  // Two opposite sides held, one of them lifted and turned: a bend of the cap.
+  std::vector<Index> handles;
+  for (Index j = 0; j <= 8; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 3);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector3d p = patch.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 0 ? p : Eigen::Vector3d(turn * p + Eigen::Vector3d(0, 0, 0.7))).transpose();
+  }
+  for (const double beta : {0.0, 0.2}) {
+    const SmoothingNorm norm = norm_of(patch, beta);
+    const VertexConstraints constraints = VertexConstraints::hard(handles);
+    const EnergyMinimizer minimizer(arap, norm, constraints, parse_solver_config("ldlt"));
+    LocalGlobalOptions iteration;
+    iteration.tolerance = 1e-15;
+    iteration.max_iterations = 20000;
+    const LocalGlobalResult local_global = minimize_local_global(minimizer, patch.vertices, targets, Eigen::MatrixXd(), iteration);
+    const ReferenceResult ceres = minimize_with_ceres(reference, norm, constraints, targets, Eigen::MatrixXd(),
+                                                      local_global.result.positions);
+    EXPECT_TRUE(ceres.converged) << ceres.full_report;
+    const double gap = (local_global.result.energy - ceres.energy) / ceres.energy;
+    const double distance = (local_global.result.positions - ceres.positions).cwiseAbs().maxCoeff() /
+                            bounding_box_diagonal(patch.vertices);
+    std::cout << "surface ARAP beta " << beta << ": local/global " << local_global.iterations << " iterations, energy "
+              << local_global.result.energy << "; Ceres " << ceres.iterations << " iterations, energy " << ceres.energy
+              << "; gap " << gap << ", distance " << distance << "\n";
+    EXPECT_GT(gap, -1e-9) << "local/global went below the Ceres optimum";
+    if (beta == 0) {
+      EXPECT_LT(gap, 1e-9);
+      EXPECT_LT(distance, 1e-5);
+    } else {
+      EXPECT_LT(gap, 0.5);
     }
   }
 }

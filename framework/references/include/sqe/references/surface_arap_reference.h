@@ -1,0 +1,53 @@
+#pragma once
+// The nonlinear energy surface ARAP approximates, as a residual Ceres can minimise exactly.
+#include <Eigen/Core>
+#include <vector>
+
+#include "sqe/gradient_operator.h"
+#include "sqe/local_energy.h"
+
+namespace sqe {
+
+/// Surface ARAP with the rotation eliminated in closed form: r_t = F_t - B_t Q_t^T (per
+/// coordinate, 3 x 3, as SurfaceArapEnergy), F_t = G_t U_t, B_t the rest triangle's orthonormal
+/// frame (3 x 2), Q_t the matrix with orthonormal columns closest to M_t = F_t^T B_t (3 x 2): the
+/// polar factor Q = M (M^T M)^{-1/2}, with the 2 x 2 square root in closed form
+/// sqrt(S) = (S + sqrt(det S) I) / sqrt(tr S + 2 sqrt(det S)). B_t Q_t^T is the projected
+/// closest rotation P_t R_t that SurfaceArapEnergy's local step fits. Nonlinear: only for Ceres.
+class SurfaceArapResidual final : public ResidualEnergy<SurfaceArapResidual, 3, 3, 3, EnergyForm::per_coordinate> {
+ public:
+  explicit SurfaceArapResidual(Mesh surface) : ResidualEnergy(std::move(surface)), gradients_(mesh_) {
+    frames_.resize(static_cast<size_t>(mesh_.element_count()));
+    for (Index t = 0; t < mesh_.element_count(); ++t) {
+      const Eigen::Vector3d a = mesh_.vertices.row(mesh_.elements(t, 0)), b = mesh_.vertices.row(mesh_.elements(t, 1)),
+                            c = mesh_.vertices.row(mesh_.elements(t, 2));
+      const Eigen::Vector3d e1 = (b - a).normalized(), n = (b - a).cross(c - a).normalized();
+      frames_[static_cast<size_t>(t)] << e1, n.cross(e1);
+    }
+  }
+  template <class T>
+  void residual(Index t, const Eigen::Matrix<T, 3, 3>& U, const Eigen::MatrixXd&, Eigen::Matrix<T, 3, 3>& r) const {
+    using std::sqrt;
+    const Eigen::Matrix<T, 3, 2> B = frames_[static_cast<size_t>(t)].cast<T>();
+    const Eigen::Matrix<T, 3, 3> F = gradients_.fixed<3, 3>(t).cast<T>() * U;
+    const Eigen::Matrix<T, 3, 2> M = F.transpose() * B;
+    const Eigen::Matrix<T, 2, 2> S = M.transpose() * M;
+    const T root_det = sqrt(S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0));
+    const T scale = sqrt(S(0, 0) + S(1, 1) + T(2.0) * root_det);
+    Eigen::Matrix<T, 2, 2> root = S;  // sqrt(S)
+    root(0, 0) += root_det;
+    root(1, 1) += root_det;
+    root /= scale;
+    const T det = root(0, 0) * root(1, 1) - root(0, 1) * root(1, 0);
+    Eigen::Matrix<T, 2, 2> inverse;
+    inverse << root(1, 1) / det, -root(0, 1) / det, -root(1, 0) / det, root(0, 0) / det;
+    const Eigen::Matrix<T, 3, 2> Q = M * inverse;
+    r = F - B * Q.transpose();
+  }
+
+ private:
+  ElementGradients gradients_;
+  std::vector<Eigen::Matrix<double, 3, 2>> frames_;
+};
+
+}  // namespace sqe
