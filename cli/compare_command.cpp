@@ -1,6 +1,7 @@
-// `sqe compare MESH --handles FILE --methods asap:beta=0,arap:beta=0.2,ceres-arap,ceres-injective`:
-// every method on the same planar input, one table row each (the paper's Fig. 6 comparison):
-// the method's own E_P / E_R, the nonlinear ARAP energy they approximate, flips, distortion, the
+// `sqe compare MESH --handles FILE --methods asap:beta=0,arap:beta=0.2,ceres-arap,ceres-injective`
+// (planar deformation) or `sqe compare DISK --parametrize [--pins FILE] --methods lscm,arap,...`:
+// every method on the same input, one table row each (the paper's Fig. 6 comparison): the
+// method's own E_P / E_R, the nonlinear ARAP energy they approximate, flips, distortion, the
 // distance to the Ceres optimum and the time.
 #include <chrono>
 #include <filesystem>
@@ -14,9 +15,13 @@
 #include "report.h"
 #include "run_options.h"
 #include "usage_error.h"
+#include <Eigen/Geometry>
+
 #include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/parametrization.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/backends.h"
+#include "sqe/energies/arap_parametrization.h"
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
@@ -26,6 +31,7 @@
 #include "sqe/references/ceres_minimizer.h"
 #include "sqe/references/injective_deformation.h"
 #include "sqe/references/planar_arap_reference.h"
+#include "sqe/references/surface_arap_reference.h"
 #include "sqe/render/render.h"
 
 namespace sqe::cli {
@@ -34,8 +40,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct CompareRequest {
-  std::string mesh_path, handles_path, out_dir, report_path;
-  std::string methods = "asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective";
+  std::string mesh_path, handles_path, pins_path, out_dir, report_path;
+  bool parametrize = false;
+  std::string methods;  // empty: the default list of the mode
   std::string solver = "auto";
   int threads = 0;
   int ceres_threads = 1;
@@ -57,10 +64,25 @@ struct Row {
   double seconds = 0;
   int iterations = 0;
   bool converged = true;
+  // Parametrisations: the UV quality (distortion above holds its conformal / isometric parts).
 };
 
-Row run_method(const MethodSpec& spec, const Mesh& mesh, const HandleSet& handles, const CompareRequest& r,
-               const SolverOptions& solver) {
+CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {
+  CeresOptions options;
+  options.threads = r.ceres_threads;
+  options.max_iterations = spec.iterations > 0 ? spec.iterations : r.ceres_iterations;
+  options.linear_solver = r.ceres_linear_solver;
+  return options;
+}
+
+SmoothingNorm norm_with(const Mesh& mesh, double beta) {
+  SmoothingNormOptions options;
+  options.beta = beta;
+  return SmoothingNorm(mesh, options);
+}
+
+Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& handles, const CompareRequest& r,
+                    const SolverOptions& solver) {
   Row row;
   row.spec = spec;
   const auto start = Clock::now();
@@ -77,15 +99,10 @@ Row run_method(const MethodSpec& spec, const Mesh& mesh, const HandleSet& handle
     asap.beta = spec.beta;
     asap.solver = solver;
     const PlanarDeformResult start_pose = deform_planar(mesh, handles, asap);
-    SmoothingNormOptions norm_options;
-    norm_options.beta = spec.beta;
-    const SmoothingNorm norm(mesh, norm_options);
-    CeresOptions options;
-    options.threads = r.ceres_threads;
-    options.max_iterations = spec.iterations > 0 ? spec.iterations : r.ceres_iterations;
-    options.linear_solver = r.ceres_linear_solver;
-    const ReferenceResult result = minimize_with_ceres(PlanarArapResidual(mesh), norm, VertexConstraints::hard(handles.vertices),
-                                                       handles.positions, Eigen::MatrixXd(), start_pose.result.positions, options);
+    const SmoothingNorm norm = norm_with(mesh, spec.beta);
+    const ReferenceResult result =
+        minimize_with_ceres(PlanarArapResidual(mesh), norm, VertexConstraints::hard(handles.vertices), handles.positions,
+                            Eigen::MatrixXd(), start_pose.result.positions, ceres_options(spec, r));
     row.positions = result.positions;
     row.iterations = result.iterations;
     row.converged = result.converged;
@@ -114,6 +131,67 @@ Row run_method(const MethodSpec& spec, const Mesh& mesh, const HandleSet& handle
   return row;
 }
 
+Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSet* pins, const CompareRequest& r,
+                        const SolverOptions& solver) {
+  Row row;
+  row.spec = spec;
+  const auto start = Clock::now();
+  ParametrizeOptions options;
+  options.beta = spec.beta;
+  options.solver = solver;
+  if (spec.name == "ceres-injective") {
+    if (pins) spdlog::info("note: ceres-injective parametrises without pins (its energy fixes no rigid motion to pin)");
+    InjectiveOptions injective;
+    if (spec.iterations > 0) injective.final_iterations = spec.iterations;
+    const InjectiveResult result = injective_parametrization(disk, injective);
+    row.positions = result.positions;
+    row.iterations = result.iterations;
+    row.converged = result.converged;
+  } else if (spec.name == "ceres-arap") {
+    // The start and pins of ARAP parametrisation: LSCM of the same beta, its pins (with the
+    // default pins, ARAP keeps the first only: ARAP fixes the scale itself).
+    options.method = ParametrizeMethod::arap;
+    options.iteration.iterations = 0;
+    const ParametrizeResult start_map = parametrize(disk, pins, options);
+    const SmoothingNorm norm = norm_with(disk, spec.beta);
+    const ReferenceResult result =
+        minimize_with_ceres(ArapParametrizationResidual(disk), norm, VertexConstraints::hard(start_map.pins.vertices),
+                            start_map.pins.positions, Eigen::MatrixXd(), start_map.uv, ceres_options(spec, r));
+    row.positions = result.positions;
+    row.iterations = result.iterations;
+    row.converged = result.converged;
+    const MinimizerResult own = evaluate_energy(ArapParametrizationEnergy(disk), norm, row.positions, row.positions);
+    row.own_integral = own.integral_energy;
+    row.own_variation = own.variation_energy;
+  } else {
+    options.method = parse_name<ParametrizeMethod>(spec.name);
+    if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
+    const ParametrizeResult result = parametrize(disk, pins, options);
+    row.positions = result.uv;
+    row.own_integral = result.result.integral_energy;
+    row.own_variation = result.result.variation_energy;
+    row.iterations = result.iterations;
+    row.converged = result.converged;
+  }
+  row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const SmoothingNorm plain(disk);
+  row.arap_energy = evaluate_energy(ArapParametrizationEnergy(disk), plain, row.positions, row.positions).integral_energy;
+  row.symmetric_dirichlet = symmetric_dirichlet_energy(disk, row.positions);
+  row.flipped = uv_flipped_triangles(disk, row.positions);
+  const UvDistortion uv = uv_distortion(disk, row.positions);
+  row.distortion.conformal = uv.conformal;
+  row.distortion.isometric = uv.isometric;
+  return row;
+}
+
+/// max |a - b| over vertices after the rigid motion (no scaling, no mirror) that best maps a onto
+/// b: UV maps are defined up to one.   a, b: |V| x 2
+double rigidly_aligned_distance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const Eigen::Matrix3d T = Eigen::umeyama(a.transpose(), b.transpose(), /*with_scaling=*/false);
+  const Eigen::MatrixXd moved = (a * T.topLeftCorner<2, 2>().transpose()).rowwise() + T.topRightCorner<2, 1>().transpose();
+  return (moved - b).cwiseAbs().maxCoeff();
+}
+
 /// The Ceres optimum a row is measured against: ceres-arap of the same beta, else the first one.
 const Row* reference_for(const Row& row, const std::vector<Row>& rows) {
   const Row* first = nullptr;
@@ -133,7 +211,24 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   const auto start = Clock::now();
   r.threads = checked_thread_count(r.threads);
   const ThreadLimit limit(r.threads);
+  if (r.methods.empty())
+    r.methods = r.parametrize ? "lscm,lscm:beta=0.2,arap,arap:beta=0.2,ceres-arap,ceres-injective"
+                              : "asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective";
   const std::vector<MethodSpec> specs = parse_method_specs(r.methods);
+  for (const MethodSpec& spec : specs) {
+    const bool deformation_only = spec.name == "asap" || spec.name == "larap" || spec.name == "poisson";
+    if (r.parametrize && deformation_only)
+      throw InvalidArgument("method '" + spec.text + "' is a deformation; with --parametrize the methods are lscm, arap, "
+                            "ceres-arap, ceres-injective");
+    if (!r.parametrize && spec.name == "lscm")
+      throw InvalidArgument("method '" + spec.text + "' is a parametrisation: give --parametrize");
+  }
+  if (r.parametrize) {
+    o.refuse("handles", "with --parametrize (pins: --pins)");
+  } else {
+    o.refuse("pins", "without --parametrize (deformations take --handles)");
+    o.require("handles");
+  }
   const SolverOptions solver = parse_solver_config(r.solver);
   r.solver = solver_config_string(solver);
   make_linear_solver(solver);
@@ -148,6 +243,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   OutputFiles outputs;
   outputs.add_input(r.mesh_path, "mesh");
   outputs.add_input(r.handles_path, "--handles");
+  outputs.add_input(r.pins_path, "--pins");
   auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
   if (!r.out_dir.empty()) {
     std::error_code ec;
@@ -161,19 +257,32 @@ int run_compare(CompareRequest& r, RunOptions& o) {
 
   Mesh mesh = read_input_mesh(r.mesh_path, r.triangulate).mesh;
   validate_mesh(mesh, r.mesh_path);
-  if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": compare needs a planar triangle mesh");
-  mesh = to_planar(mesh);
-  const HandleSet handles = read_handles(r.handles_path, mesh.vertex_count(), 2);
+  if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": compare needs a triangle mesh");
+  HandleSet handles;
+  if (r.parametrize) {
+    if (mesh.dimension() == 2) {  // a planar mesh is a surface in z = 0
+      mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+      mesh.vertices.col(2).setZero();
+    }
+    check_disk_topology(mesh, r.mesh_path);
+    if (!r.pins_path.empty()) handles = read_handles(r.pins_path, mesh.vertex_count(), 2);
+  } else {
+    mesh = to_planar(mesh);
+    handles = read_handles(r.handles_path, mesh.vertex_count(), 2);
+  }
 
   std::vector<Row> rows;
   for (const MethodSpec& spec : specs) {
     spdlog::info("compare: {}", spec.text);
-    rows.push_back(run_method(spec, mesh, handles, r, solver));
+    rows.push_back(r.parametrize ? run_parametrization(spec, mesh, r.pins_path.empty() ? nullptr : &handles, r, solver)
+                                 : run_deformation(spec, mesh, handles, r, solver));
   }
   const double diagonal = bounding_box_diagonal(mesh.vertices);
   for (Row& row : rows)
     if (const Row* reference = reference_for(row, rows))
-      row.distance = (row.positions - reference->positions).cwiseAbs().maxCoeff() / diagonal;
+      row.distance = (r.parametrize ? rigidly_aligned_distance(row.positions, reference->positions)
+                                    : (row.positions - reference->positions).cwiseAbs().maxCoeff()) /
+                     diagonal;
 
   fmt::print("{:<28} {:>11} {:>11} {:>11} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8}\n", "method", "E_P", "E_R",
              "E_arap", "flips", "iso max", "iso mean", "conf max", "conf mean", "to ceres", "seconds");
@@ -198,7 +307,8 @@ int run_compare(CompareRequest& r, RunOptions& o) {
                          {"converged", row.converged},
                          {"seconds", row.seconds}});
   }
-  Json report{{"command", "compare"}, {"mesh", r.mesh_path}, {"handles", r.handles_path}, {"methods", table},
+  Json report{{"command", "compare"}, {"mesh", r.mesh_path}, {"parametrize", r.parametrize},
+              {r.parametrize ? "pins" : "handles", r.parametrize ? r.pins_path : r.handles_path}, {"methods", table},
               {"total_seconds", std::chrono::duration<double>(Clock::now() - start).count()}, {"config", o.config()}};
   if (!r.out_dir.empty()) {
     std::vector<RenderPanel> panels;
@@ -206,15 +316,19 @@ int run_compare(CompareRequest& r, RunOptions& o) {
     const Eigen::VectorXd area = element_measures(mesh);
     for (const Row& row : rows) {
       Mesh result = mesh;
-      result.vertices = row.positions;
+      if (r.parametrize) result.uv = row.positions;  // the surface with its UVs as vt
+      else result.vertices = row.positions;
       write_mesh(outputs, file_of(row.spec.text + ".obj"), result);
       RenderPanel panel;
       panel.title = row.spec.text;
-      panel.mesh = result;
-      panel.values =
-          evaluate_energy(PlanarArapEnergy(mesh), plain, row.positions, row.positions).element_energy.cwiseQuotient(area);
+      panel.mesh.vertices = row.positions;  // the deformed shape or the UV layout
+      panel.mesh.elements = mesh.elements;
+      const MinimizerResult arap = r.parametrize
+                                       ? evaluate_energy(ArapParametrizationEnergy(mesh), plain, row.positions, row.positions)
+                                       : evaluate_energy(PlanarArapEnergy(mesh), plain, row.positions, row.positions);
+      panel.values = arap.element_energy.cwiseQuotient(area);
       panel.flipped = row.flipped;
-      panel.handles = handles.vertices;
+      if (!r.parametrize || !r.pins_path.empty()) panel.handles = handles.vertices;
       panels.push_back(std::move(panel));
     }
     RenderOptions render;
@@ -230,15 +344,21 @@ int run_compare(CompareRequest& r, RunOptions& o) {
 class CompareCommand : public Command {
  public:
   explicit CompareCommand(CLI::App& program)
-      : app_(program.add_subcommand("compare", "run several methods on one planar deformation and tabulate them")),
+      : app_(program.add_subcommand("compare", "run several methods on one deformation or parametrisation, tabulated")),
         options_(app_) {
     RunOptions& o = options_;
     CompareRequest& r = request_;
     std::string names;
     for (const auto& n : compare_method_names()) names += (names.empty() ? "" : "|") + n;
-    o.add("mesh", r.mesh_path, "rest mesh (planar)", "MESH", true);
+    o.add("mesh", r.mesh_path, "rest mesh (planar; with --parametrize a disk surface)", "MESH", true);
     o.add("handles", r.handles_path, "hard handles, lines 'index x y'", "FILE");
-    o.add("methods", r.methods, "comma-separated methods NAME[:beta=B][:iterations=K], NAME one of " + names, "LIST");
+    o.add_flag("parametrize", r.parametrize, "compare parametrisations of a disk (methods lscm, arap, ceres-*)");
+    o.add("pins", r.pins_path, "--parametrize: pins 'index u v' (default: lscm's two, arap's first)", "FILE");
+    o.add("methods", r.methods,
+          "comma-separated methods NAME[:beta=B][:iterations=K], NAME one of " + names +
+              " (default: asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective; with --parametrize "
+              "lscm,lscm:beta=0.2,arap,arap:beta=0.2,ceres-arap,ceres-injective)",
+          "LIST");
     o.add("out-dir", r.out_dir, "write DIR/<method>.obj, DIR/compare.json and DIR/compare.png", "DIR");
     o.add("report", r.report_path, "the table as JSON", "R.json");
     o.add("solver", r.solver, "linear backend of the sqe methods", "NAME[:key=value,...]");
@@ -252,7 +372,6 @@ class CompareCommand : public Command {
   int run() override {
     options_.resolve();
     if (request_.mesh_path.empty()) throw UsageError("compare needs exactly one MESH argument");
-    options_.require("handles");
     return run_compare(request_, options_);
   }
   const CLI::App& app() const override { return *app_; }

@@ -8,7 +8,7 @@ namespace sqe::cli {
 
 struct MethodSpec {
   std::string text;      // as given, e.g. "arap:beta=0.2": the method's name in tables and files
-  std::string name;      // asap | larap | arap | poisson | ceres-arap | ceres-injective
+  std::string name;      // asap | larap | arap | poisson | ceres-arap | ceres-injective | lscm
   double beta = 0.0;     // W_n's beta (not for ceres-injective)
   int iterations = -1;   // arap: exact local/global steps; ceres-*: iteration cap; -1: default
 };

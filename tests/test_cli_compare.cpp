@@ -64,13 +64,38 @@ TEST_F(CliCompare, TableAgreesWithWhatTheMethodsAre) {
   EXPECT_EQ(report["config"]["methods"], "asap,asap:beta=0.4,arap:iterations=400,ceres-arap,ceres-injective");
 }
 
+TEST_F(CliCompare, ParametrizationsOfADisk) {
+  const std::string disk = test::temp_path("cap.obj"), report = test::temp_path("compare_uv.json");
+  write_obj(disk, curved_patch(12, 0.8));
+  const CliRun run = run_cli("compare " + disk + " --parametrize --methods lscm,arap:iterations=500,ceres-arap,ceres-injective --report " +
+                             report);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Json table = read_json(report);
+  EXPECT_EQ(table["parametrize"], true);
+  const Json* lscm = row_of(table, "lscm");
+  const Json* arap = row_of(table, "arap:iterations=500");
+  const Json* ceres = row_of(table, "ceres-arap");
+  const Json* injective = row_of(table, "ceres-injective");
+  ASSERT_TRUE(lscm && arap && ceres && injective);
+  EXPECT_LT((*ceres)["distance_to_ceres"].get<double>(), 1e-12);  // itself, up to the rigid alignment
+  EXPECT_LT((*arap)["distance_to_ceres"].get<double>(), 1e-4);    // local/global converges there at beta 0
+  EXPECT_NEAR((*arap)["E_arap"].get<double>(), (*ceres)["E_arap"].get<double>(), 1e-7 * (*ceres)["E_arap"].get<double>());
+  EXPECT_GT((*lscm)["E_arap"].get<double>(), (*ceres)["E_arap"].get<double>());
+  EXPECT_EQ((*injective)["flips"], 0);
+  EXPECT_TRUE((*injective)["E_symmetric_dirichlet"].is_number());
+  const CliRun deformation_method = run_cli("compare " + disk + " --parametrize --methods asap");
+  EXPECT_EQ(deformation_method.exit_code, 1);
+  EXPECT_NE(deformation_method.output.find("method 'asap' is a deformation"), std::string::npos) << deformation_method.output;
+}
+
 TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   const std::string dir = test::temp_path("compare_bad");
   struct Case {
     std::string methods, message;
   };
   const std::vector<Case> cases = {
-      {"asap,bogus", "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective"},
+      {"asap,bogus",
+       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective, lscm"},
       {"asap:beta=1", "method 'asap:beta=1': beta must be in [0, 1), got 1"},
       {"asap:beta=x", "method 'asap:beta=x': beta needs a finite number, got 'x'"},
       {"asap:iterations=3", "iterations does not apply to asap (a linear solve)"},

@@ -4,4 +4,4 @@
 sqe_add_component(references
   src/ceres_minimizer.cpp
   src/injective_deformation.cpp)
-target_link_libraries(sqe_references PUBLIC sqe::core Ceres::ceres)
+target_link_libraries(sqe_references PUBLIC sqe::core sqe::energies Ceres::ceres)

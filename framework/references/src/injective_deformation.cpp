@@ -162,10 +162,10 @@ std::string InjectiveOptions::validate() const {
   return out.str();
 }
 
-double symmetric_dirichlet_energy(const Mesh& planar_rest, const Eigen::MatrixXd& positions) {
-  if (!planar_rest.is_planar() || positions.rows() != planar_rest.vertex_count() || positions.cols() != 2)
-    throw InvalidArgument("symmetric_dirichlet_energy needs a planar triangle mesh and |V| x 2 positions");
-  return Elements(planar_rest).energy(positions);
+double symmetric_dirichlet_energy(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (rest.simplex_size() != 3 || positions.rows() != rest.vertex_count() || positions.cols() != 2)
+    throw InvalidArgument("symmetric_dirichlet_energy needs a triangle mesh and |V| x 2 positions");
+  return rest.is_planar() ? Elements(rest).energy(positions) : Elements(rest, true).energy(positions);
 }
 
 InjectiveResult injective_planar_deformation(const Mesh& rest, const HandleSet& handles, const InjectiveOptions& options) {

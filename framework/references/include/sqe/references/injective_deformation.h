@@ -44,9 +44,10 @@ struct InjectiveResult {
   std::string message;        // Ceres' termination message of the last run
 };
 
-/// The symmetric Dirichlet energy E_SD of `positions` (|V| x 2) on a planar rest mesh, +inf when
-/// some triangle is inverted or degenerate.
-double symmetric_dirichlet_energy(const Mesh& planar_rest, const Eigen::MatrixXd& positions);
+/// The symmetric Dirichlet energy E_SD of `positions` (|V| x 2) on a rest triangle mesh: a planar
+/// one (F_t in the plane's coordinates) or a surface (a UV map: F_t in each triangle's frame);
+/// +inf when some triangle is inverted or degenerate.
+double symmetric_dirichlet_energy(const Mesh& rest, const Eigen::MatrixXd& positions);
 
 /// Minimises E_SD with the hard handles on their targets, never leaving the flip-free set.
 /// Throws InvalidArgument (bad handles or options, a rest triangle that is not positive) or
