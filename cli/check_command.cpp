@@ -1,5 +1,7 @@
 // `sqe check MESH`: read and validate a mesh, print what it is: sizes, components, boundary
-// loops, genus, and whether it looks like a triangle soup (nothing shared: weld first).
+// loops, genus, element quality, and whether it looks like a triangle soup (nothing shared: weld
+// first). Tet meshes with slivers (quality below kSliverQuality) are refused unless --allow-slivers.
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -9,6 +11,8 @@
 #include "input_mesh.h"
 #include "report.h"
 #include "run_options.h"
+#include "sqe/boundary_surface.h"
+#include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/topology.h"
@@ -39,33 +43,9 @@ Index euler_characteristic(const Mesh& triangles) {
   return vertices - static_cast<Index>(edges.size()) + triangles.element_count();
 }
 
-/// The boundary surface of a tet mesh: faces of one tet only (orientation not needed here).
-Mesh boundary_surface(const Mesh& tets) {
-  std::map<std::array<Index, 3>, std::pair<int, std::array<Index, 3>>> faces;
-  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  for (Index t = 0; t < tets.element_count(); ++t)
-    for (const auto& f : kFace) {
-      std::array<Index, 3> face{tets.elements(t, f[0]), tets.elements(t, f[1]), tets.elements(t, f[2])};
-      std::array<Index, 3> key = face;
-      std::sort(key.begin(), key.end());
-      auto& entry = faces[key];
-      entry.first += 1;
-      entry.second = face;
-    }
-  Mesh surface;
-  surface.vertices = tets.vertices;
-  std::vector<std::array<Index, 3>> kept;
-  for (const auto& [key, entry] : faces)
-    if (entry.first == 1) kept.push_back(entry.second);
-  surface.elements.resize(static_cast<Index>(kept.size()), 3);
-  for (size_t i = 0; i < kept.size(); ++i)
-    for (int k = 0; k < 3; ++k) surface.elements(static_cast<Index>(i), k) = static_cast<int>(kept[i][k]);
-  return surface;
-}
-
 struct CheckRequest {
   std::string mesh_path, report_path;
-  bool triangulate = false, allow_unreferenced = false;
+  bool triangulate = false, allow_unreferenced = false, allow_slivers = false;
 };
 
 class CheckCommand : public Command {
@@ -76,6 +56,8 @@ class CheckCommand : public Command {
     options_.add("report", r_.report_path, "the same as JSON", "REPORT.json");
     options_.add_flag("triangulate", r_.triangulate, "fan-split convex polygons");
     options_.add_flag("allow-unreferenced", r_.allow_unreferenced, "accept vertices no element uses");
+    options_.add_flag("allow-slivers", r_.allow_slivers,
+                      fmt::format("accept tetrahedra of quality below {:g} (slivers; reported all the same)", kSliverQuality));
     app_->allow_extras();
   }
   const CLI::App& app() const override { return *app_; }
@@ -89,19 +71,22 @@ class CheckCommand : public Command {
     const ReadResult read = read_input_mesh(path, r_.triangulate);
     ValidationOptions validation;
     validation.allow_unreferenced_vertices = r_.allow_unreferenced;
-    validate_mesh(read.mesh, path, validation);
+    validate_mesh(read.mesh, path, validation);  // inverted and zero-volume tets are refused here, always
     const Mesh& mesh = read.mesh;
     const bool tets = mesh.is_tetrahedral();
+    // Near-degenerate triangles are validate_mesh's (minimum_quality); slivers are a tet matter.
+    const QualitySummary quality = summarize_quality(mesh, tets ? kSliverQuality : 0.0);
+    if (!quality.below.empty() && !r_.allow_slivers)
+      throw MeshError(path + ": " + quality.describe_below() + "; --allow-slivers accepts them");
     const Index components = element_components(mesh);
     const Index interior = interior_facets(mesh).count();
     // Triangles: the surface itself. Tets: its boundary surface (closed: no loops).
-    const Mesh surface = tets ? boundary_surface(mesh) : mesh;
+    const Mesh surface = tets ? boundary_surface(mesh).surface : mesh;
     const Index surface_components = tets ? element_components(surface) : components;
     const Index loops = static_cast<Index>(boundary_loops(surface).size());
     // Sum over components of the genus g_c = (2 - chi_c - b_c) / 2.
     const Index genus = (2 * surface_components - euler_characteristic(surface) - loops) / 2;
     const bool soup = interior == 0 && components > 1;
-    const double quality = element_quality(mesh).minCoeff();
 
     Json report;
     report["command"] = "check";
@@ -114,7 +99,15 @@ class CheckCommand : public Command {
     if (tets) report["boundary_faces"] = surface.element_count();
     report["boundary_loops"] = loops;
     report["genus"] = genus;
-    report["minimum_quality"] = quality;
+    report["quality_measure"] = tets ? "volume-length ratio 6 sqrt(2) V / l_rms^3" : "4 sqrt(3) A / sum of squared edges";
+    report["minimum_quality"] = quality.minimum;
+    report["mean_quality"] = quality.mean;
+    report["worst_element"] = quality.worst;
+    if (tets) {
+      report["sliver_quality"] = kSliverQuality;
+      report["slivers"] = quality.below.size();
+      report["sliver_elements"] = quality.below;
+    }
     report["soup"] = soup;
     report["config"] = options_.config();
     if (!r_.report_path.empty()) {
@@ -125,14 +118,16 @@ class CheckCommand : public Command {
     std::string line = fmt::format("{}: {} vertices, {} {}, {} component(s)", path, mesh.vertex_count(),
                                    mesh.element_count(), tets ? "tetrahedra" : "triangles", components);
     if (tets) line += fmt::format(", boundary surface of {} triangles", surface.element_count());
-    line += fmt::format(", {} boundary loop(s), genus {}, {} {}, minimum quality {:g}", loops, genus, interior,
-                        tets ? "interior faces" : "interior edges", quality);
+    line += fmt::format(", {} boundary loop(s), genus {}, {} {}, quality min {:g} mean {:g}", loops, genus, interior,
+                        tets ? "interior faces" : "interior edges", quality.minimum, quality.mean);
+    if (tets) line += fmt::format(", {} sliver(s)", quality.below.size());
     if (soup)
       line += fmt::format(": a soup ({} elements share no {}); weld duplicate vertices", mesh.element_count(),
                           tets ? "face" : "edge");
     else
       line += ": ok";
     fmt::print("{}\n", line);
+    if (!quality.below.empty()) spdlog::warn("{}: {} (accepted: --allow-slivers)", path, quality.describe_below());
     return 0;
   }
 

@@ -4,6 +4,7 @@
 add_executable(sqe_fuzz_mesh_readers
   fuzz_mesh_readers.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/mesh_io_read.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/gmsh_reader.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/text_tokenizer.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)

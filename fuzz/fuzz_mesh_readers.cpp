@@ -1,5 +1,5 @@
 // libFuzzer target over every mesh reader. The first byte selects the format (OBJ, OFF, PLY,
-// Medit, TetGen); the rest is the file (for TetGen: the .node text, a NUL byte, the .ele text).
+// Medit, TetGen, Gmsh); the rest is the file (for TetGen: the .node text, a NUL byte, the .ele text).
 // A ParseError is the expected answer to a bad file; anything else escaping read_mesh, a crash, a
 // sanitizer report, a hang or an allocation beyond -rss_limit_mb is a bug.
 #include <unistd.h>
@@ -15,7 +15,8 @@
 
 namespace {
 
-const char* const kExtensions[] = {"obj", "off", "ply", "mesh", "node"};
+const char* const kExtensions[] = {"obj", "off", "ply", "mesh", "node", "msh"};
+constexpr int kFormats = sizeof(kExtensions) / sizeof(kExtensions[0]);
 
 void write_file(const std::string& path, const char* data, size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -26,7 +27,7 @@ void write_file(const std::string& path, const char* data, size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   if (size < 1) return 0;
-  const char* ext = kExtensions[data[0] % 5];
+  const char* ext = kExtensions[data[0] % kFormats];
   const char* body = reinterpret_cast<const char*>(data + 1);
   const size_t length = size - 1;
   // One folder per process, so parallel fuzzing jobs do not share files.

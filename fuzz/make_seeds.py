@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes fuzzing seeds: small valid meshes in every format the readers know, each prefixed with
-the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele)."""
+the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele, 5 msh)."""
 import os
 import struct
 import sys
@@ -54,3 +54,21 @@ seed("grid2d.mesh", 3, medit2.encode())
 node = f"{len(cube)} 3 0 0\n" + "".join(f"{i + 1} {p(v)}\n" for i, v in enumerate(cube))
 ele = f"{len(tets)} 4 0\n" + "".join(f"{k + 1} " + " ".join(str(i + 1) for i in t) + "\n" for k, t in enumerate(tets))
 seed("cube.node", 4, node.encode() + b"\0" + ele.encode())
+msh22 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n"
+msh22 += f"$Nodes\n{len(cube)}\n" + "".join(f"{i + 1} {p(v)}\n" for i, v in enumerate(cube)) + "$EndNodes\n"
+msh22 += f"$Elements\n{len(tets) + 2}\n1 15 2 0 1 1\n2 2 2 0 1 1 2 3\n"
+msh22 += "".join(f"{k + 3} 4 2 1 1 " + " ".join(str(i + 1) for i in t) + "\n" for k, t in enumerate(tets)) + "$EndElements\n"
+seed("cube22.msh", 5, msh22.encode())
+# 4.1: entities, node tags 10 i + 7 in two blocks (the second parametric on a curve), a line block.
+tag = lambda i: 10 * i + 7
+msh41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n1 1 0 1\n1 0 0 0 0\n1 0 0 0 1 1 1 0 2 1 -1\n"
+msh41 += "1 0 0 0 1 1 1 1 1 0\n$EndEntities\n"
+msh41 += f"$Nodes\n2 {len(cube)} {tag(0)} {tag(len(cube) - 1)}\n3 1 0 6\n" + "".join(f"{tag(i)}\n" for i in range(6))
+msh41 += "".join(p(v) + "\n" for v in cube[:6]) + "1 1 1 2\n" + "".join(f"{tag(i)}\n" for i in (6, 7))
+msh41 += "".join(p(v) + " 0.5\n" for v in cube[6:]) + "$EndNodes\n"
+msh41 += f"$Elements\n2 {len(tets) + 1} 1 {len(tets) + 1}\n1 1 1 1\n1 {tag(0)} {tag(1)}\n3 1 4 {len(tets)}\n"
+msh41 += "".join(f"{k + 2} " + " ".join(str(tag(i)) for i in t) + "\n" for k, t in enumerate(tets)) + "$EndElements\n"
+seed("cube41.msh", 5, msh41.encode())
+tri = f"$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n{len(grid)}\n" + "".join(f"{i + 1} {p(v)}\n" for i, v in enumerate(grid))
+tri += f"$EndNodes\n$Elements\n{len(tris)}\n" + "".join(f"{k + 1} 2 0 " + " ".join(str(i + 1) for i in t) + "\n" for k, t in enumerate(tris))
+seed("grid22.msh", 5, (tri + "$EndElements\n").encode())

@@ -8,6 +8,8 @@ add_executable(sqe_tests
   test_mesh_io.cpp
   test_mesh_io_hostile.cpp
   test_mesh_io_meshio.cpp
+  test_gmsh_reader.cpp
+  test_boundary_surface.cpp
   test_text_tokenizer.cpp
   test_bad_inputs.cpp
   test_topology.cpp
@@ -24,6 +26,7 @@ add_executable(sqe_tests
   test_giraffe_reference.cpp
   test_cli.cpp
   test_cli_reliability.cpp
+  test_cli_check.cpp
   test_docs.cpp
   test_energy_interface.cpp
 )

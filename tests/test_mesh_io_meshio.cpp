@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "sqe/boundary_surface.h"
 #include "sqe/io/mesh_io.h"
 #include "test_support.h"
 
@@ -97,6 +98,58 @@ TEST_P(MeshIoMeshio, ReadsGeometryUvAndFields) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, MeshIoMeshio, ::testing::Values("obj", "ply", "vtk"));
+
+/// A tet box with distinct, non-round coordinates (so no vertex can be matched by accident).
+Mesh skewed_box() {
+  Mesh box = tet_box(3, 2, 2, 1.5, 1.0, 0.8);
+  for (Index v = 0; v < box.vertex_count(); ++v) box.vertices.row(v) += 0.01 * Eigen::RowVector3d(v % 3, v % 5, v % 7) / 7.0;
+  return box;
+}
+
+TEST(MeshioTets, VtkTetsAndCellFieldsReadBack) {
+  const std::string python = python_with_meshio();
+  if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
+  const Mesh box = skewed_box();
+  const Eigen::VectorXd volume = element_measures(box);
+  const std::string path = test::temp_path("tets.vtk");
+  write_mesh(path, box, {{"volume", volume}});
+  const MeshioView view = read_with_meshio(python, path);
+  expect_rows(view, "points", box.vertices);
+  expect_rows(view, "cells tetra", box.elements.cast<double>());
+  expect_rows(view, "cell_data volume", volume);
+}
+
+TEST(MeshioTets, PlyOfATetMeshIsItsBoundaryWithFieldsOfEachFacesTet) {
+  const std::string python = python_with_meshio();
+  if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
+  const Mesh box = skewed_box();
+  const Eigen::VectorXd index = Eigen::VectorXd::LinSpaced(box.element_count(), 0.0, box.element_count() - 1.0);
+  const std::string path = test::temp_path("boundary.ply");
+  write_mesh(path, box, {{"tet", index}});
+  const MeshioView view = read_with_meshio(python, path);
+  const BoundarySurface boundary = boundary_surface(box);
+  expect_rows(view, "points", boundary.surface.vertices);
+  expect_rows(view, "cells triangle", boundary.surface.elements.cast<double>());
+  expect_rows(view, "cell_data tet", boundary.tet.cast<double>());
+}
+
+class MeshioGmsh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MeshioGmsh, MshWrittenByMeshioReadsAsTheBox) {
+  const std::string python = python_with_meshio();
+  if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
+  const Mesh box = skewed_box();
+  const std::string medit = test::temp_path("box.mesh"), msh = test::temp_path("box.msh");
+  write_mesh(medit, box);
+  const std::string command = python + " " + SQE_SOURCE_DIR + "/tests/tools/meshio_to_gmsh.py '" + medit + "' '" + msh +
+                              "' " + GetParam() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const ReadResult read = read_mesh(msh);
+  EXPECT_EQ(read.mesh.elements, box.elements);
+  EXPECT_LT((read.mesh.vertices - box.vertices).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, MeshioGmsh, ::testing::Values("2.2", "4.1"));
 
 }  // namespace
 }  // namespace sqe

@@ -7,6 +7,7 @@ sqe_add_component(core
   src/handles.cpp
   src/topology.cpp
   src/mesh_validation.cpp
+  src/boundary_surface.cpp
   src/mesh_generators.cpp
   src/assembly.cpp
   src/gradient_operator.cpp

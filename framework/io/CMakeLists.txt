@@ -1,8 +1,9 @@
-# sqe::io — mesh files (OBJ, OFF, PLY, Medit, TetGen, VTK), handle files, atomic writes.
+# sqe::io — mesh files (OBJ, OFF, PLY, Medit, TetGen, Gmsh, VTK), handle files, atomic writes.
 sqe_add_component(io
   src/atomic_file.cpp
   src/file_names.cpp
   src/mesh_io_read.cpp
+  src/gmsh_reader.cpp
   src/mesh_io_write.cpp
   src/text_tokenizer.cpp
   src/handles_io.cpp)

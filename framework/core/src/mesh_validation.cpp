@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "sqe/errors.h"
 #include "sqe/topology.h"
@@ -29,6 +30,44 @@ Eigen::VectorXd element_quality(const Mesh& mesh) {
     }
   }
   return quality;
+}
+
+namespace {
+
+QualitySummary summarize(const Eigen::VectorXd& quality, bool tetrahedral, double threshold) {
+  QualitySummary summary;
+  summary.threshold = threshold;
+  summary.tetrahedral = tetrahedral;
+  if (quality.size() == 0) return summary;
+  summary.minimum = quality.minCoeff(&summary.worst);
+  summary.mean = quality.mean();
+  for (Index t = 0; t < quality.size(); ++t)
+    if (quality(t) < threshold) {
+      summary.below.push_back(t);
+      summary.below_quality.push_back(quality(t));
+    }
+  return summary;
+}
+
+}  // namespace
+
+QualitySummary summarize_quality(const Mesh& mesh, double threshold) {
+  return summarize(element_quality(mesh), mesh.is_tetrahedral(), threshold);
+}
+
+std::string QualitySummary::describe_below() const {
+  if (below.empty()) return "";
+  std::ostringstream msg;
+  const bool one = below.size() == 1;
+  msg << below.size() << " " << (tetrahedral ? (one ? "tetrahedron is a sliver" : "tetrahedra are slivers")
+                                             : (one ? "triangle is near-degenerate" : "triangles are near-degenerate"))
+      << " (quality below " << threshold << "): ";
+  constexpr size_t kListed = 10;
+  for (size_t i = 0; i < below.size() && i < kListed; ++i)
+    msg << (i ? ", " : "") << below[i] << " (" << below_quality[i] << ")";
+  if (below.size() > kListed) msg << ", ...";
+  msg << "; the worst is " << worst << " (" << minimum << ")";
+  return msg.str();
 }
 
 void validate_mesh(const Mesh& mesh, const std::string& source, const ValidationOptions& options) {
@@ -92,6 +131,10 @@ void validate_mesh(const Mesh& mesh, const std::string& source, const Validation
           << options.minimum_quality << "; a sliver or needle makes the gradient operator ill-conditioned)";
       fail(msg.str());
     }
+  if (k == 4 && options.sliver_quality > 0.0) {
+    const QualitySummary summary = summarize(quality, true, options.sliver_quality);
+    if (!summary.below.empty()) fail(summary.describe_below());
+  }
   if (!options.allow_unreferenced_vertices) {
     std::vector<bool> used(mesh.vertex_count(), false);
     for (Index t = 0; t < mesh.element_count(); ++t)

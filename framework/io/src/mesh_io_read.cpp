@@ -1,5 +1,6 @@
-// Readers of OBJ, OFF, PLY, Medit and TetGen files. Each reader collects positions and elements
-// with the line each element came from; finish_mesh() then checks what every format shares.
+// Readers of OBJ, OFF, PLY, Medit and TetGen files (Gmsh .msh: gmsh_reader.cpp). Each reader
+// collects positions and elements with the line each element came from; finish_mesh() then
+// checks what every format shares.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
@@ -20,11 +21,12 @@
 #include "sqe/io/mesh_io.h"
 #include "sqe/io/file_names.h"
 #include "sqe/io/text_tokenizer.h"
+#include "raw_mesh.h"
 
 namespace sqe {
-namespace {
+namespace io_detail {
 
-std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = std::ios::in) {
+std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a mesh file");
   std::ifstream in(path, mode);
@@ -32,18 +34,27 @@ std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = s
   return in;
 }
 
-/// Raw content of a file before the shared checks.
-struct RawMesh {
-  std::vector<std::array<double, 3>> positions;
-  std::vector<long> position_lines;  // where each came from: a line, or a byte offset (below)
-  int dimension = 3;
-  bool tetrahedral = false;
-  std::vector<std::vector<long>> elements;  // 0-based indices, any count
-  std::vector<long> element_lines;
-  std::vector<std::array<double, 2>> uv;  // per vertex, when known
-  std::vector<std::string> notes;
-  bool locations_are_bytes = false;  // binary PLY: *_lines hold byte offsets
-};
+void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
+                   RawMesh& raw) {
+  if (tokens.size() < first + static_cast<size_t>(count))
+    text.fail("vertex line has fewer than " + std::to_string(count) + " coordinates");
+  std::array<double, 3> p{0.0, 0.0, 0.0};
+  for (int a = 0; a < count; ++a) {
+    if (!parse_double(tokens[first + a], p[a])) text.fail("malformed coordinate '" + tokens[first + a] + "'");
+    if (!std::isfinite(p[a]))
+      text.fail("vertex " + std::to_string(raw.positions.size()) + " has a non-finite coordinate (NaN or Inf)");
+  }
+  raw.positions.push_back(p);
+  raw.position_lines.push_back(text.line());
+}
+
+}  // namespace io_detail
+
+namespace {
+
+using io_detail::RawMesh;
+using io_detail::open_or_throw;
+using io_detail::read_position;
 
 [[noreturn]] void fail(const std::string& path, long line, const std::string& what) {
   std::ostringstream msg;
@@ -63,21 +74,6 @@ struct RawMesh {
 /// them by the base (1 for OBJ, Medit, TetGen) cannot overflow; finish_mesh checks the real range.
 constexpr long long kIndexMin = -static_cast<long long>(kMaxMeshCount);
 constexpr long long kIndexMax = kMaxMeshCount;
-
-/// A position from `count` coordinate tokens; NaN and Inf are refused here, with the vertex.
-void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
-                   RawMesh& raw) {
-  if (tokens.size() < first + static_cast<size_t>(count))
-    text.fail("vertex line has fewer than " + std::to_string(count) + " coordinates");
-  std::array<double, 3> p{0.0, 0.0, 0.0};
-  for (int a = 0; a < count; ++a) {
-    if (!parse_double(tokens[first + a], p[a])) text.fail("malformed coordinate '" + tokens[first + a] + "'");
-    if (!std::isfinite(p[a]))
-      text.fail("vertex " + std::to_string(raw.positions.size()) + " has a non-finite coordinate (NaN or Inf)");
-  }
-  raw.positions.push_back(p);
-  raw.position_lines.push_back(text.line());
-}
 
 // --- OBJ ------------------------------------------------------------------------------------
 
@@ -689,7 +685,8 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
     else if (ext == "ply") raw = read_ply(path);
     else if (ext == "mesh") raw = read_medit(path);
     else if (ext == "node" || ext == "ele") raw = read_tetgen(path);
-    else throw ParseError(path + ": unknown mesh format '." + ext + "' (known: .obj .off .ply .mesh .node/.ele)");
+    else if (ext == "msh") raw = io_detail::read_gmsh(path);
+    else throw ParseError(path + ": unknown mesh format '." + ext + "' (known: .obj .off .ply .mesh .node/.ele .msh)");
     return finish_mesh(path, std::move(raw), options);
   } catch (const std::bad_alloc&) {
     throw ParseError(path + ": out of memory while reading the mesh");

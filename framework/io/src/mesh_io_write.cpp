@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "sqe/boundary_surface.h"
 #include "sqe/io/atomic_file.h"
 #include "sqe/io/file_names.h"
 #include "sqe/errors.h"
@@ -10,15 +11,35 @@
 namespace sqe {
 namespace {
 
-void require_triangles(const std::string& path, const Mesh& mesh) {
-  if (mesh.simplex_size() != 3) throw InvalidArgument(path + ": this format stores triangle meshes only");
-}
-
 void check_fields(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
   for (const auto& f : fields)
     if (f.values.size() != mesh.element_count())
       throw InvalidArgument(path + ": field '" + f.name + "' has " + std::to_string(f.values.size()) +
                             " values for " + std::to_string(mesh.element_count()) + " elements");
+}
+
+/// What a surface format (OBJ, OFF, PLY) writes: a triangle mesh as it is; a tet mesh as its
+/// boundary surface, with each face carrying the field values of its tet.
+struct SurfaceToWrite {
+  const Mesh* input = nullptr;
+  BoundarySurface boundary;  // tet meshes only
+  std::vector<ElementField> fields;
+  const Mesh& mesh() const { return input->is_tetrahedral() ? boundary.surface : *input; }
+};
+
+SurfaceToWrite surface_to_write(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
+  check_fields(path, mesh, fields);
+  SurfaceToWrite out;
+  out.input = &mesh;
+  if (mesh.is_tetrahedral()) {
+    out.boundary = boundary_surface(mesh);
+    for (const auto& f : fields) out.fields.push_back({f.name, per_boundary_face(out.boundary, f.values)});
+  } else if (mesh.simplex_size() == 3) {
+    out.fields = fields;
+  } else {
+    throw InvalidArgument(path + ": this format stores triangle meshes (or the boundary of tet meshes) only");
+  }
+  return out;
 }
 
 bool has_uv(const Mesh& mesh) { return mesh.uv.rows() == mesh.vertex_count() && mesh.uv.cols() == 2 && mesh.uv.rows() > 0; }
@@ -40,8 +61,9 @@ void emit(OutputFiles* files, const std::string& path, const std::function<void(
   else write_file_atomically(path, write);
 }
 
-void obj(OutputFiles* files, const std::string& path, const Mesh& mesh) {
-  require_triangles(path, mesh);
+void obj(OutputFiles* files, const std::string& path, const Mesh& input) {
+  const SurfaceToWrite surface = surface_to_write(path, input, {});
+  const Mesh& mesh = surface.mesh();
   const bool with_uv = has_uv(mesh);
   emit(files, path, [&](std::ostream& out) {
     out << "# written by sqe\n";
@@ -64,8 +86,9 @@ void obj(OutputFiles* files, const std::string& path, const Mesh& mesh) {
   });
 }
 
-void off(OutputFiles* files, const std::string& path, const Mesh& mesh, UnstorableUv uv) {
-  require_triangles(path, mesh);
+void off(OutputFiles* files, const std::string& path, const Mesh& input, UnstorableUv uv) {
+  const SurfaceToWrite surface = surface_to_write(path, input, {});
+  const Mesh& mesh = surface.mesh();
   check_uv_storable(path, mesh, uv, "OFF");
   emit(files, path, [&](std::ostream& out) {
     out << "OFF\n" << mesh.vertex_count() << " " << mesh.element_count() << " 0\n";
@@ -78,9 +101,10 @@ void off(OutputFiles* files, const std::string& path, const Mesh& mesh, Unstorab
   });
 }
 
-void ply(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields) {
-  require_triangles(path, mesh);
-  check_fields(path, mesh, face_fields);
+void ply(OutputFiles* files, const std::string& path, const Mesh& input, const std::vector<ElementField>& fields) {
+  const SurfaceToWrite surface = surface_to_write(path, input, fields);
+  const Mesh& mesh = surface.mesh();
+  const std::vector<ElementField>& face_fields = surface.fields;
   const bool with_uv = has_uv(mesh);
   emit(files, path, [&](std::ostream& out) {
     out << "ply\nformat ascii 1.0\ncomment written by sqe\nelement vertex " << mesh.vertex_count()

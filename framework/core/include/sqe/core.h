@@ -5,6 +5,7 @@
 #include "sqe/mesh.h"
 #include "sqe/topology.h"
 #include "sqe/mesh_validation.h"
+#include "sqe/boundary_surface.h"
 #include "sqe/mesh_generators.h"
 #include "sqe/handles.h"
 #include "sqe/energy.h"

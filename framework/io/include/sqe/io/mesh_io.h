@@ -31,9 +31,15 @@ struct ReadResult {
 /// Reads a mesh, format by extension: .obj (v, vt, vn, f with v, v/vt, v//vn, v/vt/vn forms and
 /// negative indices), .off (also COFF/NOFF headers), .ply (ascii, binary_little_endian,
 /// binary_big_endian), .mesh (Medit: Triangles or Tetrahedra, 1-based), .node/.ele (TetGen; either
-/// name of the pair; index base 0 or 1, taken from the first node). Indices and counts must be
-/// integers written as integers ("2.0", "1e3", "nan" are refused) within kMaxMeshCount; PLY
-/// vertex properties u/v (or s/t, texture_u/texture_v) become mesh.uv.
+/// name of the pair; index base 0 or 1, taken from the first node), .msh (Gmsh, ASCII format 2.2
+/// or 4.1; binary is refused: linear tetrahedra (type 4) make the mesh, or without them linear
+/// triangles (type 2); every other element is ignored with a note; node tags, which need not be
+/// contiguous, are mapped to 0-based indices in file order; $PhysicalNames, $Entities and other
+/// sections are skipped). Tets keep the file's vertex order (Medit, TetGen and Gmsh all use the
+/// positive orientation); validate_mesh refuses inverted ones. Gmsh and OBJ/OFF/PLY vertices are
+/// 3D even when every z is 0 (to_planar drops it); Medit "Dimension 2" and 2D TetGen give 2D.
+/// Indices and counts must be integers written as integers ("2.0", "1e3", "nan" are refused)
+/// within kMaxMeshCount; PLY vertex properties u/v (or s/t, texture_u/texture_v) become mesh.uv.
 /// Throws ParseError whose message starts with the file and the line ("FILE:LINE: ") or, in binary
 /// PLY, the byte offset ("FILE: byte N: "); running out of memory is a ParseError naming the file too.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
@@ -50,22 +56,28 @@ enum class UnstorableUv {
   drop,    ///< write the geometry only (e.g. a deformed copy of a textured input)
 };
 
+/// OBJ, OFF and PLY store triangles: a tet mesh is written as its boundary surface
+/// (boundary_surface.h: outward triangles on the boundary vertices only, renumbered in increasing
+/// order), and a per-tet field as the value of each face's tet.
+
 /// OBJ with `v` (deformed or rest positions, z = 0 for planar), optional `vt` from mesh.uv and
-/// faces `f a/a b/b c/c` when uv is present. Triangle meshes only. Throws InvalidArgument.
+/// faces `f a/a b/b c/c` when uv is present. Triangle meshes, or the boundary of a tet mesh.
+/// Throws InvalidArgument.
 void write_obj(const std::string& path, const Mesh& mesh);
-/// OFF, triangle meshes only. OFF has no texture coordinates: a mesh with uv is refused
-/// (InvalidArgument) unless `uv` is UnstorableUv::drop.
+/// OFF: triangle meshes, or the boundary of a tet mesh. OFF has no texture coordinates: a mesh
+/// with uv is refused (InvalidArgument) unless `uv` is UnstorableUv::drop.
 void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
 /// ASCII PLY: vertex x y z, plus u v when mesh.uv is present (the names VTK's and meshio's PLY
 /// readers take as texture coordinates); faces as `vertex_indices` with one `property double NAME`
 /// per field. VTK's vtkPLYReader (ParaView) reads no other face properties than intensity and
-/// colours, so open fields in ParaView from the VTK output. Triangle meshes only. Throws
-/// InvalidArgument (not triangles, field of the wrong size).
+/// colours, so open fields in ParaView from the VTK output. Triangle meshes, or the boundary of a
+/// tet mesh with `face_fields` given per tet. Throws InvalidArgument (field of the wrong size).
 void write_ply(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& face_fields = {});
 /// Medit .mesh (1-based) with Triangles or Tetrahedra. Medit has no texture coordinates: a mesh
 /// with uv is refused (InvalidArgument) unless `uv` is UnstorableUv::drop.
 void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
-/// Legacy ASCII VTK unstructured grid with per-cell scalar fields (CELL_DATA SCALARS) and, when
+/// Legacy ASCII VTK unstructured grid (VTK_TRIANGLE 5 or VTK_TETRA 10 cells) with per-cell scalar
+/// fields (CELL_DATA SCALARS) and, when
 /// mesh.uv is present, POINT_DATA with a 2-component array `uv` (opens in ParaView and meshio).
 /// Throws InvalidArgument (field of the wrong size).
 void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields = {});

@@ -1,0 +1,37 @@
+#pragma once
+// Internal to sqe::io: what a reader collects before the checks every format shares
+// (finish_mesh in mesh_io_read.cpp), and the helpers the readers in separate files use.
+#include <array>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "sqe/io/text_tokenizer.h"
+
+namespace sqe::io_detail {
+
+/// Raw content of a file before the shared checks.
+struct RawMesh {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<long> position_lines;  // where each came from: a line, or a byte offset (below)
+  int dimension = 3;
+  bool tetrahedral = false;
+  std::vector<std::vector<long>> elements;  // 0-based indices, any count
+  std::vector<long> element_lines;
+  std::vector<std::array<double, 2>> uv;  // per vertex, when known
+  std::vector<std::string> notes;
+  bool locations_are_bytes = false;  // binary PLY: *_lines hold byte offsets
+};
+
+/// Opens `path` for reading; ParseError "PATH: cannot open: REASON" (or "is a folder") otherwise.
+std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = std::ios::in);
+
+/// Appends the position in tokens[first, first + count) (z = 0 when count is 2) with the current
+/// line; ParseError for too few, malformed or non-finite coordinates, naming the vertex.
+void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
+                   RawMesh& raw);
+
+/// Gmsh .msh, ASCII format 2.2 or 4.1 (gmsh_reader.cpp).
+RawMesh read_gmsh(const std::string& path);
+
+}  // namespace sqe::io_detail
