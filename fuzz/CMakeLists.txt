@@ -6,6 +6,7 @@ add_executable(sqe_fuzz_mesh_readers
   ${PROJECT_SOURCE_DIR}/framework/io/src/mesh_io_read.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/gmsh_reader.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/text_tokenizer.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/file_names.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)
 target_include_directories(sqe_fuzz_mesh_readers PRIVATE ${PROJECT_SOURCE_DIR}/framework/core/include ${PROJECT_SOURCE_DIR}/framework/io/include)

@@ -10,6 +10,7 @@ add_executable(sqe_tests
   test_mesh_io_meshio.cpp
   test_gmsh_reader.cpp
   test_boundary_surface.cpp
+  test_tet_quality.cpp
   test_text_tokenizer.cpp
   test_bad_inputs.cpp
   test_topology.cpp
