@@ -58,7 +58,8 @@ TEST_P(BoxBoundary, ClosedWithTheFaceCountOfTheSubdivisionAndOutward) {
   // Each face is a face of its tet, and the tet's fourth vertex lies behind it.
   for (Index f = 0; f < boundary.face_count(); ++f) {
     const Index t = boundary.tet(f);
-    std::set<Index> tet_vertices(box.elements.row(t).data(), box.elements.row(t).data() + 4);
+    std::set<Index> tet_vertices;
+    for (int a = 0; a < 4; ++a) tet_vertices.insert(box.elements(t, a));
     Eigen::Vector3d p[3];
     for (int a = 0; a < 3; ++a) {
       const Index v = boundary.vertex(boundary.surface.elements(f, a));
