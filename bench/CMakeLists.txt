@@ -15,3 +15,9 @@ set_target_properties(sqe_bench_arap_iteration PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_setup bench_setup.cpp)
 target_link_libraries(sqe_bench_setup PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_setup PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Volumetric ARAP on a twisted bar (12k generated tets, tet_bar.mesh, 98k with --large): the
+# beta table of docs/volumes.md.
+add_executable(sqe_bench_volume_twist bench_volume_twist.cpp)
+target_link_libraries(sqe_bench_volume_twist PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_volume_twist PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -13,7 +13,9 @@
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/apps/surface_deformation.h"
+#include "sqe/apps/volume_deformation.h"
 #include "sqe/errors.h"
+#include "sqe/io/file_names.h"
 #include "sqe/io/handles_io.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
@@ -23,23 +25,23 @@
 namespace sqe::cli {
 
 void bind_deform_options(RunOptions& o, DeformRequest& r) {
-  o.add("mesh", r.mesh_path, "rest mesh (.obj .off .ply .mesh .node); planar or a surface in 3D", "MESH", true);
-  o.add("handles", r.handles_path, "hard handles, lines 'index x y' (planar) or 'index x y z' (surface)", "FILE");
-  o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields)", "OUT");
+  o.add("mesh", r.mesh_path, "rest mesh (.obj .off .ply .mesh .node); planar, a surface in 3D, or tetrahedra", "MESH", true);
+  o.add("handles", r.handles_path, "hard handles, lines 'index x y' (planar) or 'index x y z' (surface, tets)", "FILE");
+  o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields; tets: VTK cell fields)", "OUT");
   o.add("report", r.report_path, "JSON report, with the resolved configuration as \"config\"", "REPORT.json");
   o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
-  o.add("energy", r.energy, "energy (surfaces: arap)", choices<PlanarEnergy>());
+  o.add("energy", r.energy, "energy (surfaces: arap; tets: " + choices<VolumeEnergy>() + ")", choices<PlanarEnergy>());
   o.add("beta", r.beta, "smoothness weight in [0, 1)");
   o.add("regularizer", r.regularizer, "regularisation (surfaces: energy-smoothness|none)", choices<Regularizer>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
   o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
   o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
-  o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface " + choices<SurfaceStart>() +
-                            " (rigid-fit)", "NAME");
+  o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface and tets " +
+                            choices<SurfaceStart>() + " (rigid-fit)", "NAME");
   o.add("png", r.png_path, "planar meshes: figure of the result coloured by energy density", "OUT.png|OUT.svg");
-  o.add("soft-handles", r.soft_handles_path, "surfaces: soft handles, lines 'index x y z'", "FILE");
-  o.add("soft-weight", r.soft_weight, "surfaces: weight of each soft handle");
+  o.add("soft-handles", r.soft_handles_path, "surfaces and tets: soft handles, lines 'index x y z'", "FILE");
+  o.add("soft-weight", r.soft_weight, "surfaces and tets: weight of each soft handle");
   o.add("iterations", r.iterations, "arap: exactly K local/global steps");
   o.add("tolerance", r.tolerance, "arap: iterate until the relative change of the energy is below T");
   o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance");
@@ -144,6 +146,94 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   return outcome;
 }
 
+/// Volumetric ARAP / ASAP deformation of a tet mesh: hard handles from --handles, soft ones from
+/// --soft-handles, "index x y z" lines; VTK output gets the per-tet quality as cell fields.
+DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
+                                const SolverOptions& solver, double read_seconds, Clock::time_point start) {
+  if (r.energy != "arap" && r.energy != "asap")
+    throw InvalidArgument(r.mesh_path + ": energy '" + r.energy + "' is planar and the mesh is tetrahedral; tets are deformed with --energy " +
+                          choices<VolumeEnergy>());
+  const std::string format = lowercase_extension(r.out_path);
+  if (format != "vtk" && format != "mesh")
+    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh (--out)");
+  const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
+  if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
+    throw InvalidArgument("Tikhonov baselines are planar only");
+  o.refuse("png", "to a tet mesh (figures are drawn of planar meshes)");
+  o.refuse("triangulate", "to a tet mesh (it splits polygons)");
+  if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
+  if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
+    throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
+  if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
+  keep_iteration_keys(o, r);
+
+  auto t = Clock::now();
+  const HandleSet hard = read_handles(r.handles_path, mesh.vertex_count(), 3);
+  HandleSet soft;
+  soft.positions.resize(0, 3);
+  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh.vertex_count(), 3);
+  const double validate_seconds = seconds_since(t);
+  VolumeDeformOptions options;
+  options.energy = parse_name<VolumeEnergy>(r.energy);
+  options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
+  options.scale_invariant = r.scale_invariant;
+  options.solver = solver;
+  options.iteration = iteration_options(r);
+  options.soft_weight = r.soft_weight;
+  options.init = parse_name<SurfaceStart>(r.init);
+  const VolumeDeformResult result = deform_volume(mesh, hard, soft, options);
+  end_terminal_progress();
+  log_solve(r.energy + " volume", result);
+  const VolumeQuality& q = result.quality;
+  Mesh deformed = mesh;
+  deformed.vertices = result.result.positions;
+  t = Clock::now();
+  write_mesh(outputs, r.out_path, deformed,
+             {{"energy_density", result.result.element_energy.cwiseQuotient(element_measures(mesh))},
+              {"isometric", q.isometric_per_element},
+              {"conformal", q.conformal_per_element},
+              {"volume_ratio", q.volume_ratio},
+              {"inverted", flipped_field(q.inverted, mesh.element_count())}});
+  const double write_seconds = seconds_since(t);
+
+  DeformOutcome outcome;
+  outcome.integral_energy = result.result.integral_energy;
+  outcome.variation_energy = result.result.variation_energy;
+  outcome.flips = static_cast<long>(q.inverted.size());
+  outcome.isometric_max = q.isometric.max;
+  outcome.total_seconds = seconds_since(start);
+  Json& report = outcome.report;
+  report["command"] = "deform";
+  report["mesh"] = r.mesh_path;
+  report["volume"] = true;
+  report["energy"] = r.energy;
+  report["beta"] = options.beta;
+  report["scale_invariant"] = r.scale_invariant;
+  report["regularizer"] = r.regularizer;
+  add_solve_keys(report, result, mesh, q.inverted, r.report_elements);  // flips, flipped: the inverted tets
+  report.erase("triangles");
+  report["tetrahedra"] = mesh.element_count();
+  report["inverted"] = q.inverted.size();
+  report["distortion"] = Json{{"conformal", summary_json(q.conformal)}, {"isometric", summary_json(q.isometric)}};
+  report["volume_ratio"] = summary_json(q.volume);
+  report["handles"] = hard.vertices.size();
+  report["soft_handles"] = soft.vertices.size();
+  report["soft_weight"] = r.soft_weight;
+  report["max_handle_residual"] = result.max_handle_residual;
+  report["init"] = r.init;
+  report["output"] = r.out_path;
+  report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
+  report["config"] = o.config();
+  const bool finite = std::isfinite(q.isometric.max) && std::isfinite(q.conformal.max);
+  outcome.summary = fmt::format("{} volume beta={}: E_P={:g} E_R={:g} inverted={} isometric_max={:g}{} -> {}{}", r.energy,
+                                options.beta, outcome.integral_energy, outcome.variation_energy, outcome.flips,
+                                q.isometric.max, iteration_note(result, options.iteration, true), r.out_path,
+                                result_warning(q.inverted.size(), mesh.element_count(), finite, result.converged));
+  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
+  outputs.commit();
+  return outcome;
+}
+
 }  // namespace
 
 DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
@@ -173,7 +263,8 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
 
   t = Clock::now();
   validate_mesh(read.mesh, r.mesh_path);
-  if (read.mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": planar deformation needs a triangle mesh");
+  if (read.mesh.is_tetrahedral())
+    return run_volume_deform(r, o, outputs, read.mesh, options.solver, read_seconds, start);
   Mesh mesh;
   try {
     mesh = to_planar(read.mesh);

@@ -1,5 +1,5 @@
 # sqe::energies — one energy per file pair: ASAP / LARAP, Poisson, planar ARAP, Tikhonov
-# baselines, surface ARAP, LSCM, ARAP parametrisation.
+# baselines, surface ARAP, volumetric ARAP / ASAP, LSCM, ARAP parametrisation.
 sqe_add_component(energies
   src/deformation_gradient.cpp
   src/linear_planar_deformation.cpp
@@ -8,6 +8,7 @@ sqe_add_component(energies
   src/tikhonov.cpp
   src/surface_geometry.cpp
   src/surface_arap.cpp
+  src/volume_arap.cpp
   src/lscm.cpp
   src/arap_parametrization.cpp)
 target_link_libraries(sqe_energies PUBLIC sqe::core)

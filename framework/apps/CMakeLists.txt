@@ -1,8 +1,10 @@
-# sqe::apps — the pipelines the program runs (planar and surface deformation, parametrisation),
+# sqe::apps — the pipelines the program runs (planar, surface and volume deformation, parametrisation),
 # their initial guesses and quality metrics.
 sqe_add_component(apps
   src/deformation_metrics.cpp
   src/planar_deformation.cpp
   src/surface_deformation.cpp
+  src/volume_deformation.cpp
+  src/volume_metrics.cpp
   src/parametrization.cpp)
 target_link_libraries(sqe_apps PUBLIC sqe::energies sqe::backends sqe::core)

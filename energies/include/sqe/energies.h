@@ -9,3 +9,4 @@
 #include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/energies/tikhonov.h"
+#include "sqe/energies/volume_arap.h"

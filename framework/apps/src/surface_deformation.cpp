@@ -22,6 +22,25 @@ std::pair<Eigen::Matrix3d, Eigen::Vector3d> best_rigid_fit(const Eigen::MatrixXd
   return {T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>()};
 }
 
+Eigen::MatrixXd deformation_start(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft, SurfaceStart init) {
+  Eigen::MatrixXd start = mesh.vertices;
+  if (init == SurfaceStart::rigid_fit) {
+    Eigen::MatrixXd from(hard.vertices.size() + soft.vertices.size(), 3), to(from.rows(), 3);
+    Index k = 0;
+    for (const HandleSet* h : {&hard, &soft})
+      for (size_t i = 0; i < h->vertices.size(); ++i, ++k) {
+        from.row(k) = mesh.vertices.row(h->vertices[i]);
+        to.row(k) = h->positions.row(static_cast<Index>(i));
+      }
+    if (k > 0) {
+      const auto [R, t] = best_rigid_fit(from, to);
+      start = (mesh.vertices * R.transpose()).rowwise() + t.transpose();
+    }
+  }
+  for (size_t h = 0; h < hard.vertices.size(); ++h) start.row(hard.vertices[h]) = hard.positions.row(static_cast<Index>(h));
+  return start;
+}
+
 SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
                                    const SurfaceDeformOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
@@ -37,21 +56,7 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   const SurfaceArapEnergy energy(surface);
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
   const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
-  Eigen::MatrixXd start = surface.vertices;
-  if (options.init == SurfaceStart::rigid_fit) {
-    Eigen::MatrixXd from(hard.vertices.size() + soft.vertices.size(), 3), to(from.rows(), 3);
-    Index k = 0;
-    for (const HandleSet* h : {&hard, &soft})
-      for (size_t i = 0; i < h->vertices.size(); ++i, ++k) {
-        from.row(k) = surface.vertices.row(h->vertices[i]);
-        to.row(k) = h->positions.row(static_cast<Index>(i));
-      }
-    if (k > 0) {
-      const auto [R, t] = best_rigid_fit(from, to);
-      start = (surface.vertices * R.transpose()).rowwise() + t.transpose();
-    }
-  }
-  for (size_t h = 0; h < hard.vertices.size(); ++h) start.row(hard.vertices[h]) = hard.positions.row(static_cast<Index>(h));
+  const Eigen::MatrixXd start = deformation_start(surface, hard, soft, options.init);
   SurfaceDeformResult out;
   iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, "arap surface");
   for (const HandleSet* h : {&hard, &soft})

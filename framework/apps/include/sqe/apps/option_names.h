@@ -30,6 +30,10 @@ enum class ArapStart { asap, larap, rest };
 /// the rest pose itself.
 enum class SurfaceStart { rigid_fit, rest };
 
+/// Volumetric deformation energy of tet meshes: ARAP (closest rotation per tet) or ASAP (closest
+/// similarity per tet), both local/global.
+enum class VolumeEnergy { arap, asap };
+
 /// Parametrisation method: LSCM (linear) or ARAP (local/global, started from ParametrizeStart).
 enum class ParametrizeMethod { lscm, arap };
 
@@ -75,6 +79,14 @@ struct NameTable<SurfaceStart> {
   static constexpr const char* kinds = "surface ARAP starts";
   static constexpr std::array<std::pair<SurfaceStart, const char*>, 2> entries{{
       {SurfaceStart::rigid_fit, "rigid-fit"}, {SurfaceStart::rest, "rest"}}};
+};
+
+template <>
+struct NameTable<VolumeEnergy> {
+  static constexpr const char* kind = "volume energy";
+  static constexpr const char* kinds = "volume energies";
+  static constexpr std::array<std::pair<VolumeEnergy, const char*>, 2> entries{{
+      {VolumeEnergy::arap, "arap"}, {VolumeEnergy::asap, "asap"}}};
 };
 
 template <>

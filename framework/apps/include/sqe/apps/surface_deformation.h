@@ -36,4 +36,9 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
 /// points, targets: k x 3.
 std::pair<Eigen::Matrix3d, Eigen::Vector3d> best_rigid_fit(const Eigen::MatrixXd& points, const Eigen::MatrixXd& targets);
 
+/// The start of a local/global deformation in 3D: `mesh`'s rest positions (|V| x 3), moved by
+/// best_rigid_fit of all hard and soft handles for SurfaceStart::rigid_fit (unmoved without
+/// handles), then the hard handles set to their targets. Surfaces and tet meshes alike.
+Eigen::MatrixXd deformation_start(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft, SurfaceStart init);
+
 }  // namespace sqe

@@ -1,0 +1,61 @@
+#pragma once
+// Volumetric ARAP and ASAP deformation of tetrahedral meshes (sec. 4.1 "Volumetric Domains" with
+// the local/global iteration of sec. 5.2): per tet the 3 x 3 deformation gradient F_t = G_t U_t,
+// the local step fits a rotation (ARAP) or a similarity (ASAP) to it, the global step is the
+// Poisson system with those targets in the W_n norm, factorised once.
+#include <Eigen/Core>
+
+#include "sqe/energies/gradient_field.h"
+
+namespace sqe {
+
+/// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD
+/// F = S Sigma T^T, R = S D T^T with D = diag(1, 1, sign det(S T^T)) — for an inverted F
+/// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
+/// never a reflection. Fixed-size SVD: no heap allocation. (Not an overload of the planar
+/// closest_rotation: an Eigen expression argument would make the call ambiguous.)
+Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
+
+/// s R, the similarity closest to F in the Frobenius norm (s >= 0, det R = +1).
+struct Similarity {
+  double scale = 1.0;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+};
+
+/// Minimises |F - s R|^2_F over s >= 0 and rotations R. For every s > 0 the best R is
+/// closest_rotation_3d(F) (|F - s R|^2 = |F|^2 - 2 s tr(R^T F) + 3 s^2, and R maximises tr(R^T F)
+/// independently of s); then s = tr(R^T F) / 3 = (sigma_1 + sigma_2 + d sigma_3) / 3 with
+/// d = sign det(S T^T) — trace(Sigma) / 3 for a non-inverted F, and never negative because
+/// sigma_3 <= sigma_1.
+Similarity closest_similarity(const Eigen::Matrix3d& F);
+
+/// Volumetric ARAP's global step as an Energy: per-coordinate, n = 3 components (the rows of G_t,
+/// 3 x 4), d = 3 coordinates, target the closest rotation to F_t = G_t U_t of the current state
+/// (|V| x 3); an empty state means the rest pose (target identity). The global step's kernel is
+/// the translations, so constrained_vertices_needed() is 1, as for planar and surface ARAP (a
+/// rotation about too few handles is fixed by the local step, not by the linear system).
+class VolumeArapEnergy final : public GradientFieldEnergy {
+ public:
+  /// Throws MeshError unless the mesh is tetrahedral (3 coordinates).
+  explicit VolumeArapEnergy(Mesh tets);
+  void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+};
+
+/// Volumetric ASAP: the same operator, target s_t R_t = closest_similarity(F_t) (the similarities
+/// of 3D are not a linear space, so unlike planar ASAP this is a local/global iteration too).
+/// constrained_vertices_needed() is 2, as for planar ASAP: the scale of every target is free, so
+/// one handle (or coincident ones) would let the iteration shrink the mesh toward a point.
+class VolumeAsapEnergy final : public GradientFieldEnergy {
+ public:
+  /// Throws MeshError unless the mesh is tetrahedral (3 coordinates).
+  explicit VolumeAsapEnergy(Mesh tets);
+  void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  int constrained_vertices_needed() const override { return 2; }
+};
+
+/// F_t = G_t U_t of tet t for positions U (|V| x 3): 3 x 3, rows = axes (the transposed
+/// Jacobian), G_t read from `gradients` (computed once per mesh).
+Eigen::Matrix3d tet_deformation_gradient(const Mesh& tets, const ElementGradients& gradients, Index t,
+                                         const Eigen::MatrixXd& positions);
+
+}  // namespace sqe

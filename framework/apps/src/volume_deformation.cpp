@@ -1,0 +1,50 @@
+#include "sqe/apps/volume_deformation.h"
+
+#include <memory>
+
+#include "sqe/apps/surface_deformation.h"
+#include "sqe/energies/volume_arap.h"
+#include "sqe/errors.h"
+#include "sqe/smoothing_norm.h"
+
+namespace sqe {
+
+VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const HandleSet& soft,
+                                 const VolumeDeformOptions& options) {
+  if (!tets.is_tetrahedral() || tets.dimension() != 3)
+    throw MeshError("volume deformation needs a tetrahedral mesh with 3 coordinates per vertex");
+  for (const HandleSet* h : {&hard, &soft})
+    if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != 3))
+      throw InvalidArgument("volume handles need one 3D position per vertex");
+  if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
+  check_beta(options.beta);
+  SmoothingNormOptions norm_options;
+  norm_options.beta = options.beta;
+  norm_options.scale_invariant = options.scale_invariant;
+  const SmoothingNorm norm(tets, norm_options);  // interior faces, B = face areas, A = volumes
+  std::unique_ptr<Energy> energy;
+  if (options.energy == VolumeEnergy::arap)
+    energy = std::make_unique<VolumeArapEnergy>(tets);
+  else
+    energy = std::make_unique<VolumeAsapEnergy>(tets);
+  const std::string name = to_string(options.energy);
+  HandleSet all = hard;  // ASAP's scale: the targets of hard and soft handles may not all coincide
+  all.vertices.insert(all.vertices.end(), soft.vertices.begin(), soft.vertices.end());
+  all.positions.resize(hard.positions.rows() + soft.positions.rows(), 3);
+  if (hard.positions.size()) all.positions.topRows(hard.positions.rows()) = hard.positions;
+  if (soft.positions.size()) all.positions.bottomRows(soft.positions.rows()) = soft.positions;
+  check_targets_distinct(all, energy->constrained_vertices_needed(), "handles", "volumetric " + name);
+  const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
+  const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
+  const Eigen::MatrixXd start = deformation_start(tets, hard, soft, options.init);
+  VolumeDeformResult out;
+  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, name + " volume");
+  for (const HandleSet* h : {&hard, &soft})
+    for (size_t k = 0; k < h->vertices.size(); ++k)
+      out.max_handle_residual = std::max(
+          out.max_handle_residual, (out.result.positions.row(h->vertices[k]) - h->positions.row(static_cast<Index>(k))).norm());
+  out.quality = volume_quality(tets, out.result.positions);
+  return out;
+}
+
+}  // namespace sqe
