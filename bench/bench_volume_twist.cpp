@@ -1,8 +1,10 @@
-// Volumetric ARAP on a bar twisted by 90 degrees about its long axis (one end fixed, the other
-// end rotated): beta 0, 0.2, 0.4 on a generated bar (12k tets; 98k with --large) and on
+// Volumetric ARAP on a bar twisted (by default) by 90 degrees about its long axis (one end
+// fixed, the other end rotated and, with --squash F, pushed toward the fixed end by F lengths):
+// beta 0, 0.2, 0.4 on a generated bar (12k tets; 98k with --large) and on
 // tet_bar.mesh (8k tets) when its path is given. Prints the Markdown table of docs/volumes.md:
-// inverted tets, max isometric distortion, E_P, E_R, iterations, time per iteration.
-//   sqe_bench_volume_twist [path/to/tet_bar.mesh] [--large]
+// inverted tets, max isometric distortion, E_P, E_R, iterations, time per iteration (wall time
+// less the one factorisation, over the iterations), factorisation time.
+//   sqe_bench_volume_twist [path/to/tet_bar.mesh] [--large] [--angle DEGREES (90)] [--squash F (0)]
 #include <Eigen/Geometry>
 
 #include <chrono>
@@ -19,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 
 /// Handles: the low end of `axis` fixed, the high end rotated by `angle` about the bar's long
 /// axis through the centre of its cross-section.
-sqe::HandleSet twisted_bar_handles(const sqe::Mesh& bar, int axis, double angle) {
+sqe::HandleSet twisted_bar_handles(const sqe::Mesh& bar, int axis, double angle, double squash) {
   const Eigen::Vector3d lo = bar.vertices.colwise().minCoeff(), hi = bar.vertices.colwise().maxCoeff();
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
@@ -33,7 +35,7 @@ sqe::HandleSet twisted_bar_handles(const sqe::Mesh& bar, int axis, double angle)
       targets.push_back(p);
     } else if (p(axis) > hi(axis) - tolerance) {
       ends.push_back(v);
-      targets.push_back(R * (p - centre) + centre);
+      targets.push_back(R * (p - centre) + centre - squash * (hi(axis) - lo(axis)) * Eigen::Vector3d::Unit(axis));
     }
   }
   sqe::HandleSet h;
@@ -43,8 +45,8 @@ sqe::HandleSet twisted_bar_handles(const sqe::Mesh& bar, int axis, double angle)
   return h;
 }
 
-void run(const std::string& name, const sqe::Mesh& bar, int axis) {
-  const sqe::HandleSet handles = twisted_bar_handles(bar, axis, 0.5 * M_PI);
+void run(const std::string& name, const sqe::Mesh& bar, int axis, double degrees, double squash) {
+  const sqe::HandleSet handles = twisted_bar_handles(bar, axis, degrees * M_PI / 180.0, squash);
   for (double beta : {0.0, 0.2, 0.4}) {
     sqe::VolumeDeformOptions options;
     options.beta = beta;
@@ -53,7 +55,7 @@ void run(const std::string& name, const sqe::Mesh& bar, int axis) {
     const auto t0 = Clock::now();
     const sqe::VolumeDeformResult r = sqe::deform_volume(bar, handles, {}, options);
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double setup = r.times.assembly + r.times.factorization;
+    const double setup = r.times.factorization;  // times.assembly also sums every local step
     std::printf("| %s | %lld | %.1f | %zu | %.4f | %.5g | %.5g | %d%s | %.2f | %.1f |\n", name.c_str(),
                 static_cast<long long>(bar.element_count()), beta, r.quality.inverted.size(), r.quality.isometric.max,
                 r.result.integral_energy, r.result.variation_energy, r.iterations, r.converged ? "" : " (cap)",
@@ -67,15 +69,19 @@ void run(const std::string& name, const sqe::Mesh& bar, int axis) {
 int main(int argc, char** argv) {
   std::string bar_path;
   bool large = false;
+  double degrees = 90.0, squash = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--large") large = true;
+    else if (a == "--angle" && i + 1 < argc) degrees = std::stod(argv[++i]);
+    else if (a == "--squash" && i + 1 < argc) squash = std::stod(argv[++i]);
     else bar_path = a;
   }
-  std::printf("| mesh | tets | beta | inverted | max isometric | E_P | E_R | iterations | ms / iteration | set-up ms |\n");
+  std::printf("twist by %g degrees, squash %g\n\n", degrees, squash);
+  std::printf("| mesh | tets | beta | inverted | max isometric | E_P | E_R | iterations | ms / iteration | factorisation ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  run("generated bar 4x1x1", sqe::tet_box(32, 8, 8, 4.0, 1.0, 1.0), 0);
-  if (!bar_path.empty()) run("tet_bar.mesh", sqe::read_mesh(bar_path).mesh, 2);
-  if (large) run("generated bar 4x1x1", sqe::tet_box(64, 16, 16, 4.0, 1.0, 1.0), 0);
+  run("generated bar 4x1x1", sqe::tet_box(32, 8, 8, 4.0, 1.0, 1.0), 0, degrees, squash);
+  if (!bar_path.empty()) run("tet_bar.mesh", sqe::read_mesh(bar_path).mesh, 2, degrees, squash);
+  if (large) run("generated bar 4x1x1", sqe::tet_box(64, 16, 16, 4.0, 1.0, 1.0), 0, degrees, squash);
   return 0;
 }

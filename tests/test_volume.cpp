@@ -182,11 +182,9 @@ TEST(VolumeArap, EnergyNeverIncreasesOverLocalGlobalSteps) {
       const VolumeDeformResult r = deform_volume(bar, handles, {}, options);
       ASSERT_EQ(r.energy_history.size(), 41u);
       const double start = r.energy_history.front();
+      const double slack = beta == 0.0 ? 1e-12 * start : 1e-4 * start;
       for (size_t k = 1; k < r.energy_history.size(); ++k)
-        if (beta == 0.0)
-          EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12)) << what << " step " << k;
-        else
-          EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] + 1e-4 * start) << what << " step " << k;
+        EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] + slack) << what << " step " << k;
       EXPECT_LT(r.energy_history.back(), 0.5 * start) << what;
       EXPECT_EQ(r.factorizations, 1);
 
@@ -253,9 +251,10 @@ TEST(VolumeAsap, RefusesCoincidentTargetsAndArapNeedsOnlyOneHandle) {
   EXPECT_THROW(VolumeArapEnergy(planar_grid(2, 2)), MeshError);
 }
 
-/// A bar along x with its x = 0 end fixed and its x = `length` end rotated by `angle` about the
-/// bar's long axis (through the centre of the cross-section).
-HandleSet twisted_bar_handles(const Mesh& bar, int axis, double angle) {
+/// A bar with its low end along `axis` fixed and its high end rotated by `angle` about the bar's
+/// long axis (through the centre of the cross-section) and pushed toward the fixed end by
+/// `squash` bar lengths.
+HandleSet twisted_bar_handles(const Mesh& bar, int axis, double angle, double squash = 0.0) {
   const Eigen::Vector3d lo = bar.vertices.colwise().minCoeff(), hi = bar.vertices.colwise().maxCoeff();
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
@@ -268,7 +267,8 @@ HandleSet twisted_bar_handles(const Mesh& bar, int axis, double angle) {
     if (bar.vertices(v, axis) < lo(axis) + tolerance) ends.push_back(v);
     if (bar.vertices(v, axis) > hi(axis) - tolerance) {
       ends.push_back(v);
-      map.row(v) = (R * (bar.vertices.row(v).transpose() - centre) + centre).transpose();
+      const Eigen::Vector3d p = bar.vertices.row(v).transpose();
+      map.row(v) = (R * (p - centre) + centre - squash * (hi - lo)(axis) * direction).transpose();
     }
   }
   return handles_at(ends, map);
@@ -298,6 +298,27 @@ TEST(VolumeArap, TwistedBarConvergesWithoutInvertedTets) {
   }
 }
 
+// The same bar twisted and pushed in by 0.3 of its length: for beta = 0 tets invert, the
+// smoothed energy (beta = 0.2) has none (the Fig. 3 effect on a volume; recorded).
+TEST(VolumeArap, SmoothingRemovesTheInvertedTetsOfASquashedTwist) {
+  const Mesh bar = tet_box(16, 4, 4, 4.0, 1.0, 1.0);
+  const HandleSet handles = twisted_bar_handles(bar, 0, 0.5 * M_PI, 0.3);
+  VolumeDeformOptions options;
+  options.iteration.tolerance = 1e-6;
+  const VolumeDeformResult plain = deform_volume(bar, handles, {}, options);
+  options.beta = 0.2;
+  const VolumeDeformResult smoothed = deform_volume(bar, handles, {}, options);
+  // Measured: 6 inverted tets, max isometric 916, 185 steps; smoothed: none, 1.645, 59 steps.
+  EXPECT_TRUE(plain.converged);
+  EXPECT_NEAR(static_cast<double>(plain.quality.inverted.size()), 6.0, 2.0);
+  EXPECT_GT(plain.quality.isometric.max, 100.0);
+  EXPECT_NEAR(plain.iterations, 185, 10);
+  EXPECT_TRUE(smoothed.converged);
+  EXPECT_TRUE(smoothed.quality.inverted.empty()) << smoothed.quality.inverted.size() << " inverted";
+  EXPECT_NEAR(smoothed.quality.isometric.max, 1.645, 0.01);
+  EXPECT_NEAR(smoothed.iterations, 59, 3);
+}
+
 // The real bar (tet_bar.mesh, ~8k tets, long axis z) twisted by 90 degrees: no inverted tets for
 // beta 0 and 0.2 with the documented settings (docs/volumes.md: rigid-fit start, tolerance 1e-6).
 TEST(VolumeArap, RealBarTwistedBy90DegreesHasNoInvertedTets) {
@@ -314,6 +335,15 @@ TEST(VolumeArap, RealBarTwistedBy90DegreesHasNoInvertedTets) {
     EXPECT_TRUE(r.quality.inverted.empty()) << beta << ": " << r.quality.inverted.size() << " inverted";
     EXPECT_GT(r.quality.volume.min, 0.0) << beta;
   }
+  // Twisted and pushed in by half its length (docs/volumes.md): beta = 0.2 stays free of inverted
+  // tets (beta = 0 measured: 37 inverted at the 1000-step cap).
+  VolumeDeformOptions options;
+  options.beta = 0.2;
+  options.iteration.tolerance = 1e-6;
+  const VolumeDeformResult r = deform_volume(bar, twisted_bar_handles(bar, 2, 0.5 * M_PI, 0.5), {}, options);
+  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.quality.inverted.empty()) << r.quality.inverted.size() << " inverted";
+  EXPECT_LT(r.quality.isometric.max, 3.0);  // measured 2.456
 }
 
 /// A python3 that can import meshio, or "" (as in test_mesh_io_meshio.cpp).
@@ -398,13 +428,17 @@ TEST(VolumeCli, DeformWritesVtkCellFieldsAndTheVolumeMetrics) {
     const std::vector<double> values = meshio_cell_field(python, out, name, raw);
     ASSERT_EQ(values.size(), static_cast<size_t>(box.element_count())) << name << "\n" << raw;
     const double lo = *std::min_element(values.begin(), values.end()), hi = *std::max_element(values.begin(), values.end());
-    if (std::string(name) == "isometric") EXPECT_NEAR(hi, iso_max, 1e-9 * iso_max);
-    if (std::string(name) == "volume_ratio") {
+    const std::string field = name;
+    if (field == "isometric") {
+      EXPECT_NEAR(hi, iso_max, 1e-9 * iso_max);
+    } else if (field == "volume_ratio") {
       EXPECT_NEAR(lo, ratio_min, 1e-9);
       EXPECT_NEAR(hi, ratio_max, 1e-9);
+    } else if (field == "inverted") {
+      EXPECT_EQ(hi, 0.0);
+    } else if (field == "conformal") {
+      EXPECT_GE(lo, 1.0 - 1e-12);
     }
-    if (std::string(name) == "inverted") EXPECT_EQ(hi, 0.0);
-    if (std::string(name) == "conformal") EXPECT_GE(lo, 1.0 - 1e-12);
   }
 }
 

@@ -59,6 +59,7 @@ VolumeArapEnergy::VolumeArapEnergy(Mesh tets) : GradientFieldEnergy(std::move(te
   require_tets(mesh_, "volumetric ARAP");
 }
 
+// [snippet:volume-arap-local-step]
 void VolumeArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const {
   if (state.size() == 0) {
     target = Eigen::Matrix3d::Identity();
@@ -66,6 +67,7 @@ void VolumeArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, Local
   }
   target = closest_rotation_3d(tet_deformation_gradient(mesh_, gradients_, t, state));
 }
+// [/snippet:volume-arap-local-step]
 
 VolumeAsapEnergy::VolumeAsapEnergy(Mesh tets) : GradientFieldEnergy(std::move(tets), 3) {
   require_tets(mesh_, "volumetric ASAP");
