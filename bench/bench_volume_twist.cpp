@@ -3,7 +3,8 @@
 // beta 0, 0.2, 0.4 on a generated bar (12k tets; 98k with --large) and on
 // tet_bar.mesh (8k tets) when its path is given. Prints the Markdown table of docs/volumes.md:
 // inverted tets, max isometric distortion, E_P, E_R, iterations, time per iteration (wall time
-// less the one factorisation, over the iterations), factorisation time.
+// less that of the same run with no iteration, over the iterations; local step, global solve and
+// the energy evaluation included), of which the local step and the global solve, factorisation.
 //   sqe_bench_volume_twist [path/to/tet_bar.mesh] [--large] [--angle DEGREES (90)] [--squash F (0)]
 #include <Eigen/Geometry>
 
@@ -52,14 +53,21 @@ void run(const std::string& name, const sqe::Mesh& bar, int axis, double degrees
     options.beta = beta;
     options.iteration.tolerance = 1e-6;
     options.solver = sqe::parse_solver_config("cholmod");
-    const auto t0 = Clock::now();
+    // The same run with no iteration: set-up (norm, assembly, factorisation), start and metrics.
+    sqe::VolumeDeformOptions none = options;
+    none.iteration.iterations = 0;
+    auto t0 = Clock::now();
+    const sqe::VolumeDeformResult r0 = sqe::deform_volume(bar, handles, {}, none);
+    const double fixed_cost = std::chrono::duration<double>(Clock::now() - t0).count();
+    t0 = Clock::now();
     const sqe::VolumeDeformResult r = sqe::deform_volume(bar, handles, {}, options);
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double setup = r.times.factorization;  // times.assembly also sums every local step
-    std::printf("| %s | %lld | %.1f | %zu | %.4f | %.5g | %.5g | %d%s | %.2f | %.1f |\n", name.c_str(),
+    const int steps = std::max(1, r.iterations);
+    std::printf("| %s | %lld | %.1f | %zu | %.4f | %.5g | %.5g | %d%s | %.1f | %.1f | %.1f | %.0f |\n", name.c_str(),
                 static_cast<long long>(bar.element_count()), beta, r.quality.inverted.size(), r.quality.isometric.max,
                 r.result.integral_energy, r.result.variation_energy, r.iterations, r.converged ? "" : " (cap)",
-                1e3 * (total - setup) / std::max(1, r.iterations), 1e3 * setup);
+                1e3 * (total - fixed_cost) / steps, 1e3 * (r.times.assembly - r0.times.assembly) / steps,
+                1e3 * r.times.solve / steps, 1e3 * r.times.factorization);
     std::fflush(stdout);
   }
 }
@@ -78,8 +86,9 @@ int main(int argc, char** argv) {
     else bar_path = a;
   }
   std::printf("twist by %g degrees, squash %g\n\n", degrees, squash);
-  std::printf("| mesh | tets | beta | inverted | max isometric | E_P | E_R | iterations | ms / iteration | factorisation ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| mesh | tets | beta | inverted | max isometric | E_P | E_R | iterations | ms / iteration | local ms | "
+              "global ms | factorisation ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   run("generated bar 4x1x1", sqe::tet_box(32, 8, 8, 4.0, 1.0, 1.0), 0, degrees, squash);
   if (!bar_path.empty()) run("tet_bar.mesh", sqe::read_mesh(bar_path).mesh, 2, degrees, squash);
   if (large) run("generated bar 4x1x1", sqe::tet_box(64, 16, 16, 4.0, 1.0, 1.0), 0, degrees, squash);
