@@ -1,6 +1,7 @@
 #include "sqe/energies/volume_arap.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <Eigen/SVD>
 
 #include "sqe/errors.h"
@@ -13,8 +14,8 @@ void require_tets(const Mesh& mesh, const char* what) {
     throw MeshError(std::string(what) + " needs a tetrahedral mesh with 3 coordinates per vertex");
 }
 
-/// S D and T of F's SVD, D flipping the smallest singular direction when det(S T^T) < 0;
-/// sign = that determinant's sign (+1 or -1).
+/// Of F's SVD F = S Sigma T^T: the closest rotation S D T^T, Sigma (decreasing) and the sign
+/// d = sign det(S T^T) that D = diag(1, 1, d) applies to the smallest singular direction.
 struct RotationFit {
   Eigen::Matrix3d rotation;
   Eigen::Vector3d sigma;
@@ -22,8 +23,7 @@ struct RotationFit {
 };
 
 RotationFit fit_rotation(const Eigen::Matrix3d& F) {
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd;
-  svd.compute(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d S = svd.matrixU();
   const Eigen::Matrix3d T = svd.matrixV();
   RotationFit fit;
