@@ -145,6 +145,27 @@ TEST_P(VolumeRigid, RigidMotionOfTheHandlesMovesTheBoxRigidly) {
 
 INSTANTIATE_TEST_SUITE_P(Betas, VolumeRigid, ::testing::Values(0.0, 0.3));
 
+// Soft handles at a rigid motion: energy and penalty both vanish there, so the (unique)
+// minimiser is the rigidly moved box, reached from the rest pose too.
+TEST(VolumeSoft, SoftHandlesAtARigidMotionGiveTheRigidlyMovedBox) {
+  const Mesh box = jittered_box(3, 5);
+  const Eigen::MatrixXd expected =
+      (box.vertices * some_rotation().transpose()).rowwise() + Eigen::RowVector3d(1.0, 0.5, -0.25);
+  const std::vector<Index> boundary = box_boundary(box, Eigen::Vector3d::Ones());
+  const HandleSet hard = handles_at({boundary.front()}, expected);
+  const HandleSet soft = handles_at(std::vector<Index>(boundary.begin() + 1, boundary.end()), expected);
+  VolumeDeformOptions options;
+  options.init = SurfaceStart::rest;
+  options.soft_weight = 10.0;
+  options.iteration.iterations = 300;
+  const VolumeDeformResult r = deform_volume(box, hard, soft, options);
+  EXPECT_LT((r.result.positions - expected).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(r.max_handle_residual, 1e-8);
+  EXPECT_LT(r.energy_history.back(), 1e-16);
+  // A vertex both hard and soft is a conflict.
+  EXPECT_THROW(deform_volume(box, hard, handles_at({boundary.front()}, expected), options), InvalidArgument);
+}
+
 /// A bar [0, 4] x [0, 1] x [0, 1]: handles on both end faces, the x = 4 end bent by `bend` about
 /// the y axis through the end's centre and moved, the x = 0 end fixed.
 HandleSet bent_bar_handles(const Mesh& bar, double bend) {
