@@ -22,3 +22,9 @@ if(TARGET sqe::references)
   target_link_libraries(sqe_bench_references PRIVATE sqe::sqe sqe::references)
   set_target_properties(sqe_bench_references PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# Volumetric ARAP on a twisted bar (12k generated tets, tet_bar.mesh, 98k with --large): the
+# beta table of docs/volumes.md.
+add_executable(sqe_bench_volume_twist bench_volume_twist.cpp)
+target_link_libraries(sqe_bench_volume_twist PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_volume_twist PROPERTIES EXCLUDE_FROM_ALL ON)
