@@ -15,3 +15,9 @@ set_target_properties(sqe_bench_arap_iteration PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_setup bench_setup.cpp)
 target_link_libraries(sqe_bench_setup PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_setup PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Continuous deformation (AKAP) of tet boxes of about 10k and 100k tets: time per step, analysis
+# and factorisation counts (docs/volumes.md).
+add_executable(sqe_bench_flow bench_flow.cpp)
+target_link_libraries(sqe_bench_flow PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)

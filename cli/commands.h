@@ -22,5 +22,6 @@ std::unique_ptr<Command> add_parametrize_command(CLI::App& program);
 std::unique_ptr<Command> add_render_command(CLI::App& program);
 std::unique_ptr<Command> add_demo_command(CLI::App& program);
 std::unique_ptr<Command> add_check_command(CLI::App& program);
+std::unique_ptr<Command> add_flow_command(CLI::App& program);
 
 }  // namespace sqe::cli

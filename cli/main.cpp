@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   commands.push_back(sqe::cli::add_render_command(program));
   commands.push_back(sqe::cli::add_demo_command(program));
   commands.push_back(sqe::cli::add_check_command(program));
+  commands.push_back(sqe::cli::add_flow_command(program));
   std::string known;
   for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c->app().get_name();
 

@@ -1,6 +1,7 @@
 # sqe::energies — one energy per file pair: ASAP / LARAP, Poisson, planar ARAP, Tikhonov
 # baselines, surface ARAP, LSCM, ARAP parametrisation.
 sqe_add_component(energies
+  src/akap.cpp
   src/deformation_gradient.cpp
   src/linear_planar_deformation.cpp
   src/gradient_field.cpp

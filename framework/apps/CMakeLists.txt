@@ -2,6 +2,7 @@
 # their initial guesses and quality metrics.
 sqe_add_component(apps
   src/deformation_metrics.cpp
+  src/continuous_deformation.cpp
   src/planar_deformation.cpp
   src/surface_deformation.cpp
   src/parametrization.cpp)

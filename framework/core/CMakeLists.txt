@@ -5,6 +5,7 @@ sqe_add_component(core
   src/errors.cpp
   src/mesh.cpp
   src/handles.cpp
+  src/handle_paths.cpp
   src/topology.cpp
   src/mesh_validation.cpp
   src/mesh_generators.cpp

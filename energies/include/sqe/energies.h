@@ -1,5 +1,6 @@
 #pragma once
 // Every energy sqe ships.
+#include "sqe/energies/akap.h"
 #include "sqe/energies/arap_parametrization.h"
 #include "sqe/energies/deformation_gradient.h"
 #include "sqe/energies/gradient_field.h"

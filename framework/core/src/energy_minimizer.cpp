@@ -58,7 +58,7 @@ std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& v
 
 EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const VertexConstraints& constraints,
                                  const SolverOptions& solver, const ExtraRows* extra)
-    : energy_(energy), norm_(norm), vertex_constraints_(constraints) {
+    : energy_(&energy), norm_(norm), vertex_constraints_(constraints) {
   check_norm_matches(energy, norm);
   if (constraints.soft_vertices.size() != constraints.soft_weights.size())
     throw InvalidArgument("soft constraints need one weight per vertex");
@@ -91,6 +91,23 @@ EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const V
   setup_.factorization = seconds_since(start);
 }
 
+const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
+  if (energy.components() != energy_->components() || energy.coordinates() != energy_->coordinates() ||
+      energy.form() != energy_->form() || energy.discretization() != energy_->discretization())
+    throw InvalidArgument("refactorize: the new energy's local operators differ in shape from the minimizer's");
+  check_norm_matches(energy, norm_);
+  auto start = std::chrono::steady_clock::now();
+  RowMatrix E = assemble_operator(energy);
+  setup_.assembly = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  energy_ = &energy;
+  E_ = std::move(E);  // the problem references E_ (or system_): same objects, new values
+  if (extra_) system_ = stack_rows(E_, extra_->rows);
+  problem_->refactorize();
+  setup_.factorization = seconds_since(start);
+  return problem_->factorization_status();
+}
+
 Eigen::MatrixXd unknowns_from_positions(const Energy& energy, const Eigen::MatrixXd& positions) {
   if (!coupled(energy)) return positions;
   Eigen::MatrixXd u(positions.size(), 1);
@@ -100,7 +117,7 @@ Eigen::MatrixXd unknowns_from_positions(const Energy& energy, const Eigen::Matri
 }
 
 Eigen::MatrixXd EnergyMinimizer::unknowns_from_positions(const Eigen::MatrixXd& positions) const {
-  return sqe::unknowns_from_positions(energy_, positions);
+  return sqe::unknowns_from_positions(*energy_, positions);
 }
 
 MinimizerResult evaluate_energy(const Energy& energy, const Norm& norm, const Eigen::MatrixXd& positions,
@@ -116,9 +133,9 @@ MinimizerResult evaluate_energy(const Energy& energy, const Norm& norm, const Ei
 }
 
 Eigen::MatrixXd EnergyMinimizer::positions_from_unknowns(const Eigen::MatrixXd& unknowns) const {
-  if (!coupled(energy_)) return unknowns;
-  const int d = energy_.coordinates();
-  Eigen::MatrixXd positions(energy_.mesh().vertex_count(), d);
+  if (!coupled(*energy_)) return unknowns;
+  const int d = energy_->coordinates();
+  Eigen::MatrixXd positions(energy_->mesh().vertex_count(), d);
   for (Index v = 0; v < positions.rows(); ++v)
     for (int c = 0; c < d; ++c) positions(v, c) = unknowns(d * v + c, 0);
   return positions;
@@ -126,12 +143,12 @@ Eigen::MatrixXd EnergyMinimizer::positions_from_unknowns(const Eigen::MatrixXd& 
 
 Eigen::MatrixXd EnergyMinimizer::constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
                                                    const char* what) const {
-  const int d = energy_.coordinates();
+  const int d = energy_->coordinates();
   if (positions.rows() != static_cast<Index>(vertices.size()) || (positions.size() && positions.cols() != d))
     throw InvalidArgument(std::string(what) + " positions are " + std::to_string(positions.rows()) + " x " +
                           std::to_string(positions.cols()) + ", expected " + std::to_string(vertices.size()) + " x " +
                           std::to_string(d));
-  if (coupled(energy_)) {
+  if (coupled(*energy_)) {
     Eigen::MatrixXd values(positions.size(), 1);
     for (Index h = 0; h < positions.rows(); ++h)
       for (int c = 0; c < d; ++c) values(d * h + c, 0) = positions(h, c);
@@ -141,10 +158,10 @@ Eigen::MatrixXd EnergyMinimizer::constraint_values(const std::vector<Index>& ver
 }
 
 Eigen::MatrixXd EnergyMinimizer::residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
-  return E_ * unknowns_from_positions(positions) - assemble_target(energy_, state);
+  return E_ * unknowns_from_positions(positions) - assemble_target(*energy_, state);
 }
 
-Eigen::MatrixXd EnergyMinimizer::targets(const Eigen::MatrixXd& state) const { return assemble_target(energy_, state); }
+Eigen::MatrixXd EnergyMinimizer::targets(const Eigen::MatrixXd& state) const { return assemble_target(*energy_, state); }
 
 MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
                                        const Eigen::MatrixXd& state) const {
@@ -162,9 +179,9 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
                                                     const Eigen::MatrixXd& soft_positions, bool with_energies,
                                                     const Eigen::MatrixXd& initial_positions) const {
   MinimizerResult result;
-  if (c.rows() != E_.rows() || c.cols() != target_columns(energy_))
+  if (c.rows() != E_.rows() || c.cols() != target_columns(*energy_))
     throw InvalidArgument("targets are " + std::to_string(c.rows()) + " x " + std::to_string(c.cols()) + ", expected " +
-                          std::to_string(E_.rows()) + " x " + std::to_string(target_columns(energy_)));
+                          std::to_string(E_.rows()) + " x " + std::to_string(target_columns(*energy_)));
   const Eigen::MatrixXd hard = constraint_values(vertex_constraints_.hard_vertices, hard_positions, "hard");
   const Eigen::MatrixXd soft = vertex_constraints_.soft_vertices.empty()
                                    ? Eigen::MatrixXd()
@@ -172,7 +189,7 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
   const auto start = std::chrono::steady_clock::now();
   // The previous iterate (local/global) is where an iterative solver starts.
   const bool guess_is_positions =
-      initial_positions.rows() == energy_.mesh().vertex_count() && initial_positions.cols() == energy_.coordinates();
+      initial_positions.rows() == energy_->mesh().vertex_count() && initial_positions.cols() == energy_->coordinates();
   const Eigen::MatrixXd guess = guess_is_positions ? unknowns_from_positions(initial_positions) : Eigen::MatrixXd();
   SolveResult solved;
   if (extra_) {
@@ -210,15 +227,15 @@ double EnergyMinimizer::soft_penalty(const Eigen::MatrixXd& positions, const Eig
 }
 
 MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
-  if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
+  if (positions.rows() != energy_->mesh().vertex_count() || positions.cols() != energy_->coordinates())
     throw InvalidArgument("positions must be |V| x d");
   return evaluate_with_targets(positions, targets(state));
 }
 
 MinimizerResult EnergyMinimizer::evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
-  if (positions.rows() != energy_.mesh().vertex_count() || positions.cols() != energy_.coordinates())
+  if (positions.rows() != energy_->mesh().vertex_count() || positions.cols() != energy_->coordinates())
     throw InvalidArgument("positions must be |V| x d");
-  if (c.rows() != E_.rows() || c.cols() != target_columns(energy_)) throw InvalidArgument("targets have the wrong shape");
+  if (c.rows() != E_.rows() || c.cols() != target_columns(*energy_)) throw InvalidArgument("targets have the wrong shape");
   MinimizerResult result;
   result.positions = positions;
   result.residual = E_ * unknowns_from_positions(positions) - c;

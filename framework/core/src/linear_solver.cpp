@@ -79,6 +79,7 @@ SolverStatus LinearSolver::analyze(const Eigen::SparseMatrix<double>& matrix) {
     throw InvalidArgument(name() + ": analyze needs a square matrix, got " + shape(matrix));
   analyzed_ = factored_ = false;
   size_ = matrix.rows();
+  ++analyses_;
   SolverStatus status = do_analyze(matrix);
   analyzed_ = status.success;
   return status;

@@ -153,13 +153,38 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
     }
   if (free_.empty()) throw InvalidArgument("every unknown is fixed by a hard constraint: nothing to solve");
 
-  normal_ = norm.normal_matrix(E);
-  FreeFixedBlocks blocks = split_free_fixed(normal_, constraints);
+  form_and_factorize();
+}
+
+void QuadraticProblem::form_and_factorize() {
+  normal_ = norm_.normal_matrix(E_);
+  FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;
+  const int* outer = free_free.outerIndexPtr();
+  const int* inner = free_free.innerIndexPtr();
+  const bool same_pattern = !analysed_outer_.empty() &&
+                            std::equal(analysed_outer_.begin(), analysed_outer_.end(), outer, outer + free_free.cols() + 1) &&
+                            std::equal(analysed_inner_.begin(), analysed_inner_.end(), inner, inner + free_free.nonZeros());
+  if (!same_pattern) {
+    analysed_outer_.assign(outer, outer + free_free.cols() + 1);
+    analysed_inner_.assign(inner, inner + free_free.nonZeros());
+    factorization_status_ = solver_->analyze(free_free);
+    if (!factorization_status_.success) {
+      analysed_outer_.clear();  // analyse again next time
+      return;
+    }
+  }
+  factorization_status_ = solver_->factorize(free_free);
+}
 
-  factorization_status_ = solver_->analyze(free_free);
-  if (factorization_status_.success) factorization_status_ = solver_->factorize(free_free);
+const SolverStatus& QuadraticProblem::refactorize() {
+  if (E_.cols() != unknowns_)
+    throw InvalidArgument("refactorize: E now has " + std::to_string(E_.cols()) + " columns, the problem " +
+                          std::to_string(unknowns_) + " unknowns");
+  norm_.components_of(E_.rows());
+  form_and_factorize();
+  return factorization_status_;
 }
 
 QuadraticProblem::~QuadraticProblem() = default;

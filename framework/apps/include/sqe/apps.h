@@ -1,5 +1,6 @@
 #pragma once
 // Everything of sqe::apps: planar and surface deformation, parametrisation, metrics.
+#include "sqe/apps/continuous_deformation.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/option_names.h"
 #include "sqe/apps/parametrization.h"

@@ -111,6 +111,16 @@ class EnergyMinimizer {
   /// evaluate() with targets computed already.
   MinimizerResult evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
 
+  /// Rebuilds the system for `energy`, another energy on the same mesh with local operators of
+  /// the same shape (components, coordinates, form, discretisation), e.g. AKAP discretised on
+  /// the current shape of a flow: assembles E again and refactorises with the symbolic analysis
+  /// kept (QuadraticProblem::refactorize; count both with problem().analysis_count() and
+  /// factorization_count()). Constraints, norm and extra rows stay. From now on the minimizer
+  /// refers to `energy`, which must outlive it (or the next refactorize). Throws InvalidArgument
+  /// when the energy does not match. Returns the new factorisation status.
+  const SolverStatus& refactorize(const Energy& energy);
+  const SolverStatus& refactorize(const Energy&& energy) = delete;  // would dangle
+
   const RowMatrix& energy_operator() const { return E_; }
   const QuadraticProblem& problem() const { return *problem_; }
   const SolverStatus& factorization_status() const { return problem_->factorization_status(); }
@@ -120,7 +130,7 @@ class EnergyMinimizer {
   /// Energies of given positions (|V| x d) with the targets of `state` (status: success).
   MinimizerResult evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
 
-  const Energy& energy() const { return energy_; }
+  const Energy& energy() const { return *energy_; }
   const VertexConstraints& constraints() const { return vertex_constraints_; }
   /// sum_s w_s |U_s - t_s|^2 of the soft constraints for positions U (|V| x d).
   double soft_penalty(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& soft_positions) const;
@@ -137,7 +147,7 @@ class EnergyMinimizer {
   Eigen::MatrixXd constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
                                     const char* what) const;
 
-  const Energy& energy_;
+  const Energy* energy_;  // rebound by refactorize
   const Norm& norm_;
   VertexConstraints vertex_constraints_;
   RowMatrix E_;

@@ -116,6 +116,8 @@ class LinearSolver {
 
   /// How many numeric factorisations this solver has performed.
   int factorization_count() const { return factorizations_; }
+  /// How many symbolic analyses (analyze calls) this solver has performed.
+  int analysis_count() const { return analyses_; }
   /// n of the analysed matrix, -1 before analyze.
   Eigen::Index size() const { return size_; }
 
@@ -129,6 +131,7 @@ class LinearSolver {
   virtual SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const = 0;
 
   int factorizations_ = 0;
+  int analyses_ = 0;
   Eigen::Index size_ = -1;
   bool analyzed_ = false, factored_ = false;
 };

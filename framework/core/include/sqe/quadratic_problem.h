@@ -86,6 +86,16 @@ class QuadraticProblem {
   const LinearSolver& solver() const { return *solver_; }
   /// Number of numeric factorisations so far (1 after construction).
   int factorization_count() const { return solver_->factorization_count(); }
+  /// Number of symbolic analyses so far (1 after construction; refactorize keeps it unless the
+  /// pattern changed).
+  int analysis_count() const { return solver_->analysis_count(); }
+
+  /// For an operator whose values changed in place, pattern kept (an energy discretised on a new
+  /// shape at every time step of a flow): E, the matrix this problem references, is read again,
+  /// E^T N E formed and its free block factorised with the symbolic analysis of the first one.
+  /// Only a free block with another pattern is analysed again. Returns the new
+  /// factorization_status(). Throws InvalidArgument when E's shape changed.
+  const SolverStatus& refactorize();
   /// E^T N E (before elimination and without soft terms).          N x N
   const SparseMatrix& normal_matrix() const { return normal_; }
 
@@ -98,8 +108,13 @@ class QuadraticProblem {
   std::vector<Index> free_;           // free unknown -> unknown
   std::vector<Index> position_;       // unknown -> index among free (or among hard, encoded -1 - k)
   SparseMatrix free_fixed_;           // Q_fc: |free| x |hard|
+  std::vector<int> analysed_outer_, analysed_inner_;  // pattern of the analysed free block
   std::unique_ptr<LinearSolver> solver_;
   SolverStatus factorization_status_;
+
+  /// E^T N E, its split, and the factorisation of the free block (analysed first when its
+  /// pattern is not the analysed one).
+  void form_and_factorize();
 };
 
 /// Throws InvalidArgument when a connected component of `mesh` has fewer than `needed` vertices

@@ -1,0 +1,247 @@
+// `sqe flow MESH --paths FILE --out-dir DIR`: continuous deformation (AKAP, sec. 5.4) of a planar
+// triangle mesh or a tet mesh whose handles follow paths; frames, final shape, a ParaView .pvd
+// collection and a report with one entry per step, all written at the end or not at all.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "choices.h"
+#include "commands.h"
+#include "input_mesh.h"
+#include "report.h"
+#include "run_options.h"
+#include "sqe/apps/continuous_deformation.h"
+#include "sqe/errors.h"
+#include "sqe/io/handle_paths_io.h"
+#include "sqe/io/mesh_io.h"
+#include "sqe/io/vtk_collection.h"
+#include "sqe/mesh_validation.h"
+#include "sqe/parallelism.h"
+
+namespace sqe::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct FlowRequest {
+  std::string mesh_path;
+  std::string paths_path;
+  std::string out_dir;
+  std::string energy = "akap";
+  std::string integrator = "rk4";
+  int steps = 10;
+  int frames = 0;  // 0: one per step
+  double beta = 0.0;
+  bool scale_invariant = false;
+  std::string solver = "auto";
+  int threads = 0;
+};
+
+void bind_flow_options(RunOptions& o, FlowRequest& r) {
+  o.add("mesh", r.mesh_path, "rest mesh: planar triangles (.obj .off .ply .mesh) or tets (.mesh .node/.ele)", "MESH",
+        true);
+  o.add("paths", r.paths_path, "handle paths: lines 'time index x y [z]' and 'rigid VERTICES angle A ...'", "FILE");
+  o.add("out-dir", r.out_dir, "folder of the frames, final shape, flow.pvd and report.json (created if missing)",
+        "DIR");
+  o.add("energy", r.energy, "velocity energy", choices<FlowEnergy>());
+  o.add("integrator", r.integrator, "time integrator", choices<FlowIntegrator>());
+  o.add("steps", r.steps, "time steps over s in [0, 1]");
+  o.add("frames", r.frames, "frames written besides the rest shape, at most --steps (0: one per step)");
+  o.add("beta", r.beta, "smoothness weight in [0, 1)");
+  o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+  o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
+  o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
+}
+
+/// The steps after which a frame is written: ceil(j N / K) for j = 1..K (K distinct steps, the
+/// last one N).
+std::set<int> frame_steps(int steps, int frames) {
+  std::set<int> chosen;
+  for (int j = 1; j <= frames; ++j) chosen.insert(static_cast<int>((static_cast<long long>(j) * steps + frames - 1) / frames));
+  return chosen;
+}
+
+Json step_json(const FlowStep& s) {
+  return Json{{"step", s.step},
+              {"time", s.time},
+              {"E", s.energy},
+              {"E_P", s.integral_energy},
+              {"E_R", s.variation_energy},
+              {"flips", s.flips},
+              {"isometric", summary_json(s.isometric)},
+              {"analyses", s.analyses},
+              {"factorizations", s.factorizations},
+              {"seconds", s.seconds}};
+}
+
+class FlowCommand : public Command {
+ public:
+  explicit FlowCommand(CLI::App& program)
+      : app_(program.add_subcommand("flow", "continuous deformation (AKAP) along handle paths")), options_(app_) {
+    bind_flow_options(options_, r_);
+    app_->allow_extras();
+  }
+
+  int run() override {
+    options_.resolve();
+    if (r_.mesh_path.empty()) throw UsageError("flow needs exactly one MESH argument");
+    options_.require("paths");
+    options_.require("out-dir");
+    const auto start = Clock::now();
+    r_.threads = checked_thread_count(r_.threads);
+    const ThreadLimit limit(r_.threads);
+    FlowOptions options;
+    options.energy = parse_name<FlowEnergy>(r_.energy);
+    options.integrator = parse_name<FlowIntegrator>(r_.integrator);
+    if (r_.steps < 1) throw UsageError("--steps must be >= 1");
+    if (r_.frames < 0 || r_.frames > r_.steps) throw UsageError("--frames must be in [0, --steps]");
+    if (r_.frames == 0) r_.frames = r_.steps;
+    options.steps = r_.steps;
+    if (!(r_.beta >= 0.0 && r_.beta < 1.0)) throw InvalidArgument(fmt::format("--beta must be in [0, 1), got {}", r_.beta));
+    options.beta = r_.beta;
+    options.scale_invariant = r_.scale_invariant;
+    options.solver = parse_solver_config(r_.solver);
+    r_.solver = solver_config_string(options.solver);
+    make_linear_solver(options.solver);  // unknown names fail before any work
+
+    // The folder is made now (its outputs' temporaries live in it) and removed again if the
+    // run fails before anything was written into it.
+    const std::filesystem::path dir(r_.out_dir);
+    std::error_code error;
+    const bool made_dir = !std::filesystem::exists(dir, error);
+    if (made_dir && !std::filesystem::create_directories(dir, error))
+      throw InvalidArgument(fmt::format("--out-dir {}: cannot create the folder: {}", r_.out_dir, error.message()));
+    try {
+      const int code = flow(options, start);
+      return code;
+    } catch (...) {
+      if (made_dir) std::filesystem::remove(dir, error);  // only when empty
+      throw;
+    }
+  }
+  const CLI::App& app() const override { return *app_; }
+
+ private:
+  int flow(FlowOptions& options, Clock::time_point start) {
+    auto t = Clock::now();
+    ReadResult read = read_input_mesh(r_.mesh_path, false);
+    const double read_seconds = seconds_since(t);
+    t = Clock::now();
+    validate_mesh(read.mesh, r_.mesh_path);
+    Mesh mesh;
+    if (read.mesh.is_tetrahedral()) {
+      mesh = std::move(read.mesh);
+    } else {
+      try {
+        mesh = to_planar(read.mesh);
+      } catch (const MeshError&) {
+        throw MeshError(r_.mesh_path + ": the flow needs a planar triangle mesh or a tet mesh, not a surface in 3D");
+      }
+    }
+    const bool tets = mesh.is_tetrahedral();
+    const HandlePaths paths = read_handle_paths(r_.paths_path, mesh);
+    const double validate_seconds = seconds_since(t);
+
+    // Every output is claimed before the flow runs.
+    const std::string frame_ext = tets ? ".vtk" : ".obj";
+    const std::set<int> frame_at = frame_steps(r_.steps, r_.frames);
+    auto in_dir = [&](const std::string& name) { return (std::filesystem::path(r_.out_dir) / name).string(); };
+    auto frame_name = [](int step) { return fmt::format("frame_{:04d}", step); };
+    OutputFiles outputs;
+    outputs.add_input(r_.mesh_path, "mesh");
+    outputs.add_input(r_.paths_path, "--paths");
+    std::vector<int> written{0};
+    written.insert(written.end(), frame_at.begin(), frame_at.end());
+    for (int step : written) {
+      outputs.add_output(in_dir(frame_name(step) + frame_ext), "--out-dir");
+      outputs.add_output(in_dir(frame_name(step) + ".vtu"), "--out-dir");
+    }
+    const std::string final_path = in_dir(std::string("final") + frame_ext);
+    outputs.add_output(final_path, "--out-dir");
+    outputs.add_output(in_dir("flow.pvd"), "--out-dir");
+    outputs.add_output(in_dir("report.json"), "--out-dir");
+
+    std::vector<std::pair<double, std::string>> collection;
+    auto write_frame = [&](int step, double time, const Eigen::MatrixXd& x) {
+      Mesh frame = mesh;
+      frame.vertices = x;
+      const ShapeQuality q = shape_quality(mesh, x);
+      Eigen::VectorXd flipped = Eigen::VectorXd::Zero(mesh.element_count());
+      for (Index e : q.flipped) flipped(e) = 1.0;
+      const std::vector<ElementField> fields{{"isometric", q.isometric}, {"flipped", flipped}};
+      write_mesh(outputs, in_dir(frame_name(step) + frame_ext), frame, fields);
+      write_vtu(outputs, in_dir(frame_name(step) + ".vtu"), frame, fields);
+      collection.emplace_back(time, frame_name(step) + ".vtu");
+    };
+    write_frame(0, 0.0, mesh.vertices);
+    options.on_step = [&](const FlowStep& s, const Eigen::MatrixXd& x) {
+      spdlog::debug("flow step {}/{}: s={:g} E={:g} flips={} isometric max={:g} factorizations={}", s.step, r_.steps,
+                    s.time, s.energy, s.flips, s.isometric.max, s.factorizations);
+      if (frame_at.count(s.step)) write_frame(s.step, s.time, x);
+    };
+    const FlowResult result = continuous_deformation(mesh, paths, options);
+
+    t = Clock::now();
+    Mesh final_mesh = mesh;
+    final_mesh.vertices = result.positions;
+    Eigen::VectorXd flipped = Eigen::VectorXd::Zero(mesh.element_count());
+    for (Index e : result.quality.flipped) flipped(e) = 1.0;
+    write_mesh(outputs, final_path, final_mesh, {{"isometric", result.quality.isometric}, {"flipped", flipped}});
+    write_pvd(outputs, in_dir("flow.pvd"), collection);
+    const double write_seconds = seconds_since(t);
+
+    Json report;
+    report["command"] = "flow";
+    report["mesh"] = r_.mesh_path;
+    report["element_type"] = tets ? "tetrahedra" : "triangles";
+    report["vertices"] = mesh.vertex_count();
+    report["elements"] = mesh.element_count();
+    report["energy"] = r_.energy;
+    report["beta"] = r_.beta;
+    report["scale_invariant"] = r_.scale_invariant;
+    report["integrator"] = r_.integrator;
+    report["steps"] = r_.steps;
+    report["handles"] = paths.handle_vertices().size();
+    report["solver"] = r_.solver;
+    report["analyses"] = result.analyses;
+    report["factorizations"] = result.factorizations;
+    report["max_handle_error"] = result.max_handle_error;
+    report["flips"] = result.quality.flipped.size();
+    report["isometric"] = summary_json(result.quality.isometric_summary);
+    Json steps = Json::array();
+    for (const FlowStep& s : result.steps) steps.push_back(step_json(s));
+    report["per_step"] = steps;
+    Json frames = Json::array();
+    for (const auto& [time, file] : collection) frames.push_back(Json{{"time", time}, {"file", file}});
+    report["frames"] = frames;
+    report["final"] = final_path;
+    report["threads"] = active_thread_count();
+    const double total = seconds_since(start);
+    report["timings"] = Json{{"read", read_seconds}, {"validate", validate_seconds}, {"flow", result.seconds},
+                             {"write", write_seconds}, {"total", total}};
+    report["config"] = options_.config();
+    write_report(outputs, in_dir("report.json"), report);
+    outputs.commit();
+
+    fmt::print("{} flow {} steps={} beta={}: flips={} isometric max={:g} analyses={} factorizations={} -> {}{}\n",
+               r_.energy, r_.integrator, r_.steps, r_.beta, result.quality.flipped.size(),
+               result.quality.isometric_summary.max, result.analyses, result.factorizations, r_.out_dir,
+               result_warning(result.quality.flipped.size(), mesh.element_count(),
+                              std::isfinite(result.quality.isometric_summary.max), true));
+    return 0;
+  }
+
+  CLI::App* app_;
+  FlowRequest r_;
+  RunOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_flow_command(CLI::App& program) { return std::make_unique<FlowCommand>(program); }
+
+}  // namespace sqe::cli

@@ -1,0 +1,99 @@
+#pragma once
+// Continuous deformation (sec. 5.4): handles follow paths over s in [0, 1]; at every stage of a
+// time step the velocity field v minimising the AKAP energy on the *current* shape x(s), with
+// the handles' path velocities as hard constraints, is solved for and the positions are
+// integrated (explicit Euler or classic RK4). The operator changes every stage, its pattern never:
+// one symbolic analysis for the whole run, one numeric factorisation per stage.
+//
+// W_n is built once on the rest mesh (areas, volumes and facet weights of the rest pose): beta
+// keeps one meaning for the whole flow, W_n is not rebuilt every stage, and it is what the paper
+// prescribes for every energy (NOTES.md); AKAP flows are near-isometric, so rest and current
+// measures differ little.
+#include <functional>
+#include <vector>
+
+#include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/option_names.h"
+#include "sqe/handle_paths.h"
+#include "sqe/linear_solver.h"
+#include "sqe/mesh.h"
+
+namespace sqe {
+
+/// Time integrator of the flow: explicit Euler (1 solve per step, order 1) or classic RK4
+/// (4 solves per step, order 4).
+enum class FlowIntegrator { euler, rk4 };
+
+/// The energy of the velocity field (only AKAP so far).
+enum class FlowEnergy { akap };
+
+template <>
+struct NameTable<FlowIntegrator> {
+  static constexpr const char* kind = "integrator";
+  static constexpr const char* kinds = "integrators";
+  static constexpr std::array<std::pair<FlowIntegrator, const char*>, 2> entries{{
+      {FlowIntegrator::euler, "euler"}, {FlowIntegrator::rk4, "rk4"}}};
+};
+
+template <>
+struct NameTable<FlowEnergy> {
+  static constexpr const char* kind = "flow energy";
+  static constexpr const char* kinds = "flow energies";
+  static constexpr std::array<std::pair<FlowEnergy, const char*>, 1> entries{{{FlowEnergy::akap, "akap"}}};
+};
+
+/// Flips and isometric distortion of positions relative to the rest mesh (planar triangles or
+/// tets). Isometric distortion per element: max(sigma_max, 1 / sigma_min) of the deformation
+/// gradient (1 for a rigid motion, +inf for a degenerate image).
+struct ShapeQuality {
+  std::vector<Index> flipped;      // elements with non-positive signed area / volume
+  Eigen::VectorXd isometric;       // |T|
+  Summary isometric_summary;       // min, measure-weighted mean, max
+};
+/// positions: |V| x dim. Throws InvalidArgument for a surface mesh or positions of the wrong shape.
+ShapeQuality shape_quality(const Mesh& rest, const Eigen::MatrixXd& positions);
+
+/// One time step of a flow, as recorded.
+struct FlowStep {
+  int step = 0;              // 1-based
+  double time = 0;           // s at the end of the step
+  double energy = 0;         // ||r||^2_{W_n} of the step's first velocity field (at its start)
+  double integral_energy = 0;   // E_P of that field
+  double variation_energy = 0;  // E_R of that field
+  Index flips = 0;              // at the end of the step, vs rest
+  Summary isometric;            // at the end of the step, vs rest
+  int analyses = 0;             // symbolic analyses so far (cumulative)
+  int factorizations = 0;       // numeric factorisations so far (cumulative)
+  double seconds = 0;           // wall time of the step
+};
+
+struct FlowOptions {
+  FlowEnergy energy = FlowEnergy::akap;
+  double beta = 0.0;  // in [0, 1)
+  bool scale_invariant = false;
+  SolverOptions solver;
+  int steps = 10;  // >= 1, step size 1 / steps
+  FlowIntegrator integrator = FlowIntegrator::rk4;
+  /// Called after every step with its record and the positions at its end (|V| x dim): frames.
+  std::function<void(const FlowStep&, const Eigen::MatrixXd&)> on_step;
+};
+
+struct FlowResult {
+  Eigen::MatrixXd positions;  // |V| x dim at s = 1
+  std::vector<FlowStep> steps;
+  ShapeQuality quality;       // of the final positions
+  int analyses = 0, factorizations = 0;
+  double max_handle_error = 0;  // max |x_h(1) - path_h(1)| over the handles (0: set exactly)
+  double seconds = 0;
+};
+
+/// Runs the flow of `rest` (a planar triangle mesh or a tet mesh; |V| x dim rest positions)
+/// along `paths` (paths.dimension == dim). With every vertex a handle no system is solved
+/// (the velocities are the paths'). Throws InvalidArgument for bad options (steps < 1, beta out of
+/// [0, 1)), paths of another dimension, handles that do not fix the kernel (2 distinct vertices per
+/// component in the plane, 3 non-collinear ones in space), MeshError for a surface mesh or an
+/// element that degenerates during the flow, SolverError when a factorisation or solve fails
+/// (naming the step).
+FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options);
+
+}  // namespace sqe

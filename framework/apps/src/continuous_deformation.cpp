@@ -1,0 +1,186 @@
+#include "sqe/apps/continuous_deformation.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "sqe/energies/akap.h"
+#include "sqe/energy_minimizer.h"
+#include "sqe/errors.h"
+#include "sqe/gradient_operator.h"
+#include "sqe/smoothing_norm.h"
+
+namespace sqe {
+
+ShapeQuality shape_quality(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (!rest.is_planar() && !rest.is_tetrahedral())
+    throw InvalidArgument("shape_quality needs a planar triangle mesh or a tet mesh");
+  if (positions.rows() != rest.vertex_count() || positions.cols() != rest.dimension())
+    throw InvalidArgument("shape_quality: positions must be |V| x " + std::to_string(rest.dimension()));
+  ShapeQuality q;
+  if (rest.is_planar()) {
+    q.flipped = flipped_triangles(rest, positions);
+    PlanarDistortion d = planar_distortion(rest, positions);
+    q.isometric = std::move(d.isometric_per_element);
+    q.isometric_summary = d.isometric;
+    return q;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  q.isometric.resize(rest.element_count());
+  for (Index t = 0; t < rest.element_count(); ++t) {
+    Eigen::Matrix<double, 4, 3> U;
+    for (int j = 0; j < 4; ++j) U.row(j) = positions.row(rest.elements(t, j));
+    const Eigen::Matrix3d F = element_gradient(rest, t) * U;  // transpose of the deformation gradient
+    const Eigen::Vector3d sigma = Eigen::JacobiSVD<Eigen::Matrix3d>(F).singularValues();
+    q.isometric(t) = sigma(2) > 0 ? std::max(sigma(0), 1.0 / sigma(2)) : inf;
+    if (!(F.determinant() > 0)) q.flipped.push_back(t);  // rest tets have positive volume
+  }
+  q.isometric_summary = summarize(q.isometric, element_measures(rest));
+  return q;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+SmoothingNormOptions norm_options(const FlowOptions& options) {
+  SmoothingNormOptions norm;
+  norm.beta = options.beta;
+  norm.scale_invariant = options.scale_invariant;
+  return norm;
+}
+
+/// The velocity solves of one flow: the minimizer is made at the first solve (analysis and
+/// factorisation) and refactorised for the AKAP energy of every later shape.
+class VelocitySolver {
+ public:
+  VelocitySolver(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options)
+      : rest_(rest), paths_(paths), options_(options), handles_(paths.handle_vertices()),
+        norm_(rest, norm_options(options)) {
+    every_vertex_ = static_cast<Index>(handles_.size()) == rest.vertex_count();
+  }
+
+  /// Puts the handles of `x` (|V| x dim) on their paths at time s.
+  void place_handles(double s, Eigen::MatrixXd& x) const {
+    const Eigen::MatrixXd p = paths_.positions(s);
+    for (size_t h = 0; h < handles_.size(); ++h) x.row(handles_[h]) = p.row(static_cast<Index>(h));
+  }
+
+  /// The velocity field at time s on shape x (handles placed already): |V| x dim. `record`
+  /// receives its energies when not null.
+  Eigen::MatrixXd velocity(double s, const Eigen::MatrixXd& x, FlowStep* record, int step) {
+    auto energy = make_akap_energy(rest_, x);
+    const Eigen::MatrixXd handle_velocities = paths_.velocities(s);
+    Eigen::MatrixXd v;
+    if (every_vertex_) {
+      v.resize(rest_.vertex_count(), rest_.dimension());
+      for (size_t h = 0; h < handles_.size(); ++h) v.row(handles_[h]) = handle_velocities.row(static_cast<Index>(h));
+      if (record) fill(*record, evaluate_energy(*energy, norm_, v));
+      energy_ = std::move(energy);
+      return v;
+    }
+    if (!minimizer_) {
+      minimizer_ = std::make_unique<EnergyMinimizer>(*energy, norm_, VertexConstraints::hard(handles_), options_.solver);
+    } else {
+      minimizer_->refactorize(*energy);
+    }
+    energy_ = std::move(energy);  // the minimizer refers to it now; the previous one may go
+    if (!minimizer_->factorization_status().success)
+      throw SolverError("flow step " + std::to_string(step) + ": the velocity system could not be factorised: " +
+                        minimizer_->factorization_status().message);
+    const MinimizerResult solved = minimizer_->solve(handle_velocities);
+    if (!solved.status.success)
+      throw SolverError("flow step " + std::to_string(step) + ": the velocity solve failed: " + solved.status.message);
+    if (record) fill(*record, solved);
+    return solved.positions;
+  }
+
+  int analyses() const { return minimizer_ ? minimizer_->problem().analysis_count() : 0; }
+  int factorizations() const { return minimizer_ ? minimizer_->problem().factorization_count() : 0; }
+  const std::vector<Index>& handles() const { return handles_; }
+
+ private:
+  static void fill(FlowStep& record, const MinimizerResult& r) {
+    record.energy = r.energy;
+    record.integral_energy = r.integral_energy;
+    record.variation_energy = r.variation_energy;
+  }
+
+  const Mesh& rest_;
+  const HandlePaths& paths_;
+  const FlowOptions& options_;
+  std::vector<Index> handles_;
+  SmoothingNorm norm_;
+  bool every_vertex_ = false;
+  std::unique_ptr<Energy> energy_;  // the energy the minimizer refers to
+  std::unique_ptr<EnergyMinimizer> minimizer_;
+};
+
+}  // namespace
+
+FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options) {
+  const auto start = Clock::now();
+  if (!rest.is_planar() && !rest.is_tetrahedral())
+    throw MeshError("continuous deformation needs a planar triangle mesh or a tetrahedral mesh, not a surface");
+  if (options.steps < 1) throw InvalidArgument("the flow needs steps >= 1, got " + std::to_string(options.steps));
+  if (!(options.beta >= 0.0 && options.beta < 1.0))
+    throw InvalidArgument("beta must be in [0, 1), got " + std::to_string(options.beta));
+  if (paths.dimension != rest.dimension())
+    throw InvalidArgument("the handle paths are " + std::to_string(paths.dimension) + "D, the mesh " +
+                          std::to_string(rest.dimension()) + "D");
+  VelocitySolver solver(rest, paths, options);
+  if (solver.handles().empty()) throw InvalidArgument("the flow needs handles: the path file has none");
+  check_constraints_fix_kernel(rest, solver.handles(), rest.dimension() == 2 ? 2 : 3);
+
+  FlowResult result;
+  Eigen::MatrixXd x = rest.vertices;
+  const double h = 1.0 / options.steps;
+  for (int k = 0; k < options.steps; ++k) {
+    const auto step_start = Clock::now();
+    const double s = k * h;
+    FlowStep record;
+    record.step = k + 1;
+    record.time = (k + 1 == options.steps) ? 1.0 : (k + 1) * h;
+    solver.place_handles(s, x);
+    const Eigen::MatrixXd k1 = solver.velocity(s, x, &record, k + 1);
+    if (options.integrator == FlowIntegrator::euler) {
+      x += h * k1;
+    } else {
+      Eigen::MatrixXd stage = x + 0.5 * h * k1;
+      solver.place_handles(s + 0.5 * h, stage);
+      const Eigen::MatrixXd k2 = solver.velocity(s + 0.5 * h, stage, nullptr, k + 1);
+      stage = x + 0.5 * h * k2;
+      solver.place_handles(s + 0.5 * h, stage);
+      const Eigen::MatrixXd k3 = solver.velocity(s + 0.5 * h, stage, nullptr, k + 1);
+      stage = x + h * k3;
+      solver.place_handles(record.time, stage);
+      const Eigen::MatrixXd k4 = solver.velocity(record.time, stage, nullptr, k + 1);
+      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    solver.place_handles(record.time, x);  // handles end each step exactly on their paths
+    const ShapeQuality quality = shape_quality(rest, x);
+    record.flips = static_cast<Index>(quality.flipped.size());
+    record.isometric = quality.isometric_summary;
+    record.analyses = solver.analyses();
+    record.factorizations = solver.factorizations();
+    record.seconds = std::chrono::duration<double>(Clock::now() - step_start).count();
+    if (options.on_step) options.on_step(record, x);
+    result.steps.push_back(record);
+  }
+  result.positions = x;
+  result.quality = shape_quality(rest, x);
+  result.analyses = solver.analyses();
+  result.factorizations = solver.factorizations();
+  const Eigen::MatrixXd targets = paths.positions(1.0);
+  for (size_t i = 0; i < solver.handles().size(); ++i)
+    result.max_handle_error =
+        std::max(result.max_handle_error, (x.row(solver.handles()[i]) - targets.row(static_cast<Index>(i))).norm());
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace sqe
