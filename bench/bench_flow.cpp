@@ -1,12 +1,15 @@
 // Continuous deformation (AKAP, sec. 5.4) of tet boxes of about 10k and 100k tets: the bottom face
 // fixed, the top face twisted 45 degrees about the box's axis. Per step: wall time, symbolic
 // analyses and numeric factorisations (cumulative); and one velocity system set up from scratch
-// (analysis + factorisation) against EnergyMinimizer::refactorize (factorisation only).
-// `sqe_bench_flow [solver] [steps]` (default cholmod, 3); docs/volumes.md has the table.
+// (analysis + factorisation) against EnergyMinimizer::refactorize (factorisation only); then the
+// parts of one stage: assembly of E, E^T W_n E, symbolic analysis, numeric factorisation.
+// `sqe_bench_flow [solver] [steps] [n...]` (default cholmod, 3, boxes n x n x (n-1) for n = 12
+// and 26: 9504 and 101400 tets); docs/volumes.md has the tables.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "sqe/sqe.h"
 
@@ -42,9 +45,13 @@ int main(int argc, char** argv) {
   sqe::SolverOptions solver;
   solver.name = argc > 1 ? argv[1] : "cholmod";
   const int steps = argc > 2 ? std::atoi(argv[2]) : 3;
+  std::vector<int> sizes;
+  for (int i = 3; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  if (sizes.empty()) sizes = {12, 26};
+  std::vector<std::string> parts;
   std::printf("| tets | vertices | integrator | steps | s/step | analyses | factorisations | set-up from scratch (s) | refactorize (s) | flips | isometric max |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const int n : {12, 26}) {
+  for (const int n : sizes) {
     const sqe::Mesh box = sqe::tet_box(n, n, n - 1, 1.0, 1.0, 1.0);
     const sqe::HandlePaths paths = twist(box, 1.0);
     // One velocity system from scratch vs refactorised for the next shape.
@@ -62,6 +69,29 @@ int main(int argc, char** argv) {
     t = Clock::now();
     minimizer.refactorize(next);
     const double refactorize = seconds_since(t);
+    {  // the parts of one stage
+      t = Clock::now();
+      const sqe::RowMatrix E = sqe::assemble_operator(next);
+      const double assembly = seconds_since(t);
+      t = Clock::now();
+      const sqe::SparseMatrix normal = norm.normal_matrix(E);
+      const double gram = seconds_since(t);
+      sqe::Constraints constraints;
+      for (const sqe::Index v : handles)
+        for (int c = 0; c < 3; ++c) constraints.hard.push_back(3 * v + c);
+      const sqe::SparseMatrix free_free = sqe::split_free_fixed(normal, constraints).free_free;
+      auto linear = sqe::make_linear_solver(solver);
+      t = Clock::now();
+      linear->analyze(free_free);
+      const double analyze = seconds_since(t);
+      t = Clock::now();
+      linear->factorize(free_free);
+      const double factorize = seconds_since(t);
+      char line[256];
+      std::snprintf(line, sizeof line, "| %ld | %ld | %.3f | %.3f | %.3f | %.3f |", static_cast<long>(box.element_count()),
+                    static_cast<long>(free_free.rows()), assembly, gram, analyze, factorize);
+      parts.push_back(line);
+    }
     for (const auto integrator : {sqe::FlowIntegrator::euler, sqe::FlowIntegrator::rk4}) {
       sqe::FlowOptions options;
       options.beta = 0.3;
@@ -79,5 +109,8 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
+  std::printf("\n| tets | free unknowns | assembly of E (s) | E^T W_n E (s) | analyze (s) | factorize (s) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const auto& line : parts) std::printf("%s\n", line.c_str());
   return 0;
 }

@@ -379,10 +379,12 @@ TEST(Flow, PlanarRotationConvergesWithTheIntegratorsOrder) {
   const FlowResult rk16 = flow(grid, paths, 16, FlowIntegrator::rk4, 0.3);
   const double e8 = max_error(rk8.positions, exact), e16 = max_error(rk16.positions, exact);
   EXPECT_GT(observed_order(e8, e16), 3.5) << e8 << " " << e16;
+  RecordProperty("rk4_order", std::to_string(observed_order(e8, e16)));
   EXPECT_LT(e16, 1e-4);
   const FlowResult eu16 = flow(grid, paths, 16, FlowIntegrator::euler, 0.3);
   const FlowResult eu32 = flow(grid, paths, 32, FlowIntegrator::euler, 0.3);
   const double o = observed_order(max_error(eu16.positions, exact), max_error(eu32.positions, exact));
+  RecordProperty("euler_order", std::to_string(o));
   EXPECT_GT(o, 0.8);
   EXPECT_LT(o, 1.3);
   // The velocity fields are Killing: zero energy at every step; handles exactly on their paths.
@@ -405,7 +407,9 @@ TEST(Flow, TetRotationConvergesWithOrderFour) {
   const Eigen::MatrixXd exact = rotated(box, kPi / 3, {1, 1, 1}, {0.5, 0.5, 0.5});
   const FlowResult r4 = flow(box, paths, 4, FlowIntegrator::rk4, 0.5);
   const FlowResult r8 = flow(box, paths, 8, FlowIntegrator::rk4, 0.5);
-  EXPECT_GT(observed_order(max_error(r4.positions, exact), max_error(r8.positions, exact)), 3.5);
+  const double order = observed_order(max_error(r4.positions, exact), max_error(r8.positions, exact));
+  RecordProperty("rk4_order", std::to_string(order));
+  EXPECT_GT(order, 3.5);
   EXPECT_EQ(r8.analyses, 1);
   EXPECT_EQ(r8.factorizations, 32);
   EXPECT_EQ(r8.quality.flipped.size(), 0u);
@@ -448,6 +452,30 @@ TEST(FlowCli, WritesFramesCollectionAndReport) {
   EXPECT_LT((final_mesh.vertices.row(44).head(2) - Eigen::RowVector2d(5, 3)).norm(), 1e-12);
   // The run repeats from its report's config.
   EXPECT_EQ(run_cli("flow --config " + dir + "/report.json").exit_code, 0);
+}
+
+TEST(FlowCli, TetMeshWritesVtkFramesWithCellFields) {
+  const std::string mesh = test::temp_path("box.mesh");
+  write_medit(mesh, tet_box(2, 2, 2));
+  const std::string paths = test::temp_path("paths.txt");
+  // Bottom face (vertices 0-8) fixed, top face (18-26) twisted 30 degrees about the vertical axis.
+  std::ofstream(paths) << "rigid 0-8 angle 0\nrigid 18-26 angle 30 axis 0 0 1 about 0.5 0.5 1\n";
+  const std::string dir = test::temp_path("out");
+  std::filesystem::remove_all(dir);
+  const CliRun run = run_cli("flow " + mesh + " --paths " + paths + " --steps 4 --frames 2 --integrator euler --beta 0.2 --out-dir " + dir);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* name : {"frame_0000.vtk", "frame_0002.vtk", "frame_0004.vtk", "frame_0004.vtu", "final.vtk"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/frame_0001.vtk"));
+  const std::string vtk = read_text(dir + "/final.vtk");
+  EXPECT_NE(vtk.find("CELL_DATA 48"), std::string::npos);
+  EXPECT_NE(vtk.find("SCALARS isometric double 1"), std::string::npos);
+  const Json report = read_json(dir + "/report.json");
+  EXPECT_EQ(report["element_type"], "tetrahedra");
+  EXPECT_EQ(report["factorizations"], 4);
+  EXPECT_EQ(report["analyses"], 1);
+  EXPECT_EQ(report["frames"].size(), 3u);
+  EXPECT_GT(report["isometric"]["max"].get<double>(), 1.0);  // a twist is not an isometry
 }
 
 TEST(FlowCli, BadPathFileWritesNothing) {

@@ -141,10 +141,10 @@ FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, co
   const double h = 1.0 / options.steps;
   for (int k = 0; k < options.steps; ++k) {
     const auto step_start = Clock::now();
-    const double s = k * h;
+    const double s = static_cast<double>(k) / options.steps;
     FlowStep record;
     record.step = k + 1;
-    record.time = (k + 1 == options.steps) ? 1.0 : (k + 1) * h;
+    record.time = static_cast<double>(k + 1) / options.steps;  // 1 exactly at the end
     solver.place_handles(s, x);
     const Eigen::MatrixXd k1 = solver.velocity(s, x, &record, k + 1);
     if (options.integrator == FlowIntegrator::euler) {
