@@ -3,7 +3,7 @@
 // analyses and numeric factorisations (cumulative); and one velocity system set up from scratch
 // (analysis + factorisation) against EnergyMinimizer::refactorize (factorisation only); then the
 // parts of one stage: assembly of E, E^T W_n E, symbolic analysis, numeric factorisation.
-// `sqe_bench_flow [solver] [steps] [n...]` (default cholmod, 3, boxes n x n x (n-1) for n = 12
+// `sqe_bench_flow [solver] [steps] [n...]` (default cholmod, 3 (0: no flows), boxes n x n x (n-1) for n = 12
 // and 26: 9504 and 101400 tets); docs/volumes.md has the tables.
 #include <chrono>
 #include <cstdio>
@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
       parts.push_back(line);
     }
     for (const auto integrator : {sqe::FlowIntegrator::euler, sqe::FlowIntegrator::rk4}) {
+      if (steps < 1) break;  // steps 0: the parts of one stage only
       sqe::FlowOptions options;
       options.beta = 0.3;
       options.solver = solver;
