@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "sqe/apps/continuous_deformation.h"
 #include "sqe/energies/akap.h"
@@ -13,6 +14,7 @@
 #include "sqe/gradient_operator.h"
 #include "sqe/io/handle_paths_io.h"
 #include "sqe/io/mesh_io.h"
+#include "sqe/io/vtk_collection.h"
 #include "sqe/smoothing_norm.h"
 #include "test_cli_support.h"
 #include "test_support.h"
@@ -476,6 +478,37 @@ TEST(FlowCli, TetMeshWritesVtkFramesWithCellFields) {
   EXPECT_EQ(report["analyses"], 1);
   EXPECT_EQ(report["frames"].size(), 3u);
   EXPECT_GT(report["isometric"]["max"].get<double>(), 1.0);  // a twist is not an isometry
+}
+
+TEST(FlowFrames, MeshioReadsTheVtuFramesWithTheirCellFields) {
+  // An independent reader (Debian's python3-meshio); skipped without it.
+  if (std::system("/usr/bin/python3 -c 'import meshio' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 with meshio is absent; skipping";
+  for (const Mesh& mesh : {tet_box(2, 1, 1), planar_grid(2, 1)}) {
+    const std::string path = test::temp_path(mesh.is_tetrahedral() ? "tets.vtu" : "triangles.vtu");
+    Eigen::VectorXd field(mesh.element_count());
+    for (Index t = 0; t < field.size(); ++t) field(t) = 1.0 + t / 3.0;
+    OutputFiles files;
+    write_vtu(files, path, mesh, {{"isometric", field}});
+    files.commit();
+    std::string text;
+    FILE* pipe = popen(("/usr/bin/python3 " + std::string(SQE_SOURCE_DIR) + "/tests/tools/meshio_summary.py '" + path + "' 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    char buffer[4096];
+    while (fgets(buffer, sizeof buffer, pipe)) text += buffer;
+    pclose(pipe);
+    const std::string cells = std::string("cells ") + (mesh.is_tetrahedral() ? "tetra " : "triangle ") +
+                              std::to_string(mesh.element_count()) + "\n";
+    EXPECT_NE(text.find(cells), std::string::npos) << text;
+    const size_t at = text.find("cell_data isometric\n");
+    ASSERT_NE(at, std::string::npos) << text;
+    std::istringstream values(text.substr(at + 20));
+    for (Index t = 0; t < field.size(); ++t) {
+      double v = 0;
+      values >> v;
+      EXPECT_DOUBLE_EQ(v, field(t)) << "cell " << t;
+    }
+  }
 }
 
 TEST(FlowCli, BadPathFileWritesNothing) {
