@@ -15,3 +15,9 @@ set_target_properties(sqe_bench_arap_iteration PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_setup bench_setup.cpp)
 target_link_libraries(sqe_bench_setup PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_setup PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Creases of surface ARAP run to convergence on a closed mesh: per-triangle vs spokes-and-rims,
+# beta 0 / 0.2 / 0.4 (docs/per-vertex.md).
+add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
+target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -28,7 +28,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields)", "OUT");
   o.add("report", r.report_path, "JSON report, with the resolved configuration as \"config\"", "REPORT.json");
   o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
-  o.add("energy", r.energy, "energy (surfaces: arap)", choices<PlanarEnergy>());
+  o.add("energy", r.energy, "energy (surfaces: " + choices<SurfaceEnergy>() + ")", choices<PlanarEnergy>());
   o.add("beta", r.beta, "smoothness weight in [0, 1)");
   o.add("regularizer", r.regularizer, "regularisation (surfaces: energy-smoothness|none)", choices<Regularizer>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
@@ -71,13 +71,36 @@ void keep_iteration_keys(RunOptions& o, const DeformRequest& r) {
   }
 }
 
-/// ARAP deformation of a surface in 3D: hard handles from --handles, soft ones from
-/// --soft-handles, "index x y z" lines.
+/// The energy of a surface run: a name of the SurfaceEnergy table, or an error that says which
+/// names surfaces take.
+SurfaceEnergy surface_energy(const DeformRequest& r) {
+  for (const std::string& name : names<SurfaceEnergy>())
+    if (name == r.energy) return parse_name<SurfaceEnergy>(name);
+  throw InvalidArgument(r.mesh_path + ": energy '" + r.energy + "' is planar and the mesh is a surface in 3D; surfaces "
+                        "are deformed with --energy " + choices<SurfaceEnergy>());
+}
+
+/// The energy of a planar run; a surface-only name gets an error that says so.
+PlanarEnergy planar_energy(const DeformRequest& r) {
+  for (const std::string& name : names<PlanarEnergy>())
+    if (name == r.energy) return parse_name<PlanarEnergy>(name);
+  throw InvalidArgument(r.mesh_path + ": energy '" + r.energy + "' is for surfaces in 3D and the mesh is planar; planar "
+                        "meshes are deformed with --energy " + choices<PlanarEnergy>());
+}
+
+/// Fails fast (before the mesh is read) on a name in neither the planar nor the surface table.
+void check_energy_name(const std::string& energy) {
+  for (const std::string& name : names<SurfaceEnergy>())
+    if (name == energy) return;
+  parse_name<PlanarEnergy>(energy);
+}
+
+/// Deformation of a surface in 3D (ARAP, spokes-and-rims ARAP, Laplacian editing): hard handles
+/// from --handles, soft ones from --soft-handles, "index x y z" lines.
 DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
                                  const SolverOptions& solver, double read_seconds, Clock::time_point start) {
-  if (r.energy != "arap")
-    throw InvalidArgument(r.mesh_path + ": energy '" + r.energy +
-                          "' is planar and the mesh is a surface in 3D; surfaces are deformed with --energy arap");
+  const SurfaceEnergy energy = surface_energy(r);
+  const bool iterates = energy != SurfaceEnergy::laplacian;
   const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
   if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
@@ -85,8 +108,13 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
   if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
     throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
-  if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
-  keep_iteration_keys(o, r);
+  if (iterates) {
+    if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
+    keep_iteration_keys(o, r);
+  } else {
+    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
+      o.refuse(key, "to --energy " + r.energy + " (a linear solve; only the arap energies iterate)");
+  }
 
   auto t = Clock::now();
   const HandleSet hard = read_handles(r.handles_path, mesh.vertex_count(), 3);
@@ -95,15 +123,16 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh.vertex_count(), 3);
   const double validate_seconds = seconds_since(t);
   SurfaceDeformOptions options;
+  options.energy = energy;
   options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
   options.scale_invariant = r.scale_invariant;
   options.solver = solver;
-  options.iteration = iteration_options(r);
+  if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
-  options.init = parse_name<SurfaceStart>(r.init);
+  if (iterates) options.init = parse_name<SurfaceStart>(r.init);
   const SurfaceDeformResult result = deform_surface(mesh, hard, soft, options);
   end_terminal_progress();
-  log_solve("arap surface", result);
+  log_solve(r.energy + " surface", result);
   const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
@@ -130,13 +159,13 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   report["soft_handles"] = soft.vertices.size();
   report["soft_weight"] = r.soft_weight;
   report["max_handle_residual"] = result.max_handle_residual;
-  report["init"] = r.init;
+  if (iterates) report["init"] = r.init;
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   report["config"] = o.config();
-  outcome.summary = fmt::format("arap surface beta={}: E_P={:g} E_R={:g} flips={}{} -> {}{}", options.beta,
+  outcome.summary = fmt::format("{} surface beta={}: E_P={:g} E_R={:g} flips={}{} -> {}{}", r.energy, options.beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
-                                iteration_note(result, options.iteration, true), r.out_path,
+                                iteration_note(result, options.iteration, iterates), r.out_path,
                                 result_warning(flipped.size(), mesh.element_count(),
                                                std::isfinite(outcome.integral_energy), result.converged));
   if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
@@ -151,7 +180,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   r.threads = checked_thread_count(r.threads);
   const ThreadLimit limit(r.threads);
   PlanarDeformOptions options;
-  options.energy = parse_name<PlanarEnergy>(r.energy);
+  check_energy_name(r.energy);
   options.beta = r.beta;
   options.scale_invariant = r.scale_invariant;
   options.regularizer = parse_name<Regularizer>(r.regularizer);
@@ -180,6 +209,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   } catch (const MeshError&) {
     return run_surface_deform(r, o, outputs, read.mesh, options.solver, read_seconds, start);
   }
+  options.energy = planar_energy(r);
   o.refuse("soft-handles", "to a planar mesh (soft handles are for surfaces)");
   o.refuse("soft-weight", "to a planar mesh (soft handles are for surfaces)");
   const bool arap = options.energy == PlanarEnergy::arap;

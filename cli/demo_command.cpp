@@ -58,7 +58,7 @@ class DemoCommand : public Command {
     figure.rest_path = mesh_path;
     figure.handles_path = handles_path;
     figure.titles = "beta = 0,beta = 0.2,beta = 0.4";
-    figure.energy = energy_ == "poisson" ? "asap" : energy_;
+    figure.energy = energy_ == "poisson" || energy_ == "laplacian" ? "asap" : energy_;  // render colours per triangle
     for (const double beta : {0.0, 0.2, 0.4}) {
       const std::string name = fmt::format("bar_beta{:.1f}", beta);
       DeformRequest request;

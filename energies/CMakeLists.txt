@@ -1,5 +1,6 @@
 # sqe::energies — one energy per file pair: ASAP / LARAP, Poisson, planar ARAP, Tikhonov
-# baselines, surface ARAP, LSCM, ARAP parametrisation.
+# baselines, surface ARAP, LSCM, ARAP parametrisation,
+# Laplacian editing (per vertex), spokes-and-rims surface ARAP.
 sqe_add_component(energies
   src/deformation_gradient.cpp
   src/linear_planar_deformation.cpp
@@ -9,5 +10,7 @@ sqe_add_component(energies
   src/surface_geometry.cpp
   src/surface_arap.cpp
   src/lscm.cpp
-  src/arap_parametrization.cpp)
+  src/arap_parametrization.cpp
+  src/laplacian_editing.cpp
+  src/spokes_rims_arap.cpp)
 target_link_libraries(sqe_energies PUBLIC sqe::core)

@@ -26,6 +26,7 @@ add_executable(sqe_tests
   test_cli_reliability.cpp
   test_docs.cpp
   test_energy_interface.cpp
+  test_per_vertex.cpp
 )
 # The CLI tests read its JSON reports.
 find_package(nlohmann_json 3 REQUIRED)

@@ -4,5 +4,6 @@ sqe_add_component(apps
   src/deformation_metrics.cpp
   src/planar_deformation.cpp
   src/surface_deformation.cpp
-  src/parametrization.cpp)
+  src/parametrization.cpp
+  src/per_vertex_deformation.cpp)
 target_link_libraries(sqe_apps PUBLIC sqe::energies sqe::backends sqe::core)

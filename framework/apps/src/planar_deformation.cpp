@@ -1,5 +1,7 @@
 #include "sqe/apps/planar_deformation.h"
 
+#include "sqe/apps/per_vertex_deformation.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -61,7 +63,15 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   out.smoothing_norm_seconds = seconds_since(t0);
   const VertexConstraints constraints = VertexConstraints::of(handles);
 
-  if (!arap) {
+  if (options.energy == PlanarEnergy::laplacian) {
+    // Per vertex (sec. 4.2): its own norm, W_n of the piecewise-linear setting.
+    if (tikhonov) throw InvalidArgument("Tikhonov baselines are for the per-triangle energies, not laplacian");
+    LaplacianDeformOptions laplacian;
+    laplacian.beta = smoothing ? options.beta : 0.0;
+    laplacian.scale_invariant = options.scale_invariant;
+    laplacian.solver = options.solver;
+    static_cast<SolveSummary&>(out) = deform_laplacian(mesh, handles, HandleSet{}, laplacian);
+  } else if (!arap) {
     const auto energy = make_linear(options.energy, mesh);
     check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", to_string(options.energy));
     const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};

@@ -5,9 +5,11 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "sqe/apps/per_vertex_deformation.h"
 #include "sqe/backends.h"
 #include "sqe/energies/arap_parametrization.h"
 #include "sqe/energies/lscm.h"
+#include "sqe/energies/spokes_rims_arap.h"
 #include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
@@ -30,13 +32,28 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
     if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != 3))
       throw InvalidArgument("surface handles need one 3D position per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
+  SurfaceDeformResult out;
+  auto record_handle_residual = [&] {
+    for (const HandleSet* h : {&hard, &soft})
+      for (size_t k = 0; k < h->vertices.size(); ++k)
+        out.max_handle_residual = std::max(out.max_handle_residual, (out.result.positions.row(h->vertices[k]) -
+                                                                     h->positions.row(static_cast<Index>(k))).norm());
+  };
+  if (options.energy == SurfaceEnergy::laplacian) {
+    const LaplacianDeformOptions laplacian{options.beta, options.scale_invariant, options.solver, options.soft_weight};
+    static_cast<SolveSummary&>(out) = deform_laplacian(surface, hard, soft, laplacian);
+    record_handle_residual();
+    return out;
+  }
   SmoothingNormOptions norm_options;
   norm_options.beta = options.beta;
   norm_options.scale_invariant = options.scale_invariant;
   const SmoothingNorm norm(surface, norm_options);
-  const SurfaceArapEnergy energy(surface);
+  std::unique_ptr<Energy> energy;
+  if (options.energy == SurfaceEnergy::arap_spokes) energy = std::make_unique<SpokesAndRimsArapEnergy>(surface);
+  else energy = std::make_unique<SurfaceArapEnergy>(surface);
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
-  const EnergyMinimizer minimizer(energy, norm, constraints, options.solver);
+  const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
   Eigen::MatrixXd start = surface.vertices;
   if (options.init == SurfaceStart::rigid_fit) {
     Eigen::MatrixXd from(hard.vertices.size() + soft.vertices.size(), 3), to(from.rows(), 3);
@@ -52,12 +69,9 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
     }
   }
   for (size_t h = 0; h < hard.vertices.size(); ++h) start.row(hard.vertices[h]) = hard.positions.row(static_cast<Index>(h));
-  SurfaceDeformResult out;
-  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, "arap surface");
-  for (const HandleSet* h : {&hard, &soft})
-    for (size_t k = 0; k < h->vertices.size(); ++k)
-      out.max_handle_residual = std::max(
-          out.max_handle_residual, (out.result.positions.row(h->vertices[k]) - h->positions.row(static_cast<Index>(k))).norm());
+  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration,
+               options.energy == SurfaceEnergy::arap_spokes ? "arap-spokes surface" : "arap surface");
+  record_handle_residual();
   return out;
 }
 

@@ -27,9 +27,19 @@ Eigen::MatrixXd from_site(const Eigen::MatrixXd& s, int n, Index columns) {
 }  // namespace
 
 PiecewiseLinearSmoothingNorm::PiecewiseLinearSmoothingNorm(const Mesh& mesh, double beta)
-    : Norm(sqe::mesh_fingerprint(mesh)), beta_(beta), mass_(mass_matrix(mesh)), gradient_(gradient_operator(mesh)) {
-  check_beta(beta);
-  const Eigen::VectorXd measure = element_measures(mesh);
+    : PiecewiseLinearSmoothingNorm(mesh, PiecewiseLinearSmoothingNormOptions{beta, false}) {}
+
+PiecewiseLinearSmoothingNorm::PiecewiseLinearSmoothingNorm(const Mesh& mesh,
+                                                           const PiecewiseLinearSmoothingNormOptions& options)
+    : Norm(sqe::mesh_fingerprint(mesh)), beta_(options.beta) {
+  check_beta(options.beta);
+  mass_ = mass_matrix(mesh);
+  gradient_ = gradient_operator(mesh);
+  Eigen::VectorXd measure = element_measures(mesh);
+  if (options.scale_invariant) {
+    const double h = mean_edge_length(mesh);
+    measure *= h * h;
+  }
   const int m = mesh.dimension();
   gradient_weights_.resize(static_cast<Index>(m) * mesh.element_count());
   for (Index t = 0; t < mesh.element_count(); ++t) gradient_weights_.segment(m * t, m).setConstant(measure(t));

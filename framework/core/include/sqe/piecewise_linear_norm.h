@@ -6,12 +6,29 @@
 
 namespace sqe {
 
+struct PiecewiseLinearSmoothingNormOptions {
+  /// beta in [0, 1); 0 gives the unregularised integration M_n.
+  double beta = 0.0;
+  /// M_n integrates with areas (length^2) while G_n^T A_mn G_n is dimensionless (gradients are
+  /// 1/length, A is length^2), so a given beta weighs the gradient term more on a smaller copy of
+  /// a mesh. When true, A_mn is multiplied by h^2, h the rest mesh's mean edge length: both terms
+  /// then scale as length^2 and W_n equals, up to a constant factor that changes no minimiser,
+  /// the W_n of the mesh scaled to unit mean edge length (as SmoothingNormOptions::scale_invariant
+  /// does with B times h for piecewise-constant energies). Tets: M is length^3, G^T A G length^1,
+  /// the same h^2 applies.
+  bool scale_invariant = false;
+};
+
 class PiecewiseLinearSmoothingNorm final : public Norm {
  public:
   /// Throws InvalidArgument when beta is not in [0, 1).
   PiecewiseLinearSmoothingNorm(const Mesh& mesh, double beta);
+  /// Throws InvalidArgument when options.beta is not in [0, 1).
+  PiecewiseLinearSmoothingNorm(const Mesh& mesh, const PiecewiseLinearSmoothingNormOptions& options);
 
   double beta() const { return beta_; }
+  /// A_m: measure of element t (times h^2 when scale invariant) for each of its m rows.   m|T|
+  const Eigen::VectorXd& gradient_weights() const { return gradient_weights_; }
   /// M: FEM mass matrix.                                |V| x |V|
   const SparseMatrix& mass() const { return mass_; }
   /// G: world-space gradient operator.                  m|T| x |V|

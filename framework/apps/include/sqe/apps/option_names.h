@@ -4,7 +4,7 @@
 // cannot be accepted in one place and refused in another.
 //
 //   const PlanarEnergy e = parse_name<PlanarEnergy>("arap");  // throws InvalidArgument if unknown
-//   to_string(e) == "arap";  names<PlanarEnergy>() == {"asap", "larap", "arap", "poisson"}
+//   to_string(e) == "arap";  names<PlanarEnergy>() == {"asap", "larap", "arap", "poisson", "laplacian"}
 #include <array>
 #include <string>
 #include <utility>
@@ -15,8 +15,12 @@
 namespace sqe {
 
 /// Planar deformation energy: ASAP and LARAP (linear, sec. 5.1), ARAP (local/global, sec. 5.2),
-/// Poisson (fit the rest pose's gradients, eq. 15-16).
-enum class PlanarEnergy { asap, larap, arap, poisson };
+/// Poisson (fit the rest pose's gradients, eq. 15-16), Laplacian editing (per vertex, sec. 4.2).
+enum class PlanarEnergy { asap, larap, arap, poisson, laplacian };
+
+/// Surface deformation energy: per-triangle ARAP (sec. 5.3), spokes-and-rims ARAP (per-vertex
+/// rotations, Sorkine and Alexa 2007 / Chao et al. 2010), Laplacian editing (per vertex, sec. 4.2).
+enum class SurfaceEnergy { arap, arap_spokes, laplacian };
 
 /// The regularisation of a planar deformation: the energy's own smoothness (W_n, the paper's),
 /// none (beta ignored: A_n), or a Tikhonov baseline (1-beta) E_P + beta E_R^T on u or on the
@@ -45,9 +49,18 @@ template <>
 struct NameTable<PlanarEnergy> {
   static constexpr const char* kind = "energy";
   static constexpr const char* kinds = "energies";
-  static constexpr std::array<std::pair<PlanarEnergy, const char*>, 4> entries{{
+  static constexpr std::array<std::pair<PlanarEnergy, const char*>, 5> entries{{
       {PlanarEnergy::asap, "asap"}, {PlanarEnergy::larap, "larap"}, {PlanarEnergy::arap, "arap"},
-      {PlanarEnergy::poisson, "poisson"}}};
+      {PlanarEnergy::poisson, "poisson"}, {PlanarEnergy::laplacian, "laplacian"}}};
+};
+
+template <>
+struct NameTable<SurfaceEnergy> {
+  static constexpr const char* kind = "surface energy";
+  static constexpr const char* kinds = "surface energies";
+  static constexpr std::array<std::pair<SurfaceEnergy, const char*>, 3> entries{{
+      {SurfaceEnergy::arap, "arap"}, {SurfaceEnergy::arap_spokes, "arap-spokes"},
+      {SurfaceEnergy::laplacian, "laplacian"}}};
 };
 
 template <>

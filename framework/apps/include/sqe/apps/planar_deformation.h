@@ -1,5 +1,5 @@
 #pragma once
-// Planar deformation end to end: energy (asap, larap, arap, poisson), W_n, handles,
+// Planar deformation end to end: energy (asap, larap, arap, poisson, laplacian), W_n, handles,
 // factorisation, the ARAP iteration, and the quality metrics every report carries.
 #include <string>
 #include <vector>
@@ -13,7 +13,7 @@ namespace sqe {
 
 struct PlanarDeformOptions {
   /// asap, larap (linear, sec. 5.1), arap (local/global, sec. 5.2), poisson (fit the rest pose's
-  /// gradients, eq. 15-16).
+  /// gradients, eq. 15-16), laplacian (per vertex, sec. 4.2: deform_laplacian; Tikhonov refused).
   PlanarEnergy energy = PlanarEnergy::asap;
   double beta = 0.0;
   bool scale_invariant = false;

@@ -1,6 +1,7 @@
 #pragma once
-// ARAP surface deformation end to end (sec. 5.3): hard handles (any vertex, also interior) and
-// soft handles (weighted), W_n, local/global iteration from the rest pose.
+// Surface deformation end to end: ARAP (sec. 5.3; per-triangle or spokes-and-rims rotations) or
+// Laplacian editing; hard handles (any vertex, also interior) and soft handles (weighted), W_n,
+// local/global iteration from the rest pose or a rigid fit.
 #include <string>
 #include <vector>
 
@@ -11,6 +12,10 @@
 namespace sqe {
 
 struct SurfaceDeformOptions {
+  /// arap (per-triangle rotations, sec. 5.3), arap-spokes (per-vertex rotations,
+  /// SpokesAndRimsArapEnergy; both local/global with SmoothingNorm) or laplacian (one linear
+  /// solve with PiecewiseLinearSmoothingNorm: deform_laplacian; init and iteration unused).
+  SurfaceEnergy energy = SurfaceEnergy::arap;
   double beta = 0.0;
   bool scale_invariant = false;
   SolverOptions solver;

@@ -1,0 +1,83 @@
+#include "sqe/energies/spokes_rims_arap.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include "sqe/energies/surface_geometry.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+
+SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEnergy(std::move(surface), 3) {
+  require_surface(mesh_, "spokes-and-rims ARAP surface deformation");
+  const Index nt = mesh_.element_count();
+  cells_.assign(static_cast<size_t>(mesh_.vertex_count()), {});
+  projections_.resize(static_cast<size_t>(nt));
+  areas_.resize(nt);
+  for (Index t = 0; t < nt; ++t) {
+    Eigen::Vector3d p[3];
+    for (int a = 0; a < 3; ++a) p[a] = mesh_.vertices.row(mesh_.elements(t, a)).transpose();
+    const double twice_area = (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    if (!(twice_area > 0.0))
+      throw MeshError("spokes-and-rims ARAP: triangle " + std::to_string(t) + " has zero area");
+    areas_(t) = twice_area / 2.0;
+    const Eigen::Vector3d n = triangle_normal(mesh_, t);
+    projections_[static_cast<size_t>(t)] = Eigen::Matrix3d::Identity() - n * n.transpose();
+    for (int o = 0; o < 3; ++o) {  // the edge opposite corner o
+      const int a = (o + 1) % 3, b = (o + 2) % 3;
+      const double weight = 0.5 * (p[a] - p[o]).dot(p[b] - p[o]) / twice_area;
+      const CellEdge edge{mesh_.elements(t, a), mesh_.elements(t, b), p[a] - p[b], weight};
+      for (int v = 0; v < 3; ++v) cells_[static_cast<size_t>(mesh_.elements(t, v))].push_back(edge);
+    }
+  }
+}
+
+Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::MatrixXd& state) const {
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (const CellEdge& e : cells_[static_cast<size_t>(i)]) {
+    const Eigen::Vector3d deformed = (state.row(e.a) - state.row(e.b)).transpose();
+    S += e.weight * e.rest * deformed.transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU();
+  Eigen::Matrix3d R = svd.matrixV() * U.transpose();
+  if (R.determinant() < 0) {
+    U.col(2) = -U.col(2);  // singular values are sorted: column 2 is the smallest
+    R = svd.matrixV() * U.transpose();
+  }
+  return R;
+}
+
+std::vector<Eigen::Matrix3d> SpokesAndRimsArapEnergy::vertex_rotations(const Eigen::MatrixXd& state) const {
+  std::vector<Eigen::Matrix3d> out(static_cast<size_t>(mesh_.vertex_count()));
+  for (Index i = 0; i < mesh_.vertex_count(); ++i) out[static_cast<size_t>(i)] = vertex_rotation(i, state);
+  return out;
+}
+
+void SpokesAndRimsArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const {
+  const Eigen::Matrix3d& P = projections_[static_cast<size_t>(t)];
+  if (state.size() == 0) {
+    target = P;
+    return;
+  }
+  Eigen::Matrix3d mean = Eigen::Matrix3d::Zero();
+  for (int v = 0; v < 3; ++v) mean += vertex_rotation(mesh_.elements(t, v), state);
+  target = P * (mean / 3.0).transpose();
+}
+
+double SpokesAndRimsArapEnergy::rotation_spread(const std::vector<Eigen::Matrix3d>& rotations) const {
+  if (static_cast<Index>(rotations.size()) != mesh_.vertex_count())
+    throw InvalidArgument("rotation_spread needs one rotation per vertex");
+  double sum = 0.0;
+  for (Index t = 0; t < mesh_.element_count(); ++t) {
+    const Eigen::Matrix3d& P = projections_[static_cast<size_t>(t)];
+    Eigen::Matrix3d mean = Eigen::Matrix3d::Zero();
+    for (int v = 0; v < 3; ++v) mean += rotations[static_cast<size_t>(mesh_.elements(t, v))];
+    mean /= 3.0;
+    for (int v = 0; v < 3; ++v)
+      sum += areas_(t) * (P * (rotations[static_cast<size_t>(mesh_.elements(t, v))] - mean).transpose()).squaredNorm();
+  }
+  return sum;
+}
+
+}  // namespace sqe

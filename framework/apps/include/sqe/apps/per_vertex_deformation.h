@@ -1,0 +1,30 @@
+#pragma once
+// Laplacian editing end to end (a per-vertex energy, sec. 4.2) for planar meshes and surfaces:
+// W_n = (1-beta) M_n + beta G_n^T A_mn G_n, hard and soft handles, one linear solve.
+#include "sqe/handles.h"
+#include "sqe/local_global.h"
+
+namespace sqe {
+
+struct LaplacianDeformOptions {
+  double beta = 0.0;
+  /// PiecewiseLinearSmoothingNormOptions::scale_invariant (A_mn times the squared mean edge length).
+  bool scale_invariant = false;
+  SolverOptions solver;
+  /// Weight of each soft handle (penalty w |u_i - target_i|^2).
+  double soft_weight = 1e3;
+};
+
+/// Laplacian editing (LaplacianEditingEnergy) of a planar (2 coordinates) or surface (3) mesh
+/// with hard and soft handles (|handles| x d positions). result.element_energy is per triangle:
+/// each vertex's share of E_P split over its triangles in proportion to their areas (sums to
+/// E_P), so it can be written and drawn as a face field like the per-triangle energies'.
+/// Throws InvalidArgument (bad handles, floating components), MeshError (see the energy) or
+/// SolverError "laplacian: why".
+SolveSummary deform_laplacian(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
+                              const LaplacianDeformOptions& options);
+
+/// Per-vertex values (|V|) split over the triangles at each vertex in proportion to area. |T|
+Eigen::VectorXd vertex_shares_to_elements(const Mesh& mesh, const Eigen::VectorXd& vertex_values);
+
+}  // namespace sqe

@@ -1,0 +1,50 @@
+#include "sqe/apps/per_vertex_deformation.h"
+
+#include "sqe/backends.h"
+#include "sqe/energies/laplacian_editing.h"
+#include "sqe/errors.h"
+#include "sqe/piecewise_linear_norm.h"
+
+namespace sqe {
+
+Eigen::VectorXd vertex_shares_to_elements(const Mesh& mesh, const Eigen::VectorXd& vertex_values) {
+  if (vertex_values.size() != mesh.vertex_count())
+    throw InvalidArgument("vertex_shares_to_elements needs one value per vertex");
+  const Eigen::VectorXd area = element_measures(mesh);
+  Eigen::VectorXd around = Eigen::VectorXd::Zero(mesh.vertex_count());
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    for (int a = 0; a < mesh.simplex_size(); ++a) around(mesh.elements(t, a)) += area(t);
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(mesh.element_count());
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    for (int a = 0; a < mesh.simplex_size(); ++a) {
+      const Index v = mesh.elements(t, a);
+      if (around(v) > 0) out(t) += vertex_values(v) * area(t) / around(v);
+    }
+  return out;
+}
+
+SolveSummary deform_laplacian(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
+                              const LaplacianDeformOptions& options) {
+  const int d = mesh.dimension();
+  for (const HandleSet* h : {&hard, &soft})
+    if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != d))
+      throw InvalidArgument("Laplacian editing handles need one position of " + std::to_string(d) +
+                            " coordinates per vertex");
+  if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
+  const LaplacianEditingEnergy energy(mesh);
+  const PiecewiseLinearSmoothingNorm norm(mesh, PiecewiseLinearSmoothingNormOptions{options.beta, options.scale_invariant});
+  const EnergyMinimizer minimizer(energy, norm, VertexConstraints::of(hard, soft, options.soft_weight), options.solver);
+  if (!minimizer.factorization_status().success)
+    throw SolverError("laplacian: " + minimizer.factorization_status().message);
+  SolveSummary out;
+  out.result = minimizer.solve(hard.positions, soft.positions);
+  if (!out.result.status.success) throw SolverError("laplacian: " + out.result.status.message);
+  out.result.element_energy = vertex_shares_to_elements(mesh, out.result.element_energy);
+  out.times += minimizer.setup_times();
+  out.times += out.result.times;
+  out.energy_history = {out.result.energy};
+  record_solver(out, minimizer);
+  return out;
+}
+
+}  // namespace sqe
