@@ -1,5 +1,7 @@
 #include "sqe/energies/laplacian_editing.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <string>
 
