@@ -3,8 +3,10 @@
 // rotations) for beta 0, 0.2, 0.4: flips (surface_flipped_triangles) after 50 steps and at
 // convergence (tolerance 1e-8, at most 1000 steps), steps run, E, time per step. The bottom 10%
 // of the vertices along the up axis are fixed, the top 10% rotated by 60 degrees about a horizontal
-// axis through their centroid and moved sideways by 0.3 of the height (hard handles).
+// axis through their centroid and moved sideways by 0.3 of the height (hard handles; angle and
+// shift can be changed).
 //   sqe_bench_surface_creases [MESH (default $SQE_DATA_DIR/public/closed_spot_23k.obj)] [UP AXIS 0|1|2 (1)]
+//                             [ANGLE in degrees (60)] [SHIFT in heights (0.3)]
 // Prints a Markdown table (docs/per-vertex.md).
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -34,7 +36,7 @@ struct Handles {
   Index fixed = 0, moved = 0;
 };
 
-Handles bottom_fixed_top_moved(const Mesh& mesh, int up) {
+Handles bottom_fixed_top_moved(const Mesh& mesh, int up, double degrees, double shift_heights) {
   const Index n = mesh.vertex_count();
   std::vector<Index> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
@@ -46,9 +48,9 @@ Handles bottom_fixed_top_moved(const Mesh& mesh, int up) {
   centroid /= static_cast<double>(tenth);
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();
   axis((up + 1) % 3) = 1.0;  // horizontal
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(60.0 * 3.14159265358979 / 180.0, axis).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(degrees * 3.14159265358979 / 180.0, axis).toRotationMatrix();
   Eigen::RowVector3d shift = Eigen::RowVector3d::Zero();
-  shift((up + 2) % 3) = 0.3 * height;
+  shift((up + 2) % 3) = shift_heights * height;
   Handles h;
   h.hard.positions.resize(2 * tenth, 3);
   for (Index k = 0; k < tenth; ++k) {
@@ -72,12 +74,14 @@ int main(int argc, char** argv) {
   const char* data = std::getenv("SQE_DATA_DIR");
   std::string path = argc > 1 ? argv[1] : std::string(data ? data : "../shared/data") + "/public/closed_spot_23k.obj";
   const int up = argc > 2 ? std::atoi(argv[2]) : 1;
+  const double degrees = argc > 3 ? std::atof(argv[3]) : 60.0, shift = argc > 4 ? std::atof(argv[4]) : 0.3;
   Mesh mesh = read_mesh(path).mesh;
   validate_mesh(mesh, path);
-  const Handles handles = bottom_fixed_top_moved(mesh, up);
-  std::printf("%s: %ld vertices, %ld triangles, %ld fixed + %ld moved hard handles, mean edge %.4g\n\n", path.c_str(),
-              static_cast<long>(mesh.vertex_count()), static_cast<long>(mesh.element_count()),
-              static_cast<long>(handles.fixed), static_cast<long>(handles.moved), mean_edge_length(mesh));
+  const Handles handles = bottom_fixed_top_moved(mesh, up, degrees, shift);
+  std::printf("%s: %ld vertices, %ld triangles, %ld fixed + %ld moved hard handles (%g degrees, shift %g heights), "
+              "mean edge %.4g\n\n", path.c_str(), static_cast<long>(mesh.vertex_count()),
+              static_cast<long>(mesh.element_count()), static_cast<long>(handles.fixed),
+              static_cast<long>(handles.moved), degrees, shift, mean_edge_length(mesh));
   std::printf("| energy | beta | flips @50 | flips @conv | steps | converged | E_P | E_SR | ms / step |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const SurfaceEnergy energy : {SurfaceEnergy::arap, SurfaceEnergy::arap_spokes})
