@@ -228,6 +228,20 @@ TEST(LaplacianEditing, RefusesVerticesOfTooHighValence) {
   EXPECT_NO_THROW(LaplacianEditingEnergy(uv_sphere(6, 12)));
 }
 
+TEST(LaplacianEditing, RefusesDegenerateTrianglesNamingThem) {
+  Mesh mesh = planar_grid(1, 1);
+  mesh.vertices.col(1).setZero();  // all four vertices on a line: every triangle has zero area
+  try {
+    LaplacianEditingEnergy energy(mesh);
+    FAIL() << "a zero-area triangle was accepted";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("triangle 0 has zero area"), std::string::npos) << e.what();
+  }
+  Mesh surface = curved_patch(1, 0.0);
+  surface.vertices.col(1).setZero();
+  EXPECT_THROW(SpokesAndRimsArapEnergy{surface}, MeshError);
+}
+
 // --- spokes-and-rims ARAP --------------------------------------------------------------------
 
 /// The classic spokes-and-rims energy and its local/global iteration, dense (Sorkine and Alexa
