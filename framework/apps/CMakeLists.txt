@@ -7,5 +7,6 @@ sqe_add_component(apps
   src/surface_deformation.cpp
   src/volume_deformation.cpp
   src/volume_metrics.cpp
-  src/parametrization.cpp)
+  src/parametrization.cpp
+  src/per_vertex_deformation.cpp)
 target_link_libraries(sqe_apps PUBLIC sqe::energies sqe::backends sqe::core)
