@@ -6,6 +6,7 @@ set(SQE_EXAMPLES
   giraffe_asap:giraffe_asap
   fig1:fig1_planar_deformation
   fig2:fig2_surface_deformation
+  fig3:fig3_akap_flow
   fig4:fig4_parametrization
   fig5:fig5_tikhonov
   fig7:fig7_tessellations
