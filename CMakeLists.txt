@@ -26,6 +26,11 @@ option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
 option(SQE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 option(SQE_WITH_RENDER "Build sqe::render (PNG / SVG figures, needs Cairo)" ON)
 
+# The Python module `import sqe` (python/): on by default when pybind11 is installed
+# (Debian: pybind11-dev python3-pybind11); built for /usr/bin/python3 unless Python3_EXECUTABLE is set.
+include(python/find_python.cmake)
+option(SQE_BUILD_PYTHON "Build the Python module sqe (pybind11)" ${pybind11_FOUND})
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(sqeComponent)
@@ -57,6 +62,9 @@ endif()
 if(SQE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SQE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(SQE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -15,6 +15,9 @@ packages=(
   nlohmann-json3-dev   # the program's run files and reports
   libfmt-dev           # the program's messages
   libspdlog-dev        # the program's notes and progress
+  pybind11-dev python3-pybind11  # the Python module (import sqe)
+  python3-numpy python3-scipy    # its arrays and sparse matrices
+  python3-pytest                 # its tests
 )
 missing=()
 for p in "${packages[@]}"; do

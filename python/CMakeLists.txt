@@ -1,0 +1,41 @@
+# The Python module `sqe` (pybind11): numpy arrays in and out, scipy.sparse for sparse matrices.
+# Interpreter and pybind11: see find_python.cmake (included by the top-level CMakeLists.txt).
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(sqe_python
+  src/module.cpp
+  src/array_checks.cpp
+  src/mesh_arrays.cpp
+  src/report_dict.cpp
+  src/array_energy.cpp
+  src/bind_errors.cpp
+  src/bind_mesh_io.cpp
+  src/bind_pipelines.cpp
+  src/bind_norm.cpp
+  src/bind_minimizers.cpp)
+set_target_properties(sqe_python PROPERTIES OUTPUT_NAME sqe
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/site)
+target_compile_options(sqe_python PRIVATE -Wall -Wextra)
+target_link_libraries(sqe_python PRIVATE sqe::apps sqe::io sqe::energies sqe::backends sqe::core)
+
+# Debian's interpreters look in PREFIX/lib/python3.X/dist-packages (/usr/local included), others
+# in site-packages.
+if(NOT SQE_PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(any(p.endswith('dist-packages') for p in sys.path))"
+                  OUTPUT_VARIABLE debian_layout OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(debian_layout STREQUAL "True")
+    set(site_name dist-packages)
+  else()
+    set(site_name site-packages)
+  endif()
+  set(SQE_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${site_name}
+      CACHE STRING "Where cmake --install puts the sqe module, relative to the prefix")
+endif()
+install(TARGETS sqe_python LIBRARY DESTINATION ${SQE_PYTHON_INSTALL_DIR})
+message(STATUS "sqe: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}); "
+               "build tree: PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/site, installs to PREFIX/${SQE_PYTHON_INSTALL_DIR}")
+
+if(SQE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,214 @@
+// deform / parametrize: the program's `sqe deform` and `sqe parametrize` on arrays, with the same
+// checks, defaults and pipelines, so the same input gives the same doubles.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "array_checks.h"
+#include "bindings.h"
+#include "mesh_arrays.h"
+#include "report_dict.h"
+#include "sqe/apps/parametrization.h"
+#include "sqe/apps/planar_deformation.h"
+#include "sqe/apps/surface_deformation.h"
+#include "sqe/errors.h"
+#include "sqe/mesh_validation.h"
+#include "sqe/parallelism.h"
+
+namespace sqe::python {
+
+namespace {
+
+int checked_threads(int threads) {
+  if (threads < 0) throw InvalidArgument("threads must be >= 0 (0: all cores), got " + std::to_string(threads));
+  return threads;
+}
+
+/// The program's stopping rule: `iterations` steps exactly, or until `tolerance` (at most
+/// `max_iterations` steps).
+LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double tolerance, int max_iterations) {
+  LocalGlobalOptions o;
+  if (iterations && *iterations < 0) throw InvalidArgument("iterations must be >= 0 (None: until the tolerance)");
+  if (!(tolerance > 0 && tolerance < 1)) throw InvalidArgument("tolerance must be in (0, 1), got " + std::to_string(tolerance));
+  if (max_iterations < 1) throw InvalidArgument("max_iterations must be >= 1, got " + std::to_string(max_iterations));
+  o.iterations = iterations ? *iterations : -1;
+  o.tolerance = tolerance;
+  o.max_iterations = max_iterations;
+  return o;
+}
+
+HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
+                     const std::string& positions, Index vertex_count, int dimension) {
+  HandleSet h;
+  h.vertices = index_vector(vertices, names, "(H,)", -1, vertex_count);
+  const std::string d = std::to_string(dimension);
+  h.positions = real_matrix(targets, positions, "(H, " + d + ") with H = len(" + names + ") = " +
+                                                    std::to_string(h.vertices.size()),
+                            static_cast<Eigen::Index>(h.vertices.size()), {dimension});
+  return h;
+}
+
+py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, const py::object& targets,
+                                const std::string& energy, double beta, bool scale_invariant, const std::string& regularizer,
+                                const SolverOptions& solver, const LocalGlobalOptions& iteration, const std::string& init,
+                                const py::object& soft_handles, const py::object& soft_targets, double soft_weight) {
+  if (energy != "arap")
+    throw InvalidArgument("energy '" + energy + "' is planar and the mesh is a surface in 3D; surfaces are deformed with energy=\"arap\"");
+  const Regularizer reg = parse_name<Regularizer>(regularizer);
+  if (reg != Regularizer::energy_smoothness && reg != Regularizer::none)
+    throw InvalidArgument("Tikhonov baselines are planar only");
+  if (!(std::isfinite(soft_weight) && soft_weight > 0))
+    throw InvalidArgument("soft_weight must be a finite number > 0, got " + std::to_string(soft_weight));
+  const HandleSet hard = handle_set(handles, targets, "handles", "targets", mesh.vertex_count(), 3);
+  HandleSet soft;
+  soft.positions.resize(0, 3);
+  if (soft_handles.is_none() != soft_targets.is_none())
+    throw InvalidArgument("soft_handles and soft_targets go together: give both or neither");
+  if (!soft_handles.is_none())
+    soft = handle_set(soft_handles, soft_targets, "soft_handles", "soft_targets", mesh.vertex_count(), 3);
+  SurfaceDeformOptions options;
+  options.beta = reg == Regularizer::none ? 0.0 : beta;
+  options.scale_invariant = scale_invariant;
+  options.solver = solver;
+  options.iteration = iteration;
+  options.soft_weight = soft_weight;
+  options.init = parse_name<SurfaceStart>(init.empty() ? to_string(SurfaceStart::rigid_fit) : init);
+  SurfaceDeformResult result;
+  {
+    py::gil_scoped_release unlocked;
+    result = deform_surface(mesh, hard, soft, options);
+  }
+  const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
+  py::dict report = solve_report(result, mesh, flipped);
+  report["surface"] = true;
+  report["energy"] = energy;
+  report["beta"] = options.beta;
+  report["handles"] = hard.vertices.size();
+  report["soft_handles"] = soft.vertices.size();
+  report["max_handle_residual"] = result.max_handle_residual;
+  report["init"] = to_string(options.init);
+  return py::make_tuple(std::move(result.result.positions), report);
+}
+
+py::tuple deform_arrays(const py::object& V, const py::object& F, const py::object& handles, const py::object& targets,
+                        const std::string& energy, double beta, const std::string& solver_config,
+                        const std::optional<int>& iterations, double tolerance, int max_iterations,
+                        const std::string& init, bool scale_invariant, const std::string& regularizer,
+                        const py::object& soft_handles, const py::object& soft_targets, double soft_weight, int threads) {
+  PlanarDeformOptions options;
+  options.energy = parse_name<PlanarEnergy>(energy);
+  options.beta = beta;
+  options.scale_invariant = scale_invariant;
+  options.regularizer = parse_name<Regularizer>(regularizer);
+  options.solver = parse_solver_config(solver_config);
+  make_linear_solver(options.solver);  // unknown names fail before any work
+  check_planar_names(options);
+  const LocalGlobalOptions iteration = stopping_rule(iterations, tolerance, max_iterations);
+  const ThreadLimit limit(checked_threads(threads));
+
+  const Mesh input = mesh_from_arrays(V, F, {3});
+  validate_mesh(input, "mesh");
+  Mesh mesh;
+  try {
+    mesh = to_planar(input);
+  } catch (const MeshError&) {
+    return deform_surface_arrays(input, handles, targets, energy, beta, scale_invariant, regularizer, options.solver,
+                                 iteration, init, soft_handles, soft_targets, soft_weight);
+  }
+  if (!soft_handles.is_none()) throw InvalidArgument("soft handles are for surfaces; the mesh is planar");
+  const bool arap = options.energy == PlanarEnergy::arap;
+  if (arap) {
+    options.init = parse_name<ArapStart>(init.empty() ? to_string(ArapStart::asap) : init);
+    options.iteration = iteration;
+  } else if (!init.empty() || iterations) {
+    throw InvalidArgument("init and iterations apply to energy=\"arap\" (energy \"" + energy + "\" is a linear solve)");
+  }
+  const HandleSet hs = handle_set(handles, targets, "handles", "targets", mesh.vertex_count(), 2);
+  PlanarDeformResult result;
+  {
+    py::gil_scoped_release unlocked;
+    result = deform_planar(mesh, hs, options);
+  }
+  py::dict report = solve_report(result, mesh, result.flipped);
+  report["surface"] = false;
+  report["energy"] = energy;
+  report["beta"] = beta;
+  report["E_T"] = result.result.extra_energy;
+  py::dict distortion;
+  distortion["conformal"] = summary_dict(result.distortion.conformal);
+  distortion["isometric"] = summary_dict(result.distortion.isometric);
+  report["distortion"] = distortion;
+  report["handles"] = hs.vertices.size();
+  report["max_handle_residual"] = result.max_handle_residual;
+  if (arap) report["init"] = to_string(options.init);
+  return py::make_tuple(std::move(result.result.positions), report);
+}
+
+py::tuple parametrize_arrays(const py::object& V, const py::object& F, const std::string& method, double beta,
+                             const py::object& pins, const py::object& pin_uv, const std::string& init,
+                             const std::optional<int>& iterations, double tolerance, int max_iterations,
+                             bool scale_invariant, const std::string& solver_config, int threads) {
+  ParametrizeOptions options;
+  options.method = parse_name<ParametrizeMethod>(method);
+  options.init = parse_name<ParametrizeStart>(init);
+  options.beta = beta;
+  check_beta(beta);
+  options.scale_invariant = scale_invariant;
+  options.solver = parse_solver_config(solver_config);
+  make_linear_solver(options.solver);
+  options.iteration = stopping_rule(iterations, tolerance, max_iterations);
+  const ThreadLimit limit(checked_threads(threads));
+
+  Mesh mesh = mesh_from_arrays(V, F, {3});
+  validate_mesh(mesh, "mesh");
+  if (mesh.dimension() == 2) {  // a planar mesh is a surface in z = 0
+    mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+    mesh.vertices.col(2).setZero();
+  }
+  check_disk_topology(mesh, "mesh");
+  if (pins.is_none() != pin_uv.is_none()) throw InvalidArgument("pins and pin_uv go together: give both or neither");
+  HandleSet pin_set;
+  if (!pins.is_none()) pin_set = handle_set(pins, pin_uv, "pins", "pin_uv", mesh.vertex_count(), 2);
+  ParametrizeResult result;
+  {
+    py::gil_scoped_release unlocked;
+    result = parametrize(mesh, pins.is_none() ? nullptr : &pin_set, options);
+  }
+  py::dict report = solve_report(result, mesh, result.flipped);
+  report["method"] = method;
+  report["beta"] = beta;
+  py::dict distortion;
+  distortion["conformal"] = summary_dict(result.distortion.conformal);
+  distortion["area"] = summary_dict(result.distortion.area);
+  distortion["isometric"] = summary_dict(result.distortion.isometric);
+  report["distortion"] = distortion;
+  report["pins"] = result.pins.vertices;
+  return py::make_tuple(std::move(result.uv), report);
+}
+
+}  // namespace
+
+void bind_pipelines(py::module_& m) {
+  m.def("deform", &deform_arrays, py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("targets"),
+        py::arg("energy") = "asap", py::arg("beta") = 0.0, py::arg("solver") = "auto",
+        py::arg("iterations") = py::none(), py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000,
+        py::arg("init") = "", py::arg("scale_invariant") = false, py::arg("regularizer") = "energy-smoothness",
+        py::arg("soft_handles") = py::none(), py::arg("soft_targets") = py::none(), py::arg("soft_weight") = 1e3,
+        py::arg("threads") = 0,
+        "Deforms a triangle mesh as `sqe deform` does, returning (positions, report).\n"
+        "V: N x 2 (or N x 3 with z = 0): planar, energy asap | larap | arap | poisson; N x 3: a surface,\n"
+        "energy arap. F: T x 3 integer. handles: H vertex indices, targets: H x 2 (planar) or H x 3.\n"
+        "Surfaces also take soft_handles / soft_targets pulled with soft_weight. arap iterates\n"
+        "`iterations` steps, or until the relative change is below `tolerance` (None, the default).\n"
+        "The defaults are the program's; report has the keys of its JSON report.");
+  m.def("parametrize", &parametrize_arrays, py::arg("V"), py::arg("F"), py::arg("method") = "lscm",
+        py::arg("beta") = 0.0, py::arg("pins") = py::none(), py::arg("pin_uv") = py::none(), py::arg("init") = "lscm",
+        py::arg("iterations") = py::none(), py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000,
+        py::arg("scale_invariant") = false, py::arg("solver") = "auto", py::arg("threads") = 0,
+        "UV map of a disk-topology surface as `sqe parametrize` computes it: (uv N x 2, report).\n"
+        "method lscm | arap (started from init lscm | harmonic). pins: vertex indices with pin_uv\n"
+        "(P x 2); None: two far boundary vertices.");
+}
+
+}  // namespace sqe::python

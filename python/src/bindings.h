@@ -1,0 +1,20 @@
+#pragma once
+// The parts of the module, one binding function per source file (module.cpp calls them in order).
+#include <pybind11/pybind11.h>
+
+namespace sqe::python {
+
+namespace py = pybind11;
+
+/// sqe.Error and its subclasses, and the translation of sqe's C++ exceptions to them.
+void bind_errors(py::module_& m);
+/// read_mesh, write_mesh.
+void bind_mesh_io(py::module_& m);
+/// deform, parametrize: the program's pipelines.
+void bind_pipelines(py::module_& m);
+/// SmoothingNorm.
+void bind_norm(py::module_& m);
+/// QuadraticProblem, ArrayEnergy, Minimizer.
+void bind_minimizers(py::module_& m);
+
+}  // namespace sqe::python

@@ -1,0 +1,15 @@
+// `import sqe`: the library's pipelines, norms and solvers on numpy arrays.
+#include "bindings.h"
+#include "sqe/backends.h"  // registers the built-in solvers
+
+PYBIND11_MODULE(sqe, m) {
+  m.doc() = "Smoothed quadratic energies on meshes: deformation, parametrisation, smoothing norms and "
+            "quadratic problems on numpy arrays (scipy.sparse for sparse matrices).";
+  m.attr("__version__") = "0.1.0";
+  sqe::register_builtin_solvers();
+  sqe::python::bind_errors(m);
+  sqe::python::bind_mesh_io(m);
+  sqe::python::bind_pipelines(m);
+  sqe::python::bind_norm(m);
+  sqe::python::bind_minimizers(m);
+}

@@ -1,0 +1,43 @@
+#include "report_dict.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "sqe/parallelism.h"
+
+namespace sqe::python {
+
+py::dict summary_dict(const Summary& s) {
+  py::dict d;
+  d["min"] = s.min;
+  d["mean"] = s.mean;
+  d["max"] = s.max;
+  return d;
+}
+
+py::dict solve_report(const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped) {
+  py::dict r;
+  r["E_P"] = solved.result.integral_energy;
+  r["E_R"] = solved.result.variation_energy;
+  r["E"] = solved.result.energy;
+  r["flips"] = flipped.size();
+  r["flipped"] = flipped;
+  r["element_energy"] = solved.result.element_energy;
+  r["vertices"] = mesh.vertex_count();
+  r["triangles"] = mesh.element_count();
+  r["iterations"] = solved.iterations;
+  r["converged"] = solved.converged;
+  r["energy_history"] = solved.energy_history;
+  r["solver"] = solved.solver;
+  r["factorizations"] = solved.factorizations;
+  if (solved.pivot_ratio) r["pivot_ratio"] = *solved.pivot_ratio;
+  r["threads"] = active_thread_count();
+  py::dict times;
+  times["assembly"] = solved.times.assembly;
+  times["factorization"] = solved.times.factorization;
+  times["solve"] = solved.times.solve;
+  r["timings"] = times;
+  return r;
+}
+
+}  // namespace sqe::python
