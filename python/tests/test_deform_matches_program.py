@@ -50,6 +50,7 @@ def test_planar_deform_equals_program(tmp_path, energy, beta):
     assert U.shape == (V.shape[0], 2)
     assert np.array_equal(U, program[:, :2]), np.abs(U - program[:, :2]).max()
     assert np.all(program[:, 2] == 0.0)
+    assert np.abs(U - V[:, :2]).max() > 0.3  # the right end turned and moved: a real deformation
     for key in ("E_P", "E_R", "E", "flips", "iterations", "converged", "solver", "factorizations"):
         assert ours[key] == report[key], key
     assert ours["energy_history"] == report["energy_history"]
