@@ -13,7 +13,8 @@ pybind11_add_module(sqe_python
   src/bind_mesh_io.cpp
   src/bind_pipelines.cpp
   src/bind_norm.cpp
-  src/bind_minimizers.cpp)
+  src/bind_minimizers.cpp
+  src/bind_generators.cpp)
 set_target_properties(sqe_python PROPERTIES OUTPUT_NAME sqe
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/site)
 target_compile_options(sqe_python PRIVATE -Wall -Wextra)

@@ -12,4 +12,5 @@ PYBIND11_MODULE(sqe, m) {
   sqe::python::bind_pipelines(m);
   sqe::python::bind_norm(m);
   sqe::python::bind_minimizers(m);
+  sqe::python::bind_generators(m);
 }

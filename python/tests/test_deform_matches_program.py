@@ -77,6 +77,22 @@ def test_surface_arap_equals_program(tmp_path):
     assert np.abs(U - V).max() > 0.3
 
 
+def test_closed_surface_arap_equals_program(tmp_path):
+    V, F = sqe.uv_sphere(8, 12)
+    sqe.write_mesh(str(tmp_path / "sphere.obj"), V, F)
+    V, F = sqe.read_mesh(str(tmp_path / "sphere.obj"))
+    top, bottom, side = np.argmax(V[:, 2]), np.argmin(V[:, 2]), np.argmax(V[:, 0])
+    handles = np.array([bottom, side, top])
+    targets = np.array([V[bottom], V[side], V[top] + [0.3, 0.0, 0.4]])
+    write_handles(tmp_path / "handles.txt", handles, targets)
+    run("deform", tmp_path / "sphere.obj", "--handles", tmp_path / "handles.txt", "--energy", "arap", "--beta", 0.1,
+        "--out", tmp_path / "out.obj")
+    program, _ = sqe.read_mesh(str(tmp_path / "out.obj"))
+    U, report = sqe.deform(V, F, handles, targets, energy="arap", beta=0.1)
+    assert np.array_equal(U, program)
+    np.testing.assert_allclose(U[handles], targets, atol=1e-12)
+
+
 @pytest.mark.parametrize("method", ["lscm", "arap"])
 def test_parametrize_equals_program(tmp_path, method):
     V, F = curved_patch(5, 7)

@@ -14,9 +14,10 @@ def max_abs(m):
 
 
 @pytest.mark.parametrize("beta,n", [(0.0, 1), (0.25, 4), (0.7, 3)])
-@pytest.mark.parametrize("mesh", ["planar", "surface"])
+@pytest.mark.parametrize("mesh", ["planar", "surface", "tets"])
 def test_paper_identity(beta, n, mesh):
-    V, F = planar_grid(7, 5) if mesh == "planar" else curved_patch(5, 5)
+    V, F = {"planar": lambda: planar_grid(7, 5), "surface": lambda: curved_patch(5, 5),
+            "tets": lambda: sqe.tet_box(2, 3, 2, 1.0, 1.5, 0.5)}[mesh]()
     norm = sqe.SmoothingNorm(V, F, beta)
     T = F.shape[0]
     A, B, D = norm.A, norm.B, norm.D
@@ -53,6 +54,17 @@ def test_regular_grid_weights():
     D = sp.csr_matrix(norm.D)
     assert np.all(np.abs(D @ np.ones(F.shape[0])) == 0)  # a jump of a constant is zero
     assert sorted(set(D.data)) == [-1.0, 1.0] and np.all(np.diff(D.indptr) == 2)
+
+
+def test_tet_box_weights():
+    V, F = sqe.tet_box(2, 2, 3, 2.0, 1.0, 1.5)
+    norm = sqe.SmoothingNorm(V, F, 0.1)
+    assert F.shape == (6 * 12, 4)
+    assert norm.A.diagonal().sum() == pytest.approx(3.0)  # volume of the box
+    # Every interior face has two tets; every tet has 4 faces; boundary faces: 2 per square of the
+    # box's surface (2*(2*2 + 2*3 + 2*3) squares).
+    boundary = 2 * 2 * (2 * 2 + 2 * 3 + 2 * 3)
+    assert norm.interior_facets == (4 * F.shape[0] - boundary) // 2
 
 
 def test_scale_invariant_beta_means_the_same_on_a_scaled_copy():
