@@ -45,8 +45,9 @@ def test_library_messages_come_through():
     # One handle leaves ASAP's similarities free: the library refuses, naming the component.
     with pytest.raises(sqe.InvalidArgument, match="component"):
         sqe.deform(V, F, [0], V[[0]], energy="asap")
-    with pytest.raises(sqe.MeshError):  # a saddle is not planar, and parametrize needs a disk: a closed pair of
-        sqe.parametrize(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]),  # triangles is not one
+    # parametrize needs a disk: a closed tetrahedron's surface is refused with the library's words.
+    with pytest.raises(sqe.MeshError, match="closed"):
+        sqe.parametrize(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]),
                         np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]]))
 
 
