@@ -18,9 +18,30 @@
 #include "sqe/io/handles_io.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
+#include "sqe/io/file_names.h"
+#include "sqe/render/gltf.h"
 #include "sqe/render/render.h"
 
 namespace sqe::cli {
+namespace {
+
+/// "AZIMUTH,ELEVATION" in degrees, two finite numbers.
+std::pair<double, double> parse_view(const std::string& text) {
+  const size_t comma = text.find(',');
+  try {
+    if (comma != std::string::npos) {
+      size_t used_a = 0, used_e = 0;
+      const std::string a = text.substr(0, comma), e = text.substr(comma + 1);
+      const double azimuth = std::stod(a, &used_a), elevation = std::stod(e, &used_e);
+      if (used_a == a.size() && used_e == e.size() && std::isfinite(azimuth) && std::isfinite(elevation))
+        return {azimuth, elevation};
+    }
+  } catch (const std::exception&) {
+  }
+  throw InvalidArgument("--view needs AZIMUTH,ELEVATION in degrees (two finite numbers), got '" + text + "'");
+}
+
+}  // namespace
 
 void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("output", r.out_path, "figure to write", "OUT.png|OUT.svg", true);
@@ -29,8 +50,8 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
   o.add("energy", r.energy, "colour by this energy's density (poisson: not drawn; surfaces: arap)", "asap|larap|arap");
-  o.add("azimuth", r.azimuth_degrees, "surfaces: camera turn about the y axis, degrees");
-  o.add("elevation", r.elevation_degrees, "surfaces: camera tilt above the xz-plane, degrees");
+  o.add("view", r.view, "surfaces: the camera, azimuth (turn about the y axis) and elevation (tilt) in degrees",
+        "AZIMUTH,ELEVATION");
 }
 
 std::string render_results(const RenderRequest& r) {
@@ -38,7 +59,10 @@ std::string render_results(const RenderRequest& r) {
   std::vector<std::pair<std::string, std::string>> inputs = {{r.rest_path, "--rest"}, {r.handles_path, "--handles"}};
   for (const auto& path : r.result_paths) inputs.emplace_back(path, "result");
   for (const auto& [path, role] : inputs) outputs.add_input(path, role);
-  check_image_format(r.out_path);
+  const bool gltf = lowercase_extension(r.out_path) == "glb";
+  if (!gltf) check_image_format(r.out_path);
+  if (gltf && r.result_paths.size() != 1)
+    throw InvalidArgument(r.out_path + ": a .glb holds one result, got " + std::to_string(r.result_paths.size()));
   outputs.add_output(r.out_path, "figure");
   Mesh rest = read_mesh(r.rest_path).mesh;
   validate_mesh(rest, r.rest_path);
@@ -49,8 +73,7 @@ std::string render_results(const RenderRequest& r) {
   } catch (const MeshError&) {
     surface = true;
   }
-  if (!(std::isfinite(r.azimuth_degrees) && std::isfinite(r.elevation_degrees)))
-    throw InvalidArgument("--azimuth and --elevation must be finite numbers of degrees");
+  const std::pair<double, double> view = parse_view(r.view);
   std::vector<Index> handle_vertices;
   if (!r.handles_path.empty())
     handle_vertices = read_handles(r.handles_path, rest.vertex_count(), surface ? 3 : 2).vertices;
@@ -98,9 +121,13 @@ std::string render_results(const RenderRequest& r) {
   }
   RenderOptions options;
   options.colorbar_label = r.energy + " density";
-  options.azimuth_degrees = r.azimuth_degrees;
-  options.elevation_degrees = r.elevation_degrees;
-  render_panels(outputs, r.out_path, panels, options);
+  options.azimuth_degrees = view.first;
+  options.elevation_degrees = view.second;
+  if (gltf) {
+    write_gltf(outputs, r.out_path, panels.front().mesh, panels.front().values, panels.front().flipped);
+  } else {
+    render_panels(outputs, r.out_path, panels, options);
+  }
   outputs.commit();
   return fmt::format("wrote {} ({} panels)", r.out_path, panels.size());
 }

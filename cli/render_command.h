@@ -8,14 +8,13 @@
 namespace sqe::cli {
 
 struct RenderRequest {
-  std::string out_path;                   // .png or .svg
+  std::string out_path;                   // .png or .svg (one panel per result), or .glb (one result)
   std::vector<std::string> result_paths;  // one panel each
   std::string rest_path;
   std::string handles_path;  // empty: no handles marked
   std::string titles;        // comma-separated; missing ones: the file names
   std::string energy = "asap";
-  double azimuth_degrees = 30.0;    // surfaces: the camera (see RenderOptions)
-  double elevation_degrees = 20.0;
+  std::string view = "30,20";  // surfaces: the camera, "AZIMUTH,ELEVATION" degrees (see RenderOptions)
 };
 
 /// Declares render's options bound to `request`.

@@ -37,6 +37,14 @@ add_executable(sqe_tests
 # The CLI tests read its JSON reports.
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+# The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
+find_package(TinyGLTF CONFIG QUIET)
+if(TinyGLTF_FOUND)
+  target_sources(sqe_tests PRIVATE test_gltf.cpp)
+  target_link_libraries(sqe_tests PRIVATE TinyGLTF::TinyGLTF)
+else()
+  message(STATUS "sqe: TinyGLTF not found; the glTF writer is not read back in the tests")
+endif()
 # Nonlinear references (sqe::references) exist only when Ceres was found.
 if(TARGET sqe::references)
   target_sources(sqe_tests PRIVATE test_ceres_reference.cpp test_injective_reference.cpp test_cli_compare.cpp)

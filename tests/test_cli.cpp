@@ -324,9 +324,17 @@ TEST_F(Cli, SurfaceDeformationDrawsAShadedFigure) {
   EXPECT_GT(std::filesystem::file_size(png), 2000u);
   const std::string figure = test::temp_path("surfaces.png");
   const CliRun render = run_cli("render " + figure + " --rest " + patch + " --handles " + hard + " " + out_ + " " + patch +
-                                " --titles deformed,rest --energy arap --azimuth 10 --elevation 60");
+                                " --titles deformed,rest --energy arap --view 10,60");
   ASSERT_EQ(render.exit_code, 0) << render.output;
   EXPECT_NE(render.output.find("2 panels"), std::string::npos) << render.output;
+  const std::string glb = test::temp_path("surface.glb");
+  const CliRun gltf = run_cli("render " + glb + " --rest " + patch + " " + out_ + " --energy arap");
+  ASSERT_EQ(gltf.exit_code, 0) << gltf.output;
+  EXPECT_EQ(read_text(glb).substr(0, 4), "glTF");
+  EXPECT_EQ(run_cli("render " + glb + " --rest " + patch + " " + out_ + " " + patch + " --energy arap").exit_code, 1);
+  const CliRun bad_view = run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy arap --view 10");
+  EXPECT_EQ(bad_view.exit_code, 1);
+  EXPECT_NE(bad_view.output.find("--view needs AZIMUTH,ELEVATION"), std::string::npos) << bad_view.output;
   const CliRun planar_energy = run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy asap");
   EXPECT_EQ(planar_energy.exit_code, 1);
   EXPECT_NE(planar_energy.output.find("a surface is coloured by the arap energy density"), std::string::npos)

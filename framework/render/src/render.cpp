@@ -28,22 +28,8 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 
 std::pair<double, double> colour_scale(const std::vector<RenderPanel>& panels, const RenderOptions& options) {
   std::vector<double> all;
-  for (const auto& p : panels)
-    for (Index t = 0; t < p.values.size(); ++t)
-      if (std::isfinite(p.values(t))) all.push_back(p.values(t));
-  double low = options.low, high = options.high;
-  if (std::isnan(low)) low = 0.0;
-  if (std::isnan(high)) {
-    if (all.empty()) {
-      high = 1.0;
-    } else {
-      const size_t k = static_cast<size_t>(0.99 * static_cast<double>(all.size() - 1));
-      std::nth_element(all.begin(), all.begin() + static_cast<long>(k), all.end());
-      high = all[k];
-    }
-  }
-  if (!(high > low)) high = low + 1.0;
-  return {low, high};
+  for (const auto& p : panels) all.insert(all.end(), p.values.data(), p.values.data() + p.values.size());
+  return colour_range(all, options.low, options.high);
 }
 
 void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, const RenderOptions& options,
@@ -196,6 +182,22 @@ std::array<double, 3> viridis(double t) {
   const double f = t - i;
   return {stops[i][0] + f * (stops[i + 1][0] - stops[i][0]), stops[i][1] + f * (stops[i + 1][1] - stops[i][1]),
           stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
+}
+
+std::pair<double, double> colour_range(std::vector<double> values, double low, double high) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
+  if (std::isnan(low)) low = 0.0;
+  if (std::isnan(high)) {
+    if (values.empty()) {
+      high = 1.0;
+    } else {
+      const size_t k = static_cast<size_t>(0.99 * static_cast<double>(values.size() - 1));
+      std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+      high = values[k];
+    }
+  }
+  if (!(high > low)) high = low + 1.0;
+  return {low, high};
 }
 
 Eigen::Matrix3d view_rotation(const RenderOptions& options) {

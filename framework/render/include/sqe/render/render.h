@@ -67,6 +67,10 @@ void render_panels(OutputFiles& files, const std::string& path, const std::vecto
 /// work that produces it.
 void check_image_format(const std::string& path);
 
+/// The colour scale [low, high] of `values` (non-finite ones ignored): NaN low means 0, NaN high
+/// the 99th percentile; high > low always (low + 1 when the values are constant).
+std::pair<double, double> colour_range(std::vector<double> values, double low, double high);
+
 /// Viridis colour of t in [0, 1] (clamped) as RGB in [0, 1].
 std::array<double, 3> viridis(double t);
 
