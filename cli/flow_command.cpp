@@ -15,7 +15,9 @@
 #include "report.h"
 #include "run_options.h"
 #include "sqe/apps/continuous_deformation.h"
+#include "sqe/boundary_surface.h"
 #include "sqe/errors.h"
+#include "sqe/render/render.h"
 #include "sqe/io/handle_paths_io.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/io/vtk_collection.h"
@@ -35,6 +37,7 @@ struct FlowRequest {
   std::string integrator = "rk4";
   int steps = 10;
   int frames = 0;  // 0: one per step
+  bool png = false;  // DIR/flow.png: the rest shape and four frames
   double beta = 0.0;
   bool scale_invariant = false;
   std::string solver = "auto";
@@ -51,6 +54,8 @@ void bind_flow_options(RunOptions& o, FlowRequest& r) {
   o.add("integrator", r.integrator, "time integrator", choices<FlowIntegrator>());
   o.add("steps", r.steps, "time steps over s in [0, 1]");
   o.add("frames", r.frames, "frames written besides the rest shape, at most --steps (0: one per step)");
+  o.add_flag("png", r.png, "write DIR/flow.png: the rest shape and the frames at s = 1/4, 1/2, 3/4, 1, coloured by "
+             "isometric distortion (tets: the boundary, shaded)");
   o.add("beta", r.beta, "smoothness weight in [0, 1)");
   o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
@@ -164,6 +169,29 @@ class FlowCommand : public Command {
     outputs.add_output(final_path, "--out-dir");
     outputs.add_output(in_dir("flow.pvd"), "--out-dir");
     outputs.add_output(in_dir("report.json"), "--out-dir");
+    if (r_.png) outputs.add_output(in_dir("flow.png"), "--png");
+    // The figure's frames: s = 1/4, 1/2, 3/4, 1 (the nearest step at or after each).
+    std::set<int> pictured;
+    for (int k = 1; k <= 4; ++k) pictured.insert(std::max(1, (k * r_.steps + 3) / 4));
+    std::vector<RenderPanel> panels;
+    auto picture = [&](double time, const Eigen::MatrixXd& x) {
+      Mesh frame = mesh;
+      frame.vertices = x;
+      const ShapeQuality q = shape_quality(mesh, x);
+      RenderPanel panel;
+      panel.title = fmt::format("s = {:.2f}", time);
+      if (tets) {
+        const BoundarySurface boundary = boundary_surface(frame);
+        panel.mesh = boundary.surface;
+        panel.values = per_boundary_face(boundary, q.isometric);
+      } else {
+        panel.mesh = frame;
+        panel.values = q.isometric;
+        panel.flipped = q.flipped;
+      }
+      panels.push_back(std::move(panel));
+    };
+    if (r_.png) picture(0.0, mesh.vertices);
 
     std::vector<std::pair<double, std::string>> collection;
     auto write_frame = [&](int step, double time, const Eigen::MatrixXd& x) {
@@ -182,6 +210,7 @@ class FlowCommand : public Command {
       spdlog::debug("flow step {}/{}: s={:g} E={:g} flips={} isometric max={:g} factorizations={}", s.step, r_.steps,
                     s.time, s.energy, s.flips, s.isometric.max, s.factorizations);
       if (frame_at.count(s.step)) write_frame(s.step, s.time, x);
+      if (r_.png && pictured.count(s.step)) picture(s.time, x);
     };
     const FlowResult result = continuous_deformation(mesh, paths, options);
 
@@ -192,6 +221,12 @@ class FlowCommand : public Command {
     for (Index e : result.quality.flipped) flipped(e) = 1.0;
     write_mesh(outputs, final_path, final_mesh, {{"isometric", result.quality.isometric}, {"flipped", flipped}});
     write_pvd(outputs, in_dir("flow.pvd"), collection);
+    if (r_.png) {
+      RenderOptions render;
+      render.colorbar_label = "isometric distortion";
+      render.low = 1.0;
+      render_panels(outputs, in_dir("flow.png"), panels, render);
+    }
     const double write_seconds = seconds_since(t);
 
     Json report;

@@ -464,8 +464,10 @@ TEST(FlowCli, TetMeshWritesVtkFramesWithCellFields) {
   std::ofstream(paths) << "rigid 0-8 angle 0\nrigid 18-26 angle 30 axis 0 0 1 about 0.5 0.5 1\n";
   const std::string dir = test::temp_path("out");
   std::filesystem::remove_all(dir);
-  const CliRun run = run_cli("flow " + mesh + " --paths " + paths + " --steps 4 --frames 2 --integrator euler --beta 0.2 --out-dir " + dir);
+  const CliRun run =
+      run_cli("flow " + mesh + " --paths " + paths + " --steps 4 --frames 2 --integrator euler --beta 0.2 --png --out-dir " + dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_GT(std::filesystem::file_size(dir + "/flow.png"), 2000u);  // rest + 4 frames, the boundary shaded
   for (const char* name : {"frame_0000.vtk", "frame_0002.vtk", "frame_0004.vtk", "frame_0004.vtu", "final.vtk"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
   EXPECT_FALSE(std::filesystem::exists(dir + "/frame_0001.vtk"));
