@@ -18,7 +18,7 @@ endif()
 target_link_libraries(sqe_cli PRIVATE sqe::sqe nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
 # `sqe compare` runs the Ceres references: only in a build that has them.
 if(TARGET sqe::references)
-  target_sources(sqe_cli PRIVATE compare_command.cpp method_spec.cpp)
+  target_sources(sqe_cli PRIVATE compare_command.cpp method_spec.cpp reference_gap.cpp)
   target_link_libraries(sqe_cli PRIVATE sqe::references)
   target_compile_definitions(sqe_cli PRIVATE SQE_WITH_REFERENCES)
 endif()

@@ -10,6 +10,9 @@
 #include "commands.h"
 #include "input_mesh.h"
 #include "progress.h"
+#ifdef SQE_WITH_REFERENCES
+#include "reference_gap.h"
+#endif
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/boundary_surface.h"
@@ -47,6 +50,10 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("iterations", r.iterations, "arap: exactly K local/global steps");
   o.add("tolerance", r.tolerance, "arap: iterate until the relative change of the energy is below T");
   o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance");
+  o.add("reference", r.reference,
+        "arap (planar, surface): add the Ceres optimum of the same smoothed energy and the relative gap of every "
+        "step to it to the report",
+        "ceres");
   o.exclusive("iterations", {"tolerance", "max-iterations"});
 }
 
@@ -92,6 +99,20 @@ PlanarEnergy planar_energy(const DeformRequest& r) {
                         "meshes are deformed with --energy " + choices<PlanarEnergy>());
 }
 
+/// --reference: empty or "ceres" (in a build with the Ceres references).
+void check_reference(const DeformRequest& r) {
+  if (r.reference.empty()) return;
+  if (r.reference != "ceres") throw InvalidArgument("unknown reference '" + r.reference + "'; known references: ceres");
+#ifndef SQE_WITH_REFERENCES
+  throw InvalidArgument("--reference ceres needs a build with Ceres Solver (sqe::references)");
+#endif
+}
+
+/// Refuses --reference for an energy without a Ceres counterpart.
+void refuse_reference(RunOptions& o, const DeformRequest& r, bool has_reference) {
+  if (!has_reference) o.refuse("reference", "to --energy " + r.energy + " (the Ceres reference is of arap)");
+}
+
 /// Fails fast (before the mesh is read) on a name in neither the planar nor the surface table.
 void check_energy_name(const std::string& energy) {
   for (const std::string& name : names<SurfaceEnergy>())
@@ -105,6 +126,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
                                  const SolverOptions& solver, double read_seconds, Clock::time_point start) {
   const SurfaceEnergy energy = surface_energy(r);
   const bool iterates = energy != SurfaceEnergy::laplacian;
+  refuse_reference(o, r, energy == SurfaceEnergy::arap);
   const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
   if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
@@ -172,6 +194,11 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   report["soft_weight"] = r.soft_weight;
   report["max_handle_residual"] = result.max_handle_residual;
   if (iterates) report["init"] = r.init;
+#ifdef SQE_WITH_REFERENCES
+  if (!r.reference.empty())
+    report["reference"] = surface_arap_reference(mesh, hard, soft, r.soft_weight, options.beta, r.scale_invariant,
+                                                 result.energy_history, result.result.positions);
+#endif
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   report["config"] = o.config();
@@ -199,6 +226,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
+  o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");
   if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
   if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
     throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
@@ -300,6 +328,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   const ThreadLimit limit(r.threads);
   PlanarDeformOptions options;
   check_energy_name(r.energy);
+  check_reference(r);
   options.beta = r.beta;
   options.scale_invariant = r.scale_invariant;
   options.regularizer = parse_name<Regularizer>(r.regularizer);
@@ -333,6 +362,8 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   o.refuse("soft-handles", "to a planar mesh (soft handles are for surfaces)");
   o.refuse("soft-weight", "to a planar mesh (soft handles are for surfaces)");
   const bool arap = options.energy == PlanarEnergy::arap;
+  const bool tikhonov = options.regularizer != Regularizer::energy_smoothness && options.regularizer != Regularizer::none;
+  refuse_reference(o, r, arap && !tikhonov);
   if (arap) {
     if (r.init.empty()) r.init = to_string(ArapStart::asap);
     options.init = parse_name<ArapStart>(r.init);
@@ -390,6 +421,11 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   report["output"] = r.out_path;
   report["timings"] = timings;
   if (arap) report["init"] = r.init;
+#ifdef SQE_WITH_REFERENCES
+  if (!r.reference.empty())
+    report["reference"] = planar_arap_reference(mesh, handles, options.regularizer == Regularizer::none ? 0.0 : r.beta,
+                                                r.scale_invariant, result.energy_history, result.result.positions);
+#endif
   report["config"] = o.config();
   const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&
                       std::isfinite(result.distortion.conformal.mean) && std::isfinite(result.distortion.isometric.mean);

@@ -29,6 +29,7 @@ struct DeformRequest {
   int iterations = -1;        // arap: exact steps (>= 0) or -1: until tolerance
   double tolerance = 1e-8;    // arap: relative energy change
   int max_iterations = 1000;  // arap: cap when iterating to tolerance
+  std::string reference;      // "ceres": the report gets the gap of every arap step to the optimum
 };
 
 /// Declares deform's options (flags, run-file keys, report config) bound to `request`: the one

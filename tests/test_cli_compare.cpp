@@ -88,6 +88,33 @@ TEST_F(CliCompare, ParametrizationsOfADisk) {
   EXPECT_NE(deformation_method.output.find("method 'asap' is a deformation"), std::string::npos) << deformation_method.output;
 }
 
+// `sqe deform --reference ceres`: the gap of every local/global step to the Ceres optimum of the
+// same energy; at beta 0 local/global converges to it, so the gaps fall to round-off.
+TEST_F(CliCompare, DeformReportsTheGapOfEveryStepToTheCeresOptimum) {
+  const std::string report = test::temp_path("gap.json"), out = test::temp_path("gap.obj");
+  const CliRun run = run_cli("deform " + mesh_ + " --handles " + handles_ + " --energy arap --tolerance 1e-12 --max-iterations 2000 "
+                             "--reference ceres --out " + out + " --report " + report);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Json r = read_json(report);
+  const Json& gap = r["reference"]["gap"];
+  ASSERT_EQ(gap.size(), r["energy_history"].size());
+  EXPECT_GT(gap.front().get<double>(), 0.1);  // the ASAP start is far from the optimum
+  EXPECT_LT(std::abs(gap.back().get<double>()), 1e-8);
+  for (size_t k = 1; k < gap.size(); ++k) EXPECT_LE(gap[k].get<double>(), gap[k - 1].get<double>() + 1e-12) << k;
+  EXPECT_EQ(r["config"]["reference"], "ceres");
+  const CliRun smoothed = run_cli("deform " + mesh_ + " --handles " + handles_ + " --energy arap --beta 0.2 --reference ceres --out " +
+                                  out + " --report " + report);
+  ASSERT_EQ(smoothed.exit_code, 0) << smoothed.output;
+  EXPECT_GT(read_json(report)["reference"]["gap"].back().get<double>(), -1e-9);  // never below the optimum
+  for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--energy asap --reference ceres", "--reference does not apply to --energy asap"},
+           {"--energy arap --reference exact", "unknown reference 'exact'; known references: ceres"}}) {
+    const CliRun refused = run_cli("deform " + mesh_ + " --handles " + handles_ + " " + arguments + " --out " + out);
+    EXPECT_EQ(refused.exit_code, 1) << arguments << "\n" << refused.output;
+    EXPECT_NE(refused.output.find(message), std::string::npos) << refused.output;
+  }
+}
+
 TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   const std::string dir = test::temp_path("compare_bad");
   struct Case {
