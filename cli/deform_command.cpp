@@ -99,6 +99,18 @@ PlanarEnergy planar_energy(const DeformRequest& r) {
                         "meshes are deformed with --energy " + choices<PlanarEnergy>());
 }
 
+/// The report's first keys, the same for every kind of mesh: command, mesh, `kind` (surface,
+/// volume; null for planar) = true, energy, beta (as run), scale_invariant, regularizer.
+void add_request_keys(Json& report, const DeformRequest& r, double beta, const char* kind) {
+  report["command"] = "deform";
+  report["mesh"] = r.mesh_path;
+  if (kind) report[kind] = true;
+  report["energy"] = r.energy;
+  report["beta"] = beta;
+  report["scale_invariant"] = r.scale_invariant;
+  report["regularizer"] = r.regularizer;
+}
+
 /// --reference: empty or "ceres" (in a build with the Ceres references).
 void check_reference(const DeformRequest& r) {
   if (r.reference.empty()) return;
@@ -181,13 +193,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   outcome.flips = static_cast<long>(flipped.size());
   outcome.total_seconds = seconds_since(start);
   Json& report = outcome.report;
-  report["command"] = "deform";
-  report["mesh"] = r.mesh_path;
-  report["surface"] = true;
-  report["energy"] = r.energy;
-  report["beta"] = options.beta;
-  report["scale_invariant"] = r.scale_invariant;
-  report["regularizer"] = r.regularizer;
+  add_request_keys(report, r, options.beta, "surface");
   add_solve_keys(report, result, mesh, flipped, r.report_elements);
   report["handles"] = hard.vertices.size();
   report["soft_handles"] = soft.vertices.size();
@@ -289,13 +295,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   outcome.isometric_max = q.isometric.max;
   outcome.total_seconds = seconds_since(start);
   Json& report = outcome.report;
-  report["command"] = "deform";
-  report["mesh"] = r.mesh_path;
-  report["volume"] = true;
-  report["energy"] = r.energy;
-  report["beta"] = options.beta;
-  report["scale_invariant"] = r.scale_invariant;
-  report["regularizer"] = r.regularizer;
+  add_request_keys(report, r, options.beta, "volume");
   add_solve_keys(report, result, mesh, q.inverted, r.report_elements);  // flips, flipped: the inverted tets
   report.erase("triangles");
   report["tetrahedra"] = mesh.element_count();
@@ -406,12 +406,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   Json timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   timings["smoothing_norm"] = result.smoothing_norm_seconds;
   Json& report = outcome.report;
-  report["command"] = "deform";
-  report["mesh"] = r.mesh_path;
-  report["energy"] = r.energy;
-  report["beta"] = r.beta;
-  report["scale_invariant"] = r.scale_invariant;
-  report["regularizer"] = r.regularizer;
+  add_request_keys(report, r, r.beta, nullptr);
   report["E_T"] = result.result.extra_energy;
   add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
   report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},

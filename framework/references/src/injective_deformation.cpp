@@ -147,6 +147,27 @@ double min_area_ratio(const Elements& elements, const Eigen::MatrixXd& positions
   return ratio;
 }
 
+/// Minimises E_SD over the free vertices of `positions` (|V| x 2, updated) by L-BFGS, at most
+/// `iterations` steps; returns Ceres' summary.
+ceres::GradientProblemSolver::Summary relax(const Elements& elements, Eigen::MatrixXd& positions,
+                                            const std::vector<Index>& free_index, Index free_count, int iterations,
+                                            const InjectiveOptions& options) {
+  auto* function = new SymmetricDirichlet(elements, positions, free_index);  // owned by the problem
+  const ceres::GradientProblem problem(function);
+  std::vector<double> x(static_cast<size_t>(2 * free_count));
+  function->gather(positions, x.data());
+  ceres::GradientProblemSolver::Options solver;
+  solver.line_search_direction_type = ceres::LBFGS;
+  solver.max_num_iterations = iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.gradient_tolerance = options.gradient_tolerance;
+  solver.logging_type = ceres::SILENT;
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(solver, problem, x.data(), &summary);
+  function->scatter(x.data(), positions);
+  return summary;
+}
+
 }  // namespace
 
 std::string InjectiveOptions::validate() const {
@@ -216,19 +237,8 @@ InjectiveResult injective_planar_deformation(const Mesh& rest, const HandleSet& 
     ++result.stages;
     const bool last = fraction >= 1.0;
     if (free_count > 0) {
-      auto* function = new SymmetricDirichlet(elements, positions, free_index);  // owned by the problem
-      const ceres::GradientProblem problem(function);
-      std::vector<double> x(static_cast<size_t>(2 * free_count));
-      function->gather(positions, x.data());
-      ceres::GradientProblemSolver::Options solver;
-      solver.line_search_direction_type = ceres::LBFGS;
-      solver.max_num_iterations = last ? options.final_iterations : options.iterations_per_stage;
-      solver.function_tolerance = options.function_tolerance;
-      solver.gradient_tolerance = options.gradient_tolerance;
-      solver.logging_type = ceres::SILENT;
-      ceres::GradientProblemSolver::Summary summary;
-      ceres::Solve(solver, problem, x.data(), &summary);
-      function->scatter(x.data(), positions);
+      const ceres::GradientProblemSolver::Summary summary = relax(
+          elements, positions, free_index, free_count, last ? options.final_iterations : options.iterations_per_stage, options);
       result.iterations += static_cast<int>(summary.iterations.size());
       if (last) {
         result.converged = summary.termination_type == ceres::CONVERGENCE;
@@ -314,19 +324,8 @@ InjectiveResult injective_parametrization(const Mesh& disk, const InjectiveOptio
   std::vector<Index> free_index(static_cast<size_t>(disk.vertex_count()));
   for (Index v = 0; v < disk.vertex_count(); ++v) free_index[static_cast<size_t>(v)] = v;
   InjectiveResult result;
-  auto* function = new SymmetricDirichlet(elements, uv, free_index);  // owned by the problem
-  const ceres::GradientProblem problem(function);
-  std::vector<double> x(static_cast<size_t>(2 * disk.vertex_count()));
-  function->gather(uv, x.data());
-  ceres::GradientProblemSolver::Options solver;
-  solver.line_search_direction_type = ceres::LBFGS;
-  solver.max_num_iterations = options.final_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.gradient_tolerance = options.gradient_tolerance;
-  solver.logging_type = ceres::SILENT;
-  ceres::GradientProblemSolver::Summary summary;
-  ceres::Solve(solver, problem, x.data(), &summary);
-  function->scatter(x.data(), uv);
+  const ceres::GradientProblemSolver::Summary summary =
+      relax(elements, uv, free_index, disk.vertex_count(), options.final_iterations, options);
   result.stages = 1;
   result.iterations = static_cast<int>(summary.iterations.size());
   result.converged = summary.termination_type == ceres::CONVERGENCE;
