@@ -7,6 +7,7 @@ sqe_add_component(io
   src/mesh_io_write.cpp
   src/text_tokenizer.cpp
   src/handles_io.cpp
+  src/handle_regions.cpp
   src/handle_paths_io.cpp
   src/vtk_collection.cpp)
 target_link_libraries(sqe_io PUBLIC sqe::core)

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "sqe/io/atomic_file.h"
+#include "sqe/io/handle_regions.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -36,6 +37,8 @@ HandleSet read_handles(const std::string& path, Index vertex_count, int dimensio
     std::string field;
     while (tokens >> field) fields.push_back(field);
     if (fields.empty()) continue;
+    if (is_region_keyword(fields[0]))
+      fail(line, "region line '" + fields[0] + " ...' needs the mesh: read this file with read_handles(path, rest_mesh)");
     if (static_cast<int>(fields.size()) != 1 + dimension)
       fail(line, "expected 'index" + std::string(dimension == 2 ? " x y" : " x y z") + "', got " +
                      std::to_string(fields.size()) + " fields");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sqe/handles.h"
+#include "sqe/io/handle_regions.h"  // read_handles(path, rest mesh): region lines too
 #include "sqe/mesh.h"
 
 namespace sqe {
