@@ -23,6 +23,7 @@ std::unique_ptr<Command> add_render_command(CLI::App& program);
 std::unique_ptr<Command> add_demo_command(CLI::App& program);
 std::unique_ptr<Command> add_check_command(CLI::App& program);
 std::unique_ptr<Command> add_flow_command(CLI::App& program);
+std::unique_ptr<Command> add_select_command(CLI::App& program);
 #ifdef SQE_WITH_REFERENCES
 std::unique_ptr<Command> add_compare_command(CLI::App& program);
 #endif

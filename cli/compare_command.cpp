@@ -265,10 +265,10 @@ int run_compare(CompareRequest& r, RunOptions& o) {
       mesh.vertices.col(2).setZero();
     }
     check_disk_topology(mesh, r.mesh_path);
-    if (!r.pins_path.empty()) handles = read_handles(r.pins_path, mesh.vertex_count(), 2);
+    if (!r.pins_path.empty()) handles = read_handles(r.pins_path, mesh, 2);
   } else {
     mesh = to_planar(mesh);
-    handles = read_handles(r.handles_path, mesh.vertex_count(), 2);
+    handles = read_handles(r.handles_path, mesh);
   }
 
   std::vector<Row> rows;

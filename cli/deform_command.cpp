@@ -120,10 +120,10 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   }
 
   auto t = Clock::now();
-  const HandleSet hard = read_handles(r.handles_path, mesh.vertex_count(), 3);
+  const HandleSet hard = read_handles(r.handles_path, mesh);
   HandleSet soft;
   soft.positions.resize(0, 3);
-  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh.vertex_count(), 3);
+  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
   const double validate_seconds = seconds_since(t);
   SurfaceDeformOptions options;
   options.energy = energy;
@@ -206,10 +206,10 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   keep_iteration_keys(o, r);
 
   auto t = Clock::now();
-  const HandleSet hard = read_handles(r.handles_path, mesh.vertex_count(), 3);
+  const HandleSet hard = read_handles(r.handles_path, mesh);
   HandleSet soft;
   soft.positions.resize(0, 3);
-  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh.vertex_count(), 3);
+  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
   const double validate_seconds = seconds_since(t);
   VolumeDeformOptions options;
   options.energy = parse_name<VolumeEnergy>(r.energy);
@@ -342,7 +342,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
     for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
       o.refuse(key, "to --energy " + r.energy + " (a linear solve; only arap iterates)");
   }
-  const HandleSet handles = read_handles(r.handles_path, mesh.vertex_count(), 2);
+  const HandleSet handles = read_handles(r.handles_path, mesh);
   const double validate_seconds = seconds_since(t);
 
   const PlanarDeformResult result = deform_planar(mesh, handles, options);

@@ -18,7 +18,8 @@ constexpr const char* kFooter =
     "Every command also reads its options from a JSON run file (--config FILE, the same keys as the long\n"
     "options; options given on the command line override it). A report's \"config\" object is such a\n"
     "file: `sqe deform --config report.json` repeats a run. Handle files: one line per vertex,\n"
-    "'index x y' (0-based; surfaces 'index x y z'), '#' comments.";
+    "'index x y' (0-based; surfaces 'index x y z'), '#' comments, or regions ('fixed box ...',\n"
+    "'moved sphere ... translate ...'; docs/handles.md; sqe select lists what a region selects).";
 
 }  // namespace
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   commands.push_back(sqe::cli::add_demo_command(program));
   commands.push_back(sqe::cli::add_check_command(program));
   commands.push_back(sqe::cli::add_flow_command(program));
+  commands.push_back(sqe::cli::add_select_command(program));
 #ifdef SQE_WITH_REFERENCES
   commands.push_back(sqe::cli::add_compare_command(program));
 #endif

@@ -129,7 +129,7 @@ class ParametrizeCommand : public Command {
     }
     check_disk_topology(mesh, r.mesh_path);
     HandleSet pins;
-    if (!r.pins_path.empty()) pins = read_handles(r.pins_path, mesh.vertex_count(), 2);
+    if (!r.pins_path.empty()) pins = read_handles(r.pins_path, mesh, 2);
     const double validate_seconds = seconds_since(t);
 
     const ParametrizeResult result = parametrize(mesh, r.pins_path.empty() ? nullptr : &pins, options);

@@ -53,7 +53,7 @@ std::string render_results(const RenderRequest& r) {
     throw InvalidArgument("--azimuth and --elevation must be finite numbers of degrees");
   std::vector<Index> handle_vertices;
   if (!r.handles_path.empty())
-    handle_vertices = read_handles(r.handles_path, rest.vertex_count(), surface ? 3 : 2).vertices;
+    handle_vertices = read_handles(r.handles_path, rest).vertices;
   std::vector<std::string> titles;
   {
     std::stringstream s(r.titles);

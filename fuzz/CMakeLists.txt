@@ -1,4 +1,4 @@
-# libFuzzer target over the mesh readers (configure with clang: CXX=clang++ and
+# libFuzzer target over the mesh readers and the handle-file parser (configure with clang: CXX=clang++ and
 # -DSQE_BUILD_FUZZERS=ON). Only the reader sources are compiled with the fuzzer and sanitizer
 # instrumentation, so the target builds in seconds and fuzzes what it feeds.
 add_executable(sqe_fuzz_mesh_readers
@@ -7,6 +7,10 @@ add_executable(sqe_fuzz_mesh_readers
   ${PROJECT_SOURCE_DIR}/framework/io/src/gmsh_reader.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/text_tokenizer.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/file_names.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/handle_regions.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/topology.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/boundary_surface.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_generators.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)
 target_include_directories(sqe_fuzz_mesh_readers PRIVATE ${PROJECT_SOURCE_DIR}/framework/core/include ${PROJECT_SOURCE_DIR}/framework/io/include)

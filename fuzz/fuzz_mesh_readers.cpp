@@ -1,5 +1,8 @@
-// libFuzzer target over every mesh reader. The first byte selects the format (OBJ, OFF, PLY,
-// Medit, TetGen, Gmsh); the rest is the file (for TetGen: the .node text, a NUL byte, the .ele text).
+// libFuzzer target over every mesh reader and the handle-file parser. The first byte selects the
+// format (OBJ, OFF, PLY, Medit, TetGen, Gmsh, handles); the rest is the file (for TetGen: the
+// .node text, a NUL byte, the .ele text). Handle files (regions and explicit lines) are parsed
+// against a generated mesh that (first byte / 7) % 4 picks: a planar grid, a disk surface, a tet
+// box, or the disk surface with 2D positions (pins).
 // A ParseError is the expected answer to a bad file; anything else escaping read_mesh, a crash, a
 // sanitizer report, a hang or an allocation beyond -rss_limit_mb is a bug.
 #include <unistd.h>
@@ -8,14 +11,17 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "sqe/errors.h"
+#include "sqe/io/handle_regions.h"
 #include "sqe/io/mesh_io.h"
+#include "sqe/mesh_generators.h"
 
 namespace {
 
-const char* const kExtensions[] = {"obj", "off", "ply", "mesh", "node", "msh"};
+const char* const kExtensions[] = {"obj", "off", "ply", "mesh", "node", "msh", "handles"};
 constexpr int kFormats = sizeof(kExtensions) / sizeof(kExtensions[0]);
 
 void write_file(const std::string& path, const char* data, size_t size) {
@@ -30,6 +36,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const char* ext = kExtensions[data[0] % kFormats];
   const char* body = reinterpret_cast<const char*>(data + 1);
   const size_t length = size - 1;
+  if (std::string(ext) == "handles") {
+    static const sqe::Mesh meshes[] = {sqe::planar_grid(4, 3), sqe::curved_patch(4, 0.3), sqe::tet_box(2, 2, 1)};
+    const int pick = (data[0] / kFormats) % 4;
+    const sqe::Mesh& mesh = meshes[pick % 3];
+    std::istringstream in(std::string(body, length));
+    try {
+      sqe::parse_handles(in, "fuzz", mesh, pick == 3 ? 2 : mesh.dimension());
+    } catch (const sqe::ParseError&) {
+    }
+    return 0;
+  }
   // One folder per process, so parallel fuzzing jobs do not share files.
   static const std::string stem = "/tmp/sqe_fuzz_" + std::to_string(getpid()) + "_input";
   if (std::string(ext) == "node") {

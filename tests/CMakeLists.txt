@@ -33,6 +33,8 @@ add_executable(sqe_tests
   test_energy_interface.cpp
   test_akap.cpp
   test_per_vertex.cpp
+  test_handle_regions.cpp
+  test_cli_select.cpp
 )
 # The CLI tests read its JSON reports.
 find_package(nlohmann_json 3 REQUIRED)

@@ -128,8 +128,8 @@ class HandleReader {
                                                               coordinate_names("", dimension_, "1"));
       for (size_t a = 0; a < d; ++a)
         if (c[a] > c[d + a])
-          fail("box corner " + coordinate_names("", dimension_, "0").substr(2 * a, 2) + " = " + t[begin + 1 + a] +
-               " is greater than " + coordinate_names("", dimension_, "1").substr(2 * a, 2) + " = " + t[begin + 1 + d + a]);
+          fail("box corner " + coordinate_names("", dimension_, "0").substr(3 * a, 2) + " = " + t[begin + 1 + a] +
+               " is greater than " + coordinate_names("", dimension_, "1").substr(3 * a, 2) + " = " + t[begin + 1 + d + a]);
       const Eigen::MatrixXd& p = points();
       for (Index v = 0; v < p.rows(); ++v) {
         bool inside = true;
