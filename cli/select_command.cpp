@@ -47,7 +47,8 @@ class SelectCommand : public Command {
     OutputFiles outputs;
     std::vector<std::pair<std::string, std::string>> inputs = {{r_.mesh_path, "mesh"}};
     if (!r_.spec_file.empty()) inputs.push_back({r_.spec_file, "--spec-file"});
-    claim_outputs(outputs, inputs, r_.out_path, "", r_.report_path);
+    claim_outputs(outputs, inputs, "", "", r_.report_path);
+    outputs.add_output(r_.out_path, "--out");  // a handle file: any name
     const ReadResult read = read_input_mesh(r_.mesh_path, r_.triangulate);
     validate_mesh(read.mesh, r_.mesh_path);
     Mesh mesh = read.mesh;

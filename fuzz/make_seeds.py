@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes fuzzing seeds: small valid meshes in every format the readers know, each prefixed with
-the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele, 5 msh)."""
+the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele, 5 msh, 6 + 7 m handle files on mesh m)."""
 import os
 import struct
 import sys
@@ -72,3 +72,13 @@ seed("cube41.msh", 5, msh41.encode())
 tri = f"$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n{len(grid)}\n" + "".join(f"{i + 1} {p(v)}\n" for i, v in enumerate(grid))
 tri += f"$EndNodes\n$Elements\n{len(tris)}\n" + "".join(f"{k + 1} 2 0 " + " ".join(str(i + 1) for i in t) + "\n" for k, t in enumerate(tris))
 seed("grid22.msh", 5, (tri + "$EndElements\n").encode())
+
+# Handle files (selector 6 + 7 m: m = 0 planar grid 4 x 3 cells, 1 disk surface, 2 tet box, 3 disk
+# surface with 2D pins), every kind of line.
+seed("handles_planar.txt", 6, b"# regions\nfixed box 0 0 0 1\nmoved box 1 0 1 1 rotate 90 about 0.5 0.5\n"
+     b"7 0.5 0.25\nroi sphere 0.5 0.5 0.4\n")
+seed("handles_planar_boundary.txt", 6, b"fixed boundary loop 0\n")
+seed("handles_surface.txt", 13, b"fixed boundary\nmoved sphere 0 0 0.1 0.3 translate 0 0 0.5\n")
+seed("handles_tets.txt", 20, b"fixed boundary\n" b"moved box 0 0 0 1 1 0 rotate 30 axis 1 0 0 about 0 0 0\n")
+seed("handles_tets_roi.txt", 20, b"roi box 0 0 0 0.5 1 1\nmoved box 0.5 0.5 0 0.5 0.5 1 translate 1 0 0\n")
+seed("handles_pins.txt", 27, b"0 0 0\n4 1 0\n")
