@@ -60,6 +60,24 @@ TEST(CliSelect, CountsAndWritesTheExplicitList) {
   EXPECT_EQ(read_handles(out, 25, 2).positions.row(0), Eigen::RowVector2d(-1, -0.5));
 }
 
+TEST(CliSelect, SpecFileConvertsAWholeHandleFile) {
+  const std::string mesh = test::temp_path("select_grid3.obj"), out = test::temp_path("select_out3.txt"),
+                    spec = test::temp_path("select_spec3.txt"), report = test::temp_path("select_report3.json");
+  write_mesh(mesh, planar_grid(4, 4));
+  std::ofstream(spec) << "roi box 0.2 0 0.8 1   # columns 0 and 4 stay\nmoved box 0.5 0.5 0.5 0.5 translate 0 0.125\n";
+  const CliRun run = run_cli("select " + mesh + " --spec-file " + spec + " --out " + out + " --report " + report);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find(": 11 of 25 vertices selected"), std::string::npos) << run.output;
+  const Json r = read_json(report);
+  EXPECT_EQ(r["selected"], 11);
+  EXPECT_EQ(r["vertices"], 25);
+  const HandleSet h = read_handles(out, 25, 2);
+  ASSERT_EQ(h.vertices.size(), 11u);
+  EXPECT_EQ(h.vertices.back(), 12);
+  EXPECT_EQ(h.positions.row(10), Eigen::RowVector2d(0.5, 0.625));
+  EXPECT_EQ(run_cli("select " + mesh + " fixed boundary --spec-file " + spec + " --out " + out).exit_code, 2);
+}
+
 TEST(CliSelect, ErrorsNameTheSpec) {
   const std::string mesh = test::temp_path("select_grid2.obj"), out = test::temp_path("select_out2.txt");
   write_mesh(mesh, planar_grid(4, 4));
