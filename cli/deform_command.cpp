@@ -178,7 +178,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
   if (!r.png_path.empty()) {
     RenderPanel panel;
-    panel.title = fmt::format("arap surface, beta = {}", options.beta);
+    panel.title = fmt::format("{} surface, beta = {}", r.energy, options.beta);
     panel.mesh = deformed;
     panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
     panel.handles = hard.vertices;

@@ -118,12 +118,27 @@ void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, con
       cairo_stroke(cr);
     }
   }
+  // Handles: on a surface only those whose (area-weighted) normal faces the viewer, and smaller
+  // when there are many, so that a region of handles does not hide the result.
+  std::vector<char> facing(static_cast<size_t>(mesh.vertex_count()), 1);
+  if (surface) {
+    Eigen::VectorXd normal_z = Eigen::VectorXd::Zero(mesh.vertex_count());
+    for (Index t = 0; t < triangles; ++t) {
+      const Eigen::Vector3d a = screen.row(mesh.elements(t, 0)), b = screen.row(mesh.elements(t, 1)),
+                            c = screen.row(mesh.elements(t, 2));
+      const double z = (b - a).cross(c - a).z();
+      for (int j = 0; j < 3; ++j) normal_z(mesh.elements(t, j)) += z;
+    }
+    for (Index v = 0; v < mesh.vertex_count(); ++v) facing[static_cast<size_t>(v)] = normal_z(v) > 0;
+  }
+  const double dot = std::clamp(4.0 * std::sqrt(50.0 / std::max<double>(1.0, static_cast<double>(panel.handles.size()))), 1.5, 4.0);
   for (Index v : panel.handles) {
-    cairo_arc(cr, px(v), py(v), 4.0, 0, 2 * M_PI);
+    if (v < 0 || v >= mesh.vertex_count() || !facing[static_cast<size_t>(v)]) continue;
+    cairo_arc(cr, px(v), py(v), dot, 0, 2 * M_PI);
     cairo_set_source_rgb(cr, 0.95, 0.3, 0.1);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-    cairo_set_line_width(cr, 1.0);
+    cairo_set_line_width(cr, dot < 3 ? 0.5 : 1.0);
     cairo_stroke(cr);
   }
 }
