@@ -111,6 +111,14 @@ void add_request_keys(Json& report, const DeformRequest& r, double beta, const c
   report["regularizer"] = r.regularizer;
 }
 
+/// The hard handles of --handles and the soft ones of --soft-handles (none: 0 x 3), surfaces and tets.
+std::pair<HandleSet, HandleSet> read_hard_and_soft_handles(const DeformRequest& r, const Mesh& mesh) {
+  HandleSet hard = read_handles(r.handles_path, mesh), soft;
+  soft.positions.resize(0, 3);
+  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
+  return {std::move(hard), std::move(soft)};
+}
+
 /// --reference: empty or "ceres" (in a build with the Ceres references).
 void check_reference(const DeformRequest& r) {
   if (r.reference.empty()) return;
@@ -154,10 +162,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   }
 
   auto t = Clock::now();
-  const HandleSet hard = read_handles(r.handles_path, mesh);
-  HandleSet soft;
-  soft.positions.resize(0, 3);
-  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
+  const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
   const double validate_seconds = seconds_since(t);
   SurfaceDeformOptions options;
   options.energy = energy;
@@ -240,10 +245,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   keep_iteration_keys(o, r);
 
   auto t = Clock::now();
-  const HandleSet hard = read_handles(r.handles_path, mesh);
-  HandleSet soft;
-  soft.positions.resize(0, 3);
-  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
+  const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
   const double validate_seconds = seconds_since(t);
   VolumeDeformOptions options;
   options.energy = parse_name<VolumeEnergy>(r.energy);

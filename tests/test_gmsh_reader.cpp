@@ -10,26 +10,14 @@
 #include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
+#include "test_io_support.h"
 #include "test_support.h"
 
 namespace sqe {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return path;
-}
-
-std::string read_error(const std::string& path) {
-  try {
-    read_mesh(path);
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using test::read_error;
+using test::write_temp;
 
 // Two positively oriented tets sharing the face (1, 2, 3): the reference tet and its mirror
 // across that face, towards (1, 1, 1).

@@ -6,27 +6,14 @@
 
 #include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
+#include "test_io_support.h"
 #include "test_support.h"
 
 namespace sqe {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return path;
-}
-
-/// The message of the ParseError read_mesh throws, "(accepted)" when it throws none.
-std::string read_error(const std::string& path) {
-  try {
-    read_mesh(path);
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using test::read_error;
+using test::write_temp;
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 const std::string kPlyAsciiHeader =
