@@ -25,8 +25,10 @@
 namespace sqe::cli {
 namespace {
 
-/// "AZIMUTH,ELEVATION" in degrees, two finite numbers.
+/// "AZIMUTH,ELEVATION" in degrees, two finite numbers; "auto": the principal axes, then the
+/// default turn (30, 20).
 std::pair<double, double> parse_view(const std::string& text) {
+  if (text == "auto") return {30.0, 20.0};
   const size_t comma = text.find(',');
   try {
     if (comma != std::string::npos) {
@@ -38,7 +40,7 @@ std::pair<double, double> parse_view(const std::string& text) {
     }
   } catch (const std::exception&) {
   }
-  throw InvalidArgument("--view needs AZIMUTH,ELEVATION in degrees (two finite numbers), got '" + text + "'");
+  throw InvalidArgument("--view needs 'auto' or AZIMUTH,ELEVATION in degrees (two finite numbers), got '" + text + "'");
 }
 
 }  // namespace
@@ -50,8 +52,10 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
   o.add("energy", r.energy, "colour by this energy's density (poisson: not drawn; surfaces: arap)", "asap|larap|arap");
-  o.add("view", r.view, "surfaces: the camera, azimuth (turn about the y axis) and elevation (tilt) in degrees",
-        "AZIMUTH,ELEVATION");
+  o.add("view", r.view,
+        "surfaces: the camera, 'auto' (the first result's principal axes, then turned by 30, 20 degrees) or azimuth "
+        "(turn about the y axis) and elevation (tilt) in degrees",
+        "auto|AZIMUTH,ELEVATION");
 }
 
 std::string render_results(const RenderRequest& r) {
@@ -123,6 +127,7 @@ std::string render_results(const RenderRequest& r) {
   options.colorbar_label = r.energy + " density";
   options.azimuth_degrees = view.first;
   options.elevation_degrees = view.second;
+  options.principal_axes = r.view == "auto";
   if (gltf) {
     write_gltf(outputs, r.out_path, panels.front().mesh, panels.front().values, panels.front().flipped);
   } else {

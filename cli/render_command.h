@@ -14,7 +14,7 @@ struct RenderRequest {
   std::string handles_path;  // empty: no handles marked
   std::string titles;        // comma-separated; missing ones: the file names
   std::string energy = "asap";
-  std::string view = "30,20";  // surfaces: the camera, "AZIMUTH,ELEVATION" degrees (see RenderOptions)
+  std::string view = "auto";  // surfaces: the camera, "auto" or "AZIMUTH,ELEVATION" degrees (see RenderOptions)
 };
 
 /// Declares render's options bound to `request`.

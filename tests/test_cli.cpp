@@ -325,6 +325,7 @@ TEST_F(Cli, SurfaceDeformationDrawsAShadedFigure) {
   const std::string figure = test::temp_path("surfaces.png");
   const CliRun render = run_cli("render " + figure + " --rest " + patch + " --handles " + hard + " " + out_ + " " + patch +
                                 " --titles deformed,rest --energy arap --view 10,60");
+  EXPECT_EQ(run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy arap --view auto").exit_code, 0);
   ASSERT_EQ(render.exit_code, 0) << render.output;
   EXPECT_NE(render.output.find("2 panels"), std::string::npos) << render.output;
   const std::string glb = test::temp_path("surface.glb");
@@ -334,7 +335,7 @@ TEST_F(Cli, SurfaceDeformationDrawsAShadedFigure) {
   EXPECT_EQ(run_cli("render " + glb + " --rest " + patch + " " + out_ + " " + patch + " --energy arap").exit_code, 1);
   const CliRun bad_view = run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy arap --view 10");
   EXPECT_EQ(bad_view.exit_code, 1);
-  EXPECT_NE(bad_view.output.find("--view needs AZIMUTH,ELEVATION"), std::string::npos) << bad_view.output;
+  EXPECT_NE(bad_view.output.find("--view needs 'auto' or AZIMUTH,ELEVATION"), std::string::npos) << bad_view.output;
   const CliRun planar_energy = run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy asap");
   EXPECT_EQ(planar_energy.exit_code, 1);
   EXPECT_NE(planar_energy.output.find("a surface is coloured by the arap energy density"), std::string::npos)

@@ -2,6 +2,7 @@
 // colour map, flipped triangles outlined in red and an SVG variant.
 #include <cairo.h>
 
+#include <Eigen/LU>
 #include <fstream>
 
 #include "sqe/errors.h"
@@ -116,6 +117,23 @@ TEST(Render, SurfaceIsDepthSortedAndShaded) {
   EXPECT_GT(lit.r, 1.5 * dim.r);
   EXPECT_LT(dim.r, 170);
   cairo_surface_destroy(image);
+}
+
+// An elongated cloud along (1, 1, 0) with its thinnest spread along z: the principal frame puts
+// the long axis across the picture and z towards the viewer, as a right-handed rotation.
+TEST(Render, PrincipalFrameFacesTheWidestSide) {
+  Eigen::MatrixXd points(8, 3);
+  int row = 0;
+  for (double a : {-4.0, 4.0})
+    for (double b : {-1.0, 1.0})
+      for (double c : {-0.1, 0.1}) points.row(row++) = a * Eigen::RowVector3d(1, 1, 0) / std::sqrt(2.0) +
+                                                          b * Eigen::RowVector3d(-1, 1, 0) / std::sqrt(2.0) +
+                                                          c * Eigen::RowVector3d(0, 0, 1);
+  const Eigen::Matrix3d frame = principal_frame(points);
+  EXPECT_LT((frame.row(0).transpose() - Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0)).norm(), 1e-12);
+  EXPECT_LT((frame.row(1).transpose() - Eigen::Vector3d(-1, 1, 0) / std::sqrt(2.0)).norm(), 1e-12);
+  EXPECT_LT((frame.row(2).transpose() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_NEAR(frame.determinant(), 1.0, 1e-12);
 }
 
 TEST(Render, ViewRotationTurnsThenTilts) {

@@ -4,6 +4,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
@@ -33,7 +34,7 @@ std::pair<double, double> colour_scale(const std::vector<RenderPanel>& panels, c
 }
 
 void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, const RenderOptions& options,
-                std::pair<double, double> scale) {
+                std::pair<double, double> scale, const Eigen::Matrix3d& camera) {
   const Mesh& mesh = panel.mesh;
   // Title.
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
@@ -47,7 +48,7 @@ void draw_panel(cairo_t* cr, const RenderPanel& panel, double x0, double y0, con
   const bool surface = is_drawn_as_surface(mesh);
   Eigen::MatrixXd screen(mesh.vertex_count(), 3);
   if (surface) {
-    screen = mesh.vertices * view_rotation(options).transpose();
+    screen = mesh.vertices * camera.transpose();
   } else {
     screen.leftCols(2) = mesh.vertices.leftCols(2);
     screen.col(2).setZero();
@@ -177,8 +178,12 @@ void draw_all(cairo_t* cr, const std::vector<RenderPanel>& panels, const RenderO
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   const auto scale = colour_scale(panels, options);
+  // One camera for all panels (the first panel's principal frame when asked), so they compare.
+  Eigen::Matrix3d camera = view_rotation(options);
+  if (options.principal_axes && is_drawn_as_surface(panels.front().mesh))
+    camera = camera * principal_frame(panels.front().mesh.vertices);
   for (size_t i = 0; i < panels.size(); ++i)
-    draw_panel(cr, panels[i], static_cast<double>(i) * options.panel_width, 0.0, options, scale);
+    draw_panel(cr, panels[i], static_cast<double>(i) * options.panel_width, 0.0, options, scale, camera);
   draw_colorbar(cr, width - kColorbarWidth + 12.0, height, options, scale);
 }
 
@@ -221,6 +226,27 @@ Eigen::Matrix3d view_rotation(const RenderOptions& options) {
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(-azimuth, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Eigen::Matrix3d tilt = Eigen::AngleAxisd(elevation, Eigen::Vector3d::UnitX()).toRotationMatrix();
   return tilt * turn;
+}
+
+Eigen::Matrix3d principal_frame(const Eigen::MatrixXd& vertices) {
+  if (vertices.cols() != 3 || vertices.rows() < 3) return Eigen::Matrix3d::Identity();
+  const Eigen::RowVector3d mean = vertices.colwise().mean();
+  const Eigen::MatrixXd centred = vertices.rowwise() - mean;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(centred.transpose() * centred);
+  // Eigenvalues ascending: the largest spread along screen x, the next along y, the least towards
+  // the viewer. Signs: x's largest component positive, y's world-y component positive when it has
+  // one (a mesh modelled y-up stays upright), z completes a right-handed frame.
+  Eigen::Vector3d x = eigen.eigenvectors().col(2), y = eigen.eigenvectors().col(1);
+  Eigen::Index largest = 0;
+  x.cwiseAbs().maxCoeff(&largest);
+  if (x(largest) < 0) x = -x;
+  y.cwiseAbs().maxCoeff(&largest);
+  if (y(1) < 0 || (y(1) == 0 && y(largest) < 0)) y = -y;
+  Eigen::Matrix3d frame;
+  frame.row(0) = x.transpose();
+  frame.row(1) = y.transpose();
+  frame.row(2) = x.cross(y).transpose();
+  return frame;
 }
 
 bool is_drawn_as_surface(const Mesh& mesh) {

@@ -42,6 +42,9 @@ struct RenderOptions {
   /// and looks along -z (azimuth = elevation = 0: the xy-plane as a planar mesh is drawn).
   double azimuth_degrees = 30.0;
   double elevation_degrees = 20.0;
+  /// Surfaces: first align the camera with the principal axes of the first panel's vertices
+  /// (largest spread across the picture, least towards the viewer), then turn it as above.
+  bool principal_axes = false;
   /// Surfaces: fraction of the colour kept on faces turned away from the light (two-sided Lambert:
   /// shade = ambient + (1 - ambient) |n . l|).
   double ambient = 0.35;
@@ -50,6 +53,10 @@ struct RenderOptions {
 /// The camera rotation of `options`: rows are the screen x, screen y and towards-viewer axes in
 /// world coordinates.
 Eigen::Matrix3d view_rotation(const RenderOptions& options);
+
+/// The principal axes of `vertices` (|V| x 3) as the rows of a rotation: largest spread first,
+/// least spread last (right-handed); the identity for fewer than 3 points or 2D vertices.
+Eigen::Matrix3d principal_frame(const Eigen::MatrixXd& vertices);
 
 /// True when the panel's mesh is drawn as a surface (3 coordinates, some z non-zero).
 bool is_drawn_as_surface(const Mesh& mesh);
