@@ -26,10 +26,9 @@ Eigen::VectorXd vertex_shares_to_elements(const Mesh& mesh, const Eigen::VectorX
 SolveSummary deform_laplacian(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
                               const LaplacianDeformOptions& options) {
   const int d = mesh.dimension();
-  for (const HandleSet* h : {&hard, &soft})
-    if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != d))
-      throw InvalidArgument("Laplacian editing handles need one position of " + std::to_string(d) +
-                            " coordinates per vertex");
+  if (!has_positions_of(hard, d) || !has_positions_of(soft, d))
+    throw InvalidArgument("Laplacian editing handles need one position of " + std::to_string(d) +
+                          " coordinates per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
   const LaplacianEditingEnergy energy(mesh);
   const PiecewiseLinearSmoothingNorm norm(mesh, PiecewiseLinearSmoothingNormOptions{options.beta, options.scale_invariant});

@@ -103,9 +103,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   }
   out.flipped = flipped_triangles(mesh, out.result.positions);
   out.distortion = planar_distortion(mesh, out.result.positions);
-  for (size_t h = 0; h < handles.vertices.size(); ++h)
-    out.max_handle_residual = std::max(out.max_handle_residual, (out.result.positions.row(handles.vertices[h]) -
-                                                                 handles.positions.row(static_cast<Index>(h))).norm());
+  out.max_handle_residual = max_handle_residual(out.result.positions, handles);
   return out;
 }
 

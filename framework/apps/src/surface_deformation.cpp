@@ -47,16 +47,13 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
                                    const SurfaceDeformOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("surface deformation needs a triangle mesh with 3 coordinates per vertex");
-  for (const HandleSet* h : {&hard, &soft})
-    if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != 3))
-      throw InvalidArgument("surface handles need one 3D position per vertex");
+  if (!has_positions_of(hard, 3) || !has_positions_of(soft, 3))
+    throw InvalidArgument("surface handles need one 3D position per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
   SurfaceDeformResult out;
   auto record_handle_residual = [&] {
-    for (const HandleSet* h : {&hard, &soft})
-      for (size_t k = 0; k < h->vertices.size(); ++k)
-        out.max_handle_residual = std::max(out.max_handle_residual, (out.result.positions.row(h->vertices[k]) -
-                                                                     h->positions.row(static_cast<Index>(k))).norm());
+    out.max_handle_residual =
+        std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
   };
   if (options.energy == SurfaceEnergy::laplacian) {
     const LaplacianDeformOptions laplacian{options.beta, options.scale_invariant, options.solver, options.soft_weight};

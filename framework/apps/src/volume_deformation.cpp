@@ -13,9 +13,8 @@ VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const 
                                  const VolumeDeformOptions& options) {
   if (!tets.is_tetrahedral() || tets.dimension() != 3)
     throw MeshError("volume deformation needs a tetrahedral mesh with 3 coordinates per vertex");
-  for (const HandleSet* h : {&hard, &soft})
-    if (h->positions.rows() != static_cast<Index>(h->vertices.size()) || (h->positions.size() && h->positions.cols() != 3))
-      throw InvalidArgument("volume handles need one 3D position per vertex");
+  if (!has_positions_of(hard, 3) || !has_positions_of(soft, 3))
+    throw InvalidArgument("volume handles need one 3D position per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
   check_beta(options.beta);
   SmoothingNormOptions norm_options;
@@ -39,10 +38,8 @@ VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const 
   const Eigen::MatrixXd start = deformation_start(tets, hard, soft, options.init);
   VolumeDeformResult out;
   iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, name + " volume");
-  for (const HandleSet* h : {&hard, &soft})
-    for (size_t k = 0; k < h->vertices.size(); ++k)
-      out.max_handle_residual = std::max(
-          out.max_handle_residual, (out.result.positions.row(h->vertices[k]) - h->positions.row(static_cast<Index>(k))).norm());
+  out.max_handle_residual =
+      std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
   out.quality = volume_quality(tets, out.result.positions);
   return out;
 }

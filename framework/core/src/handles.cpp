@@ -7,6 +7,18 @@
 
 namespace sqe {
 
+bool has_positions_of(const HandleSet& handles, int dimension) {
+  return handles.positions.rows() == static_cast<Index>(handles.vertices.size()) &&
+         (handles.positions.size() == 0 || handles.positions.cols() == dimension);
+}
+
+double max_handle_residual(const Eigen::MatrixXd& positions, const HandleSet& handles) {
+  double largest = 0.0;
+  for (size_t h = 0; h < handles.vertices.size(); ++h)
+    largest = std::max(largest, (positions.row(handles.vertices[h]) - handles.positions.row(static_cast<Index>(h))).norm());
+  return largest;
+}
+
 void check_targets_distinct(const HandleSet& handles, int needed, const std::string& what, const std::string& energy) {
   if (needed < 2 || handles.positions.rows() < 2) return;  // too few: check_constraints_fix_kernel says so
   const Eigen::RowVectorXd first = handles.positions.row(0);

@@ -193,8 +193,7 @@ InjectiveResult injective_planar_deformation(const Mesh& rest, const HandleSet& 
   const auto start_time = std::chrono::steady_clock::now();
   if (const std::string error = options.validate(); !error.empty()) throw InvalidArgument("injective reference: " + error);
   if (!rest.is_planar()) throw InvalidArgument("the injective reference needs a planar triangle mesh");
-  if (handles.positions.rows() != static_cast<Index>(handles.vertices.size()) ||
-      (!handles.vertices.empty() && handles.positions.cols() != 2))
+  if (!has_positions_of(handles, 2))
     throw InvalidArgument("the injective reference needs one 2D target per handle");
   const Elements elements(rest);
   for (Index t = 0; t < rest.element_count(); ++t)

@@ -13,6 +13,14 @@ struct HandleSet {
   Eigen::MatrixXd positions;    // |handles| x dimension
 };
 
+/// True when `handles` has one position of `dimension` coordinates per vertex (|handles| x
+/// dimension; an empty set may have any width).
+bool has_positions_of(const HandleSet& handles, int dimension);
+
+/// The largest distance |positions_i - target_i| over the handles (0 without handles): how well a
+/// result meets them.   positions: |V| x d, handles.positions: |handles| x d
+double max_handle_residual(const Eigen::MatrixXd& positions, const HandleSet& handles);
+
 /// Throws InvalidArgument when an energy whose kernel needs `needed` >= 2 constrained vertices
 /// (similarities: ASAP, LSCM) is given targets that all coincide (to 1e-12 of their magnitude):
 /// its minimiser would collapse the mesh onto that point. `what` names the constraints
