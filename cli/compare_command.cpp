@@ -57,6 +57,7 @@ struct Row {
   Eigen::MatrixXd positions;  // |V| x 2
   double own_integral = NAN, own_variation = NAN;  // the method's E_P, E_R (NaN: not a W_n energy)
   double arap_energy = 0;                           // ||F - R(F)||^2_{A}: the nonlinear reference energy
+  Eigen::VectorXd arap_per_element;                 // its share per element (|T|): the figure's colour
   double symmetric_dirichlet = 0;                   // E_SD (inf when a triangle is flipped)
   std::vector<Index> flipped;
   PlanarDistortion distortion;
@@ -73,6 +74,24 @@ CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {
   options.max_iterations = spec.iterations > 0 ? spec.iterations : r.ceres_iterations;
   options.linear_solver = r.ceres_linear_solver;
   return options;
+}
+
+/// A Ceres optimum as the row's result, with its E_P / E_R in the W_n it was minimised in.
+void take_reference(Row& row, const ReferenceResult& result, const Energy& energy, const SmoothingNorm& norm) {
+  row.positions = result.positions;
+  row.iterations = result.iterations;
+  row.converged = result.converged;
+  const MinimizerResult own = evaluate_energy(energy, norm, row.positions, row.positions);
+  row.own_integral = own.integral_energy;
+  row.own_variation = own.variation_energy;
+}
+
+/// The ARAP energy (beta 0: the energy itself, not its smoothed norm) of the row's result, total
+/// and per element, evaluated once for the table and the figure.
+void measure_arap(Row& row, const Energy& arap, const Mesh& mesh) {
+  const MinimizerResult energy = evaluate_energy(arap, SmoothingNorm(mesh), row.positions, row.positions);
+  row.arap_energy = energy.integral_energy;
+  row.arap_per_element = energy.element_energy;
 }
 
 SmoothingNorm norm_with(const Mesh& mesh, double beta) {
@@ -100,15 +119,11 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     asap.solver = solver;
     const PlanarDeformResult start_pose = deform_planar(mesh, handles, asap);
     const SmoothingNorm norm = norm_with(mesh, spec.beta);
-    const ReferenceResult result =
-        minimize_with_ceres(PlanarArapResidual(mesh), norm, VertexConstraints::hard(handles.vertices), handles.positions,
-                            Eigen::MatrixXd(), start_pose.result.positions, ceres_options(spec, r));
-    row.positions = result.positions;
-    row.iterations = result.iterations;
-    row.converged = result.converged;
-    const MinimizerResult own = evaluate_energy(PlanarArapEnergy(mesh), norm, row.positions, row.positions);
-    row.own_integral = own.integral_energy;
-    row.own_variation = own.variation_energy;
+    take_reference(row,
+                   minimize_with_ceres(PlanarArapResidual(mesh), norm, VertexConstraints::hard(handles.vertices),
+                                       handles.positions, Eigen::MatrixXd(), start_pose.result.positions,
+                                       ceres_options(spec, r)),
+                   PlanarArapEnergy(mesh), norm);
   } else {
     PlanarDeformOptions options;
     options.energy = parse_name<PlanarEnergy>(spec.name);
@@ -123,8 +138,7 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     row.converged = result.converged;
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const SmoothingNorm plain(mesh);  // beta = 0: the energy itself, not its smoothed norm
-  row.arap_energy = evaluate_energy(PlanarArapEnergy(mesh), plain, row.positions, row.positions).integral_energy;
+  measure_arap(row, PlanarArapEnergy(mesh), mesh);
   row.symmetric_dirichlet = symmetric_dirichlet_energy(mesh, row.positions);
   row.flipped = flipped_triangles(mesh, row.positions);
   row.distortion = planar_distortion(mesh, row.positions);
@@ -154,15 +168,11 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
     options.iteration.iterations = 0;
     const ParametrizeResult start_map = parametrize(disk, pins, options);
     const SmoothingNorm norm = norm_with(disk, spec.beta);
-    const ReferenceResult result =
-        minimize_with_ceres(ArapParametrizationResidual(disk), norm, VertexConstraints::hard(start_map.pins.vertices),
-                            start_map.pins.positions, Eigen::MatrixXd(), start_map.uv, ceres_options(spec, r));
-    row.positions = result.positions;
-    row.iterations = result.iterations;
-    row.converged = result.converged;
-    const MinimizerResult own = evaluate_energy(ArapParametrizationEnergy(disk), norm, row.positions, row.positions);
-    row.own_integral = own.integral_energy;
-    row.own_variation = own.variation_energy;
+    take_reference(row,
+                   minimize_with_ceres(ArapParametrizationResidual(disk), norm,
+                                       VertexConstraints::hard(start_map.pins.vertices), start_map.pins.positions,
+                                       Eigen::MatrixXd(), start_map.uv, ceres_options(spec, r)),
+                   ArapParametrizationEnergy(disk), norm);
   } else {
     options.method = parse_name<ParametrizeMethod>(spec.name);
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
@@ -174,8 +184,7 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
     row.converged = result.converged;
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const SmoothingNorm plain(disk);
-  row.arap_energy = evaluate_energy(ArapParametrizationEnergy(disk), plain, row.positions, row.positions).integral_energy;
+  measure_arap(row, ArapParametrizationEnergy(disk), disk);
   row.symmetric_dirichlet = symmetric_dirichlet_energy(disk, row.positions);
   row.flipped = uv_flipped_triangles(disk, row.positions);
   const UvDistortion uv = uv_distortion(disk, row.positions);
@@ -312,7 +321,6 @@ int run_compare(CompareRequest& r, RunOptions& o) {
               {"total_seconds", std::chrono::duration<double>(Clock::now() - start).count()}, {"config", o.config()}};
   if (!r.out_dir.empty()) {
     std::vector<RenderPanel> panels;
-    const SmoothingNorm plain(mesh);
     const Eigen::VectorXd area = element_measures(mesh);
     for (const Row& row : rows) {
       Mesh result = mesh;
@@ -323,10 +331,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
       panel.title = row.spec.text;
       panel.mesh.vertices = row.positions;  // the deformed shape or the UV layout
       panel.mesh.elements = mesh.elements;
-      const MinimizerResult arap = r.parametrize
-                                       ? evaluate_energy(ArapParametrizationEnergy(mesh), plain, row.positions, row.positions)
-                                       : evaluate_energy(PlanarArapEnergy(mesh), plain, row.positions, row.positions);
-      panel.values = arap.element_energy.cwiseQuotient(area);
+      panel.values = row.arap_per_element.cwiseQuotient(area);
       panel.flipped = row.flipped;
       if (!r.parametrize || !r.pins_path.empty()) panel.handles = handles.vertices;
       panels.push_back(std::move(panel));
