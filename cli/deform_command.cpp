@@ -15,7 +15,6 @@
 #endif
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
-#include "sqe/boundary_surface.h"
 #include "sqe/apps/surface_deformation.h"
 #include "sqe/apps/volume_deformation.h"
 #include "sqe/errors.h"
@@ -270,19 +269,8 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
               {"inverted", flipped_field(q.inverted, mesh.element_count())}});
   if (!r.png_path.empty()) {
     // The boundary surface, shaded, each face coloured by its tet's isometric distortion.
-    const BoundarySurface boundary = boundary_surface(deformed);
-    std::vector<Index> surface_index(static_cast<size_t>(mesh.vertex_count()), -1);
-    for (Index i = 0; i < boundary.vertex.size(); ++i) surface_index[static_cast<size_t>(boundary.vertex(i))] = i;
-    std::vector<char> inverted(static_cast<size_t>(mesh.element_count()), 0);
-    for (Index tet : q.inverted) inverted[static_cast<size_t>(tet)] = 1;
-    RenderPanel panel;
-    panel.title = fmt::format("{} volume, beta = {}", r.energy, options.beta);
-    panel.mesh = boundary.surface;
-    panel.values = per_boundary_face(boundary, q.isometric_per_element);
-    for (Index f = 0; f < boundary.face_count(); ++f)
-      if (inverted[static_cast<size_t>(boundary.tet(f))]) panel.flipped.push_back(f);
-    for (Index v : hard.vertices)
-      if (surface_index[static_cast<size_t>(v)] >= 0) panel.handles.push_back(surface_index[static_cast<size_t>(v)]);
+    const RenderPanel panel = element_panel(fmt::format("{} volume, beta = {}", r.energy, options.beta), deformed,
+                                            q.isometric_per_element, q.inverted, hard.vertices);
     RenderOptions render;
     render.colorbar_label = "isometric distortion";
     render.low = 1.0;

@@ -15,7 +15,6 @@
 #include "report.h"
 #include "run_options.h"
 #include "sqe/apps/continuous_deformation.h"
-#include "sqe/boundary_surface.h"
 #include "sqe/errors.h"
 #include "sqe/render/render.h"
 #include "sqe/io/handle_paths_io.h"
@@ -178,18 +177,8 @@ class FlowCommand : public Command {
       Mesh frame = mesh;
       frame.vertices = x;
       const ShapeQuality q = shape_quality(mesh, x);
-      RenderPanel panel;
-      panel.title = fmt::format("s = {:.2f}", time);
-      if (tets) {
-        const BoundarySurface boundary = boundary_surface(frame);
-        panel.mesh = boundary.surface;
-        panel.values = per_boundary_face(boundary, q.isometric);
-      } else {
-        panel.mesh = frame;
-        panel.values = q.isometric;
-        panel.flipped = q.flipped;
-      }
-      panels.push_back(std::move(panel));
+      panels.push_back(element_panel(fmt::format("s = {:.2f}", time), frame, q.isometric,
+                                     tets ? std::vector<Index>() : q.flipped));
     };
     if (r_.png) picture(0.0, mesh.vertices);
 

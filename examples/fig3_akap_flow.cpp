@@ -10,7 +10,6 @@
 #include <filesystem>
 
 #include "sqe/backends.h"
-#include "sqe/boundary_surface.h"
 #include "sqe/errors.h"
 #include "sqe/sqe.h"
 
@@ -40,20 +39,10 @@ RigidPath rigid(const Mesh& mesh, const std::vector<Index>& vertices, double deg
 
 /// The panel of a flow result: the shape (tets: its boundary) coloured by isometric distortion.
 RenderPanel panel_of(const std::string& title, const Mesh& rest, const FlowResult& result) {
-  RenderPanel panel;
-  panel.title = title;
   Mesh deformed = rest;
   deformed.vertices = result.positions;
-  if (rest.is_tetrahedral()) {
-    const BoundarySurface boundary = boundary_surface(deformed);
-    panel.mesh = boundary.surface;
-    panel.values = per_boundary_face(boundary, result.quality.isometric);
-  } else {
-    panel.mesh = deformed;
-    panel.values = result.quality.isometric;
-    panel.flipped = result.quality.flipped;
-  }
-  return panel;
+  return element_panel(title, deformed, result.quality.isometric,
+                       rest.is_tetrahedral() ? std::vector<Index>() : result.quality.flipped);
 }
 
 void run(const std::string& name, const Mesh& rest, const HandlePaths& paths, int steps, const std::string& out) {

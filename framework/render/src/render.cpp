@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sqe/boundary_surface.h"
 #include "sqe/io/atomic_file.h"
 #include "sqe/io/file_names.h"
 #include "sqe/errors.h"
@@ -251,6 +252,31 @@ Eigen::Matrix3d principal_frame(const Eigen::MatrixXd& vertices) {
 
 bool is_drawn_as_surface(const Mesh& mesh) {
   return mesh.dimension() == 3 && mesh.vertex_count() > 0 && mesh.vertices.col(2).cwiseAbs().maxCoeff() > 0.0;
+}
+
+RenderPanel element_panel(const std::string& title, const Mesh& mesh, const Eigen::VectorXd& values,
+                          const std::vector<Index>& flipped, const std::vector<Index>& handles) {
+  RenderPanel panel;
+  panel.title = title;
+  if (!mesh.is_tetrahedral()) {
+    panel.mesh = mesh;
+    panel.values = values;
+    panel.flipped = flipped;
+    panel.handles = handles;
+    return panel;
+  }
+  const BoundarySurface boundary = boundary_surface(mesh);
+  panel.mesh = boundary.surface;
+  if (values.size() != 0) panel.values = per_boundary_face(boundary, values);
+  std::vector<char> is_flipped(static_cast<size_t>(mesh.element_count()), 0);
+  for (Index tet : flipped) is_flipped[static_cast<size_t>(tet)] = 1;
+  for (Index f = 0; f < boundary.face_count(); ++f)
+    if (is_flipped[static_cast<size_t>(boundary.tet(f))]) panel.flipped.push_back(f);
+  std::vector<Index> surface_index(static_cast<size_t>(mesh.vertex_count()), -1);
+  for (Index i = 0; i < boundary.vertex.size(); ++i) surface_index[static_cast<size_t>(boundary.vertex(i))] = i;
+  for (Index v : handles)
+    if (surface_index[static_cast<size_t>(v)] >= 0) panel.handles.push_back(surface_index[static_cast<size_t>(v)]);
+  return panel;
 }
 
 std::pair<int, int> render_size(int panels, const RenderOptions& options) {

@@ -61,6 +61,13 @@ Eigen::Matrix3d principal_frame(const Eigen::MatrixXd& vertices);
 /// True when the panel's mesh is drawn as a surface (3 coordinates, some z non-zero).
 bool is_drawn_as_surface(const Mesh& mesh);
 
+/// The panel of a result on any mesh: a triangle mesh as it is, a tet mesh as its boundary surface
+/// (render draws triangles), each face taking its tet's value, the faces of `flipped` tets outlined
+/// and the `handles` that lie on the boundary marked. `mesh` is in its drawn (deformed) pose;
+/// `values`, `flipped` and `handles` index its elements and vertices.   values: |T| (or empty)
+RenderPanel element_panel(const std::string& title, const Mesh& mesh, const Eigen::VectorXd& values,
+                          const std::vector<Index>& flipped = {}, const std::vector<Index>& handles = {});
+
 /// Width and height in pixels of the image render_panels writes for `panels` panels.
 std::pair<int, int> render_size(int panels, const RenderOptions& options = {});
 
