@@ -76,6 +76,15 @@ CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {
   return options;
 }
 
+/// A pipeline's solve as the row's result (its positions: the deformed shape or the UVs).
+void take_summary(Row& row, const SolveSummary& solved) {
+  row.positions = solved.result.positions;
+  row.own_integral = solved.result.integral_energy;
+  row.own_variation = solved.result.variation_energy;
+  row.iterations = solved.iterations;
+  row.converged = solved.converged;
+}
+
 /// A Ceres optimum as the row's result, with its E_P / E_R in the W_n it was minimised in.
 void take_reference(Row& row, const ReferenceResult& result, const Energy& energy, const SmoothingNorm& norm) {
   row.positions = result.positions;
@@ -130,12 +139,7 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     options.beta = spec.beta;
     options.solver = solver;
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
-    const PlanarDeformResult result = deform_planar(mesh, handles, options);
-    row.positions = result.result.positions;
-    row.own_integral = result.result.integral_energy;
-    row.own_variation = result.result.variation_energy;
-    row.iterations = result.iterations;
-    row.converged = result.converged;
+    take_summary(row, deform_planar(mesh, handles, options));
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   measure_arap(row, PlanarArapEnergy(mesh), mesh);
@@ -176,12 +180,7 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
   } else {
     options.method = parse_name<ParametrizeMethod>(spec.name);
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
-    const ParametrizeResult result = parametrize(disk, pins, options);
-    row.positions = result.uv;
-    row.own_integral = result.result.integral_energy;
-    row.own_variation = result.result.variation_energy;
-    row.iterations = result.iterations;
-    row.converged = result.converged;
+    take_summary(row, parametrize(disk, pins, options));
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   measure_arap(row, ArapParametrizationEnergy(disk), disk);

@@ -23,12 +23,6 @@
 namespace sqe {
 namespace {
 
-Eigen::Vector3d point3(const Mesh& mesh, Index v) {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  p.head(mesh.dimension()) = mesh.vertices.row(v).transpose();
-  return p;
-}
-
 /// Dense, independently written operators of a triangle mesh: cotangent matrix (angles through
 /// acos), lumped and consistent mass, gradients of the hat functions (n x opposite edge / 2A).
 struct DenseOperators {

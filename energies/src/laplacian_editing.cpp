@@ -10,12 +10,6 @@
 namespace sqe {
 namespace {
 
-/// Vertex p of a 2D or 3D mesh as a 3D point (z = 0 for planar meshes).
-Eigen::Vector3d point(const Mesh& mesh, Index v) {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  p.head(mesh.dimension()) = mesh.vertices.row(v).transpose();
-  return p;
-}
 
 }  // namespace
 
@@ -29,8 +23,8 @@ LaplacianEditingEnergy::LaplacianEditingEnergy(Mesh mesh) : mesh_(std::move(mesh
   // Half-cotangent of each triangle's corner, added to the edge opposite it.
   std::vector<std::vector<std::pair<Index, double>>> half(static_cast<size_t>(nv));
   for (Index t = 0; t < mesh_.element_count(); ++t) {
-    const Eigen::Vector3d p[3] = {point(mesh_, mesh_.elements(t, 0)), point(mesh_, mesh_.elements(t, 1)),
-                                  point(mesh_, mesh_.elements(t, 2))};
+    const Eigen::Vector3d p[3] = {point3(mesh_, mesh_.elements(t, 0)), point3(mesh_, mesh_.elements(t, 1)),
+                                  point3(mesh_, mesh_.elements(t, 2))};
     const double twice_area = (p[1] - p[0]).cross(p[2] - p[0]).norm();
     if (!(twice_area > 0.0))
       throw MeshError("Laplacian editing: triangle " + std::to_string(t) + " has zero area (no cotangent weights)");

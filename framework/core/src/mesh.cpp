@@ -71,6 +71,12 @@ Eigen::VectorXd element_measures(const Mesh& mesh) {
   return measure;
 }
 
+Eigen::Vector3d point3(const Mesh& mesh, Index v) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  p.head(mesh.dimension()) = mesh.vertices.row(v).transpose();
+  return p;
+}
+
 double mean_edge_length(const Mesh& mesh) {
   const int k = mesh.simplex_size();
   double sum = 0.0;

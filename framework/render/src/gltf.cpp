@@ -47,13 +47,9 @@ std::string glb(const Mesh& mesh, const Eigen::VectorXd& values, const std::vect
   colours.reserve(positions.capacity());
   float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
   float hi[3] = {-lo[0], -lo[1], -lo[2]};
-  auto corner = [&](Index v) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    p.head(mesh.dimension()) = mesh.vertices.row(v).transpose();
-    return p;
-  };
   for (Index t = 0; t < triangles; ++t) {
-    const Eigen::Vector3d a = corner(mesh.elements(t, 0)), b = corner(mesh.elements(t, 1)), c = corner(mesh.elements(t, 2));
+    const Eigen::Vector3d a = point3(mesh, mesh.elements(t, 0)), b = point3(mesh, mesh.elements(t, 1)),
+                          c = point3(mesh, mesh.elements(t, 2));
     Eigen::Vector3d n = (b - a).cross(c - a);
     n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     std::array<double, 3> colour = {0.85, 0.85, 0.85};

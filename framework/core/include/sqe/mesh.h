@@ -52,6 +52,9 @@ double signed_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
 /// equal fingerprints, so objects built on a mesh can check that they were built on the same one.
 std::uint64_t mesh_fingerprint(const Mesh& mesh);
 
+/// Vertex v as a 3D point: planar meshes get z = 0.
+Eigen::Vector3d point3(const Mesh& mesh, Index v);
+
 /// Mean length of the edges of all elements (each element edge counted once per element).
 double mean_edge_length(const Mesh& mesh);
 
