@@ -68,6 +68,7 @@ class CheckCommand : public Command {
     const std::string& path = r_.mesh_path;
     OutputFiles outputs;
     claim_outputs(outputs, {{path, "mesh"}}, "", "", r_.report_path);
+    name_run(outputs, "check", options_);
     const ReadResult read = read_input_mesh(path, r_.triangulate);
     ValidationOptions validation;
     validation.allow_unreferenced_vertices = r_.allow_unreferenced;

@@ -252,6 +252,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   outputs.add_input(r.mesh_path, "mesh");
   outputs.add_input(r.handles_path, "--handles");
   outputs.add_input(r.pins_path, "--pins");
+  name_run(outputs, "compare", o);
   auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
   if (!r.out_dir.empty()) {
     std::error_code ec;

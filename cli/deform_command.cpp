@@ -333,6 +333,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   claim_outputs(outputs,
                 {{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
                 r.out_path, r.png_path, r.report_path);
+  name_run(outputs, "deform", o);
 
   auto t = Clock::now();
   ReadResult read = read_input_mesh(r.mesh_path, r.triangulate);

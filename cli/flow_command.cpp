@@ -158,6 +158,7 @@ class FlowCommand : public Command {
     OutputFiles outputs;
     outputs.add_input(r_.mesh_path, "mesh");
     outputs.add_input(r_.paths_path, "--paths");
+    name_run(outputs, "flow", options_);
     std::vector<int> written{0};
     written.insert(written.end(), frame_at.begin(), frame_at.end());
     for (int step : written) {

@@ -50,8 +50,21 @@ void write_report(const std::string& path, const Json& report) {
   write_file_atomically(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
 }
 
+std::string name_run(OutputFiles& files, const std::string& command, const RunOptions& options) {
+  Json config = options.config();
+  for (const char* key : {"out", "png", "report", "out-dir", "threads", "verbose", "quiet", "config"}) config.erase(key);
+  return files.name_run(command + " " + config.dump());
+}
+
 void write_report(OutputFiles& files, const std::string& path, const Json& report) {
-  files.write(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+  Json full = report;
+  if (!files.run_id().empty()) full["run"] = files.run_id();
+  Json outputs = Json::array();
+  for (const OutputFiles::Written& w : files.written())
+    if (w.path != path)
+      outputs.push_back(Json{{"path", w.path}, {"role", w.role}, {"sha256", w.sha256}, {"bytes", w.bytes}});
+  full["outputs"] = outputs;
+  files.write(path, [&](std::ostream& out) { out << full.dump(2) << "\n"; });
 }
 
 void claim_outputs(OutputFiles& files, const std::vector<std::pair<std::string, std::string>>& inputs,

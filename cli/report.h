@@ -26,9 +26,16 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
 /// The "timings" object of every report (seconds).
 Json timings_json(double read, double validate, const StageTimes& stages, double write, double total);
 
+/// Names the run of `files` (OutputFiles::name_run) after its inputs were added: from `command`
+/// and the resolved options without the output paths, thread count and log level (they do not
+/// change what is computed), so equal runs carry equal ids. Returns the id.
+std::string name_run(OutputFiles& files, const std::string& command, const RunOptions& options);
+
 /// Writes `report` (pretty-printed) atomically to `path`.
 void write_report(const std::string& path, const Json& report);
-/// The same, as one output of `files` (in place at files.commit()).
+/// The same, as one output of `files` (in place at files.commit()), written after the run's other
+/// outputs: "run" (the id of files.run_id(), when named) and "outputs" (every output written so
+/// far: path, role, sha256, bytes) are added, so a report names the files it belongs to.
 void write_report(OutputFiles& files, const std::string& path, const Json& report);
 
 /// Claims a command's outputs before any work, so a bad one fails in a second and not after the

@@ -48,6 +48,7 @@ class SelectCommand : public Command {
     std::vector<std::pair<std::string, std::string>> inputs = {{r_.mesh_path, "mesh"}};
     if (!r_.spec_file.empty()) inputs.push_back({r_.spec_file, "--spec-file"});
     claim_outputs(outputs, inputs, "", "", r_.report_path);
+    name_run(outputs, "select", options_);
     outputs.add_output(r_.out_path, "--out");  // a handle file: any name
     const ReadResult read = read_input_mesh(r_.mesh_path, r_.triangulate);
     validate_mesh(read.mesh, r_.mesh_path);

@@ -12,3 +12,6 @@ export SQE_DATA_DIR="${SQE_DATA_DIR:-}"
 echo "run-tests: SQE_DATA_DIR=${SQE_DATA_DIR:-(unset: data-driven tests skip)}"
 # Two test processes at a time: every test writes into its own folder of build/tests/tmp.
 ctest --test-dir build --output-on-failure --timeout 600 -j2
+# The kept fuzzing corpus replayed and two minutes of fuzzing the readers (skipped, saying so,
+# without clang's libFuzzer).
+./scripts/run-fuzz.sh

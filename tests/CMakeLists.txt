@@ -12,6 +12,7 @@ add_executable(sqe_tests
   test_boundary_surface.cpp
   test_tet_quality.cpp
   test_text_tokenizer.cpp
+  test_sha256.cpp
   test_bad_inputs.cpp
   test_topology.cpp
   test_smoothing_norm.cpp

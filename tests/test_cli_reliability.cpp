@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "sqe/io/mesh_io.h"
+#include "sqe/io/sha256.h"
 #include "sqe/parallelism.h"
 #include "test_cli_support.h"
 #include "test_support.h"
@@ -304,6 +305,37 @@ TEST_F(CliOutputs, MisleadingMessagesSayWhatIsWrong) {
     EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << "\n" << run.output;
     EXPECT_EQ(run.output.find("zero area"), std::string::npos) << run.output;
     EXPECT_EQ(run.output.find("0 vertices"), std::string::npos) << run.output;
+  }
+}
+
+TEST_F(CliOutputs, TheReportNamesItsOutputsByContentAndTheMeshNamesTheRun) {
+  // A run killed between the renames of its outputs can leave a new mesh beside an old report:
+  // the report's sha256 of the mesh, and the run id in both, show whether they belong together.
+  const std::string png = test::temp_path("figure.png");
+  for (const std::string& command : commands()) {
+    const CliRun run = run_cli(command + " --png " + png + " --report " + report_ + " --threads 1");
+    ASSERT_EQ(run.exit_code, 0) << command << "\n" << run.output;
+    const Json report = read_json(report_);
+    const std::string id = report.value("run", "");
+    EXPECT_EQ(id.size(), 16u) << command;
+    ASSERT_EQ(report["outputs"].size(), 2u) << report["outputs"].dump();
+    EXPECT_EQ(report["outputs"][0]["path"], out_);
+    EXPECT_EQ(report["outputs"][0]["role"], "--out");
+    EXPECT_EQ(report["outputs"][0]["sha256"], sha256_of_file(out_));
+    EXPECT_EQ(report["outputs"][0]["bytes"], std::filesystem::file_size(out_));
+    EXPECT_EQ(report["outputs"][1]["sha256"], sha256_of_file(png));
+    const std::string mesh_text = read_text(out_);
+    EXPECT_EQ(mesh_text.substr(0, mesh_text.find('\n')), "# written by sqe, run " + id) << command;
+
+    // The id names what was computed: other thread counts and output names give the same
+    // bytes; another option gives another run.
+    const std::string other_out = test::temp_path("other.obj");
+    std::string same = command + " --threads 2";
+    same.replace(same.find(out_), out_.size(), other_out);
+    ASSERT_EQ(run_cli(same).exit_code, 0) << same;
+    EXPECT_EQ(read_text(other_out), mesh_text) << same;
+    ASSERT_EQ(run_cli(same + " --beta 0.3").exit_code, 0);
+    EXPECT_EQ(read_text(other_out).find(id), std::string::npos) << same << " --beta 0.3";
   }
 }
 

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "sqe/errors.h"
+#include "sqe/io/sha256.h"
 
 namespace sqe {
 namespace {
@@ -54,7 +55,8 @@ extern "C" void remove_temporaries_and_reraise(int signal_number) {
 /// mkstemp created, whatever happens to its name meanwhile).
 class DescriptorBuffer : public std::streambuf {
  public:
-  explicit DescriptorBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof buffer_); }
+  /// Every byte written also goes into `hash`.
+  DescriptorBuffer(int fd, Sha256& hash) : fd_(fd), hash_(hash) { setp(buffer_, buffer_ + sizeof buffer_); }
   int error() const { return error_; }
 
  protected:
@@ -72,6 +74,7 @@ class DescriptorBuffer : public std::streambuf {
   bool drain() {
     const char* p = pbase();
     size_t left = static_cast<size_t>(pptr() - pbase());
+    hash_.update(p, left);
     while (left > 0) {
       const ssize_t written = ::write(fd_, p, left);
       if (written < 0) {
@@ -86,6 +89,7 @@ class DescriptorBuffer : public std::streambuf {
     return true;
   }
   int fd_;
+  Sha256& hash_;
   int error_ = 0;
   char buffer_[1 << 16];
 };
@@ -130,6 +134,8 @@ struct OutputFiles::Output {
   int fd = -1;
   int slot = -1;
   bool written = false;
+  std::string sha256;  // of the bytes written
+  uint64_t bytes = 0;
 };
 
 OutputFiles::OutputFiles() = default;
@@ -203,14 +209,40 @@ void OutputFiles::write(const std::string& path, const std::function<void(std::o
   if (output->written && (::ftruncate(output->fd, 0) != 0 || ::lseek(output->fd, 0, SEEK_SET) != 0))
     throw Error(what + ": cannot rewrite the temporary file: " + std::strerror(errno));
   output->written = false;
-  auto buffer = std::make_unique<DescriptorBuffer>(output->fd);
+  Sha256 hash;
+  auto buffer = std::make_unique<DescriptorBuffer>(output->fd, hash);
   std::ostream out(buffer.get());
   out.precision(17);
   write(out);
   out.flush();
   if (!out || buffer->error())
     throw Error(what + ": write failed: " + std::strerror(buffer->error() ? buffer->error() : EIO));
+  output->bytes = hash.size();
+  output->sha256 = hash.hex_digest();
   output->written = true;
+}
+
+std::vector<OutputFiles::Written> OutputFiles::written() const {
+  std::vector<Written> list;
+  for (const auto& o : outputs_)
+    if (o->written) list.push_back({o->path, o->role, o->sha256, o->bytes});
+  return list;
+}
+
+const std::string& OutputFiles::name_run(const std::string& description) {
+  Sha256 hash;
+  hash.update(description);
+  for (const auto& [path, role] : inputs_) {
+    std::string content;
+    try {
+      content = sha256_of_file(path);
+    } catch (const Error&) {
+      content = "unreadable";  // its reader says why; the run id stays defined
+    }
+    hash.update("\n" + role + " " + content);
+  }
+  run_id_ = hash.hex_digest().substr(0, 16);
+  return run_id_;
 }
 
 void OutputFiles::commit() {

@@ -55,6 +55,12 @@ void write_position(std::ostream& out, const Mesh& mesh, Index v) {
   for (int a = 0; a < 3; ++a) out << (a ? " " : "") << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
 }
 
+/// "written by sqe", plus ", run ID" when the files' run has been named: the header line that
+/// pairs a mesh with its report.
+std::string written_by(const OutputFiles* files) {
+  return files && !files->run_id().empty() ? "written by sqe, run " + files->run_id() : "written by sqe";
+}
+
 /// Writes through `files` (committed by the caller) or, without, as one atomic file.
 void emit(OutputFiles* files, const std::string& path, const std::function<void(std::ostream&)>& write) {
   if (files) files->write(path, write);
@@ -66,7 +72,7 @@ void obj(OutputFiles* files, const std::string& path, const Mesh& input) {
   const Mesh& mesh = surface.mesh();
   const bool with_uv = has_uv(mesh);
   emit(files, path, [&](std::ostream& out) {
-    out << "# written by sqe\n";
+    out << "# " << written_by(files) << "\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       out << "v ";
       write_position(out, mesh, v);
@@ -91,7 +97,9 @@ void off(OutputFiles* files, const std::string& path, const Mesh& input, Unstora
   const Mesh& mesh = surface.mesh();
   check_uv_storable(path, mesh, uv, "OFF");
   emit(files, path, [&](std::ostream& out) {
-    out << "OFF\n" << mesh.vertex_count() << " " << mesh.element_count() << " 0\n";
+    out << "OFF\n";
+    if (files && !files->run_id().empty()) out << "# " << written_by(files) << "\n";
+    out << mesh.vertex_count() << " " << mesh.element_count() << " 0\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       write_position(out, mesh, v);
       out << "\n";
@@ -107,7 +115,7 @@ void ply(OutputFiles* files, const std::string& path, const Mesh& input, const s
   const std::vector<ElementField>& face_fields = surface.fields;
   const bool with_uv = has_uv(mesh);
   emit(files, path, [&](std::ostream& out) {
-    out << "ply\nformat ascii 1.0\ncomment written by sqe\nelement vertex " << mesh.vertex_count()
+    out << "ply\nformat ascii 1.0\ncomment " << written_by(files) << "\nelement vertex " << mesh.vertex_count()
         << "\nproperty double x\nproperty double y\nproperty double z\n";
     if (with_uv) out << "property double u\nproperty double v\n";
     out << "element face " << mesh.element_count() << "\nproperty list uchar int vertex_indices\n";
@@ -130,6 +138,7 @@ void medit(OutputFiles* files, const std::string& path, const Mesh& mesh, Unstor
   check_uv_storable(path, mesh, uv, "Medit");
   emit(files, path, [&](std::ostream& out) {
     const int dim = mesh.is_tetrahedral() ? 3 : std::max(2, mesh.dimension());
+    if (files && !files->run_id().empty()) out << "# " << written_by(files) << "\n";
     out << "MeshVersionFormatted 2\nDimension " << dim << "\nVertices\n" << mesh.vertex_count() << "\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       for (int a = 0; a < dim; ++a) out << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0) << " ";
@@ -148,7 +157,7 @@ void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const st
   check_fields(path, mesh, cell_fields);
   emit(files, path, [&](std::ostream& out) {
     const int k = mesh.simplex_size();
-    out << "# vtk DataFile Version 3.0\nwritten by sqe\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
+    out << "# vtk DataFile Version 3.0\n" << written_by(files) << "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
         << mesh.vertex_count() << " double\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       write_position(out, mesh, v);

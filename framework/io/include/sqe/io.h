@@ -7,3 +7,4 @@
 #include "sqe/io/vtk_collection.h"
 #include "sqe/io/atomic_file.h"
 #include "sqe/io/file_names.h"
+#include "sqe/io/sha256.h"

@@ -2,6 +2,7 @@
 // Atomic output: every output is written to a temporary file beside it, created exclusively, and
 // renamed over it only when everything succeeded, so a failure never leaves a half-written file
 // behind and never replaces one output of a run without the others.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <ostream>
@@ -50,10 +51,30 @@ class OutputFiles {
   /// not been written.
   void commit();
 
+  /// An output written so far: what the report of the run lists, so that a report and a mesh
+  /// from different runs (e.g. a run killed between the renames of commit()) are never taken as
+  /// a pair.
+  struct Written {
+    std::string path, role;
+    std::string sha256;  // 64 hex digits of the bytes written
+    uint64_t bytes = 0;
+  };
+  std::vector<Written> written() const;
+
+  /// Names the run: 16 hex digits of the SHA-256 of `description` (what the run computes, e.g.
+  /// its options without output paths or thread counts) and of the content of every input added
+  /// so far. The same inputs and options give the same id (runs stay byte-reproducible); the
+  /// mesh writers put it into the header of every mesh written through these files, and reports
+  /// record it. Returns the id.
+  const std::string& name_run(const std::string& description);
+  /// The id of name_run(), or "" before it.
+  const std::string& run_id() const { return run_id_; }
+
  private:
   struct Output;
   std::vector<std::unique_ptr<Output>> outputs_;
   std::vector<std::pair<std::string, std::string>> inputs_;  // path, role
+  std::string run_id_;
 };
 
 /// Writes one file all or nothing: `OutputFiles` with this one output. Throws Error naming
