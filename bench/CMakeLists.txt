@@ -40,3 +40,9 @@ set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
 target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Flips and distortion of LSCM, local/global ARAP and SLIM on generated and real disks
+# (docs/surfaces.md).
+add_executable(sqe_bench_parametrize_flips bench_parametrize_flips.cpp)
+target_link_libraries(sqe_bench_parametrize_flips PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_parametrize_flips PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -1,4 +1,4 @@
-// `sqe parametrize MESH --method lscm|arap --beta B [--pins FILE] --out OUT.obj ...`: a UV map of
+// `sqe parametrize MESH --method lscm|arap|slim --beta B [--pins FILE] --out OUT.obj ...`: a UV map of
 // a disk-topology surface; OBJ output carries the 3D positions and the UVs as vt.
 #include <chrono>
 #include <cmath>
@@ -31,6 +31,7 @@ struct ParametrizeRequest {
   bool report_elements = false;
   std::string method = "lscm";
   std::string init = "lscm";
+  std::string tutte = "uniform";
   double beta = 0.0;
   bool scale_invariant = false;
   bool triangulate = false;
@@ -44,7 +45,7 @@ struct ParametrizeRequest {
 class ParametrizeCommand : public Command {
  public:
   explicit ParametrizeCommand(CLI::App& program)
-      : app_(program.add_subcommand("parametrize", "UV map of a disk-topology surface (LSCM or ARAP)")),
+      : app_(program.add_subcommand("parametrize", "UV map of a disk-topology surface (LSCM, ARAP or SLIM)")),
         options_(app_) {
     ParametrizeRequest& r = request_;
     RunOptions& o = options_;
@@ -54,6 +55,7 @@ class ParametrizeCommand : public Command {
     o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
     o.add("method", r.method, "parametrisation method", choices<ParametrizeMethod>());
     o.add("init", r.init, "arap: start", choices<ParametrizeStart>());
+    o.add("tutte", r.tutte, "slim: edge weights of the Tutte start", choices<TutteWeights>());
     o.add("beta", r.beta, "smoothness weight in [0, 1)");
     o.add("pins", r.pins_path, "pinned vertices, lines 'index u v' (default: two far boundary vertices)", "FILE");
     o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
@@ -61,9 +63,9 @@ class ParametrizeCommand : public Command {
     o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
     o.add("threads", r.threads, "oneTBB threads, 0: all cores");
     o.add("png", r.png_path, "figure of the UV layout coloured by conformal distortion", "OUT.png|OUT.svg");
-    o.add("iterations", r.iterations, "arap: exactly K local/global steps");
-    o.add("tolerance", r.tolerance, "arap: iterate until the relative change of the energy is below T");
-    o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance");
+    o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps");
+    o.add("tolerance", r.tolerance, "arap, slim: iterate until the relative change of the energy is below T");
+    o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance");
     o.exclusive("iterations", {"tolerance", "max-iterations"});
     app_->allow_extras();
   }
@@ -88,10 +90,18 @@ class ParametrizeCommand : public Command {
     options.iteration.iterations = r.iterations;
     options.iteration.tolerance = r.tolerance;
     options.iteration.max_iterations = r.max_iterations;
-    options.iteration.on_iteration = terminal_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
+    options.iteration.on_iteration = terminal_progress(r.method, r.iterations >= 0 ? r.iterations : r.max_iterations);
     const bool arap = options.method == ParametrizeMethod::arap;
+    const bool slim = options.method == ParametrizeMethod::slim;
+    const bool iterative = arap || slim;
     if (arap) {
       options.init = parse_name<ParametrizeStart>(r.init);
+      options_.refuse("tutte", "to --method arap (its start is --init)");
+    } else if (slim) {
+      options.tutte = parse_name<TutteWeights>(r.tutte);
+      options_.refuse("init", "to --method slim (it starts from a Tutte map: --tutte)");
+    }
+    if (iterative) {
       if (r.iterations >= 0) {
         options_.omit("tolerance");
         options_.omit("max-iterations");
@@ -99,12 +109,12 @@ class ParametrizeCommand : public Command {
         options_.omit("iterations");
       }
     } else {
-      for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
-        options_.refuse(key, "to --method lscm (a linear solve; only arap iterates)");
+      for (const char* key : {"init", "tutte", "iterations", "tolerance", "max-iterations"})
+        options_.refuse(key, "to --method lscm (a linear solve; only arap and slim iterate)");
     }
     check_beta(options.beta);
     make_linear_solver(options.solver);
-    if (arap) check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
+    if (iterative) check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
     // Every output is checked (and its temporary created) before any work; they are renamed
     // into place together at the end, or not at all (the run file may be rewritten: it is read
     // whole first, and `--config report.json` repeating a run rewrites its report).
@@ -172,6 +182,7 @@ class ParametrizeCommand : public Command {
     report["output"] = r.out_path;
     report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
     if (arap) report["init"] = r.init;
+    if (slim) report["tutte"] = r.tutte;
     report["config"] = options_.config();
     if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
     outputs.commit();
@@ -180,7 +191,7 @@ class ParametrizeCommand : public Command {
                         std::isfinite(d.area.max) && std::isfinite(d.isometric.mean) && std::isfinite(d.isometric.max);
     fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{} -> {}{}\n", r.method, r.beta, result.flipped.size(),
                result.distortion.conformal.mean, result.distortion.conformal.max,
-               iteration_note(result, options.iteration, arap), r.out_path,
+               iteration_note(result, options.iteration, iterative), r.out_path,
                result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
     return 0;
   }

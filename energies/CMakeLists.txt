@@ -1,6 +1,7 @@
 # sqe::energies — one energy per file pair: ASAP / LARAP, Poisson, planar ARAP, Tikhonov
 # baselines, surface ARAP, volumetric ARAP / ASAP, LSCM, ARAP parametrisation,
-# Laplacian editing (per vertex), spokes-and-rims surface ARAP.
+# Laplacian editing (per vertex), spokes-and-rims surface ARAP, Tutte maps, symmetric Dirichlet
+# and its SLIM proxy.
 sqe_add_component(energies
   src/akap.cpp
   src/deformation_gradient.cpp
@@ -14,5 +15,7 @@ sqe_add_component(energies
   src/lscm.cpp
   src/arap_parametrization.cpp
   src/laplacian_editing.cpp
-  src/spokes_rims_arap.cpp)
+  src/spokes_rims_arap.cpp
+  src/symmetric_dirichlet.cpp
+  src/tutte.cpp)
 target_link_libraries(sqe_energies PUBLIC sqe::core)

@@ -24,6 +24,7 @@ add_executable(sqe_tests
   test_tikhonov.cpp
   test_render.cpp
   test_surface.cpp
+  test_slim.cpp
   test_volume.cpp
   test_giraffe_reference.cpp
   test_cli.cpp

@@ -8,5 +8,6 @@ sqe_add_component(apps
   src/volume_deformation.cpp
   src/volume_metrics.cpp
   src/parametrization.cpp
+  src/slim_parametrization.cpp
   src/per_vertex_deformation.cpp)
 target_link_libraries(sqe_apps PUBLIC sqe::energies sqe::backends sqe::core)

@@ -11,5 +11,7 @@
 #include "sqe/energies/spokes_rims_arap.h"
 #include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
+#include "sqe/energies/symmetric_dirichlet.h"
 #include "sqe/energies/tikhonov.h"
+#include "sqe/energies/tutte.h"
 #include "sqe/energies/volume_arap.h"

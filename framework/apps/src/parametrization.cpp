@@ -1,6 +1,9 @@
 #include "sqe/apps/parametrization.h"
 
+#include "sqe/apps/slim_parametrization.h"
+
 #include <Eigen/SVD>
+#include <chrono>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -93,25 +96,10 @@ std::vector<Index> uv_flipped_triangles(const Mesh& surface, const Eigen::Matrix
   return flipped;
 }
 
-namespace {
-}  // namespace
-
 Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm, const SolverOptions& solver) {
-  const auto loops = boundary_loops(surface);
-  if (loops.size() != 1) throw MeshError("a harmonic disk map needs exactly one boundary loop");
-  const std::vector<Index>& loop = loops[0];
+  if (boundary_loops(surface).size() != 1) throw MeshError("a harmonic disk map needs exactly one boundary loop");
   // Boundary on a circle by arc length, radius giving the circle the surface's area.
-  std::vector<double> arc(loop.size() + 1, 0.0);
-  for (size_t k = 0; k < loop.size(); ++k)
-    arc[k + 1] = arc[k] + (surface.vertices.row(loop[(k + 1) % loop.size()]) - surface.vertices.row(loop[k])).norm();
-  const double radius = std::sqrt(element_measures(surface).sum() / M_PI);
-  HandleSet boundary;
-  boundary.vertices = loop;
-  boundary.positions.resize(static_cast<Index>(loop.size()), 2);
-  for (size_t k = 0; k < loop.size(); ++k) {
-    const double angle = 2.0 * M_PI * arc[k] / arc.back();
-    boundary.positions.row(static_cast<Index>(k)) << radius * std::cos(angle), radius * std::sin(angle);
-  }
+  const HandleSet boundary = boundary_on_circle(surface);
   // Interior: minimise the Dirichlet energy ||G U||^2 (zero target gradients).
   const PoissonEnergy dirichlet(surface, Eigen::MatrixXd::Zero(3 * surface.element_count(), 2));
   const EnergyMinimizer minimizer(dirichlet, norm, {boundary.vertices, {}, {}}, solver);
@@ -134,6 +122,32 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   norm_options.scale_invariant = options.scale_invariant;
   const SmoothingNorm norm(surface, norm_options);
   const VertexConstraints constraints = VertexConstraints::of(out.pins);
+
+  if (options.method == ParametrizeMethod::slim) {
+    // E_SD fixes scale and rotation itself: one pinned vertex (the first default pin, where the
+    // Tutte map puts it) removes the translations. A user pin moves the start onto it (E_SD is
+    // translation invariant); more pins cannot be met by a flip-free start in general.
+    if (user_pins && out.pins.vertices.size() != 1)
+      throw InvalidArgument("slim takes at most one pin (it fixes the translation; the energy fixes scale and rotation), got " +
+                            std::to_string(out.pins.vertices.size()));
+    auto clock = std::chrono::steady_clock::now();
+    Eigen::MatrixXd start = tutte_disk_map(surface, options.tutte, options.solver);
+    const Index pin = out.pins.vertices[0];
+    if (pin < 0 || pin >= surface.vertex_count())
+      throw InvalidArgument("slim: pin vertex " + std::to_string(pin) + " is out of range [0, " +
+                            std::to_string(surface.vertex_count()) + ")");
+    if (user_pins) start.rowwise() += out.pins.positions.row(0) - start.row(pin);
+    const double tutte_seconds = seconds_since(clock);
+    SlimResult slim = minimize_slim(surface, start, pin, norm, options.solver, options.iteration);
+    slim.times.factorization += tutte_seconds;  // the Tutte solve: its assembly and factorisation
+    static_cast<SolveSummary&>(out) = std::move(slim);
+    out.pins.vertices.resize(1);
+    out.pins.positions = out.result.positions.row(pin);
+    out.uv = out.result.positions;
+    out.flipped = uv_flipped_triangles(surface, out.uv);
+    out.distortion = uv_distortion(surface, out.uv);
+    return out;
+  }
 
   Eigen::MatrixXd start;  // of ARAP
   if (options.method == ParametrizeMethod::lscm || options.init == ParametrizeStart::lscm) {

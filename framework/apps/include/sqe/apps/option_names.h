@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sqe/energies/tutte.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -38,8 +39,9 @@ enum class SurfaceStart { rigid_fit, rest };
 /// similarity per tet), both local/global.
 enum class VolumeEnergy { arap, asap };
 
-/// Parametrisation method: LSCM (linear) or ARAP (local/global, started from ParametrizeStart).
-enum class ParametrizeMethod { lscm, arap };
+/// Parametrisation method: LSCM (linear), ARAP (local/global, started from ParametrizeStart) or
+/// SLIM (symmetric Dirichlet from a Tutte start, flip-free line search: never folds).
+enum class ParametrizeMethod { lscm, arap, slim };
 
 /// Start of the ARAP parametrisation: LSCM with the same pins and beta, or a harmonic disk map.
 enum class ParametrizeStart { lscm, harmonic };
@@ -106,8 +108,16 @@ template <>
 struct NameTable<ParametrizeMethod> {
   static constexpr const char* kind = "parametrisation method";
   static constexpr const char* kinds = "methods";
-  static constexpr std::array<std::pair<ParametrizeMethod, const char*>, 2> entries{{
-      {ParametrizeMethod::lscm, "lscm"}, {ParametrizeMethod::arap, "arap"}}};
+  static constexpr std::array<std::pair<ParametrizeMethod, const char*>, 3> entries{{
+      {ParametrizeMethod::lscm, "lscm"}, {ParametrizeMethod::arap, "arap"}, {ParametrizeMethod::slim, "slim"}}};
+};
+
+template <>
+struct NameTable<TutteWeights> {
+  static constexpr const char* kind = "Tutte weighting";
+  static constexpr const char* kinds = "Tutte weightings";
+  static constexpr std::array<std::pair<TutteWeights, const char*>, 2> entries{{
+      {TutteWeights::uniform, "uniform"}, {TutteWeights::cotan, "cotan"}}};
 };
 
 template <>

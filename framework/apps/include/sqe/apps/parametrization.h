@@ -25,14 +25,16 @@ HandleSet default_pins(const Mesh& surface);
 Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm, const SolverOptions& solver);
 
 struct ParametrizeOptions {
-  ParametrizeMethod method = ParametrizeMethod::lscm;  // lscm, or arap started from `init`
+  ParametrizeMethod method = ParametrizeMethod::lscm;  // lscm, arap started from `init`, or slim
   /// arap: start from lscm (default, as Liu et al.; same pins and beta) or harmonic (boundary on
   /// a circle of the surface's area, interior harmonic with cotan weights: no crushed interior).
   ParametrizeStart init = ParametrizeStart::lscm;
   double beta = 0.0;
   bool scale_invariant = false;
+  /// slim: edge weights of the Tutte start (boundary on a circle of the surface's area).
+  TutteWeights tutte = TutteWeights::uniform;
   SolverOptions solver;
-  LocalGlobalOptions iteration;  // arap
+  LocalGlobalOptions iteration;  // arap and slim (slim: on_iteration gets the symmetric Dirichlet energy)
 };
 
 /// Distortion of a UV map from the singular values of each triangle's 2D deformation gradient
@@ -56,8 +58,12 @@ struct ParametrizeResult : SolveSummary {
 
 /// Parametrises a validated disk-topology surface (3 coordinates). `pins`: null for the default
 /// pair (ARAP then keeps only the first, at its LSCM position: ARAP fixes the scale itself);
-/// otherwise any number, boundary or interior (at least two for LSCM), used by both methods. Throws MeshError
-/// (not a disk), InvalidArgument (bad pins, beta) or SolverError.
+/// otherwise any number, boundary or interior (at least two for LSCM), used by lscm and arap.
+/// slim (sqe/apps/slim_parametrization.h) pins one vertex: the first default pin where the
+/// Tutte start puts it, or the one user pin (the start translated onto it); its result.energy is
+/// the symmetric Dirichlet energy, energy_history per iteration, and it never flips a triangle.
+/// Throws MeshError (not a disk), InvalidArgument (bad pins, beta; slim: more than one pin) or
+/// SolverError.
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* pins, const ParametrizeOptions& options);
 
 }  // namespace sqe
