@@ -227,8 +227,8 @@ int run_compare(CompareRequest& r, RunOptions& o) {
     const bool deformation_only = spec.name == "asap" || spec.name == "larap" || spec.name == "poisson";
     if (r.parametrize && deformation_only)
       throw InvalidArgument("method '" + spec.text + "' is a deformation; with --parametrize the methods are lscm, arap, "
-                            "ceres-arap, ceres-injective");
-    if (!r.parametrize && spec.name == "lscm")
+                            "slim, ceres-arap, ceres-injective");
+    if (!r.parametrize && (spec.name == "lscm" || spec.name == "slim"))
       throw InvalidArgument("method '" + spec.text + "' is a parametrisation: give --parametrize");
   }
   if (r.parametrize) {
@@ -356,7 +356,7 @@ class CompareCommand : public Command {
     for (const auto& n : compare_method_names()) names += (names.empty() ? "" : "|") + n;
     o.add("mesh", r.mesh_path, "rest mesh (planar; with --parametrize a disk surface)", "MESH", true);
     o.add("handles", r.handles_path, "hard handles, lines 'index x y'", "FILE");
-    o.add_flag("parametrize", r.parametrize, "compare parametrisations of a disk (methods lscm, arap, ceres-*)");
+    o.add_flag("parametrize", r.parametrize, "compare parametrisations of a disk (methods lscm, arap, slim, ceres-*)");
     o.add("pins", r.pins_path, "--parametrize: pins 'index u v' (default: lscm's two, arap's first)", "FILE");
     o.add("methods", r.methods,
           "comma-separated methods NAME[:beta=B][:iterations=K], NAME one of " + names +

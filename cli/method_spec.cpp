@@ -36,7 +36,7 @@ double number(const std::string& spec, const std::string& key, const std::string
 
 const std::vector<std::string>& compare_method_names() {
   static const std::vector<std::string> names{"asap",       "larap",           "arap", "poisson",
-                                              "ceres-arap", "ceres-injective", "lscm"};
+                                              "ceres-arap", "ceres-injective", "lscm", "slim"};
   return names;
 }
 
@@ -66,7 +66,7 @@ std::vector<MethodSpec> parse_method_specs(const std::string& list) {
         if (!(spec.beta >= 0 && spec.beta < 1))
           throw InvalidArgument("method '" + text + "': beta must be in [0, 1), got " + value);
       } else if (key == "iterations") {
-        if (spec.name != "arap" && spec.name.rfind("ceres-", 0) != 0)  // linear: asap, larap, poisson, lscm
+        if (spec.name != "arap" && spec.name != "slim" && spec.name.rfind("ceres-", 0) != 0)  // linear: asap, larap, poisson, lscm
           throw InvalidArgument("method '" + text + "': iterations does not apply to " + spec.name + " (a linear solve)");
         const double k = number(text, key, value);
         if (k < 1 || k != std::floor(k) || k > 1e7)

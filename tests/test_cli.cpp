@@ -125,6 +125,35 @@ TEST_F(Cli, ParametrizeWritesUvsAndRefusesNonDisks) {
   EXPECT_FALSE(std::filesystem::exists(out_));
 }
 
+TEST_F(Cli, ParametrizeSlimReportsAFlipFreeMapAndRefusesArapOptions) {
+  const std::string patch = test::temp_path("cli_patch.obj");
+  write_obj(patch, curved_patch(8, 1.2));
+  const CliRun run = run_cli("parametrize " + patch + " --method slim --tutte cotan --tolerance 1e-6 --out " + out_ +
+                             " --report " + report_);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("slim beta=0: flips=0"), std::string::npos) << run.output;
+  const Json report = read_json(report_);
+  EXPECT_EQ(report["method"], "slim");
+  EXPECT_EQ(report["tutte"], "cotan");
+  EXPECT_EQ(report["flips"], 0);
+  EXPECT_EQ(report["converged"], true);
+  EXPECT_EQ(report["pins"].size(), 1u);
+  const auto history = report["energy_history"].get<std::vector<double>>();
+  ASSERT_EQ(history.size(), report["iterations"].get<size_t>() + 1);
+  for (size_t k = 1; k < history.size(); ++k) EXPECT_LT(history[k], history[k - 1]);
+  EXPECT_EQ(report["E"].get<double>(), history.back());
+  EXPECT_EQ(report["factorizations"], report["iterations"]);
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--method slim --init harmonic", "--init does not apply to --method slim"},
+           {"--method arap --tutte cotan", "--tutte does not apply to --method arap"},
+           {"--method lscm --tutte cotan", "--tutte does not apply to --method lscm"},
+           {"--method slim --tutte mean", "unknown Tutte weighting 'mean'"}}) {
+    const CliRun refused = run_cli("parametrize " + patch + " " + args + " --out " + out_);
+    EXPECT_NE(refused.exit_code, 0) << args;
+    EXPECT_NE(refused.output.find(message), std::string::npos) << args << ": " << refused.output;
+  }
+}
+
 TEST_F(Cli, SurfaceDeformWithHardAndSoftHandles) {
   const std::string patch = test::temp_path("cli_patch.obj"), hard = test::temp_path("cli_hard.txt"),
                     soft = test::temp_path("cli_soft.txt");

@@ -67,7 +67,7 @@ TEST_F(CliCompare, TableAgreesWithWhatTheMethodsAre) {
 TEST_F(CliCompare, ParametrizationsOfADisk) {
   const std::string disk = test::temp_path("cap.obj"), report = test::temp_path("compare_uv.json");
   write_obj(disk, curved_patch(12, 0.8));
-  const CliRun run = run_cli("compare " + disk + " --parametrize --methods lscm,arap:iterations=500,ceres-arap,ceres-injective --report " +
+  const CliRun run = run_cli("compare " + disk + " --parametrize --methods lscm,arap:iterations=500,ceres-arap,ceres-injective,slim --report " +
                              report);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const Json table = read_json(report);
@@ -83,6 +83,13 @@ TEST_F(CliCompare, ParametrizationsOfADisk) {
   EXPECT_GT((*lscm)["E_arap"].get<double>(), (*ceres)["E_arap"].get<double>());
   EXPECT_EQ((*injective)["flips"], 0);
   EXPECT_TRUE((*injective)["E_symmetric_dirichlet"].is_number());
+  // SLIM and the Ceres injective reference (L-BFGS from another Tutte map) minimise the same
+  // symmetric Dirichlet energy independently: the same minimum, no flips.
+  const Json* slim = row_of(table, "slim");
+  ASSERT_TRUE(slim);
+  EXPECT_EQ((*slim)["flips"], 0);
+  EXPECT_NEAR((*slim)["E_symmetric_dirichlet"].get<double>(), (*injective)["E_symmetric_dirichlet"].get<double>(),
+              1e-6 * (*injective)["E_symmetric_dirichlet"].get<double>());
   const CliRun deformation_method = run_cli("compare " + disk + " --parametrize --methods asap");
   EXPECT_EQ(deformation_method.exit_code, 1);
   EXPECT_NE(deformation_method.output.find("method 'asap' is a deformation"), std::string::npos) << deformation_method.output;
@@ -122,7 +129,7 @@ TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   };
   const std::vector<Case> cases = {
       {"asap,bogus",
-       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective, lscm"},
+       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective, lscm, slim"},
       {"asap:beta=1", "method 'asap:beta=1': beta must be in [0, 1), got 1"},
       {"asap:beta=x", "method 'asap:beta=x': beta needs a finite number, got 'x'"},
       {"asap:iterations=3", "iterations does not apply to asap (a linear solve)"},

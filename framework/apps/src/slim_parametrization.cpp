@@ -99,7 +99,14 @@ SlimResult minimize_slim(const Mesh& surface, const Eigen::MatrixXd& start, Inde
   auto clock = Clock::now();
   SlimProxyEnergy proxy(surface, start);  // throws for a start that folds
   out.times.assembly += seconds_since(clock);
-  EnergyMinimizer minimizer(proxy, norm, VertexConstraints::hard({pinned}), solver);
+  // The proxy is positive definite by construction (positive weights, one pinned vertex), but
+  // its weights spread as far as its triangles' distortion does (w ~ s^-3/2 for a triangle
+  // crushed to s: a uniform Tutte map of a long limb): pivot ratios of 1e-13 are the weights,
+  // not a kernel. The singular-pivot test is off for it; a backend that meets a non-positive
+  // pivot still fails, and a direction spoilt by round-off is caught by the line search.
+  SolverOptions proxy_solver = solver;
+  proxy_solver.direct.singular_pivot_ratio = 0.0;
+  EnergyMinimizer minimizer(proxy, norm, VertexConstraints::hard({pinned}), proxy_solver);
   if (!minimizer.factorization_status().success) throw SolverError("slim: " + minimizer.factorization_status().message);
   out.times += minimizer.setup_times();
   const Eigen::MatrixXd pin_position = start.row(pinned);

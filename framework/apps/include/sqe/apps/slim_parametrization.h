@@ -58,7 +58,10 @@ struct SlimResult : SolveSummary {
 /// `iteration`: iterations >= 0 runs exactly that many (fewer only on "no descent"), otherwise
 /// until |E_k-1 - E_k| / E_k < tolerance, at most max_iterations; on_iteration gets E_SD too.
 /// Throws InvalidArgument (start of the wrong shape, flipped or degenerate in the start, pinned
-/// vertex out of range) or SolverError (the proxy could not be factorised or solved).
+/// vertex out of range) or SolverError (the proxy could not be factorised or solved). The
+/// singular-pivot test of direct backends (DirectOptions::singular_pivot_ratio) is off for the
+/// proxy: it is positive definite by construction, and its pivot ratio measures the spread of
+/// the weights (1e-13 on a uniform Tutte map of a horse), not a kernel.
 SlimResult minimize_slim(const Mesh& surface, const Eigen::MatrixXd& start, Index pinned, const SmoothingNorm& norm,
                          const SolverOptions& solver = {}, const LocalGlobalOptions& iteration = {},
                          const SlimObserver& observer = {});
