@@ -13,6 +13,7 @@
 #include "sqe/energies/tutte.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
 #include "sqe/topology.h"
@@ -272,6 +273,21 @@ TEST(Slim, SmoothedProxyStillNeverFlipsAndIsThreadCountIndependent) {
   }
   EXPECT_EQ(one.uv, all.uv);
   EXPECT_EQ(one.energy_history, all.energy_history);
+}
+
+TEST(Slim, RealDiskStaysFlipFreeEveryIteration) {
+  SQE_REQUIRE_DATA_FILE(path, "public/disk_mushroom.off");
+  const Mesh disk = read_mesh(path).mesh;
+  validate_mesh(disk, path);
+  const Eigen::MatrixXd start = tutte_disk_map(disk, TutteWeights::uniform);
+  const SmoothingNorm area(disk, {});
+  LocalGlobalOptions iteration;
+  iteration.iterations = 6;
+  const SlimResult r = minimize_slim(disk, start, 0, area, {}, iteration, [&](int k, const Eigen::MatrixXd& uv, double) {
+    EXPECT_TRUE(uv_flipped_triangles(disk, uv).empty()) << "iteration " << k;
+  });
+  EXPECT_EQ(r.iterations, 6);
+  for (size_t k = 1; k < r.energy_history.size(); ++k) EXPECT_LT(r.energy_history[k], r.energy_history[k - 1]);
 }
 
 }  // namespace
