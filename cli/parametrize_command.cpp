@@ -182,7 +182,10 @@ class ParametrizeCommand : public Command {
     report["output"] = r.out_path;
     report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
     if (arap) report["init"] = r.init;
-    if (slim) report["tutte"] = r.tutte;
+    if (slim) {
+      report["tutte"] = r.tutte;
+      report["stop_reason"] = result.stop_reason;
+    }
     report["config"] = options_.config();
     if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
     outputs.commit();

@@ -135,6 +135,7 @@ TEST_F(Cli, ParametrizeSlimReportsAFlipFreeMapAndRefusesArapOptions) {
   const Json report = read_json(report_);
   EXPECT_EQ(report["method"], "slim");
   EXPECT_EQ(report["tutte"], "cotan");
+  EXPECT_EQ(report["stop_reason"], "tolerance");
   EXPECT_EQ(report["flips"], 0);
   EXPECT_EQ(report["converged"], true);
   EXPECT_EQ(report["pins"].size(), 1u);

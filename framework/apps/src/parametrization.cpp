@@ -140,6 +140,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
     const double tutte_seconds = seconds_since(clock);
     SlimResult slim = minimize_slim(surface, start, pin, norm, options.solver, options.iteration);
     slim.times.factorization += tutte_seconds;  // the Tutte solve: its assembly and factorisation
+    out.stop_reason = slim.stop_reason;
     static_cast<SolveSummary&>(out) = std::move(slim);
     out.pins.vertices.resize(1);
     out.pins.positions = out.result.positions.row(pin);

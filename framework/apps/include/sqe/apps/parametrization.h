@@ -54,6 +54,7 @@ struct ParametrizeResult : SolveSummary {
   std::vector<Index> flipped;
   UvDistortion distortion;
   HandleSet pins;  // the pins of the last stage (ARAP with default pins: the first only)
+  std::string stop_reason;  // slim: "tolerance", "iterations" or "no descent" (SlimResult); else empty
 };
 
 /// Parametrises a validated disk-topology surface (3 coordinates). `pins`: null for the default
