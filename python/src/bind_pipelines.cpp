@@ -207,7 +207,8 @@ void bind_pipelines(py::module_& m) {
         py::arg("iterations") = py::none(), py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000,
         py::arg("scale_invariant") = false, py::arg("solver") = "auto", py::arg("threads") = 0,
         "UV map of a disk-topology surface as `sqe parametrize` computes it: (uv N x 2, report).\n"
-        "method lscm | arap (started from init lscm | harmonic). pins: vertex indices with pin_uv\n"
+        "method lscm | arap (started from init lscm | harmonic) | slim (from a uniform Tutte map;\n"
+        "never folds; at most one pin). pins: vertex indices with pin_uv\n"
         "(P x 2); None: two far boundary vertices.");
 }
 
