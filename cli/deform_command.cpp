@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -13,6 +14,7 @@
 #ifdef SQE_WITH_REFERENCES
 #include "reference_gap.h"
 #endif
+#include "sqe/apps/beta_search.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/apps/surface_deformation.h"
@@ -35,7 +37,11 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
   o.add("energy", r.energy, "energy (surfaces: " + choices<SurfaceEnergy>() + "; tets: " + choices<VolumeEnergy>() + ")",
         choices<PlanarEnergy>());
-  o.add("beta", r.beta, "smoothness weight in [0, 1)");
+  o.add_number_or_word("beta", r.beta, r.beta_auto, "auto",
+                       "smoothness weight in [0, 1), or auto: the smallest beta without flipped triangles (planar, "
+                       "surfaces; see --beta-max, --beta-tolerance)");
+  o.add("beta-max", r.beta_max, "--beta auto: the largest beta tried");
+  o.add("beta-tolerance", r.beta_tolerance, "--beta auto: bisection stops when the flip-free and the flipping beta are this close");
   o.add("regularizer", r.regularizer, "regularisation (surfaces: energy-smoothness|none)", choices<Regularizer>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
   o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
@@ -132,6 +138,13 @@ void refuse_reference(RunOptions& o, const DeformRequest& r, bool has_reference)
   if (!has_reference) o.refuse("reference", "to --energy " + r.energy + " (the Ceres reference is of arap)");
 }
 
+/// --beta-max and --beta-tolerance take part only with --beta auto.
+void keep_beta_search_keys(RunOptions& o, const DeformRequest& r) {
+  if (r.beta_auto) return;
+  o.refuse("beta-max", "without --beta auto");
+  o.refuse("beta-tolerance", "without --beta auto");
+}
+
 /// Fails fast (before the mesh is read) on a name in neither the planar nor the surface table.
 void check_energy_name(const std::string& energy) {
   for (const std::string& name : names<SurfaceEnergy>())
@@ -171,7 +184,18 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
   if (iterates) options.init = parse_name<SurfaceStart>(r.init);
-  const SurfaceDeformResult result = deform_surface(mesh, hard, soft, options);
+  std::optional<BetaSearchResult> search;
+  SurfaceDeformResult result;
+  if (r.beta_auto) {
+    if (regularizer != Regularizer::energy_smoothness)
+      throw InvalidArgument("--beta auto searches the beta of W_n: it does not apply to --regularizer " + r.regularizer);
+    SurfaceBetaSearch found = deform_surface_auto_beta(mesh, hard, soft, options, beta_search_options(r.beta_max, r.beta_tolerance));
+    search = std::move(found.search);
+    result = std::move(found.result);
+    options.beta = search->beta;
+  } else {
+    result = deform_surface(mesh, hard, soft, options);
+  }
   end_terminal_progress();
   log_solve(r.energy + " surface", result);
   const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
@@ -204,6 +228,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   report["soft_weight"] = r.soft_weight;
   report["max_handle_residual"] = result.max_handle_residual;
   if (iterates) report["init"] = r.init;
+  if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = surface_arap_reference(mesh, hard, soft, r.soft_weight, options.beta, r.scale_invariant,
@@ -212,9 +237,10 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   report["config"] = o.config();
-  outcome.summary = fmt::format("{} surface beta={}: E_P={:g} E_R={:g} flips={}{} -> {}{}", r.energy, options.beta,
+  outcome.summary = fmt::format("{} surface beta={}: E_P={:g} E_R={:g} flips={}{}{} -> {}{}", r.energy, options.beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
-                                iteration_note(result, options.iteration, iterates), r.out_path,
+                                iteration_note(result, options.iteration, iterates),
+                                search ? beta_search_note(*search) : "", r.out_path,
                                 result_warning(flipped.size(), mesh.element_count(),
                                                std::isfinite(outcome.integral_energy), result.converged));
   if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
@@ -237,6 +263,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
     throw InvalidArgument("Tikhonov baselines are planar only");
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");
+  if (r.beta_auto) throw InvalidArgument("--beta auto is for planar and surface deformation, not tet meshes");
   if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
   if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
     throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
@@ -319,9 +346,11 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   PlanarDeformOptions options;
   check_energy_name(r.energy);
   check_reference(r);
-  options.beta = r.beta;
+  options.beta = r.beta_auto ? 0.0 : r.beta;
   options.scale_invariant = r.scale_invariant;
   options.regularizer = parse_name<Regularizer>(r.regularizer);
+  keep_beta_search_keys(o, r);
+  if (r.beta_auto) beta_search_options(r.beta_max, r.beta_tolerance);  // checked before any work
   options.solver = parse_solver_config(r.solver);
   r.solver = solver_config_string(options.solver);  // the report records the resolved form
   make_linear_solver(options.solver);               // unknown names fail before any work
@@ -366,7 +395,16 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   const HandleSet handles = read_handles(r.handles_path, mesh);
   const double validate_seconds = seconds_since(t);
 
-  const PlanarDeformResult result = deform_planar(mesh, handles, options);
+  std::optional<BetaSearchResult> search;
+  PlanarDeformResult result;
+  if (r.beta_auto) {
+    PlanarBetaSearch found = deform_planar_auto_beta(mesh, handles, options, beta_search_options(r.beta_max, r.beta_tolerance));
+    search = std::move(found.search);
+    result = std::move(found.result);
+  } else {
+    result = deform_planar(mesh, handles, options);
+  }
+  const double beta = search ? search->beta : r.beta;  // as run
   end_terminal_progress();
   log_solve(r.energy, result);
 
@@ -379,7 +417,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
 
   if (!r.png_path.empty()) {
     RenderPanel panel;
-    panel.title = fmt::format("{}, beta = {}", r.energy, r.beta);
+    panel.title = fmt::format("{}, beta = {}", r.energy, beta);
     panel.mesh = deformed;
     panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
     panel.handles = handles.vertices;
@@ -396,7 +434,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   Json timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   timings["smoothing_norm"] = result.smoothing_norm_seconds;
   Json& report = outcome.report;
-  add_request_keys(report, r, r.beta, nullptr);
+  add_request_keys(report, r, beta, nullptr);
   report["E_T"] = result.result.extra_energy;
   add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
   report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
@@ -406,17 +444,19 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   report["output"] = r.out_path;
   report["timings"] = timings;
   if (arap) report["init"] = r.init;
+  if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
-    report["reference"] = planar_arap_reference(mesh, handles, options.regularizer == Regularizer::none ? 0.0 : r.beta,
+    report["reference"] = planar_arap_reference(mesh, handles, options.regularizer == Regularizer::none ? 0.0 : beta,
                                                 r.scale_invariant, result.energy_history, result.result.positions);
 #endif
   report["config"] = o.config();
   const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&
                       std::isfinite(result.distortion.conformal.mean) && std::isfinite(result.distortion.isometric.mean);
-  outcome.summary = fmt::format("{} beta={}: E_P={:g} E_R={:g} flips={}{} -> {}{}", r.energy, r.beta,
+  outcome.summary = fmt::format("{} beta={}: E_P={:g} E_R={:g} flips={}{}{} -> {}{}", r.energy, beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
-                                iteration_note(result, options.iteration, arap), r.out_path,
+                                iteration_note(result, options.iteration, arap),
+                                search ? beta_search_note(*search) : "", r.out_path,
                                 result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
   if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
   outputs.commit();

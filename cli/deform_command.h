@@ -17,6 +17,9 @@ struct DeformRequest {
   bool report_elements = false;  // per-element arrays in the report, too
   std::string energy = "asap";
   double beta = 0.0;
+  bool beta_auto = false;        // --beta auto: search the smallest flip-free beta (beta_search.h)
+  double beta_max = 0.9;         // --beta auto: largest beta tried
+  double beta_tolerance = 0.01;  // --beta auto: bisection tolerance
   std::string regularizer = "energy-smoothness";
   std::string solver = "auto";
   int threads = 0;  // 0: all cores

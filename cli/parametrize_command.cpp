@@ -2,6 +2,7 @@
 // a disk-topology surface; OBJ output carries the 3D positions and the UVs as vt.
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +13,7 @@
 #include "progress.h"
 #include "report.h"
 #include "run_options.h"
+#include "sqe/apps/beta_search.h"
 #include "sqe/apps/parametrization.h"
 #include "sqe/errors.h"
 #include "sqe/io/handles_io.h"
@@ -32,6 +34,9 @@ struct ParametrizeRequest {
   std::string method = "lscm";
   std::string init = "lscm";
   double beta = 0.0;
+  bool beta_auto = false;  // --beta auto
+  double beta_max = 0.9;
+  double beta_tolerance = 0.01;
   bool scale_invariant = false;
   bool triangulate = false;
   std::string solver = "auto";
@@ -54,7 +59,12 @@ class ParametrizeCommand : public Command {
     o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
     o.add("method", r.method, "parametrisation method", choices<ParametrizeMethod>());
     o.add("init", r.init, "arap: start", choices<ParametrizeStart>());
-    o.add("beta", r.beta, "smoothness weight in [0, 1)");
+    o.add_number_or_word("beta", r.beta, r.beta_auto, "auto",
+                         "smoothness weight in [0, 1), or auto: the smallest beta without flipped triangles (see "
+                         "--beta-max, --beta-tolerance)");
+    o.add("beta-max", r.beta_max, "--beta auto: the largest beta tried");
+    o.add("beta-tolerance", r.beta_tolerance,
+          "--beta auto: bisection stops when the flip-free and the flipping beta are this close");
     o.add("pins", r.pins_path, "pinned vertices, lines 'index u v' (default: two far boundary vertices)", "FILE");
     o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
     o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
@@ -103,6 +113,12 @@ class ParametrizeCommand : public Command {
         options_.refuse(key, "to --method lscm (a linear solve; only arap iterates)");
     }
     check_beta(options.beta);
+    if (r.beta_auto) {
+      beta_search_options(r.beta_max, r.beta_tolerance);  // checked before any work
+    } else {
+      options_.refuse("beta-max", "without --beta auto");
+      options_.refuse("beta-tolerance", "without --beta auto");
+    }
     make_linear_solver(options.solver);
     if (arap) check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
     // Every output is checked (and its temporary created) before any work; they are renamed
@@ -132,7 +148,17 @@ class ParametrizeCommand : public Command {
     if (!r.pins_path.empty()) pins = read_handles(r.pins_path, mesh, 2);
     const double validate_seconds = seconds_since(t);
 
-    const ParametrizeResult result = parametrize(mesh, r.pins_path.empty() ? nullptr : &pins, options);
+    std::optional<BetaSearchResult> search;
+    ParametrizeResult result;
+    if (r.beta_auto) {
+      ParametrizeBetaSearch found = parametrize_auto_beta(mesh, r.pins_path.empty() ? nullptr : &pins, options,
+                                                          beta_search_options(r.beta_max, r.beta_tolerance));
+      search = std::move(found.search);
+      result = std::move(found.result);
+    } else {
+      result = parametrize(mesh, r.pins_path.empty() ? nullptr : &pins, options);
+    }
+    const double beta = search ? search->beta : r.beta;  // as run
     end_terminal_progress();
     log_solve(r.method, result);
 
@@ -147,7 +173,7 @@ class ParametrizeCommand : public Command {
     const double write_seconds = seconds_since(t);
     if (!r.png_path.empty()) {
       RenderPanel panel;
-      panel.title = fmt::format("{}, beta = {}", r.method, r.beta);
+      panel.title = fmt::format("{}, beta = {}", r.method, beta);
       panel.mesh = mesh;
       panel.mesh.vertices = result.uv;
       panel.values = result.distortion.conformal_per_element;
@@ -162,7 +188,7 @@ class ParametrizeCommand : public Command {
     report["command"] = "parametrize";
     report["mesh"] = r.mesh_path;
     report["method"] = r.method;
-    report["beta"] = r.beta;
+    report["beta"] = beta;
     report["scale_invariant"] = r.scale_invariant;
     add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
     report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
@@ -172,15 +198,16 @@ class ParametrizeCommand : public Command {
     report["output"] = r.out_path;
     report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, seconds_since(start));
     if (arap) report["init"] = r.init;
+    if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
     report["config"] = options_.config();
     if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
     outputs.commit();
     const auto& d = result.distortion;
     const bool finite = std::isfinite(d.conformal.mean) && std::isfinite(d.conformal.max) && std::isfinite(d.area.mean) &&
                         std::isfinite(d.area.max) && std::isfinite(d.isometric.mean) && std::isfinite(d.isometric.max);
-    fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{} -> {}{}\n", r.method, r.beta, result.flipped.size(),
+    fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{}{} -> {}{}\n", r.method, beta, result.flipped.size(),
                result.distortion.conformal.mean, result.distortion.conformal.max,
-               iteration_note(result, options.iteration, arap), r.out_path,
+               iteration_note(result, options.iteration, arap), search ? beta_search_note(*search) : "", r.out_path,
                result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
     return 0;
   }

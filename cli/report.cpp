@@ -40,6 +40,41 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
   report["threads"] = active_thread_count();
 }
 
+Json beta_search_json(const BetaSearchResult& search, const BetaSearchOptions& options) {
+  Json trials = Json::array();
+  for (const BetaTrial& t : search.trials)
+    trials.push_back(Json{{"beta", t.beta},
+                          {"flips", t.flips},
+                          {"max_distortion", t.max_distortion},
+                          {"iterations", t.iterations},
+                          {"converged", t.converged},
+                          {"analyses", t.analyses},
+                          {"factorizations", t.factorizations},
+                          {"seconds", t.seconds}});
+  return Json{{"outcome", to_string(search.outcome)},
+              {"beta", search.beta},
+              {"distortion_metric", search.distortion_metric},
+              {"analyses", search.analyses},
+              {"factorizations", search.factorizations},
+              {"seconds", search.seconds},
+              {"beta_max", options.beta_max},
+              {"tolerance", options.tolerance},
+              {"trials", trials}};
+}
+
+std::string beta_search_note(const BetaSearchResult& search) {
+  return fmt::format(" (beta auto: {}, {} trials, {} analyses, {} factorizations)", to_string(search.outcome),
+                     search.trials.size(), search.analyses, search.factorizations);
+}
+
+BetaSearchOptions beta_search_options(double beta_max, double tolerance) {
+  BetaSearchOptions options;
+  options.beta_max = beta_max;
+  options.tolerance = tolerance;
+  check_beta_search(options);
+  return options;
+}
+
 Json timings_json(double read, double validate, const StageTimes& stages, double write, double total) {
   return Json{{"read", read},       {"validate", validate}, {"assembly", stages.assembly},
               {"factorization", stages.factorization}, {"solve", stages.solve}, {"write", write},

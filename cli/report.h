@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "run_options.h"
+#include "sqe/apps/beta_search.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/io/atomic_file.h"
 #include "sqe/local_global.h"
@@ -57,6 +58,17 @@ Eigen::VectorXd flipped_field(const std::vector<Index>& flipped, Index element_c
 /// The summary line's iteration part: "" for linear solves, " iterations=K" for a local/global
 /// run, plus " (stopped at the cap of N steps before the tolerance)" when it did not converge.
 std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions& iteration, bool iterative);
+
+/// The "beta_search" object of a `--beta auto` report: outcome, beta, distortion_metric,
+/// analyses, factorizations, seconds, beta_max, tolerance and every trial (beta, flips,
+/// max_distortion, iterations, converged, analyses, factorizations, seconds).
+Json beta_search_json(const BetaSearchResult& search, const BetaSearchOptions& options);
+
+/// The summary line's part of a `--beta auto` run: " (beta auto: flip-free, 9 trials, 2 analyses)".
+std::string beta_search_note(const BetaSearchResult& search);
+
+/// BetaSearchOptions from --beta-max and --beta-tolerance, checked (InvalidArgument).
+BetaSearchOptions beta_search_options(double beta_max, double tolerance);
 
 /// Per-iteration progress (debug level: --verbose) and stage timings of a finished solve.
 void log_solve(const std::string& what, const SolveSummary& solved);

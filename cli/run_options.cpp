@@ -75,6 +75,12 @@ CLI::Option* RunOptions::add(const std::string& key, int& value, const std::stri
   return attach(*entries_.back(), help, "INT", false);
 }
 
+CLI::Option* RunOptions::add_number_or_word(const std::string& key, double& value, bool& word_given,
+                                            const std::string& word, const std::string& help) {
+  entries_.push_back(new_entry(key, NumberOrWord{&value, &word_given, word}));
+  return attach(*entries_.back(), fmt::format("{} (default {})", help, value), "NUMBER|" + word, false);
+}
+
 CLI::Option* RunOptions::add_flag(const std::string& key, bool& value, const std::string& help) {
   entries_.push_back(new_entry(key, &value));
   return attach(*entries_.back(), help, "", false);
@@ -136,6 +142,15 @@ void RunOptions::read_run_file(const std::string& path) {
     } else if (auto* b = std::get_if<bool*>(&e.target)) {
       if (!value.is_boolean()) throw wrong("true or false");
       **b = value.get<bool>();
+    } else if (auto* either = std::get_if<NumberOrWord>(&e.target)) {
+      if (value.is_number()) {
+        *either->number = value.get<double>();
+        *either->word_given = false;
+      } else if (value.is_string() && value.get<std::string>() == either->word) {
+        *either->word_given = true;
+      } else {
+        throw wrong(fmt::format("a number or \"{}\"", either->word).c_str());
+      }
     } else if (auto* list = std::get_if<std::vector<std::string>*>(&e.target)) {
       if (!value.is_array()) throw wrong("an array of strings");
       (*list)->clear();
@@ -154,6 +169,16 @@ void RunOptions::from_command_line(Entry& e) {
   else if (auto* d = std::get_if<double*>(&e.target)) **d = number_from_text(e.key, e.text);
   else if (auto* i = std::get_if<int*>(&e.target)) **i = integer_from_text(e.key, e.text);
   else if (auto* b = std::get_if<bool*>(&e.target)) **b = true;
+  else if (auto* either = std::get_if<NumberOrWord>(&e.target)) {
+    *either->word_given = e.text == either->word;
+    if (!*either->word_given) {
+      char* end = nullptr;
+      const double v = std::strtod(e.text.c_str(), &end);
+      if (e.text.empty() || *end)
+        throw UsageError(fmt::format("option --{} needs a number or '{}', got '{}'", e.key, either->word, e.text));
+      *either->number = v;
+    }
+  }
   // lists are bound directly
   e.source = Source::command_line;
 }
@@ -219,6 +244,9 @@ Json RunOptions::config() const {
       out[e->key] = **i;
     } else if (auto* b = std::get_if<bool*>(&e->target)) {
       out[e->key] = **b;
+    } else if (auto* either = std::get_if<NumberOrWord>(&e->target)) {
+      if (*either->word_given) out[e->key] = either->word;
+      else out[e->key] = *either->number;
     } else if (auto* list = std::get_if<std::vector<std::string>*>(&e->target)) {
       out[e->key] = **list;
     }

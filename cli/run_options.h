@@ -33,6 +33,12 @@ class RunOptions {
                    const std::string& value_names = "TEXT", bool positional = false);
   CLI::Option* add(const std::string& key, double& value, const std::string& help);
   CLI::Option* add(const std::string& key, int& value, const std::string& help);
+  /// A number that may be one word instead: "--key NUMBER" or "--key WORD" (--beta auto); in a
+  /// run file a number or the string WORD; config() writes WORD when it was given, else the
+  /// number. `word_given` is set when WORD was given (and `value` keeps its default), cleared
+  /// when a number was.
+  CLI::Option* add_number_or_word(const std::string& key, double& value, bool& word_given, const std::string& word,
+                                  const std::string& help);
   /// "--key" without a value (true when present).
   CLI::Option* add_flag(const std::string& key, bool& value, const std::string& help);
   /// The remaining positionals, e.g. the result meshes of `sqe render`.
@@ -67,7 +73,12 @@ class RunOptions {
 
  private:
   enum class Source { fallback, file, command_line };
-  using Target = std::variant<std::string*, double*, int*, bool*, std::vector<std::string>*>;
+  struct NumberOrWord {
+    double* number;
+    bool* word_given;
+    std::string word;
+  };
+  using Target = std::variant<std::string*, double*, int*, bool*, std::vector<std::string>*, NumberOrWord>;
   struct Entry {
     std::string key;
     Target target;

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energies/tikhonov.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
@@ -253,6 +254,87 @@ TEST(QuadraticProblem, SplitFreeFixedEqualsTheTripletSplit) {
   EXPECT_THROW(split_free_fixed(Q, {{5}, {}, {}}), InvalidArgument);
   EXPECT_THROW(split_free_fixed(Q, {{1, 1}, {}, {}}), InvalidArgument);
   EXPECT_THROW(split_free_fixed(Q, {{1}, {1}, {1.0}}), InvalidArgument);
+}
+
+
+// --- a new norm (another beta) with the solver kept: refactorize(norm) ---
+
+TEST(QuadraticProblem, RefactorizeWithANewNormKeepsTheAnalysisForEveryPositiveBeta) {
+  const Mesh mesh = test::jittered_grid(7, 5, 4);
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  Constraints k;
+  k.hard = {0, 1, 2 * 20, 2 * 20 + 1, 2 * 47, 2 * 47 + 1};
+  k.soft = {2 * 9};
+  k.soft_weights = {5.0};
+  const Eigen::MatrixXd c = random_matrix(E.rows(), 1, 6), values = random_matrix(6, 1, 7), soft = random_matrix(1, 1, 8);
+  for (const std::string& solver : {"ldlt", "cholmod"}) {
+    auto norm = std::make_unique<SmoothingNorm>(mesh, SmoothingNormOptions{0.1, {}, false});
+    QuadraticProblem problem(E, *norm, k, parse_solver_config(solver));
+    int factorizations = 1;
+    for (const double beta : {0.3, 0.55, 0.9, 0.05}) {
+      auto next = std::make_unique<SmoothingNorm>(mesh, SmoothingNormOptions{beta, {}, false});
+      ASSERT_TRUE(problem.refactorize(*next).success) << solver << " beta " << beta;
+      norm = std::move(next);  // the old norm goes only once the problem refers to the new one
+      EXPECT_EQ(&problem.norm(), norm.get());
+      const QuadraticProblem fresh(E, *norm, k, parse_solver_config(solver));
+      const SolveResult reused = problem.solve(c, values, soft), expected = fresh.solve(c, values, soft);
+      ASSERT_TRUE(reused.status.success && expected.status.success);
+      EXPECT_LT((reused.solution - expected.solution).cwiseAbs().maxCoeff(), 1e-12) << solver << " beta " << beta;
+      EXPECT_EQ(problem.analysis_count(), 1) << solver << " beta " << beta;
+      EXPECT_EQ(problem.factorization_count(), ++factorizations) << solver;
+    }
+  }
+}
+
+TEST(QuadraticProblem, RefactorizeFromBetaZeroAnalysesOnceMore) {
+  // A_n alone (beta = 0) has no D_n term: E^T A_n E has fewer entries than any beta > 0.
+  const Mesh mesh = test::jittered_grid(5, 4, 5);
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  const SmoothingNorm zero(mesh, {0.0, {}, false}), some(mesh, {0.2, {}, false}), more(mesh, {0.6, {}, false});
+  EXPECT_LT(zero.normal_matrix(E).nonZeros(), some.normal_matrix(E).nonZeros());
+  EXPECT_EQ(some.normal_matrix(E).nonZeros(), more.normal_matrix(E).nonZeros());
+  Constraints k;
+  k.hard = {0, 1, 2 * 29, 2 * 29 + 1};
+  QuadraticProblem problem(E, zero, k, parse_solver_config("ldlt"));
+  problem.refactorize(some);
+  problem.refactorize(more);
+  EXPECT_EQ(problem.analysis_count(), 2);
+  EXPECT_EQ(problem.factorization_count(), 3);
+  // Another number of sites is refused before anything changes.
+  const SmoothingNorm other(test::jittered_grid(4, 4, 5), {0.2, {}, false});
+  EXPECT_THROW(problem.refactorize(other), InvalidArgument);
+  EXPECT_EQ(&problem.norm(), &more);
+}
+
+TEST(EnergyMinimizer, RefactorizeWithANewNormEqualsAFreshMinimizerAlsoWithExtraRows) {
+  const Mesh mesh = test::jittered_grid(8, 4, 6);
+  const AsapEnergy asap(mesh);
+  const VertexConstraints handles = VertexConstraints::hard({0, 8, 44});
+  const Eigen::MatrixXd positions = random_matrix(3, 2, 9);
+  const ExtraRows extra = tikhonov_rows(asap, parse_tikhonov("tikhonov-u1"), 0.3);
+  for (const ExtraRows* rows : {static_cast<const ExtraRows*>(nullptr), &extra}) {
+    auto norm = std::make_unique<SmoothingNorm>(mesh, SmoothingNormOptions{0.0, {}, false});
+    EnergyMinimizer minimizer(asap, *norm, handles, parse_solver_config("ldlt"), rows);
+    for (const double beta : {0.2, 0.4, 0.7}) {
+      auto next = std::make_unique<SmoothingNorm>(mesh, SmoothingNormOptions{beta, {}, false});
+      ASSERT_TRUE(minimizer.refactorize(*next).success);
+      norm = std::move(next);
+      const EnergyMinimizer fresh(asap, *norm, handles, parse_solver_config("ldlt"), rows);
+      const MinimizerResult reused = minimizer.solve(positions), expected = fresh.solve(positions);
+      EXPECT_LT((reused.positions - expected.positions).cwiseAbs().maxCoeff(), 1e-12) << beta;
+      EXPECT_NEAR(reused.energy, expected.energy, 1e-12 * std::max(1.0, expected.energy));
+      EXPECT_NEAR(reused.variation_energy, expected.variation_energy, 1e-12 * std::max(1.0, expected.variation_energy));
+    }
+    EXPECT_EQ(minimizer.problem().analysis_count(), 2);  // beta 0, then one for every beta > 0
+    EXPECT_EQ(minimizer.problem().factorization_count(), 4);
+  }
+  // A norm of another mesh is refused.
+  const SmoothingNorm norm(mesh, {0.1, {}, false});
+  EnergyMinimizer minimizer(asap, norm, handles);
+  const SmoothingNorm elsewhere(test::jittered_grid(8, 4, 7), {0.1, {}, false});
+  EXPECT_THROW(minimizer.refactorize(elsewhere), InvalidArgument);
 }
 
 }  // namespace

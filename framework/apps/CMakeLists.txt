@@ -1,6 +1,7 @@
 # sqe::apps — the pipelines the program runs (planar, surface and volume deformation, parametrisation),
 # their initial guesses and quality metrics.
 sqe_add_component(apps
+  src/beta_search.cpp
   src/deformation_metrics.cpp
   src/continuous_deformation.cpp
   src/planar_deformation.cpp

@@ -66,4 +66,37 @@ PlanarDistortion planar_distortion(const Mesh& rest, const Eigen::MatrixXd& posi
   return d;
 }
 
+PlanarDistortion surface_distortion(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (rest.dimension() != 3 || rest.simplex_size() != 3 || positions.cols() != 3 || positions.rows() != rest.vertex_count())
+    throw InvalidArgument("surface_distortion needs a surface and |V| x 3 positions");
+  PlanarDistortion d;
+  d.conformal_per_element.resize(rest.element_count());
+  d.isometric_per_element.resize(rest.element_count());
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Index t = 0; t < rest.element_count(); ++t) {
+    auto edges = [&](const Eigen::MatrixXd& p) {
+      Eigen::Matrix<double, 3, 2> e;
+      const Eigen::Vector3d a = p.row(rest.elements(t, 0));
+      e.col(0) = Eigen::Vector3d(p.row(rest.elements(t, 1))) - a;
+      e.col(1) = Eigen::Vector3d(p.row(rest.elements(t, 2))) - a;
+      return e;
+    };
+    const Eigen::Matrix<double, 3, 2> before = edges(rest.vertices), after = edges(positions);
+    // The rest edges in an orthonormal frame of their plane: upper triangular R.
+    const double length = before.col(0).norm();
+    const Eigen::Vector3d x = before.col(0) / length;
+    const Eigen::Vector3d y = (before.col(1) - before.col(1).dot(x) * x).normalized();
+    Eigen::Matrix2d R;
+    R << length, before.col(1).dot(x), 0.0, before.col(1).dot(y);
+    const Eigen::Matrix<double, 3, 2> F = after * R.inverse();
+    const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>>(F).singularValues();
+    d.conformal_per_element(t) = sigma(1) > 0 ? sigma(0) / sigma(1) : inf;
+    d.isometric_per_element(t) = sigma(1) > 0 ? std::max(sigma(0), 1.0 / sigma(1)) : inf;
+  }
+  const Eigen::VectorXd area = element_measures(rest);
+  d.conformal = summarize(d.conformal_per_element, area);
+  d.isometric = summarize(d.isometric_per_element, area);
+  return d;
+}
+
 }  // namespace sqe

@@ -58,7 +58,7 @@ std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& v
 
 EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const VertexConstraints& constraints,
                                  const SolverOptions& solver, const ExtraRows* extra)
-    : energy_(&energy), norm_(norm), vertex_constraints_(constraints) {
+    : energy_(&energy), norm_(&norm), vertex_constraints_(constraints) {
   check_norm_matches(energy, norm);
   if (constraints.soft_vertices.size() != constraints.soft_weights.size())
     throw InvalidArgument("soft constraints need one weight per vertex");
@@ -95,7 +95,7 @@ const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
   if (energy.components() != energy_->components() || energy.coordinates() != energy_->coordinates() ||
       energy.form() != energy_->form() || energy.discretization() != energy_->discretization())
     throw InvalidArgument("refactorize: the new energy's local operators differ in shape from the minimizer's");
-  check_norm_matches(energy, norm_);
+  check_norm_matches(energy, *norm_);
   auto start = std::chrono::steady_clock::now();
   RowMatrix E = assemble_operator(energy);
   setup_.assembly = seconds_since(start);
@@ -104,6 +104,23 @@ const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
   E_ = std::move(E);  // the problem references E_ (or system_): same objects, new values
   if (extra_) system_ = stack_rows(E_, extra_->rows);
   problem_->refactorize();
+  setup_.factorization = seconds_since(start);
+  return problem_->factorization_status();
+}
+
+const SolverStatus& EnergyMinimizer::refactorize(const Norm& norm) {
+  check_norm_matches(*energy_, norm);
+  const auto start = std::chrono::steady_clock::now();
+  if (extra_) {
+    // The new stacked norm takes over from the old one only once the problem refers to it.
+    auto stacked = std::make_unique<StackedNorm>(norm, E_.rows(), extra_->scale * extra_->weights);
+    problem_->refactorize(*stacked);
+    system_norm_ = std::move(stacked);
+  } else {
+    problem_->refactorize(norm);
+  }
+  norm_ = &norm;
+  setup_.assembly = 0;  // E is kept
   setup_.factorization = seconds_since(start);
   return problem_->factorization_status();
 }
@@ -210,7 +227,7 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
   return result;
 }
 
-void EnergyMinimizer::fill_energies(MinimizerResult& result) const { fill_norm_energies(norm_, result); }
+void EnergyMinimizer::fill_energies(MinimizerResult& result) const { fill_norm_energies(*norm_, result); }
 
 void EnergyMinimizer::add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const {
   const Eigen::MatrixXd r = extra_->rows * unknowns - extra_->target;

@@ -114,7 +114,7 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
 
 QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
                                    std::unique_ptr<LinearSolver> solver)
-    : E_(E), norm_(norm), unknowns_(E.cols()), constraints_(constraints), solver_(std::move(solver)) {
+    : E_(E), norm_(&norm), unknowns_(E.cols()), constraints_(constraints), solver_(std::move(solver)) {
   if (!solver_) throw InvalidArgument("QuadraticProblem: no solver (null)");
   norm.components_of(E.rows());
   if (constraints.soft.size() != constraints.soft_weights.size())
@@ -157,7 +157,7 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
 }
 
 void QuadraticProblem::form_and_factorize() {
-  normal_ = norm_.normal_matrix(E_);
+  normal_ = norm_->normal_matrix(E_);
   FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;
@@ -182,9 +182,18 @@ const SolverStatus& QuadraticProblem::refactorize() {
   if (E_.cols() != unknowns_)
     throw InvalidArgument("refactorize: E now has " + std::to_string(E_.cols()) + " columns, the problem " +
                           std::to_string(unknowns_) + " unknowns");
-  norm_.components_of(E_.rows());
+  norm_->components_of(E_.rows());
   form_and_factorize();
   return factorization_status_;
+}
+
+const SolverStatus& QuadraticProblem::refactorize(const Norm& norm) {
+  if (norm.sites() != norm_->sites())  // checked before anything changes
+    throw InvalidArgument("refactorize: the new norm has " + std::to_string(norm.sites()) + " sites, the problem's " +
+                          std::to_string(norm_->sites()));
+  norm.components_of(E_.rows());
+  norm_ = &norm;
+  return refactorize();
 }
 
 QuadraticProblem::~QuadraticProblem() = default;
@@ -216,7 +225,7 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
     result.status = factorization_status_;
     return result;
   }
-  const Eigen::MatrixXd full_rhs = E_.transpose() * norm_.apply(c);  // E^T N c
+  const Eigen::MatrixXd full_rhs = E_.transpose() * norm_->apply(c);  // E^T N c
   Eigen::MatrixXd rhs(static_cast<Index>(free_.size()), m);
   for (size_t f = 0; f < free_.size(); ++f) rhs.row(static_cast<Index>(f)) = full_rhs.row(free_[f]);
   const Eigen::MatrixXd fixed = hard_values.size() ? hard_values : Eigen::MatrixXd::Zero(0, m);

@@ -1,6 +1,7 @@
 #pragma once
 // Everything of sqe::apps: planar, surface and volume deformation, continuous deformation,
 // parametrisation, metrics.
+#include "sqe/apps/beta_search.h"
 #include "sqe/apps/continuous_deformation.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/option_names.h"

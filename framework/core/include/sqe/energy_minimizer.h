@@ -120,6 +120,16 @@ class EnergyMinimizer {
   /// when the energy does not match. Returns the new factorisation status.
   const SolverStatus& refactorize(const Energy& energy);
   const SolverStatus& refactorize(const Energy&& energy) = delete;  // would dangle
+  /// Rebuilds the system for `norm`, another norm of the energy's mesh and discretisation (a
+  /// SmoothingNorm of another beta, say): E stays, E^T N E is formed with the new norm and
+  /// factorised with the symbolic analysis kept when the pattern is the same
+  /// (QuadraticProblem::refactorize(norm): one analysis for every beta > 0; beta = 0 has a
+  /// smaller pattern). Constraints and extra rows stay. From now on the minimizer refers to
+  /// `norm`, which must outlive it (or the next refactorize). Throws InvalidArgument when the
+  /// norm does not match the energy (check as in the constructor). Returns the new
+  /// factorisation status.
+  const SolverStatus& refactorize(const Norm& norm);
+  const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
 
   const RowMatrix& energy_operator() const { return E_; }
   const QuadraticProblem& problem() const { return *problem_; }
@@ -134,7 +144,7 @@ class EnergyMinimizer {
   const VertexConstraints& constraints() const { return vertex_constraints_; }
   /// sum_s w_s |U_s - t_s|^2 of the soft constraints for positions U (|V| x d).
   double soft_penalty(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& soft_positions) const;
-  const Norm& norm() const { return norm_; }
+  const Norm& norm() const { return *norm_; }
 
   /// Residual r = E u - c for positions U (|V| x d) and targets c from `state`.
   Eigen::MatrixXd residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state = Eigen::MatrixXd()) const;
@@ -147,8 +157,8 @@ class EnergyMinimizer {
   Eigen::MatrixXd constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
                                     const char* what) const;
 
-  const Energy* energy_;  // rebound by refactorize
-  const Norm& norm_;
+  const Energy* energy_;  // rebound by refactorize(energy)
+  const Norm* norm_;      // rebound by refactorize(norm)
   VertexConstraints vertex_constraints_;
   RowMatrix E_;
   std::unique_ptr<ExtraRows> extra_;

@@ -96,12 +96,24 @@ class QuadraticProblem {
   /// Only a free block with another pattern is analysed again. Returns the new
   /// factorization_status(). Throws InvalidArgument when E's shape changed.
   const SolverStatus& refactorize();
+  /// The same for a new norm over the same sites (a SmoothingNorm of another beta, say): the
+  /// problem refers to `norm` from now on (it must outlive the problem, or the next
+  /// refactorize), forms E^T N E with it and factorises the free block. The symbolic analysis is
+  /// kept when the free block's pattern is the analysed one: every beta > 0 of a SmoothingNorm
+  /// gives one pattern, beta = 0 (A_n alone) a smaller one, so going from 0 to a beta > 0
+  /// analyses once more and every later beta > 0 only factorises. Returns the new
+  /// factorization_status(). Throws InvalidArgument when the norm has another number of sites
+  /// than the problem's or E's shape changed.
+  const SolverStatus& refactorize(const Norm& norm);
+  const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
+  /// The norm N the problem refers to now.
+  const Norm& norm() const { return *norm_; }
   /// E^T N E (before elimination and without soft terms).          N x N
   const SparseMatrix& normal_matrix() const { return normal_; }
 
  private:
   const RowMatrix& E_;
-  const Norm& norm_;
+  const Norm* norm_;  // rebound by refactorize(norm)
   Index unknowns_;
   Constraints constraints_;
   SparseMatrix normal_;

@@ -30,6 +30,12 @@ struct PlanarDistortion {
 };
 PlanarDistortion planar_distortion(const Mesh& rest, const Eigen::MatrixXd& positions);
 
+/// The same measures for a map of a surface in 3D (|V| x 3 positions): the singular values of
+/// each triangle's deformation gradient from its rest plane to its deformed plane (3 x 2 in
+/// orthonormal frames; a flipped triangle is not told apart here: see
+/// surface_flipped_triangles). Degenerate images give +inf.
+PlanarDistortion surface_distortion(const Mesh& rest, const Eigen::MatrixXd& positions);
+
 /// Summary of `values` weighted by `weights` (both |T|).
 Summary summarize(const Eigen::VectorXd& values, const Eigen::VectorXd& weights);
 

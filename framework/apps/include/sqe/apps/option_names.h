@@ -44,6 +44,10 @@ enum class ParametrizeMethod { lscm, arap };
 /// Start of the ARAP parametrisation: LSCM with the same pins and beta, or a harmonic disk map.
 enum class ParametrizeStart { lscm, harmonic };
 
+/// How `--beta auto` chose its beta: the smallest flip-free one found, or (no trial flip-free) the
+/// trial of least maximum distortion.
+enum class BetaOutcome { flip_free, min_distortion };
+
 /// The name table of an enum: `kind` / `kinds` name it in messages ("unknown energy 'x'; known
 /// energies: ..."), `entries` pairs every value with its one spelling.
 template <typename Enum>
@@ -116,6 +120,14 @@ struct NameTable<ParametrizeStart> {
   static constexpr const char* kinds = "starts";
   static constexpr std::array<std::pair<ParametrizeStart, const char*>, 2> entries{{
       {ParametrizeStart::lscm, "lscm"}, {ParametrizeStart::harmonic, "harmonic"}}};
+};
+
+template <>
+struct NameTable<BetaOutcome> {
+  static constexpr const char* kind = "beta search outcome";
+  static constexpr const char* kinds = "outcomes";
+  static constexpr std::array<std::pair<BetaOutcome, const char*>, 2> entries{{
+      {BetaOutcome::flip_free, "flip-free"}, {BetaOutcome::min_distortion, "min-distortion"}}};
 };
 
 /// Every name of `Enum`, in table order.
