@@ -40,3 +40,9 @@ set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
 target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# --beta auto: a trial refactorised with the kept analysis vs a new minimizer per beta (ASAP,
+# 10k and 160k triangles; docs/cli.md "--beta auto").
+add_executable(sqe_bench_beta_refactorize bench_beta_refactorize.cpp)
+target_link_libraries(sqe_bench_beta_refactorize PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_beta_refactorize PROPERTIES EXCLUDE_FROM_ALL ON)
