@@ -2,6 +2,7 @@
 // surface and parametrisation pipelines on generated meshes.
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sqe/apps/beta_search.h"
@@ -127,11 +128,13 @@ TEST(BetaSearchPlanar, LarapBarFindsTheSmallestFlipFreeBetaWithOneAnalysisForBet
   EXPECT_FALSE(deform_planar(bar.mesh, bar.handles, planar(PlanarEnergy::larap, s.beta - 0.01)).flipped.empty());
   // One analysis at beta 0, one shared by every beta > 0; one factorisation per trial.
   int positive_analyses = 0;
+  double flipping_below = -1;  // the largest flipping trial beta under the chosen one
   for (const BetaTrial& t : s.trials) {
     if (t.beta > 0) positive_analyses += t.analyses;
     EXPECT_EQ(t.factorizations, 1) << t.beta;
-    EXPECT_EQ(t.flips == 0, t.beta >= s.beta || t.flips == 0) << t.beta;
+    if (t.flips > 0 && t.beta < s.beta) flipping_below = std::max(flipping_below, t.beta);
   }
+  EXPECT_GE(flipping_below, s.beta - 0.01);
   EXPECT_EQ(s.trials.front().analyses, 1);
   EXPECT_EQ(positive_analyses, 1);
   EXPECT_EQ(s.analyses, 2);
