@@ -40,3 +40,10 @@ set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
 target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Does beta mean the same on every tessellation? Spread of planar ASAP / ARAP results between
+# tessellations and refinement levels of Fig. 7's bar and of planar_woody.obj for the paper, scale
+# and gradient normalisations of B (docs/smoothing-norm.md).
+add_executable(sqe_bench_beta_normalization bench_beta_normalization.cpp)
+target_link_libraries(sqe_bench_beta_normalization PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_beta_normalization PROPERTIES EXCLUDE_FROM_ALL ON)

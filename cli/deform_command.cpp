@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "beta_normalization_option.h"
 #include "choices.h"
 #include "commands.h"
 #include "input_mesh.h"
@@ -39,7 +40,8 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("regularizer", r.regularizer, "regularisation (surfaces: energy-smoothness|none)", choices<Regularizer>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
   o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
-  o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+  o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
+  o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
   o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface and tets " +
                             choices<SurfaceStart>() + " (rigid-fit)", "NAME");
@@ -99,14 +101,17 @@ PlanarEnergy planar_energy(const DeformRequest& r) {
 }
 
 /// The report's first keys, the same for every kind of mesh: command, mesh, `kind` (surface,
-/// volume; null for planar) = true, energy, beta (as run), scale_invariant, regularizer.
+/// volume; null for planar) = true, energy, beta (as run), beta_normalization (always, as run),
+/// scale_invariant (true for the scale normalisation), regularizer.
 void add_request_keys(Json& report, const DeformRequest& r, double beta, const char* kind) {
   report["command"] = "deform";
   report["mesh"] = r.mesh_path;
   if (kind) report[kind] = true;
   report["energy"] = r.energy;
   report["beta"] = beta;
-  report["scale_invariant"] = r.scale_invariant;
+  const BetaNormalization normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
+  report["beta_normalization"] = to_string(normalization);
+  report["scale_invariant"] = normalization == BetaNormalization::scale;
   report["regularizer"] = r.regularizer;
 }
 
@@ -166,7 +171,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   SurfaceDeformOptions options;
   options.energy = energy;
   options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
-  options.scale_invariant = r.scale_invariant;
+  options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
   options.solver = solver;
   if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
@@ -206,7 +211,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   if (iterates) report["init"] = r.init;
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
-    report["reference"] = surface_arap_reference(mesh, hard, soft, r.soft_weight, options.beta, r.scale_invariant,
+    report["reference"] = surface_arap_reference(mesh, hard, soft, r.soft_weight, options.beta, options.beta_normalization,
                                                  result.energy_history, result.result.positions);
 #endif
   report["output"] = r.out_path;
@@ -249,7 +254,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   VolumeDeformOptions options;
   options.energy = parse_name<VolumeEnergy>(r.energy);
   options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
-  options.scale_invariant = r.scale_invariant;
+  options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
   options.solver = solver;
   options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
@@ -320,7 +325,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   check_energy_name(r.energy);
   check_reference(r);
   options.beta = r.beta;
-  options.scale_invariant = r.scale_invariant;
+  options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
   options.regularizer = parse_name<Regularizer>(r.regularizer);
   options.solver = parse_solver_config(r.solver);
   r.solver = solver_config_string(options.solver);  // the report records the resolved form
@@ -409,7 +414,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = planar_arap_reference(mesh, handles, options.regularizer == Regularizer::none ? 0.0 : r.beta,
-                                                r.scale_invariant, result.energy_history, result.result.positions);
+                                                options.beta_normalization, result.energy_history, result.result.positions);
 #endif
   report["config"] = o.config();
   const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&

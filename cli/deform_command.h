@@ -20,7 +20,8 @@ struct DeformRequest {
   std::string regularizer = "energy-smoothness";
   std::string solver = "auto";
   int threads = 0;  // 0: all cores
-  bool scale_invariant = false;
+  bool scale_invariant = false;       // alias of beta_normalization = "scale"
+  std::string beta_normalization;     // empty: paper (scale with scale_invariant)
   bool triangulate = false;
   std::string init;               // empty: asap (planar arap), rigid-fit (surface)
   std::string png_path;           // empty: no figure (.png or .svg), planar only

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "beta_normalization_option.h"
 #include "choices.h"
 #include "commands.h"
 #include "input_mesh.h"
@@ -38,7 +39,8 @@ struct FlowRequest {
   int frames = 0;  // 0: one per step
   bool png = false;  // DIR/flow.png: the rest shape and four frames
   double beta = 0.0;
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = "scale"
+  std::string beta_normalization;  // empty: paper (scale with scale_invariant)
   std::string solver = "auto";
   int threads = 0;
 };
@@ -56,7 +58,8 @@ void bind_flow_options(RunOptions& o, FlowRequest& r) {
   o.add_flag("png", r.png, "write DIR/flow.png: the rest shape and the frames at s = 1/4, 1/2, 3/4, 1, coloured by "
              "isometric distortion (tets: the boundary, shaded)");
   o.add("beta", r.beta, "smoothness weight in [0, 1)");
-  o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+  o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
+  o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
   o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
 }
@@ -107,7 +110,7 @@ class FlowCommand : public Command {
     options.steps = r_.steps;
     if (!(r_.beta >= 0.0 && r_.beta < 1.0)) throw InvalidArgument(fmt::format("--beta must be in [0, 1), got {}", r_.beta));
     options.beta = r_.beta;
-    options.scale_invariant = r_.scale_invariant;
+    options.beta_normalization = resolve_beta_normalization(r_.beta_normalization, r_.scale_invariant);
     options.solver = parse_solver_config(r_.solver);
     r_.solver = solver_config_string(options.solver);
     make_linear_solver(options.solver);  // unknown names fail before any work
@@ -226,7 +229,8 @@ class FlowCommand : public Command {
     report["elements"] = mesh.element_count();
     report["energy"] = r_.energy;
     report["beta"] = r_.beta;
-    report["scale_invariant"] = r_.scale_invariant;
+    report["beta_normalization"] = to_string(options.beta_normalization);
+    report["scale_invariant"] = options.beta_normalization == BetaNormalization::scale;
     report["integrator"] = r_.integrator;
     report["steps"] = r_.steps;
     report["handles"] = paths.handle_vertices().size();

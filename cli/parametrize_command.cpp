@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "beta_normalization_option.h"
 #include "choices.h"
 #include "commands.h"
 #include "input_mesh.h"
@@ -32,7 +33,8 @@ struct ParametrizeRequest {
   std::string method = "lscm";
   std::string init = "lscm";
   double beta = 0.0;
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = "scale"
+  std::string beta_normalization;  // empty: paper (scale with scale_invariant)
   bool triangulate = false;
   std::string solver = "auto";
   int threads = 0;
@@ -56,7 +58,8 @@ class ParametrizeCommand : public Command {
     o.add("init", r.init, "arap: start", choices<ParametrizeStart>());
     o.add("beta", r.beta, "smoothness weight in [0, 1)");
     o.add("pins", r.pins_path, "pinned vertices, lines 'index u v' (default: two far boundary vertices)", "FILE");
-    o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+    o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
+    o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
     o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
     o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
     o.add("threads", r.threads, "oneTBB threads, 0: all cores");
@@ -82,7 +85,7 @@ class ParametrizeCommand : public Command {
     ParametrizeOptions options;
     options.method = parse_name<ParametrizeMethod>(r.method);
     options.beta = r.beta;
-    options.scale_invariant = r.scale_invariant;
+    options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
     options.solver = parse_solver_config(r.solver);
     r.solver = solver_config_string(options.solver);
     options.iteration.iterations = r.iterations;
@@ -163,7 +166,8 @@ class ParametrizeCommand : public Command {
     report["mesh"] = r.mesh_path;
     report["method"] = r.method;
     report["beta"] = r.beta;
-    report["scale_invariant"] = r.scale_invariant;
+    report["beta_normalization"] = to_string(options.beta_normalization);
+    report["scale_invariant"] = options.beta_normalization == BetaNormalization::scale;
     add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
     report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
                                 {"area", summary_json(result.distortion.area)},

@@ -5,7 +5,6 @@
 // Usage: example_fig7 [OUT_DIR]
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "example_scenes.h"
 #include "sqe/backends.h"
@@ -19,30 +18,11 @@ constexpr double kLength = 8.0, kWidth = 1.0;
 
 Mesh regular() { return planar_grid(48, 6, kLength, kWidth); }
 
-Mesh irregular() {
-  Mesh m = planar_grid(36, 5, kLength, kWidth);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  for (int j = 1; j < 5; ++j)
-    for (int i = 1; i < 36; ++i) {
-      const Index v = j * 37 + i;
-      m.vertices(v, 0) += jitter(rng) * kLength / 36;
-      m.vertices(v, 1) += jitter(rng) * kWidth / 5;
-    }
-  return m;
-}
+/// The generators are shared with bench_beta_normalization (sqe/mesh_generators.h).
+Mesh irregular() { return jittered_planar_grid(36, 5, kLength, kWidth, 0.3, 7); }
 
 /// Columns spaced geometrically (ratio 1.12): cells 0.014 wide at x = 0, 0.66 wide at x = 8.
-Mesh graded() {
-  const int nx = 34, ny = 6;
-  Mesh m = planar_grid(nx, ny, kLength, kWidth);
-  const double r = 1.12;
-  for (Index v = 0; v < m.vertex_count(); ++v) {
-    const int i = v % (nx + 1);
-    m.vertices(v, 0) = kLength * (std::pow(r, i) - 1.0) / (std::pow(r, nx) - 1.0);
-  }
-  return m;
-}
+Mesh graded() { return graded_planar_grid(34, 6, kLength, kWidth, 1.12); }
 
 HandleSet corner_handles(const Mesh& m) {
   HandleSet h;

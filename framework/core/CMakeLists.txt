@@ -10,6 +10,7 @@ sqe_add_component(core
   src/mesh_validation.cpp
   src/boundary_surface.cpp
   src/mesh_generators.cpp
+  src/mesh_refinement.cpp
   src/assembly.cpp
   src/gradient_operator.cpp
   src/sparse_products.cpp

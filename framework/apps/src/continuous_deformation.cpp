@@ -51,6 +51,7 @@ SmoothingNormOptions norm_options(const FlowOptions& options) {
   SmoothingNormOptions norm;
   norm.beta = options.beta;
   norm.scale_invariant = options.scale_invariant;
+  norm.normalization = options.beta_normalization;
   return norm;
 }
 

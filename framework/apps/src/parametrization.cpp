@@ -132,6 +132,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   SmoothingNormOptions norm_options;
   norm_options.beta = options.beta;
   norm_options.scale_invariant = options.scale_invariant;
+  norm_options.normalization = options.beta_normalization;
   const SmoothingNorm norm(surface, norm_options);
   const VertexConstraints constraints = VertexConstraints::of(out.pins);
 

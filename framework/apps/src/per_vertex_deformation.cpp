@@ -31,7 +31,7 @@ SolveSummary deform_laplacian(const Mesh& mesh, const HandleSet& hard, const Han
                           " coordinates per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
   const LaplacianEditingEnergy energy(mesh);
-  const PiecewiseLinearSmoothingNorm norm(mesh, PiecewiseLinearSmoothingNormOptions{options.beta, options.scale_invariant});
+  const PiecewiseLinearSmoothingNorm norm(mesh, PiecewiseLinearSmoothingNormOptions{options.beta, options.scale_invariant, options.beta_normalization});
   const EnergyMinimizer minimizer(energy, norm, VertexConstraints::of(hard, soft, options.soft_weight), options.solver);
   if (!minimizer.factorization_status().success)
     throw SolverError("laplacian: " + minimizer.factorization_status().message);

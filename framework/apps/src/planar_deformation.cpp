@@ -59,6 +59,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   SmoothingNormOptions norm_options;
   norm_options.beta = smoothing ? options.beta : 0.0;
   norm_options.scale_invariant = options.scale_invariant;
+  norm_options.normalization = options.beta_normalization;
   const SmoothingNorm norm(mesh, norm_options);
   out.smoothing_norm_seconds = seconds_since(t0);
   const VertexConstraints constraints = VertexConstraints::of(handles);
@@ -69,6 +70,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     LaplacianDeformOptions laplacian;
     laplacian.beta = smoothing ? options.beta : 0.0;
     laplacian.scale_invariant = options.scale_invariant;
+    laplacian.beta_normalization = options.beta_normalization;
     laplacian.solver = options.solver;
     static_cast<SolveSummary&>(out) = deform_laplacian(mesh, handles, HandleSet{}, laplacian);
   } else if (!arap) {

@@ -56,7 +56,12 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
         std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
   };
   if (options.energy == SurfaceEnergy::laplacian) {
-    const LaplacianDeformOptions laplacian{options.beta, options.scale_invariant, options.solver, options.soft_weight};
+    LaplacianDeformOptions laplacian;
+    laplacian.beta = options.beta;
+    laplacian.scale_invariant = options.scale_invariant;
+    laplacian.beta_normalization = options.beta_normalization;
+    laplacian.solver = options.solver;
+    laplacian.soft_weight = options.soft_weight;
     static_cast<SolveSummary&>(out) = deform_laplacian(surface, hard, soft, laplacian);
     record_handle_residual();
     return out;
@@ -64,6 +69,7 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   SmoothingNormOptions norm_options;
   norm_options.beta = options.beta;
   norm_options.scale_invariant = options.scale_invariant;
+  norm_options.normalization = options.beta_normalization;
   const SmoothingNorm norm(surface, norm_options);
   std::unique_ptr<Energy> energy;
   if (options.energy == SurfaceEnergy::arap_spokes) energy = std::make_unique<SpokesAndRimsArapEnergy>(surface);

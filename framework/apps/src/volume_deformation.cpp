@@ -20,6 +20,7 @@ VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const 
   SmoothingNormOptions norm_options;
   norm_options.beta = options.beta;
   norm_options.scale_invariant = options.scale_invariant;
+  norm_options.normalization = options.beta_normalization;
   const SmoothingNorm norm(tets, norm_options);  // interior faces, B = face areas, A = volumes
   std::unique_ptr<Energy> energy;
   if (options.energy == VolumeEnergy::arap)

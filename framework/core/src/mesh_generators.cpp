@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "sqe/errors.h"
@@ -29,6 +30,32 @@ Mesh planar_grid(int nx, int ny, double width, double height) {
         mesh.elements.row(t++) << b, d, c;
       }
     }
+  return mesh;
+}
+
+Mesh jittered_planar_grid(int nx, int ny, double width, double height, double amplitude, unsigned seed) {
+  if (!(amplitude >= 0.0 && amplitude < 0.5))
+    throw InvalidArgument("jittered_planar_grid needs an amplitude in [0, 0.5) cells, got " + std::to_string(amplitude));
+  Mesh mesh = planar_grid(nx, ny, width, height);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-amplitude, amplitude);
+  for (int j = 1; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const Index v = j * (nx + 1) + i;
+      mesh.vertices(v, 0) += jitter(rng) * width / nx;
+      mesh.vertices(v, 1) += jitter(rng) * height / ny;
+    }
+  return mesh;
+}
+
+Mesh graded_planar_grid(int nx, int ny, double width, double height, double ratio) {
+  if (!(ratio > 0.0)) throw InvalidArgument("graded_planar_grid needs a positive ratio, got " + std::to_string(ratio));
+  Mesh mesh = planar_grid(nx, ny, width, height);
+  if (ratio == 1.0) return mesh;
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const int i = static_cast<int>(v % (nx + 1));
+    mesh.vertices(v, 0) = width * (std::pow(ratio, i) - 1.0) / (std::pow(ratio, nx) - 1.0);
+  }
   return mesh;
 }
 

@@ -36,9 +36,12 @@ PiecewiseLinearSmoothingNorm::PiecewiseLinearSmoothingNorm(const Mesh& mesh,
   mass_ = mass_matrix(mesh);
   gradient_ = gradient_operator(mesh);
   Eigen::VectorXd measure = element_measures(mesh);
-  if (options.scale_invariant) {
+  const BetaNormalization normalization = effective_normalization(options.scale_invariant, options.normalization);
+  if (normalization == BetaNormalization::scale) {
     const double h = mean_edge_length(mesh);
     measure *= h * h;
+  } else if (normalization == BetaNormalization::gradient) {
+    measure *= squared_shape_length(mesh);
   }
   const int m = mesh.dimension();
   gradient_weights_.resize(static_cast<Index>(m) * mesh.element_count());

@@ -40,10 +40,49 @@ double weighted_squared_norm(const Eigen::VectorXd& w, const Eigen::MatrixXd& r,
 
 }  // namespace
 
+BetaNormalization effective_normalization(bool scale_invariant, BetaNormalization normalization) {
+  if (!scale_invariant) return normalization;
+  if (normalization == BetaNormalization::gradient)
+    throw InvalidArgument("scale_invariant (the 'scale' beta normalisation) cannot be combined with the 'gradient' one");
+  return BetaNormalization::scale;
+}
+
+namespace {
+
+Eigen::VectorXd centroid(const Mesh& mesh, Index t) {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(mesh.dimension());
+  for (int k = 0; k < mesh.simplex_size(); ++k) c += mesh.vertices.row(mesh.elements(t, k)).transpose();
+  return c / mesh.simplex_size();
+}
+
+}  // namespace
+
+Eigen::VectorXd facet_gradient_weights(const Mesh& mesh, const InteriorFacets& facets) {
+  Eigen::VectorXd weights = facet_measures(mesh, facets);
+  for (Index e = 0; e < facets.count(); ++e) {
+    const double distance = (centroid(mesh, facets.left(e)) - centroid(mesh, facets.right(e))).norm();
+    if (!(distance > 0.0))
+      throw MeshError("elements " + std::to_string(facets.left(e)) + " and " + std::to_string(facets.right(e)) +
+                      " across interior facet " + std::to_string(e) + " have the same centroid");
+    weights(e) /= distance;
+  }
+  return weights;
+}
+
+double squared_shape_length(const Mesh& mesh) {
+  const double measure = element_measures(mesh).sum();
+  return mesh.is_tetrahedral() ? std::pow(measure, 2.0 / 3.0) : measure;
+}
+
 SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& options)
-    : Norm(sqe::mesh_fingerprint(mesh)), beta_(options.beta), facets_(interior_facets(mesh)), areas_(element_measures(mesh)) {
+    : Norm(sqe::mesh_fingerprint(mesh)),
+      beta_(options.beta),
+      normalization_(effective_normalization(options.scale_invariant, options.normalization)),
+      facets_(interior_facets(mesh)),
+      areas_(element_measures(mesh)) {
   check_beta(options.beta);
-  facet_weights_ = facet_measures(mesh, facets_);
+  facet_weights_ = normalization_ == BetaNormalization::gradient ? facet_gradient_weights(mesh, facets_)
+                                                                 : facet_measures(mesh, facets_);
   if (options.facet_weights.size() != 0) {
     if (options.facet_weights.size() != facets_.count())
       throw InvalidArgument("facet_weights has " + std::to_string(options.facet_weights.size()) +
@@ -53,7 +92,8 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
         throw InvalidArgument("facet weight " + std::to_string(e) + " must be finite and >= 0");
     facet_weights_ = facet_weights_.cwiseProduct(options.facet_weights);
   }
-  if (options.scale_invariant) facet_weights_ *= mean_edge_length(mesh);
+  if (normalization_ == BetaNormalization::scale) facet_weights_ *= mean_edge_length(mesh);
+  if (normalization_ == BetaNormalization::gradient) facet_weights_ *= squared_shape_length(mesh);
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(2 * static_cast<size_t>(facets_.count()));
   for (Index e = 0; e < facets_.count(); ++e) {

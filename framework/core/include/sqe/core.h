@@ -7,6 +7,7 @@
 #include "sqe/mesh_validation.h"
 #include "sqe/boundary_surface.h"
 #include "sqe/mesh_generators.h"
+#include "sqe/mesh_refinement.h"
 #include "sqe/handles.h"
 #include "sqe/handle_paths.h"
 #include "sqe/energy.h"

@@ -2,6 +2,7 @@
 // The smoothing norm of piecewise-linear energies (sec. 4.2):
 //   W_n = (1 - beta) M_n + beta G_n^T A_mn G_n,
 // for energies whose n components live at the vertices (E: n|V| x unknowns).
+#include "sqe/beta_normalization.h"
 #include "sqe/norm.h"
 
 namespace sqe {
@@ -16,7 +17,11 @@ struct PiecewiseLinearSmoothingNormOptions {
   /// the W_n of the mesh scaled to unit mean edge length (as SmoothingNormOptions::scale_invariant
   /// does with B times h for piecewise-constant energies). Tets: M is length^3, G^T A G length^1,
   /// the same h^2 applies.
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of normalization = scale
+  /// paper (as is), scale (A_mn times h^2, as scale_invariant) or gradient (A_mn times L^2 =
+  /// (total measure)^(2/d), see squared_shape_length: G^T A G already is the gradient energy, so
+  /// this only makes beta free of the mesh's units and of its resolution).
+  BetaNormalization normalization = BetaNormalization::paper;
 };
 
 class PiecewiseLinearSmoothingNorm final : public Norm {

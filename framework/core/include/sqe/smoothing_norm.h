@@ -2,6 +2,7 @@
 // The smoothing norm W_n of sec. 4.1 (eq. 9): W_n = (1 - beta) A_n + beta D_n^T B_n D_n.
 #include <Eigen/Sparse>
 
+#include "sqe/beta_normalization.h"
 #include "sqe/norm.h"
 #include "sqe/topology.h"
 
@@ -17,23 +18,42 @@ struct SmoothingNormOptions {
   /// on the mesh's units. When true, B is multiplied by the mean edge length, which gives the W_n
   /// of the mesh scaled to unit mean edge length (up to a constant factor that changes no
   /// minimiser): beta then means the same on a mesh and on any scaled copy of it.
+  /// Alias of normalization = scale, kept for existing callers: true selects `scale` (it is an
+  /// error to combine it with normalization = gradient).
   bool scale_invariant = false;
+  /// The normalisation of B (default: the paper's).
+  BetaNormalization normalization = BetaNormalization::paper;
 };
+
+/// The normalisation `options` select: `scale` when scale_invariant is set, else
+/// options.normalization. Throws InvalidArgument when scale_invariant is combined with gradient.
+BetaNormalization effective_normalization(bool scale_invariant, BetaNormalization normalization);
+
+/// The gradient normalisation's B before the L^2 factor: |facet| / |c_l - c_r| for every interior
+/// facet, c the rest-pose element centroids.                                               |Ei|
+/// Throws MeshError when two adjacent elements have the same centroid (degenerate elements).
+Eigen::VectorXd facet_gradient_weights(const Mesh& mesh, const InteriorFacets& facets);
+
+/// L^2 of the gradient normalisation: (sum of element measures)^(2/d), d = 2 for triangles and
+/// 3 for tets.
+double squared_shape_length(const Mesh& mesh);
 
 /// W_n of a triangle mesh (A: triangle areas, B: interior edge lengths) or tet mesh (A: tet
 /// volumes, B: interior face areas), all in the rest pose. Built once per mesh and beta, reused by
 /// every energy on that mesh (any n).
 class SmoothingNorm final : public Norm {
  public:
-  /// Throws InvalidArgument when beta is not in [0, 1) or facet_weights has the wrong size or a
-  /// negative / non-finite entry; MeshError when the mesh is non-manifold.
+  /// Throws InvalidArgument when beta is not in [0, 1), facet_weights has the wrong size or a
+  /// negative / non-finite entry, or scale_invariant is combined with normalization = gradient;
+  /// MeshError when the mesh is non-manifold (or, for gradient, two adjacent centroids coincide).
   SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& options = {});
 
   double beta() const { return beta_; }
+  BetaNormalization normalization() const { return normalization_; }
   const InteriorFacets& facets() const { return facets_; }
   /// A: element areas or volumes.                     |T|
   const Eigen::VectorXd& element_weights() const { return areas_; }
-  /// B: interior facet lengths or areas times weights. |Ei|
+  /// B: interior facet lengths or areas times weights, normalised as normalization() says. |Ei|
   const Eigen::VectorXd& facet_weights() const { return facet_weights_; }
   /// D (paper, sec. 4.1): +1 at l(e), -1 at r(e).    |Ei| x |T|
   const SparseMatrix& difference_operator() const { return difference_; }
@@ -61,6 +81,7 @@ class SmoothingNorm final : public Norm {
 
  private:
   double beta_;
+  BetaNormalization normalization_;
   InteriorFacets facets_;
   Eigen::VectorXd areas_;
   Eigen::VectorXd facet_weights_;

@@ -70,7 +70,10 @@ struct FlowStep {
 struct FlowOptions {
   FlowEnergy energy = FlowEnergy::akap;
   double beta = 0.0;  // in [0, 1)
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = scale
+  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
+  /// scale_invariant above is an alias of BetaNormalization::scale.
+  BetaNormalization beta_normalization = BetaNormalization::paper;
   SolverOptions solver;
   int steps = 10;  // >= 1, step size 1 / steps
   FlowIntegrator integrator = FlowIntegrator::rk4;

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sqe/beta_normalization.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -116,6 +117,15 @@ struct NameTable<ParametrizeStart> {
   static constexpr const char* kinds = "starts";
   static constexpr std::array<std::pair<ParametrizeStart, const char*>, 2> entries{{
       {ParametrizeStart::lscm, "lscm"}, {ParametrizeStart::harmonic, "harmonic"}}};
+};
+
+template <>
+struct NameTable<BetaNormalization> {
+  static constexpr const char* kind = "beta normalisation";
+  static constexpr const char* kinds = "beta normalisations";
+  static constexpr std::array<std::pair<BetaNormalization, const char*>, 3> entries{{
+      {BetaNormalization::paper, "paper"}, {BetaNormalization::scale, "scale"},
+      {BetaNormalization::gradient, "gradient"}}};
 };
 
 /// Every name of `Enum`, in table order.

@@ -30,7 +30,10 @@ struct ParametrizeOptions {
   /// a circle of the surface's area, interior harmonic with cotan weights: no crushed interior).
   ParametrizeStart init = ParametrizeStart::lscm;
   double beta = 0.0;
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = scale
+  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
+  /// scale_invariant above is an alias of BetaNormalization::scale.
+  BetaNormalization beta_normalization = BetaNormalization::paper;
   SolverOptions solver;
   LocalGlobalOptions iteration;  // arap
 };

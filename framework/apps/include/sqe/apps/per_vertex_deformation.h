@@ -1,6 +1,7 @@
 #pragma once
 // Laplacian editing end to end (a per-vertex energy, sec. 4.2) for planar meshes and surfaces:
 // W_n = (1-beta) M_n + beta G_n^T A_mn G_n, hard and soft handles, one linear solve.
+#include "sqe/beta_normalization.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
 
@@ -9,7 +10,10 @@ namespace sqe {
 struct LaplacianDeformOptions {
   double beta = 0.0;
   /// PiecewiseLinearSmoothingNormOptions::scale_invariant (A_mn times the squared mean edge length).
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = scale
+  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
+  /// scale_invariant above is an alias of BetaNormalization::scale.
+  BetaNormalization beta_normalization = BetaNormalization::paper;
   SolverOptions solver;
   /// Weight of each soft handle (penalty w |u_i - target_i|^2).
   double soft_weight = 1e3;

@@ -16,7 +16,10 @@ struct PlanarDeformOptions {
   /// gradients, eq. 15-16), laplacian (per vertex, sec. 4.2: deform_laplacian; Tikhonov refused).
   PlanarEnergy energy = PlanarEnergy::asap;
   double beta = 0.0;
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = scale
+  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
+  /// scale_invariant above is an alias of BetaNormalization::scale.
+  BetaNormalization beta_normalization = BetaNormalization::paper;
   /// energy-smoothness (W_n, the default), none (beta ignored: A_n) or a Tikhonov baseline:
   /// (1-beta) E_P + beta E_R^T (see tikhonov.h).
   Regularizer regularizer = Regularizer::energy_smoothness;

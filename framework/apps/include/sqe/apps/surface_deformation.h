@@ -17,7 +17,10 @@ struct SurfaceDeformOptions {
   /// solve with PiecewiseLinearSmoothingNorm: deform_laplacian; init and iteration unused).
   SurfaceEnergy energy = SurfaceEnergy::arap;
   double beta = 0.0;
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = scale
+  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
+  /// scale_invariant above is an alias of BetaNormalization::scale.
+  BetaNormalization beta_normalization = BetaNormalization::paper;
   SolverOptions solver;
   LocalGlobalOptions iteration;
   /// Weight of each soft handle (penalty w |u_i - target_i|^2).
