@@ -97,6 +97,18 @@ TEST(BetaNormalization, GradientDeformationIsInvariantUnderUniformScaling) {
   }
 }
 
+// Tets: A is a volume (s^3), |face| / d an area over a length (s) and L^2 = volume^(2/3) (s^2).
+TEST(BetaNormalization, GradientNormOfTetsScalesAsTheVolume) {
+  const Mesh mesh = tet_box(2, 2, 1, 1.0, 1.5, 0.8);
+  Mesh scaled = mesh;
+  const double s = 3.0;
+  scaled.vertices *= s;
+  const Eigen::MatrixXd W = Eigen::MatrixXd(gradient_norm(mesh, 0.4).matrix(3));
+  const Eigen::MatrixXd Ws = Eigen::MatrixXd(gradient_norm(scaled, 0.4).matrix(3));
+  EXPECT_LT((Ws / (s * s * s) - W).norm(), 1e-12 * W.norm());
+  EXPECT_NEAR(squared_shape_length(mesh), std::pow(1.0 * 1.5 * 0.8, 2.0 / 3.0), 1e-12);
+}
+
 TEST(BetaNormalization, ScaleInvariantIsAnAliasOfScale) {
   const Mesh mesh = test::jittered_grid(4, 3);
   SmoothingNormOptions alias, named;
