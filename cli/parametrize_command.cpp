@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "beta_normalization_option.h"
 #include "choices.h"
 #include "commands.h"
 #include "input_mesh.h"
@@ -38,7 +39,8 @@ struct ParametrizeRequest {
   bool beta_auto = false;  // --beta auto
   double beta_max = 0.9;
   double beta_tolerance = 0.01;
-  bool scale_invariant = false;
+  bool scale_invariant = false;  // alias of beta_normalization = "scale"
+  std::string beta_normalization;  // empty: paper (scale with scale_invariant)
   bool triangulate = false;
   std::string solver = "auto";
   int threads = 0;
@@ -68,7 +70,8 @@ class ParametrizeCommand : public Command {
     o.add("beta-tolerance", r.beta_tolerance,
           "--beta auto: bisection stops when the flip-free and the flipping beta are this close");
     o.add("pins", r.pins_path, "pinned vertices, lines 'index u v' (default: two far boundary vertices)", "FILE");
-    o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm");
+    o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
+    o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
     o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
     o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
     o.add("threads", r.threads, "oneTBB threads, 0: all cores");
@@ -94,7 +97,7 @@ class ParametrizeCommand : public Command {
     ParametrizeOptions options;
     options.method = parse_name<ParametrizeMethod>(r.method);
     options.beta = r.beta;
-    options.scale_invariant = r.scale_invariant;
+    options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
     options.solver = parse_solver_config(r.solver);
     r.solver = solver_config_string(options.solver);
     options.iteration.iterations = r.iterations;
@@ -201,7 +204,8 @@ class ParametrizeCommand : public Command {
     report["mesh"] = r.mesh_path;
     report["method"] = r.method;
     report["beta"] = beta;
-    report["scale_invariant"] = r.scale_invariant;
+    report["beta_normalization"] = to_string(options.beta_normalization);
+    report["scale_invariant"] = options.beta_normalization == BetaNormalization::scale;
     add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
     report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
                                 {"area", summary_json(result.distortion.area)},

@@ -119,12 +119,14 @@ class KeptMinimizer {
 /// The W_n of every trial: the current one, replaced only after the minimizers refer to the next.
 class TrialNorms {
  public:
-  TrialNorms(const Mesh& mesh, bool scale_invariant) : mesh_(mesh), scale_invariant_(scale_invariant) {}
+  TrialNorms(const Mesh& mesh, bool scale_invariant, BetaNormalization normalization)
+      : mesh_(mesh), scale_invariant_(scale_invariant), normalization_(normalization) {}
   /// W_n of `beta`, kept with the previous one until the next call.
   const SmoothingNorm& next(double beta) {
     SmoothingNormOptions options;
     options.beta = beta;
     options.scale_invariant = scale_invariant_;
+    options.normalization = normalization_;
     previous_ = std::move(current_);
     current_ = std::make_unique<SmoothingNorm>(mesh_, options);
     return *current_;
@@ -133,6 +135,7 @@ class TrialNorms {
  private:
   const Mesh& mesh_;
   bool scale_invariant_;
+  BetaNormalization normalization_;
   std::unique_ptr<SmoothingNorm> current_, previous_;
 };
 
@@ -169,7 +172,7 @@ PlanarBetaSearch deform_planar_auto_beta(const Mesh& mesh, const HandleSet& hand
     energy = make_linear_planar_energy(options.energy, mesh);
     check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", to_string(options.energy));
   }
-  TrialNorms norms(mesh, options.scale_invariant);
+  TrialNorms norms(mesh, options.scale_invariant, options.beta_normalization);
   KeptMinimizer kept;
   std::vector<PlanarDeformResult> results;
 
@@ -242,7 +245,7 @@ SurfaceBetaSearch deform_surface_auto_beta(const Mesh& surface, const HandleSet&
   else energy = std::make_unique<SurfaceArapEnergy>(surface);
   const std::string stage = options.energy == SurfaceEnergy::arap_spokes ? "arap-spokes surface" : "arap surface";
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
-  TrialNorms norms(surface, options.scale_invariant);
+  TrialNorms norms(surface, options.scale_invariant, options.beta_normalization);
   KeptMinimizer kept;
   std::vector<SurfaceDeformResult> results;
 
@@ -288,7 +291,7 @@ ParametrizeBetaSearch parametrize_auto_beta(const Mesh& surface, const HandleSet
     check_targets_distinct(pins, lscm.constrained_vertices_needed(), "pins", "lscm");
   const VertexConstraints lscm_constraints = VertexConstraints::of(pins);
   HandleSet arap_pins;  // fixed by the first trial (the default pins: the first, where its start put it)
-  TrialNorms norms(surface, options.scale_invariant);
+  TrialNorms norms(surface, options.scale_invariant, options.beta_normalization);
   KeptMinimizer kept_lscm, kept_arap;
   std::vector<ParametrizeResult> results;
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sqe/energies/tutte.h"
+#include "sqe/beta_normalization.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -138,6 +139,15 @@ struct NameTable<BetaOutcome> {
   static constexpr const char* kinds = "outcomes";
   static constexpr std::array<std::pair<BetaOutcome, const char*>, 2> entries{{
       {BetaOutcome::flip_free, "flip-free"}, {BetaOutcome::min_distortion, "min-distortion"}}};
+};
+
+template <>
+struct NameTable<BetaNormalization> {
+  static constexpr const char* kind = "beta normalisation";
+  static constexpr const char* kinds = "beta normalisations";
+  static constexpr std::array<std::pair<BetaNormalization, const char*>, 3> entries{{
+      {BetaNormalization::paper, "paper"}, {BetaNormalization::scale, "scale"},
+      {BetaNormalization::gradient, "gradient"}}};
 };
 
 /// Every name of `Enum`, in table order.
