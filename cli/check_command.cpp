@@ -88,6 +88,7 @@ class CheckCommand : public Command {
     // Sum over components of the genus g_c = (2 - chi_c - b_c) / 2.
     const Index genus = (2 * surface_components - euler_characteristic(surface) - loops) / 2;
     const bool soup = interior == 0 && components > 1;
+    const Index coincident = coincident_vertex_count(mesh);
 
     Json report;
     report["command"] = "check";
@@ -110,6 +111,7 @@ class CheckCommand : public Command {
       report["sliver_elements"] = quality.below;
     }
     report["soup"] = soup;
+    report["coincident_vertices"] = coincident;
     report["config"] = options_.config();
     if (!r_.report_path.empty()) {
       write_report(outputs, r_.report_path, report);
@@ -125,6 +127,9 @@ class CheckCommand : public Command {
     if (soup)
       line += fmt::format(": a soup ({} elements share no {}); weld duplicate vertices", mesh.element_count(),
                           tets ? "face" : "edge");
+    else if (coincident > 0)
+      line += fmt::format(": {} vertices share their position with another (an unwelded seam: the pieces deform "
+                          "apart); weld duplicate vertices", coincident);
     else
       line += ": ok";
     fmt::print("{}\n", line);

@@ -4,6 +4,7 @@
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/quadratic_problem.h"
+#include "sqe/mesh_generators.h"
 #include "test_support.h"
 
 namespace sqe {
@@ -70,6 +71,7 @@ TEST(BadInput, FloatingComponentsAreNamedWhenConstrained) {
   {
     const Mesh m = read_mesh(dir + "/bad_duplicated_vertices.obj").mesh;
     validate_mesh(m, "dup");  // a valid mesh: two grids with a crack between them
+    EXPECT_EQ(coincident_vertex_count(m), 10);  // the data README: 5 duplicated positions
     try {
       check_components_constrained(m, {0, 1}, 2);
       FAIL() << "floating component accepted";
@@ -80,6 +82,7 @@ TEST(BadInput, FloatingComponentsAreNamedWhenConstrained) {
   {
     const Mesh m = read_mesh(dir + "/bad_triangle_soup_spot.obj").mesh;
     validate_mesh(m, "soup");
+    EXPECT_GT(coincident_vertex_count(m), 4133);  // the data README: 4133 duplicated positions
     try {
       check_components_constrained(m, {0, 1, 2}, 1);
       FAIL() << "soup accepted";
@@ -96,6 +99,28 @@ TEST(BadInput, FloatingComponentsAreNamedWhenConstrained) {
     const Mesh m = read_mesh(path).mesh;
     EXPECT_THROW(check_components_constrained(m, {0, 1}, 1), InvalidArgument);
   }
+}
+
+/// An unwelded seam made on purpose: the grid's middle column duplicated for the right half.
+TEST(BadInput, CoincidentVerticesAreCountedPerGroup) {
+  const Mesh grid = planar_grid(4, 2, 4.0, 2.0);  // 5 x 3 vertices
+  EXPECT_EQ(coincident_vertex_count(grid), 0);
+  Eigen::MatrixXd vertices(grid.vertex_count() + 3, 2);
+  vertices << grid.vertices, grid.vertices.row(2), grid.vertices.row(7), grid.vertices.row(12);
+  Eigen::MatrixXi elements = grid.elements;
+  for (Index t = 0; t < elements.rows(); ++t) {
+    const bool right = (grid.vertices(elements(t, 0), 0) + grid.vertices(elements(t, 1), 0) +
+                        grid.vertices(elements(t, 2), 0)) / 3 > 2.0;
+    for (int a = 0; a < 3 && right; ++a)
+      for (int k = 0; k < 3; ++k)
+        if (elements(t, a) == 2 + 5 * k) elements(t, a) = static_cast<int>(grid.vertex_count()) + k;
+  }
+  Mesh seam;
+  seam.vertices = vertices;
+  seam.elements = elements;
+  EXPECT_NO_THROW(check_components_constrained(grid, {0, 4}, 2));
+  EXPECT_THROW(check_components_constrained(seam, {0, 4}, 2), InvalidArgument);  // two pieces now
+  EXPECT_EQ(coincident_vertex_count(seam), 6);  // three pairs
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -162,6 +164,30 @@ void validate_mesh(const Mesh& mesh, const std::string& source, const Validation
         fail("non-manifold vertex " + std::to_string(v) + ": " + std::to_string(fans(v)) +
              " separate fans of triangles meet there (bow-tie)");
   }
+}
+
+Index coincident_vertex_count(const Mesh& mesh) {
+  std::vector<Index> order(static_cast<size_t>(mesh.vertex_count()));
+  std::iota(order.begin(), order.end(), Index(0));
+  auto position_less = [&](Index a, Index b) {
+    for (int c = 0; c < mesh.dimension(); ++c)
+      if (mesh.vertices(a, c) != mesh.vertices(b, c)) return mesh.vertices(a, c) < mesh.vertices(b, c);
+    return a < b;
+  };
+  auto same_position = [&](Index a, Index b) {
+    for (int c = 0; c < mesh.dimension(); ++c)
+      if (mesh.vertices(a, c) != mesh.vertices(b, c)) return false;
+    return true;
+  };
+  std::sort(order.begin(), order.end(), position_less);
+  Index coincident = 0;
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i + 1;
+    while (j < order.size() && same_position(order[i], order[j])) ++j;
+    if (j - i > 1) coincident += static_cast<Index>(j - i);
+    i = j;
+  }
+  return coincident;
 }
 
 }  // namespace sqe

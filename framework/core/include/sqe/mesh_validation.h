@@ -62,4 +62,8 @@ struct QualitySummary {
 /// element_quality(mesh) summarised, with the elements below `threshold`. Needs elements.
 QualitySummary summarize_quality(const Mesh& mesh, double threshold = kSliverQuality);
 
+/// Vertices at exactly the position of another vertex (each group of k counts k): an unwelded
+/// seam splits a mesh into pieces that deform apart, a soup shares nothing. Zero for a welded mesh.
+Index coincident_vertex_count(const Mesh& mesh);
+
 }  // namespace sqe
