@@ -40,3 +40,9 @@ set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
 target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Handle edits without refactorising (EditableQuadraticProblem) vs a new QuadraticProblem: add 1,
+# 10, 100 / remove 1, 10 handle vertices, planar ASAP at 100k and 1M triangles (docs/handles.md).
+add_executable(sqe_bench_edits bench_edits.cpp)
+target_link_libraries(sqe_bench_edits PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_edits PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -19,6 +19,7 @@ add_executable(sqe_tests
   test_backends.cpp
   test_backend_conformance.cpp
   test_quadratic_problem.cpp
+  test_editable_quadratic_problem.cpp
   test_asap.cpp
   test_arap.cpp
   test_tikhonov.cpp

@@ -18,6 +18,7 @@ sqe_add_component(core
   src/stacked_norm.cpp
   src/linear_solver.cpp
   src/quadratic_problem.cpp
+  src/editable_quadratic_problem.cpp
   src/energy_minimizer.cpp
   src/local_global.cpp
   src/parallelism.cpp)

@@ -20,6 +20,7 @@
 #include "sqe/sparse_products.h"
 #include "sqe/linear_solver.h"
 #include "sqe/quadratic_problem.h"
+#include "sqe/editable_quadratic_problem.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/local_global.h"
 #include "sqe/parallelism.h"

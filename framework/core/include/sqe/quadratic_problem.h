@@ -98,6 +98,13 @@ class QuadraticProblem {
   const SolverStatus& refactorize();
   /// E^T N E (before elimination and without soft terms).          N x N
   const SparseMatrix& normal_matrix() const { return normal_; }
+  /// The constraints the problem was built with.
+  const Constraints& constraints() const { return constraints_; }
+  /// The free unknowns in increasing order: row f of the factorised block is unknown
+  /// free_unknowns()[f].                                                    |free|
+  const std::vector<Index>& free_unknowns() const { return free_; }
+  /// Q_fc: rows of the free unknowns, columns in the order of constraints().hard.  |free| x |hard|
+  const SparseMatrix& free_fixed_block() const { return free_fixed_; }
 
  private:
   const RowMatrix& E_;
