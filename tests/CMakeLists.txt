@@ -20,6 +20,7 @@ add_executable(sqe_tests
   test_backend_conformance.cpp
   test_quadratic_problem.cpp
   test_editable_quadratic_problem.cpp
+  test_planar_edit_session.cpp
   test_asap.cpp
   test_arap.cpp
   test_tikhonov.cpp

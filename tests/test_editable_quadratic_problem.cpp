@@ -212,5 +212,32 @@ TEST(EditableQuadraticProblem, AFactorisationThatFailedIsReplacedAtTheFirstEdit)
   EXPECT_LT(difference_to_fresh(problem, E, norm, "ldlt", 1, 13), 1e-12);
 }
 
+TEST(EditableQuadraticProblem, DocsSnippet) {
+  const Mesh mesh = planar_grid(20, 20, 20.0, 20.0);  // vertex (i, j) = 21 j + i
+  const AsapEnergy asap(mesh);
+  const SmoothingNorm norm(mesh, {0.3, {}, false});
+  const RowMatrix E = assemble_operator(asap);
+  const Eigen::MatrixXd c = Eigen::MatrixXd::Zero(E.rows(), 1);
+  // [snippet:edit]
+  // Handles: vertices 0 and 20 (unknowns 2 v and 2 v + 1 of a coupled planar energy).
+  EditableQuadraticProblem problem(E, norm, {{0, 1, 40, 41}, {}, {}}, parse_solver_config("cholmod"));
+  problem.add_hard({2 * 220, 2 * 220 + 1});  // a handle at the centre: no new factorisation
+  problem.remove_hard({40, 41});              // vertex 20 is free again
+  Eigen::MatrixXd values(4, 1);               // in the order of problem.hard(): 0, 1, 440, 441
+  values << 0.0, 0.0, 10.0, 12.0;
+  const SolveResult moved = problem.solve(c, values);
+  // problem.factorization_count() == 1; moved equals QuadraticProblem(E, norm,
+  // problem.constraints()).solve(c, values) to round-off.
+  // [/snippet:edit]
+  ASSERT_TRUE(moved.status.success);
+  EXPECT_EQ(problem.factorization_count(), 1);
+  EXPECT_EQ(problem.hard(), (std::vector<Index>{0, 1, 440, 441}));
+  EXPECT_LT(difference_to_fresh(problem, E, norm, "cholmod", 1, 14), 1e-9);
+  // ASAP (c = 0) is zero on similarities: 0 stays and the centre goes from (10, 10) to (10, 12),
+  // z -> (1.1 + 0.1 i) z, so the freed corner (20, 0) goes to (22, 2).
+  EXPECT_NEAR(moved.solution(2 * 20, 0), 22.0, 1e-9);
+  EXPECT_NEAR(moved.solution(2 * 20 + 1, 0), 2.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace sqe

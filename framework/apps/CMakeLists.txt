@@ -4,6 +4,7 @@ sqe_add_component(apps
   src/deformation_metrics.cpp
   src/continuous_deformation.cpp
   src/planar_deformation.cpp
+  src/planar_edit_session.cpp
   src/surface_deformation.cpp
   src/volume_deformation.cpp
   src/volume_metrics.cpp

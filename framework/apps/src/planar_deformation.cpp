@@ -16,19 +16,6 @@
 namespace sqe {
 namespace {
 
-/// The linear energies by name; poisson targets the rest pose's gradients (the identity).
-std::unique_ptr<Energy> make_linear(PlanarEnergy energy, const Mesh& mesh) {
-  if (energy == PlanarEnergy::asap) return std::make_unique<AsapEnergy>(mesh);
-  if (energy == PlanarEnergy::larap) return std::make_unique<LarapEnergy>(mesh);
-  if (energy == PlanarEnergy::poisson) {
-    Eigen::MatrixXd identity(2 * mesh.element_count(), 2);
-    for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
-    return std::make_unique<PoissonEnergy>(mesh, identity);
-  }
-  throw InvalidArgument("energy '" + to_string(energy) + "' is not linear");
-}
-
-
 /// Solves one linear energy; throws SolverError naming the stage on failure.
 MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& handles, const std::string& stage) {
   if (!minimizer.factorization_status().success)
@@ -39,6 +26,17 @@ MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& 
 }
 
 }  // namespace
+
+std::unique_ptr<Energy> make_linear_planar_energy(PlanarEnergy energy, const Mesh& mesh) {
+  if (energy == PlanarEnergy::asap) return std::make_unique<AsapEnergy>(mesh);
+  if (energy == PlanarEnergy::larap) return std::make_unique<LarapEnergy>(mesh);
+  if (energy == PlanarEnergy::poisson) {
+    Eigen::MatrixXd identity(2 * mesh.element_count(), 2);
+    for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
+    return std::make_unique<PoissonEnergy>(mesh, identity);
+  }
+  throw InvalidArgument("energy '" + to_string(energy) + "' is not linear");
+}
 
 std::vector<std::string> planar_deformation_energies() { return names<PlanarEnergy>(); }
 
@@ -72,7 +70,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     laplacian.solver = options.solver;
     static_cast<SolveSummary&>(out) = deform_laplacian(mesh, handles, HandleSet{}, laplacian);
   } else if (!arap) {
-    const auto energy = make_linear(options.energy, mesh);
+    const auto energy = make_linear_planar_energy(options.energy, mesh);
     check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", to_string(options.energy));
     const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
@@ -84,7 +82,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   } else {
     Eigen::MatrixXd start = mesh.vertices;
     if (options.init != ArapStart::rest) {
-      const auto initial = make_linear(options.init == ArapStart::asap ? PlanarEnergy::asap : PlanarEnergy::larap, mesh);
+      const auto initial = make_linear_planar_energy(options.init == ArapStart::asap ? PlanarEnergy::asap : PlanarEnergy::larap, mesh);
       check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles",
                              "the arap start (" + to_string(options.init) + ")");
       const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};

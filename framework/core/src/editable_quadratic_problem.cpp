@@ -231,7 +231,9 @@ void EditableQuadraticProblem::update(const std::vector<Index>& next) {
   const Eigen::MatrixXd scaled = scale.asDiagonal().inverse() * S * scale.asDiagonal().inverse();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
   const Eigen::VectorXd& values = eigen.eigenvalues();
-  const double threshold = options_.singular_tolerance * values.cwiseAbs().maxCoeff();
+  // The scaled released block is at most I and the added block has unit diagonal, so a stiff
+  // direction has an eigenvalue of order 1: the tolerance is (nearly) absolute.
+  const double threshold = options_.singular_tolerance * std::max(1.0, values.cwiseAbs().maxCoeff());
   Index positive = 0, negative = 0;
   for (Index a = 0; a < p; ++a) {
     positive += values(a) > threshold;

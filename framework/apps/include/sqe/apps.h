@@ -7,6 +7,7 @@
 #include "sqe/apps/parametrization.h"
 #include "sqe/apps/per_vertex_deformation.h"
 #include "sqe/apps/planar_deformation.h"
+#include "sqe/apps/planar_edit_session.h"
 #include "sqe/apps/surface_deformation.h"
 #include "sqe/apps/volume_deformation.h"
 #include "sqe/apps/volume_metrics.h"

@@ -37,8 +37,9 @@ struct EditOptions {
   /// beyond, a solve back-substitutes twice instead of multiplying by Z. >= 0.
   Index kept_columns_budget = Index(1) << 24;
   /// An edit that leaves the system singular (the constraints no longer fix the energy's kernel)
-  /// is refused: the bordered system, scaled to unit diagonal blocks, must have |R| positive and
-  /// |A| negative eigenvalues, none of modulus below this fraction of the largest. In (0, 1).
+  /// is refused: S scaled by sqrt(Q_hh) for a released h and by sqrt((K^{-1})_uu) for an added u
+  /// (its released block is then at most I, its added block has unit diagonal) must have |R|
+  /// eigenvalues above this and |A| below minus this (times max(1, largest modulus)). In (0, 1).
   double singular_tolerance = 1e-10;
 };
 

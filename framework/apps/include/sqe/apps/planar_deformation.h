@@ -1,6 +1,7 @@
 #pragma once
 // Planar deformation end to end: energy (asap, larap, arap, poisson, laplacian), W_n, handles,
 // factorisation, the ARAP iteration, and the quality metrics every report carries.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct PlanarDeformResult : SolveSummary {
   double max_handle_residual = 0;
   double smoothing_norm_seconds = 0;
 };
+
+/// The linear planar energies by name: asap, larap, poisson (fitting the rest pose's gradients).
+/// Throws InvalidArgument for another energy.
+std::unique_ptr<Energy> make_linear_planar_energy(PlanarEnergy energy, const Mesh& mesh);
 
 /// Names of PlanarDeformOptions::energy (names<PlanarEnergy>()).
 std::vector<std::string> planar_deformation_energies();
