@@ -196,6 +196,23 @@ TEST(EditableQuadraticProblem, BadEditsAreRefusedAndChangeNothing) {
   EXPECT_THROW(problem.solve(c, Eigen::MatrixXd::Zero(3, 1), Eigen::MatrixXd::Zero(1, 1)), InvalidArgument);
 }
 
+TEST(EditableQuadraticProblem, TheSingularityCheckHoldsOnALargerMesh) {
+  // 50 x 50 quads: the stiffness left for a released handle far from the others is small but
+  // far above round-off; a release that leaves a similarity free is refused.
+  const Mesh mesh = test::jittered_grid(50, 50, 13);  // vertex (i, j) = 51 j + i
+  const AsapEnergy asap(mesh);
+  const SmoothingNorm norm(mesh, {0.3, {}, false});
+  const RowMatrix E = assemble_operator(asap);
+  EditableQuadraticProblem problem(E, norm, {planar_unknowns({0, 50, 2600}), {}, {}}, parse_solver_config("cholmod"));
+  problem.remove_hard(planar_unknowns({50}));  // two opposite corners are enough
+  EXPECT_LT(difference_to_fresh(problem, E, norm, "cholmod", 1, 15), 1e-9);
+  EXPECT_THROW(problem.remove_hard(planar_unknowns({2600})), InvalidArgument);
+  problem.add_hard(planar_unknowns({1300}));
+  problem.remove_hard(planar_unknowns({2600}));  // the centre and a corner
+  EXPECT_LT(difference_to_fresh(problem, E, norm, "cholmod", 1, 16), 1e-9);
+  EXPECT_EQ(problem.factorization_count(), 1);
+}
+
 TEST(EditableQuadraticProblem, AFactorisationThatFailedIsReplacedAtTheFirstEdit) {
   // One handle vertex cannot fix ASAP's similarities: the kept factorisation failed, so adding a
   // second one refactorises (there is nothing to edit from).
