@@ -10,6 +10,7 @@
 #include "bindings.h"
 #include "mesh_arrays.h"
 #include "python_norm.h"
+#include "sqe/editable_quadratic_problem.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/mesh_validation.h"
@@ -23,6 +24,13 @@ struct PythonProblem {
   RowMatrix E;
   std::shared_ptr<PythonNorm> norm;
   std::unique_ptr<QuadraticProblem> problem;
+};
+
+/// The same for an EditableQuadraticProblem.
+struct PythonEditableProblem {
+  RowMatrix E;
+  std::shared_ptr<PythonNorm> norm;
+  std::unique_ptr<EditableQuadraticProblem> problem;
 };
 
 struct PythonMinimizer {
@@ -43,6 +51,44 @@ std::pair<Eigen::MatrixXd, bool> columns(const py::object& obj, const std::strin
   if (flat) return {real_matrix(py::module_::import("numpy").attr("reshape")(a, py::make_tuple(-1, 1)), name, expected, rows, {1}), true};
   const Eigen::Index m = a.ndim() == 2 ? a.shape(1) : 1;
   return {real_matrix(a, name, expected, rows, {m}), false};
+}
+
+/// Constraints from the Python arguments hard, soft and soft_weights (E: for the index range).
+Constraints constraints_of(const RowMatrix& E, const py::object& hard, const py::object& soft,
+                           const py::object& soft_weights) {
+  Constraints constraints;
+  constraints.hard = index_vector(hard, "hard", "(H,)", -1, E.cols());
+  if (soft.is_none() != soft_weights.is_none())
+    throw InvalidArgument("soft and soft_weights go together: give both or neither");
+  if (!soft.is_none()) {
+    constraints.soft = index_vector(soft, "soft", "(S,)", -1, E.cols());
+    const Eigen::MatrixXd w = columns(soft_weights, "soft_weights", static_cast<Eigen::Index>(constraints.soft.size())).first;
+    constraints.soft_weights.assign(w.data(), w.data() + w.size());
+  }
+  return constraints;
+}
+
+/// solve() of a QuadraticProblem or EditableQuadraticProblem with arrays from Python: a flat c
+/// gives a flat solution. The row counts are checked by the problem's solve.
+template <class Problem>
+py::object solve_in_python(const Problem& problem, Eigen::Index rows, const py::object& c, const py::object& hard_values,
+                           const py::object& soft_targets) {
+  auto [C, flat] = columns(c, "c", rows);
+  const py::array hv = as_array(hard_values);
+  const Eigen::MatrixXd H = columns(hv, "hard_values", hv.ndim() ? hv.shape(0) : 0).first;
+  Eigen::MatrixXd S;
+  if (!soft_targets.is_none()) {
+    const py::array st = as_array(soft_targets);
+    S = columns(st, "soft_targets", st.ndim() ? st.shape(0) : 0).first;
+  }
+  SolveResult result;
+  {
+    py::gil_scoped_release unlocked;
+    result = problem.solve(C, H, S);
+  }
+  throw_on_failure(result.status, "solve");
+  if (flat) return py::cast(Eigen::VectorXd(result.solution.col(0)));
+  return py::cast(std::move(result.solution));
 }
 
 py::dict energies(const MinimizerResult& r) {
@@ -103,15 +149,7 @@ void bind_minimizers(py::module_& m) {
              auto p = std::make_unique<PythonProblem>();
              p->E = E;
              p->norm = std::move(norm);
-             Constraints constraints;
-             constraints.hard = index_vector(hard, "hard", "(H,)", -1, E.cols());
-             if (soft.is_none() != soft_weights.is_none())
-               throw InvalidArgument("soft and soft_weights go together: give both or neither");
-             if (!soft.is_none()) {
-               constraints.soft = index_vector(soft, "soft", "(S,)", -1, E.cols());
-               const Eigen::MatrixXd w = columns(soft_weights, "soft_weights", static_cast<Eigen::Index>(constraints.soft.size())).first;
-               constraints.soft_weights.assign(w.data(), w.data() + w.size());
-             }
+             const Constraints constraints = constraints_of(E, hard, soft, soft_weights);
              const SolverOptions options = parse_solver_config(solver);
              {
                py::gil_scoped_release unlocked;
@@ -126,23 +164,7 @@ void bind_minimizers(py::module_& m) {
            "unknowns, soft: indices pulled with soft_weights (> 0).")
       .def("solve", [](const PythonProblem& p, const py::object& c, const py::object& hard_values,
                        const py::object& soft_targets) -> py::object {
-             auto [C, flat] = columns(c, "c", p.E.rows());
-             // Their row counts are checked against the constraints by QuadraticProblem::solve.
-             const py::array hv = as_array(hard_values);
-             const Eigen::MatrixXd H = columns(hv, "hard_values", hv.ndim() ? hv.shape(0) : 0).first;
-             Eigen::MatrixXd S;
-             if (!soft_targets.is_none()) {
-               const py::array st = as_array(soft_targets);
-               S = columns(st, "soft_targets", st.ndim() ? st.shape(0) : 0).first;
-             }
-             SolveResult result;
-             {
-               py::gil_scoped_release unlocked;
-               result = p.problem->solve(C, H, S);
-             }
-             throw_on_failure(result.status, "solve");
-             if (flat) return py::cast(Eigen::VectorXd(result.solution.col(0)));
-             return py::cast(std::move(result.solution));
+             return solve_in_python(*p.problem, p.E.rows(), c, hard_values, soft_targets);
            },
            py::arg("c"), py::arg("hard_values"), py::arg("soft_targets") = py::none(),
            "u for targets c (n T x m, or n T), hard values (|hard| x m) and soft targets (|soft| x m);\n"
@@ -152,6 +174,52 @@ void bind_minimizers(py::module_& m) {
       .def_property_readonly("normal_matrix", [](const PythonProblem& p) { return p.problem->normal_matrix(); },
                              "E^T W E (N x N, before elimination)")
       .def_property_readonly("solver", [](const PythonProblem& p) { return p.problem->solver().name(); });
+
+  py::class_<PythonEditableProblem>(m, "EditableQuadraticProblem",
+      "QuadraticProblem whose hard constraints can be edited (add_hard, remove_hard) on the kept\n"
+      "factorisation (a Schur complement of the bordered system; docs/handles.md).")
+      .def(py::init([](const RowMatrix& E, std::shared_ptr<PythonNorm> norm, const py::object& hard,
+                       const py::object& soft, const py::object& soft_weights, const std::string& solver,
+                       Eigen::Index max_extra_unknowns) {
+             if (!norm) throw InvalidArgument("norm must be an sqe.SmoothingNorm");
+             auto p = std::make_unique<PythonEditableProblem>();
+             p->E = E;
+             p->norm = std::move(norm);
+             const Constraints constraints = constraints_of(E, hard, soft, soft_weights);
+             const SolverOptions options = parse_solver_config(solver);
+             EditOptions edit;
+             edit.max_extra_unknowns = max_extra_unknowns;
+             {
+               py::gil_scoped_release unlocked;
+               p->problem = std::make_unique<EditableQuadraticProblem>(p->E, p->norm->norm, constraints, options, edit);
+             }
+             throw_on_failure(p->problem->factorization_status(), "factorisation");
+             return p;
+           }),
+           py::arg("E"), py::arg("norm"), py::arg("hard"), py::arg("soft") = py::none(),
+           py::arg("soft_weights") = py::none(), py::arg("solver") = "auto", py::arg("max_extra_unknowns") = 64,
+           "As QuadraticProblem; beyond max_extra_unknowns added + removed hard unknowns an edit refactorises.")
+      .def("add_hard", [](PythonEditableProblem& p, const py::object& unknowns) {
+             const std::vector<Index> u = index_vector(unknowns, "unknowns", "(K,)", -1, p.E.cols());
+             py::gil_scoped_release unlocked;
+             p.problem->add_hard(u);
+           }, py::arg("unknowns"), "makes these unknowns hard; they go to the end of hard")
+      .def("remove_hard", [](PythonEditableProblem& p, const py::object& unknowns) {
+             const std::vector<Index> u = index_vector(unknowns, "unknowns", "(K,)", -1, p.E.cols());
+             py::gil_scoped_release unlocked;
+             p.problem->remove_hard(u);
+           }, py::arg("unknowns"), "frees these hard unknowns")
+      .def("solve", [](const PythonEditableProblem& p, const py::object& c, const py::object& hard_values,
+                       const py::object& soft_targets) {
+             return solve_in_python(*p.problem, p.E.rows(), c, hard_values, soft_targets);
+           },
+           py::arg("c"), py::arg("hard_values"), py::arg("soft_targets") = py::none(),
+           "as QuadraticProblem.solve, hard_values in the order of hard")
+      .def_property_readonly("hard", [](const PythonEditableProblem& p) { return p.problem->hard(); })
+      .def_property_readonly("extra_unknowns", [](const PythonEditableProblem& p) { return p.problem->extra_unknowns(); })
+      .def_property_readonly("factorization_count",
+                             [](const PythonEditableProblem& p) { return p.problem->factorization_count(); })
+      .def_property_readonly("unknowns", [](const PythonEditableProblem& p) { return p.problem->unknowns(); });
 
   py::class_<ArrayEnergy, std::shared_ptr<ArrayEnergy>>(m, "ArrayEnergy",
       "A quadratic energy given per element by its local operator E_t and target c_t (sec. 4.1:\n"
