@@ -40,3 +40,20 @@ set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
 target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Peer comparison with CGAL's Surface_mesh_deformation (issue 9): set-up and time per iteration of
+# CGAL SPOKES_AND_RIMS / ORIGINAL_ARAP (SparseLU, CHOLMOD) against sqe surface ARAP on the same
+# mesh, handles and iteration count (docs/benchmarks.md). Only when CGAL (header-only, Debian
+# libcgal-dev) and CHOLMOD are found; configuring without them skips this target.
+find_package(CGAL QUIET)
+if(CGAL_FOUND AND TARGET SuiteSparse::CHOLMOD)
+  include(CGAL_Eigen3_support)
+  if(TARGET CGAL::Eigen3_support)
+    add_executable(sqe_bench_cgal_peer bench_cgal_peer.cpp)
+    target_link_libraries(sqe_bench_cgal_peer PRIVATE sqe::sqe CGAL::CGAL CGAL::Eigen3_support SuiteSparse::CHOLMOD)
+    set_target_properties(sqe_bench_cgal_peer PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()
+if(NOT TARGET sqe_bench_cgal_peer)
+  message(STATUS "sqe: CGAL not found; sqe_bench_cgal_peer is disabled")
+endif()

@@ -19,6 +19,7 @@ packages=(
   python3-numpy python3-scipy    # its arrays and sparse matrices
   python3-pytest                 # its tests
   libtinygltf-dev                # reads the .glb files back in the tests (an independent reader)
+  libcgal-dev                    # benchmark only: the CGAL peer comparison (bench/bench_cgal_peer.cpp, header-only)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,7 @@
 
 #include "sqe/apps/per_vertex_deformation.h"
 #include "sqe/apps/surface_deformation.h"
+#include "sqe/assembly.h"
 #include "sqe/energies/laplacian_editing.h"
 #include "sqe/energies/spokes_rims_arap.h"
 #include "sqe/energy_minimizer.h"
@@ -16,6 +17,7 @@
 #include "sqe/io/mesh_io.h"
 #include "sqe/local_global.h"
 #include "sqe/mesh_generators.h"
+#include "sqe/parallelism.h"
 #include "sqe/piecewise_linear_norm.h"
 #include "test_cli_support.h"
 #include "test_support.h"
@@ -324,6 +326,29 @@ TEST(SpokesAndRimsArap, RigidMotionsHaveZeroEnergyForEveryBeta) {
     EXPECT_LT(r.energy, 1e-20) << beta;
   }
   for (const Eigen::Matrix3d& Ri : energy.vertex_rotations(moved)) EXPECT_LT((Ri - R).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(SpokesAndRimsArap, LocalStepFitsEachRotationOnceWithTheTargetsOfEveryTriangleBitForBit) {
+  // assemble_target fits the vertex rotations once (target_cache) and reads them per triangle;
+  // local_target alone fits them for each triangle. The same numbers, for any thread count.
+  const Mesh mesh = torus(12, 8);
+  const SpokesAndRimsArapEnergy energy(mesh);
+  Eigen::MatrixXd state = mesh.vertices;
+  for (Index v = 0; v < mesh.vertex_count(); ++v)
+    state.row(v) += Eigen::RowVector3d(0.2 * std::sin(3.0 * mesh.vertices(v, 1)), 0.1 * std::cos(2.0 * mesh.vertices(v, 0)),
+                                       0.3 * mesh.vertices(v, 0) * mesh.vertices(v, 1));
+  ASSERT_NE(energy.target_cache(state), nullptr);
+  Eigen::MatrixXd each(3 * mesh.element_count(), 3);
+  LocalMatrix target;
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    energy.local_target(t, state, target);
+    each.middleRows(3 * t, 3) = target;
+  }
+  const Eigen::MatrixXd all_threads = assemble_target(energy, state);
+  EXPECT_EQ((all_threads - each).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT((all_threads - assemble_target(energy, mesh.vertices)).cwiseAbs().maxCoeff(), 0.01);  // the state matters
+  const ThreadLimit one(1);
+  EXPECT_EQ((assemble_target(energy, state) - all_threads).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(SpokesAndRimsArap, BetaZeroIsTheDenseSorkineAlexaIteration) {

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
@@ -63,6 +65,33 @@ void SpokesAndRimsArapEnergy::local_target(Index t, const Eigen::MatrixXd& state
   Eigen::Matrix3d mean = Eigen::Matrix3d::Zero();
   for (int v = 0; v < 3; ++v) mean += vertex_rotation(mesh_.elements(t, v), state);
   target = P * (mean / 3.0).transpose();
+}
+
+namespace {
+
+struct VertexRotations final : TargetCache {
+  std::vector<Eigen::Matrix3d> rotations;  // R_i, one per vertex
+};
+
+}  // namespace
+
+std::unique_ptr<const TargetCache> SpokesAndRimsArapEnergy::target_cache(const Eigen::MatrixXd& state) const {
+  auto cache = std::make_unique<VertexRotations>();
+  cache->rotations.resize(static_cast<size_t>(mesh_.vertex_count()));
+  // Each vertex writes its own slot: the same rotations for any thread count.
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh_.vertex_count()), [&](const tbb::blocked_range<Index>& range) {
+    for (Index i = range.begin(); i != range.end(); ++i) cache->rotations[static_cast<size_t>(i)] = vertex_rotation(i, state);
+  });
+  return cache;
+}
+
+void SpokesAndRimsArapEnergy::cached_local_target(Index t, const Eigen::MatrixXd&, const TargetCache& cache,
+                                                  LocalMatrix& target) const {
+  const std::vector<Eigen::Matrix3d>& rotations = static_cast<const VertexRotations&>(cache).rotations;
+  // The sum of local_target, in the same order.
+  Eigen::Matrix3d mean = Eigen::Matrix3d::Zero();
+  for (int v = 0; v < 3; ++v) mean += rotations[static_cast<size_t>(mesh_.elements(t, v))];
+  target = projections_[static_cast<size_t>(t)] * (mean / 3.0).transpose();
 }
 
 double SpokesAndRimsArapEnergy::rotation_spread(const std::vector<Eigen::Matrix3d>& rotations) const {

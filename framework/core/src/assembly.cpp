@@ -24,6 +24,12 @@ Index Energy::site_count() const {
   return discretization() == Discretization::piecewise_constant ? mesh().element_count() : mesh().vertex_count();
 }
 
+std::unique_ptr<const TargetCache> Energy::target_cache(const Eigen::MatrixXd&) const { return nullptr; }
+
+void Energy::cached_local_target(Index t, const Eigen::MatrixXd& state, const TargetCache&, LocalMatrix& target) const {
+  local_target(t, state, target);
+}
+
 void Energy::stencil(Index site, Stencil& vertices) const {
   vertices.size = 0;
   if (discretization() == Discretization::piecewise_constant) {
@@ -134,10 +140,13 @@ Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& sta
                           std::to_string(energy.coordinates()));
   const char* site_name = energy.discretization() == Discretization::piecewise_constant ? "element " : "vertex ";
   Eigen::MatrixXd c(static_cast<Index>(n) * elements, columns);
+  // Work the sites share (per-vertex rotations, say) once per state, not once per site.
+  const std::unique_ptr<const TargetCache> cache = state.size() != 0 ? energy.target_cache(state) : nullptr;
   tbb::parallel_for(tbb::blocked_range<Index>(0, elements), [&](const tbb::blocked_range<Index>& range) {
     LocalMatrix target;
     for (Index t = range.begin(); t != range.end(); ++t) {
-      energy.local_target(t, state, target);
+      if (cache) energy.cached_local_target(t, state, *cache, target);
+      else energy.local_target(t, state, target);
       if (target.rows() != n || target.cols() != columns)
         throw InvalidArgument("target of " + std::string(site_name) + std::to_string(t) + " is " + std::to_string(target.rows()) +
                               " x " + std::to_string(target.cols()) + ", expected " + std::to_string(n) + " x " +

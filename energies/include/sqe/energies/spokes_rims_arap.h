@@ -1,7 +1,7 @@
 #pragma once
 // The spokes-and-rims ARAP of surfaces (per-vertex rotations; Sorkine and Alexa 2007 in the form
-// of Chao et al. 2010, the default surface energy of libigl's arap and CGAL's
-// Surface_mesh_deformation SRE_ARAP) written as a piecewise-constant energy, so W_n applies.
+// of Chao et al. 2010, the default surface energy of libigl's arap and of CGAL's
+// Surface_mesh_deformation, SPOKES_AND_RIMS) written as a piecewise-constant energy, so W_n applies.
 #include <vector>
 
 #include "sqe/energies/gradient_field.h"
@@ -34,8 +34,10 @@ namespace sqe {
 ///
 /// Local step (local_target): R_i from S_i = sum c_tab e_ab e'_ab^T over vertex i's triangles,
 /// S_i = U S V^T, R_i = V U^T with det R_i = +1 (the column of the smallest singular value
-/// flipped). The rotations of a triangle's three vertices are fitted for each triangle (a
-/// rotation is recomputed once per incident triangle): thread-safe without per-state caches.
+/// flipped). local_target alone fits the rotations of a triangle's three vertices for that
+/// triangle (a rotation recomputed once per incident triangle, about 6 per vertex);
+/// assemble_target first fits every vertex's rotation once (target_cache, in parallel) and the
+/// targets read them (cached_local_target): the same numbers, bit for bit.
 class SpokesAndRimsArapEnergy final : public GradientFieldEnergy {
  public:
   /// Throws MeshError unless the mesh is a triangle mesh with 3 coordinates and no degenerate
@@ -43,6 +45,12 @@ class SpokesAndRimsArapEnergy final : public GradientFieldEnergy {
   explicit SpokesAndRimsArapEnergy(Mesh surface);
   /// P_t Rbar_t^T for the rotations of `state` (|V| x 3); P_t without a state (R_i = I).
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+
+  /// The rotations R_i of every vertex for `state` (|V| x 3), fitted in parallel.
+  std::unique_ptr<const TargetCache> target_cache(const Eigen::MatrixXd& state) const override;
+  /// P_t Rbar_t^T with the rotations of `cache` (target_cache(state)).
+  void cached_local_target(Index t, const Eigen::MatrixXd& state, const TargetCache& cache,
+                           LocalMatrix& target) const override;
 
   /// R_i of vertex i for positions `state` (|V| x 3): the closest rotation to S_i, det +1.
   Eigen::Matrix3d vertex_rotation(Index i, const Eigen::MatrixXd& state) const;

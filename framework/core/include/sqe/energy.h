@@ -3,6 +3,7 @@
 // local operator and target per simplex (sec. 4.1 of the paper, E(u) = ||E u - c||^2_{A_n}).
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 
 #include "sqe/mesh.h"
 
@@ -41,6 +42,12 @@ struct Stencil {
   void push_back(Index v) { vertices[static_cast<size_t>(size++)] = v; }
 };
 
+/// Work on a state that the targets of many sites share (one rotation per vertex, say), done once
+/// per local step by Energy::target_cache and read by Energy::cached_local_target.
+struct TargetCache {
+  virtual ~TargetCache() = default;
+};
+
 /// A quadratic energy on the sites of a mesh: its elements (piecewise constant, the common case)
 /// or its vertices (piecewise linear). Implementations must be safe to call from several threads
 /// at once: assembly calls local_operator and local_target in parallel.
@@ -72,6 +79,17 @@ class Energy {
   /// c_t of site t: n x 1 (coupled) or n x d (per-coordinate). `state` is the current
   /// solution (|V| x d, may be empty): targets of iterative methods (ARAP) depend on it.
   virtual void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const = 0;
+
+  /// Work for a non-empty `state` (|V| x d) that the targets of many sites share, done once per
+  /// local step (assemble_target) before cached_local_target is called for every site in
+  /// parallel; it may itself run in parallel. nullptr (the default): nothing shared, and
+  /// assemble_target calls local_target. An energy that overrides it must give the targets
+  /// local_target gives (the tests compare them).
+  virtual std::unique_ptr<const TargetCache> target_cache(const Eigen::MatrixXd& state) const;
+  /// c_t of site t for `state` with `cache` = target_cache(state) (not null). The default
+  /// ignores the cache and calls local_target.
+  virtual void cached_local_target(Index t, const Eigen::MatrixXd& state, const TargetCache& cache,
+                                   LocalMatrix& target) const;
 
   /// Vertices each connected component needs constrained for a unique minimiser (the dimension
   /// of the energy's kernel in vertices: 1 for translations, 2 for similarities in 2D, ...).
