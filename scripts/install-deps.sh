@@ -20,6 +20,7 @@ packages=(
   python3-pytest                 # its tests
   python3-meshio                 # the tests that read our outputs back with an independent reader
   libtinygltf-dev                # reads the .glb files back in the tests (an independent reader)
+  libcgal-dev                    # benchmark only: the CGAL peer comparison (bench/bench_cgal_peer.cpp, header-only)
 )
 missing=()
 for p in "${packages[@]}"; do
