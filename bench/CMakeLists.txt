@@ -40,3 +40,11 @@ set_target_properties(sqe_bench_flow PROPERTIES EXCLUDE_FROM_ALL ON)
 add_executable(sqe_bench_surface_creases bench_surface_creases.cpp)
 target_link_libraries(sqe_bench_surface_creases PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_surface_creases PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# The cost of beta > 0 (issue 9): E^T W_n E through D_n E vs direct vs refill, CHOLMOD orderings
+# (fill, flops, analyse, factorise), the whole ASAP run at beta 0 and 0.4 (docs/benchmarks.md).
+if(SQE_WITH_CHOLMOD)
+  add_executable(sqe_bench_beta_cost bench_beta_cost.cpp)
+  target_link_libraries(sqe_bench_beta_cost PRIVATE sqe::sqe SuiteSparse::CHOLMOD)
+  set_target_properties(sqe_bench_beta_cost PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

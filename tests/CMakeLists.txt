@@ -15,6 +15,7 @@ add_executable(sqe_tests
   test_bad_inputs.cpp
   test_topology.cpp
   test_smoothing_norm.cpp
+  test_smoothed_normal_matrix.cpp
   test_assembly.cpp
   test_backends.cpp
   test_backend_conformance.cpp

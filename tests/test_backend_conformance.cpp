@@ -354,5 +354,32 @@ TEST(PivotRatio, SingularMatricesAreStillRefused) {
   EXPECT_EQ(singular_pivot_threshold(DirectOptions{0.0}, 1000000), 0.0);
 }
 
+TEST(CholmodOrdering, EveryOrderingSolvesTheSameSystem) {
+  if (!has_cholmod()) GTEST_SKIP() << "built without CHOLMOD";
+  // A grid Laplacian with Dirichlet rows: SPD, the same solution whatever the ordering.
+  const Sparse A = grid_laplacian(60, 50, true);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Ones(A.rows(), 2);
+  Eigen::MatrixXd reference;
+  for (const char* ordering : {"default", "amd", "metis", "nesdis"}) {
+    auto solver = make_linear_solver(parse_solver_config(std::string("cholmod:ordering=") + ordering));
+    ASSERT_TRUE(solver->analyze(A).success) << ordering;
+    ASSERT_TRUE(solver->factorize(A).success) << ordering;
+    Eigen::MatrixXd x;
+    ASSERT_TRUE(solver->solve(b, x).success) << ordering;
+    EXPECT_LT((A * x - b).norm(), 1e-10 * b.norm()) << ordering;
+    if (reference.size() == 0) reference = x;
+    EXPECT_LT((x - reference).norm(), 1e-10 * reference.norm()) << ordering;
+  }
+  // "auto" is cholmod here and takes the same key; an unknown ordering names the known ones.
+  EXPECT_NO_THROW(make_linear_solver(parse_solver_config("auto:ordering=amd")));
+  try {
+    make_linear_solver(parse_solver_config("cholmod:ordering=colamd"));
+    ADD_FAILURE() << "accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "cholmod: unknown ordering 'colamd' (known: default, amd, metis, nesdis)");
+  }
+  EXPECT_EQ(linear_solver_option_keys("cholmod"), std::vector<std::string>{"ordering"});
+}
+
 }  // namespace
 }  // namespace sqe

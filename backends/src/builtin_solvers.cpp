@@ -8,19 +8,23 @@
 
 namespace sqe {
 
+const std::vector<std::string>& cholmod_orderings() {
+  static const std::vector<std::string> names = {"default", "amd", "metis", "nesdis"};
+  return names;
+}
+
+
 bool register_builtin_solvers() {
   static std::once_flag once;
   std::call_once(once, [] {
-    register_linear_solver("auto", [](const SolverOptions& options) {
 #ifdef SQE_WITH_CHOLMOD
-      return make_cholmod_solver(options);
+    register_linear_solver("auto", make_cholmod_solver, {"ordering"});
 #else
-      return make_ldlt_solver(options);
+    register_linear_solver("auto", make_ldlt_solver);
 #endif
-    });
     register_linear_solver("ldlt", make_ldlt_solver);
 #ifdef SQE_WITH_CHOLMOD
-    register_linear_solver("cholmod", make_cholmod_solver);
+    register_linear_solver("cholmod", make_cholmod_solver, {"ordering"});
 #else
     register_linear_solver("cholmod", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
       throw InvalidArgument("solver 'cholmod' is not available: sqe was built with SQE_WITH_CHOLMOD=OFF");

@@ -1,8 +1,11 @@
 // CHOLMOD supernodal Cholesky through Eigen's CholmodSupport; CHOLMOD's headers stay in this file.
 #include <Eigen/CholmodSupport>
+#include <algorithm>
 #include <mutex>
+#include <string>
 
 #include "solvers.h"
+#include "sqe/errors.h"
 
 namespace sqe {
 namespace {
@@ -16,17 +19,32 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
   double pivot_ratio() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
 };
 
+/// The fill-reducing ordering cholmod_analyze uses for `name` (see cholmod_orderings()).
+void set_ordering(cholmod_common& common, const std::string& name) {
+  if (name == "default") {
+    common.nmethods = 0;  // CHOLMOD's own strategy: AMD, then METIS when AMD's fill looks high
+    return;
+  }
+  common.nmethods = 1;
+  common.method[0].ordering = name == "amd" ? CHOLMOD_AMD : name == "metis" ? CHOLMOD_METIS : CHOLMOD_NESDIS;
+  common.postorder = 1;
+}
+
 class CholmodSolver final : public LinearSolver {
  public:
-  explicit CholmodSolver(const DirectOptions& options) : options_(options) {
+  CholmodSolver(const DirectOptions& options, const std::string& ordering) : options_(options) {
     llt_.cholmod().print = 0;  // a refused matrix is a status, not a message on stderr
+    set_ordering(llt_.cholmod(), ordering);
   }
   std::string name() const override { return "cholmod"; }
 
  private:
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
     llt_.analyzePattern(matrix);
-    return llt_.info() == Eigen::Success ? SolverStatus{} : SolverStatus::failure("cholmod: symbolic analysis failed");
+    if (llt_.info() == Eigen::Success) return {};
+    if (llt_.cholmod().status == CHOLMOD_NOT_INSTALLED)
+      return SolverStatus::failure("cholmod: symbolic analysis failed: the ordering needs METIS, which this CHOLMOD lacks");
+    return SolverStatus::failure("cholmod: symbolic analysis failed");
   }
   SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
     llt_.factorize(matrix);
@@ -51,8 +69,20 @@ class CholmodSolver final : public LinearSolver {
 
 }  // namespace
 
+const char* const default_cholmod_ordering = "default";
+
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options) {
-  return std::make_unique<CholmodSolver>(options.direct);
+  std::string ordering = default_cholmod_ordering;
+  if (auto it = options.backend.find("ordering"); it != options.backend.end()) {
+    const auto& names = cholmod_orderings();
+    if (std::find(names.begin(), names.end(), it->second) == names.end()) {
+      std::string known;
+      for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+      throw InvalidArgument("cholmod: unknown ordering '" + it->second + "' (known: " + known + ")");
+    }
+    ordering = it->second;
+  }
+  return std::make_unique<CholmodSolver>(options.direct, ordering);
 }
 
 }  // namespace sqe

@@ -1,6 +1,7 @@
 #pragma once
 // Factories of the concrete backends and what the direct ones share (private to the library).
 #include <string>
+#include <vector>
 
 #include "sqe/linear_solver.h"
 
@@ -13,6 +14,12 @@ SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, c
                                 Eigen::Index n);
 
 std::unique_ptr<LinearSolver> make_ldlt_solver(const SolverOptions& options);
+/// The cholmod backend's option `ordering`: "default" (CHOLMOD's own choice: AMD, then METIS too
+/// when AMD's fill looks high, the better kept), "amd", "metis", "nesdis" (CHOLMOD's nested
+/// dissection on METIS's graph partitioner). Throws InvalidArgument for another name.
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options);
+/// The names `ordering` accepts, and the one used when it is not given.
+const std::vector<std::string>& cholmod_orderings();
+extern const char* const default_cholmod_ordering;
 std::unique_ptr<LinearSolver> make_cg_solver(const SolverOptions& options);
 }  // namespace sqe

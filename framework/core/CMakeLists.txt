@@ -14,6 +14,7 @@ sqe_add_component(core
   src/gradient_operator.cpp
   src/sparse_products.cpp
   src/smoothing_norm.cpp
+  src/smoothed_normal_matrix.cpp
   src/piecewise_linear_norm.cpp
   src/stacked_norm.cpp
   src/linear_solver.cpp

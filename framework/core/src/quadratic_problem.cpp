@@ -157,7 +157,7 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
 }
 
 void QuadraticProblem::form_and_factorize() {
-  normal_ = norm_.normal_matrix(E_);
+  norm_.update_normal_matrix(E_, normal_, normal_cache_);
   FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;

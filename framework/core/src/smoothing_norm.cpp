@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sqe/errors.h"
+#include "sqe/smoothed_normal_matrix.h"
 #include "sqe/sparse_products.h"
 
 namespace sqe {
@@ -14,6 +15,10 @@ void check_beta(double beta) {
     msg << "beta must be in [0, 1), got " << beta;
     throw InvalidArgument(msg.str());
   }
+}
+
+void Norm::update_normal_matrix(const RowMatrix& E, SparseMatrix& normal, std::unique_ptr<NormalMatrixCache>&) const {
+  normal = normal_matrix(E);
 }
 
 int Norm::components_of(Index rows) const {
@@ -62,6 +67,18 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
   }
   difference_.resize(facets_.count(), mesh.element_count());
   difference_.setFromTriplets(entries.begin(), entries.end());
+  // E^T W_n E = sum_r c_t e_r^T e_r - sum_e b_e (...): see smoothed_normal_matrix.h. At beta = 0 no
+  // couplings, so the pattern is E^T A_n E's and c_t = A_t exactly.
+  if (beta_ == 0.0)
+    couplings_.outer.assign(static_cast<size_t>(mesh.element_count()) + 1, 0);
+  else
+    couplings_ = element_couplings(facets_, mesh.element_count(), beta_ * facet_weights_);
+  normal_diagonal_.resize(areas_.size());
+  for (Index t = 0; t < areas_.size(); ++t) {
+    double facets_around = 0.0;
+    for (int q = couplings_.outer[t]; q < couplings_.outer[t + 1]; ++q) facets_around += couplings_.coupling[q];
+    normal_diagonal_(t) = (1.0 - beta_) * areas_(t) + facets_around;
+  }
 }
 
 SparseMatrix SmoothingNorm::difference_operator(int n) const { return kron_identity(difference_, n); }
@@ -107,16 +124,33 @@ Eigen::VectorXd SmoothingNorm::element_energies(const Eigen::MatrixXd& r) const 
   return energy;
 }
 
+namespace {
+
+/// A SmoothingNorm's cache: the assembly plan of the E it last saw.
+struct SmoothingNormCache final : NormalMatrixCache {
+  SmoothingNormCache(const SmoothingNorm* owner, int n, const Eigen::VectorXd& diagonal, const ElementCouplings& couplings)
+      : owner(owner), plan(n, diagonal, couplings) {}
+  const SmoothingNorm* owner;
+  SmoothedNormalMatrix plan;
+};
+
+}  // namespace
+
 SparseMatrix SmoothingNorm::normal_matrix(const RowMatrix& E) const {
   const int n = components_of(E.rows());
-  // (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E) as one weighted Gram product.
-  Eigen::VectorXd integral(E.rows());
-  for (Index r = 0; r < E.rows(); ++r) integral(r) = (1.0 - beta_) * areas_(r / n);
-  if (beta_ == 0.0) return weighted_gram({{E, integral}});
-  const RowMatrix DE = facet_differences(facets_, E, n);
-  Eigen::VectorXd variation(DE.rows());
-  for (Index r = 0; r < DE.rows(); ++r) variation(r) = beta_ * facet_weights_(r / n);
-  return weighted_gram({{E, integral}, {DE, variation}});
+  // (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), gathered from E per column.
+  SmoothedNormalMatrix plan(n, normal_diagonal_, couplings_);
+  return plan.build(E);
+}
+
+void SmoothingNorm::update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
+                                         std::unique_ptr<NormalMatrixCache>& cache) const {
+  const int n = components_of(E.rows());
+  auto* mine = dynamic_cast<SmoothingNormCache*>(cache.get());
+  if (mine && mine->owner == this && mine->plan.refill(E, normal)) return;
+  auto fresh = std::make_unique<SmoothingNormCache>(this, n, normal_diagonal_, couplings_);
+  normal = fresh->plan.build(E);
+  cache = std::move(fresh);
 }
 
 SparseMatrix SmoothingNorm::matrix(int n) const {

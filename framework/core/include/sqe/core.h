@@ -18,6 +18,7 @@
 #include "sqe/piecewise_linear_norm.h"
 #include "sqe/stacked_norm.h"
 #include "sqe/sparse_products.h"
+#include "sqe/smoothed_normal_matrix.h"
 #include "sqe/linear_solver.h"
 #include "sqe/quadratic_problem.h"
 #include "sqe/energy_minimizer.h"

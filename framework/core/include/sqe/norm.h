@@ -5,10 +5,18 @@
 #include <Eigen/Sparse>
 
 #include <cstdint>
+#include <memory>
 
 #include "sqe/assembly.h"
 
 namespace sqe {
+
+/// What a norm keeps between assemblies of E^T N E for operators of one pattern (each norm its
+/// own kind; see Norm::update_normal_matrix). Opaque to callers.
+class NormalMatrixCache {
+ public:
+  virtual ~NormalMatrixCache() = default;
+};
 
 class Norm {
  public:
@@ -37,6 +45,15 @@ class Norm {
 
   /// E^T N E for E of n*sites() rows: N x N symmetric, both triangles stored.
   virtual SparseMatrix normal_matrix(const RowMatrix& E) const = 0;
+
+  /// E^T N E into `normal` for an E whose values may have changed since the last call with this
+  /// `cache` (a flow's time steps): a norm that can (SmoothingNorm) keeps E's pattern and the
+  /// product's pattern in `cache` and overwrites the values of `normal` in place when E's pattern
+  /// is the cached one, and otherwise (first call, null or foreign cache, another pattern) forms
+  /// both anew. `normal` and `cache` belong to one caller and go together; the cache must not
+  /// outlive this norm. The default forms normal_matrix(E). Throws as normal_matrix.
+  virtual void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
+                                    std::unique_ptr<NormalMatrixCache>& cache) const;
 
   /// The matrix N_n = N ⊗ I_n itself: n sites() x n sites().
   virtual SparseMatrix matrix(int n) const = 0;

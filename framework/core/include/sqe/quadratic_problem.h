@@ -92,7 +92,8 @@ class QuadraticProblem {
 
   /// For an operator whose values changed in place, pattern kept (an energy discretised on a new
   /// shape at every time step of a flow): E, the matrix this problem references, is read again,
-  /// E^T N E formed and its free block factorised with the symbolic analysis of the first one.
+  /// E^T N E formed (a SmoothingNorm refills its values in place: Norm::update_normal_matrix) and
+  /// its free block factorised with the symbolic analysis of the first one.
   /// Only a free block with another pattern is analysed again. Returns the new
   /// factorization_status(). Throws InvalidArgument when E's shape changed.
   const SolverStatus& refactorize();
@@ -105,6 +106,7 @@ class QuadraticProblem {
   Index unknowns_;
   Constraints constraints_;
   SparseMatrix normal_;
+  std::unique_ptr<NormalMatrixCache> normal_cache_;  // lets refactorize refill normal_'s values
   std::vector<Index> free_;           // free unknown -> unknown
   std::vector<Index> position_;       // unknown -> index among free (or among hard, encoded -1 - k)
   SparseMatrix free_fixed_;           // Q_fc: |free| x |hard|

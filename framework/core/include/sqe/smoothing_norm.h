@@ -3,6 +3,7 @@
 #include <Eigen/Sparse>
 
 #include "sqe/norm.h"
+#include "sqe/smoothed_normal_matrix.h"
 #include "sqe/topology.h"
 
 namespace sqe {
@@ -45,7 +46,12 @@ class SmoothingNorm final : public Norm {
   Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
   double squared_norm(const Eigen::MatrixXd& r) const override;
   /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), which keeps D_n E as sparse as E.
+  /// Assembled from E per column without forming D_n E (SmoothedNormalMatrix); the same
+  /// bits for any thread count.
   SparseMatrix normal_matrix(const RowMatrix& E) const override;
+  /// normal_matrix(E), or only its values refilled in place when E has the cached pattern.
+  void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
+                            std::unique_ptr<NormalMatrixCache>& cache) const override;
   /// W_n.                                                n|T| x n|T|
   SparseMatrix matrix(int n) const override;
 
@@ -65,6 +71,8 @@ class SmoothingNorm final : public Norm {
   Eigen::VectorXd areas_;
   Eigen::VectorXd facet_weights_;
   SparseMatrix difference_;
+  ElementCouplings couplings_;        // b_e = beta B_e per element (none at beta = 0)
+  Eigen::VectorXd normal_diagonal_;   // c_t = (1 - beta) A_t + sum of b_e around t    |T|
 };
 
 /// Checks beta in [0, 1) and throws InvalidArgument saying what it got otherwise.

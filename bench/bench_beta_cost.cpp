@@ -1,0 +1,279 @@
+// What beta > 0 costs on planar ASAP (n = 4, coupled, four corner handles) with CHOLMOD, on
+// planar_grid squares of about 250k and 1M triangles (issue 9). Three tables:
+//   1. E^T W_n E: through D_n E (the assembly before SmoothedNormalMatrix), the direct build, and
+//      the in-place refill of a flow step; beta 0 and 0.4.
+//   2. CHOLMOD orderings (default, amd, metis, nesdis) on the free block: nnz(L), flops, analyse
+//      and factorise times (CHOLMOD called directly, as the cholmod backend calls it).
+//   3. The whole run through the library: assemble E, build W_n, QuadraticProblem with the
+//      cholmod backend (E^T W_n E, elimination, analyse, factorise), one solve; and its beta 0.4 /
+//      beta 0 ratio.
+// `sqe_bench_beta_cost [--repeats R] [--threads T] [--tables 123] [triangles ...]` (defaults: 3,
+// all, 123, 250000). Times are wall seconds with process CPU seconds in parentheses (the machine
+// is shared: CPU time is the steadier one).
+// Builds against the library before issue 9 too (no refill column, no ordering option there):
+// docs/benchmarks.md has the before/after table.
+#include <Eigen/CholmodSupport>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sqe/sqe.h"
+#if __has_include("sqe/smoothed_normal_matrix.h")
+#define SQE_HAS_REFILL 1
+#endif
+
+namespace {
+
+using namespace sqe;
+using Clock = std::chrono::steady_clock;
+
+/// Process CPU time (all threads), less sensitive than wall time to other processes on a
+/// shared machine.
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+struct Time {
+  double wall = 0, cpu = 0;
+};
+
+/// Medians of wall and CPU time over `repeats` calls.
+template <class F>
+Time median_s(int repeats, F&& f) {
+  std::vector<double> walls, cpus;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
+    f();
+    cpus.push_back(cpu_seconds() - c0);
+    walls.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  std::sort(walls.begin(), walls.end());
+  std::sort(cpus.begin(), cpus.end());
+  return {walls[walls.size() / 2], cpus[cpus.size() / 2]};
+}
+
+struct Scene {
+  int side;
+  Mesh mesh;
+  std::unique_ptr<AsapEnergy> energy;
+  RowMatrix E;
+  Constraints constraints;
+  Eigen::MatrixXd handle_values;
+};
+
+/// The scene of bench_pipeline.cpp: a unit square, ASAP, four corner handles pulled apart.
+std::unique_ptr<Scene> make_scene(long triangles) {
+  auto s = std::make_unique<Scene>();
+  s->side = static_cast<int>(std::lround(std::sqrt(triangles / 2.0)));
+  const int n = s->side;
+  s->mesh = planar_grid(n, n, 1.0, 1.0);
+  s->energy = std::make_unique<AsapEnergy>(s->mesh);
+  s->E = assemble_operator(*s->energy);
+  const Index handles[] = {0, n, n * (n + 1), n * (n + 1) + n};
+  Eigen::MatrixXd positions(4, 2);
+  positions << 0, 0, 1, 0, 0.2, 1.3, 1.4, 0.9;
+  s->handle_values.resize(8, 1);
+  for (int h = 0; h < 4; ++h)
+    for (int c = 0; c < 2; ++c) {
+      s->constraints.hard.push_back(2 * handles[h] + c);
+      s->handle_values(2 * h + c, 0) = positions(h, c);
+    }
+  return s;
+}
+
+SmoothingNorm make_norm(const Mesh& mesh, double beta) {
+  SmoothingNormOptions options;
+  options.beta = beta;
+  return SmoothingNorm(mesh, options);
+}
+
+/// E^T W_n E with D_n E formed: the assembly the library used before issue 9.
+SparseMatrix normal_through_differences(const SmoothingNorm& norm, const RowMatrix& E) {
+  const int n = norm.components_of(E.rows());
+  Eigen::VectorXd integral(E.rows());
+  for (Index r = 0; r < E.rows(); ++r) integral(r) = (1.0 - norm.beta()) * norm.element_weights()(r / n);
+  if (norm.beta() == 0.0) return weighted_gram({{E, integral}});
+  const RowMatrix DE = facet_differences(norm.facets(), E, n);
+  Eigen::VectorXd variation(DE.rows());
+  for (Index r = 0; r < DE.rows(); ++r) variation(r) = norm.beta() * norm.facet_weights()(r / n);
+  return weighted_gram({{E, integral}, {DE, variation}});
+}
+
+void normal_table(const Scene& s, int repeats) {
+  for (double beta : {0.0, 0.4}) {
+    const SmoothingNorm norm = make_norm(s.mesh, beta);
+    SparseMatrix Q;
+    const Time through = median_s(repeats, [&] { Q = normal_through_differences(norm, s.E); });
+    const Time direct = median_s(repeats, [&] { Q = norm.normal_matrix(s.E); });
+    Time refill{NAN, NAN};
+#ifdef SQE_HAS_REFILL
+    SparseMatrix kept;
+    std::unique_ptr<NormalMatrixCache> cache;
+    norm.update_normal_matrix(s.E, kept, cache);
+    refill = median_s(repeats, [&] { norm.update_normal_matrix(s.E, kept, cache); });
+#endif
+    std::printf("| %ld | %.1f | %.1fM | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) |\n",
+                static_cast<long>(s.mesh.element_count()), beta, Q.nonZeros() / 1e6, through.wall, through.cpu, direct.wall,
+                direct.cpu, refill.wall, refill.cpu);
+  }
+}
+
+const char* ordering_name(int ordering) {
+  switch (ordering) {
+    case CHOLMOD_AMD: return "amd";
+    case CHOLMOD_METIS: return "metis";
+    case CHOLMOD_NESDIS: return "nesdis";
+    case CHOLMOD_NATURAL: return "natural";
+    case CHOLMOD_GIVEN: return "given";
+    case CHOLMOD_COLAMD: return "colamd";
+    default: return "?";
+  }
+}
+
+void ordering_table(const Scene& s, int repeats) {
+  for (double beta : {0.0, 0.4}) {
+    const SmoothingNorm norm = make_norm(s.mesh, beta);
+    const SparseMatrix A = split_free_fixed(norm.normal_matrix(s.E), s.constraints).free_free;
+    for (const char* ordering : {"default", "amd", "metis", "nesdis"}) {
+      double lnz = 0, flops = 0;
+      std::string chosen;
+      auto configure = [&](cholmod_common& c) {
+        c.print = 0;
+        if (std::strcmp(ordering, "default") == 0) return;
+        c.nmethods = 1;
+        c.method[0].ordering = std::strcmp(ordering, "amd") == 0     ? CHOLMOD_AMD
+                               : std::strcmp(ordering, "metis") == 0 ? CHOLMOD_METIS
+                                                                     : CHOLMOD_NESDIS;
+        c.postorder = 1;
+      };
+      const Time analyse = median_s(repeats, [&] {
+        Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
+        configure(llt.cholmod());
+        llt.analyzePattern(A);
+        lnz = llt.cholmod().lnz;
+        flops = llt.cholmod().fl;
+        chosen = ordering_name(llt.cholmod().method[llt.cholmod().selected].ordering);
+      });
+      Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
+      configure(llt.cholmod());
+      llt.analyzePattern(A);
+      const Time factorise = median_s(repeats, [&] { llt.factorize(A); });
+      std::printf("| %ld | %.1f | %s (%s) | %.1fM | %.2fM | %.2f | %.1f | %.3f (%.3f) | %.3f (%.3f) | %s |\n",
+                  static_cast<long>(s.mesh.element_count()), beta, ordering, chosen.c_str(), A.nonZeros() / 1e6,
+                  lnz / 1e6, lnz / A.nonZeros(), flops / 1e9, analyse.wall, analyse.cpu, factorise.wall, factorise.cpu,
+                  llt.info() == Eigen::Success ? "ok" : "FAILED");
+    }
+  }
+}
+
+struct RunTimes {
+  double assemble = 0, norm = 0, problem = 0, solve = 0;
+  double cpu = 0;  // CPU time of the whole run
+  double total() const { return assemble + norm + problem + solve; }
+};
+
+/// One whole run, each stage timed once.
+RunTimes whole_run(long triangles, double beta, const std::string& solver) {
+  RunTimes t;
+  const double c0 = cpu_seconds();
+  auto t0 = Clock::now();
+  auto lap = [&] {
+    const auto now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - t0).count();
+    t0 = now;
+    return dt;
+  };
+  const int side = static_cast<int>(std::lround(std::sqrt(triangles / 2.0)));
+  const Mesh mesh = planar_grid(side, side, 1.0, 1.0);
+  const AsapEnergy energy(mesh);
+  const RowMatrix E = assemble_operator(energy);
+  t.assemble = lap();
+  const SmoothingNorm norm = make_norm(mesh, beta);
+  t.norm = lap();
+  const Index handles[] = {0, side, side * (side + 1), side * (side + 1) + side};
+  Constraints constraints;
+  for (Index h : handles)
+    for (int c = 0; c < 2; ++c) constraints.hard.push_back(2 * h + c);
+  Eigen::MatrixXd values(8, 1);
+  values << 0, 0, 1, 0, 0.2, 1.3, 1.4, 0.9;
+  lap();
+  const QuadraticProblem problem(E, norm, constraints, parse_solver_config(solver));
+  t.problem = lap();
+  const SolveResult result = problem.solve(Eigen::MatrixXd::Zero(E.rows(), 1), values);
+  t.solve = lap();
+  t.cpu = cpu_seconds() - c0;
+  if (!result.status.success) std::printf("solve failed: %s\n", result.status.message.c_str());
+  return t;
+}
+
+void whole_run_table(long triangles, int repeats, const std::vector<std::string>& solvers) {
+  for (const std::string& solver : solvers) {
+    RunTimes runs[2];
+    for (int b = 0; b < 2; ++b) {
+      std::vector<RunTimes> all;
+      for (int r = 0; r < repeats; ++r) all.push_back(whole_run(triangles, b == 0 ? 0.0 : 0.4, solver));
+      std::sort(all.begin(), all.end(), [](const RunTimes& x, const RunTimes& y) { return x.total() < y.total(); });
+      runs[b] = all[all.size() / 2];
+      std::printf("| %ld | %s | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", triangles, solver.c_str(),
+                  b == 0 ? 0.0 : 0.4, runs[b].assemble, runs[b].norm, runs[b].problem, runs[b].solve, runs[b].total(),
+                  runs[b].cpu);
+    }
+    std::printf("| %ld | %s | ratio | | | %.2f | | %.2f | %.2f |\n", triangles, solver.c_str(),
+                runs[1].problem / runs[0].problem, runs[1].total() / runs[0].total(), runs[1].cpu / runs[0].cpu);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 3, threads = 0;
+  std::string tables = "123";
+  std::vector<long> sizes;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--repeats") == 0 && a + 1 < argc)
+      repeats = std::atoi(argv[++a]);
+    else if (std::strcmp(argv[a], "--threads") == 0 && a + 1 < argc)
+      threads = std::atoi(argv[++a]);
+    else if (std::strcmp(argv[a], "--tables") == 0 && a + 1 < argc)
+      tables = argv[++a];
+    else
+      sizes.push_back(std::atol(argv[a]));
+  }
+  if (sizes.empty()) sizes.push_back(250000);
+  const sqe::ThreadLimit limit(threads);
+  std::printf("threads: %d (of %d)\n\n", threads == 0 ? sqe::hardware_thread_count() : threads,
+              sqe::hardware_thread_count());
+  if (tables.find('1') != std::string::npos) {
+    std::printf("| triangles | beta | nnz(Q) | through D_n E, s (CPU) | direct, s (CPU) | refill, s (CPU) |\n|---:|---:|---:|---:|---:|---:|\n");
+    for (long size : sizes) normal_table(*make_scene(size), repeats);
+    std::printf("\n");
+  }
+  if (tables.find('2') != std::string::npos) {
+    std::printf("| triangles | beta | ordering (used) | nnz(A) | nnz(L) | nnz(L)/nnz(A) | Gflop | analyse, s (CPU) | factorise, s (CPU) | |\n"
+                "|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n");
+    for (long size : sizes) ordering_table(*make_scene(size), repeats);
+    std::printf("\n");
+  }
+  if (tables.find('3') != std::string::npos) {
+    std::printf("| triangles | solver | beta | assemble E (s) | W_n (s) | problem (s) | solve (s) | total (s) | CPU (s) |\n"
+                "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+#ifdef SQE_HAS_REFILL
+    const std::vector<std::string> solvers = {"cholmod", "cholmod:ordering=default"};
+#else
+    const std::vector<std::string> solvers = {"cholmod"};
+#endif
+    for (long size : sizes) whole_run_table(size, repeats, solvers);
+  }
+  return 0;
+}

@@ -1,0 +1,175 @@
+#include "sqe/smoothed_normal_matrix.h"
+
+#include <algorithm>
+#include <string>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "sqe/errors.h"
+
+namespace sqe {
+
+ElementCouplings element_couplings(const InteriorFacets& facets, Index elements, const Eigen::VectorXd& facet_couplings) {
+  if (facet_couplings.size() != facets.count())
+    throw InvalidArgument("element_couplings: " + std::to_string(facet_couplings.size()) + " couplings for " +
+                          std::to_string(facets.count()) + " interior facets");
+  ElementCouplings result;
+  result.outer.assign(static_cast<size_t>(elements) + 1, 0);
+  for (Index e = 0; e < facets.count(); ++e) {
+    ++result.outer[facets.left(e) + 1];
+    ++result.outer[facets.right(e) + 1];
+  }
+  for (Index t = 0; t < elements; ++t) result.outer[t + 1] += result.outer[t];
+  result.neighbour.resize(result.outer[elements]);
+  result.coupling.resize(result.outer[elements]);
+  std::vector<int> next(result.outer.begin(), result.outer.end() - 1);
+  for (Index e = 0; e < facets.count(); ++e) {  // increasing e: every element's list is in facet order
+    const int l = facets.left(e), r = facets.right(e);
+    result.neighbour[next[l]] = r;
+    result.coupling[next[l]++] = facet_couplings(e);
+    result.neighbour[next[r]] = l;
+    result.coupling[next[r]++] = facet_couplings(e);
+  }
+  return result;
+}
+
+SmoothedNormalMatrix::SmoothedNormalMatrix(int n, Eigen::VectorXd diagonal, const ElementCouplings& couplings)
+    : n_(n), diagonal_(std::move(diagonal)), couplings_(couplings) {
+  if (n < 1) throw InvalidArgument("SmoothedNormalMatrix: n must be >= 1, got " + std::to_string(n));
+  if (couplings.outer.size() != static_cast<size_t>(diagonal_.size()) + 1)
+    throw InvalidArgument("SmoothedNormalMatrix: " + std::to_string(diagonal_.size()) + " diagonal entries but couplings of " +
+                          std::to_string(couplings.outer.size() - 1) + " elements");
+}
+
+template <class Visit>
+void SmoothedNormalMatrix::for_each_contribution(const RowMatrix& E, Index j, Visit&& visit) const {
+  const double* e_values = E.valuePtr();
+  const int* e_outer = E.outerIndexPtr();
+  const int* e_inner = E.innerIndexPtr();
+  auto visit_row = [&](Index row, double scale) {
+    for (int q = e_outer[row]; q < e_outer[row + 1]; ++q) visit(e_inner[q], scale * e_values[q]);
+  };
+  for (int p = csc_outer_[j]; p < csc_outer_[j + 1]; ++p) {
+    const Index row = csc_row_[p];
+    const double value = e_values[csc_source_[p]];
+    const Index t = row / n_, a = row - n_ * t;
+    visit_row(row, diagonal_(t) * value);
+    for (int q = couplings_.outer[t]; q < couplings_.outer[t + 1]; ++q)
+      visit_row(static_cast<Index>(n_) * couplings_.neighbour[q] + a, -couplings_.coupling[q] * value);
+  }
+}
+
+SparseMatrix SmoothedNormalMatrix::build(const RowMatrix& E) {
+  if (E.rows() != n_ * diagonal_.size())
+    throw InvalidArgument("SmoothedNormalMatrix: E has " + std::to_string(E.rows()) + " rows, expected " +
+                          std::to_string(n_ * diagonal_.size()));
+  if (!E.isCompressed()) throw InvalidArgument("SmoothedNormalMatrix: E must be compressed");
+  rows_ = E.rows();
+  cols_ = E.cols();
+  const Index c = cols_;
+  const int nnz = static_cast<int>(E.nonZeros());
+  e_outer_.assign(E.outerIndexPtr(), E.outerIndexPtr() + rows_ + 1);
+  e_inner_.assign(E.innerIndexPtr(), E.innerIndexPtr() + nnz);
+  // E's columns: a counting sort of its entries by column, rows increasing within a column.
+  csc_outer_.assign(static_cast<size_t>(c) + 1, 0);
+  for (int q = 0; q < nnz; ++q) ++csc_outer_[e_inner_[q] + 1];
+  for (Index j = 0; j < c; ++j) csc_outer_[j + 1] += csc_outer_[j];
+  csc_row_.resize(nnz);
+  csc_source_.resize(nnz);
+  {
+    std::vector<int> next(csc_outer_.begin(), csc_outer_.end() - 1);
+    for (Index row = 0; row < rows_; ++row)
+      for (int q = e_outer_[row]; q < e_outer_[row + 1]; ++q) {
+        const int slot = next[e_inner_[q]]++;
+        csc_row_[slot] = static_cast<int>(row);
+        csc_source_[slot] = q;
+      }
+  }
+  struct Scratch {
+    std::vector<double> accumulator;
+    std::vector<int> marker, touched;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch([c] {
+    Scratch s;
+    s.accumulator.assign(c, 0.0);
+    s.marker.assign(c, -1);
+    return s;
+  });
+  // Pass 1: the pattern size of every column.
+  std::vector<int> counts(c, 0);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
+    Scratch& s = scratch.local();
+    for (Index j = range.begin(); j != range.end(); ++j) {
+      int count = 0;
+      for_each_contribution(E, j, [&](Index k, double) {
+        if (s.marker[k] != j) {
+          s.marker[k] = static_cast<int>(j);
+          ++count;
+        }
+      });
+      counts[j] = count;
+    }
+  });
+  outer_.assign(static_cast<size_t>(c) + 1, 0);
+  for (Index j = 0; j < c; ++j) outer_[j + 1] = outer_[j] + counts[j];
+  SparseMatrix normal(c, c);
+  normal.resizeNonZeros(outer_[c]);
+  std::copy(outer_.begin(), outer_.end(), normal.outerIndexPtr());
+  for (auto& s : scratch) std::fill(s.marker.begin(), s.marker.end(), -1);
+  // Pass 2: rows and values.
+  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
+    Scratch& s = scratch.local();
+    for (Index j = range.begin(); j != range.end(); ++j) {
+      s.touched.clear();
+      for_each_contribution(E, j, [&](Index k, double value) {
+        if (s.marker[k] != j) {
+          s.marker[k] = static_cast<int>(j);
+          s.accumulator[k] = 0.0;
+          s.touched.push_back(static_cast<int>(k));
+        }
+        s.accumulator[k] += value;
+      });
+      std::sort(s.touched.begin(), s.touched.end());
+      int* inner = normal.innerIndexPtr() + outer_[j];
+      double* values = normal.valuePtr() + outer_[j];
+      for (size_t a = 0; a < s.touched.size(); ++a) {
+        inner[a] = s.touched[a];
+        values[a] = s.accumulator[s.touched[a]];
+      }
+    }
+  });
+  inner_.assign(normal.innerIndexPtr(), normal.innerIndexPtr() + normal.nonZeros());
+  return normal;
+}
+
+bool SmoothedNormalMatrix::refill(const RowMatrix& E, SparseMatrix& normal) const {
+  if (rows_ < 0 || E.rows() != rows_ || E.cols() != cols_ || !E.isCompressed() ||
+      E.nonZeros() != static_cast<Index>(e_inner_.size()))
+    return false;
+  if (!std::equal(e_outer_.begin(), e_outer_.end(), E.outerIndexPtr()) ||
+      !std::equal(e_inner_.begin(), e_inner_.end(), E.innerIndexPtr()))
+    return false;
+  if (normal.rows() != cols_ || normal.cols() != cols_ || !normal.isCompressed() ||
+      normal.nonZeros() != static_cast<Index>(inner_.size()) ||
+      !std::equal(outer_.begin(), outer_.end(), normal.outerIndexPtr()) ||
+      !std::equal(inner_.begin(), inner_.end(), normal.innerIndexPtr()))
+    return false;
+  const Index c = cols_;
+  // position[k]: where row k of the current column is stored (the pattern holds every k visited).
+  tbb::enumerable_thread_specific<std::vector<int>> positions([c] { return std::vector<int>(c, -1); });
+  double* values = normal.valuePtr();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
+    std::vector<int>& position = positions.local();
+    for (Index j = range.begin(); j != range.end(); ++j) {
+      for (int p = outer_[j]; p < outer_[j + 1]; ++p) {
+        position[inner_[p]] = p;
+        values[p] = 0.0;
+      }
+      for_each_contribution(E, j, [&](Index k, double value) { values[position[k]] += value; });
+    }
+  });
+  return true;
+}
+
+}  // namespace sqe
