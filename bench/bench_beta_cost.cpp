@@ -174,6 +174,19 @@ void ordering_table(const Scene& s, int repeats) {
                   lnz / 1e6, lnz / A.nonZeros(), flops / 1e9, analyse.wall, analyse.cpu, factorise.wall, factorise.cpu,
                   llt.info() == Eigen::Success ? "ok" : "FAILED");
     }
+#ifdef SQE_HAS_REFILL
+    // The backend's rule (cholmod:ordering=auto) through the library: times only.
+    std::unique_ptr<LinearSolver> solver;
+    bool ok = true;
+    const Time analyse = median_s(repeats, [&] {
+      solver = make_linear_solver(parse_solver_config("cholmod:ordering=auto"));
+      ok = solver->analyze(A).success && ok;
+    });
+    const Time factorise = median_s(repeats, [&] { ok = solver->factorize(A).success && ok; });
+    std::printf("| %ld | %.1f | auto (backend) | %.1fM | | | | %.3f (%.3f) | %.3f (%.3f) | %s |\n",
+                static_cast<long>(s.mesh.element_count()), beta, A.nonZeros() / 1e6, analyse.wall, analyse.cpu,
+                factorise.wall, factorise.cpu, ok ? "ok" : "FAILED");
+#endif
   }
 }
 
@@ -237,6 +250,7 @@ void whole_run_table(long triangles, int repeats, const std::vector<std::string>
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured, also in a file
   int repeats = 3, threads = 0;
   std::string tables = "123";
   std::vector<long> sizes;
@@ -269,7 +283,7 @@ int main(int argc, char** argv) {
     std::printf("| triangles | solver | beta | assemble E (s) | W_n (s) | problem (s) | solve (s) | total (s) | CPU (s) |\n"
                 "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
 #ifdef SQE_HAS_REFILL
-    const std::vector<std::string> solvers = {"cholmod", "cholmod:ordering=default"};
+    const std::vector<std::string> solvers = {"cholmod", "cholmod:ordering=default", "cholmod:ordering=nesdis"};
 #else
     const std::vector<std::string> solvers = {"cholmod"};
 #endif

@@ -360,7 +360,7 @@ TEST(CholmodOrdering, EveryOrderingSolvesTheSameSystem) {
   const Sparse A = grid_laplacian(60, 50, true);
   const Eigen::MatrixXd b = Eigen::MatrixXd::Ones(A.rows(), 2);
   Eigen::MatrixXd reference;
-  for (const char* ordering : {"default", "amd", "metis", "nesdis"}) {
+  for (const char* ordering : {"auto", "default", "amd", "metis", "nesdis"}) {
     auto solver = make_linear_solver(parse_solver_config(std::string("cholmod:ordering=") + ordering));
     ASSERT_TRUE(solver->analyze(A).success) << ordering;
     ASSERT_TRUE(solver->factorize(A).success) << ordering;
@@ -376,7 +376,7 @@ TEST(CholmodOrdering, EveryOrderingSolvesTheSameSystem) {
     make_linear_solver(parse_solver_config("cholmod:ordering=colamd"));
     ADD_FAILURE() << "accepted";
   } catch (const InvalidArgument& e) {
-    EXPECT_STREQ(e.what(), "cholmod: unknown ordering 'colamd' (known: default, amd, metis, nesdis)");
+    EXPECT_STREQ(e.what(), "cholmod: unknown ordering 'colamd' (known: auto, default, amd, metis, nesdis)");
   }
   EXPECT_EQ(linear_solver_option_keys("cholmod"), std::vector<std::string>{"ordering"});
 }

@@ -9,7 +9,7 @@
 namespace sqe {
 
 const std::vector<std::string>& cholmod_orderings() {
-  static const std::vector<std::string> names = {"default", "amd", "metis", "nesdis"};
+  static const std::vector<std::string> names = {"auto", "default", "amd", "metis", "nesdis"};
   return names;
 }
 

@@ -19,28 +19,44 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
   double pivot_ratio() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
 };
 
-/// The fill-reducing ordering cholmod_analyze uses for `name` (see cholmod_orderings()).
+/// Makes cholmod_analyze use the ordering `name` of cholmod_orderings(); "auto" starts with amd.
 void set_ordering(cholmod_common& common, const std::string& name) {
   if (name == "default") {
     common.nmethods = 0;  // CHOLMOD's own strategy: AMD, then METIS when AMD's fill looks high
     return;
   }
   common.nmethods = 1;
-  common.method[0].ordering = name == "amd" ? CHOLMOD_AMD : name == "metis" ? CHOLMOD_METIS : CHOLMOD_NESDIS;
+  common.method[0].ordering = name == "metis" ? CHOLMOD_METIS : name == "nesdis" ? CHOLMOD_NESDIS : CHOLMOD_AMD;
   common.postorder = 1;
+}
+
+/// nnz of the lower triangle (diagonal included) of a matrix that stores both triangles.
+double lower_nonzeros(const Eigen::SparseMatrix<double>& matrix) {
+  double count = 0;
+  for (Eigen::Index col = 0; col < matrix.outerSize(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, col); it; ++it) count += it.row() >= col;
+  return count;
 }
 
 class CholmodSolver final : public LinearSolver {
  public:
-  CholmodSolver(const DirectOptions& options, const std::string& ordering) : options_(options) {
+  CholmodSolver(const DirectOptions& options, const std::string& ordering) : options_(options), ordering_(ordering) {
     llt_.cholmod().print = 0;  // a refused matrix is a status, not a message on stderr
-    set_ordering(llt_.cholmod(), ordering);
   }
   std::string name() const override { return "cholmod"; }
 
  private:
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
+    set_ordering(llt_.cholmod(), ordering_);
     llt_.analyzePattern(matrix);
+    // "auto": CHOLMOD's own test of AMD's fill (its default then tries METIS as well); nested
+    // dissection alone is then faster to compute and fills as little (docs/benchmarks.md).
+    const cholmod_common& common = llt_.cholmod();
+    if (ordering_ == "auto" && llt_.info() == Eigen::Success && common.fl >= 500 * common.lnz &&
+        common.lnz >= 5 * lower_nonzeros(matrix)) {
+      set_ordering(llt_.cholmod(), "nesdis");
+      llt_.analyzePattern(matrix);
+    }
     if (llt_.info() == Eigen::Success) return {};
     if (llt_.cholmod().status == CHOLMOD_NOT_INSTALLED)
       return SolverStatus::failure("cholmod: symbolic analysis failed: the ordering needs METIS, which this CHOLMOD lacks");
@@ -63,13 +79,14 @@ class CholmodSolver final : public LinearSolver {
   }
 
   DirectOptions options_;
+  std::string ordering_;
   SupernodalLlt llt_;
   mutable std::mutex solve_mutex_;
 };
 
 }  // namespace
 
-const char* const default_cholmod_ordering = "default";
+const char* const default_cholmod_ordering = "auto";
 
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options) {
   std::string ordering = default_cholmod_ordering;

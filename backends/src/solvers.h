@@ -14,9 +14,11 @@ SolverStatus pivot_ratio_status(const std::string& solver, double pivot_ratio, c
                                 Eigen::Index n);
 
 std::unique_ptr<LinearSolver> make_ldlt_solver(const SolverOptions& options);
-/// The cholmod backend's option `ordering`: "default" (CHOLMOD's own choice: AMD, then METIS too
-/// when AMD's fill looks high, the better kept), "amd", "metis", "nesdis" (CHOLMOD's nested
-/// dissection on METIS's graph partitioner). Throws InvalidArgument for another name.
+/// The cholmod backend's option `ordering`: "auto" (the default: AMD, and nested dissection
+/// instead when AMD's fill is high by CHOLMOD's own test, fl >= 500 nnz(L) and nnz(L) >= 5
+/// nnz(tril A)), "default" (CHOLMOD's own choice: AMD, then METIS too under that test, the better
+/// kept), "amd", "metis", "nesdis" (CHOLMOD's nested dissection on METIS's graph partitioner).
+/// Throws InvalidArgument for another name.
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options);
 /// The names `ordering` accepts, and the one used when it is not given.
 const std::vector<std::string>& cholmod_orderings();
