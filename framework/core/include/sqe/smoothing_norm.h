@@ -45,9 +45,8 @@ class SmoothingNorm final : public Norm {
   Index sites() const override { return static_cast<Index>(areas_.size()); }
   Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
   double squared_norm(const Eigen::MatrixXd& r) const override;
-  /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), which keeps D_n E as sparse as E.
-  /// Assembled from E per column without forming D_n E (SmoothedNormalMatrix); the same
-  /// bits for any thread count.
+  /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), assembled from E per column without
+  /// forming D_n E (SmoothedNormalMatrix); the same bits for any thread count.
   SparseMatrix normal_matrix(const RowMatrix& E) const override;
   /// normal_matrix(E), or only its values refilled in place when E has the cached pattern.
   void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
