@@ -17,6 +17,7 @@ add_executable(sqe_tests
   test_topology.cpp
   test_smoothing_norm.cpp
   test_beta_normalization.cpp
+  test_smoothed_normal_matrix.cpp
   test_assembly.cpp
   test_backends.cpp
   test_backend_conformance.cpp

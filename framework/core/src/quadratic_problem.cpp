@@ -157,7 +157,7 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
 }
 
 void QuadraticProblem::form_and_factorize() {
-  normal_ = norm_->normal_matrix(E_);
+  norm_->update_normal_matrix(E_, normal_, normal_cache_);
   FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;
@@ -192,6 +192,7 @@ const SolverStatus& QuadraticProblem::refactorize(const Norm& norm) {
     throw InvalidArgument("refactorize: the new norm has " + std::to_string(norm.sites()) + " sites, the problem's " +
                           std::to_string(norm_->sites()));
   norm.components_of(E_.rows());
+  if (&norm != norm_) normal_cache_.reset();  // the cache belongs to the norm that made it
   norm_ = &norm;
   return refactorize();
 }
