@@ -207,6 +207,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
+  name_run(outputs, "deform", o);  // after the solve: the options as run
   write_mesh(outputs, r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
   if (!r.png_path.empty()) {
@@ -293,6 +294,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
+  name_run(outputs, "deform", o);  // after the solve: the options as run
   write_mesh(outputs, r.out_path, deformed,
              {{"energy_density", result.result.element_energy.cwiseQuotient(element_measures(mesh))},
               {"isometric", q.isometric_per_element},
@@ -367,7 +369,6 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   claim_outputs(outputs,
                 {{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
                 r.out_path, r.png_path, r.report_path);
-  name_run(outputs, "deform", o);
 
   auto t = Clock::now();
   ReadResult read = read_input_mesh(r.mesh_path, r.triangulate);
@@ -417,6 +418,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   Mesh deformed = mesh;
   deformed.vertices = result.result.positions;
   t = Clock::now();
+  name_run(outputs, "deform", o);  // after the solve: the options as run
   write_mesh(outputs, r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(result.flipped, mesh.element_count())}});
   const double write_seconds = seconds_since(t);

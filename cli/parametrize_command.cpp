@@ -140,7 +140,6 @@ class ParametrizeCommand : public Command {
     // whole first, and `--config report.json` repeating a run rewrites its report).
     OutputFiles outputs;
     claim_outputs(outputs, {{r.mesh_path, "mesh"}, {r.pins_path, "--pins"}}, r.out_path, r.png_path, r.report_path);
-    name_run(outputs, "parametrize", options_);
     // The texture coordinates are the result: a format without them would write the input back.
     const std::string out_format = lowercase_extension(r.out_path);
     if (out_format == "off" || out_format == "mesh")
@@ -180,6 +179,7 @@ class ParametrizeCommand : public Command {
     Mesh textured = mesh;
     textured.uv = result.uv;
     t = Clock::now();
+    name_run(outputs, "parametrize", options_);  // after the solve: the options as run
     write_mesh(outputs, r.out_path, textured,
                {{"energy", result.result.element_energy},
                 {"conformal", result.distortion.conformal_per_element},

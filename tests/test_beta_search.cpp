@@ -126,7 +126,7 @@ TEST(BetaSearchPlanar, LarapBarFindsTheSmallestFlipFreeBetaWithOneAnalysisForBet
   EXPECT_TRUE(at.flipped.empty());
   EXPECT_LT((at.result.positions - found.result.result.positions).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_FALSE(deform_planar(bar.mesh, bar.handles, planar(PlanarEnergy::larap, s.beta - 0.01)).flipped.empty());
-  // One analysis at beta 0, one shared by every beta > 0; one factorisation per trial.
+  // One analysis for every beta (beta 0 has the facet pattern too); one factorisation per trial.
   int positive_analyses = 0;
   double flipping_below = -1;  // the largest flipping trial beta under the chosen one
   for (const BetaTrial& t : s.trials) {
@@ -136,8 +136,8 @@ TEST(BetaSearchPlanar, LarapBarFindsTheSmallestFlipFreeBetaWithOneAnalysisForBet
   }
   EXPECT_GE(flipping_below, s.beta - 0.01);
   EXPECT_EQ(s.trials.front().analyses, 1);
-  EXPECT_EQ(positive_analyses, 1);
-  EXPECT_EQ(s.analyses, 2);
+  EXPECT_EQ(positive_analyses, 0);
+  EXPECT_EQ(s.analyses, 1);
   EXPECT_EQ(s.factorizations, static_cast<int>(s.trials.size()));
   EXPECT_DOUBLE_EQ(s.trials[s.chosen_trial].beta, s.beta);
 }
@@ -163,7 +163,7 @@ TEST(BetaSearchPlanar, ArapWarmStartsAndSharesTheAnalysis) {
   const PlanarBetaSearch found = deform_planar_auto_beta(bar.mesh, bar.handles, options);
   const BetaSearchResult& s = found.search;
   ASSERT_GE(s.trials.size(), 2u);
-  // Trial 0: the ASAP start and the ARAP system (two analyses); the first beta > 0: one more.
+  // Trial 0: the ASAP start and the ARAP system (two analyses); the betas > 0 none.
   EXPECT_EQ(s.trials[0].analyses, 2);
   int positive_analyses = 0;
   for (size_t k = 1; k < s.trials.size(); ++k) {
@@ -171,7 +171,7 @@ TEST(BetaSearchPlanar, ArapWarmStartsAndSharesTheAnalysis) {
     EXPECT_EQ(s.trials[k].factorizations, 1);
     EXPECT_EQ(s.trials[k].iterations, 5);
   }
-  EXPECT_EQ(positive_analyses, 1);
+  EXPECT_EQ(positive_analyses, 0);
   EXPECT_EQ(found.result.flipped.size(), static_cast<size_t>(s.trials[s.chosen_trial].flips));
 }
 
@@ -206,7 +206,7 @@ TEST(BetaSearchSurface, ArapPatchSharesOneAnalysisForBetaAboveZero) {
     if (t.beta > 0) positive_analyses += t.analyses;
     EXPECT_GE(t.max_distortion, 1.0);
   }
-  EXPECT_LE(positive_analyses, 1);
+  EXPECT_EQ(positive_analyses, 0);
   EXPECT_EQ(s.trials.front().analyses, 1);
   const long flips = static_cast<long>(surface_flipped_triangles(patch, found.result.result.positions).size());
   EXPECT_EQ(flips, s.trials[s.chosen_trial].flips);
@@ -276,7 +276,7 @@ TEST_F(CliBetaAuto, DeformReportsTheSearchAndItsRunFileRepeatsIt) {
   EXPECT_EQ(report["beta"], search["beta"]);
   EXPECT_GT(report["beta"].get<double>(), 0.0);
   EXPECT_EQ(report["flips"], 0);
-  EXPECT_EQ(search["analyses"], 2);
+  EXPECT_EQ(search["analyses"], 1);
   EXPECT_EQ(search["factorizations"], search["trials"].size());
   EXPECT_EQ(search["trials"][0]["beta"], 0.0);
   EXPECT_GT(search["trials"][0]["flips"].get<int>(), 0);

@@ -40,7 +40,7 @@ void expect_same_deformation(const std::string& mesh, const std::vector<std::str
   ASSERT_EQ(by_list.exit_code, 0) << by_list.output;
   const std::string result = file_text(a);
   EXPECT_GT(result.size(), 100u);
-  EXPECT_EQ(result, file_text(b));
+  EXPECT_EQ(without_run_id(result), without_run_id(file_text(b)));  // other handle files: other runs
   EXPECT_NE(result, file_text(mesh));  // something moved
 }
 

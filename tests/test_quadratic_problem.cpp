@@ -308,6 +308,30 @@ TEST(QuadraticProblem, RefactorizeFromBetaZeroAnalysesOnceMore) {
   EXPECT_EQ(&problem.norm(), &more);
 }
 
+TEST(QuadraticProblem, BetaZeroWithTheFacetPatternSharesTheAnalysisOfEveryBeta) {
+  const Mesh mesh = test::jittered_grid(5, 4, 5);
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  SmoothingNormOptions patterned;
+  patterned.facet_pattern_at_zero = true;
+  const SmoothingNorm zero(mesh, patterned), plain_zero(mesh, {0.0, {}, false}), some(mesh, {0.2, {}, false});
+  const SparseMatrix with_pattern = zero.normal_matrix(E), plain = plain_zero.normal_matrix(E);
+  EXPECT_EQ(with_pattern.nonZeros(), some.normal_matrix(E).nonZeros());  // explicit zeros
+  EXPECT_EQ((SparseMatrix(with_pattern - plain)).norm(), 0.0);          // the values of E^T A_n E exactly
+  Constraints k;
+  k.hard = {0, 1, 2 * 29, 2 * 29 + 1};
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(E.rows(), 1), values(4, 1);
+  c.col(0) = E * Eigen::VectorXd::LinSpaced(E.cols(), 0.0, 1.0);
+  values << 0.0, 0.0, 1.0, 0.5;
+  QuadraticProblem problem(E, zero, k, parse_solver_config("ldlt"));
+  const QuadraticProblem reference(E, plain_zero, k, parse_solver_config("ldlt"));
+  const Eigen::MatrixXd x = problem.solve(c, values).solution, x_ref = reference.solve(c, values).solution;
+  EXPECT_LT((x - x_ref).cwiseAbs().maxCoeff(), 1e-10 * x_ref.cwiseAbs().maxCoeff());
+  problem.refactorize(some);
+  EXPECT_EQ(problem.analysis_count(), 1);
+  EXPECT_EQ(problem.factorization_count(), 2);
+}
+
 TEST(EnergyMinimizer, RefactorizeWithANewNormEqualsAFreshMinimizerAlsoWithExtraRows) {
   const Mesh mesh = test::jittered_grid(8, 4, 6);
   const AsapEnergy asap(mesh);

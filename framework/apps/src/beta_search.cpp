@@ -127,6 +127,7 @@ class TrialNorms {
     options.beta = beta;
     options.scale_invariant = scale_invariant_;
     options.normalization = normalization_;
+    options.facet_pattern_at_zero = true;  // one analysis for beta = 0 and every beta > 0
     previous_ = std::move(current_);
     current_ = std::make_unique<SmoothingNorm>(mesh_, options);
     return *current_;

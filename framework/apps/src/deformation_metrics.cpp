@@ -45,24 +45,41 @@ Summary summarize(const Eigen::VectorXd& values, const Eigen::VectorXd& weights)
   return s;
 }
 
+namespace {
+
+/// sigma1 / sigma2 and max(sigma1, 1 / sigma2) of singular values sigma1 >= sigma2 (inf for a
+/// degenerate or collapsed image).
+double conformal_of(const Eigen::Vector2d& sigma) {
+  return sigma(1) > 0 ? sigma(0) / sigma(1) : std::numeric_limits<double>::infinity();
+}
+double isometric_of(const Eigen::Vector2d& sigma) {
+  return sigma(1) > 0 ? std::max(sigma(0), 1.0 / sigma(1)) : std::numeric_limits<double>::infinity();
+}
+
+/// The area-weighted summaries of the per-element measures.
+void summarize_distortion(const Mesh& rest, PlanarDistortion& d) {
+  const Eigen::VectorXd area = element_measures(rest);
+  d.conformal = summarize(d.conformal_per_element, area);
+  d.isometric = summarize(d.isometric_per_element, area);
+}
+
+}  // namespace
+
 PlanarDistortion planar_distortion(const Mesh& rest, const Eigen::MatrixXd& positions) {
   if (!rest.is_planar() || positions.cols() != 2 || positions.rows() != rest.vertex_count())
     throw InvalidArgument("planar_distortion needs a planar mesh and |V| x 2 positions");
   PlanarDistortion d;
   d.conformal_per_element.resize(rest.element_count());
   d.isometric_per_element.resize(rest.element_count());
-  const double inf = std::numeric_limits<double>::infinity();
   for (Index t = 0; t < rest.element_count(); ++t) {
     Eigen::Matrix<double, 3, 2> U;
     for (int j = 0; j < 3; ++j) U.row(j) = positions.row(rest.elements(t, j));
     const Eigen::Matrix2d F = element_gradient(rest, t) * U;
     const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(F).singularValues();
-    d.conformal_per_element(t) = sigma(1) > 0 ? sigma(0) / sigma(1) : inf;
-    d.isometric_per_element(t) = sigma(1) > 0 ? std::max(sigma(0), 1.0 / sigma(1)) : inf;
+    d.conformal_per_element(t) = conformal_of(sigma);
+    d.isometric_per_element(t) = isometric_of(sigma);
   }
-  const Eigen::VectorXd area = element_measures(rest);
-  d.conformal = summarize(d.conformal_per_element, area);
-  d.isometric = summarize(d.isometric_per_element, area);
+  summarize_distortion(rest, d);
   return d;
 }
 
@@ -72,7 +89,6 @@ PlanarDistortion surface_distortion(const Mesh& rest, const Eigen::MatrixXd& pos
   PlanarDistortion d;
   d.conformal_per_element.resize(rest.element_count());
   d.isometric_per_element.resize(rest.element_count());
-  const double inf = std::numeric_limits<double>::infinity();
   for (Index t = 0; t < rest.element_count(); ++t) {
     auto edges = [&](const Eigen::MatrixXd& p) {
       Eigen::Matrix<double, 3, 2> e;
@@ -90,12 +106,10 @@ PlanarDistortion surface_distortion(const Mesh& rest, const Eigen::MatrixXd& pos
     R << length, before.col(1).dot(x), 0.0, before.col(1).dot(y);
     const Eigen::Matrix<double, 3, 2> F = after * R.inverse();
     const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>>(F).singularValues();
-    d.conformal_per_element(t) = sigma(1) > 0 ? sigma(0) / sigma(1) : inf;
-    d.isometric_per_element(t) = sigma(1) > 0 ? std::max(sigma(0), 1.0 / sigma(1)) : inf;
+    d.conformal_per_element(t) = conformal_of(sigma);
+    d.isometric_per_element(t) = isometric_of(sigma);
   }
-  const Eigen::VectorXd area = element_measures(rest);
-  d.conformal = summarize(d.conformal_per_element, area);
-  d.isometric = summarize(d.isometric_per_element, area);
+  summarize_distortion(rest, d);
   return d;
 }
 

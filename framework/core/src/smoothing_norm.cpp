@@ -108,8 +108,9 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
   difference_.resize(facets_.count(), mesh.element_count());
   difference_.setFromTriplets(entries.begin(), entries.end());
   // E^T W_n E = sum_r c_t e_r^T e_r - sum_e b_e (...): see smoothed_normal_matrix.h. At beta = 0 no
-  // couplings, so the pattern is E^T A_n E's and c_t = A_t exactly.
-  if (beta_ == 0.0)
+  // couplings, so the pattern is E^T A_n E's and c_t = A_t exactly (unless the couplings are
+  // wanted as explicit zeros: b_e = 0 * B_e adds nothing to c_t).
+  if (beta_ == 0.0 && !options.facet_pattern_at_zero)
     couplings_.outer.assign(static_cast<size_t>(mesh.element_count()) + 1, 0);
   else
     couplings_ = element_couplings(facets_, mesh.element_count(), beta_ * facet_weights_);

@@ -24,6 +24,10 @@ struct SmoothingNormOptions {
   bool scale_invariant = false;
   /// The normalisation of B (default: the paper's).
   BetaNormalization normalization = BetaNormalization::paper;
+  /// At beta = 0, still give E^T W_n E the pattern of every beta > 0 (the facet couplings as
+  /// explicit zeros; the values are E^T A_n E's exactly), so that one symbolic analysis serves
+  /// beta = 0 and every beta > 0 (a search over beta). Costs the fill of beta > 0 at beta = 0.
+  bool facet_pattern_at_zero = false;
 };
 
 /// The normalisation `options` select: `scale` when scale_invariant is set, else
