@@ -41,7 +41,7 @@ std::string read_text(const std::string& path) {
 
 /// `text` without the run id of a mesh header (", run 0123456789abcdef"): for comparing the
 /// results of runs that differ in their inputs' spelling, not in what they compute.
-std::string without_run_id(std::string text) {
+inline std::string without_run_id(std::string text) {
   const std::string mark = ", run ";
   const size_t at = text.find(mark);
   if (at != std::string::npos && at + mark.size() + 16 <= text.size()) text.erase(at, mark.size() + 16);
