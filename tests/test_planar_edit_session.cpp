@@ -59,7 +59,8 @@ TEST(PlanarEditSession, BadEdits) {
     return std::string("(accepted)");
   };
   EXPECT_EQ(message([&] { session.add_handles(handles_at(mesh, {6}, 0.0)); }), "add_handles: vertex 6 is a handle already");
-  EXPECT_EQ(message([&] { session.add_handles(handles_at(mesh, {42}, 0.0)); }),
+  const HandleSet out_of_range{{42}, Eigen::MatrixXd::Zero(1, 2)};  // no vertex 42 to take a position from
+  EXPECT_EQ(message([&] { session.add_handles(out_of_range); }),
             "add_handles: vertex 42 out of range [0, 42)");
   EXPECT_EQ(message([&] { session.remove_handles({5}); }), "remove_handles: vertex 5 is not a handle");
   EXPECT_EQ(message([&] { session.remove_handles({6}); }),
