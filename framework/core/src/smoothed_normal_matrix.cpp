@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "sqe/errors.h"
+#include "column_gather.h"
 
 namespace sqe {
 
@@ -86,59 +87,9 @@ SparseMatrix SmoothedNormalMatrix::build(const RowMatrix& E) {
         csc_source_[slot] = q;
       }
   }
-  struct Scratch {
-    std::vector<double> accumulator;
-    std::vector<int> marker, touched;
-  };
-  tbb::enumerable_thread_specific<Scratch> scratch([c] {
-    Scratch s;
-    s.accumulator.assign(c, 0.0);
-    s.marker.assign(c, -1);
-    return s;
-  });
-  // Pass 1: the pattern size of every column.
-  std::vector<int> counts(c, 0);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
-    Scratch& s = scratch.local();
-    for (Index j = range.begin(); j != range.end(); ++j) {
-      int count = 0;
-      for_each_contribution(E, j, [&](Index k, double) {
-        if (s.marker[k] != j) {
-          s.marker[k] = static_cast<int>(j);
-          ++count;
-        }
-      });
-      counts[j] = count;
-    }
-  });
-  outer_.assign(static_cast<size_t>(c) + 1, 0);
-  for (Index j = 0; j < c; ++j) outer_[j + 1] = outer_[j] + counts[j];
-  SparseMatrix normal(c, c);
-  normal.resizeNonZeros(outer_[c]);
-  std::copy(outer_.begin(), outer_.end(), normal.outerIndexPtr());
-  for (auto& s : scratch) std::fill(s.marker.begin(), s.marker.end(), -1);
-  // Pass 2: rows and values.
-  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
-    Scratch& s = scratch.local();
-    for (Index j = range.begin(); j != range.end(); ++j) {
-      s.touched.clear();
-      for_each_contribution(E, j, [&](Index k, double value) {
-        if (s.marker[k] != j) {
-          s.marker[k] = static_cast<int>(j);
-          s.accumulator[k] = 0.0;
-          s.touched.push_back(static_cast<int>(k));
-        }
-        s.accumulator[k] += value;
-      });
-      std::sort(s.touched.begin(), s.touched.end());
-      int* inner = normal.innerIndexPtr() + outer_[j];
-      double* values = normal.valuePtr() + outer_[j];
-      for (size_t a = 0; a < s.touched.size(); ++a) {
-        inner[a] = s.touched[a];
-        values[a] = s.accumulator[s.touched[a]];
-      }
-    }
-  });
+  SparseMatrix normal = detail::gather_columns(
+      c, [&](Index j, const auto& visit) { for_each_contribution(E, j, visit); });
+  outer_.assign(normal.outerIndexPtr(), normal.outerIndexPtr() + c + 1);
   inner_.assign(normal.innerIndexPtr(), normal.innerIndexPtr() + normal.nonZeros());
   return normal;
 }

@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include "sqe/errors.h"
+#include "column_gather.h"
 
 namespace sqe {
 namespace {
@@ -28,16 +29,6 @@ SparseMatrix weighted_gram(const std::vector<GramTerm>& terms) {
     if (term.weights.size() != term.rows.rows()) throw InvalidArgument("weighted_gram: one weight per row needed");
     columns.emplace_back(term.rows);
   }
-  struct Scratch {
-    std::vector<double> accumulator;
-    std::vector<int> marker, touched;
-  };
-  tbb::enumerable_thread_specific<Scratch> scratch([c] {
-    Scratch s;
-    s.accumulator.assign(c, 0.0);
-    s.marker.assign(c, -1);
-    return s;
-  });
   // Visits (k, w_r x_rj x_rk) for every contribution to column j, in a fixed order.
   auto for_each_contribution = [&](Index j, auto&& visit) {
     for (size_t t = 0; t < terms.size(); ++t)
@@ -46,50 +37,7 @@ SparseMatrix weighted_gram(const std::vector<GramTerm>& terms) {
         for (RowMatrix::InnerIterator k(terms[t].rows, rj.row()); k; ++k) visit(k.col(), scale * k.value());
       }
   };
-  // Pass 1: pattern size of each output column.
-  std::vector<int> counts(c, 0);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
-    Scratch& s = scratch.local();
-    for (Index j = range.begin(); j != range.end(); ++j) {
-      int count = 0;
-      for_each_contribution(j, [&](Index k, double) {
-        if (s.marker[k] != j) {
-          s.marker[k] = static_cast<int>(j);
-          ++count;
-        }
-      });
-      counts[j] = count;
-    }
-  });
-  SparseMatrix G(c, c);
-  std::vector<int> outer(c + 1);
-  prefix_sum(counts, outer.data());
-  G.resizeNonZeros(outer[c]);
-  std::copy(outer.begin(), outer.end(), G.outerIndexPtr());
-  for (auto& s : scratch) std::fill(s.marker.begin(), s.marker.end(), -1);
-  // Pass 2: values.
-  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
-    Scratch& s = scratch.local();
-    for (Index j = range.begin(); j != range.end(); ++j) {
-      s.touched.clear();
-      for_each_contribution(j, [&](Index k, double value) {
-        if (s.marker[k] != j) {
-          s.marker[k] = static_cast<int>(j);
-          s.accumulator[k] = 0.0;
-          s.touched.push_back(static_cast<int>(k));
-        }
-        s.accumulator[k] += value;
-      });
-      std::sort(s.touched.begin(), s.touched.end());
-      int* inner = G.innerIndexPtr() + outer[j];
-      double* values = G.valuePtr() + outer[j];
-      for (size_t a = 0; a < s.touched.size(); ++a) {
-        inner[a] = s.touched[a];
-        values[a] = s.accumulator[s.touched[a]];
-      }
-    }
-  });
-  return G;
+  return detail::gather_columns(c, for_each_contribution);
 }
 
 RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, int n) {
