@@ -8,14 +8,6 @@
 
 namespace sqe {
 
-Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F) {
-  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix2d U = svd.matrixU();
-  const Eigen::Matrix2d V = svd.matrixV();
-  if ((U * V.transpose()).determinant() < 0.0) U.col(1) *= -1.0;  // smallest singular value last
-  return U * V.transpose();
-}
-
 PlanarArapEnergy::PlanarArapEnergy(Mesh planar_mesh) : GradientFieldEnergy(std::move(planar_mesh), 2) {
   if (!mesh_.is_planar()) throw MeshError("planar ARAP needs a planar triangle mesh with 2 coordinates per vertex");
 }

@@ -1,10 +1,10 @@
 #include "sqe/energies/spokes_rims_arap.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "sqe/energies/rotation_fit.h"
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
 
@@ -40,14 +40,8 @@ Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::M
     const Eigen::Vector3d deformed = (state.row(e.a) - state.row(e.b)).transpose();
     S += e.weight * e.rest * deformed.transpose();
   }
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d U = svd.matrixU();
-  Eigen::Matrix3d R = svd.matrixV() * U.transpose();
-  if (R.determinant() < 0) {
-    U.col(2) = -U.col(2);  // singular values are sorted: column 2 is the smallest
-    R = svd.matrixV() * U.transpose();
-  }
-  return R;
+  // S = U Sigma V^T gives R = V D U^T: the closest rotation to S^T.
+  return closest_rotation_3d(S.transpose());
 }
 
 std::vector<Eigen::Matrix3d> SpokesAndRimsArapEnergy::vertex_rotations(const Eigen::MatrixXd& state) const {

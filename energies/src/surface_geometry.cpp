@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "sqe/energies/rotation_fit.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -41,11 +42,15 @@ Eigen::Matrix<double, 3, 2> triangle_frame(const Mesh& mesh, Index t) {
 
 Eigen::Matrix3d closest_surface_rotation(const Eigen::Matrix3d& F, const Eigen::Vector3d& rest_normal,
                                          const Eigen::Vector3d& deformed_normal) {
+  // F + n n'^T has the singular vectors of F and the pair (n, n') with singular value 1: where it
+  // is well conditioned with det > 0 its polar factor is the rotation below, found without an SVD.
+  Eigen::Matrix3d R;
+  if (try_polar_rotation_3d(F + rest_normal * deformed_normal.transpose(), R)) return R;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d S = svd.matrixU(), T = svd.matrixV();
   S.col(2) = rest_normal;      // the vanishing singular value is the last one
   T.col(2) = deformed_normal;
-  Eigen::Matrix3d R = S * T.transpose();
+  R = S * T.transpose();
   if (R.determinant() < 0.0) {  // flip the smallest non-vanishing direction
     S.col(1) *= -1.0;
     R = S * T.transpose();

@@ -2,7 +2,6 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <Eigen/SVD>
 
 #include "sqe/errors.h"
 
@@ -14,37 +13,12 @@ void require_tets(const Mesh& mesh, const char* what) {
     throw MeshError(std::string(what) + " needs a tetrahedral mesh with 3 coordinates per vertex");
 }
 
-/// Of F's SVD F = S Sigma T^T: the closest rotation S D T^T, Sigma (decreasing) and the sign
-/// d = sign det(S T^T) that D = diag(1, 1, d) applies to the smallest singular direction.
-struct RotationFit {
-  Eigen::Matrix3d rotation;
-  Eigen::Vector3d sigma;
-  double sign = 1.0;
-};
-
-RotationFit fit_rotation(const Eigen::Matrix3d& F) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d S = svd.matrixU();
-  const Eigen::Matrix3d T = svd.matrixV();
-  RotationFit fit;
-  fit.sigma = svd.singularValues();  // decreasing: the smallest is the last
-  if ((S * T.transpose()).determinant() < 0.0) {
-    S.col(2) *= -1.0;
-    fit.sign = -1.0;
-  }
-  fit.rotation = S * T.transpose();
-  return fit;
-}
-
 }  // namespace
 
-Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F) { return fit_rotation(F).rotation; }
-
 Similarity closest_similarity(const Eigen::Matrix3d& F) {
-  const RotationFit fit = fit_rotation(F);
   Similarity s;
-  s.rotation = fit.rotation;
-  s.scale = std::max(0.0, (fit.sigma(0) + fit.sigma(1) + fit.sign * fit.sigma(2)) / 3.0);
+  s.rotation = closest_rotation_3d(F);
+  s.scale = std::max(0.0, s.rotation.cwiseProduct(F).sum() / 3.0);  // tr(R^T F) / 3
   return s;
 }
 

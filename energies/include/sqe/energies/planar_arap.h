@@ -5,13 +5,9 @@
 #include <Eigen/Core>
 
 #include "sqe/energies/gradient_field.h"
+#include "sqe/energies/rotation_fit.h"
 
 namespace sqe {
-
-/// The rotation closest to F in the Frobenius norm with det = +1 (polar decomposition by SVD;
-/// for det(U V^T) < 0 the column of the smallest singular value is negated, so inverted
-/// triangles get a rotation, never a reflection).
-Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F);
 
 /// ARAP's global step as an Energy: operator G_t (n = 2, per-coordinate, d = 2), target the
 /// closest rotation to F_t of the current state (|V| x 2); an empty state means the rest pose

@@ -6,15 +6,9 @@
 #include <Eigen/Core>
 
 #include "sqe/energies/gradient_field.h"
+#include "sqe/energies/rotation_fit.h"
 
 namespace sqe {
-
-/// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD
-/// F = S Sigma T^T, R = S D T^T with D = diag(1, 1, sign det(S T^T)) — for an inverted F
-/// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
-/// never a reflection. Fixed-size SVD: no heap allocation. (Not an overload of the planar
-/// closest_rotation: an Eigen expression argument would make the call ambiguous.)
-Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
 
 /// s R, the similarity closest to F in the Frobenius norm (s >= 0, det R = +1).
 struct Similarity {
@@ -26,7 +20,7 @@ struct Similarity {
 /// closest_rotation_3d(F) (|F - s R|^2 = |F|^2 - 2 s tr(R^T F) + 3 s^2, and R maximises tr(R^T F)
 /// independently of s); then s = tr(R^T F) / 3 = (sigma_1 + sigma_2 + d sigma_3) / 3 with
 /// d = sign det(S T^T) — trace(Sigma) / 3 for a non-inverted F, and never negative because
-/// sigma_3 <= sigma_1.
+/// sigma_3 <= sigma_1 (clamped at 0 against round-off).
 Similarity closest_similarity(const Eigen::Matrix3d& F);
 
 /// Volumetric ARAP's global step as an Energy: per-coordinate, n = 3 components (the rows of G_t,

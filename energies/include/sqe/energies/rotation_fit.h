@@ -1,0 +1,35 @@
+#pragma once
+// The local step of every ARAP energy: the rotation closest to a 2 x 2 or 3 x 3 matrix. Closed
+// form in 2D, scaled Newton iteration for the polar factor in 3D, with the SVD as the fallback
+// where the iteration is not the accurate choice (inverted, nearly flat or zero matrices).
+#include <Eigen/Core>
+
+namespace sqe {
+
+/// The rotation closest to F in the Frobenius norm with det = +1: the maximiser of tr(R^T F)
+/// over rotations, R = [a -b; b a] / |(a, b)| with a = F00 + F11, b = F10 - F01 (tr(R^T F) =
+/// a cos t + b sin t). Equal to the SVD's U D V^T (D = diag(1, sign det(U V^T))), so inverted
+/// triangles get a rotation, never a reflection. F = s R' with a reflection R' (a = b = 0: every
+/// rotation is as close) gives the SVD's choice.
+Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F);
+
+/// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD
+/// F = S Sigma T^T, R = S D T^T with D = diag(1, 1, sign det(S T^T)) — for an inverted F
+/// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
+/// never a reflection. For det F > 0 and F not close to singular (det F > 1e-6 |F|_F^3) this is
+/// the orthogonal polar factor of F, computed by Higham's scaled Newton iteration
+/// X <- (g X + X^-T / g) / 2 (g = sqrt(|X^-1|_F / |X|_F)), about 6 steps of 3 x 3 inverses: ~5x
+/// cheaper than the SVD, equal to it to round-off (1e-15 relative; not bit for bit). Otherwise
+/// the fixed-size SVD. No heap allocation. (Not an overload of the planar closest_rotation: an
+/// Eigen expression argument would make the call ambiguous.)
+Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
+
+/// The fast path of closest_rotation_3d: true and R = the orthogonal polar factor of F when
+/// det F > 1e-6 |F|_F^3 and the Newton iteration converged (then R is the closest rotation);
+/// false, R untouched, otherwise.
+bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
+
+/// closest_rotation_3d by the SVD alone: the reference the fast path is tested against.
+Eigen::Matrix3d closest_rotation_3d_svd(const Eigen::Matrix3d& F);
+
+}  // namespace sqe

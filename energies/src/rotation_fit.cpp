@@ -1,0 +1,75 @@
+#include "sqe/energies/rotation_fit.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+
+namespace sqe {
+
+Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F) {
+  const double a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1), r = std::hypot(a, b);
+  if (r > 0.0 && std::isfinite(r)) {
+    Eigen::Matrix2d R;
+    R << a / r, -b / r, b / r, a / r;
+    return R;
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix2d U = svd.matrixU();
+  const Eigen::Matrix2d V = svd.matrixV();
+  if ((U * V.transpose()).determinant() < 0.0) U.col(1) *= -1.0;  // smallest singular value last
+  return U * V.transpose();
+}
+
+Eigen::Matrix3d closest_rotation_3d_svd(const Eigen::Matrix3d& F) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d S = svd.matrixU();
+  const Eigen::Matrix3d T = svd.matrixV();
+  if ((S * T.transpose()).determinant() < 0.0) S.col(2) *= -1.0;  // singular values decrease
+  return S * T.transpose();
+}
+
+namespace {
+
+/// X^-T = cofactor(X) / det X.
+Eigen::Matrix3d inverse_transpose(const Eigen::Matrix3d& X, double& det) {
+  Eigen::Matrix3d C;
+  C.col(0) = X.col(1).cross(X.col(2));
+  C.col(1) = X.col(2).cross(X.col(0));
+  C.col(2) = X.col(0).cross(X.col(1));
+  // The rows of X^-1 are these cross products over det X.
+  det = X.col(0).dot(C.col(0));
+  return C / det;
+}
+
+}  // namespace
+
+bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R) {
+  const double size = F.norm();
+  if (!(size > 0.0) || !std::isfinite(size)) return false;
+  Eigen::Matrix3d X = F / size;  // |X|_F = 1: det X <= 3^-1.5
+  if (!(X.determinant() > 1e-6)) return false;
+  for (int step = 0; step < 30; ++step) {
+    double det = 0.0;
+    const Eigen::Matrix3d Y = inverse_transpose(X, det);
+    if (!(det > 0.0)) return false;
+    // The scaling speeds up the first steps; near the polar factor it is ~1, and unscaled
+    // steps finish with full accuracy.
+    const double g = step < 4 ? std::sqrt(std::sqrt(Y.squaredNorm() / X.squaredNorm())) : 1.0;
+    const Eigen::Matrix3d next = 0.5 * (g * X + Y / g);
+    const double change = (next - X).squaredNorm();
+    X = next;
+    if (change < 1e-18) {  // a change below 1e-9: one more (quadratic) step reaches round-off
+      R = 0.5 * (X + inverse_transpose(X, det));
+      return det > 0.0;
+    }
+  }
+  return false;
+}
+
+Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F) {
+  Eigen::Matrix3d R;
+  return try_polar_rotation_3d(F, R) ? R : closest_rotation_3d_svd(F);
+}
+
+}  // namespace sqe

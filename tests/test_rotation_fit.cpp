@@ -1,0 +1,130 @@
+// The closed-form / Newton rotation fits of the local steps against the SVD they replace.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "sqe/energies/rotation_fit.h"
+#include "sqe/energies/surface_geometry.h"
+
+namespace sqe {
+namespace {
+
+Eigen::Matrix3d random_rotation(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+}
+
+/// R diag(s) Q with singular values s.
+Eigen::Matrix3d with_singular_values(std::mt19937& rng, const Eigen::Vector3d& s) {
+  return random_rotation(rng) * s.asDiagonal() * random_rotation(rng);
+}
+
+Eigen::Matrix2d closest_rotation_2d_svd(const Eigen::Matrix2d& F) {
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix2d U = svd.matrixU();
+  if ((U * svd.matrixV().transpose()).determinant() < 0.0) U.col(1) *= -1.0;
+  return U * svd.matrixV().transpose();
+}
+
+TEST(RotationFit, PlanarClosedFormEqualsTheSvd) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  int inverted = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Eigen::Matrix2d F;
+    F << u(rng), u(rng), u(rng), u(rng);
+    inverted += F.determinant() < 0.0;
+    const Eigen::Matrix2d R = closest_rotation(F);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
+    // The maximiser of tr(R^T F) = a cos t + b sin t is unique unless a = b = 0; its sensitivity
+    // is 1 / |(a, b)|.
+    const double r = std::hypot(F(0, 0) + F(1, 1), F(1, 0) - F(0, 1));
+    ASSERT_LT((R - closest_rotation_2d_svd(F)).norm() * r, 1e-14 * (1.0 + F.norm())) << F;
+  }
+  EXPECT_GT(inverted, 5000);
+  EXPECT_EQ(closest_rotation(Eigen::Matrix2d::Zero()), closest_rotation_2d_svd(Eigen::Matrix2d::Zero()));
+}
+
+TEST(RotationFit, NewtonPolarFactorEqualsTheSvdToRoundOff) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> log_spread(-5.0, 0.0);
+  double worst = 0.0;
+  int fast = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Condition numbers up to 1e5, scales from 1e-8 to 1e8.
+    const double scale = std::pow(10.0, 16.0 * (k % 17) / 16.0 - 8.0);
+    const Eigen::Vector3d s(1.0, std::pow(10.0, log_spread(rng) / 2), std::pow(10.0, log_spread(rng)));
+    const Eigen::Matrix3d F = scale * with_singular_values(rng, s);
+    Eigen::Matrix3d R;
+    const bool took_fast_path = try_polar_rotation_3d(F, R);
+    fast += took_fast_path;
+    const Eigen::Matrix3d reference = closest_rotation_3d_svd(F);
+    const Eigen::Matrix3d result = closest_rotation_3d(F);
+    if (took_fast_path) {
+      EXPECT_EQ(result, R);
+    } else {
+      EXPECT_EQ(result, reference);
+    }
+    // The polar factor's sensitivity is 1 / (s_2 + s_3) (relative to |F|).
+    const double error = (result - reference).norm() * (s(1) + s(2));
+    worst = std::max(worst, error);
+    EXPECT_NEAR(result.determinant(), 1.0, 1e-14);
+    EXPECT_LT((result * result.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+  }
+  EXPECT_LT(worst, 5e-15);  // measured 2.5e-15: the SVD's own round-off
+  EXPECT_GT(fast, 15000);  // the fast path is the common one
+}
+
+TEST(RotationFit, InvertedFlatAndZeroMatricesTakeTheSvd) {
+  std::mt19937 rng(3);
+  const Eigen::Matrix3d inverted = with_singular_values(rng, {2.0, 1.0, -0.5});
+  const Eigen::Matrix3d flat = with_singular_values(rng, {2.0, 1.0, 0.0});
+  const Eigen::Matrix3d thin = with_singular_values(rng, {1.0, 1e-4, 1e-4});
+  for (const Eigen::Matrix3d& F : {inverted, flat, thin, Eigen::Matrix3d::Zero().eval()}) {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Constant(7.0);
+    EXPECT_FALSE(try_polar_rotation_3d(F, R));
+    EXPECT_EQ(R, Eigen::Matrix3d::Constant(7.0));  // untouched
+    EXPECT_EQ(closest_rotation_3d(F), closest_rotation_3d_svd(F));
+  }
+  // det < 0: the closest rotation flips the smallest singular direction (tr(R^T F) = 2 + 1 - 0.5).
+  EXPECT_NEAR(closest_rotation_3d(inverted).cwiseProduct(inverted).sum(), 2.5, 1e-14);
+  Eigen::Matrix3d R;
+  EXPECT_FALSE(try_polar_rotation_3d(Eigen::Matrix3d::Constant(std::nan("")), R));
+}
+
+/// The SVD construction of closest_surface_rotation (the paper's), written out.
+Eigen::Matrix3d surface_rotation_by_svd(const Eigen::Matrix3d& F, const Eigen::Vector3d& n, const Eigen::Vector3d& m) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d S = svd.matrixU(), T = svd.matrixV();
+  S.col(2) = n;
+  T.col(2) = m;
+  if ((S * T.transpose()).determinant() < 0.0) S.col(1) *= -1.0;
+  return S * T.transpose();
+}
+
+TEST(RotationFit, SurfaceRotationEqualsTheSvdConstruction) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.05, 3.0);
+  double worst = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    // A rank-2 gradient: rest tangent plane (normal n) onto the deformed one (normal m), columns
+    // of F in the rest plane (F^T n = 0), F m = 0.
+    const Eigen::Matrix3d P = random_rotation(rng), Q = random_rotation(rng);
+    const Eigen::Vector3d n = P.col(2), m = Q.col(2);
+    const double flip = k % 5 == 0 ? -1.0 : 1.0;  // every fifth one inverted in its plane
+    const Eigen::Matrix3d F = u(rng) * P.col(0) * Q.col(0).transpose() + flip * u(rng) * P.col(1) * Q.col(1).transpose() +
+                              0.3 * u(rng) * P.col(0) * Q.col(1).transpose();
+    const Eigen::Matrix3d R = closest_surface_rotation(F, n, m);
+    const Eigen::Matrix3d reference = surface_rotation_by_svd(F, n, m);
+    worst = std::max(worst, (R - reference).norm());
+    EXPECT_LT((R * m - n).norm(), 1e-13);  // the deformed normal goes to the rest normal
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+}  // namespace
+}  // namespace sqe
