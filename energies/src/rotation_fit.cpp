@@ -59,7 +59,9 @@ bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R) {
     const Eigen::Matrix3d next = 0.5 * (g * X + Y / g);
     const double change = (next - X).squaredNorm();
     X = next;
-    if (change < 1e-18) {  // a change below 1e-9: one more (quadratic) step reaches round-off
+    // Near the polar factor Q, X = Q (I + H) and the step halves H^2: after a change below
+    // 1e-5 the error is ~1e-11, and one more step reaches round-off.
+    if (change < 1e-10) {
       R = 0.5 * (X + inverse_transpose(X, det));
       return det > 0.0;
     }

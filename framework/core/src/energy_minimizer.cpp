@@ -16,10 +16,11 @@ bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled
 
 /// E_P, E_R, ||r||^2_{W_n} and the per-element energy of result.residual.
 void fill_norm_energies(const Norm& norm, MinimizerResult& result) {
-  result.integral_energy = norm.integral_part(result.residual);
-  result.variation_energy = norm.variation_part(result.residual);
-  result.energy = norm.squared_norm(result.residual);
-  result.element_energy = norm.site_energies(result.residual);
+  NormEnergies energies = norm.energies(result.residual, true);
+  result.integral_energy = energies.integral;
+  result.variation_energy = energies.variation;
+  result.energy = energies.squared_norm;
+  result.element_energy = std::move(energies.site_energies);
 }
 
 const char* name_of(Discretization d) {
@@ -175,7 +176,7 @@ Eigen::MatrixXd EnergyMinimizer::constraint_values(const std::vector<Index>& ver
 }
 
 Eigen::MatrixXd EnergyMinimizer::residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
-  return E_ * unknowns_from_positions(positions) - assemble_target(*energy_, state);
+  return product_minus(E_, unknowns_from_positions(positions), assemble_target(*energy_, state));
 }
 
 Eigen::MatrixXd EnergyMinimizer::targets(const Eigen::MatrixXd& state) const { return assemble_target(*energy_, state); }
@@ -221,7 +222,7 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
   if (!solved.status.success) return result;
   result.positions = positions_from_unknowns(solved.solution);
   if (!with_energies) return result;
-  result.residual = E_ * solved.solution - c;
+  result.residual = product_minus(E_, solved.solution, c);
   fill_energies(result);
   if (extra_) add_extra_energy(result, solved.solution);
   return result;
@@ -255,7 +256,7 @@ MinimizerResult EnergyMinimizer::evaluate_with_targets(const Eigen::MatrixXd& po
   if (c.rows() != E_.rows() || c.cols() != target_columns(*energy_)) throw InvalidArgument("targets have the wrong shape");
   MinimizerResult result;
   result.positions = positions;
-  result.residual = E_ * unknowns_from_positions(positions) - c;
+  result.residual = product_minus(E_, unknowns_from_positions(positions), c);
   fill_energies(result);
   if (extra_) add_extra_energy(result, unknowns_from_positions(positions));
   return result;

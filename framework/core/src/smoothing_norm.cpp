@@ -1,5 +1,8 @@
 #include "sqe/smoothing_norm.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -17,6 +20,15 @@ void check_beta(double beta) {
   }
 }
 
+NormEnergies Norm::energies(const Eigen::MatrixXd& r, bool with_sites) const {
+  NormEnergies out;
+  out.integral = integral_part(r);
+  out.variation = variation_part(r);
+  out.squared_norm = squared_norm(r);
+  if (with_sites) out.site_energies = site_energies(r);
+  return out;
+}
+
 void Norm::update_normal_matrix(const RowMatrix& E, SparseMatrix& normal, std::unique_ptr<NormalMatrixCache>&) const {
   normal = normal_matrix(E);
 }
@@ -30,16 +42,47 @@ int Norm::components_of(Index rows) const {
 
 namespace {
 
-/// Scales row block i (n rows each) of r by w(i).
-Eigen::MatrixXd scale_blocks(const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
-  Eigen::MatrixXd out(r.rows(), r.cols());
-  for (Index i = 0; i < w.size(); ++i) out.middleRows(static_cast<Index>(n) * i, n) = w(i) * r.middleRows(static_cast<Index>(n) * i, n);
+/// |r_i|^2: the squares of row block i (n rows) over every column, column by column.
+double block_squared_norm(const Eigen::MatrixXd& r, int n, Index i) {
+  double sum = 0.0;
+  for (Index c = 0; c < r.cols(); ++c)
+    for (Index a = n * i; a < n * i + n; ++a) sum += r(a, c) * r(a, c);
+  return sum;
+}
+
+/// |r_i - r_j|^2 over every column.
+double block_squared_distance(const Eigen::MatrixXd& r, int n, Index i, Index j) {
+  double sum = 0.0;
+  for (Index c = 0; c < r.cols(); ++c)
+    for (int a = 0; a < n; ++a) {
+      const double d = r(n * i + a, c) - r(n * j + a, c);
+      sum += d * d;
+    }
+  return sum;
+}
+
+/// w(i) |r_i|^2 for every block i, in parallel (each block by one task).
+Eigen::VectorXd weighted_block_norms(const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
+  Eigen::VectorXd out(w.size());
+  tbb::parallel_for(tbb::blocked_range<Index>(0, w.size(), 2048), [&](const tbb::blocked_range<Index>& range) {
+    for (Index i = range.begin(); i != range.end(); ++i) out(i) = w(i) * block_squared_norm(r, n, i);
+  });
   return out;
 }
 
-double weighted_squared_norm(const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
+/// B_e |r_l(e) - r_r(e)|^2 for every interior facet, in parallel.
+Eigen::VectorXd weighted_facet_jumps(const InteriorFacets& facets, const Eigen::VectorXd& w, const Eigen::MatrixXd& r, int n) {
+  Eigen::VectorXd out(facets.count());
+  tbb::parallel_for(tbb::blocked_range<Index>(0, facets.count(), 2048), [&](const tbb::blocked_range<Index>& range) {
+    for (Index e = range.begin(); e != range.end(); ++e) out(e) = w(e) * block_squared_distance(r, n, facets.left(e), facets.right(e));
+  });
+  return out;
+}
+
+/// The sum in index order: the same bits for any thread count.
+double ordered_sum(const Eigen::VectorXd& terms) {
   double sum = 0.0;
-  for (Index i = 0; i < w.size(); ++i) sum += w(i) * r.middleRows(static_cast<Index>(n) * i, n).squaredNorm();
+  for (Index i = 0; i < terms.size(); ++i) sum += terms(i);
   return sum;
 }
 
@@ -135,34 +178,47 @@ Eigen::MatrixXd SmoothingNorm::differences(const Eigen::MatrixXd& r) const {
 
 Eigen::MatrixXd SmoothingNorm::apply(const Eigen::MatrixXd& r) const {
   const int n = components_of(r.rows());
-  Eigen::MatrixXd result = (1.0 - beta_) * scale_blocks(areas_, r, n);
-  if (beta_ == 0.0) return result;
-  const Eigen::MatrixXd weighted = scale_blocks(facet_weights_, differences(r), n);
-  // D_n^T: scatter +block to l(e) and -block to r(e).
-  for (Index e = 0; e < facets_.count(); ++e) {
-    result.middleRows(static_cast<Index>(n) * facets_.left(e), n) += beta_ * weighted.middleRows(static_cast<Index>(n) * e, n);
-    result.middleRows(static_cast<Index>(n) * facets_.right(e), n) -= beta_ * weighted.middleRows(static_cast<Index>(n) * e, n);
-  }
+  Eigen::MatrixXd result(r.rows(), r.cols());
+  // (W_n r)_t = c_t r_t - sum over the facets of t of b_e r_(other side): one task per element,
+  // its neighbours in facet order. At beta = 0 c_t = A_t and there is no neighbour.
+  tbb::parallel_for(tbb::blocked_range<Index>(0, sites(), 1024), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t)
+      for (Index c = 0; c < r.cols(); ++c)
+        for (int a = 0; a < n; ++a) {
+          double value = normal_diagonal_(t) * r(n * t + a, c);
+          for (int q = couplings_.outer[t]; q < couplings_.outer[t + 1]; ++q)
+            value -= couplings_.coupling[q] * r(static_cast<Index>(n) * couplings_.neighbour[q] + a, c);
+          result(n * t + a, c) = value;
+        }
+  });
   return result;
 }
 
 double SmoothingNorm::integral_part(const Eigen::MatrixXd& r) const {
-  return weighted_squared_norm(areas_, r, components_of(r.rows()));
+  return ordered_sum(weighted_block_norms(areas_, r, components_of(r.rows())));
 }
 
 double SmoothingNorm::variation_part(const Eigen::MatrixXd& r) const {
-  return weighted_squared_norm(facet_weights_, differences(r), components_of(r.rows()));
+  return ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, components_of(r.rows())));
 }
 
 double SmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {
   return (1.0 - beta_) * integral_part(r) + (beta_ == 0.0 ? 0.0 : beta_ * variation_part(r));
 }
 
-Eigen::VectorXd SmoothingNorm::element_energies(const Eigen::MatrixXd& r) const {
+NormEnergies SmoothingNorm::energies(const Eigen::MatrixXd& r, bool with_sites) const {
   const int n = components_of(r.rows());
-  Eigen::VectorXd energy(areas_.size());
-  for (Index t = 0; t < areas_.size(); ++t) energy(t) = areas_(t) * r.middleRows(static_cast<Index>(n) * t, n).squaredNorm();
-  return energy;
+  NormEnergies out;
+  Eigen::VectorXd sites = weighted_block_norms(areas_, r, n);
+  out.integral = ordered_sum(sites);
+  out.variation = ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, n));
+  out.squared_norm = (1.0 - beta_) * out.integral + (beta_ == 0.0 ? 0.0 : beta_ * out.variation);
+  if (with_sites) out.site_energies = std::move(sites);
+  return out;
+}
+
+Eigen::VectorXd SmoothingNorm::element_energies(const Eigen::MatrixXd& r) const {
+  return weighted_block_norms(areas_, r, components_of(r.rows()));
 }
 
 namespace {

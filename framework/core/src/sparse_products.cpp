@@ -114,4 +114,24 @@ RowMatrix stack_rows(const RowMatrix& top, const RowMatrix& bottom) {
   return result;
 }
 
+Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) {
+  if (U.rows() != X.cols() || C.rows() != X.rows() || C.cols() != U.cols())
+    throw InvalidArgument("product_minus: X is " + std::to_string(X.rows()) + " x " + std::to_string(X.cols()) + ", U " +
+                          std::to_string(U.rows()) + " x " + std::to_string(U.cols()) + ", C " + std::to_string(C.rows()) +
+                          " x " + std::to_string(C.cols()));
+  Eigen::MatrixXd out(X.rows(), U.cols());
+  const int* outer = X.outerIndexPtr();
+  const int* inner = X.innerIndexPtr();
+  const double* value = X.valuePtr();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
+    for (Index c = 0; c < U.cols(); ++c)
+      for (Index i = rows.begin(); i != rows.end(); ++i) {
+        double sum = 0.0;
+        for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
+        out(i, c) = sum - C(i, c);
+      }
+  });
+  return out;
+}
+
 }  // namespace sqe

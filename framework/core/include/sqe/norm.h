@@ -18,6 +18,14 @@ class NormalMatrixCache {
   virtual ~NormalMatrixCache() = default;
 };
 
+/// The numbers of one evaluation of a residual: what a solver reports per state.
+struct NormEnergies {
+  double integral = 0.0;        // E_P: integral_part(r)
+  double variation = 0.0;       // E_R: variation_part(r)
+  double squared_norm = 0.0;    // squared_norm(r)
+  Eigen::VectorXd site_energies;  // site_energies(r); empty unless asked for     sites()
+};
+
 class Norm {
  public:
   virtual ~Norm() = default;
@@ -42,6 +50,10 @@ class Norm {
   virtual double variation_part(const Eigen::MatrixXd& r) const = 0;
   /// The share of E_P of every site (element: A_t ||r_t||^2; vertex: r_i . (M_n r)_i); sums to E_P.   sites()
   virtual Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const = 0;
+  /// All of the above at once (with the site energies when `with_sites`), each equal to its own
+  /// call; a norm may share the passes over r (SmoothingNorm: one per sites and one per facets,
+  /// in parallel). The default makes the separate calls.
+  virtual NormEnergies energies(const Eigen::MatrixXd& r, bool with_sites) const;
 
   /// E^T N E for E of n*sites() rows: N x N symmetric, both triangles stored.
   virtual SparseMatrix normal_matrix(const RowMatrix& E) const = 0;

@@ -67,6 +67,7 @@ class SmoothingNorm final : public Norm {
 
   Discretization discretization() const override { return Discretization::piecewise_constant; }
   Index sites() const override { return static_cast<Index>(areas_.size()); }
+  /// W_n r: c_t r_t - sum of b_e r_s over the facets e = (t, s), in parallel over elements.
   Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override;
   double squared_norm(const Eigen::MatrixXd& r) const override;
   /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), assembled from E per column without
@@ -85,6 +86,8 @@ class SmoothingNorm final : public Norm {
   /// A_t ||r_t||^2 for every element (summed over components and columns).   |T|
   Eigen::VectorXd element_energies(const Eigen::MatrixXd& r) const;
   Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const override { return element_energies(r); }
+  /// E_P with the element energies (one parallel pass) and E_R (one parallel pass over facets).
+  NormEnergies energies(const Eigen::MatrixXd& r, bool with_sites) const override;
   /// D_n r.                                                 n|Ei| x columns
   Eigen::MatrixXd differences(const Eigen::MatrixXd& r) const;
 

@@ -26,6 +26,10 @@ RowMatrix facet_differences(const InteriorFacets& facets, const RowMatrix& X, in
 /// M ⊗ I_n: entry (i, j) of M becomes the n x n block at rows n*i .. and columns n*j .. .
 SparseMatrix kron_identity(const SparseMatrix& m, int n);
 
+/// X U - C (the residual E u - c): X is r x c (CSR), U c x m, C r x m. Every row by one task,
+/// its products summed in storage order (as Eigen's serial product does).      r x m
+Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C);
+
 /// Rows of `top` followed by the rows of `bottom` (same column count).
 RowMatrix stack_rows(const RowMatrix& top, const RowMatrix& bottom);
 
