@@ -8,6 +8,13 @@ namespace sqe {
 
 ArapParametrizationEnergy::ArapParametrizationEnergy(Mesh surface) : GradientFieldEnergy(std::move(surface), 2) {
   require_surface(mesh_, "ARAP parametrisation");
+  // The rest frames once, not once per local step.
+  frames_.resize(static_cast<size_t>(mesh_.element_count()));
+  frame_gradients_.resize(frames_.size());
+  for (Index t = 0; t < mesh_.element_count(); ++t) {
+    frames_[static_cast<size_t>(t)] = triangle_frame(mesh_, t);
+    frame_gradients_[static_cast<size_t>(t)] = frames_[static_cast<size_t>(t)].transpose() * gradients_.fixed<3, 3>(t);
+  }
 }
 
 Eigen::Matrix2d uv_deformation_gradient(const Mesh& surface, Index t, const Eigen::MatrixXd& uv) {
@@ -17,14 +24,14 @@ Eigen::Matrix2d uv_deformation_gradient(const Mesh& surface, Index t, const Eige
 }
 
 void ArapParametrizationEnergy::local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const {
-  const Eigen::Matrix<double, 3, 2> B = triangle_frame(mesh_, t);
+  const Eigen::Matrix<double, 3, 2>& B = frames_[static_cast<size_t>(t)];
   if (state.size() == 0) {
     target = B;
     return;
   }
   Eigen::Matrix<double, 3, 2> U;
   for (int j = 0; j < 3; ++j) U.row(j) = state.row(mesh_.elements(t, j));
-  target = B * closest_rotation(B.transpose() * gradients_.fixed<3, 3>(t) * U);
+  target = B * closest_rotation(frame_gradients_[static_cast<size_t>(t)] * U);
 }
 
 }  // namespace sqe

@@ -1,6 +1,8 @@
 #include "sqe/energies/spokes_rims_arap.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <tuple>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -12,10 +14,18 @@ namespace sqe {
 
 SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEnergy(std::move(surface), 3) {
   require_surface(mesh_, "spokes-and-rims ARAP surface deformation");
-  const Index nt = mesh_.element_count();
-  cells_.assign(static_cast<size_t>(mesh_.vertex_count()), {});
+  const Index nt = mesh_.element_count(), nv = mesh_.vertex_count();
   projections_.resize(static_cast<size_t>(nt));
   areas_.resize(nt);
+  // Every triangle adds its three edges to each of its vertices' cells. An edge (a, b) enters
+  // S_i as c_tab (x_a - x_b)(u_a - u_b)^T, the same for (b, a): the cell keeps each edge once,
+  // a < b, with the weights of its triangles summed (a spoke lies in two triangles at i).
+  struct Entry {
+    Index vertex, a, b;
+    double weight;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(9 * static_cast<size_t>(nt));
   for (Index t = 0; t < nt; ++t) {
     Eigen::Vector3d p[3];
     for (int a = 0; a < 3; ++a) p[a] = mesh_.vertices.row(mesh_.elements(t, a)).transpose();
@@ -28,17 +38,34 @@ SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEn
     for (int o = 0; o < 3; ++o) {  // the edge opposite corner o
       const int a = (o + 1) % 3, b = (o + 2) % 3;
       const double weight = 0.5 * (p[a] - p[o]).dot(p[b] - p[o]) / twice_area;
-      const CellEdge edge{mesh_.elements(t, a), mesh_.elements(t, b), p[a] - p[b], weight};
-      for (int v = 0; v < 3; ++v) cells_[static_cast<size_t>(mesh_.elements(t, v))].push_back(edge);
+      const Index va = mesh_.elements(t, a), vb = mesh_.elements(t, b);
+      for (int v = 0; v < 3; ++v) entries.push_back({mesh_.elements(t, v), std::min(va, vb), std::max(va, vb), weight});
     }
   }
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
+    return std::tie(x.vertex, x.a, x.b) < std::tie(y.vertex, y.a, y.b);
+  });
+  cell_start_.assign(static_cast<size_t>(nv) + 1, 0);
+  for (size_t k = 0; k < entries.size(); ++k) {
+    const Entry& e = entries[k];
+    if (k > 0 && e.vertex == entries[k - 1].vertex && e.a == entries[k - 1].a && e.b == entries[k - 1].b) {
+      cell_edges_.back().weight += e.weight;
+      continue;
+    }
+    const Eigen::Vector3d rest = (mesh_.vertices.row(e.a) - mesh_.vertices.row(e.b)).transpose();
+    cell_edges_.push_back({e.a, e.b, rest, e.weight});
+    ++cell_start_[static_cast<size_t>(e.vertex) + 1];
+  }
+  for (Index i = 0; i < nv; ++i) cell_start_[static_cast<size_t>(i) + 1] += cell_start_[static_cast<size_t>(i)];
+  for (CellEdge& e : cell_edges_) e.rest *= e.weight;  // c_ab (x_a - x_b): one product less per use
 }
 
 Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::MatrixXd& state) const {
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  for (const CellEdge& e : cells_[static_cast<size_t>(i)]) {
-    const Eigen::Vector3d deformed = (state.row(e.a) - state.row(e.b)).transpose();
-    S += e.weight * e.rest * deformed.transpose();
+  for (Index k = cell_start_[static_cast<size_t>(i)]; k < cell_start_[static_cast<size_t>(i) + 1]; ++k) {
+    const CellEdge& e = cell_edges_[static_cast<size_t>(k)];
+    const Eigen::Vector3d deformed(state(e.a, 0) - state(e.b, 0), state(e.a, 1) - state(e.b, 1), state(e.a, 2) - state(e.b, 2));
+    S.noalias() += e.rest * deformed.transpose();
   }
   // S = U Sigma V^T gives R = V D U^T: the closest rotation to S^T.
   return closest_rotation_3d(S.transpose());

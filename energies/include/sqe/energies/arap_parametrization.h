@@ -1,6 +1,7 @@
 #pragma once
 // ARAP parametrisation (Liu et al. 2008, sec. 5.5) with residuals lifted to world coordinates.
 #include <Eigen/Core>
+#include <vector>
 
 #include "sqe/energies/gradient_field.h"
 
@@ -15,6 +16,10 @@ class ArapParametrizationEnergy final : public GradientFieldEnergy {
   explicit ArapParametrizationEnergy(Mesh surface);
   /// state: current UVs (|V| x 2); empty means the identity rotation in every frame.
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+
+ private:
+  std::vector<Eigen::Matrix<double, 3, 2>> frames_;           // B_t (triangle_frame)
+  std::vector<Eigen::Matrix<double, 2, 3>> frame_gradients_;  // B_t^T G_t: the local step's operator
 };
 
 /// The 2D deformation gradient of UVs (|V| x 2) on surface triangle t in its frame: 2 x 2.

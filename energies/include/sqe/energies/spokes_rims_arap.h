@@ -61,11 +61,14 @@ class SpokesAndRimsArapEnergy final : public GradientFieldEnergy {
 
  private:
   struct CellEdge {
-    Index a, b;              // deformed edge u_a - u_b
-    Eigen::Vector3d rest;    // x_a - x_b
-    double weight;           // c_tab
+    Index a, b;              // deformed edge u_a - u_b, a < b
+    Eigen::Vector3d rest;    // c_ab (x_a - x_b), c_ab summed over the cell's triangles at ab
+    double weight;           // c_ab
   };
-  std::vector<std::vector<CellEdge>> cells_;  // edges of the triangles at each vertex
+  // The distinct edges of the triangles at each vertex: vertex i's are
+  // cell_edges_[cell_start_[i] .. cell_start_[i + 1]).
+  std::vector<Index> cell_start_;
+  std::vector<CellEdge> cell_edges_;
   std::vector<Eigen::Matrix3d> projections_;  // P_t
   Eigen::VectorXd areas_;
 };
