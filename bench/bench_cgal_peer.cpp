@@ -11,7 +11,8 @@
 //     cholmod and ldlt, minimize_local_global with N iterations from the rest pose (its first
 //     local step gives R_i = I, so the first global step is CGAL's first iteration), all threads (2 here) and, for arap-spokes beta 0 cholmod, one thread and
 //     without the target cache (every vertex rotation fitted once per incident triangle, the
-//     local step before the cache).
+//     local step before the cache), and for arap-spokes cholmod beta 0 and 0.2 with only the
+//     start and final state evaluated (LocalGlobalOptions::evaluate_every_iteration = false).
 // sqe's time per iteration splits into the local step (targets), the global step (right-hand
 // side and back-substitution) and the rest (the evaluation of every new state: residual and
 // energies, which CGAL with tolerance 0 skips).
@@ -218,6 +219,7 @@ struct SqeMethod {
   std::string solver;
   int threads;                     // 0: all
   bool per_triangle_fit = false;   // arap-spokes without its target cache (each rotation fitted 6 times)
+  bool evaluate_every_iteration = true;  // false: start and end only, as CGAL's deform(N, 0)
 };
 
 /// `energy` without its target cache: the local step of arap-spokes before the cache, for the
@@ -262,6 +264,7 @@ Timing run_sqe(const sqe::Mesh& mesh, const Handles& h, const SqeMethod& m, int 
   const Eigen::MatrixXd& start = mesh.vertices;
   sqe::LocalGlobalOptions fixed;
   fixed.iterations = iterations;
+  fixed.evaluate_every_iteration = m.evaluate_every_iteration;
   const auto t1 = Clock::now();
   const sqe::LocalGlobalResult r = sqe::minimize_local_global(minimizer, start, h.positions, {}, fixed);
   out.per_iteration = sqe::seconds_since(t1) / iterations;
@@ -362,11 +365,13 @@ int main(int argc, char** argv) {
   const std::vector<SqeMethod> sqe_methods = {
       {true, 0.0, "cholmod", 0}, {true, 0.0, "ldlt", 0},  {true, 0.2, "cholmod", 0},  {true, 0.2, "ldlt", 0},
       {false, 0.0, "cholmod", 0}, {false, 0.0, "ldlt", 0}, {false, 0.2, "cholmod", 0}, {false, 0.2, "ldlt", 0},
-      {true, 0.0, "cholmod", 1},  {true, 0.0, "cholmod", 0, true}};
+      {true, 0.0, "cholmod", 1},  {true, 0.0, "cholmod", 0, true}, {true, 0.0, "cholmod", 0, false, false},
+      {true, 0.2, "cholmod", 0, false, false}};
   for (const SqeMethod& m : sqe_methods) {
     char name[96];
-    std::snprintf(name, sizeof name, "sqe %s beta %.1f %s%s%s", m.spokes ? "arap-spokes" : "arap", m.beta, m.solver.c_str(),
-                  m.threads == 1 ? " 1 thread" : "", m.per_triangle_fit ? " without target cache" : "");
+    std::snprintf(name, sizeof name, "sqe %s beta %.1f %s%s%s%s", m.spokes ? "arap-spokes" : "arap", m.beta, m.solver.c_str(),
+                  m.threads == 1 ? " 1 thread" : "", m.per_triangle_fit ? " without target cache" : "",
+                  m.evaluate_every_iteration ? "" : " end states evaluated");
     methods.push_back({name, [&, m] { return run_sqe(mesh, h, m, iterations); }, false});
   }
   // Interleaved rounds; the first CGAL method is the reference of the ratios.

@@ -97,6 +97,29 @@ TEST(Arap, IteratesToToleranceWithACap) {
   EXPECT_EQ(capped.iterations, 2);
 }
 
+TEST(Arap, FixedIterationsWithoutEveryEvaluationGiveTheSameBits) {
+  const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
+  HandleSet handles;
+  handles.vertices = {0, 4 * 21, 20, 4 * 21 + 20};
+  handles.positions.resize(4, 2);
+  handles.positions << 0, 0, 0, 1, 4, 2, 3.2, 2.6;
+  PlanarDeformOptions options;
+  options.energy = PlanarEnergy::arap;
+  options.iteration.iterations = 12;
+  const PlanarDeformResult every = deform_planar(mesh, handles, options);
+  options.iteration.evaluate_every_iteration = false;
+  const PlanarDeformResult ends = deform_planar(mesh, handles, options);
+  EXPECT_EQ(ends.result.positions, every.result.positions);
+  EXPECT_EQ(ends.iterations, 12);
+  ASSERT_EQ(ends.energy_history.size(), 2u);
+  EXPECT_EQ(ends.energy_history.front(), every.energy_history.front());
+  EXPECT_EQ(ends.energy_history.back(), every.energy_history.back());
+  EXPECT_EQ(ends.result.element_energy, every.result.element_energy);
+  // The stopping rule needs every energy: refused with a tolerance.
+  options.iteration.iterations = -1;
+  EXPECT_THROW(deform_planar(mesh, handles, options), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace sqe
 

@@ -12,6 +12,10 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
                                         const LocalGlobalOptions& options) {
   if (options.iterations < 0 && (!(options.tolerance > 0.0) || options.max_iterations < 1))
     throw InvalidArgument("local/global iteration needs a tolerance > 0 and max_iterations >= 1");
+  if (!options.evaluate_every_iteration && (options.iterations < 0 || options.on_iteration))
+    throw InvalidArgument(
+        "evaluate_every_iteration = false needs a fixed number of iterations and no on_iteration callback "
+        "(the stopping rule and the callback need every state's energy)");
   LocalGlobalResult out;
   Eigen::MatrixXd state = start;
   const bool soft = !minimizer.constraints().soft_vertices.empty();
@@ -42,8 +46,9 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     }
     state = step.positions;
     targets = local_step(state);
-    out.result = minimizer.evaluate_with_targets(state, targets);
     ++out.iterations;
+    if (!options.evaluate_every_iteration && k + 1 < cap) continue;
+    out.result = minimizer.evaluate_with_targets(state, targets);
     const double before = out.energy_history.back(), after = objective(out.result);
     out.energy_history.push_back(after);
     if (options.on_iteration) options.on_iteration(out.iterations, after);

@@ -19,12 +19,18 @@ struct LocalGlobalOptions {
   /// Called after every step with the number of steps done and the objective (progress
   /// reporting); empty: nothing is called. Runs on the calling thread.
   std::function<void(int iteration, double objective)> on_iteration;
+  /// false (with iterations >= 0 and no on_iteration): evaluate only the start and the final
+  /// state, so energy_history has two entries: what CGAL's deform(N, 0) does. The positions
+  /// are the same bits either way; the evaluation of a state (residual, E_P, E_R, element
+  /// energies) is 10-15% of an ARAP iteration.
+  bool evaluate_every_iteration = true;
 };
 
 struct LocalGlobalResult {
   /// Final positions and their energies, evaluated with the targets of the final state.
   MinimizerResult result;
-  /// Objective of the start and after every step: the energy with the targets of its own state
+  /// Objective of the start and after every step (start and end only without
+  /// evaluate_every_iteration): the energy with the targets of its own state
   /// plus the soft-constraint penalty (the quantity every step can only lower for beta = 0).
   std::vector<double> energy_history;
   int iterations = 0;
