@@ -76,12 +76,18 @@ TEST(Arap, EnergyNeverIncreasesForBetaZeroAndFactorisesOnce) {
   }
 }
 
-TEST(Arap, IteratesToToleranceWithACap) {
-  const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
+/// The four corners of planar_grid(20, 4, ...), pulled apart and sheared.
+HandleSet stretched_corners() {
   HandleSet handles;
   handles.vertices = {0, 4 * 21, 20, 4 * 21 + 20};
   handles.positions.resize(4, 2);
   handles.positions << 0, 0, 0, 1, 4, 2, 3.2, 2.6;
+  return handles;
+}
+
+TEST(Arap, IteratesToToleranceWithACap) {
+  const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
+  const HandleSet handles = stretched_corners();
   PlanarDeformOptions options;
   options.energy = PlanarEnergy::arap;
   options.iteration.tolerance = 1e-6;
@@ -99,10 +105,7 @@ TEST(Arap, IteratesToToleranceWithACap) {
 
 TEST(Arap, FixedIterationsWithoutEveryEvaluationGiveTheSameBits) {
   const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
-  HandleSet handles;
-  handles.vertices = {0, 4 * 21, 20, 4 * 21 + 20};
-  handles.positions.resize(4, 2);
-  handles.positions << 0, 0, 0, 1, 4, 2, 3.2, 2.6;
+  const HandleSet handles = stretched_corners();
   PlanarDeformOptions options;
   options.energy = PlanarEnergy::arap;
   options.iteration.iterations = 12;
