@@ -298,7 +298,9 @@ void global_step_breakdown(const sqe::Mesh& mesh, const Handles& h, double beta,
   Eigen::MatrixXd state = mesh.vertices;
   for (size_t k = 0; k < h.vertices.size(); ++k) state.row(h.vertices[k]) = h.positions.row(static_cast<Eigen::Index>(k));
   const Eigen::MatrixXd c = minimizer.targets(state);
-  std::vector<double> weighted, product, whole, local;
+  std::vector<double> weighted, product, whole, local, substitution;
+  const sqe::LinearSolver& solver = minimizer.problem().solver();
+  const Eigen::MatrixXd free_rhs = Eigen::MatrixXd::Ones(solver.size(), 3);
   for (int r = 0; r < repeats; ++r) {
     auto t0 = Clock::now();
     const Eigen::MatrixXd wc = norm.apply(c);
@@ -312,9 +314,14 @@ void global_step_breakdown(const sqe::Mesh& mesh, const Handles& h, double beta,
     t0 = Clock::now();
     const Eigen::MatrixXd next = minimizer.targets(step.positions);
     local.push_back(1e3 * sqe::seconds_since(t0));
+    t0 = Clock::now();
+    Eigen::MatrixXd free_solution;
+    if (!solver.solve(free_rhs, free_solution).success) std::exit(1);
+    substitution.push_back(1e3 * sqe::seconds_since(t0));
     if (rhs.rows() == 0 || next.rows() == 0) std::exit(1);  // keep the products
   }
-  std::printf("| %.1f | %.1f | %.1f | %.1f | %.1f |\n", beta, median(local), median(weighted), median(product), median(whole));
+  std::printf("| %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", beta, median(local), median(weighted), median(product),
+              median(substitution), median(whole));
 }
 
 /// E_SR of positions (|V| x 3) with the rotations they induce: 3 E_P + rotation spread (beta 0).
@@ -411,7 +418,7 @@ int main(int argc, char** argv) {
 
   const int repeats = std::max(3, 2 * rounds + 1);
   std::printf("\nsqe arap-spokes, cholmod, all threads: one local step and the parts of one global step (median ms of %d)\n\n"
-              "| beta | local step | W_n c | E^T (W_n c) | global step |\n|---|---|---|---|---|\n", repeats);
+              "| beta | local step | W_n c | E^T (W_n c) | back-substitution (solver alone) | global step |\n|---|---|---|---|---|---|\n", repeats);
   for (const double beta : {0.0, 0.2}) global_step_breakdown(mesh, h, beta, repeats);
   std::fflush(stdout);
 

@@ -19,13 +19,19 @@ SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEn
   areas_.resize(nt);
   // Every triangle adds its three edges to each of its vertices' cells. An edge (a, b) enters
   // S_i as c_tab (x_a - x_b)(u_a - u_b)^T, the same for (b, a): the cell keeps each edge once,
-  // a < b, with the weights of its triangles summed (a spoke lies in two triangles at i).
+  // a < b, with the weights of its triangles summed in triangle order (a spoke lies in two
+  // triangles at i). Entries are bucketed by vertex (in triangle order), then every cell is
+  // sorted and merged on its own, in parallel.
   struct Entry {
-    Index vertex, a, b;
+    Index a, b;
     double weight;
   };
-  std::vector<Entry> entries;
-  entries.reserve(9 * static_cast<size_t>(nt));
+  std::vector<Index> bucket_start(static_cast<size_t>(nv) + 1, 0);
+  for (Index t = 0; t < nt; ++t)
+    for (int v = 0; v < 3; ++v) bucket_start[static_cast<size_t>(mesh_.elements(t, v)) + 1] += 3;
+  for (Index i = 0; i < nv; ++i) bucket_start[static_cast<size_t>(i) + 1] += bucket_start[static_cast<size_t>(i)];
+  std::vector<Entry> entries(static_cast<size_t>(bucket_start.back()));
+  std::vector<Index> next(bucket_start.begin(), bucket_start.end() - 1);
   for (Index t = 0; t < nt; ++t) {
     Eigen::Vector3d p[3];
     for (int a = 0; a < 3; ++a) p[a] = mesh_.vertices.row(mesh_.elements(t, a)).transpose();
@@ -39,24 +45,39 @@ SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEn
       const int a = (o + 1) % 3, b = (o + 2) % 3;
       const double weight = 0.5 * (p[a] - p[o]).dot(p[b] - p[o]) / twice_area;
       const Index va = mesh_.elements(t, a), vb = mesh_.elements(t, b);
-      for (int v = 0; v < 3; ++v) entries.push_back({mesh_.elements(t, v), std::min(va, vb), std::max(va, vb), weight});
+      for (int v = 0; v < 3; ++v)
+        entries[static_cast<size_t>(next[static_cast<size_t>(mesh_.elements(t, v))]++)] = {std::min(va, vb), std::max(va, vb), weight};
     }
   }
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
-    return std::tie(x.vertex, x.a, x.b) < std::tie(y.vertex, y.a, y.b);
+  std::vector<Index> distinct(static_cast<size_t>(nv) + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, nv), [&](const tbb::blocked_range<Index>& range) {
+    for (Index i = range.begin(); i != range.end(); ++i) {
+      const auto first = entries.begin() + bucket_start[static_cast<size_t>(i)];
+      const auto last = entries.begin() + bucket_start[static_cast<size_t>(i) + 1];
+      std::stable_sort(first, last, [](const Entry& x, const Entry& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+      Index count = 0;
+      for (auto e = first; e != last; ++e) count += e == first || e->a != (e - 1)->a || e->b != (e - 1)->b;
+      distinct[static_cast<size_t>(i) + 1] = count;
+    }
   });
-  cell_start_.assign(static_cast<size_t>(nv) + 1, 0);
-  for (size_t k = 0; k < entries.size(); ++k) {
-    const Entry& e = entries[k];
-    if (k > 0 && e.vertex == entries[k - 1].vertex && e.a == entries[k - 1].a && e.b == entries[k - 1].b) {
-      cell_edges_.back().weight += e.weight;
-      continue;
+  for (Index i = 0; i < nv; ++i) distinct[static_cast<size_t>(i) + 1] += distinct[static_cast<size_t>(i)];
+  cell_start_ = distinct;
+  cell_edges_.resize(static_cast<size_t>(distinct.back()));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, nv), [&](const tbb::blocked_range<Index>& range) {
+    for (Index i = range.begin(); i != range.end(); ++i) {
+      Index out = cell_start_[static_cast<size_t>(i)] - 1;
+      for (Index k = bucket_start[static_cast<size_t>(i)]; k < bucket_start[static_cast<size_t>(i) + 1]; ++k) {
+        const Entry& e = entries[static_cast<size_t>(k)];
+        if (k > bucket_start[static_cast<size_t>(i)] && e.a == entries[static_cast<size_t>(k) - 1].a &&
+            e.b == entries[static_cast<size_t>(k) - 1].b) {
+          cell_edges_[static_cast<size_t>(out)].weight += e.weight;
+          continue;
+        }
+        const Eigen::Vector3d rest = (mesh_.vertices.row(e.a) - mesh_.vertices.row(e.b)).transpose();
+        cell_edges_[static_cast<size_t>(++out)] = {e.a, e.b, rest, e.weight};
+      }
     }
-    const Eigen::Vector3d rest = (mesh_.vertices.row(e.a) - mesh_.vertices.row(e.b)).transpose();
-    cell_edges_.push_back({e.a, e.b, rest, e.weight});
-    ++cell_start_[static_cast<size_t>(e.vertex) + 1];
-  }
-  for (Index i = 0; i < nv; ++i) cell_start_[static_cast<size_t>(i) + 1] += cell_start_[static_cast<size_t>(i)];
+  });
   for (CellEdge& e : cell_edges_) e.rest *= e.weight;  // c_ab (x_a - x_b): one product less per use
 }
 
