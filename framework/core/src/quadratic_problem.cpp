@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sqe/errors.h"
+#include "sqe/sparse_products.h"
 #include "sqe/topology.h"
 
 namespace sqe {
@@ -226,7 +227,7 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
     result.status = factorization_status_;
     return result;
   }
-  const Eigen::MatrixXd full_rhs = E_.transpose() * norm_->apply(c);  // E^T N c
+  const Eigen::MatrixXd full_rhs = transpose_times(E_, norm_->apply(c));  // E^T N c
   Eigen::MatrixXd rhs(static_cast<Index>(free_.size()), m);
   for (size_t f = 0; f < free_.size(); ++f) rhs.row(static_cast<Index>(f)) = full_rhs.row(free_[f]);
   const Eigen::MatrixXd fixed = hard_values.size() ? hard_values : Eigen::MatrixXd::Zero(0, m);

@@ -142,14 +142,15 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
   }
   if (normalization_ == BetaNormalization::scale) facet_weights_ *= mean_edge_length(mesh);
   if (normalization_ == BetaNormalization::gradient) facet_weights_ *= squared_shape_length(mesh);
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(2 * static_cast<size_t>(facets_.count()));
+  // D row by row (two entries, columns sorted), then stored by columns: no triplet sort.
+  RowMatrix rows(facets_.count(), mesh.element_count());
+  rows.reserve(Eigen::VectorXi::Constant(facets_.count(), 2));
   for (Index e = 0; e < facets_.count(); ++e) {
-    entries.emplace_back(e, facets_.left(e), 1.0);
-    entries.emplace_back(e, facets_.right(e), -1.0);
+    const bool left_first = facets_.left(e) < facets_.right(e);
+    rows.insert(e, left_first ? facets_.left(e) : facets_.right(e)) = left_first ? 1.0 : -1.0;
+    rows.insert(e, left_first ? facets_.right(e) : facets_.left(e)) = left_first ? -1.0 : 1.0;
   }
-  difference_.resize(facets_.count(), mesh.element_count());
-  difference_.setFromTriplets(entries.begin(), entries.end());
+  difference_ = rows;
   // E^T W_n E = sum_r c_t e_r^T e_r - sum_e b_e (...): see smoothed_normal_matrix.h. At beta = 0 no
   // couplings, so the pattern is E^T A_n E's and c_t = A_t exactly (unless the couplings are
   // wanted as explicit zeros: b_e = 0 * B_e adds nothing to c_t).

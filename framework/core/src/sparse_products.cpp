@@ -134,4 +134,23 @@ Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, cons
   return out;
 }
 
+Eigen::MatrixXd transpose_times(const RowMatrix& X, const Eigen::MatrixXd& Y) {
+  if (Y.rows() != X.rows())
+    throw InvalidArgument("transpose_times: X has " + std::to_string(X.rows()) + " rows, Y " + std::to_string(Y.rows()));
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(X.cols(), Y.cols());
+  const int* outer = X.outerIndexPtr();
+  const int* inner = X.innerIndexPtr();
+  const double* value = X.valuePtr();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, Y.cols(), 1), [&](const tbb::blocked_range<Index>& columns) {
+    for (Index c = columns.begin(); c != columns.end(); ++c) {
+      double* column = out.col(c).data();
+      for (Index j = 0; j < X.rows(); ++j) {
+        const double y = Y(j, c);
+        for (int q = outer[j]; q < outer[j + 1]; ++q) column[inner[q]] += value[q] * y;
+      }
+    }
+  });
+  return out;
+}
+
 }  // namespace sqe

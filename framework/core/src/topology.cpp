@@ -1,6 +1,8 @@
 #include "sqe/topology.h"
 
 #include <Eigen/Geometry>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -18,30 +20,50 @@ struct HalfFacet {
   std::array<Index, 3> key;  // sorted vertices, unused slot = -1
   Index element;
   std::array<Index, 3> oriented;
-  bool operator<(const HalfFacet& o) const { return key != o.key ? key < o.key : element < o.element; }
+  // A total order (the orientation decides between two sides of one degenerate element), so
+  // the sorted sequence is unique however it is sorted.
+  bool operator<(const HalfFacet& o) const {
+    if (key != o.key) return key < o.key;
+    return element != o.element ? element < o.element : oriented < o.oriented;
+  }
 };
 
+/// Every element's facets, sorted by (key, element): bucketed by their smallest vertex, then
+/// each bucket sorted on its own, in parallel. Out-of-range or negative vertices go to the last
+/// bucket (readers and Mesh checks refuse them earlier; this keeps the sort safe regardless).
 std::vector<HalfFacet> half_facets(const Mesh& mesh) {
-  std::vector<HalfFacet> result;
   const int k = mesh.simplex_size();
-  result.reserve(static_cast<size_t>(mesh.element_count()) * k);
-  for (Index t = 0; t < mesh.element_count(); ++t) {
-    for (int a = 0; a < k; ++a) {
-      HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
-      if (k == 3) {
-        h.oriented = {mesh.elements(t, a), mesh.elements(t, (a + 1) % 3), -1};
-        h.key = {std::min(h.oriented[0], h.oriented[1]), std::max(h.oriented[0], h.oriented[1]), -1};
-      } else {
-        int slot = 0;
-        for (int b = 0; b < 4; ++b)
-          if (b != a) h.oriented[slot++] = mesh.elements(t, b);
-        h.key = h.oriented;
-        std::sort(h.key.begin(), h.key.end());
+  const Index count = mesh.element_count() * k;
+  std::vector<HalfFacet> sides(static_cast<size_t>(count));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count()), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t)
+      for (int a = 0; a < k; ++a) {
+        HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
+        if (k == 3) {
+          h.oriented = {mesh.elements(t, a), mesh.elements(t, (a + 1) % 3), -1};
+          h.key = {std::min(h.oriented[0], h.oriented[1]), std::max(h.oriented[0], h.oriented[1]), -1};
+        } else {
+          int slot = 0;
+          for (int b = 0; b < 4; ++b)
+            if (b != a) h.oriented[slot++] = mesh.elements(t, b);
+          h.key = h.oriented;
+          std::sort(h.key.begin(), h.key.end());
+        }
+        sides[static_cast<size_t>(k * t + a)] = h;
       }
-      result.push_back(h);
-    }
-  }
-  std::sort(result.begin(), result.end());
+  });
+  const Index buckets = mesh.vertex_count() + 1;
+  auto bucket_of = [&](const HalfFacet& h) { return h.key[0] >= 0 && h.key[0] < mesh.vertex_count() ? h.key[0] : buckets - 1; };
+  std::vector<Index> start(static_cast<size_t>(buckets) + 1, 0);
+  for (const HalfFacet& h : sides) ++start[static_cast<size_t>(bucket_of(h)) + 1];
+  for (Index b = 0; b < buckets; ++b) start[static_cast<size_t>(b) + 1] += start[static_cast<size_t>(b)];
+  std::vector<HalfFacet> result(sides.size());
+  std::vector<Index> next(start.begin(), start.end() - 1);
+  for (const HalfFacet& h : sides) result[static_cast<size_t>(next[static_cast<size_t>(bucket_of(h))]++)] = h;
+  tbb::parallel_for(tbb::blocked_range<Index>(0, buckets), [&](const tbb::blocked_range<Index>& range) {
+    for (Index b = range.begin(); b != range.end(); ++b)
+      std::sort(result.begin() + start[static_cast<size_t>(b)], result.begin() + start[static_cast<size_t>(b) + 1]);
+  });
   return result;
 }
 
