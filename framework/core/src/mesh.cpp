@@ -1,5 +1,8 @@
 #include "sqe/mesh.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -58,16 +61,18 @@ Eigen::Vector3d position3(const Mesh& mesh, Index v) {
 
 Eigen::VectorXd element_measures(const Mesh& mesh) {
   Eigen::VectorXd measure(mesh.element_count());
-  for (Index t = 0; t < mesh.element_count(); ++t) {
-    const Eigen::Vector3d a = position3(mesh, mesh.elements(t, 0));
-    const Eigen::Vector3d b = position3(mesh, mesh.elements(t, 1));
-    const Eigen::Vector3d c = position3(mesh, mesh.elements(t, 2));
-    if (mesh.is_tetrahedral()) {
-      measure(t) = std::abs(signed_volume(a, b, c, position3(mesh, mesh.elements(t, 3))));
-    } else {
-      measure(t) = 0.5 * (b - a).cross(c - a).norm();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 4096), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t) {
+      const Eigen::Vector3d a = position3(mesh, mesh.elements(t, 0));
+      const Eigen::Vector3d b = position3(mesh, mesh.elements(t, 1));
+      const Eigen::Vector3d c = position3(mesh, mesh.elements(t, 2));
+      if (mesh.is_tetrahedral()) {
+        measure(t) = std::abs(signed_volume(a, b, c, position3(mesh, mesh.elements(t, 3))));
+      } else {
+        measure(t) = 0.5 * (b - a).cross(c - a).norm();
+      }
     }
-  }
+  });
   return measure;
 }
 

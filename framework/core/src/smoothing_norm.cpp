@@ -142,13 +142,17 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
   }
   if (normalization_ == BetaNormalization::scale) facet_weights_ *= mean_edge_length(mesh);
   if (normalization_ == BetaNormalization::gradient) facet_weights_ *= squared_shape_length(mesh);
-  // D row by row (two entries, columns sorted), then stored by columns: no triplet sort.
+  // D's compressed rows written directly (two entries each, columns sorted), then stored by
+  // columns: no triplet sort.
   RowMatrix rows(facets_.count(), mesh.element_count());
-  rows.reserve(Eigen::VectorXi::Constant(facets_.count(), 2));
+  rows.resizeNonZeros(2 * facets_.count());
+  for (Index e = 0; e <= facets_.count(); ++e) rows.outerIndexPtr()[e] = static_cast<int>(2 * e);
   for (Index e = 0; e < facets_.count(); ++e) {
     const bool left_first = facets_.left(e) < facets_.right(e);
-    rows.insert(e, left_first ? facets_.left(e) : facets_.right(e)) = left_first ? 1.0 : -1.0;
-    rows.insert(e, left_first ? facets_.right(e) : facets_.left(e)) = left_first ? -1.0 : 1.0;
+    rows.innerIndexPtr()[2 * e] = left_first ? facets_.left(e) : facets_.right(e);
+    rows.innerIndexPtr()[2 * e + 1] = left_first ? facets_.right(e) : facets_.left(e);
+    rows.valuePtr()[2 * e] = left_first ? 1.0 : -1.0;
+    rows.valuePtr()[2 * e + 1] = left_first ? -1.0 : 1.0;
   }
   difference_ = rows;
   // E^T W_n E = sum_r c_t e_r^T e_r - sum_e b_e (...): see smoothed_normal_matrix.h. At beta = 0 no

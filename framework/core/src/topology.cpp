@@ -134,16 +134,18 @@ InteriorFacets interior_facets(const Mesh& mesh) {
 
 Eigen::VectorXd facet_measures(const Mesh& mesh, const InteriorFacets& facets) {
   Eigen::VectorXd measure(facets.count());
-  for (Index e = 0; e < facets.count(); ++e) {
-    if (facets.vertices.cols() == 2) {
-      measure(e) = (mesh.vertices.row(facets.vertices(e, 0)) - mesh.vertices.row(facets.vertices(e, 1))).norm();
-    } else {
-      const Eigen::Vector3d a = mesh.vertices.row(facets.vertices(e, 0)).transpose();
-      const Eigen::Vector3d b = mesh.vertices.row(facets.vertices(e, 1)).transpose();
-      const Eigen::Vector3d c = mesh.vertices.row(facets.vertices(e, 2)).transpose();
-      measure(e) = 0.5 * (b - a).cross(c - a).norm();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, facets.count(), 4096), [&](const tbb::blocked_range<Index>& range) {
+    for (Index e = range.begin(); e != range.end(); ++e) {
+      if (facets.vertices.cols() == 2) {
+        measure(e) = (mesh.vertices.row(facets.vertices(e, 0)) - mesh.vertices.row(facets.vertices(e, 1))).norm();
+      } else {
+        const Eigen::Vector3d a = mesh.vertices.row(facets.vertices(e, 0)).transpose();
+        const Eigen::Vector3d b = mesh.vertices.row(facets.vertices(e, 1)).transpose();
+        const Eigen::Vector3d c = mesh.vertices.row(facets.vertices(e, 2)).transpose();
+        measure(e) = 0.5 * (b - a).cross(c - a).norm();
+      }
     }
-  }
+  });
   return measure;
 }
 
