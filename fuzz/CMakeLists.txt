@@ -14,7 +14,8 @@ add_executable(sqe_fuzz_mesh_readers
   ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)
 target_include_directories(sqe_fuzz_mesh_readers PRIVATE ${PROJECT_SOURCE_DIR}/framework/core/include ${PROJECT_SOURCE_DIR}/framework/io/include)
-target_link_libraries(sqe_fuzz_mesh_readers PRIVATE Eigen3::Eigen)
+# TBB: the facet sort and the element measures of the core sources run in parallel.
+target_link_libraries(sqe_fuzz_mesh_readers PRIVATE Eigen3::Eigen TBB::tbb)
 set(SQE_FUZZ_FLAGS -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_compile_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})
 target_link_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})
