@@ -158,7 +158,16 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
 }
 
 void QuadraticProblem::form_and_factorize() {
-  norm_->update_normal_matrix(E_, normal_, normal_cache_);
+  if (formed_) {
+    norm_->update_normal_matrix(E_, normal_, normal_cache_);
+  } else {
+    // The refill plan of E^T N E is about as large as E^T N E itself (312 MB at 1M triangles)
+    // and only a refactorize uses it: the first formation keeps none (it is gone before the
+    // factorisation, the memory peak), the first refactorize keeps one for the next.
+    std::unique_ptr<NormalMatrixCache> none;
+    norm_->update_normal_matrix(E_, normal_, none);
+    formed_ = true;
+  }
   FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;

@@ -126,6 +126,7 @@ class QuadraticProblem {
   Constraints constraints_;
   SparseMatrix normal_;
   std::unique_ptr<NormalMatrixCache> normal_cache_;  // lets refactorize refill normal_'s values
+  bool formed_ = false;  // normal_ formed once: from now on keep the refill plan
   std::vector<Index> free_;           // free unknown -> unknown
   std::vector<Index> position_;       // unknown -> index among free (or among hard, encoded -1 - k)
   SparseMatrix free_fixed_;           // Q_fc: |free| x |hard|
