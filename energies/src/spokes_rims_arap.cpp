@@ -49,36 +49,33 @@ SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEn
         entries[static_cast<size_t>(next[static_cast<size_t>(mesh_.elements(t, v))]++)] = {std::min(va, vb), std::max(va, vb), weight};
     }
   }
+  // Each cell sorted, then merged in place: its first distinct[i + 1] entries are its edges.
   std::vector<Index> distinct(static_cast<size_t>(nv) + 1, 0);
   tbb::parallel_for(tbb::blocked_range<Index>(0, nv), [&](const tbb::blocked_range<Index>& range) {
     for (Index i = range.begin(); i != range.end(); ++i) {
       const auto first = entries.begin() + bucket_start[static_cast<size_t>(i)];
       const auto last = entries.begin() + bucket_start[static_cast<size_t>(i) + 1];
       std::stable_sort(first, last, [](const Entry& x, const Entry& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
-      Index count = 0;
-      for (auto e = first; e != last; ++e) count += e == first || e->a != (e - 1)->a || e->b != (e - 1)->b;
-      distinct[static_cast<size_t>(i) + 1] = count;
+      auto kept = first;
+      for (auto e = first; e != last; ++e) {
+        if (e != first && e->a == kept->a && e->b == kept->b) kept->weight += e->weight;
+        else if (e != first) *++kept = *e;
+      }
+      distinct[static_cast<size_t>(i) + 1] = first == last ? 0 : kept - first + 1;
     }
   });
   for (Index i = 0; i < nv; ++i) distinct[static_cast<size_t>(i) + 1] += distinct[static_cast<size_t>(i)];
-  cell_start_ = distinct;
-  cell_edges_.resize(static_cast<size_t>(distinct.back()));
+  cell_start_ = std::move(distinct);
+  cell_edges_.resize(static_cast<size_t>(cell_start_.back()));
   tbb::parallel_for(tbb::blocked_range<Index>(0, nv), [&](const tbb::blocked_range<Index>& range) {
-    for (Index i = range.begin(); i != range.end(); ++i) {
-      Index out = cell_start_[static_cast<size_t>(i)] - 1;
-      for (Index k = bucket_start[static_cast<size_t>(i)]; k < bucket_start[static_cast<size_t>(i) + 1]; ++k) {
-        const Entry& e = entries[static_cast<size_t>(k)];
-        if (k > bucket_start[static_cast<size_t>(i)] && e.a == entries[static_cast<size_t>(k) - 1].a &&
-            e.b == entries[static_cast<size_t>(k) - 1].b) {
-          cell_edges_[static_cast<size_t>(out)].weight += e.weight;
-          continue;
-        }
-        const Eigen::Vector3d rest = (mesh_.vertices.row(e.a) - mesh_.vertices.row(e.b)).transpose();
-        cell_edges_[static_cast<size_t>(++out)] = {e.a, e.b, rest, e.weight};
+    for (Index i = range.begin(); i != range.end(); ++i)
+      for (Index k = cell_start_[static_cast<size_t>(i)]; k < cell_start_[static_cast<size_t>(i) + 1]; ++k) {
+        const Entry& e = entries[static_cast<size_t>(bucket_start[static_cast<size_t>(i)] + k - cell_start_[static_cast<size_t>(i)])];
+        Eigen::Vector3d rest = (mesh_.vertices.row(e.a) - mesh_.vertices.row(e.b)).transpose();
+        rest *= e.weight;  // c_ab (x_a - x_b): one product less per use
+        cell_edges_[static_cast<size_t>(k)] = {e.a, e.b, rest};
       }
-    }
   });
-  for (CellEdge& e : cell_edges_) e.rest *= e.weight;  // c_ab (x_a - x_b): one product less per use
 }
 
 Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::MatrixXd& state) const {

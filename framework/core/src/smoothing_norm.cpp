@@ -208,7 +208,11 @@ double SmoothingNorm::variation_part(const Eigen::MatrixXd& r) const {
 }
 
 double SmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {
-  return (1.0 - beta_) * integral_part(r) + (beta_ == 0.0 ? 0.0 : beta_ * variation_part(r));
+  return combined(integral_part(r), beta_ == 0.0 ? 0.0 : variation_part(r));
+}
+
+double SmoothingNorm::combined(double integral, double variation) const {
+  return (1.0 - beta_) * integral + (beta_ == 0.0 ? 0.0 : beta_ * variation);
 }
 
 NormEnergies SmoothingNorm::energies(const Eigen::MatrixXd& r, bool with_sites) const {
@@ -217,7 +221,7 @@ NormEnergies SmoothingNorm::energies(const Eigen::MatrixXd& r, bool with_sites) 
   Eigen::VectorXd sites = weighted_block_norms(areas_, r, n);
   out.integral = ordered_sum(sites);
   out.variation = ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, n));
-  out.squared_norm = (1.0 - beta_) * out.integral + (beta_ == 0.0 ? 0.0 : beta_ * out.variation);
+  out.squared_norm = combined(out.integral, out.variation);
   if (with_sites) out.site_energies = std::move(sites);
   return out;
 }

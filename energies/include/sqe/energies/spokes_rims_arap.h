@@ -63,7 +63,6 @@ class SpokesAndRimsArapEnergy final : public GradientFieldEnergy {
   struct CellEdge {
     Index a, b;              // deformed edge u_a - u_b, a < b
     Eigen::Vector3d rest;    // c_ab (x_a - x_b), c_ab summed over the cell's triangles at ab
-    double weight;           // c_ab
   };
   // The distinct edges of the triangles at each vertex: vertex i's are
   // cell_edges_[cell_start_[i] .. cell_start_[i + 1]).

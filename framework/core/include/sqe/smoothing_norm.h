@@ -92,6 +92,9 @@ class SmoothingNorm final : public Norm {
   Eigen::MatrixXd differences(const Eigen::MatrixXd& r) const;
 
  private:
+  /// ||r||^2_{W_n} = (1 - beta) E_P + beta E_R (E_R unused at beta = 0).
+  double combined(double integral, double variation) const;
+
   double beta_;
   BetaNormalization normalization_;
   InteriorFacets facets_;
