@@ -90,3 +90,9 @@ if(SQE_WITH_CHOLMOD)
   target_link_libraries(sqe_bench_beta_cost PRIVATE sqe::sqe SuiteSparse::CHOLMOD)
   set_target_properties(sqe_bench_beta_cost PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# LSCM end to end at beta 0 with the cancelling u-v couplings left out vs kept (caps of 160k and
+# 640k triangles, or given meshes subdivided; docs/benchmarks.md).
+add_executable(sqe_bench_lscm bench_lscm.cpp)
+target_link_libraries(sqe_bench_lscm PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_lscm PROPERTIES EXCLUDE_FROM_ALL ON)

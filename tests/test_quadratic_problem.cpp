@@ -183,7 +183,8 @@ TEST(QuadraticProblem, ConstSolveIsThreadSafeAndTheWarmStartExplicit) {
 
 /// The split as the problem did it before split_free_fixed: triplets of the free-free and
 /// free-fixed entries (the soft weights appended), then setFromTriplets.
-FreeFixedBlocks reference_split(const SparseMatrix& Q, const Constraints& k) {
+FreeFixedBlocks reference_split(const SparseMatrix& Q, const Constraints& k,
+                                const CancellingCouplings* cancelling = nullptr) {
   std::vector<Index> position(Q.cols(), 0);
   for (size_t h = 0; h < k.hard.size(); ++h) position[k.hard[h]] = -1 - static_cast<Index>(h);
   Index free = 0;
@@ -193,7 +194,7 @@ FreeFixedBlocks reference_split(const SparseMatrix& Q, const Constraints& k) {
   for (Index col = 0; col < Q.outerSize(); ++col)
     for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
       const Index r = position[it.row()], c = position[col];
-      if (r < 0) continue;
+      if (r < 0 || (cancelling && cancelling->cancels(it.row(), col))) continue;
       if (c >= 0) ff.emplace_back(r, c, it.value());
       else fc.emplace_back(r, -1 - c, it.value());
     }
@@ -251,11 +252,41 @@ TEST(QuadraticProblem, SplitFreeFixedEqualsTheTripletSplit) {
   EXPECT_EQ(blocks.free_fixed.nonZeros(), 2);  // rows 2 (explicit zero) and 3 of column 4
 
   EXPECT_THROW(split_free_fixed(SparseMatrix(3, 4), {}), InvalidArgument);
+  EXPECT_THROW(split_free_fixed(SparseMatrix(3, 4), {}, nullptr), InvalidArgument);
   EXPECT_THROW(split_free_fixed(Q, {{5}, {}, {}}), InvalidArgument);
   EXPECT_THROW(split_free_fixed(Q, {{1, 1}, {}, {}}), InvalidArgument);
   EXPECT_THROW(split_free_fixed(Q, {{1}, {1}, {1.0}}), InvalidArgument);
 }
 
+
+/// Leaves out the couplings between the two coordinates of different vertices (a test mask, not
+/// an identity of ASAP).
+class CrossCoordinateCouplings final : public CancellingCouplings {
+ public:
+  bool cancels(Index row, Index col) const override { return (row ^ col) & 1 && row / 2 != col / 2; }
+};
+
+TEST(QuadraticProblem, SplitFreeFixedLeavesOutTheCancellingEntriesOfBothBlocks) {
+  const Mesh mesh = test::jittered_grid(7, 5, 9);
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  const SparseMatrix Q = SmoothingNorm(mesh).normal_matrix(E);
+  Constraints k;
+  k.hard = {2 * 30 + 1, 0, 1, 2 * 17};
+  k.soft = {2 * 5, 2 * 24 + 1};
+  k.soft_weights = {10.0, 0.5};
+  const CrossCoordinateCouplings cross;
+  const FreeFixedBlocks blocks = split_free_fixed(Q, k, &cross), reference = reference_split(Q, k, &cross);
+  expect_identical(blocks.free_free, reference.free_free, "Q_ff");
+  expect_identical(blocks.free_fixed, reference.free_fixed, "Q_fc");
+  const FreeFixedBlocks whole = split_free_fixed(Q, k);
+  EXPECT_LT(blocks.free_free.nonZeros(), whole.free_free.nonZeros());
+  EXPECT_LT(blocks.free_fixed.nonZeros(), whole.free_fixed.nonZeros());
+  // Only the named entries went: what is left equals the whole block there.
+  for (Index col = 0; col < blocks.free_free.cols(); ++col)
+    for (SparseMatrix::InnerIterator it(blocks.free_free, col); it; ++it)
+      EXPECT_EQ(it.value(), whole.free_free.coeff(it.row(), col));
+}
 
 // --- a new norm (another beta) with the solver kept: refactorize(norm) ---
 

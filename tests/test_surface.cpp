@@ -9,6 +9,7 @@
 #include "sqe/energies/lscm.h"
 #include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
+#include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 #include "sqe/mesh_validation.h"
@@ -130,6 +131,74 @@ TEST(Lscm, MatchesClassicComplexLscm) {
   EXPECT_LT((ours.uv - classic).cwiseAbs().maxCoeff(), 1e-8 * size);
   EXPECT_TRUE(ours.flipped.empty());
   EXPECT_GT(ours.result.energy, 1e-6);  // curved: not conformally flat with these pins... but small
+}
+
+TEST(Lscm, CancellingCouplingsAreZeroInTheAssembledProductAndTheBoundaryOnesOneHalf) {
+  // (u_i, v_j) of E^T A_n E sums A_t g_i . (n x g_j) = +-1/2 over the triangles of edge ij: zero
+  // across interior edges and for i = j, +-1/2 across boundary edges (one triangle).
+  const Mesh patch = curved_patch(12, 0.7);
+  const LscmEnergy lscm(patch);
+  const SparseMatrix Q = SmoothingNorm(patch).normal_matrix(assemble_operator(lscm));
+  const auto cancelling = lscm.cancelling_couplings();
+  ASSERT_TRUE(cancelling);
+  Index cancelled = 0, kept_cross = 0;
+  double largest_cancelled = 0.0;
+  for (Index col = 0; col < Q.cols(); ++col)
+    for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
+      EXPECT_EQ(cancelling->cancels(it.row(), col), cancelling->cancels(col, it.row()));
+      if (cancelling->cancels(it.row(), col)) {
+        ++cancelled;
+        largest_cancelled = std::max(largest_cancelled, std::abs(it.value()));
+      } else if ((it.row() ^ col) & 1) {
+        ++kept_cross;
+        EXPECT_NEAR(std::abs(it.value()), 0.5, 1e-12) << it.row() << ", " << col;
+      }
+    }
+  EXPECT_LT(largest_cancelled, 1e-13);
+  const Index boundary_edges = static_cast<Index>(boundary_loops(patch).front().size());
+  EXPECT_EQ(kept_cross, 4 * boundary_edges);  // (u_i, v_j), (u_j, v_i) and their transposes
+  EXPECT_GT(cancelled, Q.nonZeros() * 2 / 5);
+  for (Index i = 0; i < patch.vertex_count(); ++i) {
+    EXPECT_FALSE(cancelling->cancels(2 * i, 2 * i));
+    EXPECT_TRUE(cancelling->cancels(2 * i, 2 * i + 1));
+  }
+}
+
+TEST(Lscm, LeavingOutTheCancellingCouplingsChangesTheMapByRoundOffOnly) {
+  const Mesh patch = curved_patch(16, 0.8);
+  const LscmEnergy lscm(patch);
+  const HandleSet pins = default_pins(patch);
+  const SmoothingNorm plain(patch);
+  const EnergyMinimizer minimizer(lscm, plain, VertexConstraints::hard(pins.vertices));
+  EXPECT_TRUE(minimizer.problem().leaves_out_cancelling());
+  const Eigen::MatrixXd uv = minimizer.solve(pins.positions).positions;
+  // The same problem with every entry kept.
+  const QuadraticProblem whole(minimizer.energy_operator(), plain, minimizer.problem().constraints(),
+                               make_linear_solver({}));
+  EXPECT_FALSE(whole.leaves_out_cancelling());
+  Eigen::MatrixXd hard(4, 1);
+  for (int p = 0; p < 2; ++p) hard.middleRows(2 * p, 2) = pins.positions.row(p).transpose();
+  const Eigen::MatrixXd u = whole.solve(Eigen::MatrixXd::Zero(minimizer.energy_operator().rows(), 1), hard).solution;
+  const double size = (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm();
+  double apart = 0.0;
+  for (Index v = 0; v < patch.vertex_count(); ++v)
+    apart = std::max(apart, std::max(std::abs(u(2 * v) - uv(v, 0)), std::abs(u(2 * v + 1) - uv(v, 1))));
+  EXPECT_LT(apart, 1e-11 * size);
+  EXPECT_GT(apart, 0.0);  // the round-off was there, and is gone
+  // Half of the factorised block goes.
+  const SparseMatrix& Q = minimizer.problem().normal_matrix();
+  const auto cancelling = lscm.cancelling_couplings();
+  EXPECT_LT(split_free_fixed(Q, whole.constraints(), cancelling.get()).free_free.nonZeros(),
+            split_free_fixed(Q, whole.constraints()).free_free.nonZeros() * 3 / 5);
+  // beta > 0 or the pattern of beta > 0 kept at beta = 0: nothing cancels, nothing is left out.
+  SmoothingNormOptions smoothed;
+  smoothed.beta = 0.2;
+  const SmoothingNorm regularised(patch, smoothed);
+  EXPECT_FALSE(EnergyMinimizer(lscm, regularised, VertexConstraints::hard(pins.vertices)).problem().leaves_out_cancelling());
+  SmoothingNormOptions at_zero;
+  at_zero.facet_pattern_at_zero = true;
+  const SmoothingNorm patterned(patch, at_zero);
+  EXPECT_FALSE(EnergyMinimizer(lscm, patterned, VertexConstraints::hard(pins.vertices)).problem().leaves_out_cancelling());
 }
 
 TEST(Lscm, RotationAndUniformScalingGiveTheSameMapUpToTheSameSimilarity) {

@@ -85,9 +85,11 @@ EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const V
     extra_ = std::make_unique<ExtraRows>(*extra);
     system_ = stack_rows(E_, extra_->rows);
     system_norm_ = std::make_unique<StackedNorm>(norm, E_.rows(), extra_->scale * extra_->weights);
-    problem_ = std::make_unique<QuadraticProblem>(system_, *system_norm_, unknown_constraints, solver);
+    problem_ = std::make_unique<QuadraticProblem>(system_, *system_norm_, unknown_constraints,
+                                                  make_linear_solver(solver), energy.cancelling_couplings());
   } else {
-    problem_ = std::make_unique<QuadraticProblem>(E_, norm, unknown_constraints, solver);
+    problem_ = std::make_unique<QuadraticProblem>(E_, norm, unknown_constraints, make_linear_solver(solver),
+                                                  energy.cancelling_couplings());
   }
   setup_.factorization = seconds_since(start);
 }
@@ -104,6 +106,7 @@ const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
   energy_ = &energy;
   E_ = std::move(E);  // the problem references E_ (or system_): same objects, new values
   if (extra_) system_ = stack_rows(E_, extra_->rows);
+  problem_->set_cancelling_couplings(energy.cancelling_couplings());
   problem_->refactorize();
   setup_.factorization = seconds_since(start);
   return problem_->factorization_status();

@@ -26,7 +26,8 @@ SparseMatrix from_arrays(Index rows, Index cols, const std::vector<int>& outer, 
 
 }  // namespace
 
-FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& constraints) {
+FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& constraints,
+                                 const CancellingCouplings* cancelling) {
   const Index n = Q.cols();
   if (Q.rows() != n)
     throw InvalidArgument("split_free_fixed: the matrix is " + std::to_string(Q.rows()) + " x " + std::to_string(n) +
@@ -70,7 +71,7 @@ FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& const
     bool diagonal_pending = soft[c];
     for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
       const Index r = position[it.row()];
-      if (r < 0) continue;
+      if (r < 0 || (cancelling && it.row() != col && cancelling->cancels(it.row(), col))) continue;
       double value = it.value();
       if (diagonal_pending && r >= c) {
         diagonal_pending = false;
@@ -99,7 +100,7 @@ FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& const
   values.clear();
   for (Index h = 0; h < hard; ++h) {
     for (SparseMatrix::InnerIterator it(Q, constraints.hard[h]); it; ++it)
-      if (position[it.row()] >= 0) {
+      if (position[it.row()] >= 0 && !(cancelling && cancelling->cancels(it.row(), constraints.hard[h]))) {
         inner.push_back(static_cast<int>(position[it.row()]));
         values.push_back(it.value());
       }
@@ -114,8 +115,14 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
     : QuadraticProblem(E, norm, constraints, make_linear_solver(solver_options)) {}
 
 QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
-                                   std::unique_ptr<LinearSolver> solver)
-    : E_(E), norm_(&norm), unknowns_(E.cols()), constraints_(constraints), solver_(std::move(solver)) {
+                                   std::unique_ptr<LinearSolver> solver,
+                                   std::shared_ptr<const CancellingCouplings> cancelling)
+    : E_(E),
+      norm_(&norm),
+      unknowns_(E.cols()),
+      constraints_(constraints),
+      solver_(std::move(solver)),
+      cancelling_(std::move(cancelling)) {
   if (!solver_) throw InvalidArgument("QuadraticProblem: no solver (null)");
   norm.components_of(E.rows());
   if (constraints.soft.size() != constraints.soft_weights.size())
@@ -168,7 +175,10 @@ void QuadraticProblem::form_and_factorize() {
     norm_->update_normal_matrix(E_, normal_, none);
     formed_ = true;
   }
-  FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_);
+  // At beta = 0 the entries that cancel analytically hold round-off only: left out, they are
+  // the structural zeros they are (LSCM: half of the stored entries, not filled by the factor).
+  leaves_out_cancelling_ = cancelling_ && norm_->integrates_by_measure();
+  FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_, leaves_out_cancelling_ ? cancelling_.get() : nullptr);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;
   const int* outer = free_free.outerIndexPtr();

@@ -17,6 +17,12 @@ class LscmEnergy final : public Energy {
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
   /// Similarities of the plane are its kernel: two pins per component.
   int constrained_vertices_needed() const override { return 2; }
+  /// The u-v couplings of E^T A_n E that cancel: a triangle adds A_t g_i . (n x g_j) = +-1/2 to
+  /// (u_i, v_j), the sign given by the direction of edge ij in it, so the couplings of u_i with
+  /// v_i and across every edge that its triangles run both ways (interior edges of an oriented
+  /// surface) vanish; only boundary (or unevenly traversed) edges keep theirs. Half of the
+  /// stored entries at beta = 0.
+  std::shared_ptr<const CancellingCouplings> cancelling_couplings() const override;
 
  private:
   Mesh mesh_;

@@ -10,6 +10,7 @@
 #include "sqe/mesh_refinement.h"
 #include "sqe/handles.h"
 #include "sqe/handle_paths.h"
+#include "sqe/cancelling_couplings.h"
 #include "sqe/energy.h"
 #include "sqe/local_energy.h"
 #include "sqe/assembly.h"

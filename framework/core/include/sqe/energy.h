@@ -5,6 +5,7 @@
 #include <array>
 #include <memory>
 
+#include "sqe/cancelling_couplings.h"
 #include "sqe/mesh.h"
 
 namespace sqe {
@@ -94,6 +95,12 @@ class Energy {
   /// Vertices each connected component needs constrained for a unique minimiser (the dimension
   /// of the energy's kernel in vertices: 1 for translations, 2 for similarities in 2D, ...).
   virtual int constrained_vertices_needed() const { return 1; }
+
+  /// The entries of E^T A_n E that cancel between elements analytically (LSCM: the u-v couplings
+  /// across consistently oriented interior edges), which a solve at beta = 0 leaves out of the
+  /// factorised matrix (EnergyMinimizer). May depend on the mesh's connectivity only. nullptr
+  /// (the default): none known.
+  virtual std::shared_ptr<const CancellingCouplings> cancelling_couplings() const { return nullptr; }
 };
 
 /// Number of unknowns per right-hand side: d|V| (coupled) or |V| (per-coordinate).

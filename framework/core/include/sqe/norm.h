@@ -67,6 +67,11 @@ class Norm {
   virtual void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
                                     std::unique_ptr<NormalMatrixCache>& cache) const;
 
+  /// Whether N is the plain integration A_n: every site weighted by its measure alone, nothing
+  /// coupling two sites (SmoothingNorm at beta = 0). Entries an energy names as cancelling
+  /// (Energy::cancelling_couplings) are zero in E^T N E only then. The default: false.
+  virtual bool integrates_by_measure() const { return false; }
+
   /// The matrix N_n = N ⊗ I_n itself: n sites() x n sites().
   virtual SparseMatrix matrix(int n) const = 0;
 

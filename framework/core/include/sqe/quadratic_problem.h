@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "sqe/cancelling_couplings.h"
 #include "sqe/linear_solver.h"
 #include "sqe/norm.h"
 
@@ -35,9 +36,11 @@ struct FreeFixedBlocks {
 
 /// Splits `Q` (N x N, compressed with sorted rows in every column, e.g. E^T N E) in one pass over
 /// its columns; the blocks keep Q's pattern (explicit zeros included), plus a diagonal entry for
-/// every soft unknown. Throws InvalidArgument for a non-square Q, a constraint index out of
-/// [0, N), a repeated hard index or a soft index that is also hard.
-FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& constraints);
+/// every soft unknown, minus the entries `cancelling` (may be null) says are zero analytically.
+/// Throws InvalidArgument for a non-square Q, a constraint index out of [0, N), a repeated hard
+/// index or a soft index that is also hard.
+FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& constraints,
+                                 const CancellingCouplings* cancelling = nullptr);
 
 struct SolveResult {
   Eigen::MatrixXd solution;  // unknowns x columns (including the fixed ones)
@@ -59,13 +62,22 @@ class QuadraticProblem {
   /// The same with a solver the caller made (a user's LinearSolver, or one from
   /// make_linear_solver); the problem owns it and analyses and factorises it here. Throws
   /// InvalidArgument as above, and for a null solver.
+  /// `cancelling` (optional, shared with the caller): entries of E^T A_n E that cancel
+  /// analytically (Energy::cancelling_couplings); while the norm integrates by measure
+  /// (Norm::integrates_by_measure, beta = 0) the factorised block and Q_fc leave them out, and
+  /// normal_matrix() still holds the assembled round-off.
   QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
-                   std::unique_ptr<LinearSolver> solver);
+                   std::unique_ptr<LinearSolver> solver,
+                   std::shared_ptr<const CancellingCouplings> cancelling = nullptr);
   // E and the norm are kept by reference: temporaries would dangle.
   QuadraticProblem(const RowMatrix&& E, const Norm& norm, const Constraints& constraints,
                    const SolverOptions& solver = {}) = delete;
   QuadraticProblem(const RowMatrix& E, const Norm&& norm, const Constraints& constraints,
                    const SolverOptions& solver = {}) = delete;
+  QuadraticProblem(const RowMatrix&& E, const Norm& norm, const Constraints& constraints,
+                   std::unique_ptr<LinearSolver> solver, std::shared_ptr<const CancellingCouplings> cancelling = nullptr) = delete;
+  QuadraticProblem(const RowMatrix& E, const Norm&& norm, const Constraints& constraints,
+                   std::unique_ptr<LinearSolver> solver, std::shared_ptr<const CancellingCouplings> cancelling = nullptr) = delete;
   ~QuadraticProblem();
   QuadraticProblem(QuadraticProblem&&) noexcept;
 
@@ -107,6 +119,14 @@ class QuadraticProblem {
   /// than the problem's or E's shape changed.
   const SolverStatus& refactorize(const Norm& norm);
   const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
+  /// Entries to leave out at beta = 0 from the next refactorize on (an energy of another
+  /// connectivity, say); null: none.
+  void set_cancelling_couplings(std::shared_ptr<const CancellingCouplings> cancelling) {
+    cancelling_ = std::move(cancelling);
+  }
+  /// Whether the factorised block leaves out cancelling entries now (given, and the norm
+  /// integrates by measure).
+  bool leaves_out_cancelling() const { return leaves_out_cancelling_; }
   /// The norm N the problem refers to now.
   const Norm& norm() const { return *norm_; }
   /// E^T N E (before elimination and without soft terms).          N x N
@@ -132,6 +152,8 @@ class QuadraticProblem {
   SparseMatrix free_fixed_;           // Q_fc: |free| x |hard|
   std::vector<int> analysed_outer_, analysed_inner_;  // pattern of the analysed free block
   std::unique_ptr<LinearSolver> solver_;
+  std::shared_ptr<const CancellingCouplings> cancelling_;
+  bool leaves_out_cancelling_ = false;
   SolverStatus factorization_status_;
 
   /// E^T N E, its split, and the factorisation of the free block (analysed first when its

@@ -76,6 +76,9 @@ class SmoothingNorm final : public Norm {
   /// normal_matrix(E), or only its values refilled in place when E has the cached pattern.
   void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
                             std::unique_ptr<NormalMatrixCache>& cache) const override;
+  /// True at beta = 0 (W_n = A_n) unless the facet couplings are kept as explicit zeros
+  /// (facet_pattern_at_zero: the pattern of beta > 0 is wanted, so nothing is left out).
+  bool integrates_by_measure() const override { return beta_ == 0.0 && couplings_.neighbour.empty(); }
   /// W_n.                                                n|T| x n|T|
   SparseMatrix matrix(int n) const override;
 
