@@ -195,6 +195,45 @@ TEST_P(RegisteredSolver, ConcurrentConstSolvesAgreeWithSerialOnes) {
   }
 }
 
+TEST_P(RegisteredSolver, PreparedForRepeatedSolvesSolvesTheSameAndStillRefactorizes) {
+  // The grid is large enough for relaxed supernodes (cholmod: their zeros are dropped).
+  std::vector<NamedMatrix> matrices = spd_matrices();
+  matrices.push_back({"60 x 50 Dirichlet Laplacian", grid_laplacian(60, 50, true)});
+  for (const NamedMatrix& m : matrices) {
+    auto solver = make_linear_solver(options_for(GetParam()));
+    solver->prepare_repeated_solves();  // nothing factorised yet: nothing to do
+    ASSERT_TRUE(solver->analyze(m.matrix).success && solver->factorize(m.matrix).success) << m.name;
+    const Eigen::MatrixXd B = test::random_matrix(m.matrix.rows(), 3, 5);
+    Eigen::MatrixXd before, after, again;
+    ASSERT_TRUE(solver->solve(B, before).success);
+    // Prepared while other threads solve.
+    const LinearSolver& shared = *solver;
+    std::vector<Eigen::MatrixXd> concurrent(3);
+    std::vector<std::thread> workers;
+    for (int t = 0; t < 3; ++t) workers.emplace_back([&, t] { EXPECT_TRUE(shared.solve(B, concurrent[t]).success); });
+    shared.prepare_repeated_solves();
+    for (auto& w : workers) w.join();
+    shared.prepare_repeated_solves();  // twice: the same as once
+    ASSERT_TRUE(solver->solve(B, after).success);
+    ASSERT_TRUE(solver->solve(B, again).success);
+    const double scale = before.cwiseAbs().maxCoeff();
+    EXPECT_LT((after - before).cwiseAbs().maxCoeff(), 1e-12 * scale) << m.name;
+    EXPECT_TRUE(after == again) << m.name << ": repeated solves of the prepared factor agree bit for bit";
+    for (const Eigen::MatrixXd& x : concurrent) EXPECT_LT((x - before).cwiseAbs().maxCoeff(), 1e-12 * scale) << m.name;
+    // New values on the kept analysis: the same bits as a new solver's factorisation.
+    const Sparse doubled = 2.0 * m.matrix;
+    ASSERT_TRUE(solver->factorize(doubled).success) << m.name;
+    EXPECT_EQ(solver->analysis_count(), 1);
+    Eigen::MatrixXd refactorized, fresh;
+    ASSERT_TRUE(solver->solve(B, refactorized).success);
+    auto other = make_linear_solver(options_for(GetParam()));
+    ASSERT_TRUE(other->analyze(doubled).success && other->factorize(doubled).success);
+    ASSERT_TRUE(other->solve(B, fresh).success);
+    EXPECT_TRUE(refactorized == fresh) << m.name;
+    EXPECT_LT((refactorized - 0.5 * before).cwiseAbs().maxCoeff(), 1e-9 * scale) << m.name;
+  }
+}
+
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 INSTANTIATE_TEST_SUITE_P(Registry, RegisteredSolver, ::testing::ValuesIn(linear_solver_names()), test_name);

@@ -14,9 +14,62 @@ namespace {
 /// matrix (round-off pivots) from a positive definite one.
 class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
  public:
+  SupernodalLlt() = default;
+  SupernodalLlt(const SupernodalLlt&) = delete;
+  SupernodalLlt& operator=(const SupernodalLlt&) = delete;
+  ~SupernodalLlt() { cholmod_free_factor(&symbolic_, &cholmod()); }
+
   /// (min diag L / max diag L)^2 of the LL^T factor (cholmod_rcond), which is min D / max D of
   /// the equivalent LDL^T factor: the measure the ldlt backend reports.
   double pivot_ratio() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
+
+  /// analyzePattern, and a copy of the symbolic supernodal factor (its structure only: small)
+  /// for the factorisations after a to_simplicial().
+  void analyze_and_keep(const Eigen::SparseMatrix<double>& matrix) {
+    cholmod_free_factor(&symbolic_, &cholmod());
+    analyzePattern(matrix);
+    if (info() == Eigen::Success) symbolic_ = cholmod_copy_factor(m_cholmodFactor, &cholmod());
+  }
+  /// factorize on the supernodal analysis, also after a to_simplicial().
+  void factorize_supernodal(const Eigen::SparseMatrix<double>& matrix) {
+    if (symbolic_ && !m_cholmodFactor->is_super) {
+      cholmod_free_factor(&m_cholmodFactor, &cholmod());
+      m_cholmodFactor = cholmod_copy_factor(symbolic_, &cholmod());
+    }
+    factorize(matrix);
+  }
+  /// The numeric supernodal factor as a simplicial LL^T one (the same numbers), without the
+  /// entries that the relaxed supernodes store as exact zeros. CHOLMOD's simplicial solve with
+  /// 1-3 columns runs about twice as fast as its supernodal one (BLAS calls on small blocks).
+  void to_simplicial() {
+    cholmod_factor* L = m_cholmodFactor;
+    if (!L || !L->is_super || L->xtype != CHOLMOD_REAL) return;
+    if (!cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/1, /*to_super=*/0, /*to_packed=*/1, /*to_monotonic=*/1, L,
+                               &cholmod()))
+      return;  // out of memory: CHOLMOD leaves the factor as it was
+    // Structurally zero entries of a relaxed supernode come out of the factorisation as exact
+    // zeros (sums of products with zeros); the diagonal, first in every column, stays.
+    int* p = static_cast<int*>(L->p);
+    int* i = static_cast<int*>(L->i);
+    int* nz = static_cast<int*>(L->nz);
+    double* x = static_cast<double*>(L->x);
+    int next = 0;
+    for (size_t j = 0; j < L->n; ++j) {
+      const int begin = p[j], end = p[j] + nz[j];
+      p[j] = next;
+      for (int q = begin; q < end; ++q)
+        if (q == begin || x[q] != 0.0) {
+          i[next] = i[q];
+          x[next++] = x[q];
+        }
+      nz[j] = next - p[j];
+    }
+    p[L->n] = next;
+    cholmod_reallocate_factor(static_cast<size_t>(next), L, &cholmod());  // gives the rest back
+  }
+
+ private:
+  cholmod_factor* symbolic_ = nullptr;
 };
 
 /// Makes cholmod_analyze use the ordering `name` of cholmod_orderings(); "auto" starts with amd.
@@ -48,14 +101,14 @@ class CholmodSolver final : public LinearSolver {
  private:
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
     set_ordering(llt_.cholmod(), ordering_);
-    llt_.analyzePattern(matrix);
+    llt_.analyze_and_keep(matrix);
     // "auto": CHOLMOD's own test of AMD's fill (its default then tries METIS as well); nested
     // dissection alone is then faster to compute and fills as little (docs/benchmarks.md).
     const cholmod_common& common = llt_.cholmod();
     if (ordering_ == "auto" && llt_.info() == Eigen::Success && common.fl >= 500 * common.lnz &&
         common.lnz >= 5 * lower_nonzeros(matrix)) {
       set_ordering(llt_.cholmod(), "nesdis");
-      llt_.analyzePattern(matrix);
+      llt_.analyze_and_keep(matrix);
     }
     if (llt_.info() == Eigen::Success) return {};
     if (llt_.cholmod().status == CHOLMOD_NOT_INSTALLED)
@@ -63,7 +116,7 @@ class CholmodSolver final : public LinearSolver {
     return SolverStatus::failure("cholmod: symbolic analysis failed");
   }
   SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
-    llt_.factorize(matrix);
+    llt_.factorize_supernodal(matrix);
     if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(
           "cholmod: matrix is not positive definite; an unconstrained component or a degenerate element?");
@@ -77,10 +130,14 @@ class CholmodSolver final : public LinearSolver {
     if (llt_.info() != Eigen::Success) return SolverStatus::failure("cholmod: solve failed");
     return {};
   }
+  void do_prepare_repeated_solves() const override {
+    std::lock_guard<std::mutex> lock(solve_mutex_);
+    llt_.to_simplicial();
+  }
 
   DirectOptions options_;
   std::string ordering_;
-  SupernodalLlt llt_;
+  mutable SupernodalLlt llt_;  // to_simplicial changes the factor's form under solve_mutex_
   mutable std::mutex solve_mutex_;
 };
 

@@ -112,6 +112,10 @@ SolverStatus LinearSolver::solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& so
   return status;
 }
 
+void LinearSolver::prepare_repeated_solves() const {
+  if (factored_) do_prepare_repeated_solves();
+}
+
 // --- Options ---
 
 std::string SolverOptions::validate() const {

@@ -35,6 +35,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   out.result = minimizer.evaluate_with_targets(state, targets);
   out.energy_history.push_back(objective(out.result));
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
+  if (cap > 1) minimizer.prepare_repeated_solves();  // pays for itself from about the second solve
   out.converged = options.iterations >= 0;
   for (int k = 0; k < cap; ++k) {
     const MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false, state);

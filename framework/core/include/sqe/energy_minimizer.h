@@ -131,6 +131,9 @@ class EnergyMinimizer {
   const SolverStatus& refactorize(const Norm& norm);
   const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
 
+  /// Many solves follow (an iteration): QuadraticProblem::prepare_repeated_solves.
+  void prepare_repeated_solves() const { problem_->prepare_repeated_solves(); }
+
   const RowMatrix& energy_operator() const { return E_; }
   const QuadraticProblem& problem() const { return *problem_; }
   const SolverStatus& factorization_status() const { return problem_->factorization_status(); }

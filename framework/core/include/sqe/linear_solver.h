@@ -113,6 +113,13 @@ class LinearSolver {
   /// status without a valid factorisation, for non-finite `rhs` or a non-finite result. Throws
   /// InvalidArgument when rhs does not have n rows.
   SolverStatus solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const;
+  /// A hint that many solves with this factorisation follow (a local/global iteration): a
+  /// backend may turn its factor into a form that back-substitutes faster, once, at the cost of
+  /// about one solve (cholmod: the supernodal factor becomes a simplicial one without the zeros
+  /// of its relaxed supernodes, 1.5-2.2x faster solves with 1-3 right-hand sides). Later solves
+  /// equal earlier ones to rounding, not bit for bit. Safe to call with concurrent solves; does
+  /// nothing without a valid factorisation. The next factorize starts from the analysis again.
+  void prepare_repeated_solves() const;
 
   /// How many numeric factorisations this solver has performed.
   int factorization_count() const { return factorizations_; }
@@ -129,6 +136,8 @@ class LinearSolver {
   /// Called after a successful do_factorize with finite rhs of n rows; `solution` as given to
   /// solve(). Must not mutate shared state without a lock: solve() may run concurrently.
   virtual SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const = 0;
+  /// Called after a successful do_factorize; the default does nothing. Must lock as do_solve.
+  virtual void do_prepare_repeated_solves() const {}
 
   int factorizations_ = 0;
   int analyses_ = 0;

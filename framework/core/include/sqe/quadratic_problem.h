@@ -94,6 +94,10 @@ class QuadraticProblem {
                     const Eigen::MatrixXd& soft_targets = Eigen::MatrixXd(),
                     const Eigen::MatrixXd& initial_guess = Eigen::MatrixXd()) const;
 
+  /// Many solves follow (LinearSolver::prepare_repeated_solves): the solver may speed up its
+  /// back-substitution once; later solutions equal earlier ones to rounding.
+  void prepare_repeated_solves() const { solver_->prepare_repeated_solves(); }
+
   Index unknowns() const { return unknowns_; }
   const LinearSolver& solver() const { return *solver_; }
   /// Number of numeric factorisations so far (1 after construction).
