@@ -101,6 +101,15 @@ TEST(Arap, IteratesToToleranceWithACap) {
   const PlanarDeformResult capped = deform_planar(mesh, handles, options);
   EXPECT_FALSE(capped.converged);
   EXPECT_EQ(capped.iterations, 2);
+  // The state it stopped in is evaluated whole: its energy is the last of the history (the
+  // states in between had theirs computed alone), and a fixed run of as many steps ends there too.
+  EXPECT_EQ(converged.result.energy, converged.energy_history.back());
+  EXPECT_GT(converged.result.variation_energy, 0.0);
+  options.iteration.iterations = converged.iterations;
+  const PlanarDeformResult fixed = deform_planar(mesh, handles, options);
+  EXPECT_EQ(fixed.result.positions, converged.result.positions);
+  EXPECT_EQ(fixed.energy_history, converged.energy_history);
+  EXPECT_EQ(fixed.result.element_energy, converged.result.element_energy);
 }
 
 TEST(Arap, FixedIterationsWithoutEveryEvaluationGiveTheSameBits) {

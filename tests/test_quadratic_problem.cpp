@@ -392,5 +392,24 @@ TEST(EnergyMinimizer, RefactorizeWithANewNormEqualsAFreshMinimizerAlsoWithExtraR
   EXPECT_THROW(minimizer.refactorize(elsewhere), InvalidArgument);
 }
 
+TEST(EnergyMinimizer, EnergyWithTargetsIsTheEvaluationsEnergyBitForBit) {
+  const Mesh mesh = test::jittered_grid(8, 4, 6);
+  const AsapEnergy asap(mesh);
+  const VertexConstraints handles = VertexConstraints::hard({0, 8, 44});
+  const ExtraRows extra = tikhonov_rows(asap, parse_tikhonov("tikhonov-u1"), 0.3);
+  const Eigen::MatrixXd positions = random_matrix(mesh.vertex_count(), 2, 4);
+  for (const double beta : {0.0, 0.3})
+    for (const ExtraRows* rows : {static_cast<const ExtraRows*>(nullptr), &extra}) {
+      const SmoothingNorm norm(mesh, SmoothingNormOptions{beta, {}, false});
+      const EnergyMinimizer minimizer(asap, norm, handles, parse_solver_config("ldlt"), rows);
+      const Eigen::MatrixXd targets = minimizer.targets(positions);
+      const MinimizerResult whole = minimizer.evaluate_with_targets(positions, targets);
+      EXPECT_GT(whole.energy, 0.0);
+      EXPECT_EQ(minimizer.energy_with_targets(positions, targets), whole.energy) << beta;
+      EXPECT_THROW(minimizer.energy_with_targets(positions.topRows(3), targets), InvalidArgument);
+      EXPECT_THROW(minimizer.energy_with_targets(positions, targets.topRows(3)), InvalidArgument);
+    }
+}
+
 }  // namespace
 }  // namespace sqe

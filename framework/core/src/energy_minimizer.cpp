@@ -233,9 +233,13 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
 
 void EnergyMinimizer::fill_energies(MinimizerResult& result) const { fill_norm_energies(*norm_, result); }
 
-void EnergyMinimizer::add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const {
+double EnergyMinimizer::extra_rows_energy(const Eigen::MatrixXd& unknowns) const {
   const Eigen::MatrixXd r = extra_->rows * unknowns - extra_->target;
-  result.extra_energy = (extra_->weights.asDiagonal() * r).cwiseProduct(r).sum();
+  return (extra_->weights.asDiagonal() * r).cwiseProduct(r).sum();
+}
+
+void EnergyMinimizer::add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const {
+  result.extra_energy = extra_rows_energy(unknowns);
   result.energy += extra_->scale * result.extra_energy;
 }
 
@@ -253,10 +257,22 @@ MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, cons
   return evaluate_with_targets(positions, targets(state));
 }
 
-MinimizerResult EnergyMinimizer::evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
+void EnergyMinimizer::check_evaluation(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
   if (positions.rows() != energy_->mesh().vertex_count() || positions.cols() != energy_->coordinates())
     throw InvalidArgument("positions must be |V| x d");
   if (c.rows() != E_.rows() || c.cols() != target_columns(*energy_)) throw InvalidArgument("targets have the wrong shape");
+}
+
+double EnergyMinimizer::energy_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
+  check_evaluation(positions, c);
+  const Eigen::MatrixXd unknowns = unknowns_from_positions(positions);
+  double energy = norm_->squared_norm(product_minus(E_, unknowns, c));  // = energies().squared_norm
+  if (extra_) energy += extra_->scale * extra_rows_energy(unknowns);  // as add_extra_energy
+  return energy;
+}
+
+MinimizerResult EnergyMinimizer::evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
+  check_evaluation(positions, c);
   MinimizerResult result;
   result.positions = positions;
   result.residual = product_minus(E_, unknowns_from_positions(positions), c);

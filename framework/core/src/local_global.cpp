@@ -37,10 +37,15 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   if (cap > 1) minimizer.prepare_repeated_solves();  // pays for itself from about the second solve
   out.converged = options.iterations >= 0;
+  // The states in between need their energy only (the stopping rule, the callback); the whole
+  // evaluation (E_P, E_R, per-element energies) is made for the state the iteration ends in.
+  bool evaluated = true;  // out.result is the evaluation of `state`
   for (int k = 0; k < cap; ++k) {
     const MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false, state);
     times.solve += step.times.solve;
     if (!step.status.success) {
+      if (!evaluated) out.result = minimizer.evaluate_with_targets(state, targets);
+      evaluated = true;
       out.result.status = step.status;
       out.converged = false;
       break;
@@ -48,9 +53,18 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     state = step.positions;
     targets = local_step(state);
     ++out.iterations;
+    evaluated = false;
     if (!options.evaluate_every_iteration && k + 1 < cap) continue;
-    out.result = minimizer.evaluate_with_targets(state, targets);
-    const double before = out.energy_history.back(), after = objective(out.result);
+    const double before = out.energy_history.back();
+    double after;
+    if (k + 1 == cap) {
+      out.result = minimizer.evaluate_with_targets(state, targets);
+      evaluated = true;
+      after = objective(out.result);
+    } else {
+      after = minimizer.energy_with_targets(state, targets) +
+              (soft ? minimizer.soft_penalty(state, soft_positions) : 0.0);  // = objective(evaluation)
+    }
     out.energy_history.push_back(after);
     if (options.on_iteration) options.on_iteration(out.iterations, after);
     if (options.iterations < 0 && std::abs(before - after) <= options.tolerance * std::max(std::abs(before), 1e-300)) {
@@ -58,6 +72,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       break;
     }
   }
+  if (!evaluated) out.result = minimizer.evaluate_with_targets(state, targets);
   out.result.times = times;
   return out;
 }

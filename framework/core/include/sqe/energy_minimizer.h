@@ -110,6 +110,10 @@ class EnergyMinimizer {
                                      const Eigen::MatrixXd& initial_positions = Eigen::MatrixXd()) const;
   /// evaluate() with targets computed already.
   MinimizerResult evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
+  /// evaluate_with_targets(positions, targets).energy alone, the same bits, without what only
+  /// the whole result needs (E_R at beta = 0, the per-element energies, copies): the stopping
+  /// rule of an iteration.
+  double energy_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
 
   /// Rebuilds the system for `energy`, another energy on the same mesh with local operators of
   /// the same shape (components, coordinates, form, discretisation), e.g. AKAP discretised on
@@ -154,7 +158,11 @@ class EnergyMinimizer {
 
  private:
   void fill_energies(MinimizerResult& result) const;
+  /// Throws InvalidArgument unless positions are |V| x d and targets n sites x columns.
+  void check_evaluation(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
   void add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const;
+  /// sum w (X u - g)^2 of the extra rows (unscaled).
+  double extra_rows_energy(const Eigen::MatrixXd& unknowns) const;
   Eigen::MatrixXd unknowns_from_positions(const Eigen::MatrixXd& positions) const;
   Eigen::MatrixXd positions_from_unknowns(const Eigen::MatrixXd& unknowns) const;
   Eigen::MatrixXd constraint_values(const std::vector<Index>& vertices, const Eigen::MatrixXd& positions,
