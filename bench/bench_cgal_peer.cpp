@@ -299,6 +299,7 @@ void global_step_breakdown(const sqe::Mesh& mesh, const Handles& h, double beta,
   for (size_t k = 0; k < h.vertices.size(); ++k) state.row(h.vertices[k]) = h.positions.row(static_cast<Eigen::Index>(k));
   const Eigen::MatrixXd c = minimizer.targets(state);
   std::vector<double> weighted, product, whole, local, substitution;
+  minimizer.prepare_repeated_solves();  // as minimize_local_global does
   const sqe::LinearSolver& solver = minimizer.problem().solver();
   const Eigen::MatrixXd free_rhs = Eigen::MatrixXd::Ones(solver.size(), 3);
   for (int r = 0; r < repeats; ++r) {

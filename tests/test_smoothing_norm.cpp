@@ -37,6 +37,31 @@ class NormOnMeshes : public ::testing::TestWithParam<std::tuple<int, double>> {
   double beta() const { return std::get<1>(GetParam()); }
 };
 
+TEST_P(NormOnMeshes, MatrixIsTheNormalMatrixOfTheIdentityBitForBit) {
+  // W_n written per element equals E^T W_n E for E = I: pattern (explicit zeros of
+  // facet_pattern_at_zero included) and values.
+  const Mesh m = mesh();
+  for (const bool pattern_at_zero : {false, true}) {
+    SmoothingNormOptions options;
+    options.beta = beta();
+    options.facet_pattern_at_zero = pattern_at_zero;
+    const SmoothingNorm norm(m, options);
+    for (int n : {1, 3}) {
+      RowMatrix identity(n * m.element_count(), n * m.element_count());
+      identity.setIdentity();
+      const SparseMatrix expected = norm.normal_matrix(identity), W = norm.matrix(n);
+      ASSERT_EQ(W.nonZeros(), expected.nonZeros()) << n << " " << pattern_at_zero;
+      ASSERT_TRUE(W.isCompressed());
+      for (Index j = 0; j <= W.cols(); ++j) ASSERT_EQ(W.outerIndexPtr()[j], expected.outerIndexPtr()[j]) << j;
+      for (Index k = 0; k < W.nonZeros(); ++k) {
+        ASSERT_EQ(W.innerIndexPtr()[k], expected.innerIndexPtr()[k]) << k;
+        ASSERT_EQ(W.valuePtr()[k], expected.valuePtr()[k]) << k;
+      }
+    }
+  }
+  EXPECT_THROW(make_norm(m, beta()).matrix(0), InvalidArgument);
+}
+
 TEST_P(NormOnMeshes, AppendixIdentityForRandomResiduals) {
   const Mesh m = mesh();
   const SmoothingNorm norm = make_norm(m, beta());

@@ -1,6 +1,10 @@
 // Interior edges / faces, boundary loops, components and manifoldness checks.
+#include <cmath>
+
 #include "sqe/errors.h"
+#include "sqe/mesh_generators.h"
 #include "sqe/mesh_validation.h"
+#include "sqe/parallelism.h"
 #include "sqe/topology.h"
 #include "test_support.h"
 
@@ -14,6 +18,26 @@ Mesh concatenate(const Mesh& a, const Mesh& b) {
   m.elements.resize(a.element_count() + b.element_count(), a.simplex_size());
   m.elements << a.elements, (b.elements.array() + a.vertex_count()).matrix();
   return m;
+}
+
+TEST(MeshFingerprint, EqualForEqualMeshesAndAnyThreadCountChangedByOneBit) {
+  // 300 x 300 cells: the vertex and element arrays span several 64 KiB chunks.
+  const Mesh mesh = planar_grid(300, 300, 1.0, 1.0);
+  const std::uint64_t hash = mesh_fingerprint(mesh);
+  EXPECT_EQ(mesh_fingerprint(Mesh(mesh)), hash);
+  {
+    const ThreadLimit one(1);
+    EXPECT_EQ(mesh_fingerprint(mesh), hash);
+  }
+  Mesh moved = mesh;
+  moved.vertices(moved.vertex_count() - 7, 1) = std::nextafter(moved.vertices(moved.vertex_count() - 7, 1), 2.0);
+  EXPECT_NE(mesh_fingerprint(moved), hash);
+  Mesh renumbered = mesh;
+  std::swap(renumbered.elements(12345, 0), renumbered.elements(12345, 1));
+  EXPECT_NE(mesh_fingerprint(renumbered), hash);
+  Mesh shorter = mesh;
+  shorter.elements.conservativeResize(mesh.element_count() - 1, Eigen::NoChange);
+  EXPECT_NE(mesh_fingerprint(shorter), hash);
 }
 
 TEST(Topology, GridInteriorEdgesWithLeftAndRight) {

@@ -5,8 +5,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <vector>
 
 #include "sqe/errors.h"
 
@@ -96,16 +99,28 @@ double mean_edge_length(const Mesh& mesh) {
 }
 
 std::uint64_t mesh_fingerprint(const Mesh& mesh) {
-  std::uint64_t hash = 1469598103934665603ull;
-  auto mix = [&](const void* data, size_t bytes) {
+  constexpr std::uint64_t kBasis = 1469598103934665603ull, kPrime = 1099511628211ull;
+  auto fnv = [](std::uint64_t hash, const unsigned char* p, size_t bytes) {
+    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * kPrime;
+    return hash;
+  };
+  // FNV-1a of fixed 64 KiB chunks in parallel, then of the chunk hashes in order: the same value
+  // for any number of threads (a serial FNV of a 1M-triangle mesh is 20 MB, byte by byte).
+  constexpr size_t kChunk = size_t{1} << 16;
+  auto chunked = [&](std::uint64_t hash, const void* data, size_t bytes) {
     const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+    const size_t chunks = (bytes + kChunk - 1) / kChunk;
+    std::vector<std::uint64_t> parts(chunks);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks), [&](const tbb::blocked_range<size_t>& range) {
+      for (size_t c = range.begin(); c != range.end(); ++c)
+        parts[c] = fnv(kBasis, p + c * kChunk, std::min(kChunk, bytes - c * kChunk));
+    });
+    return fnv(hash, reinterpret_cast<const unsigned char*>(parts.data()), sizeof(std::uint64_t) * chunks);
   };
   const std::int64_t shape[4] = {mesh.vertices.rows(), mesh.vertices.cols(), mesh.elements.rows(), mesh.elements.cols()};
-  mix(shape, sizeof(shape));
-  mix(mesh.vertices.data(), sizeof(double) * static_cast<size_t>(mesh.vertices.size()));
-  mix(mesh.elements.data(), sizeof(int) * static_cast<size_t>(mesh.elements.size()));
-  return hash;
+  std::uint64_t hash = fnv(kBasis, reinterpret_cast<const unsigned char*>(shape), sizeof(shape));
+  hash = chunked(hash, mesh.vertices.data(), sizeof(double) * static_cast<size_t>(mesh.vertices.size()));
+  return chunked(hash, mesh.elements.data(), sizeof(int) * static_cast<size_t>(mesh.elements.size()));
 }
 
 }  // namespace sqe

@@ -3,7 +3,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 #include "sqe/errors.h"
@@ -260,10 +263,61 @@ void SmoothingNorm::update_normal_matrix(const RowMatrix& E, SparseMatrix& norma
 }
 
 SparseMatrix SmoothingNorm::matrix(int n) const {
-  // W_n = E^T W_n E for E = I.
-  RowMatrix identity(n * areas_.size(), n * areas_.size());
-  identity.setIdentity();
-  return normal_matrix(identity);
+  if (n < 1) throw InvalidArgument("SmoothingNorm::matrix: n must be >= 1, got " + std::to_string(n));
+  // Column n t + a of W_n: c_t at row n t + a and -b_e at row n s + a for every facet e = (t, s),
+  // rows sorted, the b_e of two facets to one neighbour summed in facet order (what
+  // normal_matrix(I) gives). Every element's columns are written by one task: no serial pass.
+  const Index T = sites();
+  // The (row element, value) of t's columns, sorted: t itself with c_t and its neighbours with
+  // -b_e, at most one per facet (3 or 4), so a fixed array holds them.
+  std::vector<int> size(static_cast<size_t>(T) + 1, 0);
+  auto sorted_entries = [&](Index t, std::array<std::pair<int, double>, 6>& entries) {
+    int count = 0;
+    entries[count++] = {static_cast<int>(t), normal_diagonal_(t)};
+    for (int q = couplings_.outer[t]; q < couplings_.outer[t + 1]; ++q) {
+      const std::pair<int, double> entry{couplings_.neighbour[q], -couplings_.coupling[q]};
+      int k = count;  // insertion after equal neighbours: their values add in facet order
+      while (k > 0 && entries[k - 1].first > entry.first) {
+        entries[k] = entries[k - 1];
+        --k;
+      }
+      if (k > 0 && entries[k - 1].first == entry.first) {
+        for (int m = k; m < count; ++m) entries[m] = entries[m + 1];  // undo the shift
+        entries[k - 1].second += entry.second;
+      } else {
+        entries[k] = entry;
+        ++count;
+      }
+    }
+    return count;
+  };
+  tbb::parallel_for(tbb::blocked_range<Index>(0, T, 4096), [&](const tbb::blocked_range<Index>& range) {
+    std::array<std::pair<int, double>, 6> entries;
+    for (Index t = range.begin(); t != range.end(); ++t) size[t + 1] = sorted_entries(t, entries);
+  });
+  for (Index t = 0; t < T; ++t) size[t + 1] += size[t];  // entries of the elements before t, per column
+  const Index N = static_cast<Index>(n) * T;
+  SparseMatrix W(N, N);
+  W.resizeNonZeros(static_cast<Index>(n) * size[T]);
+  int* outer = W.outerIndexPtr();
+  int* inner = W.innerIndexPtr();
+  double* values = W.valuePtr();
+  outer[N] = n * size[T];
+  tbb::parallel_for(tbb::blocked_range<Index>(0, T, 4096), [&](const tbb::blocked_range<Index>& range) {
+    std::array<std::pair<int, double>, 6> entries;
+    for (Index t = range.begin(); t != range.end(); ++t) {
+      const int count = sorted_entries(t, entries);
+      for (int a = 0; a < n; ++a) {
+        const int start = n * size[t] + a * count;
+        outer[n * t + a] = start;
+        for (int k = 0; k < count; ++k) {
+          inner[start + k] = n * entries[k].first + a;
+          values[start + k] = entries[k].second;
+        }
+      }
+    }
+  });
+  return W;
 }
 
 }  // namespace sqe

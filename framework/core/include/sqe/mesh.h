@@ -48,8 +48,9 @@ Eigen::VectorXd element_measures(const Mesh& mesh);
 double signed_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                      const Eigen::Vector3d& d);
 
-/// A 64-bit hash of the vertex positions and elements (bit patterns, FNV-1a): equal meshes give
-/// equal fingerprints, so objects built on a mesh can check that they were built on the same one.
+/// A 64-bit hash of the vertex positions and elements (bit patterns; FNV-1a of 64 KiB chunks in
+/// parallel, then of the chunk hashes): equal meshes give equal fingerprints, so objects built on
+/// a mesh can check that they were built on the same one. In memory only: not a stored format.
 std::uint64_t mesh_fingerprint(const Mesh& mesh);
 
 /// Vertex v as a 3D point: planar meshes get z = 0.
