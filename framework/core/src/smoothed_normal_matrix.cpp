@@ -1,6 +1,7 @@
 #include "sqe/smoothed_normal_matrix.h"
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -11,27 +12,64 @@
 
 namespace sqe {
 
-ElementCouplings element_couplings(const InteriorFacets& facets, Index elements, const Eigen::VectorXd& facet_couplings) {
-  if (facet_couplings.size() != facets.count())
-    throw InvalidArgument("element_couplings: " + std::to_string(facet_couplings.size()) + " couplings for " +
-                          std::to_string(facets.count()) + " interior facets");
-  ElementCouplings result;
+ElementFacets element_facets(const InteriorFacets& facets, Index elements) {
+  ElementFacets result;
   result.outer.assign(static_cast<size_t>(elements) + 1, 0);
-  for (Index e = 0; e < facets.count(); ++e) {
-    ++result.outer[facets.left(e) + 1];
-    ++result.outer[facets.right(e) + 1];
+  for (Index e = 0; e < facets.count(); ++e)
+    if (facets.left(e) < 0 || facets.left(e) >= elements || facets.right(e) < 0 || facets.right(e) >= elements)
+      throw InvalidArgument("element_facets: facet " + std::to_string(e) + " names an element out of range [0, " +
+                            std::to_string(elements) + ")");
+  // Counted and scattered with atomic slots in parallel, then every element's few facets sorted:
+  // the order of the scatter does not show.
+  std::vector<std::atomic<int>> slot(static_cast<size_t>(elements));
+  for (auto& s : slot) s.store(0, std::memory_order_relaxed);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, facets.count(), 8192), [&](const tbb::blocked_range<Index>& range) {
+    for (Index e = range.begin(); e != range.end(); ++e) {
+      slot[facets.left(e)].fetch_add(1, std::memory_order_relaxed);
+      slot[facets.right(e)].fetch_add(1, std::memory_order_relaxed);
+    }
+  });
+  for (Index t = 0; t < elements; ++t) {
+    result.outer[t + 1] = result.outer[t] + slot[t].load(std::memory_order_relaxed);
+    slot[t].store(result.outer[t], std::memory_order_relaxed);
   }
-  for (Index t = 0; t < elements; ++t) result.outer[t + 1] += result.outer[t];
-  result.neighbour.resize(result.outer[elements]);
-  result.coupling.resize(result.outer[elements]);
-  std::vector<int> next(result.outer.begin(), result.outer.end() - 1);
-  for (Index e = 0; e < facets.count(); ++e) {  // increasing e: every element's list is in facet order
-    const int l = facets.left(e), r = facets.right(e);
-    result.neighbour[next[l]] = r;
-    result.coupling[next[l]++] = facet_couplings(e);
-    result.neighbour[next[r]] = l;
-    result.coupling[next[r]++] = facet_couplings(e);
-  }
+  result.facet.resize(static_cast<size_t>(result.outer[elements]));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, facets.count(), 8192), [&](const tbb::blocked_range<Index>& range) {
+    for (Index e = range.begin(); e != range.end(); ++e) {
+      result.facet[slot[facets.left(e)].fetch_add(1, std::memory_order_relaxed)] = static_cast<int>(e);
+      result.facet[slot[facets.right(e)].fetch_add(1, std::memory_order_relaxed)] = static_cast<int>(e);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<Index>(0, elements, 8192), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t)
+      std::sort(result.facet.begin() + result.outer[t], result.facet.begin() + result.outer[t + 1]);
+  });
+  return result;
+}
+
+ElementCouplings element_couplings(const InteriorFacets& facets, Index elements, const Eigen::VectorXd& facet_couplings) {
+  return element_couplings(facets, element_facets(facets, elements), facet_couplings);
+}
+
+ElementCouplings element_couplings(const InteriorFacets& facets, const ElementFacets& around,
+                                   const Eigen::VectorXd& facet_couplings) {
+  if (facet_couplings.size() != facets.count() || around.facet.size() != 2 * static_cast<size_t>(facets.count()))
+    throw InvalidArgument("element_couplings: " + std::to_string(facet_couplings.size()) + " couplings and " +
+                          std::to_string(around.facet.size()) + " element facets for " + std::to_string(facets.count()) +
+                          " interior facets");
+  const Index elements = static_cast<Index>(around.outer.size()) - 1;
+  ElementCouplings result;
+  result.outer = around.outer;
+  result.neighbour.resize(around.facet.size());
+  result.coupling.resize(around.facet.size());
+  tbb::parallel_for(tbb::blocked_range<Index>(0, elements, 8192), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t)
+      for (int q = result.outer[t]; q < result.outer[t + 1]; ++q) {  // in facet order
+        const Index e = around.facet[q];
+        result.neighbour[q] = facets.left(e) == t ? facets.right(e) : facets.left(e);
+        result.coupling[q] = facet_couplings(e);
+      }
+  });
   return result;
 }
 

@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -145,32 +146,35 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
   }
   if (normalization_ == BetaNormalization::scale) facet_weights_ *= mean_edge_length(mesh);
   if (normalization_ == BetaNormalization::gradient) facet_weights_ *= squared_shape_length(mesh);
-  // D's compressed rows written directly (two entries each, columns sorted), then stored by
-  // columns: no triplet sort.
-  RowMatrix rows(facets_.count(), mesh.element_count());
-  rows.resizeNonZeros(2 * facets_.count());
-  for (Index e = 0; e <= facets_.count(); ++e) rows.outerIndexPtr()[e] = static_cast<int>(2 * e);
-  for (Index e = 0; e < facets_.count(); ++e) {
-    const bool left_first = facets_.left(e) < facets_.right(e);
-    rows.innerIndexPtr()[2 * e] = left_first ? facets_.left(e) : facets_.right(e);
-    rows.innerIndexPtr()[2 * e + 1] = left_first ? facets_.right(e) : facets_.left(e);
-    rows.valuePtr()[2 * e] = left_first ? 1.0 : -1.0;
-    rows.valuePtr()[2 * e + 1] = left_first ? -1.0 : 1.0;
+  // D's columns (one per element: its facets, +1 where it is l(e), -1 where r(e)) written in
+  // parallel from the facets around every element: no triplet sort, no serial transpose.
+  const ElementFacets around = element_facets(facets_, mesh.element_count());
+  {
+    difference_.resize(facets_.count(), mesh.element_count());
+    difference_.resizeNonZeros(static_cast<Index>(around.facet.size()));
+    std::copy(around.outer.begin(), around.outer.end(), difference_.outerIndexPtr());
+    std::copy(around.facet.begin(), around.facet.end(), difference_.innerIndexPtr());
+    double* values = difference_.valuePtr();
+    tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 8192), [&](const tbb::blocked_range<Index>& range) {
+      for (Index t = range.begin(); t != range.end(); ++t)
+        for (int q = around.outer[t]; q < around.outer[t + 1]; ++q) values[q] = facets_.left(around.facet[q]) == t ? 1.0 : -1.0;
+    });
   }
-  difference_ = rows;
   // E^T W_n E = sum_r c_t e_r^T e_r - sum_e b_e (...): see smoothed_normal_matrix.h. At beta = 0 no
   // couplings, so the pattern is E^T A_n E's and c_t = A_t exactly (unless the couplings are
   // wanted as explicit zeros: b_e = 0 * B_e adds nothing to c_t).
   if (beta_ == 0.0 && !options.facet_pattern_at_zero)
     couplings_.outer.assign(static_cast<size_t>(mesh.element_count()) + 1, 0);
   else
-    couplings_ = element_couplings(facets_, mesh.element_count(), beta_ * facet_weights_);
+    couplings_ = element_couplings(facets_, around, beta_ * facet_weights_);
   normal_diagonal_.resize(areas_.size());
-  for (Index t = 0; t < areas_.size(); ++t) {
-    double facets_around = 0.0;
-    for (int q = couplings_.outer[t]; q < couplings_.outer[t + 1]; ++q) facets_around += couplings_.coupling[q];
-    normal_diagonal_(t) = (1.0 - beta_) * areas_(t) + facets_around;
-  }
+  tbb::parallel_for(tbb::blocked_range<Index>(0, sites(), 8192), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t) {
+      double facets_around = 0.0;
+      for (int q = couplings_.outer[t]; q < couplings_.outer[t + 1]; ++q) facets_around += couplings_.coupling[q];
+      normal_diagonal_(t) = (1.0 - beta_) * areas_(t) + facets_around;
+    }
+  });
 }
 
 SparseMatrix SmoothingNorm::difference_operator(int n) const { return kron_identity(difference_, n); }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -31,40 +32,59 @@ struct HalfFacet {
 /// Every element's facets, sorted by (key, element): bucketed by their smallest vertex, then
 /// each bucket sorted on its own, in parallel. Out-of-range or negative vertices go to the last
 /// bucket (readers and Mesh checks refuse them earlier; this keeps the sort safe regardless).
-std::vector<HalfFacet> half_facets(const Mesh& mesh) {
+/// A mesh's half-facets grouped by bucket: bucket b holds those whose smallest vertex is b
+/// (halves[start[b] .. start[b + 1]), sorted), the last bucket the out-of-range ones.
+struct BucketedHalfFacets {
+  std::vector<HalfFacet> halves;
+  std::vector<Index> start;
+};
+
+HalfFacet half_facet(const Mesh& mesh, Index t, int a) {
+  HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
+  if (mesh.simplex_size() == 3) {
+    h.oriented = {mesh.elements(t, a), mesh.elements(t, (a + 1) % 3), -1};
+    h.key = {std::min(h.oriented[0], h.oriented[1]), std::max(h.oriented[0], h.oriented[1]), -1};
+  } else {
+    int slot = 0;
+    for (int b = 0; b < 4; ++b)
+      if (b != a) h.oriented[slot++] = mesh.elements(t, b);
+    h.key = h.oriented;
+    std::sort(h.key.begin(), h.key.end());
+  }
+  return h;
+}
+
+BucketedHalfFacets half_facets(const Mesh& mesh) {
   const int k = mesh.simplex_size();
-  const Index count = mesh.element_count() * k;
-  std::vector<HalfFacet> sides(static_cast<size_t>(count));
-  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count()), [&](const tbb::blocked_range<Index>& range) {
-    for (Index t = range.begin(); t != range.end(); ++t)
-      for (int a = 0; a < k; ++a) {
-        HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
-        if (k == 3) {
-          h.oriented = {mesh.elements(t, a), mesh.elements(t, (a + 1) % 3), -1};
-          h.key = {std::min(h.oriented[0], h.oriented[1]), std::max(h.oriented[0], h.oriented[1]), -1};
-        } else {
-          int slot = 0;
-          for (int b = 0; b < 4; ++b)
-            if (b != a) h.oriented[slot++] = mesh.elements(t, b);
-          h.key = h.oriented;
-          std::sort(h.key.begin(), h.key.end());
-        }
-        sides[static_cast<size_t>(k * t + a)] = h;
-      }
-  });
   const Index buckets = mesh.vertex_count() + 1;
   auto bucket_of = [&](const HalfFacet& h) { return h.key[0] >= 0 && h.key[0] < mesh.vertex_count() ? h.key[0] : buckets - 1; };
-  std::vector<Index> start(static_cast<size_t>(buckets) + 1, 0);
-  for (const HalfFacet& h : sides) ++start[static_cast<size_t>(bucket_of(h)) + 1];
-  for (Index b = 0; b < buckets; ++b) start[static_cast<size_t>(b) + 1] += start[static_cast<size_t>(b)];
-  std::vector<HalfFacet> result(sides.size());
-  std::vector<Index> next(start.begin(), start.end() - 1);
-  for (const HalfFacet& h : sides) result[static_cast<size_t>(next[static_cast<size_t>(bucket_of(h))]++)] = h;
+  // Counted and scattered in parallel with atomic slots: the order within a bucket depends on
+  // the threads, but every bucket is then sorted by a total order, so the result does not.
+  std::vector<std::atomic<Index>> count(static_cast<size_t>(buckets));
+  for (auto& c : count) c.store(0, std::memory_order_relaxed);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 4096), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t)
+      for (int a = 0; a < k; ++a) count[bucket_of(half_facet(mesh, t, a))].fetch_add(1, std::memory_order_relaxed);
+  });
+  BucketedHalfFacets out;
+  out.start.assign(static_cast<size_t>(buckets) + 1, 0);
+  for (Index b = 0; b < buckets; ++b) {
+    out.start[b + 1] = out.start[b] + count[b].load(std::memory_order_relaxed);
+    count[b].store(out.start[b], std::memory_order_relaxed);  // from now on: the next free slot
+  }
+  out.halves.resize(static_cast<size_t>(out.start[buckets]));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 4096), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t)
+      for (int a = 0; a < k; ++a) {
+        const HalfFacet h = half_facet(mesh, t, a);
+        out.halves[count[bucket_of(h)].fetch_add(1, std::memory_order_relaxed)] = h;
+      }
+  });
   tbb::parallel_for(tbb::blocked_range<Index>(0, buckets), [&](const tbb::blocked_range<Index>& range) {
     for (Index b = range.begin(); b != range.end(); ++b)
-      std::sort(result.begin() + start[static_cast<size_t>(b)], result.begin() + start[static_cast<size_t>(b) + 1]);
+      std::sort(out.halves.begin() + out.start[b], out.halves.begin() + out.start[b + 1]);
   });
-  return result;
+  return out;
 }
 
 std::string facet_name(const HalfFacet& h, int k) {
@@ -93,42 +113,72 @@ struct UnionFind {
 
 InteriorFacets interior_facets(const Mesh& mesh) {
   const int k = mesh.simplex_size();
-  const auto halves = half_facets(mesh);
-  std::vector<std::array<Index, 3>> vertices;
-  std::vector<Index> left, right;
-  for (size_t i = 0; i < halves.size();) {
-    size_t j = i;
-    while (j < halves.size() && halves[j].key == halves[i].key) ++j;
-    if (j - i > 2) {
-      std::ostringstream msg;
-      msg << "non-manifold " << facet_name(halves[i], k) << ": shared by " << (j - i) << " elements (";
-      for (size_t a = i; a < j; ++a) msg << (a > i ? ", " : "") << halves[a].element;
-      msg << ")";
-      throw MeshError(msg.str());
-    }
-    if (j - i == 2) {
-      const HalfFacet &h0 = halves[i], &h1 = halves[i + 1];
-      if (k == 3 && h0.oriented[0] == h1.oriented[0]) {
+  const BucketedHalfFacets bucketed = half_facets(mesh);
+  const std::vector<HalfFacet>& halves = bucketed.halves;
+  const Index buckets = static_cast<Index>(bucketed.start.size()) - 1;
+  // The sides of one facet share their smallest vertex, so every bucket is read on its own:
+  // counted, then written at its offset, in parallel. visit(l, r) for each interior facet of
+  // bucket b in order; throws MeshError for the first non-manifold or inconsistent facet.
+  auto scan = [&](Index b, auto&& visit) {
+    for (Index i = bucketed.start[b]; i < bucketed.start[b + 1];) {
+      Index j = i;
+      while (j < bucketed.start[b + 1] && halves[j].key == halves[i].key) ++j;
+      if (j - i > 2) {
         std::ostringstream msg;
-        msg << "inconsistent orientation: triangles " << h0.element << " and " << h1.element << " both traverse "
-            << "edge " << h0.oriented[0] << " -> " << h0.oriented[1];
+        msg << "non-manifold " << facet_name(halves[i], k) << ": shared by " << (j - i) << " elements (";
+        for (Index a = i; a < j; ++a) msg << (a > i ? ", " : "") << halves[a].element;
+        msg << ")";
         throw MeshError(msg.str());
       }
-      // Left is the element in which a triangle edge runs from its smaller to its larger vertex.
-      const bool first_is_left = k == 3 ? h0.oriented[0] < h0.oriented[1] : true;
-      const HalfFacet& l = first_is_left ? h0 : h1;
-      vertices.push_back(l.oriented);
-      left.push_back(l.element);
-      right.push_back(first_is_left ? h1.element : h0.element);
+      if (j - i == 2) {
+        const HalfFacet &h0 = halves[i], &h1 = halves[i + 1];
+        if (k == 3 && h0.oriented[0] == h1.oriented[0]) {
+          std::ostringstream msg;
+          msg << "inconsistent orientation: triangles " << h0.element << " and " << h1.element << " both traverse "
+              << "edge " << h0.oriented[0] << " -> " << h0.oriented[1];
+          throw MeshError(msg.str());
+        }
+        // Left is the element in which a triangle edge runs from its smaller to its larger vertex.
+        const bool first_is_left = k == 3 ? h0.oriented[0] < h0.oriented[1] : true;
+        visit(first_is_left ? h0 : h1, first_is_left ? h1 : h0);
+      }
+      i = j;
     }
-    i = j;
+  };
+  // Per bucket: interior facets, or -1 when the bucket holds an error (thrown below, the first
+  // in bucket order: the one a serial scan would meet first).
+  std::vector<Index> offset(static_cast<size_t>(buckets) + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, buckets, 1024), [&](const tbb::blocked_range<Index>& range) {
+    for (Index b = range.begin(); b != range.end(); ++b) {
+      Index n = 0;
+      try {
+        scan(b, [&](const HalfFacet&, const HalfFacet&) { ++n; });
+      } catch (const MeshError&) {
+        n = -1;
+      }
+      offset[b + 1] = n;
+    }
+  });
+  for (Index b = 0; b < buckets; ++b) {
+    if (offset[b + 1] < 0) scan(b, [](const HalfFacet&, const HalfFacet&) {});  // throws
+    offset[b + 1] += offset[b];
   }
   InteriorFacets facets;
-  facets.vertices.resize(static_cast<Index>(left.size()), k - 1);
-  facets.left = Eigen::Map<Eigen::VectorXi>(left.data(), static_cast<Index>(left.size()));
-  facets.right = Eigen::Map<Eigen::VectorXi>(right.data(), static_cast<Index>(right.size()));
-  for (size_t e = 0; e < left.size(); ++e)
-    for (int a = 0; a < k - 1; ++a) facets.vertices(static_cast<Index>(e), a) = vertices[e][a];
+  const Index count = offset[buckets];
+  facets.vertices.resize(count, k - 1);
+  facets.left.resize(count);
+  facets.right.resize(count);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, buckets, 1024), [&](const tbb::blocked_range<Index>& range) {
+    for (Index b = range.begin(); b != range.end(); ++b) {
+      Index e = offset[b];
+      scan(b, [&](const HalfFacet& l, const HalfFacet& r) {
+        for (int a = 0; a < k - 1; ++a) facets.vertices(e, a) = l.oriented[a];
+        facets.left(e) = l.element;
+        facets.right(e) = r.element;
+        ++e;
+      });
+    }
+  });
   return facets;
 }
 
@@ -151,7 +201,8 @@ Eigen::VectorXd facet_measures(const Mesh& mesh, const InteriorFacets& facets) {
 
 std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
   if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
-  const auto halves = half_facets(mesh);
+  const BucketedHalfFacets bucketed = half_facets(mesh);
+  const std::vector<HalfFacet>& halves = bucketed.halves;
   std::multimap<Index, Index> next;  // boundary half-edge a -> b
   for (size_t i = 0; i < halves.size();) {
     size_t j = i;

@@ -22,9 +22,20 @@ struct ElementCouplings {
   std::vector<double> coupling;
 };
 
+/// For every element, its interior facets in increasing order: facet[outer[t] .. outer[t+1])
+/// (|T| + 1, 2|Ei|). Built in parallel; the result does not depend on the threads.
+struct ElementFacets {
+  std::vector<int> outer;
+  std::vector<int> facet;
+};
+ElementFacets element_facets(const InteriorFacets& facets, Index elements);
+
 /// The couplings of `facets` on a mesh of `elements` elements with b_e = facet_couplings(e)
 /// (|Ei| entries).
 ElementCouplings element_couplings(const InteriorFacets& facets, Index elements, const Eigen::VectorXd& facet_couplings);
+/// The same from the facets around every element (element_facets(facets, elements)).
+ElementCouplings element_couplings(const InteriorFacets& facets, const ElementFacets& around,
+                                   const Eigen::VectorXd& facet_couplings);
 
 /// The pattern of E^T W_n E for one pattern of E, and its values for any E of that pattern: build()
 /// once, then refill() after E's values changed in place (a flow's time steps) costs the numeric
