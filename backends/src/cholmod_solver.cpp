@@ -83,13 +83,8 @@ void set_ordering(cholmod_common& common, const std::string& name) {
   common.postorder = 1;
 }
 
-/// nnz of the lower triangle (diagonal included) of a matrix that stores both triangles.
-double lower_nonzeros(const Eigen::SparseMatrix<double>& matrix) {
-  double count = 0;
-  for (Eigen::Index col = 0; col < matrix.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, col); it; ++it) count += it.row() >= col;
-  return count;
-}
+/// "auto" orders with nested dissection from this many flops of AMD's factor per unknown on.
+constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 
 class CholmodSolver final : public LinearSolver {
  public:
@@ -102,11 +97,14 @@ class CholmodSolver final : public LinearSolver {
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
     set_ordering(llt_.cholmod(), ordering_);
     llt_.analyze_and_keep(matrix);
-    // "auto": CHOLMOD's own test of AMD's fill (its default then tries METIS as well); nested
-    // dissection alone is then faster to compute and fills as little (docs/benchmarks.md).
+    // "auto": nested dissection when AMD's factorisation would cost more than about 60 000
+    // flops per unknown. Its analysis takes time in proportion to the unknowns (5-12x AMD's),
+    // what it saves in proportion to the flops; on the measured systems (ASAP 250k / 1M at
+    // beta 0 and 0.4, LSCM 160k / 640k, docs/benchmarks.md) AMD wins below 47 000 flops per
+    // unknown and nested dissection above 70 000.
     const cholmod_common& common = llt_.cholmod();
-    if (ordering_ == "auto" && llt_.info() == Eigen::Success && common.fl >= 500 * common.lnz &&
-        common.lnz >= 5 * lower_nonzeros(matrix)) {
+    if (ordering_ == "auto" && llt_.info() == Eigen::Success &&
+        common.fl >= kNestedDissectionFlopsPerUnknown * static_cast<double>(matrix.rows())) {
       set_ordering(llt_.cholmod(), "nesdis");
       llt_.analyze_and_keep(matrix);
     }
