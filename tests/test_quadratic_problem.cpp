@@ -53,6 +53,49 @@ TEST(QuadraticProblem, CoupledWithInteriorHardAndSoftConstraintsMatchesKkt) {
   for (size_t h = 0; h < k.hard.size(); ++h) EXPECT_EQ(result.solution.row(k.hard[h]), values.row(static_cast<Index>(h)));
 }
 
+/// A solver by name; cg to 1e-14 so that it agrees with the direct ones.
+SolverOptions options_for_test(const std::string& name) {
+  SolverOptions options = parse_solver_config(name);
+  options.iterative.tolerance = 1e-14;
+  return options;
+}
+
+TEST(QuadraticProblem, PreparedForRepeatedSolvesMatchesTheKktSolutionAndSurvivesRefactorize) {
+  // Prepared at beta 0: the right-hand side from the kept (E^T A_n)_free, the simplicial solve.
+  const Mesh mesh = test::jittered_grid(6, 5, 3);
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  Constraints k;
+  k.hard = {0, 1, 2 * 14, 2 * 14 + 1, 2 * 29};
+  k.soft = {2 * 5, 2 * 5 + 1, 2 * 24 + 1};
+  k.soft_weights = {10.0, 10.0, 0.5};
+  const Eigen::MatrixXd c = random_matrix(E.rows(), 2, 1);
+  const Eigen::MatrixXd values = random_matrix(5, 2, 2), soft = random_matrix(3, 2, 3);
+  const SmoothingNorm plain(mesh), smoothed(mesh, {0.3, {}, false});
+  for (const char* solver : {"cholmod", "ldlt", "cg"}) {
+    QuadraticProblem problem(E, plain, k, options_for_test(solver));
+    const Eigen::MatrixXd before = problem.solve(c, values, soft).solution;
+    problem.prepare_repeated_solves();
+    problem.prepare_repeated_solves();
+    const Eigen::MatrixXd after = problem.solve(c, values, soft).solution;
+    const Eigen::MatrixXd expected = dense_kkt(Eigen::MatrixXd(E), Eigen::MatrixXd(plain.matrix(4)), c, k, values, soft);
+    const double scale = expected.cwiseAbs().maxCoeff();
+    EXPECT_LT((before - expected).cwiseAbs().maxCoeff(), 1e-9 * scale) << solver;
+    EXPECT_LT((after - expected).cwiseAbs().maxCoeff(), 1e-9 * scale) << solver;
+    EXPECT_LT((after - before).cwiseAbs().maxCoeff(), 1e-11 * scale) << solver;
+    // Another norm: the kept operator belongs to the old one and goes; prepared again, still right.
+    ASSERT_TRUE(problem.refactorize(smoothed).success);
+    problem.prepare_repeated_solves();
+    const Eigen::MatrixXd regularised = problem.solve(c, values, soft).solution;
+    const Eigen::MatrixXd expected_smoothed =
+        dense_kkt(Eigen::MatrixXd(E), Eigen::MatrixXd(smoothed.matrix(4)), c, k, values, soft);
+    EXPECT_LT((regularised - expected_smoothed).cwiseAbs().maxCoeff(), 1e-9 * scale) << solver;
+    ASSERT_TRUE(problem.refactorize(plain).success);
+    problem.prepare_repeated_solves();
+    EXPECT_LT((problem.solve(c, values, soft).solution - expected).cwiseAbs().maxCoeff(), 1e-9 * scale) << solver;
+  }
+}
+
 TEST(QuadraticProblem, PerCoordinateColumnsShareOneFactorisation) {
   const Mesh mesh = test::jittered_grid(6, 5, 3);
   const SmoothingNorm norm(mesh, {0.25, {}, false});

@@ -164,7 +164,42 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
   form_and_factorize();
 }
 
+void QuadraticProblem::prepare_repeated_solves() const {
+  solver_->prepare_repeated_solves();
+  // With beta > 0, E^T W_n holds the rows of the neighbours too (4x E's entries): no gain.
+  if (!norm_->integrates_by_measure() || E_.rows() == 0) return;
+  {
+    std::lock_guard<std::mutex> lock(rhs_operator_->mutex);
+    if (rhs_operator_->matrix) return;
+  }
+  // N is diagonal here: its weights are N 1. Row f of the operator is column free_[f] of E, each
+  // entry times the weight of its row.
+  const Eigen::VectorXd weight = norm_->apply(Eigen::MatrixXd::Ones(E_.rows(), 1)).col(0);
+  const SparseMatrix columns = E_;  // column j: the rows of E at unknown j, increasing
+  auto K = std::make_shared<RowMatrix>(static_cast<Index>(free_.size()), E_.rows());
+  Index entries = 0;
+  for (Index u : free_) entries += columns.outerIndexPtr()[u + 1] - columns.outerIndexPtr()[u];
+  K->resizeNonZeros(entries);
+  int* outer = K->outerIndexPtr();
+  outer[0] = 0;
+  for (size_t f = 0; f < free_.size(); ++f) {
+    const Index u = free_[f];
+    int q = outer[f];
+    for (SparseMatrix::InnerIterator it(columns, u); it; ++it, ++q) {
+      K->innerIndexPtr()[q] = static_cast<int>(it.row());
+      K->valuePtr()[q] = it.value() * weight(it.row());
+    }
+    outer[f + 1] = q;
+  }
+  std::lock_guard<std::mutex> lock(rhs_operator_->mutex);
+  if (!rhs_operator_->matrix) rhs_operator_->matrix = std::move(K);
+}
+
 void QuadraticProblem::form_and_factorize() {
+  {
+    std::lock_guard<std::mutex> lock(rhs_operator_->mutex);
+    rhs_operator_->matrix.reset();  // E or the norm changes: made again by the next prepare
+  }
   if (formed_) {
     norm_->update_normal_matrix(E_, normal_, normal_cache_);
   } else {
@@ -246,9 +281,19 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
     result.status = factorization_status_;
     return result;
   }
-  const Eigen::MatrixXd full_rhs = transpose_times(E_, norm_->apply(c));  // E^T N c
-  Eigen::MatrixXd rhs(static_cast<Index>(free_.size()), m);
-  for (size_t f = 0; f < free_.size(); ++f) rhs.row(static_cast<Index>(f)) = full_rhs.row(free_[f]);
+  std::shared_ptr<const RowMatrix> rhs_operator;
+  {
+    std::lock_guard<std::mutex> lock(rhs_operator_->mutex);
+    rhs_operator = rhs_operator_->matrix;
+  }
+  Eigen::MatrixXd rhs;
+  if (rhs_operator) {
+    rhs = times(*rhs_operator, c);  // (E^T N)_free c
+  } else {
+    const Eigen::MatrixXd full_rhs = transpose_times(E_, norm_->apply(c));  // E^T N c
+    rhs.resize(static_cast<Index>(free_.size()), m);
+    for (size_t f = 0; f < free_.size(); ++f) rhs.row(static_cast<Index>(f)) = full_rhs.row(free_[f]);
+  }
   const Eigen::MatrixXd fixed = hard_values.size() ? hard_values : Eigen::MatrixXd::Zero(0, m);
   if (fixed.rows() > 0) rhs -= free_fixed_ * fixed;
   for (size_t s = 0; s < constraints_.soft.size(); ++s)

@@ -134,6 +134,25 @@ Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, cons
   return out;
 }
 
+Eigen::MatrixXd times(const RowMatrix& X, const Eigen::MatrixXd& U) {
+  if (U.rows() != X.cols())
+    throw InvalidArgument("times: X is " + std::to_string(X.rows()) + " x " + std::to_string(X.cols()) + ", U " +
+                          std::to_string(U.rows()) + " x " + std::to_string(U.cols()));
+  Eigen::MatrixXd out(X.rows(), U.cols());
+  const int* outer = X.outerIndexPtr();
+  const int* inner = X.innerIndexPtr();
+  const double* value = X.valuePtr();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
+    for (Index c = 0; c < U.cols(); ++c)
+      for (Index i = rows.begin(); i != rows.end(); ++i) {
+        double sum = 0.0;
+        for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
+        out(i, c) = sum;
+      }
+  });
+  return out;
+}
+
 Eigen::MatrixXd transpose_times(const RowMatrix& X, const Eigen::MatrixXd& Y) {
   if (Y.rows() != X.rows())
     throw InvalidArgument("transpose_times: X has " + std::to_string(X.rows()) + " rows, Y " + std::to_string(Y.rows()));

@@ -4,6 +4,7 @@
 // with N = W_n (or any Norm). E^T N E is formed and the free block factorised once; every solve
 // with new targets c, constraint values or soft targets is back-substitution only.
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "sqe/cancelling_couplings.h"
@@ -94,9 +95,12 @@ class QuadraticProblem {
                     const Eigen::MatrixXd& soft_targets = Eigen::MatrixXd(),
                     const Eigen::MatrixXd& initial_guess = Eigen::MatrixXd()) const;
 
-  /// Many solves follow (LinearSolver::prepare_repeated_solves): the solver may speed up its
-  /// back-substitution once; later solutions equal earlier ones to rounding.
-  void prepare_repeated_solves() const { solver_->prepare_repeated_solves(); }
+  /// Many solves follow: the solver may speed up its back-substitution once
+  /// (LinearSolver::prepare_repeated_solves), and while the norm integrates by measure (beta = 0)
+  /// the right-hand side becomes one sparse product, (E^T N) restricted to the free unknowns
+  /// kept as a matrix (libigl's precomputed operator; a copy of E's size, dropped by
+  /// refactorize). Later solutions equal earlier ones to rounding. Safe with concurrent solves.
+  void prepare_repeated_solves() const;
 
   Index unknowns() const { return unknowns_; }
   const LinearSolver& solver() const { return *solver_; }
@@ -157,6 +161,13 @@ class QuadraticProblem {
   std::vector<int> analysed_outer_, analysed_inner_;  // pattern of the analysed free block
   std::unique_ptr<LinearSolver> solver_;
   std::shared_ptr<const CancellingCouplings> cancelling_;
+  // (E^T N)_free (|free| x R) once prepare_repeated_solves made it; solve reads it under the
+  // lock (held by pointer: the problem stays movable).
+  struct RhsOperator {
+    std::mutex mutex;
+    std::shared_ptr<const RowMatrix> matrix;
+  };
+  std::unique_ptr<RhsOperator> rhs_operator_ = std::make_unique<RhsOperator>();
   bool leaves_out_cancelling_ = false;
   SolverStatus factorization_status_;
 

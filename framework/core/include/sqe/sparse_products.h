@@ -30,6 +30,9 @@ SparseMatrix kron_identity(const SparseMatrix& m, int n);
 /// its products summed in storage order (as Eigen's serial product does).      r x m
 Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C);
 
+/// X U: X is r x c (CSR), U c x m. Every row by one task, in storage order.        r x m
+Eigen::MatrixXd times(const RowMatrix& X, const Eigen::MatrixXd& U);
+
 /// X^T Y (the right-hand side E^T (N c)): X is r x c (CSR), Y r x m. One task per column of Y,
 /// each scattering the rows of X in increasing order: Eigen's serial product, bit for bit.   c x m
 Eigen::MatrixXd transpose_times(const RowMatrix& X, const Eigen::MatrixXd& Y);
