@@ -17,6 +17,25 @@ void prefix_sum(const std::vector<int>& counts, int* outer) {
   for (size_t i = 0; i < counts.size(); ++i) outer[i + 1] = outer[i] + counts[i];
 }
 
+/// finish(i, c, (X U)(i, c)) for every entry of X U: every row by one task, its products summed
+/// in storage order (Eigen's serial order).
+template <class Finish>
+Eigen::MatrixXd rows_times(const RowMatrix& X, const Eigen::MatrixXd& U, Finish&& finish) {
+  Eigen::MatrixXd out(X.rows(), U.cols());
+  const int* outer = X.outerIndexPtr();
+  const int* inner = X.innerIndexPtr();
+  const double* value = X.valuePtr();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
+    for (Index c = 0; c < U.cols(); ++c)
+      for (Index i = rows.begin(); i != rows.end(); ++i) {
+        double sum = 0.0;
+        for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
+        out(i, c) = finish(i, c, sum);
+      }
+  });
+  return out;
+}
+
 }  // namespace
 
 SparseMatrix weighted_gram(const std::vector<GramTerm>& terms) {
@@ -119,38 +138,14 @@ Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, cons
     throw InvalidArgument("product_minus: X is " + std::to_string(X.rows()) + " x " + std::to_string(X.cols()) + ", U " +
                           std::to_string(U.rows()) + " x " + std::to_string(U.cols()) + ", C " + std::to_string(C.rows()) +
                           " x " + std::to_string(C.cols()));
-  Eigen::MatrixXd out(X.rows(), U.cols());
-  const int* outer = X.outerIndexPtr();
-  const int* inner = X.innerIndexPtr();
-  const double* value = X.valuePtr();
-  tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
-    for (Index c = 0; c < U.cols(); ++c)
-      for (Index i = rows.begin(); i != rows.end(); ++i) {
-        double sum = 0.0;
-        for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
-        out(i, c) = sum - C(i, c);
-      }
-  });
-  return out;
+  return rows_times(X, U, [&](Index i, Index c, double sum) { return sum - C(i, c); });
 }
 
 Eigen::MatrixXd times(const RowMatrix& X, const Eigen::MatrixXd& U) {
   if (U.rows() != X.cols())
     throw InvalidArgument("times: X is " + std::to_string(X.rows()) + " x " + std::to_string(X.cols()) + ", U " +
                           std::to_string(U.rows()) + " x " + std::to_string(U.cols()));
-  Eigen::MatrixXd out(X.rows(), U.cols());
-  const int* outer = X.outerIndexPtr();
-  const int* inner = X.innerIndexPtr();
-  const double* value = X.valuePtr();
-  tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
-    for (Index c = 0; c < U.cols(); ++c)
-      for (Index i = rows.begin(); i != rows.end(); ++i) {
-        double sum = 0.0;
-        for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
-        out(i, c) = sum;
-      }
-  });
-  return out;
+  return rows_times(X, U, [](Index, Index, double sum) { return sum; });
 }
 
 Eigen::MatrixXd transpose_times(const RowMatrix& X, const Eigen::MatrixXd& Y) {
