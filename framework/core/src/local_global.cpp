@@ -19,8 +19,9 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   LocalGlobalResult out;
   Eigen::MatrixXd state = start;
   const bool soft = !minimizer.constraints().soft_vertices.empty();
-  auto objective = [&](const MinimizerResult& r) {
-    return r.energy + (soft ? minimizer.soft_penalty(r.positions, soft_positions) : 0.0);
+  // The energy plus the soft penalty of the positions: what the stopping rule compares.
+  auto objective = [&](double energy, const Eigen::MatrixXd& positions) {
+    return energy + (soft ? minimizer.soft_penalty(positions, soft_positions) : 0.0);
   };
   // One local step per iteration: the targets of a new state serve both its evaluation and the
   // next global step.
@@ -33,7 +34,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   };
   Eigen::MatrixXd targets = local_step(state);
   out.result = minimizer.evaluate_with_targets(state, targets);
-  out.energy_history.push_back(objective(out.result));
+  out.energy_history.push_back(objective(out.result.energy, state));
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   if (cap > 1) minimizer.prepare_repeated_solves();  // pays for itself from about the second solve
   out.converged = options.iterations >= 0;
@@ -60,10 +61,9 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     if (k + 1 == cap) {
       out.result = minimizer.evaluate_with_targets(state, targets);
       evaluated = true;
-      after = objective(out.result);
+      after = objective(out.result.energy, state);
     } else {
-      after = minimizer.energy_with_targets(state, targets) +
-              (soft ? minimizer.soft_penalty(state, soft_positions) : 0.0);  // = objective(evaluation)
+      after = objective(minimizer.energy_with_targets(state, targets), state);
     }
     out.energy_history.push_back(after);
     if (options.on_iteration) options.on_iteration(out.iterations, after);

@@ -1,50 +1,28 @@
 #include "sqe/smoothed_normal_matrix.h"
 
 #include <algorithm>
-#include <atomic>
 #include <string>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "sqe/errors.h"
+#include "bucket_sort.h"
 #include "column_gather.h"
 
 namespace sqe {
 
 ElementFacets element_facets(const InteriorFacets& facets, Index elements) {
-  ElementFacets result;
-  result.outer.assign(static_cast<size_t>(elements) + 1, 0);
   for (Index e = 0; e < facets.count(); ++e)
     if (facets.left(e) < 0 || facets.left(e) >= elements || facets.right(e) < 0 || facets.right(e) >= elements)
       throw InvalidArgument("element_facets: facet " + std::to_string(e) + " names an element out of range [0, " +
                             std::to_string(elements) + ")");
-  // Counted and scattered with atomic slots in parallel, then every element's few facets sorted:
-  // the order of the scatter does not show.
-  std::vector<std::atomic<int>> slot(static_cast<size_t>(elements));
-  for (auto& s : slot) s.store(0, std::memory_order_relaxed);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, facets.count(), 8192), [&](const tbb::blocked_range<Index>& range) {
-    for (Index e = range.begin(); e != range.end(); ++e) {
-      slot[facets.left(e)].fetch_add(1, std::memory_order_relaxed);
-      slot[facets.right(e)].fetch_add(1, std::memory_order_relaxed);
-    }
+  // Each facet into the buckets of its two elements; a bucket's facets sorted: facet order.
+  detail::Buckets<int> around = detail::bucket_sort<int>(elements, facets.count(), [&](Index e, const auto& put) {
+    put(facets.left(e), static_cast<int>(e));
+    put(facets.right(e), static_cast<int>(e));
   });
-  for (Index t = 0; t < elements; ++t) {
-    result.outer[t + 1] = result.outer[t] + slot[t].load(std::memory_order_relaxed);
-    slot[t].store(result.outer[t], std::memory_order_relaxed);
-  }
-  result.facet.resize(static_cast<size_t>(result.outer[elements]));
-  tbb::parallel_for(tbb::blocked_range<Index>(0, facets.count(), 8192), [&](const tbb::blocked_range<Index>& range) {
-    for (Index e = range.begin(); e != range.end(); ++e) {
-      result.facet[slot[facets.left(e)].fetch_add(1, std::memory_order_relaxed)] = static_cast<int>(e);
-      result.facet[slot[facets.right(e)].fetch_add(1, std::memory_order_relaxed)] = static_cast<int>(e);
-    }
-  });
-  tbb::parallel_for(tbb::blocked_range<Index>(0, elements, 8192), [&](const tbb::blocked_range<Index>& range) {
-    for (Index t = range.begin(); t != range.end(); ++t)
-      std::sort(result.facet.begin() + result.outer[t], result.facet.begin() + result.outer[t + 1]);
-  });
-  return result;
+  return {std::move(around.start), std::move(around.values)};
 }
 
 ElementCouplings element_couplings(const InteriorFacets& facets, Index elements, const Eigen::VectorXd& facet_couplings) {

@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <map>
 #include <numeric>
 #include <sstream>
 
 #include "sqe/errors.h"
+#include "bucket_sort.h"
 
 namespace sqe {
 namespace {
@@ -33,11 +33,8 @@ struct HalfFacet {
 /// each bucket sorted on its own, in parallel. Out-of-range or negative vertices go to the last
 /// bucket (readers and Mesh checks refuse them earlier; this keeps the sort safe regardless).
 /// A mesh's half-facets grouped by bucket: bucket b holds those whose smallest vertex is b
-/// (halves[start[b] .. start[b + 1]), sorted), the last bucket the out-of-range ones.
-struct BucketedHalfFacets {
-  std::vector<HalfFacet> halves;
-  std::vector<Index> start;
-};
+/// (values[start[b] .. start[b + 1]), sorted), the last bucket the out-of-range ones.
+using BucketedHalfFacets = detail::Buckets<HalfFacet>;
 
 HalfFacet half_facet(const Mesh& mesh, Index t, int a) {
   HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
@@ -58,33 +55,12 @@ BucketedHalfFacets half_facets(const Mesh& mesh) {
   const int k = mesh.simplex_size();
   const Index buckets = mesh.vertex_count() + 1;
   auto bucket_of = [&](const HalfFacet& h) { return h.key[0] >= 0 && h.key[0] < mesh.vertex_count() ? h.key[0] : buckets - 1; };
-  // Counted and scattered in parallel with atomic slots: the order within a bucket depends on
-  // the threads, but every bucket is then sorted by a total order, so the result does not.
-  std::vector<std::atomic<Index>> count(static_cast<size_t>(buckets));
-  for (auto& c : count) c.store(0, std::memory_order_relaxed);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 4096), [&](const tbb::blocked_range<Index>& range) {
-    for (Index t = range.begin(); t != range.end(); ++t)
-      for (int a = 0; a < k; ++a) count[bucket_of(half_facet(mesh, t, a))].fetch_add(1, std::memory_order_relaxed);
+  return detail::bucket_sort<HalfFacet>(buckets, mesh.element_count(), [&](Index t, const auto& put) {
+    for (int a = 0; a < k; ++a) {
+      const HalfFacet h = half_facet(mesh, t, a);
+      put(bucket_of(h), h);
+    }
   });
-  BucketedHalfFacets out;
-  out.start.assign(static_cast<size_t>(buckets) + 1, 0);
-  for (Index b = 0; b < buckets; ++b) {
-    out.start[b + 1] = out.start[b] + count[b].load(std::memory_order_relaxed);
-    count[b].store(out.start[b], std::memory_order_relaxed);  // from now on: the next free slot
-  }
-  out.halves.resize(static_cast<size_t>(out.start[buckets]));
-  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 4096), [&](const tbb::blocked_range<Index>& range) {
-    for (Index t = range.begin(); t != range.end(); ++t)
-      for (int a = 0; a < k; ++a) {
-        const HalfFacet h = half_facet(mesh, t, a);
-        out.halves[count[bucket_of(h)].fetch_add(1, std::memory_order_relaxed)] = h;
-      }
-  });
-  tbb::parallel_for(tbb::blocked_range<Index>(0, buckets), [&](const tbb::blocked_range<Index>& range) {
-    for (Index b = range.begin(); b != range.end(); ++b)
-      std::sort(out.halves.begin() + out.start[b], out.halves.begin() + out.start[b + 1]);
-  });
-  return out;
 }
 
 std::string facet_name(const HalfFacet& h, int k) {
@@ -114,7 +90,7 @@ struct UnionFind {
 InteriorFacets interior_facets(const Mesh& mesh) {
   const int k = mesh.simplex_size();
   const BucketedHalfFacets bucketed = half_facets(mesh);
-  const std::vector<HalfFacet>& halves = bucketed.halves;
+  const std::vector<HalfFacet>& halves = bucketed.values;
   const Index buckets = static_cast<Index>(bucketed.start.size()) - 1;
   // The sides of one facet share their smallest vertex, so every bucket is read on its own:
   // counted, then written at its offset, in parallel. visit(l, r) for each interior facet of
@@ -202,7 +178,7 @@ Eigen::VectorXd facet_measures(const Mesh& mesh, const InteriorFacets& facets) {
 std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
   if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
   const BucketedHalfFacets bucketed = half_facets(mesh);
-  const std::vector<HalfFacet>& halves = bucketed.halves;
+  const std::vector<HalfFacet>& halves = bucketed.values;
   std::multimap<Index, Index> next;  // boundary half-edge a -> b
   for (size_t i = 0; i < halves.size();) {
     size_t j = i;
