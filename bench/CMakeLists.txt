@@ -96,3 +96,18 @@ endif()
 add_executable(sqe_bench_lscm bench_lscm.cpp)
 target_link_libraries(sqe_bench_lscm PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_lscm PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Peer comparison with libigl (issue 9): LSCM end to end, ARAP parametrisation and surface ARAP
+# per iteration against igl::lscm / igl::arap on the same meshes, pins and handles
+# (docs/benchmarks.md). libigl is not a Debian package: the target exists only when configured
+# with -DSQE_LIBIGL_INCLUDE_DIR=<a libigl checkout>/include (header-only use).
+set(SQE_LIBIGL_INCLUDE_DIR "" CACHE PATH "libigl's include directory, for sqe_bench_libigl_peer (optional)")
+if(SQE_LIBIGL_INCLUDE_DIR)
+  if(NOT EXISTS "${SQE_LIBIGL_INCLUDE_DIR}/igl/arap.h")
+    message(FATAL_ERROR "SQE_LIBIGL_INCLUDE_DIR=${SQE_LIBIGL_INCLUDE_DIR} has no igl/arap.h")
+  endif()
+  add_executable(sqe_bench_libigl_peer bench_libigl_peer.cpp)
+  target_include_directories(sqe_bench_libigl_peer SYSTEM PRIVATE "${SQE_LIBIGL_INCLUDE_DIR}")
+  target_link_libraries(sqe_bench_libigl_peer PRIVATE sqe::sqe)
+  set_target_properties(sqe_bench_libigl_peer PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

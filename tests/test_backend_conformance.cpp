@@ -14,6 +14,7 @@
 #include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
+#include "sqe/parallelism.h"
 #include "sqe/quadratic_problem.h"
 #include "sqe/smoothing_norm.h"
 #include "sqe/sparse_products.h"
@@ -232,6 +233,32 @@ TEST_P(RegisteredSolver, PreparedForRepeatedSolvesSolvesTheSameAndStillRefactori
     EXPECT_TRUE(refactorized == fresh) << m.name;
     EXPECT_LT((refactorized - 0.5 * before).cwiseAbs().maxCoeff(), 1e-9 * scale) << m.name;
   }
+}
+
+TEST_P(RegisteredSolver, PreparedSolvesGiveTheSameBitsForAnyThreadCountAndColumnSplit) {
+  // cholmod solves the columns of a prepared factor on two threads, half each: every column
+  // must come out as it does alone and on one thread.
+  const Sparse A = grid_laplacian(60, 50, true);
+  auto solver = make_linear_solver(options_for(GetParam()));
+  ASSERT_TRUE(solver->analyze(A).success && solver->factorize(A).success);
+  solver->prepare_repeated_solves();
+  const Eigen::MatrixXd B = test::random_matrix(A.rows(), 3, 11);
+  Eigen::MatrixXd one_thread, two_threads;
+  {
+    const ThreadLimit limit(1);
+    ASSERT_TRUE(solver->solve(B, one_thread).success);
+  }
+  {
+    const ThreadLimit limit(2);
+    ASSERT_TRUE(solver->solve(B, two_threads).success);
+  }
+  EXPECT_TRUE(one_thread == two_threads);
+  for (Eigen::Index c = 0; c < B.cols(); ++c) {
+    Eigen::MatrixXd alone;
+    ASSERT_TRUE(solver->solve(B.col(c), alone).success);
+    EXPECT_TRUE(alone.col(0) == two_threads.col(c)) << "column " << c;
+  }
+  EXPECT_LT((A * two_threads - B).cwiseAbs().maxCoeff(), 1e-8 * B.cwiseAbs().maxCoeff());
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }

@@ -4,7 +4,10 @@
 #include <mutex>
 #include <string>
 
+#include <tbb/parallel_invoke.h>
+
 #include "solvers.h"
+#include "sqe/parallelism.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -22,6 +25,22 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
   /// (min diag L / max diag L)^2 of the LL^T factor (cholmod_rcond), which is min D / max D of
   /// the equivalent LDL^T factor: the measure the ldlt backend reports.
   double pivot_ratio() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
+
+  /// True once to_simplicial() has run on the current factor.
+  bool is_simplicial() const { return m_cholmodFactor && !m_cholmodFactor->is_super; }
+
+  /// X = A^-1 B on the current factor with the workspace of `common` (not necessarily this
+  /// object's own: solves with different commons may run at the same time, the factor is only
+  /// read). False when CHOLMOD fails.
+  bool solve_with(cholmod_common& common, const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) const {
+    Eigen::MatrixXd copy = B;  // CHOLMOD takes a non-const view
+    cholmod_dense b = Eigen::viewAsCholmod(copy);
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, m_cholmodFactor, &b, &common);
+    if (!x) return false;
+    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), B.rows(), B.cols());
+    cholmod_free_dense(&x, &common);
+    return true;
+  }
 
   /// analyzePattern, and a copy of the symbolic supernodal factor (its structure only: small)
   /// for the factorisations after a to_simplicial().
@@ -90,7 +109,12 @@ class CholmodSolver final : public LinearSolver {
  public:
   CholmodSolver(const DirectOptions& options, const std::string& ordering) : options_(options), ordering_(ordering) {
     llt_.cholmod().print = 0;  // a refused matrix is a status, not a message on stderr
+    cholmod_start(&second_common_);
+    second_common_.print = 0;
   }
+  ~CholmodSolver() override { cholmod_finish(&second_common_); }
+  CholmodSolver(const CholmodSolver&) = delete;
+  CholmodSolver& operator=(const CholmodSolver&) = delete;
   std::string name() const override { return "cholmod"; }
 
  private:
@@ -124,6 +148,19 @@ class CholmodSolver final : public LinearSolver {
     // cholmod_solve writes to the cholmod_common (status, workspace) and Eigen's wrapper to its
     // info flag: one solve at a time.
     std::lock_guard<std::mutex> lock(solve_mutex_);
+    if (llt_.is_simplicial() && rhs.cols() >= 2 && active_thread_count() >= 2) {
+      // The simplicial solve is serial and gives every column the same bits whether it is
+      // solved alone or with others (test): two threads take half the columns each, one with
+      // the second workspace.
+      const Eigen::Index first = (rhs.cols() + 1) / 2, rest = rhs.cols() - first;
+      solution.resize(rhs.rows(), rhs.cols());
+      bool ok[2] = {false, false};
+      tbb::parallel_invoke(
+          [&] { ok[0] = llt_.solve_with(llt_.cholmod(), rhs.leftCols(first), solution.leftCols(first)); },
+          [&] { ok[1] = llt_.solve_with(second_common_, rhs.rightCols(rest), solution.rightCols(rest)); });
+      if (!ok[0] || !ok[1]) return SolverStatus::failure("cholmod: solve failed");
+      return {};
+    }
     solution = llt_.solve(rhs);
     if (llt_.info() != Eigen::Success) return SolverStatus::failure("cholmod: solve failed");
     return {};
@@ -137,6 +174,7 @@ class CholmodSolver final : public LinearSolver {
   std::string ordering_;
   mutable SupernodalLlt llt_;  // to_simplicial changes the factor's form under solve_mutex_
   mutable std::mutex solve_mutex_;
+  mutable cholmod_common second_common_;  // workspace of the second thread's columns, under solve_mutex_
 };
 
 }  // namespace

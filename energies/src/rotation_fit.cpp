@@ -8,7 +8,11 @@
 namespace sqe {
 
 Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F) {
-  const double a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1), r = std::hypot(a, b);
+  const double a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1);
+  // sqrt(a^2 + b^2) is as accurate as hypot (1 ulp) and several times cheaper, unless the
+  // squares overflow or underflow: outside that range hypot takes over.
+  double r = std::sqrt(a * a + b * b);
+  if (!(r > 1e-150 && r < 1e150)) r = std::hypot(a, b);
   if (r > 0.0 && std::isfinite(r)) {
     Eigen::Matrix2d R;
     R << a / r, -b / r, b / r, a / r;
@@ -31,15 +35,13 @@ Eigen::Matrix3d closest_rotation_3d_svd(const Eigen::Matrix3d& F) {
 
 namespace {
 
-/// X^-T = cofactor(X) / det X.
-Eigen::Matrix3d inverse_transpose(const Eigen::Matrix3d& X, double& det) {
-  Eigen::Matrix3d C;
+/// The cofactor matrix C of X (X^-T = C / det X); returns det X.
+double cofactor(const Eigen::Matrix3d& X, Eigen::Matrix3d& C) {
   C.col(0) = X.col(1).cross(X.col(2));
   C.col(1) = X.col(2).cross(X.col(0));
   C.col(2) = X.col(0).cross(X.col(1));
   // The rows of X^-1 are these cross products over det X.
-  det = X.col(0).dot(C.col(0));
-  return C / det;
+  return X.col(0).dot(C.col(0));
 }
 
 }  // namespace
@@ -47,23 +49,25 @@ Eigen::Matrix3d inverse_transpose(const Eigen::Matrix3d& X, double& det) {
 bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R) {
   const double size = F.norm();
   if (!(size > 0.0) || !std::isfinite(size)) return false;
-  Eigen::Matrix3d X = F / size;  // |X|_F = 1: det X <= 3^-1.5
-  if (!(X.determinant() > 1e-6)) return false;
+  Eigen::Matrix3d X = F * (1.0 / size);  // |X|_F = 1: det X <= 3^-1.5
+  Eigen::Matrix3d C;
+  double det = cofactor(X, C);
+  if (!(det > 1e-6)) return false;
   for (int step = 0; step < 30; ++step) {
-    double det = 0.0;
-    const Eigen::Matrix3d Y = inverse_transpose(X, det);
-    if (!(det > 0.0)) return false;
-    // The scaling speeds up the first steps; near the polar factor it is ~1, and unscaled
-    // steps finish with full accuracy.
-    const double g = step < 4 ? std::sqrt(std::sqrt(Y.squaredNorm() / X.squaredNorm())) : 1.0;
-    const Eigen::Matrix3d next = 0.5 * (g * X + Y / g);
+    // X <- (g X + X^-T / g) / 2 with X^-T = C / det: one cofactor matrix per step, no divisions
+    // of matrices. The scaling g = (|X^-T|_F / |X|_F)^(1/2) speeds up the first steps; near the
+    // polar factor it is ~1, and unscaled steps finish with full accuracy.
+    const double g = step < 4 ? std::sqrt(std::sqrt(C.squaredNorm() / (det * det * X.squaredNorm()))) : 1.0;
+    const Eigen::Matrix3d next = (0.5 * g) * X + (0.5 / (g * det)) * C;
     const double change = (next - X).squaredNorm();
     X = next;
+    det = cofactor(X, C);
+    if (!(det > 0.0)) return false;
     // Near the polar factor Q, X = Q (I + H) and the step halves H^2: after a change below
     // 1e-5 the error is ~1e-11, and one more step reaches round-off.
     if (change < 1e-10) {
-      R = 0.5 * (X + inverse_transpose(X, det));
-      return det > 0.0;
+      R = 0.5 * X + (0.5 / det) * C;
+      return true;
     }
   }
   return false;

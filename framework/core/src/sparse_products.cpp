@@ -17,6 +17,8 @@ void prefix_sum(const std::vector<int>& counts, int* outer) {
   for (size_t i = 0; i < counts.size(); ++i) outer[i + 1] = outer[i] + counts[i];
 }
 
+constexpr Index kFusedColumns = 4;
+
 /// finish(i, c, (X U)(i, c)) for every entry of X U: every row by one task, its products summed
 /// in storage order (Eigen's serial order).
 template <class Finish>
@@ -25,8 +27,23 @@ Eigen::MatrixXd rows_times(const RowMatrix& X, const Eigen::MatrixXd& U, Finish&
   const int* outer = X.outerIndexPtr();
   const int* inner = X.innerIndexPtr();
   const double* value = X.valuePtr();
+  const Index columns = U.cols();
   tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
-    for (Index c = 0; c < U.cols(); ++c)
+    if (columns <= kFusedColumns) {
+      // Up to 4 columns (coordinates) in one pass over X's rows: the matrix is read once, not
+      // once per column; each sum still adds its products in storage order.
+      for (Index i = rows.begin(); i != rows.end(); ++i) {
+        double sum[kFusedColumns] = {0.0, 0.0, 0.0, 0.0};
+        for (int q = outer[i]; q < outer[i + 1]; ++q) {
+          const double x = value[q];
+          const double* u = U.data() + inner[q];
+          for (Index c = 0; c < columns; ++c) sum[c] += x * u[c * U.rows()];
+        }
+        for (Index c = 0; c < columns; ++c) out(i, c) = finish(i, c, sum[c]);
+      }
+      return;
+    }
+    for (Index c = 0; c < columns; ++c)
       for (Index i = rows.begin(); i != rows.end(); ++i) {
         double sum = 0.0;
         for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
