@@ -5,6 +5,7 @@
 #include "sqe/gradient_operator.h"
 #include "sqe/piecewise_linear_norm.h"
 #include "sqe/smoothing_norm.h"
+#include "sqe/sparse_products.h"
 #include "test_support.h"
 
 namespace sqe {
@@ -78,6 +79,36 @@ TEST_P(NormOnMeshes, AppendixIdentityForRandomResiduals) {
       EXPECT_NEAR(norm.squared_norm(r), expected, 1e-10 * expected);
       EXPECT_LT((norm.apply(r) - W * r).norm(), 1e-12 * (W * r).norm());
     }
+  }
+}
+
+TEST_P(NormOnMeshes, ResidualSquaredNormIsTheSquaredNormOfTheFormedResidualBitForBit) {
+  // At beta 0 the residual E U - C is never formed (one pass over E's rows); the energy must
+  // still be the one of the formed residual, to the bit, and the definition's to round-off.
+  const Mesh m = mesh();
+  const SmoothingNorm norm = make_norm(m, beta());
+  for (int n : {1, 3}) {
+    const Index rows = n * m.element_count();
+    RowMatrix E(rows, m.vertex_count());
+    std::vector<Eigen::Triplet<double>> entries;
+    const Eigen::MatrixXd values = random_matrix(rows, 3, 31u + n);
+    for (Index i = 0; i < rows; ++i)
+      for (int k = 0; k < 3; ++k) entries.emplace_back(i, (i * 7 + k * 5) % m.vertex_count(), values(i, k));
+    E.setFromTriplets(entries.begin(), entries.end());
+    for (Index columns : {1, 2, 3, 5}) {
+      const Eigen::MatrixXd U = random_matrix(m.vertex_count(), columns, 3u);
+      const Eigen::MatrixXd C = random_matrix(rows, columns, 4u);
+      const Eigen::MatrixXd r = product_minus(E, U, C);
+      EXPECT_EQ(norm.residual_squared_norm(E, U, C), norm.squared_norm(r)) << n << " " << columns;
+      double expected = 0.0;
+      for (Index c = 0; c < columns; ++c) expected += energy_by_definition(m, beta(), r.col(c), n);
+      EXPECT_NEAR(norm.residual_squared_norm(E, U, C), expected, 1e-10 * expected);
+      EXPECT_TRUE(weighted_residual_block_norms(E, U, C, norm.element_weights(), n) == norm.element_energies(r));
+    }
+    EXPECT_THROW(weighted_residual_block_norms(E, Eigen::MatrixXd(3, 1), Eigen::MatrixXd(rows, 1), norm.element_weights(), n),
+                 InvalidArgument);
+    EXPECT_THROW(norm.residual_squared_norm(E, Eigen::MatrixXd::Zero(m.vertex_count(), 1), Eigen::MatrixXd::Zero(3, 1)),
+                 InvalidArgument);
   }
 }
 

@@ -266,7 +266,7 @@ void EnergyMinimizer::check_evaluation(const Eigen::MatrixXd& positions, const E
 double EnergyMinimizer::energy_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
   check_evaluation(positions, c);
   const Eigen::MatrixXd unknowns = unknowns_from_positions(positions);
-  double energy = norm_->squared_norm(product_minus(E_, unknowns, c));  // = energies().squared_norm
+  double energy = norm_->residual_squared_norm(E_, unknowns, c);  // = energies().squared_norm
   if (extra_) energy += extra_->scale * extra_rows_energy(unknowns);  // as add_extra_energy
   return energy;
 }

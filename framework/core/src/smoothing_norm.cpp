@@ -33,6 +33,10 @@ NormEnergies Norm::energies(const Eigen::MatrixXd& r, bool with_sites) const {
   return out;
 }
 
+double Norm::residual_squared_norm(const RowMatrix& E, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) const {
+  return squared_norm(product_minus(E, U, C));
+}
+
 void Norm::update_normal_matrix(const RowMatrix& E, SparseMatrix& normal, std::unique_ptr<NormalMatrixCache>&) const {
   normal = normal_matrix(E);
 }
@@ -216,6 +220,12 @@ double SmoothingNorm::variation_part(const Eigen::MatrixXd& r) const {
 
 double SmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {
   return combined(integral_part(r), beta_ == 0.0 ? 0.0 : variation_part(r));
+}
+
+double SmoothingNorm::residual_squared_norm(const RowMatrix& E, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) const {
+  if (beta_ != 0.0) return squared_norm(product_minus(E, U, C));
+  // As integral_part: the same terms, summed in the same order.
+  return combined(ordered_sum(weighted_residual_block_norms(E, U, C, areas_, components_of(E.rows()))), 0.0);
 }
 
 double SmoothingNorm::combined(double integral, double variation) const {

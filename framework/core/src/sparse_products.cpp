@@ -158,6 +158,56 @@ Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, cons
   return rows_times(X, U, [&](Index i, Index c, double sum) { return sum - C(i, c); });
 }
 
+Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C,
+                                              const Eigen::VectorXd& w, int n) {
+  if (n < 1 || U.rows() != X.cols() || C.rows() != X.rows() || C.cols() != U.cols() || X.rows() != n * w.size())
+    throw InvalidArgument("weighted_residual_block_norms: X is " + std::to_string(X.rows()) + " x " +
+                          std::to_string(X.cols()) + ", U " + std::to_string(U.rows()) + " x " + std::to_string(U.cols()) +
+                          ", C " + std::to_string(C.rows()) + " x " + std::to_string(C.cols()) + ", " +
+                          std::to_string(w.size()) + " blocks of " + std::to_string(n) + " rows");
+  const int* outer = X.outerIndexPtr();
+  const int* inner = X.innerIndexPtr();
+  const double* value = X.valuePtr();
+  Eigen::VectorXd out(w.size());
+  tbb::parallel_for(tbb::blocked_range<Index>(0, w.size(), 2048), [&](const tbb::blocked_range<Index>& blocks) {
+    const Index columns = U.cols();
+    // Small blocks: every row's products for all columns in one pass over the row (kept in
+    // `r`), then the squares in the order of the general loop below.
+    constexpr int kMaxBuffered = 64;
+    if (columns <= kFusedColumns && n * columns <= kMaxBuffered) {
+      double r[kMaxBuffered];
+      for (Index b = blocks.begin(); b != blocks.end(); ++b) {
+        for (int a = 0; a < n; ++a) {
+          const Index i = n * b + a;
+          double product[kFusedColumns] = {0.0, 0.0, 0.0, 0.0};
+          for (int q = outer[i]; q < outer[i + 1]; ++q) {
+            const double x = value[q];
+            const double* u = U.data() + inner[q];
+            for (Index c = 0; c < columns; ++c) product[c] += x * u[c * U.rows()];
+          }
+          for (Index c = 0; c < columns; ++c) r[c * n + a] = product[c] - C(i, c);
+        }
+        double sum = 0.0;
+        for (Index k = 0; k < n * columns; ++k) sum += r[k] * r[k];
+        out(b) = w(b) * sum;
+      }
+      return;
+    }
+    for (Index b = blocks.begin(); b != blocks.end(); ++b) {
+      double sum = 0.0;
+      for (Index c = 0; c < columns; ++c)
+        for (Index i = n * b; i < n * b + n; ++i) {
+          double product = 0.0;
+          for (int q = outer[i]; q < outer[i + 1]; ++q) product += value[q] * U(inner[q], c);
+          const double r = product - C(i, c);
+          sum += r * r;
+        }
+      out(b) = w(b) * sum;
+    }
+  });
+  return out;
+}
+
 Eigen::MatrixXd times(const RowMatrix& X, const Eigen::MatrixXd& U) {
   if (U.rows() != X.cols())
     throw InvalidArgument("times: X is " + std::to_string(X.rows()) + " x " + std::to_string(X.cols()) + ", U " +

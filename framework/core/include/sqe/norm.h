@@ -44,6 +44,9 @@ class Norm {
 
   /// Tr(r^T N r).
   virtual double squared_norm(const Eigen::MatrixXd& r) const = 0;
+  /// squared_norm(E U - C) (the energy of a state), bit for bit; a norm may skip forming the
+  /// residual (SmoothingNorm at beta 0). The default forms it.
+  virtual double residual_squared_norm(const RowMatrix& E, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) const;
   /// E_P: the unregularised integral of the squared residual (A_n, or the mass matrix M_n).
   virtual double integral_part(const Eigen::MatrixXd& r) const = 0;
   /// E_R: the integrated squared variation of the residual (||D_n r||^2_{B_n}, or ||G_n r||^2_{A_mn}).

@@ -30,6 +30,13 @@ SparseMatrix kron_identity(const SparseMatrix& m, int n);
 /// its products summed in storage order (as Eigen's serial product does).      r x m
 Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C);
 
+/// w_i |(X U - C)_i|^2 for every row block i (rows n i .. n i + n - 1), without forming X U - C:
+/// each block's squares column by column, every product summed in storage order, so the terms
+/// are those of the same weights applied to product_minus(X, U, C), bit for bit. Blocks in
+/// parallel. X: (n |w|) x c (CSR), U: c x m, C: (n |w|) x m.                            |w|
+Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C,
+                                              const Eigen::VectorXd& w, int n);
+
 /// X U: X is r x c (CSR), U c x m. Every row by one task, in storage order.        r x m
 Eigen::MatrixXd times(const RowMatrix& X, const Eigen::MatrixXd& U);
 
