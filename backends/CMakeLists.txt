@@ -9,4 +9,14 @@ if(SQE_WITH_CHOLMOD)
   target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp)
   target_link_libraries(sqe_backends PRIVATE SuiteSparse::CHOLMOD)
   target_compile_definitions(sqe_backends PRIVATE SQE_WITH_CHOLMOD)
+  # CHOLMOD's own OpenMP loops: with OpenMP's API the adapter caps their team at the idle cores
+  # (cholmod_solver.cpp). Optional: without it (a compiler with no OpenMP) nothing else changes.
+  find_package(OpenMP QUIET COMPONENTS CXX)
+  # sqeConfig.cmake finds OpenMP too when the installed static library links it.
+  set(SQE_BACKENDS_OPENMP OFF CACHE INTERNAL "sqe::backends links OpenMP")
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(sqe_backends PRIVATE OpenMP::OpenMP_CXX)
+    target_compile_definitions(sqe_backends PRIVATE SQE_CHOLMOD_OPENMP_API)
+    set(SQE_BACKENDS_OPENMP ON CACHE INTERNAL "sqe::backends links OpenMP")
+  endif()
 endif()

@@ -5,6 +5,9 @@
 #include <string>
 
 #include <tbb/parallel_invoke.h>
+#ifdef SQE_CHOLMOD_OPENMP_API
+#include <omp.h>
+#endif
 
 #include "solvers.h"
 #include "sqe/parallelism.h"
@@ -91,6 +94,29 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
   cholmod_factor* symbolic_ = nullptr;
 };
 
+/// While alive, lets OpenMP give the calling thread's parallel regions fewer threads than they
+/// ask for (dynamic adjustment: no more than the idle cores). CHOLMOD's factorisation asks for
+/// CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) in its gather and scatter loops whatever the
+/// machine; on 2 cores beside oneTBB's workers the surplus threads spin and wait (LSCM set-up
+/// of a 91k-triangle disk: ~12 % of it). Those loops write disjoint entries, so the factor has
+/// the same bits for any team size. The thread's setting is restored afterwards.
+class FewerOpenMpThreads {
+ public:
+#ifdef SQE_CHOLMOD_OPENMP_API
+  FewerOpenMpThreads() : was_dynamic_(omp_get_dynamic()) { omp_set_dynamic(1); }
+  ~FewerOpenMpThreads() { omp_set_dynamic(was_dynamic_); }
+#else
+  FewerOpenMpThreads() = default;
+#endif
+  FewerOpenMpThreads(const FewerOpenMpThreads&) = delete;
+  FewerOpenMpThreads& operator=(const FewerOpenMpThreads&) = delete;
+
+ private:
+#ifdef SQE_CHOLMOD_OPENMP_API
+  int was_dynamic_;
+#endif
+};
+
 /// Makes cholmod_analyze use the ordering `name` of cholmod_orderings(); "auto" starts with amd.
 void set_ordering(cholmod_common& common, const std::string& name) {
   if (name == "default") {
@@ -119,6 +145,7 @@ class CholmodSolver final : public LinearSolver {
 
  private:
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
+    const FewerOpenMpThreads openmp;
     set_ordering(llt_.cholmod(), ordering_);
     llt_.analyze_and_keep(matrix);
     // "auto": nested dissection when AMD's factorisation would cost more than about 60 000
@@ -138,6 +165,7 @@ class CholmodSolver final : public LinearSolver {
     return SolverStatus::failure("cholmod: symbolic analysis failed");
   }
   SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
+    const FewerOpenMpThreads openmp;
     llt_.factorize_supernodal(matrix);
     if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(
