@@ -8,6 +8,8 @@
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
+#include "sqe/energies/surface_geometry.h"
+#include "sqe/mesh_generators.h"
 #include "sqe/parallelism.h"
 #include "test_support.h"
 
@@ -62,6 +64,36 @@ bool same_bits(const RowMatrix& a, const RowMatrix& b) {
 
 bool same_bits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+TEST(Assembly, ElementGradientIsExactOnLinearFunctionsForEveryElementShape) {
+  // G_t U_t is the gradient of the linear function with values U_t: exact (to round-off) on
+  // planar triangles, tets and surface triangles (there: the gradient's tangential part).
+  const Eigen::Vector3d slope(0.7, -1.3, 2.1);
+  auto check = [&](const Mesh& mesh) {
+    const int m = mesh.dimension(), k = mesh.simplex_size();
+    Eigen::Matrix<double, 3, 4> g;
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      element_gradient_into(mesh, t, g);
+      EXPECT_TRUE(element_gradient(mesh, t) == g.topLeftCorner(m, k)) << t;
+      Eigen::VectorXd values(k);
+      for (int j = 0; j < k; ++j) values(j) = mesh.vertices.row(mesh.elements(t, j)).dot(slope.head(m).transpose());
+      Eigen::VectorXd expected = slope.head(m);
+      if (m == 3 && k == 3) {  // surface triangle: remove the normal component
+        const Eigen::Vector3d n = triangle_normal(mesh, t);
+        expected -= n * n.dot(slope);
+      }
+      EXPECT_LT((g.topLeftCorner(m, k) * values - expected).norm(), 1e-12 * slope.norm()) << t;
+      EXPECT_LT(std::abs(g.topLeftCorner(m, k).rowwise().sum().norm()), 1e-12 * g.norm()) << t;  // constants: no gradient
+    }
+  };
+  check(test::jittered_grid(5, 4));
+  check(tet_box(2, 2, 1, 1.0, 0.8, 0.6));
+  check(curved_patch(6, 0.4));
+  Mesh segments;
+  segments.vertices = Eigen::MatrixXd::Zero(2, 3);
+  segments.elements = Eigen::MatrixXi::Zero(1, 2);
+  EXPECT_THROW(element_gradient(segments, 0), InvalidArgument);
 }
 
 TEST(Assembly, CoupledOperatorShapeAndColumns) {

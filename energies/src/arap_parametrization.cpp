@@ -20,7 +20,9 @@ ArapParametrizationEnergy::ArapParametrizationEnergy(Mesh surface) : GradientFie
 Eigen::Matrix2d uv_deformation_gradient(const Mesh& surface, Index t, const Eigen::MatrixXd& uv) {
   Eigen::Matrix<double, 3, 2> U;
   for (int j = 0; j < 3; ++j) U.row(j) = uv.row(surface.elements(t, j));
-  return triangle_frame(surface, t).transpose() * element_gradient(surface, t) * U;
+  Eigen::Matrix<double, 3, 4> gradient;
+  element_gradient_into(surface, t, gradient);
+  return triangle_frame(surface, t).transpose() * gradient.leftCols<3>() * U;
 }
 
 void ArapParametrizationEnergy::local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const {

@@ -18,10 +18,11 @@ Eigen::Matrix<double, 4, 6> planar_deformation_gradient_operator(const Mesh& mes
 }
 
 Eigen::Matrix2d planar_deformation_gradient(const Mesh& mesh, Index t, const Eigen::MatrixXd& positions) {
-  const Eigen::MatrixXd G = element_gradient(mesh, t);
+  Eigen::Matrix<double, 3, 4> gradient;
+  element_gradient_into(mesh, t, gradient);
   Eigen::Matrix<double, 3, 2> U;
   for (int j = 0; j < 3; ++j) U.row(j) = positions.row(mesh.elements(t, j)).head<2>();
-  return G * U;
+  return gradient.topLeftCorner<2, 3>() * U;
 }
 
 }  // namespace sqe

@@ -60,7 +60,9 @@ class LscmCancellingCouplings final : public CancellingCouplings {
 LscmEnergy::LscmEnergy(Mesh surface) : mesh_(std::move(surface)) { require_surface(mesh_, "LSCM"); }
 
 void LscmEnergy::local_operator(Index t, LocalMatrix& op) const {
-  const Eigen::MatrixXd G = element_gradient(mesh_, t);  // 3 x 3
+  Eigen::Matrix<double, 3, 4> gradient;
+  element_gradient_into(mesh_, t, gradient);
+  const Eigen::Matrix3d G = gradient.leftCols<3>();
   const Eigen::Matrix3d rotated = cross_matrix(triangle_normal(mesh_, t)) * G;
   op.resize(3, 6);
   for (int j = 0; j < 3; ++j) {

@@ -34,7 +34,9 @@ ShapeQuality shape_quality(const Mesh& rest, const Eigen::MatrixXd& positions) {
   for (Index t = 0; t < rest.element_count(); ++t) {
     Eigen::Matrix<double, 4, 3> U;
     for (int j = 0; j < 4; ++j) U.row(j) = positions.row(rest.elements(t, j));
-    const Eigen::Matrix3d F = element_gradient(rest, t) * U;  // transpose of the deformation gradient
+    Eigen::Matrix<double, 3, 4> gradient;
+    element_gradient_into(rest, t, gradient);
+    const Eigen::Matrix3d F = gradient * U;  // transpose of the deformation gradient
     const Eigen::Vector3d sigma = Eigen::JacobiSVD<Eigen::Matrix3d>(F).singularValues();
     q.isometric(t) = sigma(2) > 0 ? std::max(sigma(0), 1.0 / sigma(2)) : inf;
     if (!(F.determinant() > 0)) q.flipped.push_back(t);  // rest tets have positive volume

@@ -74,7 +74,9 @@ PlanarDistortion planar_distortion(const Mesh& rest, const Eigen::MatrixXd& posi
   for (Index t = 0; t < rest.element_count(); ++t) {
     Eigen::Matrix<double, 3, 2> U;
     for (int j = 0; j < 3; ++j) U.row(j) = positions.row(rest.elements(t, j));
-    const Eigen::Matrix2d F = element_gradient(rest, t) * U;
+    Eigen::Matrix<double, 3, 4> gradient;
+    element_gradient_into(rest, t, gradient);
+    const Eigen::Matrix2d F = gradient.topLeftCorner<2, 3>() * U;
     const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(F).singularValues();
     d.conformal_per_element(t) = conformal_of(sigma);
     d.isometric_per_element(t) = isometric_of(sigma);

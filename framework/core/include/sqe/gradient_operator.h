@@ -15,6 +15,11 @@ namespace sqe {
 /// the transpose of the Jacobian (NOTES.md convention).
 Eigen::MatrixXd element_gradient(const Mesh& mesh, Index t);
 
+/// element_gradient(mesh, t) written to the top-left m x k block of `g` (the rest untouched),
+/// with fixed-size math and no heap allocation: for loops over every element. Triangles (planar
+/// or surface) and tets.
+void element_gradient_into(const Mesh& mesh, Index t, Eigen::Matrix<double, 3, 4>& g);
+
 /// G_t of every element computed once per mesh (in parallel), for hot loops: a local step reads
 /// a fixed-size view instead of rebuilding and inverting the element's edge matrix. The values
 /// are those of element_gradient, bit for bit.
