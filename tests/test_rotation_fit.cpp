@@ -49,6 +49,31 @@ TEST(RotationFit, PlanarClosedFormEqualsTheSvd) {
   EXPECT_EQ(closest_rotation(Eigen::Matrix2d::Zero()), closest_rotation_2d_svd(Eigen::Matrix2d::Zero()));
 }
 
+TEST(RotationFit, CompletedIterationEqualsTheSvdOnFlatAndInvertedMatrices) {
+  // Nearly planar covariances (s3 from 1e-12 to 1e-2 of s1) and inverted ones (s3 < 0 up to
+  // -0.3 s1), at scales 1e-6 .. 1e6: the completed iteration takes nearly all of them and agrees
+  // with the SVD to its round-off, relative to the closest rotation's sensitivity 1 / (s2 - |s3|).
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int completed = 0;
+  double worst = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const double scale = std::pow(10.0, 12.0 * unit(rng) - 6.0);
+    const double s2 = 0.2 + 0.8 * unit(rng);
+    const double s3 = k % 2 ? std::pow(10.0, -12.0 + 10.0 * unit(rng)) : -0.3 * s2 * unit(rng);
+    const Eigen::Matrix3d F = scale * with_singular_values(rng, {1.0, s2, s3});
+    Eigen::Matrix3d R;
+    if (try_polar_rotation_3d(F, R)) continue;
+    if (!try_completed_polar_rotation_3d(F, R)) continue;
+    ++completed;
+    EXPECT_EQ(closest_rotation_3d(F), R);
+    worst = std::max(worst, (R - closest_rotation_3d_svd(F)).norm() * (s2 - std::abs(s3)));
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
+  }
+  EXPECT_GT(completed, 15000);
+  EXPECT_LT(worst, 5e-15);  // measured 2.4e-15, as the SVD's own round-off
+}
+
 TEST(RotationFit, NewtonPolarFactorEqualsTheSvdToRoundOff) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> log_spread(-5.0, 0.0);
@@ -64,8 +89,11 @@ TEST(RotationFit, NewtonPolarFactorEqualsTheSvdToRoundOff) {
     fast += took_fast_path;
     const Eigen::Matrix3d reference = closest_rotation_3d_svd(F);
     const Eigen::Matrix3d result = closest_rotation_3d(F);
+    Eigen::Matrix3d completed;
     if (took_fast_path) {
       EXPECT_EQ(result, R);
+    } else if (try_completed_polar_rotation_3d(F, completed)) {
+      EXPECT_EQ(result, completed);
     } else {
       EXPECT_EQ(result, reference);
     }
@@ -79,15 +107,29 @@ TEST(RotationFit, NewtonPolarFactorEqualsTheSvdToRoundOff) {
   EXPECT_GT(fast, 15000);  // the fast path is the common one
 }
 
-TEST(RotationFit, InvertedFlatAndZeroMatricesTakeTheSvd) {
+TEST(RotationFit, FlatAndInvertedMatricesTakeTheCompletedIterationTheRestTheSvd) {
   std::mt19937 rng(3);
   const Eigen::Matrix3d inverted = with_singular_values(rng, {2.0, 1.0, -0.5});
   const Eigen::Matrix3d flat = with_singular_values(rng, {2.0, 1.0, 0.0});
   const Eigen::Matrix3d thin = with_singular_values(rng, {1.0, 1e-4, 1e-4});
-  for (const Eigen::Matrix3d& F : {inverted, flat, thin, Eigen::Matrix3d::Zero().eval()}) {
+  const Eigen::Matrix3d reflection = with_singular_values(rng, {1.0, 1.0, -1.0});
+  for (const Eigen::Matrix3d& F : {inverted, flat, thin, reflection, Eigen::Matrix3d::Zero().eval()}) {
     Eigen::Matrix3d R = Eigen::Matrix3d::Constant(7.0);
     EXPECT_FALSE(try_polar_rotation_3d(F, R));
     EXPECT_EQ(R, Eigen::Matrix3d::Constant(7.0));  // untouched
+  }
+  // Flat and mildly inverted: F + cof(F)/|F| is well conditioned with det > 0.
+  for (const Eigen::Matrix3d& F : {inverted, flat}) {
+    Eigen::Matrix3d R;
+    ASSERT_TRUE(try_completed_polar_rotation_3d(F, R));
+    EXPECT_EQ(closest_rotation_3d(F), R);
+    EXPECT_LT((R - closest_rotation_3d_svd(F)).norm(), 1e-14);
+  }
+  // Rank < 2, a strong reflection (det F + cof(F)/|F| < 0) and zero: the SVD, bit for bit.
+  for (const Eigen::Matrix3d& F : {thin, reflection, Eigen::Matrix3d::Zero().eval()}) {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Constant(7.0);
+    EXPECT_FALSE(try_completed_polar_rotation_3d(F, R));
+    EXPECT_EQ(R, Eigen::Matrix3d::Constant(7.0));
     EXPECT_EQ(closest_rotation_3d(F), closest_rotation_3d_svd(F));
   }
   // det < 0: the closest rotation flips the smallest singular direction (tr(R^T F) = 2 + 1 - 0.5).

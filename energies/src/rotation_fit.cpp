@@ -73,9 +73,23 @@ bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R) {
   return false;
 }
 
+bool try_completed_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R) {
+  const double size = F.norm();
+  if (!(size > 0.0) || !std::isfinite(size)) return false;
+  // F = U S V^T, s = det(U V^T): cof(F) = s U diag(s2 s3, s1 s3, s1 s2) V^T, so F + cof(F)/|F|
+  // has F's singular vectors and the values s1 + s s2 s3/|F|, s2 + s s1 s3/|F|, s3 + s s1 s2/|F|.
+  // The first two stay >= 0 (|F| >= s1); the third is far from 0 for a flat F (s3 ~ 0) and
+  // negative where s = -1 and s3 is small. Where the sum has det > 0, its polar factor is
+  // U diag(1, 1, s) V^T: F's closest rotation.
+  Eigen::Matrix3d C;
+  cofactor(F, C);
+  return try_polar_rotation_3d(F + C * (1.0 / size), R);
+}
+
 Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F) {
   Eigen::Matrix3d R;
-  return try_polar_rotation_3d(F, R) ? R : closest_rotation_3d_svd(F);
+  if (try_polar_rotation_3d(F, R) || try_completed_polar_rotation_3d(F, R)) return R;
+  return closest_rotation_3d_svd(F);
 }
 
 }  // namespace sqe

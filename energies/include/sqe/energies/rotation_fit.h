@@ -1,7 +1,8 @@
 #pragma once
 // The local step of every ARAP energy: the rotation closest to a 2 x 2 or 3 x 3 matrix. Closed
-// form in 2D, scaled Newton iteration for the polar factor in 3D, with the SVD as the fallback
-// where the iteration is not the accurate choice (inverted, nearly flat or zero matrices).
+// form in 2D, scaled Newton iteration for the polar factor in 3D (of a completed matrix for
+// nearly flat or inverted ones), with the SVD as the fallback where neither is the accurate
+// choice (strong reflections, rank < 2, zero).
 #include <Eigen/Core>
 
 namespace sqe {
@@ -19,8 +20,9 @@ Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F);
 /// never a reflection. For det F > 0 and F not close to singular (det F > 1e-6 |F|_F^3) this is
 /// the orthogonal polar factor of F, computed by Higham's scaled Newton iteration
 /// X <- (g X + X^-T / g) / 2 (g = sqrt(|X^-1|_F / |X|_F)), about 6 steps of 3 x 3 inverses: ~5x
-/// cheaper than the SVD, equal to it to round-off (1e-15 relative; not bit for bit). Otherwise
-/// the fixed-size SVD. No heap allocation. (Not an overload of the planar closest_rotation: an
+/// cheaper than the SVD, equal to it to round-off (1e-15 relative; not bit for bit). Flat and
+/// inverted F take the same iteration on a completed matrix (try_completed_polar_rotation_3d);
+/// the rest the fixed-size SVD. No heap allocation. (Not an overload of the planar closest_rotation: an
 /// Eigen expression argument would make the call ambiguous.)
 Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
 
@@ -28,6 +30,13 @@ Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
 /// det F > 1e-6 |F|_F^3 and the Newton iteration converged (then R is the closest rotation);
 /// false, R untouched, otherwise.
 bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
+
+/// The second path of closest_rotation_3d, for flat (det F ~ 0, as the covariance of a nearly
+/// planar one-ring) and inverted F: the polar factor of F + cof(F) / |F|_F, which has F's
+/// singular vectors and, unless F is a strong reflection or of rank < 2, is well conditioned
+/// with det > 0; its polar factor is then F's closest rotation. True and R set when that
+/// iteration succeeded; false, R untouched, otherwise.
+bool try_completed_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
 
 /// closest_rotation_3d by the SVD alone: the reference the fast path is tested against.
 Eigen::Matrix3d closest_rotation_3d_svd(const Eigen::Matrix3d& F);
