@@ -12,6 +12,8 @@
 //     the height along x.
 // sqe: beta 0, cholmod, all threads; its iteration also evaluates the energy of every state (the
 // stopping rule), libigl's does not. libigl: its defaults (Eigen's SimplicialLLT, one thread).
+// Set-up is excluded on both sides: arap_precomputation (libigl's right-hand-side operator K and
+// its factorisation) and sqe's EnergyMinimizer with prepare_repeated_solves (the same two).
 // Every round runs each pair in turn, the order swapped every round; ratios sqe / libigl are
 // taken within a round and the table gives medians over the rounds.
 //   sqe_bench_libigl_peer [rounds] [iterations] [MESH[:levels] ...]
@@ -65,12 +67,16 @@ sqe::HandleSet z_handles(const sqe::Mesh& mesh) {
   return h;
 }
 
-/// sqe: seconds per local/global iteration of `energy` (beta 0, cholmod, `iterations` steps), set-up excluded.
+/// sqe: seconds per local/global iteration of `energy` (beta 0, cholmod, `iterations` steps), set-up
+/// (assembly, factorisation, prepare_repeated_solves) excluded.
 double sqe_iteration(const sqe::Energy& energy, const sqe::HandleSet& handles, const Eigen::MatrixXd& start,
                      int iterations, Eigen::MatrixXd& result) {
   const sqe::SmoothingNorm norm(energy.mesh());
   const sqe::EnergyMinimizer minimizer(energy, norm, sqe::VertexConstraints::hard(handles.vertices),
                                        sqe::parse_solver_config("cholmod"));
+  // Set-up, as arap_precomputation's K and factorisation on libigl's side: the right-hand-side
+  // operator and the simplicial copy of the factor.
+  minimizer.prepare_repeated_solves();
   sqe::LocalGlobalOptions fixed;
   fixed.iterations = iterations;
   const auto t = Clock::now();
