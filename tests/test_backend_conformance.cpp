@@ -9,6 +9,9 @@
 #include <thread>
 #include <tuple>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "sqe/assembly.h"
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energies/tikhonov.h"
@@ -259,6 +262,31 @@ TEST_P(RegisteredSolver, PreparedSolvesGiveTheSameBitsForAnyThreadCountAndColumn
     EXPECT_TRUE(alone.col(0) == two_threads.col(c)) << "column " << c;
   }
   EXPECT_LT((A * two_threads - B).cwiseAbs().maxCoeff(), 1e-8 * B.cwiseAbs().maxCoeff());
+}
+
+TEST_P(RegisteredSolver, PreparedSolvesFromParallelTasksOfTheCallerAgree) {
+  // Solves of one prepared solver from many oneTBB tasks at once, more workers than cores:
+  // cholmod splits each solve's columns over two threads with a second workspace (in an
+  // isolated region, so a thread holding the solver's lock never picks up one of these tasks);
+  // every result must be the serial one, bit for bit.
+  const Sparse A = grid_laplacian(40, 30, true);
+  auto solver = make_linear_solver(options_for(GetParam()));
+  ASSERT_TRUE(solver->analyze(A).success && solver->factorize(A).success);
+  solver->prepare_repeated_solves();
+  const LinearSolver& shared = *solver;
+  const Eigen::MatrixXd B = test::random_matrix(A.rows(), 2, 13);
+  Eigen::MatrixXd expected;
+  ASSERT_TRUE(shared.solve(B, expected).success);
+  std::vector<Eigen::MatrixXd> results(64);
+  std::vector<int> ok(results.size(), 0);
+  tbb::task_arena wide(8);  // more workers than this test machine's cores: stealing happens
+  wide.execute([&] {
+    tbb::parallel_for(size_t{0}, results.size(), [&](size_t k) { ok[k] = shared.solve(B, results[k]).success; });
+  });
+  for (size_t k = 0; k < results.size(); ++k) {
+    EXPECT_TRUE(ok[k]) << k;
+    EXPECT_TRUE(results[k] == expected) << k;
+  }
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 #ifdef SQE_CHOLMOD_OPENMP_API
 #include <omp.h>
 #endif
@@ -183,9 +184,13 @@ class CholmodSolver final : public LinearSolver {
       const Eigen::Index first = (rhs.cols() + 1) / 2, rest = rhs.cols() - first;
       solution.resize(rhs.rows(), rhs.cols());
       bool ok[2] = {false, false};
-      tbb::parallel_invoke(
-          [&] { ok[0] = llt_.solve_with(llt_.cholmod(), rhs.leftCols(first), solution.leftCols(first)); },
-          [&] { ok[1] = llt_.solve_with(second_common_, rhs.rightCols(rest), solution.rightCols(rest)); });
+      // Isolated: while it waits, this thread (holding solve_mutex_) must not pick up another
+      // task of the caller's, which could be a solve on this solver.
+      tbb::this_task_arena::isolate([&] {
+        tbb::parallel_invoke(
+            [&] { ok[0] = llt_.solve_with(llt_.cholmod(), rhs.leftCols(first), solution.leftCols(first)); },
+            [&] { ok[1] = llt_.solve_with(second_common_, rhs.rightCols(rest), solution.rightCols(rest)); });
+      });
       if (!ok[0] || !ok[1]) return SolverStatus::failure("cholmod: solve failed");
       return {};
     }
