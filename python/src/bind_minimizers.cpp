@@ -288,6 +288,14 @@ void bind_minimizers(py::module_& m) {
            py::arg("hard_positions"), py::arg("soft_positions") = py::none(), py::arg("targets") = py::none(),
            "(positions |V| x d, {E, E_P, E_R, element_energy, residual}) for hard positions (H x d), soft\n"
            "positions (S x d) and optionally new per-element targets (the energy's shape).")
+      .def("prepare_repeated_solves",
+           [](const PythonMinimizer& p) {
+             py::gil_scoped_release unlocked;
+             p.minimizer->prepare_repeated_solves();
+           },
+           "Before many solves with new targets (a local/global loop of your own): cholmod keeps a\n"
+           "simplicial copy of its factor, beta 0 the right-hand-side operator. Results equal the\n"
+           "ones before to rounding.")
       .def_property_readonly("factorization_count", [](const PythonMinimizer& p) { return p.minimizer->problem().factorization_count(); })
       .def_property_readonly("energy_operator", [](const PythonMinimizer& p) { return p.minimizer->energy_operator(); },
                              "the assembled E: n T x unknowns (scipy.sparse csr)");

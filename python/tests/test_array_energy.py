@@ -69,6 +69,14 @@ def test_poisson_by_arrays_equals_builtin_poisson_and_new_targets_reuse_the_fact
     assert minimizer.factorization_count == 1
     assert minimizer.energy_operator.shape == (2 * len(F), len(V))
 
+    # Prepared for many solves: the same solutions to rounding, no new factorisation.
+    minimizer.prepare_repeated_solves()
+    U3, _ = minimizer.solve(targets)
+    np.testing.assert_allclose(U3, U, rtol=0, atol=1e-12 * np.abs(U).max())
+    U4, _ = minimizer.solve(2 * V[handles], targets=2 * rest_gradients)
+    np.testing.assert_allclose(U4, 2 * V, rtol=0, atol=1e-11)
+    assert minimizer.factorization_count == 1
+
 
 def test_operator_shapes_are_checked():
     V, F, _, _ = case()
