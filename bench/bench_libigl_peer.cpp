@@ -10,7 +10,8 @@
 //     default) against sqe arap-spokes, and igl's per-triangle (ELEMENTS) against sqe arap.
 //     Handles: the lowest and highest 5 % of the vertices along z, the highest moved by 0.1 of
 //     the height along x.
-// sqe: beta 0, cholmod, all threads; its iteration also evaluates the energy of every state (the
+// sqe: beta 0 and 0.2 (the goal: 0.5x libigl at beta 0, 1x for beta > 0; libigl has no
+// beta), cholmod, all threads; its iteration also evaluates the energy of every state (the
 // stopping rule), libigl's does not. libigl: its defaults (Eigen's SimplicialLLT, one thread).
 // Set-up is excluded on both sides: arap_precomputation (libigl's right-hand-side operator K and
 // its factorisation) and sqe's EnergyMinimizer with prepare_repeated_solves (the same two).
@@ -67,11 +68,13 @@ sqe::HandleSet z_handles(const sqe::Mesh& mesh) {
   return h;
 }
 
-/// sqe: seconds per local/global iteration of `energy` (beta 0, cholmod, `iterations` steps), set-up
+/// sqe: seconds per local/global iteration of `energy` (cholmod, `iterations` steps), set-up
 /// (assembly, factorisation, prepare_repeated_solves) excluded.
-double sqe_iteration(const sqe::Energy& energy, const sqe::HandleSet& handles, const Eigen::MatrixXd& start,
+double sqe_iteration(const sqe::Energy& energy, double beta, const sqe::HandleSet& handles, const Eigen::MatrixXd& start,
                      int iterations, Eigen::MatrixXd& result) {
-  const sqe::SmoothingNorm norm(energy.mesh());
+  sqe::SmoothingNormOptions norm_options;
+  norm_options.beta = beta;
+  const sqe::SmoothingNorm norm(energy.mesh(), norm_options);
   const sqe::EnergyMinimizer minimizer(energy, norm, sqe::VertexConstraints::hard(handles.vertices),
                                        sqe::parse_solver_config("cholmod"));
   // Set-up, as arap_precomputation's K and factorisation on libigl's side: the right-hand-side
@@ -145,8 +148,9 @@ void measure(const std::string& name, const sqe::Mesh& surface, int rounds, int 
   const Eigen::MatrixXd uv_start = sqe::parametrize(surface, &pins, lscm_options).uv;  // also a warm-up
 
   Row lscm{"LSCM end to end (parametrize)"}, lscm_solve{"LSCM, the solve alone"};
-  Row param{"ARAP parametrisation, per iteration"}, spokes{"surface ARAP spokes and rims, per iteration"},
-      elements{"surface ARAP per triangle, per iteration"};
+  Row param{"ARAP parametrisation, per iteration"}, param_beta{"ARAP parametrisation, beta 0.2, per iteration"};
+  Row spokes{"surface ARAP spokes and rims, per iteration"}, spokes_beta{"surface ARAP spokes and rims, beta 0.2, per iteration"};
+  Row elements{"surface ARAP per triangle, per iteration"}, elements_beta{"surface ARAP per triangle, beta 0.2, per iteration"};
   const sqe::HandleSet one_pin{{pins.vertices[0]}, uv_start.row(pins.vertices[0])};
   const sqe::HandleSet handles = z_handles(surface);
   const sqe::ArapParametrizationEnergy param_energy(surface);
@@ -179,31 +183,33 @@ void measure(const std::string& name, const sqe::Mesh& surface, int rounds, int 
     add(lscm, s, l);
     add(lscm_solve, alone, l);
     lscm.apart = lscm_solve.apart = relative_distance(ours, theirs);
-    in_turn(
-        r, [&] { s = sqe_iteration(param_energy, one_pin, uv_start, iterations, ours); },
-        [&] { l = igl_iteration(surface, 2, igl::ARAP_ENERGY_TYPE_DEFAULT, one_pin, uv_start, iterations, theirs); });
-    add(param, s, l);
-    param.apart = relative_distance(ours, theirs);
-    in_turn(
-        r, [&] { s = sqe_iteration(spokes_energy, handles, surface.vertices, iterations, ours); },
-        [&] {
-          l = igl_iteration(surface, 3, igl::ARAP_ENERGY_TYPE_SPOKES_AND_RIMS, handles, surface.vertices, iterations,
-                            theirs);
-        });
-    add(spokes, s, l);
-    spokes.apart = relative_distance(ours, theirs);
-    in_turn(
-        r, [&] { s = sqe_iteration(elements_energy, handles, surface.vertices, iterations, ours); },
-        [&] {
-          l = igl_iteration(surface, 3, igl::ARAP_ENERGY_TYPE_ELEMENTS, handles, surface.vertices, iterations, theirs);
-        });
-    add(elements, s, l);
-    elements.apart = relative_distance(ours, theirs);
+    // One libigl run against sqe at beta 0 (the same energy) and at beta 0.2 (the smoothed one).
+    auto iteration_pair = [&](Row& row, Row& row_beta, const sqe::Energy& energy, const sqe::HandleSet& h,
+                              const Eigen::MatrixXd& start, int dim, igl::ARAPEnergyType type) {
+      double smoothed = 0;
+      Eigen::MatrixXd unused;
+      in_turn(
+          r,
+          [&] {
+            s = sqe_iteration(energy, 0.0, h, start, iterations, ours);
+            smoothed = sqe_iteration(energy, 0.2, h, start, iterations, unused);
+          },
+          [&] { l = igl_iteration(surface, dim, type, h, start, iterations, theirs); });
+      add(row, s, l);
+      add(row_beta, smoothed, l);
+      row.apart = relative_distance(ours, theirs);
+    };
+    iteration_pair(param, param_beta, param_energy, one_pin, uv_start, 2, igl::ARAP_ENERGY_TYPE_DEFAULT);
+    iteration_pair(spokes, spokes_beta, spokes_energy, handles, surface.vertices, 3, igl::ARAP_ENERGY_TYPE_SPOKES_AND_RIMS);
+    iteration_pair(elements, elements_beta, elements_energy, handles, surface.vertices, 3, igl::ARAP_ENERGY_TYPE_ELEMENTS);
   }
-  for (const Row* row : {&lscm, &lscm_solve, &param, &spokes, &elements})
-    std::printf("| %s | %d | %s | %.4f | %.4f | **%.2f** | %.1e |\n", name.c_str(),
+  for (const Row* row : {&lscm, &lscm_solve, &param, &param_beta, &spokes, &spokes_beta, &elements, &elements_beta}) {
+    char apart[32] = "";
+    if (row->apart > 0.0) std::snprintf(apart, sizeof apart, "%.1e", row->apart);
+    std::printf("| %s | %d | %s | %.4f | %.4f | **%.2f** | %s |\n", name.c_str(),
                 static_cast<int>(surface.element_count()), row->task.c_str(), median(row->sqe), median(row->igl),
-                median(row->ratio), row->apart);
+                median(row->ratio), apart);
+  }
   std::fflush(stdout);
 }
 
