@@ -19,36 +19,42 @@ void prefix_sum(const std::vector<int>& counts, int* outer) {
 
 constexpr Index kFusedColumns = 4;
 
+/// (X U)(i, c): row i's products summed in storage order (Eigen's serial order).
+double row_product(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, Index c) {
+  double sum = 0.0;
+  for (int q = X.outerIndexPtr()[i]; q < X.outerIndexPtr()[i + 1]; ++q) sum += X.valuePtr()[q] * U(X.innerIndexPtr()[q], c);
+  return sum;
+}
+
+/// row_product(X, U, i, c) into sum[c] for every column c of U (at most kFusedColumns) in one
+/// pass over row i: the row is read once, each sum still in storage order (the same bits).
+void row_products(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, double* sum) {
+  const Index columns = U.cols();
+  for (Index c = 0; c < columns; ++c) sum[c] = 0.0;
+  for (int q = X.outerIndexPtr()[i]; q < X.outerIndexPtr()[i + 1]; ++q) {
+    const double x = X.valuePtr()[q];
+    const double* u = U.data() + X.innerIndexPtr()[q];
+    for (Index c = 0; c < columns; ++c) sum[c] += x * u[c * U.rows()];
+  }
+}
+
 /// finish(i, c, (X U)(i, c)) for every entry of X U: every row by one task, its products summed
 /// in storage order (Eigen's serial order).
 template <class Finish>
 Eigen::MatrixXd rows_times(const RowMatrix& X, const Eigen::MatrixXd& U, Finish&& finish) {
   Eigen::MatrixXd out(X.rows(), U.cols());
-  const int* outer = X.outerIndexPtr();
-  const int* inner = X.innerIndexPtr();
-  const double* value = X.valuePtr();
   const Index columns = U.cols();
   tbb::parallel_for(tbb::blocked_range<Index>(0, X.rows(), 2048), [&](const tbb::blocked_range<Index>& rows) {
-    if (columns <= kFusedColumns) {
-      // Up to 4 columns (coordinates) in one pass over X's rows: the matrix is read once, not
-      // once per column; each sum still adds its products in storage order.
+    if (columns <= kFusedColumns) {  // the coordinates: X read once, not once per column
+      double sum[kFusedColumns];
       for (Index i = rows.begin(); i != rows.end(); ++i) {
-        double sum[kFusedColumns] = {0.0, 0.0, 0.0, 0.0};
-        for (int q = outer[i]; q < outer[i + 1]; ++q) {
-          const double x = value[q];
-          const double* u = U.data() + inner[q];
-          for (Index c = 0; c < columns; ++c) sum[c] += x * u[c * U.rows()];
-        }
+        row_products(X, U, i, sum);
         for (Index c = 0; c < columns; ++c) out(i, c) = finish(i, c, sum[c]);
       }
       return;
     }
     for (Index c = 0; c < columns; ++c)
-      for (Index i = rows.begin(); i != rows.end(); ++i) {
-        double sum = 0.0;
-        for (int q = outer[i]; q < outer[i + 1]; ++q) sum += value[q] * U(inner[q], c);
-        out(i, c) = finish(i, c, sum);
-      }
+      for (Index i = rows.begin(); i != rows.end(); ++i) out(i, c) = finish(i, c, row_product(X, U, i, c));
   });
   return out;
 }
@@ -165,9 +171,6 @@ Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::M
                           std::to_string(X.cols()) + ", U " + std::to_string(U.rows()) + " x " + std::to_string(U.cols()) +
                           ", C " + std::to_string(C.rows()) + " x " + std::to_string(C.cols()) + ", " +
                           std::to_string(w.size()) + " blocks of " + std::to_string(n) + " rows");
-  const int* outer = X.outerIndexPtr();
-  const int* inner = X.innerIndexPtr();
-  const double* value = X.valuePtr();
   Eigen::VectorXd out(w.size());
   tbb::parallel_for(tbb::blocked_range<Index>(0, w.size(), 2048), [&](const tbb::blocked_range<Index>& blocks) {
     const Index columns = U.cols();
@@ -175,16 +178,11 @@ Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::M
     // `r`), then the squares in the order of the general loop below.
     constexpr int kMaxBuffered = 64;
     if (columns <= kFusedColumns && n * columns <= kMaxBuffered) {
-      double r[kMaxBuffered];
+      double r[kMaxBuffered], product[kFusedColumns];
       for (Index b = blocks.begin(); b != blocks.end(); ++b) {
         for (int a = 0; a < n; ++a) {
           const Index i = n * b + a;
-          double product[kFusedColumns] = {0.0, 0.0, 0.0, 0.0};
-          for (int q = outer[i]; q < outer[i + 1]; ++q) {
-            const double x = value[q];
-            const double* u = U.data() + inner[q];
-            for (Index c = 0; c < columns; ++c) product[c] += x * u[c * U.rows()];
-          }
+          row_products(X, U, i, product);
           for (Index c = 0; c < columns; ++c) r[c * n + a] = product[c] - C(i, c);
         }
         double sum = 0.0;
@@ -197,9 +195,7 @@ Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::M
       double sum = 0.0;
       for (Index c = 0; c < columns; ++c)
         for (Index i = n * b; i < n * b + n; ++i) {
-          double product = 0.0;
-          for (int q = outer[i]; q < outer[i + 1]; ++q) product += value[q] * U(inner[q], c);
-          const double r = product - C(i, c);
+          const double r = row_product(X, U, i, c) - C(i, c);
           sum += r * r;
         }
       out(b) = w(b) * sum;
