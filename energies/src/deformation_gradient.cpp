@@ -9,7 +9,8 @@ namespace sqe {
 
 Eigen::Matrix<double, 4, 6> planar_deformation_gradient_operator(const Mesh& mesh, Index t) {
   if (!mesh.is_planar()) throw InvalidArgument("planar deformation gradients need a planar triangle mesh");
-  const Eigen::MatrixXd G = element_gradient(mesh, t);  // 2 x 3
+  Eigen::Matrix<double, 3, 4> G;  // its top-left 2 x 3 block: G_t
+  element_gradient_into(mesh, t, G);
   Eigen::Matrix<double, 4, 6> H = Eigen::Matrix<double, 4, 6>::Zero();
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
