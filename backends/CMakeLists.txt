@@ -6,7 +6,7 @@ sqe_add_component(backends
   src/cg_solver.cpp)
 target_link_libraries(sqe_backends PUBLIC sqe::core)
 if(SQE_WITH_CHOLMOD)
-  target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp)
+  target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp src/cholmod_bisected.cpp src/cholmod_support.cpp)
   target_link_libraries(sqe_backends PRIVATE SuiteSparse::CHOLMOD)
   target_compile_definitions(sqe_backends PRIVATE SQE_WITH_CHOLMOD)
   # CHOLMOD's own OpenMP loops: with OpenMP's API the adapter caps their team at the idle cores

@@ -21,6 +21,7 @@ add_executable(sqe_tests
   test_assembly.cpp
   test_backends.cpp
   test_backend_conformance.cpp
+  test_cholmod_split.cpp
   test_quadratic_problem.cpp
   test_beta_search.cpp
   test_editable_quadratic_problem.cpp

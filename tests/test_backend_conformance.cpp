@@ -472,7 +472,7 @@ TEST(CholmodOrdering, EveryOrderingSolvesTheSameSystem) {
   } catch (const InvalidArgument& e) {
     EXPECT_STREQ(e.what(), "cholmod: unknown ordering 'colamd' (known: auto, default, amd, metis, nesdis)");
   }
-  EXPECT_EQ(linear_solver_option_keys("cholmod"), std::vector<std::string>{"ordering"});
+  EXPECT_EQ(linear_solver_option_keys("cholmod"), (std::vector<std::string>{"ordering", "split"}));
 }
 
 }  // namespace

@@ -18,13 +18,13 @@ bool register_builtin_solvers() {
   static std::once_flag once;
   std::call_once(once, [] {
 #ifdef SQE_WITH_CHOLMOD
-    register_linear_solver("auto", make_cholmod_solver, {"ordering"});
+    register_linear_solver("auto", make_cholmod_solver, {"ordering", "split"});
 #else
     register_linear_solver("auto", make_ldlt_solver);
 #endif
     register_linear_solver("ldlt", make_ldlt_solver);
 #ifdef SQE_WITH_CHOLMOD
-    register_linear_solver("cholmod", make_cholmod_solver, {"ordering"});
+    register_linear_solver("cholmod", make_cholmod_solver, {"ordering", "split"});
 #else
     register_linear_solver("cholmod", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
       throw InvalidArgument("solver 'cholmod' is not available: sqe was built with SQE_WITH_CHOLMOD=OFF");

@@ -1,15 +1,16 @@
-// CHOLMOD supernodal Cholesky through Eigen's CholmodSupport; CHOLMOD's headers stay in this file.
+// CHOLMOD supernodal Cholesky through Eigen's CholmodSupport, whole or split in two halves
+// (cholmod_bisected.h); CHOLMOD's headers stay in the backend's private files.
 #include <Eigen/CholmodSupport>
 #include <algorithm>
+#include <limits>
 #include <mutex>
 #include <string>
 
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
-#ifdef SQE_CHOLMOD_OPENMP_API
-#include <omp.h>
-#endif
 
+#include "cholmod_bisected.h"
+#include "cholmod_support.h"
 #include "solvers.h"
 #include "sqe/parallelism.h"
 #include "sqe/errors.h"
@@ -61,61 +62,12 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
     }
     factorize(matrix);
   }
-  /// The numeric supernodal factor as a simplicial LL^T one (the same numbers), without the
-  /// entries that the relaxed supernodes store as exact zeros. CHOLMOD's simplicial solve with
-  /// 1-3 columns runs about twice as fast as its supernodal one (BLAS calls on small blocks).
-  void to_simplicial() {
-    cholmod_factor* L = m_cholmodFactor;
-    if (!L || !L->is_super || L->xtype != CHOLMOD_REAL) return;
-    if (!cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/1, /*to_super=*/0, /*to_packed=*/1, /*to_monotonic=*/1, L,
-                               &cholmod()))
-      return;  // out of memory: CHOLMOD leaves the factor as it was
-    // Structurally zero entries of a relaxed supernode come out of the factorisation as exact
-    // zeros (sums of products with zeros); the diagonal, first in every column, stays.
-    int* p = static_cast<int*>(L->p);
-    int* i = static_cast<int*>(L->i);
-    int* nz = static_cast<int*>(L->nz);
-    double* x = static_cast<double*>(L->x);
-    int next = 0;
-    for (size_t j = 0; j < L->n; ++j) {
-      const int begin = p[j], end = p[j] + nz[j];
-      p[j] = next;
-      for (int q = begin; q < end; ++q)
-        if (q == begin || x[q] != 0.0) {
-          i[next] = i[q];
-          x[next++] = x[q];
-        }
-      nz[j] = next - p[j];
-    }
-    p[L->n] = next;
-    cholmod_reallocate_factor(static_cast<size_t>(next), L, &cholmod());  // gives the rest back
-  }
+  /// The numeric supernodal factor as a simplicial LL^T one without the relaxed supernodes'
+  /// zeros (make_simplicial_without_zeros).
+  void to_simplicial() { make_simplicial_without_zeros(m_cholmodFactor, &cholmod()); }
 
  private:
   cholmod_factor* symbolic_ = nullptr;
-};
-
-/// While alive, lets OpenMP give the calling thread's parallel regions fewer threads than they
-/// ask for (dynamic adjustment: no more than the idle cores). CHOLMOD's factorisation asks for
-/// CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) in its gather and scatter loops whatever the
-/// machine; on 2 cores beside oneTBB's workers the surplus threads spin and wait (LSCM set-up
-/// of a 91k-triangle disk: ~12 % of it). Those loops write disjoint entries, so the factor has
-/// the same bits for any team size. The thread's setting is restored afterwards.
-class FewerOpenMpThreads {
- public:
-#ifdef SQE_CHOLMOD_OPENMP_API
-  FewerOpenMpThreads() : was_dynamic_(omp_get_dynamic()) { omp_set_dynamic(1); }
-  ~FewerOpenMpThreads() { omp_set_dynamic(was_dynamic_); }
-#else
-  FewerOpenMpThreads() = default;
-#endif
-  FewerOpenMpThreads(const FewerOpenMpThreads&) = delete;
-  FewerOpenMpThreads& operator=(const FewerOpenMpThreads&) = delete;
-
- private:
-#ifdef SQE_CHOLMOD_OPENMP_API
-  int was_dynamic_;
-#endif
 };
 
 /// Makes cholmod_analyze use the ordering `name` of cholmod_orderings(); "auto" starts with amd.
@@ -132,9 +84,21 @@ void set_ordering(cholmod_common& common, const std::string& name) {
 /// "auto" orders with nested dissection from this many flops of AMD's factor per unknown on.
 constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 
+/// split=auto splits the factorisation in two halves (cholmod_bisected.h) from this many
+/// unknowns on, when ordering is auto. Below it METIS's bisection costs about what the second
+/// thread saves (LSCM of 160k triangles, 162k unknowns: bisection 0.08 s, analysis and
+/// factorisation 0.46 s whole, 0.26 s for the two halves at once).
+constexpr Eigen::Index kSplitFromUnknowns = 50000;
+/// The largest separator split=auto takes: its dense Schur complement costs ~s^3 flops and
+/// 8 s^2 bytes (1500: 3.4e9, 18 MB). Planar meshes of 160k-640k triangles split with 250-600.
+constexpr Eigen::Index kLargestAutoSeparator = 1500;
+/// The largest separator split=always takes (memory: 8 s^2 bytes, 288 MB).
+constexpr Eigen::Index kLargestSeparator = 6000;
+
 class CholmodSolver final : public LinearSolver {
  public:
-  CholmodSolver(const DirectOptions& options, const std::string& ordering) : options_(options), ordering_(ordering) {
+  CholmodSolver(const DirectOptions& options, const std::string& ordering, const std::string& split)
+      : options_(options), ordering_(ordering), split_mode_(split) {
     llt_.cholmod().print = 0;  // a refused matrix is a status, not a message on stderr
     cholmod_start(&second_common_);
     second_common_.print = 0;
@@ -146,6 +110,16 @@ class CholmodSolver final : public LinearSolver {
 
  private:
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
+    split_.reset();
+    if (split_mode_ == "always" || (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns)) {
+      std::string why_not;
+      split_ = BisectedCholesky::analyze(matrix, split_mode_ == "always" ? kLargestSeparator : kLargestAutoSeparator,
+                                         split_mode_ == "always" ? std::numeric_limits<double>::infinity()
+                                                                 : kNestedDissectionFlopsPerUnknown,
+                                         &why_not);
+      if (split_) return {};
+      if (split_mode_ == "always") return SolverStatus::failure("cholmod: split=always: " + why_not);
+    }
     const FewerOpenMpThreads openmp;
     set_ordering(llt_.cholmod(), ordering_);
     llt_.analyze_and_keep(matrix);
@@ -166,6 +140,7 @@ class CholmodSolver final : public LinearSolver {
     return SolverStatus::failure("cholmod: symbolic analysis failed");
   }
   SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
+    if (split_) return split_->factorize(matrix, options_);
     const FewerOpenMpThreads openmp;
     llt_.factorize_supernodal(matrix);
     if (llt_.info() != Eigen::Success)
@@ -177,6 +152,10 @@ class CholmodSolver final : public LinearSolver {
     // cholmod_solve writes to the cholmod_common (status, workspace) and Eigen's wrapper to its
     // info flag: one solve at a time.
     std::lock_guard<std::mutex> lock(solve_mutex_);
+    if (split_) {
+      if (!split_->solve(rhs, solution)) return SolverStatus::failure("cholmod: solve failed");
+      return {};
+    }
     if (llt_.is_simplicial() && rhs.cols() >= 2 && active_thread_count() >= 2) {
       // The simplicial solve is serial and gives every column the same bits whether it is
       // solved alone or with others (test): two threads take half the columns each, one with
@@ -200,11 +179,16 @@ class CholmodSolver final : public LinearSolver {
   }
   void do_prepare_repeated_solves() const override {
     std::lock_guard<std::mutex> lock(solve_mutex_);
-    llt_.to_simplicial();
+    if (split_)
+      split_->make_simplicial();
+    else
+      llt_.to_simplicial();
   }
 
   DirectOptions options_;
   std::string ordering_;
+  std::string split_mode_;                   // "auto", "always", "never"
+  std::unique_ptr<BisectedCholesky> split_;  // the split factorisation, when analyze made one
   mutable SupernodalLlt llt_;  // to_simplicial changes the factor's form under solve_mutex_
   mutable std::mutex solve_mutex_;
   mutable cholmod_common second_common_;  // workspace of the second thread's columns, under solve_mutex_
@@ -225,7 +209,15 @@ std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options) 
     }
     ordering = it->second;
   }
-  return std::make_unique<CholmodSolver>(options.direct, ordering);
+  std::string split = "auto";
+  if (auto it = options.backend.find("split"); it != options.backend.end()) {
+    if (it->second != "auto" && it->second != "always" && it->second != "never")
+      throw InvalidArgument("cholmod: unknown split '" + it->second + "' (known: auto, always, never)");
+    split = it->second;
+  }
+  if (split == "always" && ordering != "auto")
+    throw InvalidArgument("cholmod: split=always orders the halves with AMD; it takes no ordering=" + ordering);
+  return std::make_unique<CholmodSolver>(options.direct, ordering, split);
 }
 
 }  // namespace sqe

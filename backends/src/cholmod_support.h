@@ -1,0 +1,42 @@
+#pragma once
+// What the two CHOLMOD factorisations of the cholmod backend share (private to the backend):
+// OpenMP's team size while CHOLMOD factorises, and the simplicial form for repeated solves.
+#include <cholmod.h>
+#ifdef SQE_CHOLMOD_OPENMP_API
+#include <omp.h>
+#endif
+
+namespace sqe {
+
+/// While alive, lets OpenMP give the calling thread's parallel regions fewer threads than they
+/// ask for (dynamic adjustment: no more than the idle cores). CHOLMOD's factorisation asks for
+/// CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) in its gather and scatter loops whatever the
+/// machine; on 2 cores beside oneTBB's workers the surplus threads spin and wait (LSCM set-up
+/// of a 91k-triangle disk: ~12 % of it). Those loops write disjoint entries, so the factor has
+/// the same bits for any team size. The thread's setting is restored afterwards; the setting is
+/// per thread, so every thread that factorises makes its own.
+class FewerOpenMpThreads {
+ public:
+#ifdef SQE_CHOLMOD_OPENMP_API
+  FewerOpenMpThreads() : was_dynamic_(omp_get_dynamic()) { omp_set_dynamic(1); }
+  ~FewerOpenMpThreads() { omp_set_dynamic(was_dynamic_); }
+#else
+  FewerOpenMpThreads() = default;
+#endif
+  FewerOpenMpThreads(const FewerOpenMpThreads&) = delete;
+  FewerOpenMpThreads& operator=(const FewerOpenMpThreads&) = delete;
+
+ private:
+#ifdef SQE_CHOLMOD_OPENMP_API
+  int was_dynamic_;
+#endif
+};
+
+/// Turns the numeric supernodal LL^T factor `L` into a simplicial LL^T one (the same numbers)
+/// without the entries that the relaxed supernodes store as exact zeros. CHOLMOD's simplicial
+/// solve with 1-3 columns runs about twice as fast as its supernodal one (BLAS calls on small
+/// blocks). Does nothing to a factor that is not supernodal and real, or when CHOLMOD runs out
+/// of memory (the factor stays as it was).
+void make_simplicial_without_zeros(cholmod_factor* L, cholmod_common* common);
+
+}  // namespace sqe
