@@ -8,6 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "sqe/backends.h"
 #include "sqe/energies/gradient_field.h"
 #include "sqe/energies/arap_parametrization.h"
@@ -19,17 +22,17 @@
 
 namespace sqe {
 
-void check_disk_topology(const Mesh& surface, const std::string& source) {
+namespace {
+
+/// check_disk_topology with the boundary loops and the interior edge count already known.
+void check_disk_topology(const Mesh& surface, const std::vector<std::vector<Index>>& loops, Index interior_edges,
+                         const std::string& source) {
   auto fail = [&](const std::string& what) {
     throw MeshError(located(source, what + "; parametrisation needs a topological disk (one boundary loop, genus 0)"));
   };
   const Components components = connected_components(surface);
-  const auto loops = boundary_loops(surface);
-  const Index edges = interior_facets(surface).count() + [&] {
-    Index b = 0;
-    for (const auto& l : loops) b += static_cast<Index>(l.size());
-    return b;
-  }();
+  Index edges = interior_edges;
+  for (const auto& l : loops) edges += static_cast<Index>(l.size());
   const long euler = static_cast<long>(surface.vertex_count()) - edges + surface.element_count();
   if (components.count > 1) fail("the mesh has " + std::to_string(components.count) + " connected components");
   if (loops.empty()) {
@@ -43,8 +46,8 @@ void check_disk_topology(const Mesh& surface, const std::string& source) {
   if (genus > 0) fail("the mesh is a disk with " + std::to_string(genus) + " handles (genus " + std::to_string(genus) + ")");
 }
 
-HandleSet default_pins(const Mesh& surface) {
-  const auto loops = boundary_loops(surface);
+/// default_pins with the boundary loops already known.
+HandleSet default_pins(const Mesh& surface, const std::vector<std::vector<Index>>& loops) {
   if (loops.empty()) throw MeshError("default pins need a boundary");
   std::vector<Index> boundary;
   for (const auto& l : loops) boundary.insert(boundary.end(), l.begin(), l.end());
@@ -69,17 +72,27 @@ HandleSet default_pins(const Mesh& surface) {
   return pins;
 }
 
+}  // namespace
+
+void check_disk_topology(const Mesh& surface, const std::string& source) {
+  check_disk_topology(surface, boundary_loops(surface), interior_facets(surface).count(), source);
+}
+
+HandleSet default_pins(const Mesh& surface) { return default_pins(surface, boundary_loops(surface)); }
+
 UvDistortion uv_distortion(const Mesh& surface, const Eigen::MatrixXd& uv) {
   UvDistortion d;
   const Index T = surface.element_count();
   Eigen::VectorXd conformal(T), area(T), isometric(T);
   const double inf = std::numeric_limits<double>::infinity();
-  for (Index t = 0; t < T; ++t) {
-    const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(uv_deformation_gradient(surface, t, uv)).singularValues();
-    conformal(t) = s(1) > 0 ? s(0) / s(1) : inf;
-    area(t) = s(0) * s(1);
-    isometric(t) = s(1) > 0 ? std::max(s(0), 1.0 / s(1)) : inf;
-  }
+  tbb::parallel_for(tbb::blocked_range<Index>(0, T, 4096), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t) {
+      const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(uv_deformation_gradient(surface, t, uv)).singularValues();
+      conformal(t) = s(1) > 0 ? s(0) / s(1) : inf;
+      area(t) = s(0) * s(1);
+      isometric(t) = s(1) > 0 ? std::max(s(0), 1.0 / s(1)) : inf;
+    }
+  });
   const Eigen::VectorXd weights = element_measures(surface);
   d.conformal = summarize(conformal, weights);
   d.area = summarize(area, weights);
@@ -112,16 +125,19 @@ Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
-  check_disk_topology(surface);
-  ParametrizeResult out;
-  out.pins = user_pins ? *user_pins : default_pins(surface);
-  if (out.pins.positions.cols() != 2 || out.pins.positions.rows() != static_cast<Index>(out.pins.vertices.size()))
-    throw InvalidArgument("pins need one (u, v) per vertex");
   SmoothingNormOptions norm_options;
   norm_options.beta = options.beta;
   norm_options.scale_invariant = options.scale_invariant;
   norm_options.normalization = options.beta_normalization;
+  // The norm's interior edges and one set of boundary loops serve the topology check and the
+  // default pins too (each is a sort of all half-edges: ~15 ms at 160k triangles).
   const SmoothingNorm norm(surface, norm_options);
+  const std::vector<std::vector<Index>> loops = boundary_loops(surface);
+  check_disk_topology(surface, loops, norm.facets().count(), "");
+  ParametrizeResult out;
+  out.pins = user_pins ? *user_pins : default_pins(surface, loops);
+  if (out.pins.positions.cols() != 2 || out.pins.positions.rows() != static_cast<Index>(out.pins.vertices.size()))
+    throw InvalidArgument("pins need one (u, v) per vertex");
   const VertexConstraints constraints = VertexConstraints::of(out.pins);
 
   if (options.method == ParametrizeMethod::slim) {
