@@ -283,7 +283,8 @@ int main(int argc, char** argv) {
     std::printf("| triangles | solver | beta | assemble E (s) | W_n (s) | problem (s) | solve (s) | total (s) | CPU (s) |\n"
                 "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
 #ifdef SQE_HAS_REFILL
-    const std::vector<std::string> solvers = {"cholmod", "cholmod:ordering=default", "cholmod:ordering=nesdis"};
+    const std::vector<std::string> solvers = {"cholmod", "cholmod:split=never", "cholmod:ordering=default",
+                                              "cholmod:ordering=nesdis"};
 #else
     const std::vector<std::string> solvers = {"cholmod"};
 #endif

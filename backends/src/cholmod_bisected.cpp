@@ -61,7 +61,7 @@ BisectedCholesky::~BisectedCholesky() {
 }
 
 std::unique_ptr<BisectedCholesky> BisectedCholesky::analyze(const Eigen::SparseMatrix<double>& matrix,
-                                                            Eigen::Index max_separator, double max_flops_per_unknown,
+                                                            Eigen::Index max_separator, double nested_dissection_from,
                                                             std::string* why_not) {
   std::unique_ptr<BisectedCholesky> split(new BisectedCholesky);
   const int n = static_cast<int>(matrix.rows());
@@ -101,23 +101,18 @@ std::unique_ptr<BisectedCholesky> BisectedCholesky::analyze(const Eigen::SparseM
   bool ok[2] = {false, false};
   on_both_halves([&](int k) {
     const FewerOpenMpThreads openmp;
-    ok[k] = split->analyze_half(split->halves_[k], matrix, part, k, &why[k]);
+    ok[k] = split->analyze_half(split->halves_[k], matrix, part, k, nested_dissection_from, &why[k]);
   });
   for (int k = 0; k < 2; ++k)
     if (!ok[k]) {
       *why_not = why[k];
       return nullptr;
     }
-  for (const Half& half : split->halves_)
-    if (half.common.fl >= max_flops_per_unknown * static_cast<double>(half.global.size())) {
-      *why_not = "the halves' AMD fill is high (nested dissection of the whole orders it better)";
-      return nullptr;
-    }
   return split;
 }
 
 bool BisectedCholesky::analyze_half(Half& half, const Eigen::SparseMatrix<double>& matrix, const std::vector<int>& part,
-                                    int which, std::string* why_not) {
+                                    int which, double nested_dissection_from, std::string* why_not) {
   const int n = static_cast<int>(matrix.rows());
   for (int i = 0; i < n; ++i)
     if (part[i] == which) half.global.push_back(i);
@@ -148,38 +143,62 @@ bool BisectedCholesky::analyze_half(Half& half, const Eigen::SparseMatrix<double
   }
   half.value.resize(half.row.size());
 
-  // AMD on the half's own block (its leading columns, their leading rows), the separator after.
+  // The half's own block (its leading columns, their leading rows) ordered by AMD, or by
+  // CHOLMOD's nested dissection when AMD's factor costs nested_dissection_from flops per
+  // unknown or more (the whole matrix's rule, see the cholmod backend); the separator after.
   cholmod_sparse own = symmetric_lower_view(half.interior, half.interior, half.col_start.data(), half.row.data(),
                                             interior_count.data(), nullptr);
+  cholmod_sparse bordered =
+      symmetric_lower_view(size, size, half.col_start.data(), half.row.data(), nullptr, nullptr);
+  half.common.nmethods = 1;
+  half.common.method[0].ordering = CHOLMOD_GIVEN;
+  half.common.supernodal = CHOLMOD_SUPERNODAL;
+  const int s = static_cast<int>(separator_.size());
+  // The postorder of the elimination tree keeps the separator last when it is connected
+  // through the half, and makes larger supernodes; a separator node that the half does not
+  // reach may be moved forward, and then the order is taken as it is.
+  auto analyse = [&](const std::vector<int>& order) {
+    half.common.postorder = 1;
+    cholmod_factor* factor = cholmod_analyze_p(&bordered, const_cast<int*>(order.data()), nullptr, 0, &half.common);
+    if (!factor) return factor;
+    const int* perm = static_cast<const int*>(factor->Perm);
+    if (std::all_of(perm + size - s, perm + size, [&](int unknown) { return unknown >= half.interior; })) return factor;
+    cholmod_free_factor(&factor, &half.common);
+    half.common.postorder = 0;
+    return cholmod_analyze_p(&bordered, const_cast<int*>(order.data()), nullptr, 0, &half.common);
+  };
   std::vector<int> order(static_cast<size_t>(size));
+  for (int j = half.interior; j < size; ++j) order[j] = j;
   if (!cholmod_amd(&own, nullptr, 0, order.data(), &half.common)) {
     *why_not = "AMD failed on a half";
     return false;
   }
-  for (int j = half.interior; j < size; ++j) order[j] = j;
-  half.common.nmethods = 1;
-  half.common.method[0].ordering = CHOLMOD_GIVEN;
-  half.common.postorder = 1;
-  half.common.supernodal = CHOLMOD_SUPERNODAL;
-  cholmod_sparse bordered =
-      symmetric_lower_view(size, size, half.col_start.data(), half.row.data(), nullptr, nullptr);
-  half.factor = cholmod_analyze_p(&bordered, order.data(), nullptr, 0, &half.common);
+  half.factor = analyse(order);
+  if (half.factor && half.common.fl >= nested_dissection_from * static_cast<double>(size)) {
+    const double amd_flops = half.common.fl;
+    std::vector<int> parent(static_cast<size_t>(half.interior)), member(static_cast<size_t>(half.interior));
+    if (cholmod_nested_dissection(&own, nullptr, 0, order.data(), parent.data(), member.data(), &half.common) >= 0) {
+      cholmod_factor* dissected = analyse(order);
+      if (dissected && half.common.fl < amd_flops) {
+        cholmod_free_factor(&half.factor, &half.common);
+        half.factor = dissected;
+      } else {
+        cholmod_free_factor(&dissected, &half.common);
+      }
+    }
+  }
   if (!half.factor) {
     *why_not = "the symbolic analysis of a half failed";
     return false;
   }
-  // The postorder keeps the separator last when it is connected through the half; otherwise
-  // the trailing block is not the Schur complement and the split is not made.
   const int* perm = static_cast<const int*>(half.factor->Perm);
-  const int s = static_cast<int>(separator_.size());
   half.slot.resize(static_cast<size_t>(s));
   for (int a = 0; a < s; ++a) {
-    const int unknown = perm[size - s + a];
-    if (unknown < half.interior) {
-      *why_not = "the postordered analysis moved the separator from the end";
+    half.slot[a] = perm[size - s + a] - half.interior;
+    if (half.slot[a] < 0) {
+      *why_not = "CHOLMOD's analysis moved the separator from the end";
       return false;
     }
-    half.slot[a] = unknown - half.interior;
   }
   half.symbolic = cholmod_copy_factor(half.factor, &half.common);
   if (!half.symbolic) {

@@ -29,12 +29,13 @@ namespace sqe {
 class BisectedCholesky {
  public:
   /// Splits `matrix` (n x n, both triangles stored, the lower one read) with METIS's vertex
-  /// separator (cholmod_bisect) and analyses the two bordered halves. Null when the split does
-  /// not pay or cannot be made: a separator larger than `max_separator`, an empty half, a
-  /// half whose AMD factor costs at least `max_flops_per_unknown` flops per unknown (the whole
-  /// then wants nested dissection), or a CHOLMOD failure; `why_not` then says which.
+  /// separator (cholmod_bisect) and analyses the two bordered halves, each ordered by AMD, or
+  /// by CHOLMOD's nested dissection when AMD's factor of the half costs at least
+  /// `nested_dissection_from` flops per unknown (and nested dissection's costs fewer). Null
+  /// when the split cannot be made or does not pay: a separator larger than `max_separator`, an
+  /// empty half, or a CHOLMOD failure; `why_not` then says which.
   static std::unique_ptr<BisectedCholesky> analyze(const Eigen::SparseMatrix<double>& matrix, Eigen::Index max_separator,
-                                                   double max_flops_per_unknown, std::string* why_not);
+                                                   double nested_dissection_from, std::string* why_not);
   ~BisectedCholesky();
   BisectedCholesky(const BisectedCholesky&) = delete;
   BisectedCholesky& operator=(const BisectedCholesky&) = delete;
@@ -66,7 +67,7 @@ class BisectedCholesky {
   };
   BisectedCholesky();
   bool analyze_half(Half& half, const Eigen::SparseMatrix<double>& matrix, const std::vector<int>& part, int which,
-                    std::string* why_not);
+                    double nested_dissection_from, std::string* why_not);
   bool factorize_half(Half& half, const double* values, double& min_diagonal, double& max_diagonal);
 
   std::array<Half, 2> halves_;

@@ -2,7 +2,6 @@
 // (cholmod_bisected.h); CHOLMOD's headers stay in the backend's private files.
 #include <Eigen/CholmodSupport>
 #include <algorithm>
-#include <limits>
 #include <mutex>
 #include <string>
 
@@ -114,9 +113,7 @@ class CholmodSolver final : public LinearSolver {
     if (split_mode_ == "always" || (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns)) {
       std::string why_not;
       split_ = BisectedCholesky::analyze(matrix, split_mode_ == "always" ? kLargestSeparator : kLargestAutoSeparator,
-                                         split_mode_ == "always" ? std::numeric_limits<double>::infinity()
-                                                                 : kNestedDissectionFlopsPerUnknown,
-                                         &why_not);
+                                         kNestedDissectionFlopsPerUnknown, &why_not);
       if (split_) return {};
       if (split_mode_ == "always") return SolverStatus::failure("cholmod: split=always: " + why_not);
     }

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <sstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "sqe/errors.h"
 #include "sqe/sparse_products.h"
 #include "sqe/topology.h"
@@ -60,39 +63,77 @@ FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& const
     added[position[u]] += constraints.soft_weights[s];
     soft[position[u]] = 1;
   }
-  // Q_ff: the free columns come in increasing order of free index, so one pass fills them.
-  std::vector<int> outer(free + 1, 0), inner;
-  std::vector<double> values;
-  inner.reserve(static_cast<size_t>(Q.nonZeros()) + constraints.soft.size());
-  values.reserve(inner.capacity());
-  for (Index col = 0; col < n; ++col) {
-    const Index c = position[col];
-    if (c < 0) continue;
-    bool diagonal_pending = soft[c];
-    for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
-      const Index r = position[it.row()];
-      if (r < 0 || (cancelling && it.row() != col && cancelling->cancels(it.row(), col))) continue;
-      double value = it.value();
-      if (diagonal_pending && r >= c) {
-        diagonal_pending = false;
-        if (r == c) {
-          value += added[c];
-        } else {  // no stored diagonal: the soft weight alone, before the rows below it
-          inner.push_back(static_cast<int>(c));
-          values.push_back(added[c]);
-        }
-      }
-      inner.push_back(static_cast<int>(r));
-      values.push_back(value);
-    }
-    if (diagonal_pending) {
-      inner.push_back(static_cast<int>(c));
-      values.push_back(added[c]);
-    }
-    outer[c + 1] = static_cast<int>(inner.size());
+  // Q_ff, in parallel over its columns: counted, then written at their offsets. Column c is
+  // column `source[c]` of Q without the hard rows and the cancelling couplings, a soft weight
+  // added to its diagonal (stored first if Q has none there).
+  std::vector<Index> source(static_cast<size_t>(free));
+  for (Index col = 0; col < n; ++col)
+    if (position[col] >= 0) source[position[col]] = col;
+  SparseMatrix compressed;  // the arrays below need Q compressed
+  if (!Q.isCompressed()) {
+    compressed = Q;
+    compressed.makeCompressed();
   }
+  const SparseMatrix& packed = Q.isCompressed() ? Q : compressed;
+  const int* q_outer = packed.outerIndexPtr();
+  const int* q_inner = packed.innerIndexPtr();
+  const double* q_values = packed.valuePtr();
+  auto kept = [&](Index row, Index col) {
+    return position[row] >= 0 && !(cancelling && row != col && cancelling->cancels(row, col));
+  };
+  std::vector<int> outer(static_cast<size_t>(free) + 1, 0);
+  std::vector<char> keep(static_cast<size_t>(packed.nonZeros()), 0);  // per entry of Q: in Q_ff
+  tbb::parallel_for(tbb::blocked_range<Index>(0, free, 2048), [&](const tbb::blocked_range<Index>& range) {
+    for (Index c = range.begin(); c != range.end(); ++c) {
+      const Index col = source[c];
+      int count = 0;
+      bool has_diagonal = false;
+      for (int q = q_outer[col]; q < q_outer[col + 1]; ++q)
+        if (kept(q_inner[q], col)) {
+          keep[q] = 1;
+          ++count;
+          has_diagonal |= q_inner[q] == col;
+        }
+      outer[c + 1] = count + (soft[c] && !has_diagonal ? 1 : 0);
+    }
+  });
+  for (Index c = 0; c < free; ++c) outer[c + 1] += outer[c];
+  SparseMatrix free_free(free, free);
+  free_free.resizeNonZeros(outer[free]);
+  std::copy(outer.begin(), outer.end(), free_free.outerIndexPtr());
+  int* ff_inner = free_free.innerIndexPtr();
+  double* ff_values = free_free.valuePtr();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, free, 2048), [&](const tbb::blocked_range<Index>& range) {
+    for (Index c = range.begin(); c != range.end(); ++c) {
+      const Index col = source[c];
+      int next = outer[c];
+      bool diagonal_pending = soft[c];
+      for (int q = q_outer[col]; q < q_outer[col + 1]; ++q) {
+        if (!keep[q]) continue;
+        const Index r = position[q_inner[q]];
+        double value = q_values[q];
+        if (diagonal_pending && r >= c) {
+          diagonal_pending = false;
+          if (r == c) {
+            value += added[c];
+          } else {  // no stored diagonal: the soft weight alone, before the rows below it
+            ff_inner[next] = static_cast<int>(c);
+            ff_values[next++] = added[c];
+          }
+        }
+        ff_inner[next] = static_cast<int>(r);
+        ff_values[next++] = value;
+      }
+      if (diagonal_pending) {
+        ff_inner[next] = static_cast<int>(c);
+        ff_values[next++] = added[c];
+      }
+    }
+  });
   FreeFixedBlocks blocks;
-  blocks.free_free = from_arrays(free, free, outer, inner, values);
+  blocks.free_free = std::move(free_free);
+  std::vector<int> inner;
+  std::vector<double> values;
   // Q_fc: column h is the free rows of column hard[h].
   const Index hard = static_cast<Index>(constraints.hard.size());
   outer.assign(hard + 1, 0);
