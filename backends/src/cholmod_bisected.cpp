@@ -61,8 +61,8 @@ BisectedCholesky::~BisectedCholesky() {
 }
 
 std::unique_ptr<BisectedCholesky> BisectedCholesky::analyze(const Eigen::SparseMatrix<double>& matrix,
-                                                            Eigen::Index max_separator, double nested_dissection_from,
-                                                            std::string* why_not) {
+                                                            Eigen::Index max_separator, double max_dense_share,
+                                                            double nested_dissection_from, std::string* why_not) {
   std::unique_ptr<BisectedCholesky> split(new BisectedCholesky);
   const int n = static_cast<int>(matrix.rows());
   split->n_ = n;
@@ -108,6 +108,13 @@ std::unique_ptr<BisectedCholesky> BisectedCholesky::analyze(const Eigen::SparseM
       *why_not = why[k];
       return nullptr;
     }
+  // The dense step (T_k T_k^T twice and the Cholesky of S: about s^3 flops) against the halves.
+  const double s = static_cast<double>(separator);
+  if (s * s * s > max_dense_share * (split->halves_[0].common.fl + split->halves_[1].common.fl)) {
+    *why_not = "the separator's dense Schur complement (" + std::to_string(separator) +
+               " unknowns) would cost too large a share of the factorisation";
+    return nullptr;
+  }
   return split;
 }
 

@@ -32,10 +32,12 @@ class BisectedCholesky {
   /// separator (cholmod_bisect) and analyses the two bordered halves, each ordered by AMD, or
   /// by CHOLMOD's nested dissection when AMD's factor of the half costs at least
   /// `nested_dissection_from` flops per unknown (and nested dissection's costs fewer). Null
-  /// when the split cannot be made or does not pay: a separator larger than `max_separator`, an
-  /// empty half, or a CHOLMOD failure; `why_not` then says which.
+  /// when the split cannot be made or does not pay: a separator larger than `max_separator`
+  /// (its dense s x s blocks), a dense step (~s^3 flops) above `max_dense_share` of the halves'
+  /// factorisation flops, an empty half, or a CHOLMOD failure; `why_not` then says which.
   static std::unique_ptr<BisectedCholesky> analyze(const Eigen::SparseMatrix<double>& matrix, Eigen::Index max_separator,
-                                                   double nested_dissection_from, std::string* why_not);
+                                                   double max_dense_share, double nested_dissection_from,
+                                                   std::string* why_not);
   ~BisectedCholesky();
   BisectedCholesky(const BisectedCholesky&) = delete;
   BisectedCholesky& operator=(const BisectedCholesky&) = delete;

@@ -2,6 +2,7 @@
 // (cholmod_bisected.h); CHOLMOD's headers stay in the backend's private files.
 #include <Eigen/CholmodSupport>
 #include <algorithm>
+#include <limits>
 #include <mutex>
 #include <string>
 
@@ -88,10 +89,14 @@ constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 /// thread saves (LSCM of 160k triangles, 162k unknowns: bisection 0.08 s, analysis and
 /// factorisation 0.46 s whole, 0.26 s for the two halves at once).
 constexpr Eigen::Index kSplitFromUnknowns = 50000;
-/// The largest separator split=auto takes: its dense Schur complement costs ~s^3 flops and
-/// 8 s^2 bytes (1500: 3.4e9, 18 MB). Planar meshes of 160k-640k triangles split with 250-600.
-constexpr Eigen::Index kLargestAutoSeparator = 1500;
-/// The largest separator split=always takes (memory: 8 s^2 bytes, 288 MB).
+/// The largest separator split=auto takes: its dense blocks (S and the two T_k) take 24 s^2
+/// bytes (4000: 384 MB). Measured separators: LSCM of 160k triangles 276; planar ASAP (n = 4)
+/// 250k triangles 710 at beta 0 and 1064 at beta 0.4, 1M triangles 1416 and 2138.
+constexpr Eigen::Index kLargestAutoSeparator = 4000;
+/// split=auto also factorises whole when the separator's dense step (~s^3 flops) would exceed
+/// this share of the halves' factorisation flops (1M ASAP at beta 0.4: 9.8e9 of ~2e11).
+constexpr double kLargestDenseShare = 0.25;
+/// The largest separator split=always takes (memory: 24 s^2 bytes, 864 MB).
 constexpr Eigen::Index kLargestSeparator = 6000;
 
 class CholmodSolver final : public LinearSolver {
@@ -112,7 +117,9 @@ class CholmodSolver final : public LinearSolver {
     split_.reset();
     if (split_mode_ == "always" || (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns)) {
       std::string why_not;
-      split_ = BisectedCholesky::analyze(matrix, split_mode_ == "always" ? kLargestSeparator : kLargestAutoSeparator,
+      const bool always = split_mode_ == "always";
+      split_ = BisectedCholesky::analyze(matrix, always ? kLargestSeparator : kLargestAutoSeparator,
+                                         always ? std::numeric_limits<double>::infinity() : kLargestDenseShare,
                                          kNestedDissectionFlopsPerUnknown, &why_not);
       if (split_) return {};
       if (split_mode_ == "always") return SolverStatus::failure("cholmod: split=always: " + why_not);

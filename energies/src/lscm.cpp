@@ -4,8 +4,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <tbb/parallel_sort.h>
-
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/gradient_operator.h"
 
@@ -17,25 +15,35 @@ namespace {
 class LscmCancellingCouplings final : public CancellingCouplings {
  public:
   explicit LscmCancellingCouplings(const Mesh& mesh) : on_uneven_edge_(static_cast<size_t>(mesh.vertex_count()), 0) {
-    // (smaller vertex, larger vertex) -> number of traversals smaller -> larger minus larger -> smaller.
-    std::vector<std::pair<std::uint64_t, int>> directed;
-    directed.reserve(3 * static_cast<size_t>(mesh.element_count()));
-    for (Index t = 0; t < mesh.element_count(); ++t)
+    // Each triangle edge under its smaller vertex (a counting sort: one pass to count, one to
+    // place), with +1 when the triangle runs it smaller -> larger, -1 the other way; an edge is
+    // uneven when its traversals do not sum to 0.
+    const Index V = mesh.vertex_count(), T = mesh.element_count();
+    std::vector<int> start(static_cast<size_t>(V) + 1, 0);
+    for (Index t = 0; t < T; ++t)
+      for (int k = 0; k < 3; ++k) ++start[std::min(mesh.elements(t, k), mesh.elements(t, (k + 1) % 3)) + 1];
+    for (Index v = 0; v < V; ++v) start[v + 1] += start[v];
+    std::vector<std::pair<Index, int>> larger(static_cast<size_t>(start[V]));  // (larger vertex, +-1)
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (Index t = 0; t < T; ++t)
       for (int k = 0; k < 3; ++k) {
         const Index a = mesh.elements(t, k), b = mesh.elements(t, (k + 1) % 3);
-        directed.emplace_back(key(a, b), a < b ? 1 : -1);
+        larger[next[std::min(a, b)]++] = {std::max(a, b), a < b ? 1 : -1};
       }
-    tbb::parallel_sort(directed.begin(), directed.end());  // a total order: one result
-    for (size_t p = 0; p < directed.size();) {
-      int balance = 0;
-      size_t q = p;
-      for (; q < directed.size() && directed[q].first == directed[p].first; ++q) balance += directed[q].second;
-      if (balance != 0) {
-        uneven_.push_back(directed[p].first);
-        on_uneven_edge_[directed[p].first >> 32] = 1;
-        on_uneven_edge_[directed[p].first & 0xffffffffu] = 1;
+    for (Index v = 0; v < V; ++v) {
+      const auto first = larger.begin() + start[v], last = larger.begin() + start[v + 1];
+      std::sort(first, last);  // a few edges per vertex
+      for (auto p = first; p != last;) {
+        int balance = 0;
+        auto q = p;
+        for (; q != last && q->first == p->first; ++q) balance += q->second;
+        if (balance != 0) {
+          uneven_.push_back(key(v, p->first));  // in increasing order of key
+          on_uneven_edge_[v] = 1;
+          on_uneven_edge_[p->first] = 1;
+        }
+        p = q;
       }
-      p = q;
     }
   }
 
