@@ -87,6 +87,17 @@ Sparse random_spd(int n, int per_row, unsigned seed) {
   return A;
 }
 
+/// diag(A, B): two components, which a separator need not cut.
+Sparse block_diagonal(const Sparse& A, const Sparse& B) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (const auto& [M, offset] : {std::pair<const Sparse&, Eigen::Index>{A, 0}, {B, A.rows()}})
+    for (Eigen::Index j = 0; j < M.outerSize(); ++j)
+      for (Sparse::InnerIterator it(M, j); it; ++it) entries.emplace_back(it.row() + offset, it.col() + offset, it.value());
+  Sparse D(A.rows() + B.rows(), A.cols() + B.cols());
+  D.setFromTriplets(entries.begin(), entries.end());
+  return D;
+}
+
 double relative_residual(const Sparse& A, const Eigen::MatrixXd& x, const Eigen::MatrixXd& b) {
   return (A * x - b).norm() / b.norm();
 }
@@ -124,7 +135,8 @@ TEST(CholmodPreparedSolves, SolveLscmOnARealDisk) {
 
 TEST(CholmodSplit, AgreesWithTheWholeFactorisation) {
   if (!has_cholmod()) GTEST_SKIP() << "built without CHOLMOD";
-  for (const Sparse& A : {lscm_matrix(curved_patch(60, 0.3)), lscm_matrix(curved_patch(25, 0.3)), random_spd(1200, 4, 5)}) {
+  for (const Sparse& A : {lscm_matrix(curved_patch(60, 0.3)), lscm_matrix(curved_patch(25, 0.3)), random_spd(1200, 4, 5),
+                          block_diagonal(lscm_matrix(curved_patch(20, 0.3)), lscm_matrix(curved_patch(22, 0.2)))}) {
     const Eigen::MatrixXd B = test::random_matrix(A.rows(), 3, 7);
     auto whole = make_linear_solver(parse_solver_config("cholmod:split=never"));
     auto split = make_linear_solver(parse_solver_config("cholmod:split=always"));
