@@ -29,30 +29,6 @@ namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
 
-/// n x n symmetric, strictly diagonally dominant (so SPD), about `per_row` off-diagonal entries
-/// per row with random values and positions.
-Sparse random_spd(int n, int per_row, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> column(0, n - 1);
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 0.5);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < per_row / 2; ++k) {
-      const int j = column(rng);
-      if (j == i) continue;
-      const double v = value(rng);
-      entries.emplace_back(i, j, v);
-      entries.emplace_back(j, i, v);
-      diagonal(i) += std::abs(v);
-      diagonal(j) += std::abs(v);
-    }
-  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal(i));
-  Sparse A(n, n);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
-}
-
 /// The 5-point Laplacian of an nx x ny grid of nodes (Neumann boundary: rows sum to 0, the
 /// constants are its kernel). With `dirichlet`, every boundary node's row and column become
 /// the identity's (symmetric elimination of u = 0 there): SPD.
@@ -88,7 +64,7 @@ struct NamedMatrix {
 };
 
 std::vector<NamedMatrix> spd_matrices() {
-  return {{"random sparse SPD", random_spd(300, 8, 11)}, {"Dirichlet Laplacian", grid_laplacian(20, 15, true)}};
+  return {{"random sparse SPD", test::random_spd(300, 8, 11)}, {"Dirichlet Laplacian", grid_laplacian(20, 15, true)}};
 }
 
 SolverOptions options_for(const std::string& name) {

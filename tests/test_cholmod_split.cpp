@@ -4,8 +4,7 @@
 // symbolic pattern (LSCM's decoupled u and v), which CHOLMOD's block solves misread before.
 #include <Eigen/Dense>
 #include <algorithm>
-#include <cmath>
-#include <random>
+#include <vector>
 
 #include "sqe/apps/parametrization.h"
 #include "sqe/assembly.h"
@@ -62,31 +61,6 @@ Sparse lscm_matrix(const Mesh& disk) {
   return kept.matrix;
 }
 
-/// n x n symmetric, strictly diagonally dominant (SPD), `per_row` random off-diagonal entries
-/// per row: a graph with no small separator, whose halves AMD orders with high fill (so the
-/// split orders them by nested dissection).
-Sparse random_spd(int n, int per_row, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> column(0, n - 1);
-  std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 0.5);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < per_row; ++k) {
-      const int j = column(rng);
-      if (j == i) continue;
-      const double v = value(rng);
-      entries.emplace_back(i, j, v);
-      entries.emplace_back(j, i, v);
-      diagonal(i) += std::abs(v);
-      diagonal(j) += std::abs(v);
-    }
-  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal(i));
-  Sparse A(n, n);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
-}
-
 /// diag(A, B): two components, which a separator need not cut.
 Sparse block_diagonal(const Sparse& A, const Sparse& B) {
   std::vector<Eigen::Triplet<double>> entries;
@@ -135,8 +109,13 @@ TEST(CholmodPreparedSolves, SolveLscmOnARealDisk) {
 
 TEST(CholmodSplit, AgreesWithTheWholeFactorisation) {
   if (!has_cholmod()) GTEST_SKIP() << "built without CHOLMOD";
-  for (const Sparse& A : {lscm_matrix(curved_patch(60, 0.3)), lscm_matrix(curved_patch(25, 0.3)), random_spd(1200, 4, 5),
-                          block_diagonal(lscm_matrix(curved_patch(20, 0.3)), lscm_matrix(curved_patch(22, 0.2)))}) {
+  // LSCM disks; a random graph with no small separator, whose halves AMD orders with high fill
+  // (the split orders them by nested dissection) and whose postorder would move the separator;
+  // two components.
+  const std::vector<Sparse> matrices = {
+      lscm_matrix(curved_patch(60, 0.3)), lscm_matrix(curved_patch(25, 0.3)), test::random_spd(1200, 8, 5),
+      block_diagonal(lscm_matrix(curved_patch(20, 0.3)), lscm_matrix(curved_patch(22, 0.2)))};
+  for (const Sparse& A : matrices) {
     const Eigen::MatrixXd B = test::random_matrix(A.rows(), 3, 7);
     auto whole = make_linear_solver(parse_solver_config("cholmod:split=never"));
     auto split = make_linear_solver(parse_solver_config("cholmod:split=always"));

@@ -2,10 +2,14 @@
 // Helpers shared by the tests: the external data folder and small generated meshes.
 #include <gtest/gtest.h>
 
+#include <Eigen/Sparse>
+
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "sqe/backends.h"
 #include "sqe/mesh.h"
@@ -41,6 +45,30 @@ inline Mesh jittered_grid(int nx, int ny, unsigned seed = 1, double amount = 0.2
       mesh.vertices(v, 1) += jitter(rng);
     }
   return mesh;
+}
+
+/// n x n symmetric, strictly diagonally dominant (so SPD), about `per_row` off-diagonal entries
+/// per row with random values and positions.
+inline Eigen::SparseMatrix<double> random_spd(int n, int per_row, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> column(0, n - 1);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 0.5);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < per_row / 2; ++k) {
+      const int j = column(rng);
+      if (j == i) continue;
+      const double v = value(rng);
+      entries.emplace_back(i, j, v);
+      entries.emplace_back(j, i, v);
+      diagonal(i) += std::abs(v);
+      diagonal(j) += std::abs(v);
+    }
+  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal(i));
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
 }
 
 /// A matrix of standard normal entries from a fixed seed.
