@@ -130,6 +130,14 @@ TEST(CholmodSplit, AgreesWithTheWholeFactorisation) {
     EXPECT_LT(relative_residual(A, x_split, B), 1e-10);
     EXPECT_LT((x_split - x_whole).cwiseAbs().maxCoeff(), 1e-9 * x_whole.cwiseAbs().maxCoeff());
     EXPECT_FALSE(x_split == x_whole) << "the same bits: was the split made?";
+    // An uncompressed matrix (Eigen's per-column free space) is split as its compressed self.
+    Sparse uncompressed = A;
+    uncompressed.uncompress();
+    auto from_uncompressed = make_linear_solver(parse_solver_config("cholmod:split=always"));
+    Eigen::MatrixXd x_uncompressed;
+    ASSERT_TRUE(from_uncompressed->analyze(uncompressed).success && from_uncompressed->factorize(uncompressed).success);
+    ASSERT_TRUE(from_uncompressed->solve(B, x_uncompressed).success);
+    EXPECT_TRUE(x_uncompressed == x_split);
     // The pivot ratio is that of one Cholesky factor of A in another ordering: the same order of
     // magnitude (min / max diagonal of L squared), not the same number.
     ASSERT_TRUE(whole_status.pivot_ratio && split_status.pivot_ratio);

@@ -110,7 +110,7 @@ std::unique_ptr<BisectedCholesky> BisectedCholesky::analyze(const Eigen::SparseM
     }
   // The dense step (T_k T_k^T twice and the Cholesky of S: about s^3 flops) against the halves.
   const double s = static_cast<double>(separator);
-  if (s * s * s > max_dense_share * (split->halves_[0].common.fl + split->halves_[1].common.fl)) {
+  if (s * s * s > max_dense_share * (split->halves_[0].flops + split->halves_[1].flops)) {
     *why_not = "the separator's dense Schur complement (" + std::to_string(separator) +
                " unknowns) would cost too large a share of the factorisation";
     return nullptr;
@@ -181,14 +181,15 @@ bool BisectedCholesky::analyze_half(Half& half, const Eigen::SparseMatrix<double
     return false;
   }
   half.factor = analyse(order);
-  if (half.factor && half.common.fl >= nested_dissection_from * static_cast<double>(size)) {
-    const double amd_flops = half.common.fl;
+  half.flops = half.common.fl;
+  if (half.factor && half.flops >= nested_dissection_from * static_cast<double>(size)) {
     std::vector<int> parent(static_cast<size_t>(half.interior)), member(static_cast<size_t>(half.interior));
     if (cholmod_nested_dissection(&own, nullptr, 0, order.data(), parent.data(), member.data(), &half.common) >= 0) {
       cholmod_factor* dissected = analyse(order);
-      if (dissected && half.common.fl < amd_flops) {
+      if (dissected && half.common.fl < half.flops) {
         cholmod_free_factor(&half.factor, &half.common);
         half.factor = dissected;
+        half.flops = half.common.fl;
       } else {
         cholmod_free_factor(&dissected, &half.common);
       }

@@ -61,6 +61,7 @@ class BisectedCholesky {
     cholmod_factor* symbolic = nullptr;  // the supernodal analysis, to factorise after make_simplicial
     std::vector<int> global;             // local unknown -> the matrix's: this half's, then the separator
     int interior = 0;                    // how many of `global` are this half's own
+    double flops = 0;                    // of the chosen analysis (CHOLMOD's estimate)
     std::vector<int> col_start, row;     // the bordered half, lower triangle, local numbering (CSC)
     std::vector<int> source;             // where each stored value sits in the matrix's valuePtr()
     std::vector<double> value;

@@ -99,6 +99,16 @@ constexpr double kLargestDenseShare = 0.25;
 /// The largest separator split=always takes (memory: 24 s^2 bytes, 864 MB).
 constexpr Eigen::Index kLargestSeparator = 6000;
 
+/// `matrix`, or a compressed copy of it kept in `copy` when it is not: the split reads the
+/// arrays of a compressed matrix, and the positions of its values.
+const Eigen::SparseMatrix<double>& compressed(const Eigen::SparseMatrix<double>& matrix,
+                                              Eigen::SparseMatrix<double>& copy) {
+  if (matrix.isCompressed()) return matrix;
+  copy = matrix;
+  copy.makeCompressed();
+  return copy;
+}
+
 class CholmodSolver final : public LinearSolver {
  public:
   CholmodSolver(const DirectOptions& options, const std::string& ordering, const std::string& split)
@@ -118,7 +128,8 @@ class CholmodSolver final : public LinearSolver {
     if (split_mode_ == "always" || (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns)) {
       std::string why_not;
       const bool always = split_mode_ == "always";
-      split_ = BisectedCholesky::analyze(matrix, always ? kLargestSeparator : kLargestAutoSeparator,
+      Eigen::SparseMatrix<double> copy;
+      split_ = BisectedCholesky::analyze(compressed(matrix, copy), always ? kLargestSeparator : kLargestAutoSeparator,
                                          always ? std::numeric_limits<double>::infinity() : kLargestDenseShare,
                                          kNestedDissectionFlopsPerUnknown, &why_not);
       if (split_) return {};
@@ -144,7 +155,10 @@ class CholmodSolver final : public LinearSolver {
     return SolverStatus::failure("cholmod: symbolic analysis failed");
   }
   SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
-    if (split_) return split_->factorize(matrix, options_);
+    if (split_) {
+      Eigen::SparseMatrix<double> copy;
+      return split_->factorize(compressed(matrix, copy), options_);
+    }
     const FewerOpenMpThreads openmp;
     llt_.factorize_supernodal(matrix);
     if (llt_.info() != Eigen::Success)
