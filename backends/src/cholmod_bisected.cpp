@@ -3,7 +3,6 @@
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include <tbb/parallel_invoke.h>
@@ -218,11 +217,7 @@ bool BisectedCholesky::analyze_half(Half& half, const Eigen::SparseMatrix<double
 
 bool BisectedCholesky::factorize_half(Half& half, const double* values, double& min_diagonal, double& max_diagonal) {
   for (size_t q = 0; q < half.source.size(); ++q) half.value[q] = values[half.source[q]];
-  if (!half.factor->is_super) {  // make_simplicial ran: start from the supernodal analysis again
-    cholmod_free_factor(&half.factor, &half.common);
-    half.factor = cholmod_copy_factor(half.symbolic, &half.common);
-    if (!half.factor) return false;
-  }
+  if (!restore_supernodal_analysis(half.factor, half.symbolic, &half.common)) return false;
   const int size = static_cast<int>(half.global.size());
   cholmod_sparse bordered =
       symmetric_lower_view(size, size, half.col_start.data(), half.row.data(), nullptr, half.value.data());

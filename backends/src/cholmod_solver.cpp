@@ -56,10 +56,7 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
   }
   /// factorize on the supernodal analysis, also after a to_simplicial().
   void factorize_supernodal(const Eigen::SparseMatrix<double>& matrix) {
-    if (symbolic_ && !m_cholmodFactor->is_super) {
-      cholmod_free_factor(&m_cholmodFactor, &cholmod());
-      m_cholmodFactor = cholmod_copy_factor(symbolic_, &cholmod());
-    }
+    restore_supernodal_analysis(m_cholmodFactor, symbolic_, &cholmod());
     factorize(matrix);
   }
   /// The numeric supernodal factor as a simplicial LL^T one without the relaxed supernodes'
@@ -86,8 +83,8 @@ constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 
 /// split=auto splits the factorisation in two halves (cholmod_bisected.h) from this many
 /// unknowns on, when ordering is auto. Below it METIS's bisection costs about what the second
-/// thread saves (LSCM of 160k triangles, 162k unknowns: bisection 0.08 s, analysis and
-/// factorisation 0.46 s whole, 0.26 s for the two halves at once).
+/// thread saves (LSCM of 160k triangles, 162k unknowns: analysis and factorisation 0.46 s whole,
+/// 0.36 s split: bisection 0.085 s, the halves' analysis 0.075 s and factorisation 0.20 s).
 constexpr Eigen::Index kSplitFromUnknowns = 50000;
 /// The largest separator split=auto takes: its dense blocks (S and the two T_k) take 24 s^2
 /// bytes (4000: 384 MB). Measured separators: LSCM of 160k triangles 276; planar ASAP (n = 4)
@@ -133,7 +130,7 @@ class CholmodSolver final : public LinearSolver {
                                          always ? std::numeric_limits<double>::infinity() : kLargestDenseShare,
                                          kNestedDissectionFlopsPerUnknown, &why_not);
       if (split_) return {};
-      if (split_mode_ == "always") return SolverStatus::failure("cholmod: split=always: " + why_not);
+      if (always) return SolverStatus::failure("cholmod: split=always: " + why_not);
     }
     const FewerOpenMpThreads openmp;
     set_ordering(llt_.cholmod(), ordering_);
@@ -234,7 +231,8 @@ std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& options) 
     split = it->second;
   }
   if (split == "always" && ordering != "auto")
-    throw InvalidArgument("cholmod: split=always orders the halves with AMD; it takes no ordering=" + ordering);
+    throw InvalidArgument("cholmod: split=always orders the halves itself (AMD or nested dissection); it takes no ordering=" +
+                          ordering);
   return std::make_unique<CholmodSolver>(options.direct, ordering, split);
 }
 

@@ -39,4 +39,9 @@ class FewerOpenMpThreads {
 /// of memory (the factor stays as it was).
 void make_simplicial_without_zeros(cholmod_factor* L, cholmod_common* common);
 
+/// Before a factorisation: a `factor` that make_simplicial_without_zeros turned simplicial
+/// becomes a copy of the kept supernodal analysis `symbolic` again (a supernodal one, or no
+/// `symbolic`, is left as it is). False when CHOLMOD runs out of memory (`factor` is then null).
+bool restore_supernodal_analysis(cholmod_factor*& factor, cholmod_factor* symbolic, cholmod_common* common);
+
 }  // namespace sqe

@@ -141,7 +141,7 @@ FreeFixedBlocks split_free_fixed(const SparseMatrix& Q, const Constraints& const
   values.clear();
   for (Index h = 0; h < hard; ++h) {
     for (SparseMatrix::InnerIterator it(Q, constraints.hard[h]); it; ++it)
-      if (position[it.row()] >= 0 && !(cancelling && cancelling->cancels(it.row(), constraints.hard[h]))) {
+      if (kept(it.row(), constraints.hard[h])) {
         inner.push_back(static_cast<int>(position[it.row()]));
         values.push_back(it.value());
       }
