@@ -18,5 +18,6 @@ sqe_add_component(energies
   src/laplacian_editing.cpp
   src/spokes_rims_arap.cpp
   src/symmetric_dirichlet.cpp
-  src/tutte.cpp)
+  src/tutte.cpp
+  src/uneven_edge_couplings.cpp)
 target_link_libraries(sqe_energies PUBLIC sqe::core)

@@ -5,6 +5,7 @@
 #include "sqe/energies/deformation_gradient.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"
+#include "sqe/topology.h"
 #include "test_support.h"
 
 namespace sqe {
@@ -98,6 +99,98 @@ TEST(Asap, RegularisationTradesIntegralForVariation) {
     EXPECT_LT(r.variation_energy, last_variation) << beta;
     last_integral = r.integral_energy;
     last_variation = r.variation_energy;
+  }
+}
+
+/// A jittered grid with one interior vertex pushed past its neighbours: the triangles around it
+/// fold over (clockwise in the plane, counter-clockwise in their vertex order), so the couplings
+/// must follow each triangle's orientation in the plane, not its vertex order.
+Mesh folded_grid() {
+  Mesh mesh = test::jittered_grid(10, 7, 4, 0.1);
+  mesh.vertices.row(3 * 11 + 4) += Eigen::RowVector2d(1.7, 0.4);
+  return mesh;
+}
+
+TEST(Asap, CancellingCouplingsAreZeroAtEveryBetaAndTheBoundaryOnesAQuarter) {
+  // (u_i, v_j) of E^T A_n E sums -A_t (g_i x g_j) / 2 = +-1/4 over the triangles of edge ij: zero
+  // across interior edges and for i = j; the variation term adds none (jumps of grad u and
+  // grad v across an edge are both normal to it), whatever the facet weights.
+  const Mesh mesh = folded_grid();
+  const AsapEnergy asap(mesh);
+  const RowMatrix E = assemble_operator(asap);
+  const auto cancelling = asap.cancelling_couplings();
+  ASSERT_TRUE(cancelling);
+  EXPECT_TRUE(cancelling->cancel_in_facet_jumps());
+  // Kept: boundary edges (one triangle: 1/4) and the edges between a folded and an unfolded
+  // triangle (the two add up: 1/2).
+  const Index boundary_edges = static_cast<Index>(boundary_loops(mesh).front().size());
+  const InteriorFacets facets = interior_facets(mesh);
+  const auto area = [&](Index t) {
+    const auto corner = [&](int k) { return Eigen::Vector2d(mesh.vertices.row(mesh.elements(t, k))); };
+    return signed_area(corner(0), corner(1), corner(2));
+  };
+  Index fold_edges = 0;
+  for (Index e = 0; e < facets.count(); ++e) fold_edges += (area(facets.left(e)) < 0) != (area(facets.right(e)) < 0);
+  ASSERT_GE(fold_edges, 3);
+  for (double beta : {0.0, 0.4}) {
+    SmoothingNormOptions options;
+    options.beta = beta;
+    options.facet_weights = (Eigen::VectorXd::Random(interior_facets(mesh).count()).array() + 1.5).matrix();
+    const SparseMatrix Q = SmoothingNorm(mesh, options).normal_matrix(E);
+    Index cancelled = 0, kept_boundary = 0, kept_fold = 0;
+    double largest_cancelled = 0.0, largest = 0.0;
+    for (Index col = 0; col < Q.cols(); ++col)
+      for (SparseMatrix::InnerIterator it(Q, col); it; ++it) {
+        largest = std::max(largest, std::abs(it.value()));
+        EXPECT_EQ(cancelling->cancels(it.row(), col), cancelling->cancels(col, it.row()));
+        if (cancelling->cancels(it.row(), col)) {
+          ++cancelled;
+          largest_cancelled = std::max(largest_cancelled, std::abs(it.value()));
+        } else if ((it.row() ^ col) & 1) {
+          const double kept = std::abs(it.value());
+          kept_boundary += std::abs(kept - (1.0 - beta) / 4.0) < 1e-13;
+          kept_fold += std::abs(kept - (1.0 - beta) / 2.0) < 1e-13;
+        }
+      }
+    EXPECT_LT(largest_cancelled, 1e-15 * largest) << beta;
+    // (u_i, v_j), (u_j, v_i) and their transposes.
+    EXPECT_EQ(kept_boundary, 4 * boundary_edges) << beta;
+    EXPECT_EQ(kept_fold, 4 * fold_edges) << beta;
+    EXPECT_GT(cancelled, Q.nonZeros() * 2 / 5) << beta;
+  }
+  // LARAP's u-v terms (u_y v_x) do not cancel: it names none.
+  EXPECT_FALSE(LarapEnergy(mesh).cancelling_couplings());
+}
+
+TEST(Asap, LeavingOutTheCancellingCouplingsChangesTheSolutionByRoundOffOnlyAtEveryBeta) {
+  const Mesh mesh = folded_grid();
+  const AsapEnergy asap(mesh);
+  const std::vector<Index> handles = {0, 10, 70, 87};
+  Eigen::MatrixXd moved(4, 2);
+  moved << 0, 0, 11, 1, -1, 8, 12, 9;
+  for (double beta : {0.0, 0.4}) {
+    const SmoothingNorm norm(mesh, {beta, {}, false});
+    const EnergyMinimizer minimizer(asap, norm, VertexConstraints::hard(handles));
+    EXPECT_TRUE(minimizer.problem().leaves_out_cancelling()) << beta;
+    const Eigen::MatrixXd x = minimizer.solve(moved).positions;
+    // The same problem with every entry kept.
+    const QuadraticProblem whole(minimizer.energy_operator(), norm, minimizer.problem().constraints(),
+                                 make_linear_solver({}));
+    EXPECT_FALSE(whole.leaves_out_cancelling());
+    Eigen::MatrixXd hard(8, 1);
+    for (int h = 0; h < 4; ++h) hard.middleRows(2 * h, 2) = moved.row(h).transpose();
+    const Eigen::MatrixXd u =
+        whole.solve(Eigen::MatrixXd::Zero(minimizer.energy_operator().rows(), 1), hard).solution;
+    double apart = 0.0;
+    for (Index v = 0; v < mesh.vertex_count(); ++v)
+      apart = std::max(apart, std::max(std::abs(u(2 * v) - x(v, 0)), std::abs(u(2 * v + 1) - x(v, 1))));
+    EXPECT_LT(apart, 1e-11 * 12) << beta;
+    EXPECT_GT(apart, 0.0) << beta;  // the round-off was there, and is gone
+    const SparseMatrix& Q = minimizer.problem().normal_matrix();
+    const auto cancelling = asap.cancelling_couplings();
+    EXPECT_LT(split_free_fixed(Q, whole.constraints(), cancelling.get()).free_free.nonZeros(),
+              split_free_fixed(Q, whole.constraints()).free_free.nonZeros() * 3 / 5)
+        << beta;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include "sqe/energies/deformation_gradient.h"
 #include "sqe/errors.h"
+#include "uneven_edge_couplings.h"
 
 namespace sqe {
 
@@ -31,6 +32,16 @@ Eigen::Matrix4d larap_projection() {
 
 AsapEnergy::AsapEnergy(Mesh planar_mesh)
     : LinearPlanarDeformationEnergy(std::move(planar_mesh), asap_projection(), Eigen::Vector4d::Zero()) {}
+
+std::shared_ptr<const CancellingCouplings> AsapEnergy::cancelling_couplings() const {
+  // g_i x g_j follows the triangle's orientation in the plane, not its vertex order alone.
+  std::vector<signed char> orientation(static_cast<size_t>(mesh_.element_count()));
+  for (Index t = 0; t < mesh_.element_count(); ++t) {
+    const auto corner = [&](int k) { return Eigen::Vector2d(mesh_.vertices.row(mesh_.elements(t, k))); };
+    orientation[static_cast<size_t>(t)] = signed_area(corner(0), corner(1), corner(2)) < 0.0 ? -1 : 1;
+  }
+  return uneven_edge_couplings(mesh_, orientation, true);
+}
 
 LarapEnergy::LarapEnergy(Mesh planar_mesh)
     : LinearPlanarDeformationEnergy(std::move(planar_mesh), larap_projection(), Eigen::Vector4d(1, 0, 0, 1)) {}

@@ -251,9 +251,12 @@ void QuadraticProblem::form_and_factorize() {
     norm_->update_normal_matrix(E_, normal_, none);
     formed_ = true;
   }
-  // At beta = 0 the entries that cancel analytically hold round-off only: left out, they are
-  // the structural zeros they are (LSCM: half of the stored entries, not filled by the factor).
-  leaves_out_cancelling_ = cancelling_ && norm_->integrates_by_measure();
+  // Entries that cancel analytically hold round-off only: left out, they are the structural
+  // zeros they are (LSCM at beta = 0, planar ASAP at every beta: half of the stored entries,
+  // not filled by the factor).
+  leaves_out_cancelling_ = cancelling_ && (norm_->integrates_by_measure() ||
+                                           (cancelling_->cancel_in_facet_jumps() &&
+                                            norm_->integrates_by_measure_and_facet_jumps()));
   FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_, leaves_out_cancelling_ ? cancelling_.get() : nullptr);
   free_fixed_ = std::move(blocks.free_fixed);
   const SparseMatrix& free_free = blocks.free_free;

@@ -29,6 +29,12 @@ class AsapEnergy final : public LinearPlanarDeformationEnergy {
   explicit AsapEnergy(Mesh planar_mesh);
   /// A similarity has 4 degrees of freedom: two vertices per component.
   int constrained_vertices_needed() const override { return 2; }
+  /// The u-v couplings that cancel, at every beta: a triangle adds -A_t (g_i x g_j) / 2 = +-1/4 to
+  /// (u_i, v_j), the sign given by the direction of edge ij in it times the sign of its area,
+  /// so only boundary edges keep theirs; and across an interior edge the jumps of grad u and
+  /// grad v are both normal to it, so the variation term adds no u-v coupling at all. Half of
+  /// the stored entries of E^T W_n E, and about a third of the factorisation's time.
+  std::shared_ptr<const CancellingCouplings> cancelling_couplings() const override;
 };
 
 /// Linearised as-rigid-as-possible (LARAP, sec. 5.1): F_t - R†_t with the linearised rotation;

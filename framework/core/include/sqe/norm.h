@@ -74,6 +74,11 @@ class Norm {
   /// coupling two sites (SmoothingNorm at beta = 0). Entries an energy names as cancelling
   /// (Energy::cancelling_couplings) are zero in E^T N E only then. The default: false.
   virtual bool integrates_by_measure() const { return false; }
+  /// Whether N = a A_n + D_n^T B_n D_n for some a >= 0 and facet weights B >= 0, D the jumps
+  /// across interior facets (SmoothingNorm at every beta). Entries an energy names as cancelling
+  /// with CancellingCouplings::cancel_in_facet_jumps() are zero in E^T N E then. The default:
+  /// integrates_by_measure().
+  virtual bool integrates_by_measure_and_facet_jumps() const { return integrates_by_measure(); }
 
   /// The matrix N_n = N ⊗ I_n itself: n sites() x n sites().
   virtual SparseMatrix matrix(int n) const = 0;

@@ -65,8 +65,10 @@ class QuadraticProblem {
   /// InvalidArgument as above, and for a null solver.
   /// `cancelling` (optional, shared with the caller): entries of E^T A_n E that cancel
   /// analytically (Energy::cancelling_couplings); while the norm integrates by measure
-  /// (Norm::integrates_by_measure, beta = 0) the factorised block and Q_fc leave them out, and
-  /// normal_matrix() still holds the assembled round-off.
+  /// (Norm::integrates_by_measure, beta = 0), or at every beta when they also cancel in the
+  /// facet jumps (CancellingCouplings::cancel_in_facet_jumps with
+  /// Norm::integrates_by_measure_and_facet_jumps), the factorised block and Q_fc leave them
+  /// out, and normal_matrix() still holds the assembled round-off.
   QuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
                    std::unique_ptr<LinearSolver> solver,
                    std::shared_ptr<const CancellingCouplings> cancelling = nullptr);

@@ -82,6 +82,7 @@ class SmoothingNorm final : public Norm {
   /// True at beta = 0 (W_n = A_n) unless the facet couplings are kept as explicit zeros
   /// (facet_pattern_at_zero: the pattern of beta > 0 is wanted, so nothing is left out).
   bool integrates_by_measure() const override { return beta_ == 0.0 && couplings_.neighbour.empty(); }
+  bool integrates_by_measure_and_facet_jumps() const override { return true; }
   /// W_n.                                                n|T| x n|T|
   SparseMatrix matrix(int n) const override;
 
