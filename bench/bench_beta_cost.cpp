@@ -6,7 +6,7 @@
 //      and factorise times (CHOLMOD called directly, as the cholmod backend calls it).
 //   3. The whole run through the library: assemble E, build W_n, QuadraticProblem with the
 //      cholmod backend (E^T W_n E, elimination, analyse, factorise), one solve; and its beta 0.4 /
-//      beta 0 ratio.
+//      beta 0 ratio; "+all" rows keep ASAP's cancelling u-v couplings in the factorised block.
 // `sqe_bench_beta_cost [--repeats R] [--threads T] [--tables 123] [triangles ...]` (defaults: 3,
 // all, 123, 250000). Times are wall seconds with process CPU seconds in parentheses (the machine
 // is shared: CPU time is the steadier one).
@@ -144,7 +144,13 @@ const char* ordering_name(int ordering) {
 void ordering_table(const Scene& s, int repeats) {
   for (double beta : {0.0, 0.4}) {
     const SmoothingNorm norm = make_norm(s.mesh, beta);
-    const SparseMatrix A = split_free_fixed(norm.normal_matrix(s.E), s.constraints).free_free;
+#ifdef SQE_HAS_REFILL
+    // The block QuadraticProblem factorises: ASAP's cancelling u-v couplings left out.
+    const auto cancelling = s.energy->cancelling_couplings();
+#else
+    const std::shared_ptr<const CancellingCouplings> cancelling;
+#endif
+    const SparseMatrix A = split_free_fixed(norm.normal_matrix(s.E), s.constraints, cancelling.get()).free_free;
     for (const char* ordering : {"default", "amd", "metis", "nesdis"}) {
       double lnz = 0, flops = 0;
       std::string chosen;
@@ -197,7 +203,9 @@ struct RunTimes {
 };
 
 /// One whole run, each stage timed once.
-RunTimes whole_run(long triangles, double beta, const std::string& solver) {
+/// `all_entries`: keep ASAP's cancelling u-v couplings in the factorised block (as before they
+/// were named).
+RunTimes whole_run(long triangles, double beta, const std::string& solver, bool all_entries) {
   RunTimes t;
   const double c0 = cpu_seconds();
   auto t0 = Clock::now();
@@ -221,7 +229,14 @@ RunTimes whole_run(long triangles, double beta, const std::string& solver) {
   Eigen::MatrixXd values(8, 1);
   values << 0, 0, 1, 0, 0.2, 1.3, 1.4, 0.9;
   lap();
+#ifdef SQE_HAS_REFILL
+  // As EnergyMinimizer builds it: the energy's cancelling couplings left out.
+  const QuadraticProblem problem(E, norm, constraints, make_linear_solver(parse_solver_config(solver)),
+                                 all_entries ? nullptr : energy.cancelling_couplings());
+#else
+  (void)all_entries;
   const QuadraticProblem problem(E, norm, constraints, parse_solver_config(solver));
+#endif
   t.problem = lap();
   const SolveResult result = problem.solve(Eigen::MatrixXd::Zero(E.rows(), 1), values);
   t.solve = lap();
@@ -230,19 +245,22 @@ RunTimes whole_run(long triangles, double beta, const std::string& solver) {
   return t;
 }
 
-void whole_run_table(long triangles, int repeats, const std::vector<std::string>& solvers) {
-  for (const std::string& solver : solvers) {
+void whole_run_table(long triangles, int repeats, const std::vector<std::string>& variants) {
+  for (const std::string& variant : variants) {
+    // "NAME+all": the solver NAME with every entry kept.
+    const bool all_entries = variant.size() > 4 && variant.compare(variant.size() - 4, 4, "+all") == 0;
+    const std::string solver = all_entries ? variant.substr(0, variant.size() - 4) : variant;
     RunTimes runs[2];
     for (int b = 0; b < 2; ++b) {
       std::vector<RunTimes> all;
-      for (int r = 0; r < repeats; ++r) all.push_back(whole_run(triangles, b == 0 ? 0.0 : 0.4, solver));
+      for (int r = 0; r < repeats; ++r) all.push_back(whole_run(triangles, b == 0 ? 0.0 : 0.4, solver, all_entries));
       std::sort(all.begin(), all.end(), [](const RunTimes& x, const RunTimes& y) { return x.total() < y.total(); });
       runs[b] = all[all.size() / 2];
-      std::printf("| %ld | %s | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", triangles, solver.c_str(),
+      std::printf("| %ld | %s | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", triangles, variant.c_str(),
                   b == 0 ? 0.0 : 0.4, runs[b].assemble, runs[b].norm, runs[b].problem, runs[b].solve, runs[b].total(),
                   runs[b].cpu);
     }
-    std::printf("| %ld | %s | ratio | | | %.2f | | %.2f | %.2f |\n", triangles, solver.c_str(),
+    std::printf("| %ld | %s | ratio | | | %.2f | | %.2f | %.2f |\n", triangles, variant.c_str(),
                 runs[1].problem / runs[0].problem, runs[1].total() / runs[0].total(), runs[1].cpu / runs[0].cpu);
   }
 }
@@ -283,8 +301,9 @@ int main(int argc, char** argv) {
     std::printf("| triangles | solver | beta | assemble E (s) | W_n (s) | problem (s) | solve (s) | total (s) | CPU (s) |\n"
                 "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
 #ifdef SQE_HAS_REFILL
-    const std::vector<std::string> solvers = {"cholmod", "cholmod:split=never", "cholmod:ordering=default",
-                                              "cholmod:ordering=nesdis"};
+    // "+all": ASAP's cancelling couplings kept (as before ASAP named them).
+    const std::vector<std::string> solvers = {"cholmod", "cholmod+all", "cholmod:split=never",
+                                              "cholmod:split=never+all", "cholmod:ordering=nesdis"};
 #else
     const std::vector<std::string> solvers = {"cholmod"};
 #endif
