@@ -1,6 +1,8 @@
 // Stages of the pipeline on generated planar grids (10k to 1M triangles), ASAP (n = 4, coupled):
 // assembly of E, of W_n and of E^T W_n E (1 thread vs all), factorisation and solve for every
-// backend, beta = 0 vs beta = 0.4. Run: ./build/bench/sqe_bench [--benchmark_filter=...]
+// backend, beta = 0 vs beta = 0.4; and the local step of ARAP (1 thread vs all): planar ARAP's
+// rotation per triangle on the same grids, spokes-and-rims' rotation per vertex on a torus of
+// as many triangles. Run: ./build/bench/sqe_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -8,6 +10,8 @@
 
 #include "sqe/assembly.h"
 #include "sqe/energies/linear_planar_deformation.h"
+#include "sqe/energies/planar_arap.h"
+#include "sqe/energies/spokes_rims_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/mesh_generators.h"
 #include "sqe/parallelism.h"
@@ -61,6 +65,42 @@ void build_Wn(benchmark::State& state, long triangles, int threads) {
     benchmark::DoNotOptimize(norm.matrix(4));
   }
   set_counters(state, s);
+}
+
+/// A smooth map that is not a similarity anywhere: every element gets its own rotation.
+Eigen::MatrixXd bent(const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd y = x;
+  for (Index v = 0; v < x.rows(); ++v) {
+    y(v, 0) += 0.3 * std::sin(3.0 * x(v, 1));
+    y(v, 1) += 0.2 * x(v, 0) * x(v, 0);
+  }
+  return y;
+}
+
+/// One local step: the targets of a state (one rotation fit per triangle), what every ARAP
+/// iteration computes before its back-substitution.
+void local_step_planar(benchmark::State& state, long triangles, int threads) {
+  const Scene& s = scene(triangles);
+  static std::map<long, std::unique_ptr<PlanarArapEnergy>> energies;
+  auto& energy = energies[triangles];
+  if (!energy) energy = std::make_unique<PlanarArapEnergy>(s.mesh);
+  const Eigen::MatrixXd x = bent(s.mesh.vertices);
+  const ThreadLimit limit(threads);
+  for (auto _ : state) benchmark::DoNotOptimize(assemble_target(*energy, x));
+  set_counters(state, s);
+}
+
+/// The same for spokes-and-rims surface ARAP (one rotation fit per vertex, read by the
+/// triangles around it) on a torus of about `triangles` triangles.
+void local_step_spokes(benchmark::State& state, long triangles, int threads) {
+  static std::map<long, std::unique_ptr<SpokesAndRimsArapEnergy>> energies;
+  auto& energy = energies[triangles];
+  const int side = static_cast<int>(std::lround(std::sqrt(triangles / 2.0)));
+  if (!energy) energy = std::make_unique<SpokesAndRimsArapEnergy>(torus(side, side));
+  const Eigen::MatrixXd x = bent(energy->mesh().vertices);
+  const ThreadLimit limit(threads);
+  for (auto _ : state) benchmark::DoNotOptimize(assemble_target(*energy, x));
+  state.counters["triangles"] = static_cast<double>(energy->mesh().element_count());
 }
 
 void normal_matrix(benchmark::State& state, long triangles, double beta) {
@@ -117,6 +157,10 @@ int main(int argc, char** argv) {
       const std::string suffix = "/" + std::to_string(t) + "/threads:" + (threads ? std::to_string(threads) : "all");
       benchmark::RegisterBenchmark(("assemble_E" + suffix).c_str(), assemble_E, t, threads)->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("build_Wn" + suffix).c_str(), build_Wn, t, threads)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("local_step/planar_arap" + suffix).c_str(), local_step_planar, t, threads)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("local_step/spokes_rims" + suffix).c_str(), local_step_spokes, t, threads)
+          ->Unit(benchmark::kMillisecond);
     }
   for (long t : sizes)
     for (double beta : {0.0, 0.4}) {

@@ -16,16 +16,25 @@
 namespace sqe {
 namespace {
 
+using Triple = std::array<Index, 3>;
+
+// Written out: std::array's == calls memcmp, a tenth of building W_n at 1M triangles.
+bool same(const Triple& a, const Triple& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
+bool before(const Triple& a, const Triple& b) {
+  if (a[0] != b[0]) return a[0] < b[0];
+  return a[1] != b[1] ? a[1] < b[1] : a[2] < b[2];
+}
+
 /// One side of a facet: its sorted vertices, the element it belongs to and its orientation.
 struct HalfFacet {
-  std::array<Index, 3> key;  // sorted vertices, unused slot = -1
+  Triple key;  // sorted vertices, unused slot = -1
   Index element;
-  std::array<Index, 3> oriented;
+  Triple oriented;
   // A total order (the orientation decides between two sides of one degenerate element), so
   // the sorted sequence is unique however it is sorted.
   bool operator<(const HalfFacet& o) const {
-    if (key != o.key) return key < o.key;
-    return element != o.element ? element < o.element : oriented < o.oriented;
+    if (!same(key, o.key)) return before(key, o.key);
+    return element != o.element ? element < o.element : before(oriented, o.oriented);
   }
 };
 
@@ -98,7 +107,7 @@ InteriorFacets interior_facets(const Mesh& mesh) {
   auto scan = [&](Index b, auto&& visit) {
     for (Index i = bucketed.start[b]; i < bucketed.start[b + 1];) {
       Index j = i;
-      while (j < bucketed.start[b + 1] && halves[j].key == halves[i].key) ++j;
+      while (j < bucketed.start[b + 1] && same(halves[j].key, halves[i].key)) ++j;
       if (j - i > 2) {
         std::ostringstream msg;
         msg << "non-manifold " << facet_name(halves[i], k) << ": shared by " << (j - i) << " elements (";
@@ -182,7 +191,7 @@ std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
   std::multimap<Index, Index> next;  // boundary half-edge a -> b
   for (size_t i = 0; i < halves.size();) {
     size_t j = i;
-    while (j < halves.size() && halves[j].key == halves[i].key) ++j;
+    while (j < halves.size() && same(halves[j].key, halves[i].key)) ++j;
     if (j - i == 1) next.emplace(halves[i].oriented[0], halves[i].oriented[1]);
     i = j;
   }
