@@ -2,16 +2,18 @@
 // planar_grid squares of about 250k and 1M triangles (issue 9). Three tables:
 //   1. E^T W_n E: through D_n E (the assembly before SmoothedNormalMatrix), the direct build, and
 //      the in-place refill of a flow step; beta 0 and 0.4.
-//   2. CHOLMOD orderings (default, amd, metis, nesdis) on the free block: nnz(L), flops, analyse
-//      and factorise times (CHOLMOD called directly, as the cholmod backend calls it).
+//   2. CHOLMOD orderings (default, amd, metis, nesdis) on the free block QuadraticProblem
+//      factorises (ASAP's cancelling u-v couplings left out, where the library names them):
+//      nnz(L), flops, analyse and factorise times (CHOLMOD called directly, as the cholmod
+//      backend calls it).
 //   3. The whole run through the library: assemble E, build W_n, QuadraticProblem with the
 //      cholmod backend (E^T W_n E, elimination, analyse, factorise), one solve; and its beta 0.4 /
 //      beta 0 ratio; "+all" rows keep ASAP's cancelling u-v couplings in the factorised block.
 // `sqe_bench_beta_cost [--repeats R] [--threads T] [--tables 123] [triangles ...]` (defaults: 3,
 // all, 123, 250000). Times are wall seconds with process CPU seconds in parentheses (the machine
 // is shared: CPU time is the steadier one).
-// Builds against the library before issue 9 too (no refill column, no ordering option there):
-// docs/benchmarks.md has the before/after table.
+// Builds against the library before issue 9 too (no refill column, no ordering option, no
+// cancelling couplings there): docs/benchmarks.md has the before/after table.
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
@@ -28,6 +30,9 @@
 #include "sqe/sqe.h"
 #if __has_include("sqe/smoothed_normal_matrix.h")
 #define SQE_HAS_REFILL 1
+#endif
+#if __has_include("sqe/cancelling_couplings.h")
+#define SQE_HAS_CANCELLING 1
 #endif
 
 namespace {
@@ -144,13 +149,13 @@ const char* ordering_name(int ordering) {
 void ordering_table(const Scene& s, int repeats) {
   for (double beta : {0.0, 0.4}) {
     const SmoothingNorm norm = make_norm(s.mesh, beta);
-#ifdef SQE_HAS_REFILL
+#ifdef SQE_HAS_CANCELLING
     // The block QuadraticProblem factorises: ASAP's cancelling u-v couplings left out.
     const auto cancelling = s.energy->cancelling_couplings();
-#else
-    const std::shared_ptr<const CancellingCouplings> cancelling;
-#endif
     const SparseMatrix A = split_free_fixed(norm.normal_matrix(s.E), s.constraints, cancelling.get()).free_free;
+#else
+    const SparseMatrix A = split_free_fixed(norm.normal_matrix(s.E), s.constraints).free_free;
+#endif
     for (const char* ordering : {"default", "amd", "metis", "nesdis"}) {
       double lnz = 0, flops = 0;
       std::string chosen;
@@ -229,7 +234,7 @@ RunTimes whole_run(long triangles, double beta, const std::string& solver, bool 
   Eigen::MatrixXd values(8, 1);
   values << 0, 0, 1, 0, 0.2, 1.3, 1.4, 0.9;
   lap();
-#ifdef SQE_HAS_REFILL
+#ifdef SQE_HAS_CANCELLING
   // As EnergyMinimizer builds it: the energy's cancelling couplings left out.
   const QuadraticProblem problem(E, norm, constraints, make_linear_solver(parse_solver_config(solver)),
                                  all_entries ? nullptr : energy.cancelling_couplings());

@@ -5,6 +5,7 @@
 // as many triangles. Run: ./build/bench/sqe_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 

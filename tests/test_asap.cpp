@@ -135,7 +135,7 @@ TEST(Asap, CancellingCouplingsAreZeroAtEveryBetaAndTheBoundaryOnesAQuarter) {
   for (double beta : {0.0, 0.4}) {
     SmoothingNormOptions options;
     options.beta = beta;
-    options.facet_weights = (Eigen::VectorXd::Random(interior_facets(mesh).count()).array() + 1.5).matrix();
+    options.facet_weights = (test::random_matrix(interior_facets(mesh).count(), 1, 17).col(0).array().abs() + 0.5).matrix();
     const SparseMatrix Q = SmoothingNorm(mesh, options).normal_matrix(E);
     Index cancelled = 0, kept_boundary = 0, kept_fold = 0;
     double largest_cancelled = 0.0, largest = 0.0;
@@ -185,9 +185,14 @@ TEST(Asap, LeavingOutTheCancellingCouplingsChangesTheSolutionByRoundOffOnlyAtEve
     for (Index v = 0; v < mesh.vertex_count(); ++v)
       apart = std::max(apart, std::max(std::abs(u(2 * v) - x(v, 0)), std::abs(u(2 * v + 1) - x(v, 1))));
     EXPECT_LT(apart, 1e-11 * 12) << beta;
-    EXPECT_GT(apart, 0.0) << beta;  // the round-off was there, and is gone
+    // The assembled product holds round-off at the cancelling pairs: what was left out.
     const SparseMatrix& Q = minimizer.problem().normal_matrix();
     const auto cancelling = asap.cancelling_couplings();
+    Index round_off = 0;
+    for (Index col = 0; col < Q.cols(); ++col)
+      for (SparseMatrix::InnerIterator it(Q, col); it; ++it)
+        round_off += cancelling->cancels(it.row(), col) && it.value() != 0.0;
+    EXPECT_GT(round_off, 0) << beta;
     EXPECT_LT(split_free_fixed(Q, whole.constraints(), cancelling.get()).free_free.nonZeros(),
               split_free_fixed(Q, whole.constraints()).free_free.nonZeros() * 3 / 5)
         << beta;

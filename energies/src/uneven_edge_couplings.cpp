@@ -6,6 +6,8 @@
 namespace sqe {
 namespace {
 
+/// Unknowns 2 i + c (c = 0: u, 1: v). A u-v pair cancels unless its vertices are the two ends of
+/// an uneven edge; u-u and v-v pairs (the Laplacian) never do.
 class UnevenEdgeCouplings final : public CancellingCouplings {
  public:
   UnevenEdgeCouplings(const Mesh& mesh, const std::vector<signed char>& orientation, bool in_facet_jumps)
@@ -63,7 +65,8 @@ class UnevenEdgeCouplings final : public CancellingCouplings {
 
 }  // namespace
 
-std::shared_ptr<const CancellingCouplings> uneven_edge_couplings(const Mesh& mesh, const std::vector<signed char>& orientation,
+std::shared_ptr<const CancellingCouplings> uneven_edge_couplings(const Mesh& mesh,
+                                                                 const std::vector<signed char>& orientation,
                                                                  bool in_facet_jumps) {
   return std::make_shared<UnevenEdgeCouplings>(mesh, orientation, in_facet_jumps);
 }

@@ -96,10 +96,12 @@ class Energy {
   /// of the energy's kernel in vertices: 1 for translations, 2 for similarities in 2D, ...).
   virtual int constrained_vertices_needed() const { return 1; }
 
-  /// The entries of E^T A_n E that cancel between elements analytically (LSCM: the u-v couplings
-  /// across consistently oriented interior edges), which a solve at beta = 0 leaves out of the
-  /// factorised matrix (EnergyMinimizer). May depend on the mesh's connectivity only. nullptr
-  /// (the default): none known.
+  /// The entries of E^T A_n E that cancel between elements analytically (LSCM, planar ASAP: the
+  /// u-v couplings across interior edges), which a solve at beta = 0 leaves out of the
+  /// factorised matrix (EnergyMinimizer), and at every beta when they cancel in the facet jumps
+  /// too (CancellingCouplings::cancel_in_facet_jumps: ASAP). May depend on the rest mesh
+  /// (connectivity, and the orientation of its elements for ASAP); a caller that changes it
+  /// asks again (EnergyMinimizer::refactorize(energy) does). nullptr (the default): none known.
   virtual std::shared_ptr<const CancellingCouplings> cancelling_couplings() const { return nullptr; }
 };
 

@@ -129,13 +129,13 @@ class QuadraticProblem {
   /// than the problem's or E's shape changed.
   const SolverStatus& refactorize(const Norm& norm);
   const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
-  /// Entries to leave out at beta = 0 from the next refactorize on (an energy of another
-  /// connectivity, say); null: none.
+  /// Entries to leave out (at beta = 0, or at every beta when they cancel in the facet jumps)
+  /// from the next refactorize on (an energy of another rest mesh, say); null: none.
   void set_cancelling_couplings(std::shared_ptr<const CancellingCouplings> cancelling) {
     cancelling_ = std::move(cancelling);
   }
   /// Whether the factorised block leaves out cancelling entries now (given, and the norm
-  /// integrates by measure).
+  /// integrates by measure, or they cancel in the facet jumps of a norm made of them).
   bool leaves_out_cancelling() const { return leaves_out_cancelling_; }
   /// The norm N the problem refers to now.
   const Norm& norm() const { return *norm_; }

@@ -80,8 +80,10 @@ class SmoothingNorm final : public Norm {
   void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
                             std::unique_ptr<NormalMatrixCache>& cache) const override;
   /// True at beta = 0 (W_n = A_n) unless the facet couplings are kept as explicit zeros
-  /// (facet_pattern_at_zero: the pattern of beta > 0 is wanted, so nothing is left out).
+  /// (facet_pattern_at_zero: the pattern of beta > 0 is wanted, so only entries that cancel in
+  /// the facet jumps too are left out).
   bool integrates_by_measure() const override { return beta_ == 0.0 && couplings_.neighbour.empty(); }
+  /// True at every beta: W_n = (1 - beta) A_n + beta D_n^T B_n D_n.
   bool integrates_by_measure_and_facet_jumps() const override { return true; }
   /// W_n.                                                n|T| x n|T|
   SparseMatrix matrix(int n) const override;
