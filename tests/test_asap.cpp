@@ -135,7 +135,7 @@ TEST(Asap, CancellingCouplingsAreZeroAtEveryBetaAndTheBoundaryOnesAQuarter) {
   for (double beta : {0.0, 0.4}) {
     SmoothingNormOptions options;
     options.beta = beta;
-    options.facet_weights = (test::random_matrix(interior_facets(mesh).count(), 1, 17).col(0).array().abs() + 0.5).matrix();
+    options.facet_weights = (test::random_matrix(facets.count(), 1, 17).col(0).array().abs() + 0.5).matrix();
     const SparseMatrix Q = SmoothingNorm(mesh, options).normal_matrix(E);
     Index cancelled = 0, kept_boundary = 0, kept_fold = 0;
     double largest_cancelled = 0.0, largest = 0.0;
