@@ -8,7 +8,12 @@
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
+#include "sqe/energies/arap_parametrization.h"
+#include "sqe/energies/spokes_rims_arap.h"
+#include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
+#include "sqe/smoothing_norm.h"
+#include "sqe/sparse_products.h"
 #include "sqe/mesh_generators.h"
 #include "sqe/parallelism.h"
 #include "test_support.h"
@@ -166,6 +171,40 @@ TEST(Assembly, BitIdenticalForOneAndManyThreads) {
     EXPECT_TRUE(same_bits(G1, Gn)) << threads << " threads";
     EXPECT_TRUE(same_bits(c1, cn)) << threads << " threads";
     EXPECT_TRUE(same_bits(u1, un)) << threads << " threads";
+  }
+}
+
+TEST(Assembly, TargetsWithResidualNormsAreTheSeparatePassesBitForBit) {
+  // The local step's energy (one pass: each site's residual while its target is at hand) must
+  // be the separate passes' to the bit: coupled (1 column), per-coordinate with 2 and 3
+  // columns, and an energy with a per-vertex target cache (spokes and rims).
+  const Mesh plane = test::jittered_grid(30, 20, 8);
+  const Mesh patch = curved_patch(24, 0.6);
+  const AsapEnergy asap(plane);
+  const ArapParametrizationEnergy param(patch);
+  const SurfaceArapEnergy surface(patch);
+  const SpokesAndRimsArapEnergy spokes(patch);
+  Eigen::MatrixXd uv = patch.vertices.leftCols(2);
+  uv += 0.05 * test::random_matrix(patch.vertex_count(), 2, 21u);
+  const Eigen::MatrixXd bent = patch.vertices + 0.05 * test::random_matrix(patch.vertex_count(), 3, 22u);
+  const Eigen::MatrixXd moved = plane.vertices + 0.1 * test::random_matrix(plane.vertex_count(), 2, 23u);
+  const std::vector<std::pair<const Energy*, Eigen::MatrixXd>> cases = {
+      {&asap, moved}, {&param, uv}, {&surface, bent}, {&spokes, bent}};
+  for (const auto& [energy, state] : cases) {
+    const RowMatrix E = assemble_operator(*energy);
+    const Eigen::MatrixXd unknowns = unknowns_from_positions(*energy, state);
+    const Eigen::VectorXd weights = test::random_matrix(energy->site_count(), 1, 24u).cwiseAbs();
+    Eigen::VectorXd site_norms;
+    const Eigen::MatrixXd c = assemble_target_and_residual_norms(*energy, state, E, unknowns, weights, site_norms);
+    const Eigen::MatrixXd expected_c = assemble_target(*energy, state);
+    EXPECT_TRUE(c == expected_c) << energy->components();
+    const Eigen::VectorXd expected = weighted_residual_block_norms(E, unknowns, expected_c, weights, energy->components());
+    EXPECT_TRUE(site_norms == expected) << energy->components();
+    EXPECT_GT(site_norms.sum(), 0.0);
+    EXPECT_THROW(assemble_target_and_residual_norms(*energy, state, E, unknowns, weights.head(3), site_norms),
+                 InvalidArgument);
+    EXPECT_THROW(assemble_target_and_residual_norms(*energy, state, E, unknowns.topRows(3), weights, site_norms),
+                 InvalidArgument);
   }
 }
 

@@ -449,6 +449,11 @@ TEST(EnergyMinimizer, EnergyWithTargetsIsTheEvaluationsEnergyBitForBit) {
       const MinimizerResult whole = minimizer.evaluate_with_targets(positions, targets);
       EXPECT_GT(whole.energy, 0.0);
       EXPECT_EQ(minimizer.energy_with_targets(positions, targets), whole.energy) << beta;
+      // The local step's energy: one pass with the targets at beta 0, two passes otherwise.
+      double energy = 0.0;
+      EXPECT_TRUE(minimizer.targets_and_energy(positions, energy) == targets) << beta;
+      EXPECT_EQ(energy, whole.energy) << beta;
+      EXPECT_THROW(minimizer.targets_and_energy(positions.topRows(3), energy), InvalidArgument);
       EXPECT_THROW(minimizer.energy_with_targets(positions.topRows(3), targets), InvalidArgument);
       EXPECT_THROW(minimizer.energy_with_targets(positions, targets.topRows(3)), InvalidArgument);
     }

@@ -87,7 +87,7 @@ TEST_P(NormOnMeshes, ResidualSquaredNormIsTheSquaredNormOfTheFormedResidualBitFo
   // still be the one of the formed residual, to the bit, and the definition's to round-off.
   const Mesh m = mesh();
   const SmoothingNorm norm = make_norm(m, beta());
-  for (int n : {1, 3}) {
+  for (int n : {1, 3, 20}) {  // 20 rows of 4 columns: more than one pass buffers (64 values)
     const Index rows = n * m.element_count();
     RowMatrix E(rows, m.vertex_count());
     std::vector<Eigen::Triplet<double>> entries;
@@ -95,7 +95,7 @@ TEST_P(NormOnMeshes, ResidualSquaredNormIsTheSquaredNormOfTheFormedResidualBitFo
     for (Index i = 0; i < rows; ++i)
       for (int k = 0; k < 3; ++k) entries.emplace_back(i, (i * 7 + k * 5) % m.vertex_count(), values(i, k));
     E.setFromTriplets(entries.begin(), entries.end());
-    for (Index columns : {1, 2, 3, 5}) {
+    for (Index columns : {1, 2, 3, 4, 5}) {
       const Eigen::MatrixXd U = random_matrix(m.vertex_count(), columns, 3u);
       const Eigen::MatrixXd C = random_matrix(rows, columns, 4u);
       const Eigen::MatrixXd r = product_minus(E, U, C);
@@ -109,6 +109,27 @@ TEST_P(NormOnMeshes, ResidualSquaredNormIsTheSquaredNormOfTheFormedResidualBitFo
                  InvalidArgument);
     EXPECT_THROW(norm.residual_squared_norm(E, Eigen::MatrixXd::Zero(m.vertex_count(), 1), Eigen::MatrixXd::Zero(3, 1)),
                  InvalidArgument);
+  }
+}
+
+TEST(SparseProducts, AreEigensSerialProductsBitForBit) {
+  // One pass per row for up to four columns (the sums in registers), one per column beyond:
+  // every entry summed in storage order, Eigen's serial order.
+  const Mesh m = test::jittered_grid(9, 7, 3);
+  const Index rows = 5 * m.element_count();
+  RowMatrix X(rows, m.vertex_count());
+  std::vector<Eigen::Triplet<double>> entries;
+  const Eigen::MatrixXd values = random_matrix(rows, 4, 17u);
+  for (Index i = 0; i < rows; ++i)
+    for (int k = 0; k < 1 + i % 4; ++k) entries.emplace_back(i, (i * 11 + k * 7) % m.vertex_count(), values(i, k));
+  X.setFromTriplets(entries.begin(), entries.end());
+  for (Index columns = 0; columns <= 6; ++columns) {
+    const Eigen::MatrixXd U = random_matrix(m.vertex_count(), columns, 5u + static_cast<unsigned>(columns));
+    const Eigen::MatrixXd C = random_matrix(rows, columns, 9u);
+    const Eigen::MatrixXd product = X * U;
+    EXPECT_TRUE(times(X, U) == product) << columns;
+    const Eigen::MatrixXd difference = product - C;
+    EXPECT_TRUE(product_minus(X, U, C) == difference) << columns;
   }
 }
 

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "sqe/errors.h"
+#include "residual_blocks.h"
 
 namespace sqe {
 
@@ -131,7 +132,12 @@ RowMatrix assemble_operator(const Energy& energy) {
   return E;
 }
 
-Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& state) {
+namespace {
+
+/// c of assemble_target, and after each site's target `visit(t, target)` in the task that
+/// computed it (the target still in cache).
+template <class Visit>
+Eigen::MatrixXd assemble_target_visiting(const Energy& energy, const Eigen::MatrixXd& state, const Visit& visit) {
   const int n = energy.components();
   const Index columns = target_columns(energy);
   const Index elements = energy.site_count();
@@ -153,9 +159,35 @@ Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& sta
                               std::to_string(columns));
       if (!target.allFinite()) throw InvalidArgument("target of " + std::string(site_name) + std::to_string(t) + " is not finite");
       c.block(static_cast<Index>(n) * t, 0, n, columns) = target;
+      visit(t, target);
     }
   });
   return c;
+}
+
+}  // namespace
+
+Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& state) {
+  return assemble_target_visiting(energy, state, [](Index, const LocalMatrix&) {});
+}
+
+Eigen::MatrixXd assemble_target_and_residual_norms(const Energy& energy, const Eigen::MatrixXd& state,
+                                                   const RowMatrix& E, const Eigen::MatrixXd& unknowns,
+                                                   const Eigen::VectorXd& weights, Eigen::VectorXd& site_norms) {
+  const int n = energy.components();
+  const Index sites = energy.site_count();
+  if (E.rows() != n * sites || weights.size() != sites || unknowns.rows() != E.cols() ||
+      unknowns.cols() != target_columns(energy))
+    throw InvalidArgument("assemble_target_and_residual_norms: E is " + std::to_string(E.rows()) + " x " +
+                          std::to_string(E.cols()) + ", the unknowns " + std::to_string(unknowns.rows()) + " x " +
+                          std::to_string(unknowns.cols()) + ", " + std::to_string(weights.size()) +
+                          " weights; the energy has " + std::to_string(sites) + " sites of " + std::to_string(n) +
+                          " rows and " + std::to_string(target_columns(energy)) + " target columns");
+  site_norms.resize(sites);
+  return assemble_target_visiting(energy, state, [&](Index t, const LocalMatrix& target) {
+    site_norms(t) = detail::weighted_block_residual(E, unknowns, t, n, weights(t),
+                                                    [&](int a, Index c) { return target(a, c); });
+  });
 }
 
 }  // namespace sqe

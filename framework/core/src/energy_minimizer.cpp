@@ -271,6 +271,23 @@ double EnergyMinimizer::energy_with_targets(const Eigen::MatrixXd& positions, co
   return energy;
 }
 
+Eigen::MatrixXd EnergyMinimizer::targets_and_energy(const Eigen::MatrixXd& state, double& energy) const {
+  const Eigen::VectorXd* weights = norm_->site_weights();
+  if (!weights) {
+    Eigen::MatrixXd c = targets(state);
+    energy = energy_with_targets(state, c);
+    return c;
+  }
+  if (state.rows() != energy_->mesh().vertex_count() || state.cols() != energy_->coordinates())
+    throw InvalidArgument("positions must be |V| x d");
+  const Eigen::MatrixXd unknowns = unknowns_from_positions(state);
+  Eigen::VectorXd site_norms;
+  Eigen::MatrixXd c = assemble_target_and_residual_norms(*energy_, state, E_, unknowns, *weights, site_norms);
+  energy = ordered_sum(site_norms);  // as the norm's residual_squared_norm
+  if (extra_) energy += extra_->scale * extra_rows_energy(unknowns);  // as energy_with_targets
+  return c;
+}
+
 MinimizerResult EnergyMinimizer::evaluate_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
   check_evaluation(positions, c);
   MinimizerResult result;

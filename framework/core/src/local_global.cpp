@@ -26,9 +26,11 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   // One local step per iteration: the targets of a new state serve both its evaluation and the
   // next global step.
   StageTimes times;
-  auto local_step = [&](const Eigen::MatrixXd& x) {
+  // With `energy`, also the energy of x against its targets (the stopping rule), in the same
+  // pass over the sites when the norm allows it (EnergyMinimizer::targets_and_energy).
+  auto local_step = [&](const Eigen::MatrixXd& x, double* energy = nullptr) {
     const auto start = std::chrono::steady_clock::now();
-    Eigen::MatrixXd c = minimizer.targets(x);
+    Eigen::MatrixXd c = energy ? minimizer.targets_and_energy(x, *energy) : minimizer.targets(x);
     times.assembly += seconds_since(start);
     return c;
   };
@@ -52,18 +54,21 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       break;
     }
     state = step.positions;
-    targets = local_step(state);
+    const bool last = k + 1 == cap;
+    // The last state gets the whole evaluation below; the ones before it their energy alone.
+    double energy = 0.0;
+    targets = local_step(state, options.evaluate_every_iteration && !last ? &energy : nullptr);
     ++out.iterations;
     evaluated = false;
-    if (!options.evaluate_every_iteration && k + 1 < cap) continue;
+    if (!options.evaluate_every_iteration && !last) continue;
     const double before = out.energy_history.back();
     double after;
-    if (k + 1 == cap) {
+    if (last) {
       out.result = minimizer.evaluate_with_targets(state, targets);
       evaluated = true;
       after = objective(out.result.energy, state);
     } else {
-      after = objective(minimizer.energy_with_targets(state, targets), state);
+      after = objective(energy, state);
     }
     out.energy_history.push_back(after);
     if (options.on_iteration) options.on_iteration(out.iterations, after);

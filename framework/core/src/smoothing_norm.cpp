@@ -87,13 +87,6 @@ Eigen::VectorXd weighted_facet_jumps(const InteriorFacets& facets, const Eigen::
   return out;
 }
 
-/// The sum in index order: the same bits for any thread count.
-double ordered_sum(const Eigen::VectorXd& terms) {
-  double sum = 0.0;
-  for (Index i = 0; i < terms.size(); ++i) sum += terms(i);
-  return sum;
-}
-
 }  // namespace
 
 BetaNormalization effective_normalization(bool scale_invariant, BetaNormalization normalization) {
@@ -227,6 +220,8 @@ double SmoothingNorm::residual_squared_norm(const RowMatrix& E, const Eigen::Mat
   // As integral_part: the same terms, summed in the same order.
   return combined(ordered_sum(weighted_residual_block_norms(E, U, C, areas_, components_of(E.rows()))), 0.0);
 }
+
+const Eigen::VectorXd* SmoothingNorm::site_weights() const { return beta_ == 0.0 ? &areas_ : nullptr; }
 
 double SmoothingNorm::combined(double integral, double variation) const {
   return (1.0 - beta_) * integral + (beta_ == 0.0 ? 0.0 : beta_ * variation);

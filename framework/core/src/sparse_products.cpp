@@ -7,6 +7,7 @@
 
 #include "sqe/errors.h"
 #include "column_gather.h"
+#include "residual_blocks.h"
 
 namespace sqe {
 namespace {
@@ -17,26 +18,9 @@ void prefix_sum(const std::vector<int>& counts, int* outer) {
   for (size_t i = 0; i < counts.size(); ++i) outer[i + 1] = outer[i] + counts[i];
 }
 
-constexpr Index kFusedColumns = 4;
-
-/// (X U)(i, c): row i's products summed in storage order (Eigen's serial order).
-double row_product(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, Index c) {
-  double sum = 0.0;
-  for (int q = X.outerIndexPtr()[i]; q < X.outerIndexPtr()[i + 1]; ++q) sum += X.valuePtr()[q] * U(X.innerIndexPtr()[q], c);
-  return sum;
-}
-
-/// row_product(X, U, i, c) into sum[c] for every column c of U (at most kFusedColumns) in one
-/// pass over row i: the row is read once, each sum still in storage order (the same bits).
-void row_products(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, double* sum) {
-  const Index columns = U.cols();
-  for (Index c = 0; c < columns; ++c) sum[c] = 0.0;
-  for (int q = X.outerIndexPtr()[i]; q < X.outerIndexPtr()[i + 1]; ++q) {
-    const double x = X.valuePtr()[q];
-    const double* u = U.data() + X.innerIndexPtr()[q];
-    for (Index c = 0; c < columns; ++c) sum[c] += x * u[c * U.rows()];
-  }
-}
+using detail::kFusedColumns;
+using detail::row_product;
+using detail::row_products;
 
 /// finish(i, c, (X U)(i, c)) for every entry of X U: every row by one task, its products summed
 /// in storage order (Eigen's serial order).
@@ -60,6 +44,12 @@ Eigen::MatrixXd rows_times(const RowMatrix& X, const Eigen::MatrixXd& U, Finish&
 }
 
 }  // namespace
+
+double ordered_sum(const Eigen::VectorXd& terms) {
+  double sum = 0.0;
+  for (Index i = 0; i < terms.size(); ++i) sum += terms(i);
+  return sum;
+}
 
 SparseMatrix weighted_gram(const std::vector<GramTerm>& terms) {
   if (terms.empty()) throw InvalidArgument("weighted_gram: no terms");
@@ -173,33 +163,8 @@ Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::M
                           std::to_string(w.size()) + " blocks of " + std::to_string(n) + " rows");
   Eigen::VectorXd out(w.size());
   tbb::parallel_for(tbb::blocked_range<Index>(0, w.size(), 2048), [&](const tbb::blocked_range<Index>& blocks) {
-    const Index columns = U.cols();
-    // Small blocks: every row's products for all columns in one pass over the row (kept in
-    // `r`), then the squares in the order of the general loop below.
-    constexpr int kMaxBuffered = 64;
-    if (columns <= kFusedColumns && n * columns <= kMaxBuffered) {
-      double r[kMaxBuffered], product[kFusedColumns];
-      for (Index b = blocks.begin(); b != blocks.end(); ++b) {
-        for (int a = 0; a < n; ++a) {
-          const Index i = n * b + a;
-          row_products(X, U, i, product);
-          for (Index c = 0; c < columns; ++c) r[c * n + a] = product[c] - C(i, c);
-        }
-        double sum = 0.0;
-        for (Index k = 0; k < n * columns; ++k) sum += r[k] * r[k];
-        out(b) = w(b) * sum;
-      }
-      return;
-    }
-    for (Index b = blocks.begin(); b != blocks.end(); ++b) {
-      double sum = 0.0;
-      for (Index c = 0; c < columns; ++c)
-        for (Index i = n * b; i < n * b + n; ++i) {
-          const double r = row_product(X, U, i, c) - C(i, c);
-          sum += r * r;
-        }
-      out(b) = w(b) * sum;
-    }
+    for (Index b = blocks.begin(); b != blocks.end(); ++b)
+      out(b) = detail::weighted_block_residual(X, U, b, n, w(b), [&](int a, Index c) { return C(n * b + a, c); });
   });
   return out;
 }

@@ -15,4 +15,15 @@ RowMatrix assemble_operator(const Energy& energy);
 /// c: n|T| x 1 (coupled) or n|T| x d (per-coordinate). `state`: current solution (|V| x d) or empty.
 Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& state = Eigen::MatrixXd());
 
+/// assemble_target(energy, state), and in the same pass over the sites the weighted squared
+/// residual of `unknowns` against those targets, site by site:
+///   site_norms(s) = w_s |E_s u - c_s|^2   (E_s: rows n s .. n s + n - 1 of E),
+/// bit for bit weighted_residual_block_norms(E, unknowns, c, weights, n) without reading c back
+/// (the energy a local/global iteration's stopping rule needs, from the local step).
+/// E: n|sites| x unknown_count(energy), unknowns: unknown_count x target_columns, weights:
+/// |sites|. Throws InvalidArgument for other shapes, and as assemble_target.
+Eigen::MatrixXd assemble_target_and_residual_norms(const Energy& energy, const Eigen::MatrixXd& state,
+                                                   const RowMatrix& E, const Eigen::MatrixXd& unknowns,
+                                                   const Eigen::VectorXd& weights, Eigen::VectorXd& site_norms);
+
 }  // namespace sqe

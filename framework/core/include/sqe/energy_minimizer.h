@@ -114,6 +114,13 @@ class EnergyMinimizer {
   /// the whole result needs (E_R at beta = 0, the per-element energies, copies): the stopping
   /// rule of an iteration.
   double energy_with_targets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
+  /// targets(state), and `energy` = energy_with_targets(state, targets(state)), the same bits:
+  /// when the norm weights the sites alone (Norm::site_weights: SmoothingNorm at beta 0) both
+  /// come from one pass over the sites (assemble_target_and_residual_norms), the residual of
+  /// each site taken while its target is at hand; otherwise two passes. The local step of a
+  /// local/global iteration whose stopping rule needs the energy of every state. `state`:
+  /// positions, |V| x d (throws InvalidArgument otherwise).
+  Eigen::MatrixXd targets_and_energy(const Eigen::MatrixXd& state, double& energy) const;
 
   /// Rebuilds the system for `energy`, another energy on the same mesh with local operators of
   /// the same shape (components, coordinates, form, discretisation), e.g. AKAP discretised on

@@ -47,6 +47,11 @@ class Norm {
   /// squared_norm(E U - C) (the energy of a state), bit for bit; a norm may skip forming the
   /// residual (SmoothingNorm at beta 0). The default forms it.
   virtual double residual_squared_norm(const RowMatrix& E, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) const;
+  /// w when residual_squared_norm(E, U, C) is, bit for bit, ordered_sum of the site terms
+  /// w_s |(E U - C)_s|^2 (weighted_residual_block_norms): N = diag(w) x I_n, and the local step
+  /// can evaluate the energy with its targets (EnergyMinimizer::targets_and_energy). Null (the
+  /// default) otherwise.                                                             sites()
+  virtual const Eigen::VectorXd* site_weights() const { return nullptr; }
   /// E_P: the unregularised integral of the squared residual (A_n, or the mass matrix M_n).
   virtual double integral_part(const Eigen::MatrixXd& r) const = 0;
   /// E_R: the integrated squared variation of the residual (||D_n r||^2_{B_n}, or ||G_n r||^2_{A_mn}).

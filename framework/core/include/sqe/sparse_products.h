@@ -37,6 +37,10 @@ Eigen::MatrixXd product_minus(const RowMatrix& X, const Eigen::MatrixXd& U, cons
 Eigen::VectorXd weighted_residual_block_norms(const RowMatrix& X, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C,
                                               const Eigen::VectorXd& w, int n);
 
+/// The sum of `terms` in index order (not Eigen's vectorised sum): the energies' reduction, the
+/// same bits for any thread count.
+double ordered_sum(const Eigen::VectorXd& terms);
+
 /// X U: X is r x c (CSR), U c x m. Every row by one task, in storage order.        r x m
 Eigen::MatrixXd times(const RowMatrix& X, const Eigen::MatrixXd& U);
 
