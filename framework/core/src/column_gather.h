@@ -14,9 +14,9 @@ namespace sqe::detail {
 
 /// The c x c matrix whose column j sums the contributions `for_each_contribution(j, visit)`
 /// reports as visit(k, value) (row k), rows sorted, entries for every row visited (explicit
-/// zeros included). Pass 1 counts each column's rows, pass 2 accumulates them; both run in
-/// parallel over columns, each column summed in the order visited: the same bits for any
-/// number of threads.
+/// zeros included). One pass over the contributions, in parallel over fixed chunks of columns:
+/// each chunk gathers its columns into arrays of its own, which are then copied to their
+/// offsets. Each column is summed in the order visited: the same bits for any number of threads.
 template <typename Contributions>
 SparseMatrix gather_columns(Index c, const Contributions& for_each_contribution) {
   struct Scratch {
@@ -29,45 +29,49 @@ SparseMatrix gather_columns(Index c, const Contributions& for_each_contribution)
     s.marker.assign(c, -1);
     return s;
   });
+  struct Chunk {
+    std::vector<int> inner;
+    std::vector<double> values;
+  };
+  constexpr Index kChunkColumns = 2048;
+  const Index chunk_count = (c + kChunkColumns - 1) / kChunkColumns;
+  std::vector<Chunk> chunks(static_cast<size_t>(chunk_count));
   std::vector<int> counts(c, 0);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
+  tbb::parallel_for(tbb::blocked_range<Index>(0, chunk_count, 1), [&](const tbb::blocked_range<Index>& range) {
     Scratch& s = scratch.local();
-    for (Index j = range.begin(); j != range.end(); ++j) {
-      int count = 0;
-      for_each_contribution(j, [&](Index k, double) {
-        if (s.marker[k] != j) {
-          s.marker[k] = static_cast<int>(j);
-          ++count;
+    for (Index b = range.begin(); b != range.end(); ++b) {
+      Chunk& chunk = chunks[b];
+      for (Index j = b * kChunkColumns; j < std::min(c, (b + 1) * kChunkColumns); ++j) {
+        s.touched.clear();
+        for_each_contribution(j, [&](Index k, double value) {
+          if (s.marker[k] != j) {
+            s.marker[k] = static_cast<int>(j);
+            s.accumulator[k] = 0.0;
+            s.touched.push_back(static_cast<int>(k));
+          }
+          s.accumulator[k] += value;
+        });
+        std::sort(s.touched.begin(), s.touched.end());
+        counts[j] = static_cast<int>(s.touched.size());
+        for (const int k : s.touched) {
+          chunk.inner.push_back(k);
+          chunk.values.push_back(s.accumulator[k]);
         }
-      });
-      counts[j] = count;
+      }
     }
   });
   SparseMatrix G(c, c);
-  std::vector<int> outer(static_cast<size_t>(c) + 1, 0);
+  int* outer = G.outerIndexPtr();
+  outer[0] = 0;
   for (Index j = 0; j < c; ++j) outer[j + 1] = outer[j] + counts[j];
   G.resizeNonZeros(outer[c]);
-  std::copy(outer.begin(), outer.end(), G.outerIndexPtr());
-  for (auto& s : scratch) std::fill(s.marker.begin(), s.marker.end(), -1);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, c), [&](const tbb::blocked_range<Index>& range) {
-    Scratch& s = scratch.local();
-    for (Index j = range.begin(); j != range.end(); ++j) {
-      s.touched.clear();
-      for_each_contribution(j, [&](Index k, double value) {
-        if (s.marker[k] != j) {
-          s.marker[k] = static_cast<int>(j);
-          s.accumulator[k] = 0.0;
-          s.touched.push_back(static_cast<int>(k));
-        }
-        s.accumulator[k] += value;
-      });
-      std::sort(s.touched.begin(), s.touched.end());
-      int* inner = G.innerIndexPtr() + outer[j];
-      double* values = G.valuePtr() + outer[j];
-      for (size_t a = 0; a < s.touched.size(); ++a) {
-        inner[a] = s.touched[a];
-        values[a] = s.accumulator[s.touched[a]];
-      }
+  tbb::parallel_for(tbb::blocked_range<Index>(0, chunk_count, 1), [&](const tbb::blocked_range<Index>& range) {
+    for (Index b = range.begin(); b != range.end(); ++b) {
+      Chunk& chunk = chunks[b];
+      const int start = G.outerIndexPtr()[b * kChunkColumns];
+      std::copy(chunk.inner.begin(), chunk.inner.end(), G.innerIndexPtr() + start);
+      std::copy(chunk.values.begin(), chunk.values.end(), G.valuePtr() + start);
+      chunk = Chunk();  // given back as soon as it is copied
     }
   });
   return G;
