@@ -49,6 +49,29 @@ TEST(RotationFit, PlanarClosedFormEqualsTheSvd) {
   EXPECT_EQ(closest_rotation(Eigen::Matrix2d::Zero()), closest_rotation_2d_svd(Eigen::Matrix2d::Zero()));
 }
 
+TEST(RotationFit, PlanarSingularValuesEqualTheSvd) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int k = 0; k < 20000; ++k) {
+    Eigen::Matrix2d F;
+    F << u(rng), u(rng), u(rng), u(rng);
+    if (k % 4 == 1) F.col(1) = 0.3 * F.col(0);  // rank one
+    if (k % 4 == 2) F *= 1e-200;                // squares underflow
+    if (k % 4 == 3) F(1, 1) = F(0, 0) * F(1, 0) / F(0, 1) * (1.0 + 1e-9);  // nearly singular
+    const Eigen::Vector2d s = singular_values(F), svd = Eigen::JacobiSVD<Eigen::Matrix2d>(F).singularValues();
+    ASSERT_LE(std::abs(s(0) - svd(0)), 1e-14 * svd(0)) << F;
+    // The smaller one to the SVD's absolute accuracy (~eps s0), relatively wherever it is
+    // well above that; through det F its relative accuracy holds also where the SVD's does not.
+    ASSERT_LE(std::abs(s(1) - svd(1)), 4e-16 * svd(0) + 1e-13 * svd(1)) << F;
+    ASSERT_LE(s(1), s(0));
+  }
+  EXPECT_EQ(singular_values(Eigen::Matrix2d::Zero()), Eigen::Vector2d::Zero());
+  Eigen::Matrix2d similarity;
+  similarity << 3.0, -4.0, 4.0, 3.0;
+  EXPECT_NEAR(singular_values(similarity)(1), 5.0, 1e-15 * 5.0);
+  EXPECT_EQ(singular_values(similarity)(0), 5.0);
+}
+
 TEST(RotationFit, CompletedIterationEqualsTheSvdOnFlatAndInvertedMatrices) {
   // Nearly planar covariances (s3 from 1e-12 to 1e-2 of s1) and inverted ones (s3 < 0 up to
   // -0.3 s1), at scales 1e-6 .. 1e6: the completed iteration takes nearly all of them and agrees

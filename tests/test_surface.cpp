@@ -217,6 +217,24 @@ TEST(Lscm, RotationAndUniformScalingGiveTheSameMapUpToTheSameSimilarity) {
   }
 }
 
+TEST(ArapParametrization, UvDeformationGradientIsTheFrameGradientOfTheUvs) {
+  // The closed form from the edges against the definition B_t^T G_t U_t (frame, surface
+  // gradient), and the distortion's singular values against the SVD of it.
+  const Mesh patch = curved_patch(12, 0.8);
+  const Eigen::MatrixXd uv = patch.vertices.leftCols(2) + 0.2 * test::random_matrix(patch.vertex_count(), 2, 31u);
+  const UvDistortion distortion = uv_distortion(patch, uv);
+  for (Index t = 0; t < patch.element_count(); ++t) {
+    Eigen::Matrix<double, 3, 2> U;
+    for (int j = 0; j < 3; ++j) U.row(j) = uv.row(patch.elements(t, j));
+    Eigen::Matrix<double, 3, 4> gradient;
+    element_gradient_into(patch, t, gradient);
+    const Eigen::Matrix2d expected = triangle_frame(patch, t).transpose() * gradient.leftCols<3>() * U;
+    ASSERT_LT((uv_deformation_gradient(patch, t, uv) - expected).norm(), 1e-13 * expected.norm()) << t;
+    const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(expected).singularValues();
+    ASSERT_NEAR(distortion.conformal_per_element(t), s(0) / s(1), 1e-12 * s(0) / s(1)) << t;
+  }
+}
+
 TEST(ArapParametrization, LowersTheArapEnergyOfLscmAndDecreasesMonotonically) {
   const Mesh patch = curved_patch(10, 0.8);
   ParametrizeOptions options;

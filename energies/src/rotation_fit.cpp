@@ -3,16 +3,42 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sqe {
 
+namespace {
+
+/// |(a, b)|: sqrt(a^2 + b^2) is as accurate as hypot (1 ulp) and several times cheaper, unless
+/// the squares overflow or underflow: outside that range hypot takes over.
+double squared(double x) { return x * x; }
+
+double length(double a, double b) {
+  const double r = std::sqrt(a * a + b * b);
+  return r > 1e-150 && r < 1e150 ? r : std::hypot(a, b);
+}
+
+}  // namespace
+
+Eigen::Vector2d singular_values(const Eigen::Matrix2d& F) {
+  const double largest = F.cwiseAbs().maxCoeff();
+  if (largest == 0.0) return Eigen::Vector2d::Zero();
+  if (!std::isfinite(largest)) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  // Scaled by a power of two (exact) to entries of about 1: det F neither underflows nor overflows.
+  const double scale = std::ldexp(1.0, std::ilogb(largest));
+  const Eigen::Matrix2d G = F / scale;
+  const double sum = std::sqrt(squared(G(0, 0) + G(1, 1)) + squared(G(1, 0) - G(0, 1)));
+  const double difference = std::sqrt(squared(G(0, 0) - G(1, 1)) + squared(G(1, 0) + G(0, 1)));
+  const double s0 = 0.5 * (sum + difference);
+  const double s1 = std::min(s0, std::abs(G(0, 0) * G(1, 1) - G(0, 1) * G(1, 0)) / s0);
+  return {scale * s0, scale * s1};
+}
+
 Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F) {
   const double a = F(0, 0) + F(1, 1), b = F(1, 0) - F(0, 1);
-  // sqrt(a^2 + b^2) is as accurate as hypot (1 ulp) and several times cheaper, unless the
-  // squares overflow or underflow: outside that range hypot takes over.
-  double r = std::sqrt(a * a + b * b);
-  if (!(r > 1e-150 && r < 1e150)) r = std::hypot(a, b);
+  const double r = length(a, b);
   if (r > 0.0 && std::isfinite(r)) {
     Eigen::Matrix2d R;
     R << a / r, -b / r, b / r, a / r;

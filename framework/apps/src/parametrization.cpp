@@ -15,6 +15,7 @@
 #include "sqe/energies/gradient_field.h"
 #include "sqe/energies/arap_parametrization.h"
 #include "sqe/energies/lscm.h"
+#include "sqe/energies/rotation_fit.h"
 #include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
@@ -87,7 +88,7 @@ UvDistortion uv_distortion(const Mesh& surface, const Eigen::MatrixXd& uv) {
   const double inf = std::numeric_limits<double>::infinity();
   tbb::parallel_for(tbb::blocked_range<Index>(0, T, 4096), [&](const tbb::blocked_range<Index>& range) {
     for (Index t = range.begin(); t != range.end(); ++t) {
-      const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(uv_deformation_gradient(surface, t, uv)).singularValues();
+      const Eigen::Vector2d s = singular_values(uv_deformation_gradient(surface, t, uv));
       conformal(t) = s(1) > 0 ? s(0) / s(1) : inf;
       area(t) = s(0) * s(1);
       isometric(t) = s(1) > 0 ? std::max(s(0), 1.0 / s(1)) : inf;

@@ -14,6 +14,11 @@ namespace sqe {
 /// rotation is as close) gives the SVD's choice.
 Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F);
 
+/// The singular values s0 >= s1 >= 0 of F without an SVD: F = [a b; c d] splits into a
+/// similarity and a reflected similarity, s0 + s1 = |(a + d, c - b)|, s0 - s1 = |(a - d, c + b)|,
+/// and s1 = |det F| / s0 (no cancellation when s1 << s0). The SVD's to a few ulps.
+Eigen::Vector2d singular_values(const Eigen::Matrix2d& F);
+
 /// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD
 /// F = S Sigma T^T, R = S D T^T with D = diag(1, 1, sign det(S T^T)) — for an inverted F
 /// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
