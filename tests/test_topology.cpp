@@ -92,6 +92,36 @@ TEST(Topology, BoundaryLoopsAndComponents) {
   EXPECT_EQ(c.element_component(two.element_count() - 1), 1);
 }
 
+TEST(Topology, BoundaryLoopsFromTheInteriorFacetsAreTheSameLoops) {
+  // One loop, two components, a hole (two loops), and a vertex where two boundary runs meet
+  // (two triangles touching at a corner: two half-edges leave it).
+  Mesh holed = planar_grid(4, 4);
+  std::vector<int> kept;
+  for (Index t = 0; t < holed.element_count(); ++t)
+    if (t != 10 && t != 11 && t != 12 && t != 13) kept.push_back(static_cast<int>(t));
+  Mesh ring = holed;
+  ring.elements.resize(static_cast<Index>(kept.size()), 3);
+  for (size_t k = 0; k < kept.size(); ++k) ring.elements.row(static_cast<Index>(k)) = holed.elements.row(kept[k]);
+  Mesh corner = planar_grid(1, 1);  // (0,1,3), (0,3,2)
+  corner.vertices.conservativeResize(6, 3);
+  corner.vertices.row(4) << 2, 1, 0;
+  corner.vertices.row(5) << 2, 2, 0;
+  corner.elements.conservativeResize(3, 3);
+  corner.elements.row(2) << 3, 4, 5;
+  const Mesh disk = test::jittered_grid(9, 7, 2);
+  for (const Mesh* mesh : std::vector<const Mesh*>{&disk, &ring, &corner}) {
+    const auto loops = boundary_loops(*mesh);
+    EXPECT_EQ(boundary_loops(*mesh, interior_facets(*mesh)), loops);
+  }
+  const Mesh two = concatenate(disk, ring);
+  EXPECT_EQ(boundary_loops(two, interior_facets(two)), boundary_loops(two));
+  EXPECT_EQ(boundary_loops(ring).size(), 2u);
+  EXPECT_EQ(boundary_loops(two).size(), 3u);
+  InteriorFacets broken = interior_facets(disk);
+  broken.left(0) = static_cast<int>(disk.element_count());
+  EXPECT_THROW(boundary_loops(disk, broken), InvalidArgument);
+}
+
 TEST(Topology, TetBoxFacesAndOrientation) {
   const Mesh box = tet_box(3, 2, 2);
   EXPECT_EQ(box.element_count(), 72);

@@ -184,17 +184,13 @@ Eigen::VectorXd facet_measures(const Mesh& mesh, const InteriorFacets& facets) {
   return measure;
 }
 
-std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
-  if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
-  const BucketedHalfFacets bucketed = half_facets(mesh);
-  const std::vector<HalfFacet>& halves = bucketed.values;
+namespace {
+
+/// The loops of boundary half-edges given in increasing order of their HalfFacet (each a -> b
+/// along its triangle): followed from the smallest start vertex left.
+std::vector<std::vector<Index>> follow_boundary(const std::vector<HalfFacet>& boundary) {
   std::multimap<Index, Index> next;  // boundary half-edge a -> b
-  for (size_t i = 0; i < halves.size();) {
-    size_t j = i;
-    while (j < halves.size() && same(halves[j].key, halves[i].key)) ++j;
-    if (j - i == 1) next.emplace(halves[i].oriented[0], halves[i].oriented[1]);
-    i = j;
-  }
+  for (const HalfFacet& h : boundary) next.emplace(h.oriented[0], h.oriented[1]);
   std::vector<std::vector<Index>> loops;
   while (!next.empty()) {
     std::vector<Index> loop;
@@ -211,6 +207,48 @@ std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
     loops.push_back(loop);
   }
   return loops;
+}
+
+}  // namespace
+
+std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
+  if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
+  const BucketedHalfFacets bucketed = half_facets(mesh);
+  const std::vector<HalfFacet>& halves = bucketed.values;
+  std::vector<HalfFacet> boundary;  // the edges of one triangle only
+  for (size_t i = 0; i < halves.size();) {
+    size_t j = i;
+    while (j < halves.size() && same(halves[j].key, halves[i].key)) ++j;
+    if (j - i == 1) boundary.push_back(halves[i]);
+    i = j;
+  }
+  return follow_boundary(boundary);
+}
+
+std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh, const InteriorFacets& facets) {
+  if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
+  // Edge a of a triangle (its vertices a, a + 1) is interior when a facet has the triangle on
+  // one side; the other edges are the boundary, sorted as the half-edge sort would leave them.
+  const Index T = mesh.element_count();
+  std::vector<unsigned char> interior(static_cast<size_t>(T), 0);  // bit a: edge a
+  auto mark = [&](Index t, Index u, Index v) {
+    for (int a = 0; a < 3; ++a) {
+      const Index p = mesh.elements(t, a), q = mesh.elements(t, (a + 1) % 3);
+      if ((p == u && q == v) || (p == v && q == u)) interior[t] |= static_cast<unsigned char>(1 << a);
+    }
+  };
+  for (Index e = 0; e < facets.count(); ++e) {
+    if (facets.left(e) < 0 || facets.left(e) >= T || facets.right(e) < 0 || facets.right(e) >= T)
+      throw InvalidArgument("boundary_loops: facet " + std::to_string(e) + " names an element out of range");
+    mark(facets.left(e), facets.vertices(e, 0), facets.vertices(e, 1));
+    mark(facets.right(e), facets.vertices(e, 0), facets.vertices(e, 1));
+  }
+  std::vector<HalfFacet> boundary;
+  for (Index t = 0; t < T; ++t)
+    for (int a = 0; a < 3; ++a)
+      if (!(interior[t] & (1 << a))) boundary.push_back(half_facet(mesh, t, a));
+  std::sort(boundary.begin(), boundary.end());
+  return follow_boundary(boundary);
 }
 
 Components connected_components(const Mesh& mesh) {
