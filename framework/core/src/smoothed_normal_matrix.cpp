@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "sqe/errors.h"
 #include "bucket_sort.h"
@@ -13,10 +14,20 @@
 namespace sqe {
 
 ElementFacets element_facets(const InteriorFacets& facets, Index elements) {
-  for (Index e = 0; e < facets.count(); ++e)
-    if (facets.left(e) < 0 || facets.left(e) >= elements || facets.right(e) < 0 || facets.right(e) >= elements)
-      throw InvalidArgument("element_facets: facet " + std::to_string(e) + " names an element out of range [0, " +
-                            std::to_string(elements) + ")");
+  // The first facet naming an element out of range, found in parallel (count: none).
+  const Index count = facets.count();
+  const Index bad = tbb::parallel_reduce(
+      tbb::blocked_range<Index>(0, count, 16384), count,
+      [&](const tbb::blocked_range<Index>& range, Index first) {
+        for (Index e = range.begin(); e != range.end() && e < first; ++e)
+          if (facets.left(e) < 0 || facets.left(e) >= elements || facets.right(e) < 0 || facets.right(e) >= elements)
+            return e;
+        return first;
+      },
+      [](Index a, Index b) { return std::min(a, b); });
+  if (bad < count)
+    throw InvalidArgument("element_facets: facet " + std::to_string(bad) + " names an element out of range [0, " +
+                          std::to_string(elements) + ")");
   // Each facet into the buckets of its two elements; a bucket's facets sorted: facet order.
   detail::Buckets<int> around = detail::bucket_sort<int>(elements, facets.count(), [&](Index e, const auto& put) {
     put(facets.left(e), static_cast<int>(e));

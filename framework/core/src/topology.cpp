@@ -43,7 +43,9 @@ struct HalfFacet {
 /// bucket (readers and Mesh checks refuse them earlier; this keeps the sort safe regardless).
 /// A mesh's half-facets grouped by bucket: bucket b holds those whose smallest vertex is b
 /// (values[start[b] .. start[b + 1]), sorted), the last bucket the out-of-range ones.
-using BucketedHalfFacets = detail::Buckets<HalfFacet>;
+/// (The values uninitialised before the scatter: 28 bytes a half-facet, 84 MB at 1M triangles.)
+using HalfFacetAllocator = detail::UninitializedAllocator<HalfFacet>;
+using BucketedHalfFacets = detail::Buckets<HalfFacet, HalfFacetAllocator>;
 
 HalfFacet half_facet(const Mesh& mesh, Index t, int a) {
   HalfFacet h{{-1, -1, -1}, t, {-1, -1, -1}};
@@ -64,7 +66,7 @@ BucketedHalfFacets half_facets(const Mesh& mesh) {
   const int k = mesh.simplex_size();
   const Index buckets = mesh.vertex_count() + 1;
   auto bucket_of = [&](const HalfFacet& h) { return h.key[0] >= 0 && h.key[0] < mesh.vertex_count() ? h.key[0] : buckets - 1; };
-  return detail::bucket_sort<HalfFacet>(buckets, mesh.element_count(), [&](Index t, const auto& put) {
+  return detail::bucket_sort<HalfFacet, HalfFacetAllocator>(buckets, mesh.element_count(), [&](Index t, const auto& put) {
     for (int a = 0; a < k; ++a) {
       const HalfFacet h = half_facet(mesh, t, a);
       put(bucket_of(h), h);
@@ -99,7 +101,7 @@ struct UnionFind {
 InteriorFacets interior_facets(const Mesh& mesh) {
   const int k = mesh.simplex_size();
   const BucketedHalfFacets bucketed = half_facets(mesh);
-  const std::vector<HalfFacet>& halves = bucketed.values;
+  const auto& halves = bucketed.values;
   const Index buckets = static_cast<Index>(bucketed.start.size()) - 1;
   // The sides of one facet share their smallest vertex, so every bucket is read on its own:
   // counted, then written at its offset, in parallel. visit(l, r) for each interior facet of
@@ -214,7 +216,7 @@ std::vector<std::vector<Index>> follow_boundary(const std::vector<HalfFacet>& bo
 std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh) {
   if (mesh.simplex_size() != 3) throw InvalidArgument("boundary_loops needs a triangle mesh");
   const BucketedHalfFacets bucketed = half_facets(mesh);
-  const std::vector<HalfFacet>& halves = bucketed.values;
+  const auto& halves = bucketed.values;
   std::vector<HalfFacet> boundary;  // the edges of one triangle only
   for (size_t i = 0; i < halves.size();) {
     size_t j = i;
