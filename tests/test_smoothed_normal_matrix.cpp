@@ -1,9 +1,11 @@
 // E^T W_n E gathered from E directly (SmoothedNormalMatrix, behind SmoothingNorm::normal_matrix)
 // against the product it expands, (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E) with D_n E
-// formed explicitly; the in-place refill; the same bits for 1 and 2 threads.
+// formed explicitly; the in-place refill; the same bits for 1 and 2 threads; the problem's
+// matrix formed again after it was freed.
 #include <tbb/global_control.h>
 
 #include <random>
+#include <thread>
 
 #include "sqe/energies.h"
 #include "sqe/errors.h"
@@ -165,6 +167,30 @@ TEST(SmoothedNormalMatrix, RefactorizeRefillsTheProblemsMatrix) {
   EXPECT_TRUE(same_bits(problem.normal_matrix(), norm.normal_matrix(E)));
   EXPECT_EQ(problem.analysis_count(), 1);
   EXPECT_EQ(problem.factorization_count(), 2);
+}
+
+TEST(SmoothedNormalMatrix, TheProblemFormsItsFreedMatrixAgainWithTheSameBits) {
+  // The first formation frees E^T N E before the factorisation; normal_matrix() forms it
+  // again, once, whoever asks first (threads at once), and a refactorize keeps its own.
+  const Mesh grid = test::jittered_grid(8, 8);
+  RowMatrix E = assemble_operator(AsapEnergy(grid));
+  const SmoothingNorm norm = make_norm(grid, 0.4);
+  Constraints constraints;
+  for (Index u : {0, 1, 2 * grid.vertex_count() - 2, 2 * grid.vertex_count() - 1}) constraints.hard.push_back(u);
+  SolverOptions solver;
+  solver.name = "ldlt";
+  QuadraticProblem problem(E, norm, constraints, solver);
+  const SparseMatrix expected = norm.normal_matrix(E);
+  std::vector<const SparseMatrix*> seen(4, nullptr);
+  std::vector<std::thread> threads;
+  for (size_t k = 0; k < seen.size(); ++k) threads.emplace_back([&, k] { seen[k] = &problem.normal_matrix(); });
+  for (std::thread& t : threads) t.join();
+  for (const SparseMatrix* m : seen) EXPECT_EQ(m, seen[0]);
+  EXPECT_TRUE(same_bits(*seen[0], expected));
+  for (Index p = 0; p < E.nonZeros(); ++p) E.valuePtr()[p] *= 1.0 + 0.1 * std::cos(1.0 * p);
+  ASSERT_TRUE(problem.refactorize().success);
+  EXPECT_TRUE(same_bits(problem.normal_matrix(), norm.normal_matrix(E)));
+  EXPECT_FALSE(same_bits(problem.normal_matrix(), expected));
 }
 
 TEST(SmoothedNormalMatrix, RejectsMismatchedShapes) {

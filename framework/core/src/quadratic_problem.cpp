@@ -241,24 +241,31 @@ void QuadraticProblem::form_and_factorize() {
     std::lock_guard<std::mutex> lock(rhs_operator_->mutex);
     rhs_operator_->matrix.reset();  // E or the norm changes: made again by the next prepare
   }
+  SparseMatrix& normal = normal_->matrix;
   if (formed_) {
-    norm_->update_normal_matrix(E_, normal_, normal_cache_);
+    norm_->update_normal_matrix(E_, normal, normal_cache_);
   } else {
     // The refill plan of E^T N E is about as large as E^T N E itself (312 MB at 1M triangles)
     // and only a refactorize uses it: the first formation keeps none (it is gone before the
     // factorisation, the memory peak), the first refactorize keeps one for the next.
     std::unique_ptr<NormalMatrixCache> none;
-    norm_->update_normal_matrix(E_, normal_, none);
+    norm_->update_normal_matrix(E_, normal, none);
     formed_ = true;
   }
+  normal_->held = true;
   // Entries that cancel analytically hold round-off only: left out, they are the structural
   // zeros they are (LSCM at beta = 0, planar ASAP at every beta: half of the stored entries,
   // not filled by the factor).
   leaves_out_cancelling_ = cancelling_ && (norm_->integrates_by_measure() ||
                                            (cancelling_->cancel_in_facet_jumps() &&
                                             norm_->integrates_by_measure_and_facet_jumps()));
-  FreeFixedBlocks blocks = split_free_fixed(normal_, constraints_, leaves_out_cancelling_ ? cancelling_.get() : nullptr);
+  FreeFixedBlocks blocks = split_free_fixed(normal, constraints_, leaves_out_cancelling_ ? cancelling_.get() : nullptr);
   free_fixed_ = std::move(blocks.free_fixed);
+  // Without a refill plan nothing here reads E^T N E again: freed before the factorisation.
+  if (!normal_cache_) {
+    SparseMatrix().swap(normal);  // (assigning an empty matrix would keep the storage)
+    normal_->held = false;
+  }
   const SparseMatrix& free_free = blocks.free_free;
   const int* outer = free_free.outerIndexPtr();
   const int* inner = free_free.innerIndexPtr();
@@ -275,6 +282,16 @@ void QuadraticProblem::form_and_factorize() {
     }
   }
   factorization_status_ = solver_->factorize(free_free);
+}
+
+const SparseMatrix& QuadraticProblem::normal_matrix() const {
+  std::lock_guard<std::mutex> lock(normal_->mutex);
+  if (!normal_->held) {
+    std::unique_ptr<NormalMatrixCache> none;  // as the first formation
+    norm_->update_normal_matrix(E_, normal_->matrix, none);
+    normal_->held = true;
+  }
+  return normal_->matrix;
 }
 
 const SolverStatus& QuadraticProblem::refactorize() {

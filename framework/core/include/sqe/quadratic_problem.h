@@ -140,7 +140,11 @@ class QuadraticProblem {
   /// The norm N the problem refers to now.
   const Norm& norm() const { return *norm_; }
   /// E^T N E (before elimination and without soft terms).          N x N
-  const SparseMatrix& normal_matrix() const { return normal_; }
+  /// The first formation keeps no refill plan and frees E^T N E once its blocks are split off,
+  /// before the factorisation (the memory peak: 316 MB of the 1M-triangle ASAP at beta 0.4); the
+  /// first call after it forms E^T N E again from the E and norm the problem refers to (the same
+  /// bits while they are unchanged), kept from then on. Safe with concurrent calls.
+  const SparseMatrix& normal_matrix() const;
   /// The constraints the problem was built with.
   const Constraints& constraints() const { return constraints_; }
   /// The free unknowns in increasing order: row f of the factorised block is unknown
@@ -154,7 +158,14 @@ class QuadraticProblem {
   const Norm* norm_;  // rebound by refactorize(norm)
   Index unknowns_;
   Constraints constraints_;
-  SparseMatrix normal_;
+  // E^T N E while held (normal_matrix() forms it again when not), under its own lock (held by
+  // pointer: the problem stays movable).
+  struct Normal {
+    std::mutex mutex;
+    SparseMatrix matrix;
+    bool held = false;
+  };
+  std::unique_ptr<Normal> normal_ = std::make_unique<Normal>();
   std::unique_ptr<NormalMatrixCache> normal_cache_;  // lets refactorize refill normal_'s values
   bool formed_ = false;  // normal_ formed once: from now on keep the refill plan
   std::vector<Index> free_;           // free unknown -> unknown
