@@ -450,6 +450,7 @@ TEST(EnergyMinimizer, EnergyWithTargetsIsTheEvaluationsEnergyBitForBit) {
       EXPECT_GT(whole.energy, 0.0);
       EXPECT_EQ(minimizer.energy_with_targets(positions, targets), whole.energy) << beta;
       // The local step's energy: one pass with the targets at beta 0, two passes otherwise.
+      EXPECT_EQ(norm.site_weights() != nullptr, beta == 0.0);
       double energy = 0.0;
       EXPECT_TRUE(minimizer.targets_and_energy(positions, energy) == targets) << beta;
       EXPECT_EQ(energy, whole.energy) << beta;

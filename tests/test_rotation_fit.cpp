@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "sqe/energies/rotation_fit.h"
@@ -57,7 +58,7 @@ TEST(RotationFit, PlanarSingularValuesEqualTheSvd) {
     F << u(rng), u(rng), u(rng), u(rng);
     if (k % 4 == 1) F.col(1) = 0.3 * F.col(0);  // rank one
     if (k % 4 == 2) F *= 1e-200;                // squares underflow
-    if (k % 4 == 3) F(1, 1) = F(0, 0) * F(1, 0) / F(0, 1) * (1.0 + 1e-9);  // nearly singular
+    if (k % 4 == 3) F(1, 1) = F(0, 1) * F(1, 0) / F(0, 0) * (1.0 + 1e-9);  // det F ~ 1e-9 F01 F10
     const Eigen::Vector2d s = singular_values(F), svd = Eigen::JacobiSVD<Eigen::Matrix2d>(F).singularValues();
     ASSERT_LE(std::abs(s(0) - svd(0)), 1e-14 * svd(0)) << F;
     // The smaller one to the SVD's absolute accuracy (~eps s0), relatively wherever it is
@@ -66,6 +67,9 @@ TEST(RotationFit, PlanarSingularValuesEqualTheSvd) {
     ASSERT_LE(s(1), s(0));
   }
   EXPECT_EQ(singular_values(Eigen::Matrix2d::Zero()), Eigen::Vector2d::Zero());
+  Eigen::Matrix2d nan = Eigen::Matrix2d::Zero();
+  nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(singular_values(nan).array().isNaN().all());
   Eigen::Matrix2d similarity;
   similarity << 3.0, -4.0, 4.0, 3.0;
   EXPECT_NEAR(singular_values(similarity)(1), 5.0, 1e-15 * 5.0);

@@ -4,6 +4,8 @@
 // matrix formed again after it was freed.
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <atomic>
 #include <random>
 #include <thread>
 
@@ -169,27 +171,60 @@ TEST(SmoothedNormalMatrix, RefactorizeRefillsTheProblemsMatrix) {
   EXPECT_EQ(problem.factorization_count(), 2);
 }
 
+/// A SmoothingNorm that counts the formations of E^T N E asked of it.
+class CountingNorm final : public Norm {
+ public:
+  explicit CountingNorm(const SmoothingNorm& norm) : Norm(norm.mesh_fingerprint()), norm_(norm) {}
+  Discretization discretization() const override { return norm_.discretization(); }
+  Index sites() const override { return norm_.sites(); }
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& r) const override { return norm_.apply(r); }
+  double squared_norm(const Eigen::MatrixXd& r) const override { return norm_.squared_norm(r); }
+  double integral_part(const Eigen::MatrixXd& r) const override { return norm_.integral_part(r); }
+  double variation_part(const Eigen::MatrixXd& r) const override { return norm_.variation_part(r); }
+  Eigen::VectorXd site_energies(const Eigen::MatrixXd& r) const override { return norm_.site_energies(r); }
+  SparseMatrix normal_matrix(const RowMatrix& E) const override { return norm_.normal_matrix(E); }
+  void update_normal_matrix(const RowMatrix& E, SparseMatrix& normal,
+                            std::unique_ptr<NormalMatrixCache>& cache) const override {
+    ++formations;
+    norm_.update_normal_matrix(E, normal, cache);
+  }
+  SparseMatrix matrix(int n) const override { return norm_.matrix(n); }
+  mutable std::atomic<int> formations{0};
+
+ private:
+  const SmoothingNorm& norm_;
+};
+
 TEST(SmoothedNormalMatrix, TheProblemFormsItsFreedMatrixAgainWithTheSameBits) {
-  // The first formation frees E^T N E before the factorisation; normal_matrix() forms it
-  // again, once, whoever asks first (threads at once), and a refactorize keeps its own.
+  // The first formation frees E^T N E before the factorisation and keeps its hard columns;
+  // normal_matrix() forms it again once, whoever asks first (threads at once), and a
+  // refactorize keeps its own (a refill plan is kept from then on).
   const Mesh grid = test::jittered_grid(8, 8);
   RowMatrix E = assemble_operator(AsapEnergy(grid));
-  const SmoothingNorm norm = make_norm(grid, 0.4);
+  const SmoothingNorm smoothing = make_norm(grid, 0.4);
+  const CountingNorm norm(smoothing);
   Constraints constraints;
   for (Index u : {0, 1, 2 * grid.vertex_count() - 2, 2 * grid.vertex_count() - 1}) constraints.hard.push_back(u);
   SolverOptions solver;
   solver.name = "ldlt";
   QuadraticProblem problem(E, norm, constraints, solver);
-  const SparseMatrix expected = norm.normal_matrix(E);
-  std::vector<const SparseMatrix*> seen(4, nullptr);
+  EXPECT_EQ(norm.formations, 1);
+  const SparseMatrix expected = smoothing.normal_matrix(E);
+  for (size_t h = 0; h < constraints.hard.size(); ++h)
+    for (Index r = 0; r < expected.rows(); ++r)
+      EXPECT_EQ(problem.hard_columns().coeff(r, static_cast<Index>(h)), expected.coeff(r, constraints.hard[h]));
   std::vector<std::thread> threads;
-  for (size_t k = 0; k < seen.size(); ++k) threads.emplace_back([&, k] { seen[k] = &problem.normal_matrix(); });
+  std::vector<char> same(4, 0);
+  for (size_t k = 0; k < same.size(); ++k)
+    threads.emplace_back([&, k] { same[k] = same_bits(problem.normal_matrix(), expected); });
   for (std::thread& t : threads) t.join();
-  for (const SparseMatrix* m : seen) EXPECT_EQ(m, seen[0]);
-  EXPECT_TRUE(same_bits(*seen[0], expected));
+  EXPECT_EQ(std::count(same.begin(), same.end(), 1), 4);
+  EXPECT_EQ(norm.formations, 2);
   for (Index p = 0; p < E.nonZeros(); ++p) E.valuePtr()[p] *= 1.0 + 0.1 * std::cos(1.0 * p);
   ASSERT_TRUE(problem.refactorize().success);
-  EXPECT_TRUE(same_bits(problem.normal_matrix(), norm.normal_matrix(E)));
+  EXPECT_EQ(norm.formations, 3);
+  EXPECT_TRUE(same_bits(problem.normal_matrix(), smoothing.normal_matrix(E)));
+  EXPECT_EQ(norm.formations, 3);  // kept: the refactorize keeps a refill plan
   EXPECT_FALSE(same_bits(problem.normal_matrix(), expected));
 }
 

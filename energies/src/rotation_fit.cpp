@@ -11,10 +11,10 @@ namespace sqe {
 
 namespace {
 
-/// |(a, b)|: sqrt(a^2 + b^2) is as accurate as hypot (1 ulp) and several times cheaper, unless
-/// the squares overflow or underflow: outside that range hypot takes over.
 double squared(double x) { return x * x; }
 
+/// |(a, b)|: sqrt(a^2 + b^2) is as accurate as hypot (1 ulp) and several times cheaper, unless
+/// the squares overflow or underflow: outside that range hypot takes over.
 double length(double a, double b) {
   const double r = std::sqrt(a * a + b * b);
   return r > 1e-150 && r < 1e150 ? r : std::hypot(a, b);
@@ -23,9 +23,9 @@ double length(double a, double b) {
 }  // namespace
 
 Eigen::Vector2d singular_values(const Eigen::Matrix2d& F) {
+  if (!F.allFinite()) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   const double largest = F.cwiseAbs().maxCoeff();
   if (largest == 0.0) return Eigen::Vector2d::Zero();
-  if (!std::isfinite(largest)) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   // Scaled by a power of two (exact) to entries of about 1: det F neither underflows nor overflows.
   const double scale = std::ldexp(1.0, std::ilogb(largest));
   const Eigen::Matrix2d G = F / scale;

@@ -131,7 +131,7 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   norm_options.scale_invariant = options.scale_invariant;
   norm_options.normalization = options.beta_normalization;
   // The norm's interior edges serve the boundary loops, the topology check and the default pins
-  // too (one sort of all half-edges: ~11 ms at 160k triangles, not three).
+  // too (one sort of all half-edges: ~11 ms at 160k triangles, not two).
   const SmoothingNorm norm(surface, norm_options);
   const std::vector<std::vector<Index>> loops = boundary_loops(surface, norm.facets());
   check_disk_topology(surface, loops, norm.facets().count(), "");

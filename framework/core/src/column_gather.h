@@ -1,5 +1,5 @@
 #pragma once
-// The two-pass parallel column gather behind weighted_gram (sparse_products.cpp) and
+// The parallel column gather behind weighted_gram (sparse_products.cpp) and
 // SmoothedNormalMatrix::build (smoothed_normal_matrix.cpp): internal to sqe::core.
 #include <algorithm>
 #include <vector>
@@ -22,6 +22,8 @@ SparseMatrix gather_columns(Index c, const Contributions& for_each_contribution)
   struct Scratch {
     std::vector<double> accumulator;
     std::vector<int> marker, touched;
+    std::vector<int> inner;  // the current chunk's columns, before their exact-size copy
+    std::vector<double> values;
   };
   tbb::enumerable_thread_specific<Scratch> scratch([c] {
     Scratch s;
@@ -40,7 +42,8 @@ SparseMatrix gather_columns(Index c, const Contributions& for_each_contribution)
   tbb::parallel_for(tbb::blocked_range<Index>(0, chunk_count, 1), [&](const tbb::blocked_range<Index>& range) {
     Scratch& s = scratch.local();
     for (Index b = range.begin(); b != range.end(); ++b) {
-      Chunk& chunk = chunks[b];
+      s.inner.clear();
+      s.values.clear();
       for (Index j = b * kChunkColumns; j < std::min(c, (b + 1) * kChunkColumns); ++j) {
         s.touched.clear();
         for_each_contribution(j, [&](Index k, double value) {
@@ -54,10 +57,13 @@ SparseMatrix gather_columns(Index c, const Contributions& for_each_contribution)
         std::sort(s.touched.begin(), s.touched.end());
         counts[j] = static_cast<int>(s.touched.size());
         for (const int k : s.touched) {
-          chunk.inner.push_back(k);
-          chunk.values.push_back(s.accumulator[k]);
+          s.inner.push_back(k);
+          s.values.push_back(s.accumulator[k]);
         }
       }
+      // Exactly sized: the chunks together hold G's entries once, not a growth's spare room.
+      chunks[b].inner.assign(s.inner.begin(), s.inner.end());
+      chunks[b].values.assign(s.values.begin(), s.values.end());
     }
   });
   SparseMatrix G(c, c);

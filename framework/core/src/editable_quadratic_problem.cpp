@@ -201,7 +201,7 @@ void EditableQuadraticProblem::update(const std::vector<Index>& next) {
   }
   // Z's new columns, a block of right-hand sides at a time (at most 4M doubles per block).
   const Index block = std::clamp<Index>((Index(1) << 22) / std::max<Index>(free, 1), 1, 64);
-  const SparseMatrix& Q = base_->normal_matrix();
+  const SparseMatrix& Q = base_->hard_columns();  // Q(:, h) for the base's hard h
   for (Index start = kept_old; start < p; start += block) {
     const Index cols = std::min(block, p - start);
     Eigen::MatrixXd M(free, cols), solved;
@@ -212,7 +212,7 @@ void EditableQuadraticProblem::update(const std::vector<Index>& next) {
       const Index b = start + j;
       for (Index a = 0; a <= b; ++a) {
         double value = -border_dot(extras[a], solved.col(j));
-        if (extras[a].released && extras[b].released) value += Q.coeff(extras[a].unknown, extras[b].unknown);
+        if (extras[a].released && extras[b].released) value += Q.coeff(extras[a].unknown, extras[b].base_index);
         S(a, b) = S(b, a) = value;
       }
     }
@@ -224,7 +224,7 @@ void EditableQuadraticProblem::update(const std::vector<Index>& next) {
   Eigen::VectorXd scale(p);
   Index released = 0;
   for (Index a = 0; a < p; ++a) {
-    const double d = extras[a].released ? Q.coeff(extras[a].unknown, extras[a].unknown) : -S(a, a);
+    const double d = extras[a].released ? Q.coeff(extras[a].unknown, extras[a].base_index) : -S(a, a);
     scale(a) = d > 0.0 ? std::sqrt(d) : 1.0;
     released += extras[a].released;
   }
@@ -319,12 +319,12 @@ SolveResult EditableQuadraticProblem::solve(const Eigen::MatrixXd& c, const Eige
     // on the base's hard unknowns still hard, 0 on the released; for an added u, a_u - w_u.
     std::vector<Index> value_row(n, -1);
     for (size_t k = 0; k < hard_.size(); ++k) value_row[hard_[k]] = static_cast<Index>(k);
-    const SparseMatrix& Q = base_->normal_matrix();
+    const SparseMatrix& Q = base_->hard_columns();  // Q(:, h) for the base's hard h
     for (Index a = 0; a < p; ++a) {
       const Extra& e = extra_[a];
       if (e.released) {
         Eigen::RowVectorXd row = full_rhs.row(e.unknown);
-        for (SparseMatrix::InnerIterator it(Q, e.unknown); it; ++it) {
+        for (SparseMatrix::InnerIterator it(Q, e.base_index); it; ++it) {
           const Index r = it.row();
           if (base_free_position_[r] >= 0)
             row -= it.value() * w.row(base_free_position_[r]);

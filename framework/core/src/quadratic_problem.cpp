@@ -8,6 +8,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "sqe/errors.h"
 #include "sqe/sparse_products.h"
@@ -25,6 +26,20 @@ SparseMatrix from_arrays(Index rows, Index cols, const std::vector<int>& outer, 
   std::copy(inner.begin(), inner.end(), result.innerIndexPtr());
   std::copy(values.begin(), values.end(), result.valuePtr());
   return result;
+}
+
+/// Columns `columns` of Q (every row, in that order).                 Q.rows() x |columns|
+SparseMatrix columns_of(const SparseMatrix& Q, const std::vector<Index>& columns) {
+  std::vector<int> outer(1, 0), inner;
+  std::vector<double> values;
+  for (Index column : columns) {
+    for (SparseMatrix::InnerIterator it(Q, column); it; ++it) {
+      inner.push_back(static_cast<int>(it.row()));
+      values.push_back(it.value());
+    }
+    outer.push_back(static_cast<int>(inner.size()));
+  }
+  return from_arrays(Q.rows(), static_cast<Index>(columns.size()), outer, inner, values);
 }
 
 }  // namespace
@@ -261,6 +276,7 @@ void QuadraticProblem::form_and_factorize() {
                                             norm_->integrates_by_measure_and_facet_jumps()));
   FreeFixedBlocks blocks = split_free_fixed(normal, constraints_, leaves_out_cancelling_ ? cancelling_.get() : nullptr);
   free_fixed_ = std::move(blocks.free_fixed);
+  hard_columns_ = columns_of(normal, constraints_.hard);
   // Without a refill plan nothing here reads E^T N E again: freed before the factorisation.
   if (!normal_cache_) {
     SparseMatrix().swap(normal);  // (assigning an empty matrix would keep the storage)
@@ -287,8 +303,12 @@ void QuadraticProblem::form_and_factorize() {
 const SparseMatrix& QuadraticProblem::normal_matrix() const {
   std::lock_guard<std::mutex> lock(normal_->mutex);
   if (!normal_->held) {
-    std::unique_ptr<NormalMatrixCache> none;  // as the first formation
-    norm_->update_normal_matrix(E_, normal_->matrix, none);
+    // Isolated: while the formation's parallel loops wait, this thread (holding the lock) must
+    // not pick up a task of the caller's that could call normal_matrix() again.
+    tbb::this_task_arena::isolate([&] {
+      std::unique_ptr<NormalMatrixCache> none;  // as the first formation
+      norm_->update_normal_matrix(E_, normal_->matrix, none);
+    });
     normal_->held = true;
   }
   return normal_->matrix;

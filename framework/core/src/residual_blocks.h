@@ -11,6 +11,7 @@ namespace sqe::detail {
 
 /// Columns of U whose products one pass over a row computes together.
 constexpr Index kFusedColumns = 4;
+static_assert(kFusedColumns == 4, "row_products dispatches 1 to 4 columns");
 
 /// (X U)(i, c): row i's products summed in storage order (Eigen's serial order).
 inline double row_product(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, Index c) {
@@ -40,12 +41,16 @@ inline void row_products(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, 
     case 1: return row_products_of<1>(X, U, i, sum);
     case 2: return row_products_of<2>(X, U, i, sum);
     case 3: return row_products_of<3>(X, U, i, sum);
-    default: return row_products_of<kFusedColumns>(X, U, i, sum);
+    case 4: return row_products_of<4>(X, U, i, sum);
+    default:  // (callers pass at most kFusedColumns; any more are still right, one pass each)
+      for (Index c = 0; c < U.cols(); ++c) sum[c] = row_product(X, U, i, c);
   }
 }
 
-/// weighted_block_residual for exactly `Columns` columns (n * Columns <= kMaxBuffered).
+/// Residual values one block may buffer (n rows x columns).
 constexpr int kMaxBuffered = 64;
+
+/// weighted_block_residual for exactly `Columns` columns (n * Columns <= kMaxBuffered).
 template <int Columns, class Target>
 double weighted_block_residual_of(const RowMatrix& X, const Eigen::MatrixXd& U, Index b, int n, double w,
                                   const Target& target) {

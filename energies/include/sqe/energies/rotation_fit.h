@@ -16,7 +16,9 @@ Eigen::Matrix2d closest_rotation(const Eigen::Matrix2d& F);
 
 /// The singular values s0 >= s1 >= 0 of F without an SVD: F = [a b; c d] splits into a
 /// similarity and a reflected similarity, s0 + s1 = |(a + d, c - b)|, s0 - s1 = |(a - d, c + b)|,
-/// and s1 = |det F| / s0 (no cancellation when s1 << s0). The SVD's to a few ulps.
+/// and s1 = |det F| / s0 (no cancellation when s1 << s0). The SVD's to ~1e-14 relative (s0)
+/// and ~eps s0 absolute (s1; relative to ~1e-13 where the SVD's own s1 is that accurate). NaN
+/// for a non-finite F.
 Eigen::Vector2d singular_values(const Eigen::Matrix2d& F);
 
 /// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD

@@ -47,7 +47,7 @@ struct VertexConstraints {
 double seconds_since(std::chrono::steady_clock::time_point start);
 
 struct StageTimes {
-  double assembly = 0;       // seconds: E, c
+  double assembly = 0;       // seconds: E, c (a local/global step's c with its state's energy)
   double factorization = 0;  // seconds: E^T W_n E, elimination, factorisation
   double solve = 0;          // seconds: right-hand side and back-substitution
   StageTimes& operator+=(const StageTimes& more) {

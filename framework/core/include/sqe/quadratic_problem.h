@@ -140,11 +140,17 @@ class QuadraticProblem {
   /// The norm N the problem refers to now.
   const Norm& norm() const { return *norm_; }
   /// E^T N E (before elimination and without soft terms).          N x N
-  /// The first formation keeps no refill plan and frees E^T N E once its blocks are split off,
-  /// before the factorisation (the memory peak: 316 MB of the 1M-triangle ASAP at beta 0.4); the
-  /// first call after it forms E^T N E again from the E and norm the problem refers to (the same
-  /// bits while they are unchanged), kept from then on. Safe with concurrent calls.
+  /// A formation that keeps no refill plan (the first one; every one of a norm without a cache,
+  /// Norm::update_normal_matrix) frees E^T N E once its blocks are split off, before the
+  /// factorisation (the memory peak: 312 MB of the 1M-triangle ASAP at beta 0.4). The next call
+  /// forms it again from E and the norm as they are then (the same bits when neither changed
+  /// since the factorisation: change E in place after reading it, or refactorize first) and
+  /// keeps it until the next formation. Safe with concurrent calls.
   const SparseMatrix& normal_matrix() const;
+  /// The columns of E^T N E at the hard unknowns, every row, in the order of constraints().hard
+  /// (the assembled values, cancelling round-off included), kept by every formation: what an
+  /// edit session (EditableQuadraticProblem) reads of E^T N E.                N x |hard|
+  const SparseMatrix& hard_columns() const { return hard_columns_; }
   /// The constraints the problem was built with.
   const Constraints& constraints() const { return constraints_; }
   /// The free unknowns in increasing order: row f of the factorised block is unknown
@@ -171,6 +177,7 @@ class QuadraticProblem {
   std::vector<Index> free_;           // free unknown -> unknown
   std::vector<Index> position_;       // unknown -> index among free (or among hard, encoded -1 - k)
   SparseMatrix free_fixed_;           // Q_fc: |free| x |hard|
+  SparseMatrix hard_columns_;         // E^T N E at the hard columns: N x |hard|
   std::vector<int> analysed_outer_, analysed_inner_;  // pattern of the analysed free block
   std::unique_ptr<LinearSolver> solver_;
   std::shared_ptr<const CancellingCouplings> cancelling_;

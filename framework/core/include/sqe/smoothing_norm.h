@@ -73,7 +73,8 @@ class SmoothingNorm final : public Norm {
   /// At beta 0 in one parallel pass over E's rows without forming E U - C (the same bits as
   /// squared_norm of it); otherwise squared_norm(E U - C).
   double residual_squared_norm(const RowMatrix& E, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) const override;
-  /// The element areas at beta 0 (the branch of residual_squared_norm above); null otherwise.
+  /// The element areas at beta 0, where residual_squared_norm above is the ordered sum of the
+  /// weighted block norms (combined(x, 0) is x, bit for bit); null otherwise.
   const Eigen::VectorXd* site_weights() const override;
   /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), assembled from E per column without
   /// forming D_n E (SmoothedNormalMatrix); the same bits for any thread count.

@@ -30,8 +30,9 @@ Eigen::VectorXd facet_measures(const Mesh& mesh, const InteriorFacets& facets);
 
 /// Boundary loops of a triangle mesh as vertex cycles, following the triangles' orientation.
 std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh);
-/// The same loops from the mesh's interior_facets, computed already: no sort of all edges.
-/// Throws InvalidArgument for a facet naming an element out of range.
+/// The same loops from interior_facets(mesh), computed already: no sort of all edges. `facets`
+/// must be this mesh's. Throws InvalidArgument for a mesh that is not of triangles or a facet
+/// naming an element out of range.
 std::vector<std::vector<Index>> boundary_loops(const Mesh& mesh, const InteriorFacets& facets);
 
 /// Connected components (elements sharing a vertex are connected; an unreferenced vertex is a
