@@ -14,6 +14,12 @@ namespace {
 
 bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled; }
 
+/// Throws InvalidArgument unless `positions` is |V| x d for the energy's mesh.
+void check_positions(const Energy& energy, const Eigen::MatrixXd& positions) {
+  if (positions.rows() != energy.mesh().vertex_count() || positions.cols() != energy.coordinates())
+    throw InvalidArgument("positions must be |V| x d");
+}
+
 /// E_P, E_R, ||r||^2_{W_n} and the per-element energy of result.residual.
 void fill_norm_energies(const Norm& norm, MinimizerResult& result) {
   NormEnergies energies = norm.energies(result.residual, true);
@@ -144,8 +150,7 @@ Eigen::MatrixXd EnergyMinimizer::unknowns_from_positions(const Eigen::MatrixXd& 
 MinimizerResult evaluate_energy(const Energy& energy, const Norm& norm, const Eigen::MatrixXd& positions,
                                 const Eigen::MatrixXd& state) {
   check_norm_matches(energy, norm);
-  if (positions.rows() != energy.mesh().vertex_count() || positions.cols() != energy.coordinates())
-    throw InvalidArgument("positions must be |V| x d");
+  check_positions(energy, positions);
   MinimizerResult result;
   result.positions = positions;
   result.residual = assemble_operator(energy) * unknowns_from_positions(energy, positions) - assemble_target(energy, state);
@@ -252,14 +257,12 @@ double EnergyMinimizer::soft_penalty(const Eigen::MatrixXd& positions, const Eig
 }
 
 MinimizerResult EnergyMinimizer::evaluate(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
-  if (positions.rows() != energy_->mesh().vertex_count() || positions.cols() != energy_->coordinates())
-    throw InvalidArgument("positions must be |V| x d");
+  check_positions(*energy_, positions);
   return evaluate_with_targets(positions, targets(state));
 }
 
 void EnergyMinimizer::check_evaluation(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& c) const {
-  if (positions.rows() != energy_->mesh().vertex_count() || positions.cols() != energy_->coordinates())
-    throw InvalidArgument("positions must be |V| x d");
+  check_positions(*energy_, positions);
   if (c.rows() != E_.rows() || c.cols() != target_columns(*energy_)) throw InvalidArgument("targets have the wrong shape");
 }
 
@@ -278,8 +281,7 @@ Eigen::MatrixXd EnergyMinimizer::targets_and_energy(const Eigen::MatrixXd& state
     energy = energy_with_targets(state, c);
     return c;
   }
-  if (state.rows() != energy_->mesh().vertex_count() || state.cols() != energy_->coordinates())
-    throw InvalidArgument("positions must be |V| x d");
+  check_positions(*energy_, state);
   const Eigen::MatrixXd unknowns = unknowns_from_positions(state);
   Eigen::VectorXd site_norms;
   Eigen::MatrixXd c = assemble_target_and_residual_norms(*energy_, state, E_, unknowns, *weights, site_norms);

@@ -11,7 +11,6 @@ namespace sqe::detail {
 
 /// Columns of U whose products one pass over a row computes together.
 constexpr Index kFusedColumns = 4;
-static_assert(kFusedColumns == 4, "row_products dispatches 1 to 4 columns");
 
 /// (X U)(i, c): row i's products summed in storage order (Eigen's serial order).
 inline double row_product(const RowMatrix& X, const Eigen::MatrixXd& U, Index i, Index c) {
