@@ -61,6 +61,8 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
         "arap (planar, surface): add the Ceres optimum of the same smoothed energy and the relative gap of every "
         "step to it to the report",
         "ceres");
+  o.add("local-step", r.local_step, kLocalStepHelp, "independent|coupled");
+  o.add("sweeps", r.sweeps, kSweepsHelp);
   o.exclusive("iterations", {"tolerance", "max-iterations"});
 }
 
@@ -76,11 +78,13 @@ LocalGlobalOptions iteration_options(const DeformRequest& r) {
   iteration.tolerance = r.tolerance;
   iteration.max_iterations = r.max_iterations;
   iteration.on_iteration = terminal_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
+  apply_local_step(iteration, r.local_step, r.sweeps);
   return iteration;
 }
 
 /// The keys of an ARAP run's stopping rule that take part: steps, or tolerance and cap.
 void keep_iteration_keys(RunOptions& o, const DeformRequest& r) {
+  if (r.local_step != "coupled") o.refuse("sweeps", "with --local-step " + r.local_step + " (only the coupled step sweeps)");
   if (r.iterations >= 0) {
     o.omit("tolerance");
     o.omit("max-iterations");
@@ -174,7 +178,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
     if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
     keep_iteration_keys(o, r);
   } else {
-    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
+    for (const char* key : {"init", "iterations", "tolerance", "max-iterations", "local-step", "sweeps"})
       o.refuse(key, "to --energy " + r.energy + " (a linear solve; only the arap energies iterate)");
   }
 
@@ -238,7 +242,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = surface_arap_reference(mesh, hard, soft, r.soft_weight, options.beta, options.beta_normalization,
-                                                 result.energy_history, result.result.positions);
+                                                 result);
 #endif
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
@@ -396,7 +400,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
     options.iteration = iteration_options(r);
     keep_iteration_keys(o, r);
   } else {
-    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
+    for (const char* key : {"init", "iterations", "tolerance", "max-iterations", "local-step", "sweeps"})
       o.refuse(key, "to --energy " + r.energy + " (a linear solve; only arap iterates)");
   }
   const HandleSet handles = read_handles(r.handles_path, mesh);
@@ -456,7 +460,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = planar_arap_reference(mesh, handles, options.regularizer == Regularizer::none ? 0.0 : beta,
-                                                options.beta_normalization, result.energy_history, result.result.positions);
+                                                options.beta_normalization, result);
 #endif
   report["config"] = o.config();
   const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&

@@ -34,6 +34,8 @@ struct DeformRequest {
   double tolerance = 1e-8;    // arap: relative energy change
   int max_iterations = 1000;  // arap: cap when iterating to tolerance
   std::string reference;      // "ceres": the report gets the gap of every arap step to the optimum
+  std::string local_step = "independent";  // arap: LocalStep name
+  int sweeps = 1;                           // arap, coupled local step: passes per step
 };
 
 /// Declares deform's options (flags, run-file keys, report config) bound to `request`: the one

@@ -47,6 +47,8 @@ struct ParametrizeRequest {
   int iterations = -1;
   double tolerance = 1e-8;
   int max_iterations = 1000;
+  std::string local_step = "independent";
+  int sweeps = 1;
 };
 
 class ParametrizeCommand : public Command {
@@ -79,6 +81,8 @@ class ParametrizeCommand : public Command {
     o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps");
     o.add("tolerance", r.tolerance, "arap, slim: iterate until the relative change of the energy is below T");
     o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance");
+    o.add("local-step", r.local_step, std::string("arap: ") + kLocalStepHelp, "independent|coupled");
+    o.add("sweeps", r.sweeps, kSweepsHelp);
     o.exclusive("iterations", {"tolerance", "max-iterations"});
     app_->allow_extras();
   }
@@ -104,6 +108,7 @@ class ParametrizeCommand : public Command {
     options.iteration.tolerance = r.tolerance;
     options.iteration.max_iterations = r.max_iterations;
     options.iteration.on_iteration = terminal_progress(r.method, r.iterations >= 0 ? r.iterations : r.max_iterations);
+    apply_local_step(options.iteration, r.local_step, r.sweeps);
     const bool arap = options.method == ParametrizeMethod::arap;
     const bool slim = options.method == ParametrizeMethod::slim;
     const bool iterative = arap || slim;
@@ -115,6 +120,8 @@ class ParametrizeCommand : public Command {
       options_.refuse("init", "to --method slim (it starts from a Tutte map: --tutte)");
     }
     if (iterative) {
+      if (!arap) options_.refuse("local-step", "to --method slim (its local step is its own)");
+      if (r.local_step != "coupled") options_.refuse("sweeps", "with --local-step " + r.local_step + " (only the coupled step sweeps)");
       if (r.iterations >= 0) {
         options_.omit("tolerance");
         options_.omit("max-iterations");
@@ -122,7 +129,7 @@ class ParametrizeCommand : public Command {
         options_.omit("iterations");
       }
     } else {
-      for (const char* key : {"init", "tutte", "iterations", "tolerance", "max-iterations"})
+      for (const char* key : {"init", "tutte", "iterations", "tolerance", "max-iterations", "local-step", "sweeps"})
         options_.refuse(key, "to --method lscm (a linear solve; only arap and slim iterate)");
     }
     check_beta(options.beta);

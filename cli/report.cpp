@@ -34,6 +34,15 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
   report["iterations"] = solved.iterations;
   report["converged"] = solved.converged;
   report["energy_history"] = solved.energy_history;
+  if (solved.local_step) {
+    report["local_step"] = to_string(*solved.local_step);
+    report["best_step"] = solved.best_step;
+    report["last_step"] = solved.iterations;
+    report["increases"] = solved.increases;
+    report["longest_increase_run"] = solved.longest_increase_run;
+    report["last_relative_decrease"] = solved.last_relative_decrease;
+    report["fitted_objective"] = solved.fitted_objective;
+  }
   report["solver"] = solved.solver;
   report["factorizations"] = solved.factorizations;
   if (solved.pivot_ratio) report["pivot_ratio"] = *solved.pivot_ratio;
@@ -123,6 +132,17 @@ void check_stopping_rule(int iterations, double tolerance, int max_iterations) {
   if (max_iterations < 1) throw InvalidArgument(fmt::format("--max-iterations must be >= 1, got {}", max_iterations));
 }
 
+const char* const kLocalStepHelp =
+    "local/global: independent (the paper's: each rotation fitted to its own element) or coupled (each rotation "
+    "the best given its neighbours' in W_n: the energy decreases at every step for any beta)";
+const char* const kSweepsHelp = "--local-step coupled: passes over the elements per local step, in [1, 100]";
+
+void apply_local_step(LocalGlobalOptions& iteration, const std::string& local_step, int sweeps) {
+  iteration.local_step = parse_local_step(local_step);
+  if (sweeps < 1 || sweeps > 100) throw InvalidArgument(fmt::format("--sweeps must be in [1, 100], got {}", sweeps));
+  iteration.sweeps = sweeps;
+}
+
 int checked_thread_count(int requested) {
   if (requested < 0) throw UsageError("--threads must be >= 0");
   const int hardware = hardware_thread_count();
@@ -154,6 +174,9 @@ std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions&
   if (!solved.converged)
     note += fmt::format(" (stopped at the cap of {} steps before the tolerance {})", iteration.max_iterations,
                         iteration.tolerance);
+  if (solved.best_step != solved.iterations) note += fmt::format(" returned step {} (the lowest objective)", solved.best_step);
+  if (solved.longest_increase_run >= 3)
+    note += fmt::format(" (objective rose in {} steps in a row)", solved.longest_increase_run);
   return note;
 }
 

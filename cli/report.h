@@ -50,6 +50,13 @@ void claim_outputs(OutputFiles& files, const std::vector<std::pair<std::string, 
 /// tolerance) the tolerance must be finite and > 0 and the cap >= 1 (InvalidArgument).
 void check_stopping_rule(int iterations, double tolerance, int max_iterations);
 
+/// The local step of a local/global run: `local_step` a LocalStep name (InvalidArgument
+/// otherwise), `sweeps` in [1, 100] (InvalidArgument otherwise); sets both in `iteration`.
+void apply_local_step(LocalGlobalOptions& iteration, const std::string& local_step, int sweeps);
+/// The help of --local-step and --sweeps, the same for every command.
+extern const char* const kLocalStepHelp;
+extern const char* const kSweepsHelp;
+
 /// --threads checked (UsageError below 0) and clamped to the hardware threads, with a note.
 /// Returns the count to run with (0: all cores).
 int checked_thread_count(int requested);
@@ -63,7 +70,9 @@ std::string result_warning(size_t flips, Index elements, bool finite_distortion,
 Eigen::VectorXd flipped_field(const std::vector<Index>& flipped, Index element_count);
 
 /// The summary line's iteration part: "" for linear solves, " iterations=K" for a local/global
-/// run, plus " (stopped at the cap of N steps before the tolerance)" when it did not converge.
+/// run, plus " (stopped at the cap of N steps before the tolerance)" when it did not converge,
+/// " returned step B" when an earlier state was lower than the last one, and " (objective rose
+/// in R steps in a row)" when it rose in 3 or more consecutive steps.
 std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions& iteration, bool iterative);
 
 /// The "beta_search" object of a `--beta auto` report: outcome, beta, distortion_metric,

@@ -28,6 +28,7 @@ add_executable(sqe_tests
   test_planar_edit_session.cpp
   test_asap.cpp
   test_arap.cpp
+  test_coupled_local_step.cpp
   test_rotation_fit.cpp
   test_tikhonov.cpp
   test_render.cpp

@@ -417,6 +417,59 @@ TEST(Flow, TetRotationConvergesWithOrderFour) {
   EXPECT_EQ(r8.quality.flipped.size(), 0u);
 }
 
+/// Keyframed handles whose velocity jumps at 0.3 (a step boundary for 10, 20, 40 steps) and at
+/// 0.62 (inside a step at every resolution): each step is split at the keyframes inside it and
+/// every stage takes the velocity of the segment it lies in, so RK4 keeps its fourth order.
+void expect_order_with_kinks(const Mesh& mesh, const std::string& paths, double beta) {
+  const FlowResult reference = flow(mesh, paths, 320, FlowIntegrator::rk4, beta);
+  std::vector<double> errors;
+  for (const int steps : {10, 20, 40}) errors.push_back(max_error(flow(mesh, paths, steps, FlowIntegrator::rk4, beta).positions, reference.positions));
+  for (size_t i = 0; i + 1 < errors.size(); ++i) {
+    EXPECT_GT(observed_order(errors[i], errors[i + 1]), 3.5) << errors[i] << " " << errors[i + 1];
+    ::testing::Test::RecordProperty("rk4_order_" + std::to_string(i), std::to_string(observed_order(errors[i], errors[i + 1])));
+  }
+  EXPECT_GT(errors.front(), 1e-9);  // the field is not trivial: the integrator has something to do
+  const double euler = observed_order(max_error(flow(mesh, paths, 40, FlowIntegrator::euler, beta).positions, reference.positions),
+                                      max_error(flow(mesh, paths, 80, FlowIntegrator::euler, beta).positions, reference.positions));
+  EXPECT_GT(euler, 0.8);
+  EXPECT_LT(euler, 1.3);
+}
+
+TEST(Flow, PlanarKeyframedPathsWithKinksConvergeWithOrderFour) {
+  const Mesh grid = test::jittered_grid(8, 4);  // vertex i + 9 j near (i, j)
+  expect_order_with_kinks(grid,
+                          "0 0 0 0\n1 0 0 0\n"
+                          "0 8 8 0\n1 8 8 0\n"
+                          "0.3 44 8.8 5.0\n0.62 44 8.2 6.1\n1 44 7.0 6.0\n"
+                          "0.3 36 -0.4 4.6\n1 36 0.5 4.8\n",
+                          0.3);
+}
+
+TEST(Flow, TetKeyframedPathsWithKinksConvergeWithOrderFour) {
+  const Mesh box = tet_box(3, 1, 1, 1.5, 0.5, 0.5);
+  // Three corners of the x = 0 face held, the far corners pulled along kinked paths.
+  std::string paths;
+  std::vector<Index> held, pulled;
+  for (Index v = 0; v < box.vertex_count(); ++v) {
+    const Eigen::RowVector3d p = box.vertices.row(v);
+    if (p.x() == 0.0 && !(p.y() > 0 && p.z() > 0)) held.push_back(v);
+    if (p.x() == 1.5) pulled.push_back(v);
+  }
+  ASSERT_EQ(held.size(), 3u);
+  ASSERT_EQ(pulled.size(), 4u);
+  auto at = [&](Index v, double dx, double dy, double dz) {
+    const Eigen::RowVector3d p = box.vertices.row(v);
+    return std::to_string(v) + " " + std::to_string(p.x() + dx) + " " + std::to_string(p.y() + dy) + " " +
+           std::to_string(p.z() + dz) + "\n";
+  };
+  for (const Index v : held) paths += "0 " + at(v, 0, 0, 0) + "1 " + at(v, 0, 0, 0);
+  for (const Index v : pulled) {
+    const double side = box.vertices(v, 1) > 0 ? 1.0 : -1.0;
+    paths += "0.3 " + at(v, 0.3, 0.1 * side, 0.4) + "0.62 " + at(v, 0.1, 0.2 * side, 0.7) + "1 " + at(v, -0.2, 0.1, 0.9);
+  }
+  expect_order_with_kinks(box, paths, 0.3);
+}
+
 TEST(Flow, RefusesTooFewHandlesAndBadOptions) {
   const Mesh grid = planar_grid(4, 2);
   EXPECT_THROW(flow(grid, "1 4 1 0\n", 2, FlowIntegrator::euler, 0.0), InvalidArgument);  // one handle

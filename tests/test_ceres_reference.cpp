@@ -11,9 +11,13 @@
 #include "sqe/local_energy.h"
 #include "sqe/local_global.h"
 #include "sqe/references/ceres_minimizer.h"
+#include "sqe/references/joint_rotation_reference.h"
 #include "sqe/references/planar_arap_reference.h"
 #include "sqe/references/surface_arap_reference.h"
 #include "sqe/energies/surface_arap.h"
+#include "sqe/energies/volume_arap.h"
+#include "sqe/mesh_generators.h"
+#include "sqe/sparse_products.h"
 #include "test_residual_energies.h"
 #include "test_support.h"
 
@@ -208,8 +212,11 @@ TEST(CeresReference, LocalGlobalSurfaceArapReachesTheCeresOptimum) {
     iteration.tolerance = 1e-15;
     iteration.max_iterations = 20000;
     const LocalGlobalResult local_global = minimize_local_global(minimizer, patch.vertices, targets, Eigen::MatrixXd(), iteration);
+    // The run returns its best step, which for beta > 0 is not where the paper's iteration stalls.
+    CeresOptions ceres_options;
+    ceres_options.max_iterations = 2000;
     const ReferenceResult ceres = minimize_with_ceres(reference, norm, constraints, targets, Eigen::MatrixXd(),
-                                                      local_global.result.positions);
+                                                      local_global.result.positions, ceres_options);
     EXPECT_TRUE(ceres.converged) << ceres.full_report;
     const double gap = (local_global.result.energy - ceres.energy) / ceres.energy;
     const double distance = (local_global.result.positions - ceres.positions).cwiseAbs().maxCoeff() /
@@ -225,6 +232,88 @@ TEST(CeresReference, LocalGlobalSurfaceArapReachesTheCeresOptimum) {
       EXPECT_LT(gap, 0.5);
     }
   }
+}
+
+/// The coupled local/global run to its tolerance, and J at its end with its own targets.
+struct CoupledEnd {
+  LocalGlobalResult run;
+  Eigen::MatrixXd targets;  // c = E u - r at the end
+};
+
+CoupledEnd coupled_to_convergence(const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
+                                  const Eigen::MatrixXd& targets, LocalStep step = LocalStep::coupled) {
+  LocalGlobalOptions iteration;
+  iteration.local_step = step;
+  iteration.sweeps = 2;
+  iteration.tolerance = 1e-14;
+  iteration.max_iterations = 20000;
+  CoupledEnd end;
+  end.run = minimize_local_global(minimizer, start, targets, Eigen::MatrixXd(), iteration);
+  end.targets = times(minimizer.energy_operator(), unknowns_from_positions(minimizer.energy(), end.run.result.positions)) -
+                end.run.result.residual;
+  return end;
+}
+
+/// J(u, R) with the rotations as unknowns: the coupled iteration ends where Ceres, started there,
+/// finds nothing lower (a stationary point of J), and below the paper's iteration's end.
+void expect_stationary_point_of_j(const Energy& energy, const std::vector<Index>& handles, const Eigen::MatrixXd& targets,
+                                  const Eigen::MatrixXd& start, double beta, const char* what) {
+  const SmoothingNorm norm = norm_of(energy.mesh(), beta);
+  const VertexConstraints constraints = VertexConstraints::hard(handles);
+  const EnergyMinimizer minimizer(energy, norm, constraints, parse_solver_config("ldlt"));
+  const CoupledEnd coupled = coupled_to_convergence(minimizer, start, targets);
+  EXPECT_EQ(coupled.run.increases, 0) << what;
+  const JointRotationReference joint = minimize_joint_rotations_with_ceres(
+      energy, norm, constraints, targets, Eigen::MatrixXd(), coupled.run.result.positions, coupled.targets);
+  // Ceres' cost at the start is J at the coupled end, evaluated independently.
+  EXPECT_NEAR(joint.result.initial_cost * 2, coupled.run.result.energy, 1e-9 * coupled.run.result.energy) << what;
+  const double gap = (coupled.run.result.energy - joint.result.energy) / joint.result.energy;
+  EXPECT_LT(gap, 1e-7) << what << " beta " << beta << ": Ceres went lower from the coupled end";
+  const CoupledEnd independent = coupled_to_convergence(minimizer, start, targets, LocalStep::independent);
+  std::cout << what << " beta " << beta << ": coupled J " << coupled.run.result.energy << " in " << coupled.run.iterations
+            << " steps, Ceres from there " << joint.result.energy << " (gap " << gap << "), independent "
+            << independent.run.result.energy << " in " << independent.run.iterations << " steps\n";
+  EXPECT_LT(coupled.run.result.energy, independent.run.result.energy) << what << " beta " << beta;
+}
+
+TEST(JointRotationReference, CoupledPlanarArapEndsAtAStationaryPointOfJ) {
+  const Mesh mesh = test::jittered_grid(8, 4, 3);
+  std::vector<Index> handles;
+  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 2);
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(1.2).toRotationMatrix();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-2.0, 4.0))).transpose();
+  }
+  const PlanarArapEnergy arap(mesh);
+  for (const double beta : {0.1, 0.3}) expect_stationary_point_of_j(arap, handles, targets, mesh.vertices, beta, "planar arap");
+}
+
+TEST(JointRotationReference, CoupledSurfaceAndTetArapEndAtAStationaryPointOfJ) {
+  const Mesh patch = curved_patch(8, 0.6);
+  std::vector<Index> handles;
+  for (Index j = 0; j <= 8; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 3);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector3d p = patch.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 0 ? p : Eigen::Vector3d(turn * p + Eigen::Vector3d(0, 0, 0.7))).transpose();
+  }
+  expect_stationary_point_of_j(SurfaceArapEnergy(patch), handles, targets, patch.vertices, 0.3, "surface arap");
+
+  const Mesh bar = tet_box(4, 1, 1, 2.0, 0.5, 0.5);
+  std::vector<Index> ends;
+  for (Index v = 0; v < bar.vertex_count(); ++v)
+    if (bar.vertices(v, 0) == 0.0 || bar.vertices(v, 0) == 2.0) ends.push_back(v);
+  Eigen::MatrixXd end_targets(static_cast<Index>(ends.size()), 3);
+  const Eigen::Matrix3d twist = Eigen::AngleAxisd(1.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (size_t h = 0; h < ends.size(); ++h) {
+    const Eigen::Vector3d p = bar.vertices.row(ends[h]).transpose();
+    const Eigen::Vector3d axis(0, 0.25, 0.25);
+    end_targets.row(static_cast<Index>(h)) = (p.x() == 0 ? p : Eigen::Vector3d(twist * (p - axis) + axis - Eigen::Vector3d(0.4, 0, 0))).transpose();
+  }
+  expect_stationary_point_of_j(VolumeArapEnergy(bar), ends, end_targets, bar.vertices, 0.3, "tet arap");
 }
 
 TEST(CeresReference, SoftHandlesAddHalfTheirPenaltyToTheCost) {

@@ -381,6 +381,44 @@ TEST_F(Cli, IterationCapIsOnTheSummaryLine) {
   EXPECT_NE(verbose.output.find("arap: step 2: objective"), std::string::npos) << verbose.output;
 }
 
+TEST_F(Cli, CoupledLocalStepDescendsAndIsReported) {
+  const CliRun run = run_cli(base() + "--energy arap --beta 0.4 --iterations 15 --local-step coupled --sweeps 2 --report " + report_);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Json report = read_json(report_);
+  EXPECT_EQ(report["local_step"], "coupled");
+  EXPECT_EQ(report["config"]["local-step"], "coupled");
+  EXPECT_EQ(report["config"]["sweeps"], 2);
+  EXPECT_EQ(report["increases"], 0);
+  EXPECT_EQ(report["best_step"], 15);
+  EXPECT_EQ(report["last_step"], 15);
+  const auto history = report["energy_history"].get<std::vector<double>>();
+  ASSERT_EQ(history.size(), 16u);
+  for (size_t k = 1; k < history.size(); ++k) EXPECT_LE(history[k], history[k - 1] * (1 + 1e-12)) << k;
+  // The objective with every rotation fitted to its own element is never below J with the
+  // run's own rotations.
+  EXPECT_GE(report["fitted_objective"].get<double>(), report["E"].get<double>() * (1 - 1e-12));
+  // The paper's step is the default and is named as such.
+  ASSERT_EQ(run_cli(base() + "--energy arap --beta 0.4 --iterations 3 --report " + report_).exit_code, 0);
+  EXPECT_EQ(read_json(report_)["local_step"], "independent");
+  EXPECT_FALSE(read_json(report_)["config"].contains("sweeps"));
+  // Bad values and options that do not apply.
+  std::remove(out_.c_str());
+  const CliRun unknown = run_cli(base() + "--energy arap --local-step smooth");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.output.find("unknown local step 'smooth' (choices: independent, coupled)"), std::string::npos) << unknown.output;
+  const CliRun sweeps = run_cli(base() + "--energy arap --local-step coupled --sweeps 0");
+  EXPECT_EQ(sweeps.exit_code, 1);
+  EXPECT_NE(sweeps.output.find("--sweeps must be in [1, 100], got 0"), std::string::npos) << sweeps.output;
+  const CliRun independent_sweeps = run_cli(base() + "--energy arap --sweeps 3");
+  EXPECT_EQ(independent_sweeps.exit_code, 1);
+  EXPECT_NE(independent_sweeps.output.find("--sweeps does not apply with --local-step independent"), std::string::npos)
+      << independent_sweeps.output;
+  const CliRun linear = run_cli(base() + "--energy asap --local-step coupled");
+  EXPECT_EQ(linear.exit_code, 1);
+  EXPECT_NE(linear.output.find("--local-step does not apply"), std::string::npos) << linear.output;
+  EXPECT_FALSE(std::filesystem::exists(out_));
+}
+
 TEST_F(Cli, HelpListsTheNamesTheParserAccepts) {
   const CliRun help = run_cli("deform --help");
   EXPECT_EQ(help.exit_code, 0);

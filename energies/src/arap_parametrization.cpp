@@ -45,4 +45,11 @@ void ArapParametrizationEnergy::local_target(Index t, const Eigen::MatrixXd& sta
   target = B * closest_rotation(frame_gradients_[static_cast<size_t>(t)] * U);
 }
 
+void ArapParametrizationEnergy::project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd&,
+                                               LocalMatrix& target) const {
+  // |B_t R|^2 = 2 for every rotation, so the closest B_t R maximises <R, B_t^T value>.
+  const Eigen::Matrix<double, 3, 2>& B = frames_[static_cast<size_t>(t)];
+  target = B * closest_rotation(Eigen::Matrix2d(B.transpose() * Eigen::Matrix<double, 3, 2>(value)));
+}
+
 }  // namespace sqe

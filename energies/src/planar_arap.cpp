@@ -22,4 +22,9 @@ void PlanarArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, Local
   target = closest_rotation(gradients_.fixed<2, 3>(t) * U);
 }
 
+void PlanarArapEnergy::project_target(Index, const LocalMatrix& value, const Eigen::MatrixXd&,
+                                      LocalMatrix& target) const {
+  target = closest_rotation(Eigen::Matrix2d(value));
+}
+
 }  // namespace sqe

@@ -43,6 +43,11 @@ void VolumeArapEnergy::local_target(Index t, const Eigen::MatrixXd& state, Local
 }
 // [/snippet:volume-arap-local-step]
 
+void VolumeArapEnergy::project_target(Index, const LocalMatrix& value, const Eigen::MatrixXd&,
+                                      LocalMatrix& target) const {
+  target = closest_rotation_3d(Eigen::Matrix3d(value));
+}
+
 VolumeAsapEnergy::VolumeAsapEnergy(Mesh tets) : GradientFieldEnergy(std::move(tets), 3) {
   require_tets(mesh_, "volumetric ASAP");
 }
@@ -53,6 +58,12 @@ void VolumeAsapEnergy::local_target(Index t, const Eigen::MatrixXd& state, Local
     return;
   }
   const Similarity s = closest_similarity(tet_deformation_gradient(mesh_, gradients_, t, state));
+  target = s.scale * s.rotation;
+}
+
+void VolumeAsapEnergy::project_target(Index, const LocalMatrix& value, const Eigen::MatrixXd&,
+                                      LocalMatrix& target) const {
+  const Similarity s = closest_similarity(Eigen::Matrix3d(value));
   target = s.scale * s.rotation;
 }
 

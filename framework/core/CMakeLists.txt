@@ -23,5 +23,6 @@ sqe_add_component(core
   src/editable_quadratic_problem.cpp
   src/energy_minimizer.cpp
   src/local_global.cpp
+  src/coupled_local_step.cpp
   src/parallelism.cpp)
 target_link_libraries(sqe_core PUBLIC Eigen3::Eigen TBB::tbb)

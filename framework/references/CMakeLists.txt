@@ -3,5 +3,6 @@
 # Built only when Ceres is found.
 sqe_add_component(references
   src/ceres_minimizer.cpp
-  src/injective_deformation.cpp)
+  src/injective_deformation.cpp
+  src/joint_rotation_reference.cpp)
 target_link_libraries(sqe_references PUBLIC sqe::core sqe::energies Ceres::ceres)

@@ -57,6 +57,11 @@ SmoothingNormOptions norm_options(const FlowOptions& options) {
   return norm;
 }
 
+/// A piece of a time step that no keyframe cuts: its stages see one segment of every path.
+struct Interval {
+  double begin = 0, end = 0;
+};
+
 /// The velocity solves of one flow: the minimizer is made at the first solve (analysis and
 /// factorisation) and refactorised for the AKAP energy of every later shape.
 class VelocitySolver {
@@ -75,9 +80,9 @@ class VelocitySolver {
 
   /// The velocity field at time s on shape x (handles placed already): |V| x dim. `record`
   /// receives its energies when not null.
-  Eigen::MatrixXd velocity(double s, const Eigen::MatrixXd& x, FlowStep* record, int step) {
+  Eigen::MatrixXd velocity(double s, const Interval& interval, const Eigen::MatrixXd& x, FlowStep* record, int step) {
     auto energy = make_akap_energy(rest_, x);
-    const Eigen::MatrixXd handle_velocities = paths_.velocities(s);
+    const Eigen::MatrixXd handle_velocities = paths_.velocities_within(s, interval.begin, interval.end);
     Eigen::MatrixXd v;
     if (every_vertex_) {
       v.resize(rest_.vertex_count(), rest_.dimension());
@@ -141,28 +146,37 @@ FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, co
 
   FlowResult result;
   Eigen::MatrixXd x = rest.vertices;
-  const double h = 1.0 / options.steps;
   for (int k = 0; k < options.steps; ++k) {
     const auto step_start = Clock::now();
     const double s = static_cast<double>(k) / options.steps;
     FlowStep record;
     record.step = k + 1;
     record.time = static_cast<double>(k + 1) / options.steps;  // 1 exactly at the end
-    solver.place_handles(s, x);
-    const Eigen::MatrixXd k1 = solver.velocity(s, x, &record, k + 1);
-    if (options.integrator == FlowIntegrator::euler) {
-      x += h * k1;
-    } else {
-      Eigen::MatrixXd stage = x + 0.5 * h * k1;
-      solver.place_handles(s + 0.5 * h, stage);
-      const Eigen::MatrixXd k2 = solver.velocity(s + 0.5 * h, stage, nullptr, k + 1);
-      stage = x + 0.5 * h * k2;
-      solver.place_handles(s + 0.5 * h, stage);
-      const Eigen::MatrixXd k3 = solver.velocity(s + 0.5 * h, stage, nullptr, k + 1);
-      stage = x + h * k3;
-      solver.place_handles(record.time, stage);
-      const Eigen::MatrixXd k4 = solver.velocity(record.time, stage, nullptr, k + 1);
-      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    // The step in pieces at the keyframes inside it: a handle's velocity jumps there, and an
+    // integrator sees a smooth field only within one piece.
+    std::vector<double> cuts = paths.keyframe_times_inside(s, record.time);
+    cuts.insert(cuts.begin(), s);
+    cuts.push_back(record.time);
+    for (size_t p = 0; p + 1 < cuts.size(); ++p) {
+      const Interval piece{cuts[p], cuts[p + 1]};
+      const double dt = piece.end - piece.begin;
+      solver.place_handles(piece.begin, x);
+      const Eigen::MatrixXd k1 = solver.velocity(piece.begin, piece, x, p == 0 ? &record : nullptr, k + 1);
+      if (options.integrator == FlowIntegrator::euler) {
+        x += dt * k1;
+        continue;
+      }
+      const double middle = piece.begin + 0.5 * dt;
+      Eigen::MatrixXd stage = x + 0.5 * dt * k1;
+      solver.place_handles(middle, stage);
+      const Eigen::MatrixXd k2 = solver.velocity(middle, piece, stage, nullptr, k + 1);
+      stage = x + 0.5 * dt * k2;
+      solver.place_handles(middle, stage);
+      const Eigen::MatrixXd k3 = solver.velocity(middle, piece, stage, nullptr, k + 1);
+      stage = x + dt * k3;
+      solver.place_handles(piece.end, stage);
+      const Eigen::MatrixXd k4 = solver.velocity(piece.end, piece, stage, nullptr, k + 1);
+      x += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     solver.place_handles(record.time, x);  // handles end each step exactly on their paths
     const ShapeQuality quality = shape_quality(rest, x);

@@ -31,6 +31,10 @@ void Energy::cached_local_target(Index t, const Eigen::MatrixXd& state, const Ta
   local_target(t, state, target);
 }
 
+void Energy::project_target(Index, const LocalMatrix&, const Eigen::MatrixXd&, LocalMatrix&) const {
+  throw InvalidArgument("this energy's targets are not projections of its operator values (no coupled local step)");
+}
+
 void Energy::stencil(Index site, Stencil& vertices) const {
   vertices.size = 0;
   if (discretization() == Discretization::piecewise_constant) {

@@ -64,12 +64,25 @@ Eigen::MatrixXd HandlePaths::positions(double s) const {
   return result;
 }
 
-Eigen::MatrixXd HandlePaths::velocities(double s) const {
+Eigen::MatrixXd HandlePaths::velocities(double s) const { return velocities_within(s, s, s); }
+
+std::vector<double> HandlePaths::keyframe_times_inside(double a, double b) const {
+  std::vector<double> times;
+  for (const auto& path : keyframed)
+    for (const Keyframe& key : path.keys)
+      if (key.time > a && key.time < b) times.push_back(key.time);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+Eigen::MatrixXd HandlePaths::velocities_within(double s, double a, double b) const {
   s = std::clamp(s, 0.0, 1.0);
+  const double within = std::clamp(0.5 * (a + b), 0.0, 1.0);
   Eigen::MatrixXd result = Eigen::MatrixXd::Zero(static_cast<Index>(handle_vertices().size()), dimension);
   Index row = 0;
   for (const auto& path : keyframed) {
-    const int i = segment(path, s);
+    const int i = segment(path, within);
     if (i >= 0) {
       const Keyframe &a = path.keys[i], &b = path.keys[i + 1];
       result.row(row) = ((b.position - a.position) / (b.time - a.time)).transpose();

@@ -2,10 +2,31 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 
+#include "sqe/coupled_local_step.h"
 #include "sqe/errors.h"
+#include "sqe/sparse_products.h"
 
 namespace sqe {
+namespace {
+
+/// F = E u of positions x (|V| x d): n sites x target columns.
+Eigen::MatrixXd times_of(const EnergyMinimizer& minimizer, const Eigen::MatrixXd& x) {
+  return times(minimizer.energy_operator(), unknowns_from_positions(minimizer.energy(), x));
+}
+
+}  // namespace
+
+
+const char* to_string(LocalStep step) { return step == LocalStep::coupled ? "coupled" : "independent"; }
+
+LocalStep parse_local_step(const std::string& name) {
+  if (name == "independent") return LocalStep::independent;
+  if (name == "coupled") return LocalStep::coupled;
+  throw InvalidArgument("unknown local step '" + name + "' (choices: independent, coupled)");
+}
 
 LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
                                         const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
@@ -16,7 +37,15 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     throw InvalidArgument(
         "evaluate_every_iteration = false needs a fixed number of iterations and no on_iteration callback "
         "(the stopping rule and the callback need every state's energy)");
+  if (options.sweeps < 1) throw InvalidArgument("local/global iteration needs sweeps >= 1, got " + std::to_string(options.sweeps));
   LocalGlobalResult out;
+  out.local_step = options.local_step;
+  // The coupled step at beta = 0 is the independent one: every site is its own block.
+  std::optional<CoupledLocalStep> coupled;
+  if (options.local_step == LocalStep::coupled) {
+    coupled.emplace(minimizer.energy(), minimizer.norm());
+    if (!coupled->couples_sites()) coupled.reset();
+  }
   Eigen::MatrixXd state = start;
   const bool soft = !minimizer.constraints().soft_vertices.empty();
   // The energy plus the soft penalty of the positions: what the stopping rule compares.
@@ -26,25 +55,40 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   // One local step per iteration: the targets of a new state serve both its evaluation and the
   // next global step.
   StageTimes times;
-  // With `energy`, also the energy of x against its targets (the stopping rule), in the same
-  // pass over the sites when the norm allows it (EnergyMinimizer::targets_and_energy).
-  auto local_step = [&](const Eigen::MatrixXd& x, double* energy = nullptr) {
+  // The targets of state x: fitted to x alone (independent), or the coupled descent from the
+  // previous targets `from` (the independent fit of x when there are none). With `energy`, also
+  // the energy of x against them (the stopping rule), in the same pass over the sites when the
+  // norm allows it (EnergyMinimizer::targets_and_energy).
+  auto local_step = [&](const Eigen::MatrixXd& x, const Eigen::MatrixXd* from, double* energy = nullptr) {
     const auto start = std::chrono::steady_clock::now();
-    Eigen::MatrixXd c = energy ? minimizer.targets_and_energy(x, *energy) : minimizer.targets(x);
+    Eigen::MatrixXd c;
+    if (coupled) {
+      c = from ? *from : minimizer.targets(x);
+      const Eigen::MatrixXd values = times_of(minimizer, x);
+      coupled->sweep(values, x, c, options.sweeps);
+      if (energy) *energy = minimizer.energy_with_targets(x, c);
+    } else {
+      c = energy ? minimizer.targets_and_energy(x, *energy) : minimizer.targets(x);
+    }
     times.assembly += seconds_since(start);
     return c;
   };
-  Eigen::MatrixXd targets = local_step(state);
+  Eigen::MatrixXd targets = local_step(state, nullptr);
   out.result = minimizer.evaluate_with_targets(state, targets);
   out.energy_history.push_back(objective(out.result.energy, state));
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   if (cap > 1) minimizer.prepare_repeated_solves();  // pays for itself from about the second solve
   out.converged = options.iterations >= 0;
+  // The lowest objective of the states after a global step (the start need not meet the hard
+  // constraints) and, once a later state is higher, that state and its targets.
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd best_state, best_targets;
+  int run = 0;  // steps in a row whose objective rose
   // The states in between need their energy only (the stopping rule, the callback); the whole
   // evaluation (E_P, E_R, per-element energies) is made for the state the iteration ends in.
   bool evaluated = true;  // out.result is the evaluation of `state`
   for (int k = 0; k < cap; ++k) {
-    const MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false, state);
+    MinimizerResult step = minimizer.solve_with_targets(targets, hard_positions, soft_positions, false, state);
     times.solve += step.times.solve;
     if (!step.status.success) {
       if (!evaluated) out.result = minimizer.evaluate_with_targets(state, targets);
@@ -53,11 +97,12 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       out.converged = false;
       break;
     }
-    state = step.positions;
+    Eigen::MatrixXd previous_state = std::move(state), previous_targets = std::move(targets);
+    state = std::move(step.positions);
     const bool last = k + 1 == cap;
     // The last state gets the whole evaluation below; the ones before it their energy alone.
     double energy = 0.0;
-    targets = local_step(state, options.evaluate_every_iteration && !last ? &energy : nullptr);
+    targets = local_step(state, &previous_targets, options.evaluate_every_iteration && !last ? &energy : nullptr);
     ++out.iterations;
     evaluated = false;
     if (!options.evaluate_every_iteration && !last) continue;
@@ -71,6 +116,22 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       after = objective(energy, state);
     }
     out.energy_history.push_back(after);
+    out.last_relative_decrease = (before - after) / std::max(std::abs(before), 1e-300);
+    if (out.iterations > 1 && after > before) {
+      ++out.increases;
+      out.longest_increase_run = std::max(out.longest_increase_run, ++run);
+    } else {
+      run = 0;
+    }
+    if (after < best) {
+      best = after;
+      out.best_step = out.iterations;
+      best_state.resize(0, 0);
+      best_targets.resize(0, 0);
+    } else if (out.best_step == out.iterations - 1 && options.evaluate_every_iteration) {
+      best_state = std::move(previous_state);  // the state before this step stays the best
+      best_targets = std::move(previous_targets);
+    }
     if (options.on_iteration) options.on_iteration(out.iterations, after);
     if (options.iterations < 0 && std::abs(before - after) <= options.tolerance * std::max(std::abs(before), 1e-300)) {
       out.converged = true;
@@ -78,6 +139,18 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     }
   }
   if (!evaluated) out.result = minimizer.evaluate_with_targets(state, targets);
+  // An earlier state clearly lower than the last one is what the run returns.
+  const double final_objective = out.energy_history.back();
+  if (out.result.status.success && best_state.size() > 0 &&
+      best < final_objective - options.tolerance * std::abs(final_objective)) {
+    out.result = minimizer.evaluate_with_targets(best_state, best_targets);
+  } else {
+    out.best_step = out.iterations;
+  }
+  const Eigen::MatrixXd& returned = out.result.positions;
+  out.fitted_objective = coupled ? objective(minimizer.energy_with_targets(returned, minimizer.targets(returned)), returned)
+                                 : out.energy_history[static_cast<size_t>(std::min<int>(
+                                       out.best_step, static_cast<int>(out.energy_history.size()) - 1))];
   out.result.times = times;
   return out;
 }
@@ -94,6 +167,13 @@ void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eig
   out.energy_history = std::move(iterated.energy_history);
   out.iterations = iterated.iterations;
   out.converged = iterated.converged;
+  out.best_step = iterated.best_step;
+  out.increases = iterated.increases;
+  out.longest_increase_run = iterated.longest_increase_run;
+  out.last_relative_decrease = iterated.last_relative_decrease;
+  out.local_step = iterated.local_step;
+  out.fitted_objective = iterated.fitted_objective;
+  out.start = start;
   record_solver(out, minimizer);
 }
 

@@ -16,6 +16,10 @@ class ArapParametrizationEnergy final : public GradientFieldEnergy {
   explicit ArapParametrizationEnergy(Mesh surface);
   /// state: current UVs (|V| x 2); empty means the identity rotation in every frame.
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  bool has_target_projection() const override { return true; }
+  /// B_t R with R the closest rotation to B_t^T value (value 3 x 2): the closest point of {B_t R}.
+  void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
+                      LocalMatrix& target) const override;
 
  private:
   std::vector<Eigen::Matrix<double, 3, 2>> frames_;           // B_t (triangle_frame)

@@ -17,6 +17,10 @@ class PlanarArapEnergy final : public GradientFieldEnergy {
   /// Throws MeshError when the mesh is not planar.
   explicit PlanarArapEnergy(Mesh planar_mesh);
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  bool has_target_projection() const override { return true; }
+  /// The closest rotation to `value` (2 x 2).
+  void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
+                      LocalMatrix& target) const override;
 };
 
 }  // namespace sqe

@@ -14,6 +14,10 @@ class SurfaceArapEnergy final : public GradientFieldEnergy {
   /// Throws MeshError unless the mesh is a triangle mesh with 3 coordinates.
   explicit SurfaceArapEnergy(Mesh surface);
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  bool has_target_projection() const override { return true; }
+  /// P_t R with R the rotation that maximises <P_t R, value> (3 x 3): the closest point of {P_t R}.
+  void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
+                      LocalMatrix& target) const override;
 };
 
 }  // namespace sqe

@@ -33,6 +33,10 @@ class VolumeArapEnergy final : public GradientFieldEnergy {
   /// Throws MeshError unless the mesh is tetrahedral (3 coordinates).
   explicit VolumeArapEnergy(Mesh tets);
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  bool has_target_projection() const override { return true; }
+  /// The closest rotation to `value` (3 x 3).
+  void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
+                      LocalMatrix& target) const override;
 };
 
 /// Volumetric ASAP: the same operator, target s_t R_t = closest_similarity(F_t) (the similarities
@@ -44,6 +48,10 @@ class VolumeAsapEnergy final : public GradientFieldEnergy {
   /// Throws MeshError unless the mesh is tetrahedral (3 coordinates).
   explicit VolumeAsapEnergy(Mesh tets);
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  bool has_target_projection() const override { return true; }
+  /// s R, the closest similarity with s >= 0 to `value` (3 x 3).
+  void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
+                      LocalMatrix& target) const override;
   int constrained_vertices_needed() const override { return 2; }
 };
 

@@ -92,6 +92,20 @@ class Energy {
   virtual void cached_local_target(Index t, const Eigen::MatrixXd& state, const TargetCache& cache,
                                    LocalMatrix& target) const;
 
+  /// Whether the target of every site is the closest point to the site's operator value
+  /// F_t = E_t u in a set C_t of its own, c_t = argmin_{c in C_t} |F_t - c|^2 (ARAP: the
+  /// rotations; ASAP in 3D: the similarities), and project_target computes it for any value.
+  /// The coupled local step (sqe/coupled_local_step.h) needs it. The default: false.
+  virtual bool has_target_projection() const { return false; }
+  /// The closest point of C_t to `value` (the layout of local_target's target: n x 1 coupled,
+  /// n x d per-coordinate) in the Frobenius norm: local_target(t, state) is
+  /// project_target(t, F_t(state), state) up to round-off. `state` (|V| x d): the current
+  /// positions, for the choice among equally close points that the deformed element makes
+  /// (surface ARAP: the orientation of the deformed triangle's normal). The default throws
+  /// InvalidArgument (no projection).
+  virtual void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
+                              LocalMatrix& target) const;
+
   /// Vertices each connected component needs constrained for a unique minimiser (the dimension
   /// of the energy's kernel in vertices: 1 for translations, 2 for similarities in 2D, ...).
   virtual int constrained_vertices_needed() const { return 1; }

@@ -48,6 +48,13 @@ struct HandlePaths {
   /// d/ds of the positions at time s: the keyframe segment [t_i, t_i+1) containing s (the last
   /// one at s = 1; zero after a path's last keyframe).           |handles| x dimension
   Eigen::MatrixXd velocities(double s) const;
+  /// d/ds at time s of the motion on an interval [a, b] that no keyframe cuts (a <= s <= b):
+  /// a keyframed vertex moves with the slope of the segment that holds (a + b) / 2, so a stage
+  /// at a keyframe that ends the interval takes the segment ending there, not the next one.
+  Eigen::MatrixXd velocities_within(double s, double a, double b) const;
+  /// The keyframe times strictly inside (a, b), increasing, each once: where a time step must
+  /// be split for its stages to see one segment each.
+  std::vector<double> keyframe_times_inside(double a, double b) const;
 };
 
 }  // namespace sqe

@@ -10,6 +10,19 @@
 
 namespace sqe {
 
+/// How the local step fits the targets (docs/local-global.md).
+enum class LocalStep {
+  /// The paper's (sec. 5.2): every target fitted to its own element's deformation gradient.
+  /// Minimises the energy over the targets only when W_n weights each element alone (beta = 0);
+  /// for beta > 0 the iteration is not a descent method.
+  independent,
+  /// Every target the best for J(u, c) = ||E u - c||^2_{W_n} given its neighbours' targets
+  /// (CoupledLocalStep), in `sweeps` passes: J never increases, at any beta. At beta = 0 it is
+  /// the independent step, bit for bit. Needs an energy with target projections
+  /// (Energy::has_target_projection) and a SmoothingNorm.
+  coupled,
+};
+
 struct LocalGlobalOptions {
   /// >= 0: run exactly this many local/global steps after the start. < 0: iterate until the
   /// relative change of the energy falls below `tolerance`, at most `max_iterations` steps.
@@ -24,6 +37,9 @@ struct LocalGlobalOptions {
   /// are the same bits either way; the evaluation of a state (residual, E_P, E_R, element
   /// energies) is 10-15% of an ARAP iteration.
   bool evaluate_every_iteration = true;
+  LocalStep local_step = LocalStep::independent;
+  /// Coupled local step: passes over the elements per iteration, >= 1.
+  int sweeps = 1;
 };
 
 struct LocalGlobalResult {
@@ -36,7 +52,32 @@ struct LocalGlobalResult {
   int iterations = 0;
   /// Tolerance reached (always true for a fixed number of iterations that all succeeded).
   bool converged = false;
+  /// The step whose state `result` holds: the lowest objective of energy_history after the
+  /// start (which need not meet the hard constraints). It is the last step (== iterations)
+  /// unless an earlier step's objective is lower than the last one's by more than the tolerance
+  /// (relative): then that state is returned.
+  int best_step = 0;
+  /// Steps after the first whose objective rose, and the longest run of them in a row.
+  int increases = 0;
+  int longest_increase_run = 0;
+  /// (before - after) / |before| of the last step; 0 without steps.
+  double last_relative_decrease = 0;
+  /// The objective of the returned state with every target fitted to its own element (the
+  /// independent local step's objective, ||F - R(F)||^2_{W_n} for ARAP, plus the soft penalty):
+  /// one measure for both local steps.
+  double fitted_objective = 0;
+  /// The local step that ran (coupled at beta = 0 runs as the independent one, bit for bit,
+  /// and is still reported as coupled).
+  LocalStep local_step = LocalStep::independent;
+  /// The objective is J(u, c) with the iteration's own targets (coupled) or the energy with the
+  /// targets fitted to each state (independent).
+  bool returned_best() const { return best_step != iterations; }
 };
+
+/// "independent" or "coupled".
+const char* to_string(LocalStep step);
+/// The LocalStep of a name; throws InvalidArgument naming the choices otherwise.
+LocalStep parse_local_step(const std::string& name);
 
 /// Runs the iteration from `start` (|V| x d) with the minimizer's factorisation; hard and soft
 /// positions as in EnergyMinimizer::solve. A failed solve ends the iteration; its status is in
@@ -52,6 +93,13 @@ struct SolveSummary {
   std::vector<double> energy_history;  // iterative methods: the objective at the start and after every step
   int iterations = 0;                  // local/global steps run
   bool converged = true;
+  int best_step = 0;                   // iterative methods: the step whose state `result` holds
+  int increases = 0;                   // iterative methods: steps whose objective rose
+  int longest_increase_run = 0;        // ... and the longest run of them
+  double last_relative_decrease = 0;   // iterative methods: of the last step
+  double fitted_objective = 0;         // local/global methods: LocalGlobalResult::fitted_objective
+  std::optional<LocalStep> local_step; // local/global methods: the local step that ran
+  Eigen::MatrixXd start;               // local/global methods: the state the iteration started from
   std::string solver;                  // backend that ran
   int factorizations = 0;              // numeric factorisations of the last system (1)
   std::optional<double> pivot_ratio;   // direct backends: min D / max D of the last factorisation

@@ -26,6 +26,15 @@ struct NormEnergies {
   Eigen::VectorXd site_energies;  // site_energies(r); empty unless asked for     sites()
 };
 
+struct ElementCouplings;
+
+/// A norm's sites as a weighted graph (Norm::site_graph); both pointers owned by the norm.
+struct SiteGraph {
+  const Eigen::VectorXd* diagonal = nullptr;     // w: the diagonal of N              sites()
+  const ElementCouplings* couplings = nullptr;  // C: each site's neighbours and couplings
+  explicit operator bool() const { return diagonal != nullptr && couplings != nullptr; }
+};
+
 class Norm {
  public:
   virtual ~Norm() = default;
@@ -87,6 +96,13 @@ class Norm {
 
   /// The matrix N_n = N ⊗ I_n itself: n sites() x n sites().
   virtual SparseMatrix matrix(int n) const = 0;
+
+  /// N as a weighted graph on its sites, where it is one: N = diag(w) - C with w > 0 and C the
+  /// symmetric couplings of neighbouring sites, >= 0 with a zero diagonal (SmoothingNorm:
+  /// w_t = (1-beta) A_t + beta sum_e B_e, C_ts = beta B_e across facet e). The coupled local
+  /// step minimises over one site's target with its neighbours' held, which needs exactly this.
+  /// Empty (the default) otherwise.
+  virtual SiteGraph site_graph() const { return {}; }
 
   /// n from the row count of a residual; throws InvalidArgument when it is not a multiple of sites().
   int components_of(Index rows) const;

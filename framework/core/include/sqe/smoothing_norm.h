@@ -90,6 +90,8 @@ class SmoothingNorm final : public Norm {
   bool integrates_by_measure_and_facet_jumps() const override { return true; }
   /// W_n.                                                n|T| x n|T|
   SparseMatrix matrix(int n) const override;
+  /// w_t = (1-beta) A_t + sum of b_e around t, and b_e = beta B_e to each facet neighbour.
+  SiteGraph site_graph() const override { return {&normal_diagonal_, &couplings_}; }
 
   /// E_P = ||r||^2_{A_n}.
   double integral_part(const Eigen::MatrixXd& r) const override;
