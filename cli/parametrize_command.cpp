@@ -47,7 +47,7 @@ struct ParametrizeRequest {
   int iterations = -1;
   double tolerance = 1e-8;
   int max_iterations = 1000;
-  std::string local_step = "independent";
+  std::string local_step = "coupled";  // the paper's step rises on disks for beta > 0 (docs/local-global.md)
   int sweeps = 1;
 };
 
@@ -81,7 +81,7 @@ class ParametrizeCommand : public Command {
     o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps");
     o.add("tolerance", r.tolerance, "arap, slim: iterate until the relative change of the energy is below T");
     o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance");
-    o.add("local-step", r.local_step, std::string("arap: ") + kLocalStepHelp, "independent|coupled");
+    o.add("local-step", r.local_step, std::string("arap: ") + kLocalStepHelp + "; default coupled", "independent|coupled");
     o.add("sweeps", r.sweeps, kSweepsHelp);
     o.exclusive("iterations", {"tolerance", "max-iterations"});
     app_->allow_extras();

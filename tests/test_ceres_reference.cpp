@@ -2,6 +2,7 @@
 // quadratic energies written as a ResidualEnergy (coupled ASAP, per-coordinate Poisson), for
 // beta = 0 and beta > 0, and its cost is half their energy.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <Eigen/Geometry>
 
 #include "sqe/energies/planar_arap.h"
@@ -274,6 +275,45 @@ void expect_stationary_point_of_j(const Energy& energy, const std::vector<Index>
             << " steps, Ceres from there " << joint.result.energy << " (gap " << gap << "), independent "
             << independent.run.result.energy << " in " << independent.run.iterations << " steps\n";
   EXPECT_LT(coupled.run.result.energy, independent.run.result.energy) << what << " beta " << beta;
+}
+
+/// Started at the optimum of ||F - R(F)||^2_{W_n} (Ceres), the paper's iteration climbs away
+/// from it towards its own fixed point for beta > 0: the run returns its best step and says how
+/// often the objective rose; the coupled one never rises.
+TEST(LocalGlobal, ARisingRunReturnsItsBestStep) {
+  const Mesh mesh = test::jittered_grid(8, 4, 3);
+  std::vector<Index> handles;
+  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 2);
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(1.2).toRotationMatrix();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-2.0, 4.0))).transpose();
+  }
+  const SmoothingNorm norm = norm_of(mesh, 0.3);
+  const VertexConstraints constraints = VertexConstraints::hard(handles);
+  const ReferenceResult optimum = minimize_with_ceres(CeresPlanarArap(mesh), norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices);
+  ASSERT_TRUE(optimum.converged) << optimum.full_report;
+  const PlanarArapEnergy arap(mesh);
+  const EnergyMinimizer minimizer(arap, norm, constraints, parse_solver_config("ldlt"));
+  LocalGlobalOptions iteration;
+  iteration.iterations = 40;
+  const LocalGlobalResult paper = minimize_local_global(minimizer, optimum.positions, targets, Eigen::MatrixXd(), iteration);
+  const std::vector<double>& history = paper.energy_history;
+  EXPECT_NEAR(history.front(), optimum.energy, 1e-9 * optimum.energy);  // the start is the optimum
+  EXPECT_GT(paper.increases, 5);
+  EXPECT_GT(history.back(), history[1] * 1.001);
+  EXPECT_LT(paper.best_step, 40);
+  EXPECT_TRUE(paper.returned_best());
+  EXPECT_EQ(paper.result.energy, history[static_cast<size_t>(paper.best_step)]);  // the state of that step, evaluated again
+  EXPECT_EQ(*std::min_element(history.begin() + 1, history.end()), history[static_cast<size_t>(paper.best_step)]);
+  EXPECT_EQ(paper.fitted_objective, paper.result.energy);
+  iteration.local_step = LocalStep::coupled;
+  const LocalGlobalResult coupled = minimize_local_global(minimizer, optimum.positions, targets, Eigen::MatrixXd(), iteration);
+  EXPECT_EQ(coupled.increases, 0);
+  EXPECT_EQ(coupled.best_step, 40);
+  // J with the run's own rotations ends below the optimum with the rotations eliminated.
+  EXPECT_LT(coupled.result.energy, optimum.energy);
 }
 
 TEST(JointRotationReference, CoupledPlanarArapEndsAtAStationaryPointOfJ) {

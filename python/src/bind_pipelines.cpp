@@ -38,6 +38,14 @@ LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double to
   return o;
 }
 
+/// `iteration` with the program's local step: a LocalStep name and sweeps in [1, 100].
+LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::string& local_step, int sweeps) {
+  iteration.local_step = parse_local_step(local_step);
+  if (sweeps < 1 || sweeps > 100) throw InvalidArgument("sweeps must be in [1, 100], got " + std::to_string(sweeps));
+  iteration.sweeps = sweeps;
+  return iteration;
+}
+
 HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
                      const std::string& positions, Index vertex_count, int dimension) {
   HandleSet h;
@@ -95,7 +103,8 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
                         const std::string& energy, double beta, const std::string& solver_config,
                         const std::optional<int>& iterations, double tolerance, int max_iterations,
                         const std::string& init, bool scale_invariant, const std::string& regularizer,
-                        const py::object& soft_handles, const py::object& soft_targets, double soft_weight, int threads) {
+                        const py::object& soft_handles, const py::object& soft_targets, double soft_weight, int threads,
+                        const std::string& local_step, int sweeps) {
   PlanarDeformOptions options;
   options.energy = parse_name<PlanarEnergy>(energy);
   options.beta = beta;
@@ -104,7 +113,7 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
   options.solver = parse_solver_config(solver_config);
   make_linear_solver(options.solver);  // unknown names fail before any work
   check_planar_names(options);
-  const LocalGlobalOptions iteration = stopping_rule(iterations, tolerance, max_iterations);
+  const LocalGlobalOptions iteration = with_local_step(stopping_rule(iterations, tolerance, max_iterations), local_step, sweeps);
   const ThreadLimit limit(checked_threads(threads));
 
   const Mesh input = mesh_from_arrays(V, F, {3});
@@ -148,7 +157,8 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
 py::tuple parametrize_arrays(const py::object& V, const py::object& F, const std::string& method, double beta,
                              const py::object& pins, const py::object& pin_uv, const std::string& init,
                              const std::optional<int>& iterations, double tolerance, int max_iterations,
-                             bool scale_invariant, const std::string& solver_config, int threads) {
+                             bool scale_invariant, const std::string& solver_config, int threads,
+                             const std::string& local_step, int sweeps) {
   ParametrizeOptions options;
   options.method = parse_name<ParametrizeMethod>(method);
   options.init = parse_name<ParametrizeStart>(init);
@@ -157,7 +167,7 @@ py::tuple parametrize_arrays(const py::object& V, const py::object& F, const std
   options.scale_invariant = scale_invariant;
   options.solver = parse_solver_config(solver_config);
   make_linear_solver(options.solver);
-  options.iteration = stopping_rule(iterations, tolerance, max_iterations);
+  options.iteration = with_local_step(stopping_rule(iterations, tolerance, max_iterations), local_step, sweeps);
   const ThreadLimit limit(checked_threads(threads));
 
   Mesh mesh = mesh_from_arrays(V, F, {3});
@@ -195,21 +205,24 @@ void bind_pipelines(py::module_& m) {
         py::arg("iterations") = py::none(), py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000,
         py::arg("init") = "", py::arg("scale_invariant") = false, py::arg("regularizer") = "energy-smoothness",
         py::arg("soft_handles") = py::none(), py::arg("soft_targets") = py::none(), py::arg("soft_weight") = 1e3,
-        py::arg("threads") = 0,
+        py::arg("threads") = 0, py::arg("local_step") = "independent", py::arg("sweeps") = 1,
         "Deforms a triangle mesh as `sqe deform` does, returning (positions, report).\n"
         "V: N x 2 (or N x 3 with z = 0): planar, energy asap | larap | arap | poisson; N x 3: a surface,\n"
         "energy arap. F: T x 3 integer. handles: H vertex indices, targets: H x 2 (planar) or H x 3.\n"
         "Surfaces also take soft_handles / soft_targets pulled with soft_weight. arap iterates\n"
-        "`iterations` steps, or until the relative change is below `tolerance` (None, the default).\n"
+        "`iterations` steps, or until the relative change is below `tolerance` (None, the default);\n"
+        "local_step independent (the paper's) | coupled (descends for beta > 0), sweeps its passes.\n"
         "The defaults are the program's; report has the keys of its JSON report.");
   m.def("parametrize", &parametrize_arrays, py::arg("V"), py::arg("F"), py::arg("method") = "lscm",
         py::arg("beta") = 0.0, py::arg("pins") = py::none(), py::arg("pin_uv") = py::none(), py::arg("init") = "lscm",
         py::arg("iterations") = py::none(), py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000,
         py::arg("scale_invariant") = false, py::arg("solver") = "auto", py::arg("threads") = 0,
+        py::arg("local_step") = "coupled", py::arg("sweeps") = 1,
         "UV map of a disk-topology surface as `sqe parametrize` computes it: (uv N x 2, report).\n"
         "method lscm | arap (started from init lscm | harmonic) | slim (from a uniform Tutte map;\n"
         "never folds; at most one pin). pins: vertex indices with pin_uv\n"
-        "(P x 2); None: two far boundary vertices.");
+        "(P x 2); None: two far boundary vertices. arap: local_step coupled (the default: descends for\n"
+        "beta > 0) | independent (the paper's), sweeps its passes.");
 }
 
 }  // namespace sqe::python

@@ -57,6 +57,25 @@ def test_planar_deform_equals_program(tmp_path, energy, beta):
     assert ours["distortion"]["conformal"]["max"] == report["distortion"]["conformal"]["max"]
 
 
+@pytest.mark.parametrize("local_step", ["independent", "coupled"])
+def test_local_step_equals_program(tmp_path, local_step):
+    V, F, handles, targets = planar_case(tmp_path)
+    run("deform", tmp_path / "rest.obj", "--handles", tmp_path / "handles.txt", "--energy", "arap", "--beta", 0.4,
+        "--iterations", 12, "--local-step", local_step, "--out", tmp_path / "out.obj", "--report", tmp_path / "report.json")
+    program, _ = sqe.read_mesh(str(tmp_path / "out.obj"))
+    report = json.loads((tmp_path / "report.json").read_text())
+    U, ours = sqe.deform(V, F, handles, targets, energy="arap", beta=0.4, iterations=12, local_step=local_step)
+    assert np.array_equal(U, program[:, :2])
+    for key in ("local_step", "best_step", "last_step", "increases", "fitted_objective", "energy_history"):
+        assert ours[key] == report[key], key
+    assert ours["local_step"] == local_step
+    if local_step == "coupled":
+        history = ours["energy_history"]
+        assert all(b <= a * (1 + 1e-12) for a, b in zip(history, history[1:]))
+    with pytest.raises(sqe.InvalidArgument, match="unknown local step 'smooth'"):
+        sqe.deform(V, F, handles, targets, energy="arap", local_step="smooth")
+
+
 def test_surface_arap_equals_program(tmp_path):
     V, F = curved_patch(6, 6)
     sqe.write_mesh(str(tmp_path / "patch.obj"), V, F)

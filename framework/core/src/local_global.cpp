@@ -63,10 +63,23 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     const auto start = std::chrono::steady_clock::now();
     Eigen::MatrixXd c;
     if (coupled) {
-      c = from ? *from : minimizer.targets(x);
+      // Two starts of the descent: the previous targets (what makes the iteration monotone) and
+      // the fit of every element to its own F (which can turn all targets at once, where
+      // sweeps from the previous ones move them a neighbourhood at a time); the lower J wins.
       const Eigen::MatrixXd values = times_of(minimizer, x);
+      c = minimizer.targets(x);
       coupled->sweep(values, x, c, options.sweeps);
-      if (energy) *energy = minimizer.energy_with_targets(x, c);
+      double lowest = minimizer.energy_with_targets(x, c);
+      if (from) {
+        Eigen::MatrixXd previous = *from;
+        coupled->sweep(values, x, previous, options.sweeps);
+        const double kept = minimizer.energy_with_targets(x, previous);
+        if (kept <= lowest) {
+          c = std::move(previous);
+          lowest = kept;
+        }
+      }
+      if (energy) *energy = lowest;
     } else {
       c = energy ? minimizer.targets_and_energy(x, *energy) : minimizer.targets(x);
     }
