@@ -26,6 +26,7 @@ MESHES = [
     ("surface", "public/closed_bunny_npm.obj"),
     ("surface", "public/closed_spot_23k.obj"),
     ("surface", "public/closed_armadillo_29k.obj"),
+    ("surface", "public/closed_nefertiti_100k.obj"),
     ("disk", "public/disk_mushroom.off"),
     ("disk", "public/disk_camelhead.off"),
     ("tets", "public/tet_bar.mesh"),
@@ -132,9 +133,9 @@ def main():
                     steps = r["iterations"]
                     t = r["timings"]
                     per_step = 1000 * (t.get("assembly", 0) + t.get("solve", 0)) / max(steps, 1)
-                    distortion = r.get("isometric_distortion", r.get("distortion", {}).get("isometric", {}))
-                    iso = distortion.get("max", float("nan")) if isinstance(distortion, dict) else float("nan")
-                    print("| %s | %g | %s | %.6g | %.6g | %d | %s | %d | %d | %d | %.4g | %.1f |" % (
+                    iso = (r.get("distortion") or {}).get("isometric", {}).get("max")
+                    iso = "-" if iso is None else "%.4g" % iso  # surfaces report no distortion
+                    print("| %s | %g | %s | %.6g | %.6g | %d | %s | %d | %d | %d | %s | %.1f |" % (
                         label, beta, step, r["E"], r.get("fitted_objective", float("nan")), steps,
                         "yes" if r["converged"] else "no", r.get("best_step", steps), r.get("increases", 0),
                         r["flips"], iso, per_step))

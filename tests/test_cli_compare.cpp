@@ -112,7 +112,20 @@ TEST_F(CliCompare, DeformReportsTheGapOfEveryStepToTheCeresOptimum) {
   const CliRun smoothed = run_cli("deform " + mesh_ + " --handles " + handles_ + " --energy arap --beta 0.2 --reference ceres --out " +
                                   out + " --report " + report);
   ASSERT_EQ(smoothed.exit_code, 0) << smoothed.output;
-  EXPECT_GT(read_json(report)["reference"]["gap"].back().get<double>(), -1e-9);  // never below the optimum
+  const Json paper = read_json(report)["reference"];
+  EXPECT_EQ(paper["objective"], "rotations eliminated");
+  // Started from the run's result, Ceres finds the optimum of that basin: never above the run's end.
+  EXPECT_GT(paper["from_result"]["gap"].back().get<double>(), -1e-9);
+  EXPECT_EQ(paper["from_result"]["gap"].size(), paper["gap"].size());
+  // The coupled run's reference is J with the rotations as unknowns; the run ends at a stationary
+  // point of J, where Ceres started from it finds nothing lower.
+  const CliRun coupled = run_cli("deform " + mesh_ + " --handles " + handles_ + " --energy arap --beta 0.2 --local-step coupled "
+                                 "--sweeps 4 --tolerance 1e-13 --max-iterations 5000 --reference ceres --out " + out + " --report " + report);
+  ASSERT_EQ(coupled.exit_code, 0) << coupled.output;
+  const Json joint = read_json(report)["reference"];
+  EXPECT_EQ(joint["objective"], "joint");
+  EXPECT_LT(std::abs(joint["from_result"]["gap"].back().get<double>()), 1e-7);
+  EXPECT_GT(joint["from_result"]["gap"].front().get<double>(), 0.01);  // the start is far from it
   for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
            {"--energy asap --reference ceres", "--reference does not apply to --energy asap"},
            {"--energy arap --reference exact", "unknown reference 'exact'; known references: ceres"}}) {
