@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
-add_executable(sqe_cli main.cpp run_options.cpp report.cpp deform_command.cpp parametrize_command.cpp
+add_executable(sqe_cli main.cpp run_options.cpp run_file.cpp report.cpp deform_command.cpp parametrize_command.cpp
   render_command.cpp demo_command.cpp check_command.cpp progress.cpp input_mesh.cpp
   flow_command.cpp select_command.cpp)
 set_target_properties(sqe_cli PROPERTIES OUTPUT_NAME sqe)

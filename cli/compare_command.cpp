@@ -255,12 +255,11 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   name_run(outputs, "compare", o);
   auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
   if (!r.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(r.out_dir, ec);
-    if (ec) throw InvalidArgument(r.out_dir + " (--out-dir): cannot create the folder: " + ec.message());
+    outputs.add_folder(r.out_dir, "--out-dir");
     for (const MethodSpec& spec : specs) outputs.add_output(file_of(spec.text + ".obj"), "--out-dir result");
     outputs.add_output(file_of("compare.json"), "--out-dir table");
     outputs.add_output(file_of("compare.png"), "--out-dir figure");
+    check_figure_size(file_of("compare.png"), static_cast<long long>(specs.size()));
   }
   if (!r.report_path.empty()) outputs.add_output(r.report_path, "--report");
 
@@ -367,9 +366,9 @@ class CompareCommand : public Command {
     o.add("out-dir", r.out_dir, "write DIR/<method>.obj, DIR/compare.json and DIR/compare.png", "DIR");
     o.add("report", r.report_path, "the table as JSON", "R.json");
     o.add("solver", r.solver, "linear backend of the sqe methods", "NAME[:key=value,...]");
-    o.add("threads", r.threads, "threads of the sqe methods (0: all cores)");
-    o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)");
-    o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)");
+    o.add("threads", r.threads, "threads of the sqe methods (0: all cores)", {0, kMaxCount});
+    o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)", {1, kMaxCount});
+    o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)", {1, kMaxCount});
     o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
     o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
     app_->allow_extras();

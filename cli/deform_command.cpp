@@ -45,7 +45,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("beta-tolerance", r.beta_tolerance, "--beta auto: bisection stops when the flip-free and the flipping beta are this close");
   o.add("regularizer", r.regularizer, "regularisation (surfaces: energy-smoothness|none)", choices<Regularizer>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
-  o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
+  o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)", {0, kMaxCount});
   o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
   o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
@@ -54,9 +54,9 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("png", r.png_path, "figure of the result coloured by energy density (surfaces and the boundary of tets: shaded, seen from azimuth 30, elevation 20 degrees)", "OUT.png|OUT.svg");
   o.add("soft-handles", r.soft_handles_path, "surfaces and tets: soft handles, lines 'index x y z'", "FILE");
   o.add("soft-weight", r.soft_weight, "surfaces and tets: weight of each soft handle");
-  o.add("iterations", r.iterations, "arap: exactly K local/global steps");
+  o.add("iterations", r.iterations, "arap: exactly K local/global steps", {0, kMaxCount});
   o.add("tolerance", r.tolerance, "arap: iterate until the relative change of the energy is below T");
-  o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance");
+  o.add("max-iterations", r.max_iterations, "arap: at most N steps when iterating to the tolerance", {1, kMaxCount});
   o.add("reference", r.reference,
         "arap (planar, surface): add the Ceres optimum of the same smoothed energy and the relative gap of every "
         "step to it to the report",
@@ -69,13 +69,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 LocalGlobalOptions iteration_options(const DeformRequest& r) {
-  if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
   check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
   LocalGlobalOptions iteration;
   iteration.iterations = r.iterations;
   iteration.tolerance = r.tolerance;
   iteration.max_iterations = r.max_iterations;
-  iteration.on_iteration = terminal_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
+  iteration.on_iteration = iteration_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
   return iteration;
 }
 

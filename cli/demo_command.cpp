@@ -24,14 +24,15 @@ class DemoCommand : public Command {
     options_.add("out-dir", dir_, "folder for the meshes, reports and figure", "DIR");
     options_.add("energy", energy_, "energy", choices<PlanarEnergy>());
     options_.add("solver", solver_, solver_help(), "NAME[:key=value,...]");
-    options_.add("threads", threads_, "oneTBB threads, 0: all cores");
+    options_.add("threads", threads_, "oneTBB threads, 0: all cores", {0, kMaxCount});
     app_->allow_extras();
   }
   const CLI::App& app() const override { return *app_; }
 
   int run() override {
     options_.resolve();
-    std::filesystem::create_directories(dir_);
+    OutputFiles folder;  // a failed demo removes the folder it made
+    folder.add_folder(dir_, "--out-dir");
     // An 8 x 1 bar, 48 x 6 cells: the left end's corners stay, the right end's corners turn the
     // end by 90 degrees and lift it, and the middle of the bottom edge is pulled down: plain
     // energies concentrate distortion (and, for LARAP and ARAP, fold triangles) at that handle.

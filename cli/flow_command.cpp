@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <regex>
 #include <set>
 
 #include <fmt/format.h>
@@ -13,6 +15,7 @@
 #include "choices.h"
 #include "commands.h"
 #include "input_mesh.h"
+#include "progress.h"
 #include "report.h"
 #include "run_options.h"
 #include "sqe/apps/continuous_deformation.h"
@@ -53,15 +56,15 @@ void bind_flow_options(RunOptions& o, FlowRequest& r) {
         "DIR");
   o.add("energy", r.energy, "velocity energy", choices<FlowEnergy>());
   o.add("integrator", r.integrator, "time integrator", choices<FlowIntegrator>());
-  o.add("steps", r.steps, "time steps over s in [0, 1]");
-  o.add("frames", r.frames, "frames written besides the rest shape, at most --steps (0: one per step)");
+  o.add("steps", r.steps, "time steps over s in [0, 1]", {1, kMaxCount});
+  o.add("frames", r.frames, "frames written besides the rest shape, at most --steps (0: one per step)", {0, kMaxCount});
   o.add_flag("png", r.png, "write DIR/flow.png: the rest shape and the frames at s = 1/4, 1/2, 3/4, 1, coloured by "
              "isometric distortion (tets: the boundary, shaded)");
   o.add("beta", r.beta, "smoothness weight in [0, 1)");
   o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
   o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
   o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
-  o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)");
+  o.add("threads", r.threads, "oneTBB threads, 0: all cores (results are bit-identical for any count)", {0, kMaxCount});
 }
 
 /// The steps after which a frame is written: ceil(j N / K) for j = 1..K (K distinct steps, the
@@ -70,6 +73,26 @@ std::set<int> frame_steps(int steps, int frames) {
   std::set<int> chosen;
   for (int j = 1; j <= frames; ++j) chosen.insert(static_cast<int>((static_cast<long long>(j) * steps + frames - 1) / frames));
   return chosen;
+}
+
+/// Frames of an earlier flow into `dir` that this one does not write again (it was longer, wrote
+/// other steps, or other file types): the frames its flow.pvd lists, with their .obj/.vtk twins,
+/// other than `written` (file names). They are removed as part of the commit, so the folder holds
+/// one run's frames. Only names of the form frame_NNNN are taken from the old file.
+void remove_stale_frames(OutputFiles& outputs, const std::string& dir, const std::set<std::string>& written) {
+  const std::filesystem::path pvd = std::filesystem::path(dir) / "flow.pvd";
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(pvd, error) || std::filesystem::file_size(pvd, error) > (64u << 20)) return;
+  std::ifstream in(pvd);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::regex entry("file=\"(frame_[0-9]{4,})\\.vtu\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
+    for (const char* ext : {".vtu", ".obj", ".vtk"}) {
+      const std::string name = (*it)[1].str() + ext;
+      const std::filesystem::path frame = std::filesystem::path(dir) / name;
+      if (!written.count(name) && std::filesystem::is_regular_file(frame, error))
+        outputs.remove_at_commit(frame.string(), "frame of an earlier run");
+    }
 }
 
 Json step_json(const FlowStep& s) {
@@ -104,8 +127,7 @@ class FlowCommand : public Command {
     FlowOptions options;
     options.energy = parse_name<FlowEnergy>(r_.energy);
     options.integrator = parse_name<FlowIntegrator>(r_.integrator);
-    if (r_.steps < 1) throw UsageError("--steps must be >= 1");
-    if (r_.frames < 0 || r_.frames > r_.steps) throw UsageError("--frames must be in [0, --steps]");
+    if (r_.frames > r_.steps) throw UsageError("--frames must be in [0, --steps]");
     if (r_.frames == 0) r_.frames = r_.steps;
     options.steps = r_.steps;
     if (!(r_.beta >= 0.0 && r_.beta < 1.0)) throw InvalidArgument(fmt::format("--beta must be in [0, 1), got {}", r_.beta));
@@ -115,25 +137,16 @@ class FlowCommand : public Command {
     r_.solver = solver_config_string(options.solver);
     make_linear_solver(options.solver);  // unknown names fail before any work
 
-    // The folder is made now (its outputs' temporaries live in it) and removed again if the
-    // run fails before anything was written into it.
-    const std::filesystem::path dir(r_.out_dir);
-    std::error_code error;
-    const bool made_dir = !std::filesystem::exists(dir, error);
-    if (made_dir && !std::filesystem::create_directories(dir, error))
-      throw InvalidArgument(fmt::format("--out-dir {}: cannot create the folder: {}", r_.out_dir, error.message()));
-    try {
-      const int code = flow(options, start);
-      return code;
-    } catch (...) {
-      if (made_dir) std::filesystem::remove(dir, error);  // only when empty
-      throw;
-    }
+    // The folder is made now (its outputs' temporaries live in it); `outputs` removes it again if
+    // the run fails.
+    OutputFiles outputs;
+    outputs.add_folder(r_.out_dir, "--out-dir");
+    return flow(options, start, outputs);
   }
   const CLI::App& app() const override { return *app_; }
 
  private:
-  int flow(FlowOptions& options, Clock::time_point start) {
+  int flow(FlowOptions& options, Clock::time_point start, OutputFiles& outputs) {
     auto t = Clock::now();
     ReadResult read = read_input_mesh(r_.mesh_path, false);
     const double read_seconds = seconds_since(t);
@@ -158,16 +171,19 @@ class FlowCommand : public Command {
     const std::set<int> frame_at = frame_steps(r_.steps, r_.frames);
     auto in_dir = [&](const std::string& name) { return (std::filesystem::path(r_.out_dir) / name).string(); };
     auto frame_name = [](int step) { return fmt::format("frame_{:04d}", step); };
-    OutputFiles outputs;
     outputs.add_input(r_.mesh_path, "mesh");
     outputs.add_input(r_.paths_path, "--paths");
     name_run(outputs, "flow", options_);
     std::vector<int> written{0};
     written.insert(written.end(), frame_at.begin(), frame_at.end());
+    std::set<std::string> frame_files;
     for (int step : written) {
-      outputs.add_output(in_dir(frame_name(step) + frame_ext), "--out-dir");
-      outputs.add_output(in_dir(frame_name(step) + ".vtu"), "--out-dir");
+      for (const std::string& ext : {frame_ext, std::string(".vtu")}) {
+        frame_files.insert(frame_name(step) + ext);
+        outputs.add_output(in_dir(frame_name(step) + ext), "--out-dir");
+      }
     }
+    remove_stale_frames(outputs, r_.out_dir, frame_files);
     const std::string final_path = in_dir(std::string("final") + frame_ext);
     outputs.add_output(final_path, "--out-dir");
     outputs.add_output(in_dir("flow.pvd"), "--out-dir");
@@ -199,13 +215,16 @@ class FlowCommand : public Command {
       collection.emplace_back(time, frame_name(step) + ".vtu");
     };
     write_frame(0, 0.0, mesh.vertices);
+    auto progress = iteration_progress("flow", r_.steps);
     options.on_step = [&](const FlowStep& s, const Eigen::MatrixXd& x) {
+      progress(s.step, s.energy);
       spdlog::debug("flow step {}/{}: s={:g} E={:g} flips={} isometric max={:g} factorizations={}", s.step, r_.steps,
                     s.time, s.energy, s.flips, s.isometric.max, s.factorizations);
       if (frame_at.count(s.step)) write_frame(s.step, s.time, x);
       if (r_.png && pictured.count(s.step)) picture(s.time, x);
     };
     const FlowResult result = continuous_deformation(mesh, paths, options);
+    end_terminal_progress();
 
     t = Clock::now();
     Mesh final_mesh = mesh;

@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "sqe/errors.h"
 
 namespace sqe::cli {
@@ -55,10 +57,12 @@ std::vector<MethodSpec> parse_method_specs(const std::string& list) {
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw InvalidArgument("method '" + text + "': unknown method '" + spec.name + "'; known methods: " + known);
     }
+    std::set<std::string> keys;
     for (size_t i = 1; i < parts.size(); ++i) {
       const size_t equals = parts[i].find('=');
       if (equals == std::string::npos) throw InvalidArgument("method '" + text + "': '" + parts[i] + "' is not key=value");
       const std::string key = parts[i].substr(0, equals), value = parts[i].substr(equals + 1);
+      if (!keys.insert(key).second) throw InvalidArgument("method '" + text + "': '" + key + "' is given twice");
       if (key == "beta") {
         if (spec.name == "ceres-injective")
           throw InvalidArgument("method '" + text + "': beta does not apply to ceres-injective (no W_n in its energy)");
@@ -76,7 +80,9 @@ std::vector<MethodSpec> parse_method_specs(const std::string& list) {
         throw InvalidArgument("method '" + text + "': unknown key '" + key + "' (known: beta, iterations)");
       }
     }
-    if (!seen.insert(text).second) throw InvalidArgument("method '" + text + "' is given twice");
+    // The same method however it is spelled ("arap:beta=0.2" and "arap:beta=0.20").
+    const std::string canonical = fmt::format("{}:{:.17g}:{}", spec.name, spec.beta, spec.iterations);
+    if (!seen.insert(canonical).second) throw InvalidArgument("method '" + text + "' is given twice");
     specs.push_back(spec);
   }
   if (specs.empty()) throw InvalidArgument("--methods: no method given");

@@ -18,7 +18,8 @@ const std::vector<std::string>& compare_method_names();
 
 /// Parses a comma-separated list of specs. Throws InvalidArgument naming the spec and what is
 /// wrong: an unknown name (listing the known ones), an unknown key, a value that is not a number,
-/// beta outside [0, 1), iterations < 1, a key that does not apply, a spec given twice.
+/// beta outside [0, 1), iterations < 1, a key that does not apply, a key given twice in one spec,
+/// the same method given twice (however its numbers are spelled).
 std::vector<MethodSpec> parse_method_specs(const std::string& list);
 
 }  // namespace sqe::cli

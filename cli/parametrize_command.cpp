@@ -74,11 +74,11 @@ class ParametrizeCommand : public Command {
     o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
     o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
     o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
-    o.add("threads", r.threads, "oneTBB threads, 0: all cores");
+    o.add("threads", r.threads, "oneTBB threads, 0: all cores", {0, kMaxCount});
     o.add("png", r.png_path, "figure of the UV layout coloured by conformal distortion", "OUT.png|OUT.svg");
-    o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps");
+    o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps", {0, kMaxCount});
     o.add("tolerance", r.tolerance, "arap, slim: iterate until the relative change of the energy is below T");
-    o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance");
+    o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance", {1, kMaxCount});
     o.exclusive("iterations", {"tolerance", "max-iterations"});
     app_->allow_extras();
   }
@@ -92,7 +92,6 @@ class ParametrizeCommand : public Command {
     if (r.mesh_path.empty()) throw UsageError("parametrize needs exactly one MESH argument");
     options_.require("out");
     r.threads = checked_thread_count(r.threads);
-    if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
     const ThreadLimit limit(r.threads);
     ParametrizeOptions options;
     options.method = parse_name<ParametrizeMethod>(r.method);
@@ -103,7 +102,7 @@ class ParametrizeCommand : public Command {
     options.iteration.iterations = r.iterations;
     options.iteration.tolerance = r.tolerance;
     options.iteration.max_iterations = r.max_iterations;
-    options.iteration.on_iteration = terminal_progress(r.method, r.iterations >= 0 ? r.iterations : r.max_iterations);
+    options.iteration.on_iteration = iteration_progress(r.method, r.iterations >= 0 ? r.iterations : r.max_iterations);
     const bool arap = options.method == ParametrizeMethod::arap;
     const bool slim = options.method == ParametrizeMethod::slim;
     const bool iterative = arap || slim;

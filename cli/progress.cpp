@@ -2,23 +2,55 @@
 
 #include <chrono>
 #include <cstdio>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include "sqe/errors.h"
+
 namespace sqe::cli {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
 bool progress_drawn = false;
+double time_limit_seconds = 0;
+Clock::time_point time_limit_start;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+void set_time_limit(double seconds) {
+  time_limit_seconds = seconds;
+  time_limit_start = Clock::now();
 }
 
-std::function<void(int, double)> terminal_progress(const std::string& stage, int cap) {
-  if (!isatty(STDERR_FILENO) || spdlog::get_level() > spdlog::level::info) return {};
-  const auto start = std::chrono::steady_clock::now();
-  return [stage, cap, start](int iteration, double objective) {
-    if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
-    fmt::print(stderr, "\r{}: step {}/{}  objective {:.6g}   ", stage, iteration, cap, objective);
-    std::fflush(stderr);
-    progress_drawn = true;
+void check_time_limit(const std::string& what) {
+  if (time_limit_seconds > 0 && seconds_since(time_limit_start) > time_limit_seconds)
+    throw Error(fmt::format("time limit of {:g} s reached (--time-limit) in {}; no output was written",
+                            time_limit_seconds, what));
+}
+
+std::function<void(int, double)> iteration_progress(const std::string& stage, int cap) {
+  const bool terminal = isatty(STDERR_FILENO);
+  const bool shown = spdlog::get_level() <= spdlog::level::info;
+  const auto start = Clock::now();
+  auto last_note = start;
+  return [stage, cap, start, last_note, terminal, shown](int iteration, double objective) mutable {
+    check_time_limit(fmt::format("{} step {}", stage, iteration));
+    if (!shown || seconds_since(start) < 1.0) return;
+    if (terminal) {
+      fmt::print(stderr, "\r{}: step {}/{}  objective {:.6g}   ", stage, iteration, cap, objective);
+      std::fflush(stderr);
+      progress_drawn = true;
+    } else if (seconds_since(last_note) >= kProgressNoteSeconds) {
+      last_note = Clock::now();
+      fmt::print(stderr, "{}: step {}/{}  objective {:.6g}  ({:.0f} s)\n", stage, iteration, cap, objective,
+                 seconds_since(start));
+      std::fflush(stderr);
+    }
   };
 }
 

@@ -1,16 +1,30 @@
 #pragma once
-// Progress of long iterations on stderr, shown only on a terminal (never in pipes, logs or tests)
-// and only once a run has taken over a second, so short runs print nothing extra.
+// Progress of long iterations on stderr, and the --time-limit every long loop checks. On a
+// terminal the progress line is redrawn in place once a run has taken over a second; elsewhere
+// (a log, a pipe) one line is written every kProgressNoteSeconds, so a log shows a long run is
+// alive and short runs print nothing extra.
 #include <functional>
 #include <string>
 
 namespace sqe::cli {
 
-/// A LocalGlobalOptions::on_iteration callback that redraws "STAGE: step k/CAP  objective E" on
-/// stderr; empty (no callback) when stderr is not a terminal or the log level is above info.
-std::function<void(int, double)> terminal_progress(const std::string& stage, int cap);
+/// How often a run that is not on a terminal notes its progress, in seconds.
+constexpr double kProgressNoteSeconds = 5.0;
 
-/// Ends the progress line (a newline) if one was drawn.
+/// The wall-clock budget of this run, counted from now: after `seconds` (> 0) the next progress
+/// call throws Error; 0 means no limit.
+void set_time_limit(double seconds);
+
+/// Throws Error "time limit of S s reached (--time-limit) in WHAT; no output was written" when
+/// the budget of set_time_limit() is spent.
+void check_time_limit(const std::string& what);
+
+/// A LocalGlobalOptions::on_iteration callback (also called per flow step): checks the time
+/// limit and shows "STAGE: step k/CAP  objective E" on stderr, redrawn on a terminal, a line
+/// every kProgressNoteSeconds elsewhere; nothing above the info log level.
+std::function<void(int, double)> iteration_progress(const std::string& stage, int cap);
+
+/// Ends the progress line (a newline) if one was drawn on a terminal.
 void end_terminal_progress();
 
 }  // namespace sqe::cli

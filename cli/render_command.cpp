@@ -65,6 +65,7 @@ std::string render_results(const RenderRequest& r) {
   for (const auto& [path, role] : inputs) outputs.add_input(path, role);
   const bool gltf = lowercase_extension(r.out_path) == "glb";
   if (!gltf) check_image_format(r.out_path);
+  if (!gltf) check_figure_size(r.out_path, static_cast<long long>(r.result_paths.size()));
   if (gltf && r.result_paths.size() != 1)
     throw InvalidArgument(r.out_path + ": a .glb holds one result, got " + std::to_string(r.result_paths.size()));
   outputs.add_output(r.out_path, "figure");

@@ -1,13 +1,17 @@
 #include "run_options.h"
 
 #include <cerrno>
+#include <climits>
+#include <cmath>
 #include <cstdlib>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "progress.h"
+#include "run_file.h"
 #include "sqe/errors.h"
+#include "sqe/io/text_tokenizer.h"
 
 namespace sqe::cli {
 namespace {
@@ -19,12 +23,14 @@ double number_from_text(const std::string& key, const std::string& text) {
   return v;
 }
 
-int integer_from_text(const std::string& key, const std::string& text) {
+std::string range_text(IntegerRange range) { return fmt::format("an integer in [{}, {}]", range.min, range.max); }
+
+int integer_from_text(const std::string& key, const std::string& text, IntegerRange range) {
   char* end = nullptr;
   errno = 0;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end || errno || v < -1000000 || v > 1000000)
-    throw UsageError(fmt::format("option --{} needs an integer, got '{}'", key, text));
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end || errno || v < range.min || v > range.max)
+    throw UsageError(fmt::format("option --{} needs {}, got '{}'", key, range_text(range), shortened(text, 40)));
   return static_cast<int>(v);
 }
 
@@ -45,6 +51,10 @@ RunOptions::RunOptions(CLI::App* command) : command_(command) {
       ->type_name("FILE");
   command_->add_flag("--verbose", verbose_, "notes, stage timings and per-iteration progress on stderr");
   command_->add_flag("--quiet", quiet_, "warnings and errors only on stderr");
+  command_->add_option("--time-limit", time_limit_,
+                       "stop with an error, writing nothing, once a long iteration has run this many seconds "
+                       "(0: no limit)")
+      ->type_name("SECONDS");
 }
 
 CLI::Option* RunOptions::attach(Entry& e, const std::string& help, const std::string& value_names, bool positional) {
@@ -70,9 +80,9 @@ CLI::Option* RunOptions::add(const std::string& key, double& value, const std::s
   return attach(*entries_.back(), fmt::format("{} (default {})", help, value), "NUMBER", false);
 }
 
-CLI::Option* RunOptions::add(const std::string& key, int& value, const std::string& help) {
-  entries_.push_back(new_entry(key, &value));
-  return attach(*entries_.back(), help, "INT", false);
+CLI::Option* RunOptions::add(const std::string& key, int& value, const std::string& help, IntegerRange range) {
+  entries_.push_back(new_entry(key, Integer{&value, range}));
+  return attach(*entries_.back(), fmt::format("{} ({}..{})", help, range.min, range.max), "INT", false);
 }
 
 CLI::Option* RunOptions::add_number_or_word(const std::string& key, double& value, bool& word_given,
@@ -110,35 +120,31 @@ const RunOptions::Entry* RunOptions::find(const std::string& key) const {
 }
 
 void RunOptions::read_run_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InvalidArgument(path + ": cannot open");
-  Json file;
-  try {
-    file = Json::parse(in);
-  } catch (const Json::exception& e) {
-    throw InvalidArgument(fmt::format("{}: not a JSON run file: {}", path, e.what()));
-  }
-  // A report is a run file through its "config" object.
-  if (file.is_object() && file.contains("config") && file["config"].is_object()) file = Json(file["config"]);
-  if (!file.is_object()) throw InvalidArgument(path + ": a run file is one JSON object");
+  const nlohmann::json file = sqe::cli::read_run_file(path);
   std::vector<std::string> known;
   for (const auto& e : entries_) known.push_back(e->key);
   for (const auto& [key, value] : file.items()) {
     const Entry* found = find(key);
-    if (!found) throw UsageError(fmt::format("{}: unknown key '{}'; known keys: {}", path, key, join_names(known)));
+    if (!found)
+      throw UsageError(fmt::format("{}: unknown key '{}'; known keys: {}", path, shortened(key, 40), join_names(known)));
     Entry& e = entry(key);
-    const auto wrong = [&](const char* wanted) {
-      return UsageError(fmt::format("{}: key '{}' needs {}, got {}", path, key, wanted, value.dump()));
+    const auto wrong = [&](const std::string& wanted) {
+      return UsageError(fmt::format("{}: key '{}' needs {}, got {}", path, key, wanted, value_excerpt(value)));
     };
     if (auto* s = std::get_if<std::string*>(&e.target)) {
       if (!value.is_string()) throw wrong("a string");
       **s = value.get<std::string>();
+      if ((*s)->find('\0') != std::string::npos) throw wrong("a string without NUL characters");
     } else if (auto* d = std::get_if<double*>(&e.target)) {
       if (!value.is_number()) throw wrong("a number");
       **d = value.get<double>();
-    } else if (auto* i = std::get_if<int*>(&e.target)) {
-      if (!value.is_number_integer()) throw wrong("an integer");
-      **i = value.get<int>();
+    } else if (auto* i = std::get_if<Integer>(&e.target)) {
+      // An unsigned value above the largest long long is out of any range (and must not wrap).
+      const bool integer = value.is_number_integer() &&
+                           !(value.is_number_unsigned() && value.get<unsigned long long>() > LLONG_MAX);
+      const long long v = integer ? value.get<long long>() : 0;
+      if (!integer || v < i->range.min || v > i->range.max) throw wrong(range_text(i->range));
+      *i->value = static_cast<int>(v);
     } else if (auto* b = std::get_if<bool*>(&e.target)) {
       if (!value.is_boolean()) throw wrong("true or false");
       **b = value.get<bool>();
@@ -149,7 +155,7 @@ void RunOptions::read_run_file(const std::string& path) {
       } else if (value.is_string() && value.get<std::string>() == either->word) {
         *either->word_given = true;
       } else {
-        throw wrong(fmt::format("a number or \"{}\"", either->word).c_str());
+        throw wrong(fmt::format("a number or \"{}\"", either->word));
       }
     } else if (auto* list = std::get_if<std::vector<std::string>*>(&e.target)) {
       if (!value.is_array()) throw wrong("an array of strings");
@@ -167,7 +173,7 @@ void RunOptions::from_command_line(Entry& e) {
   if (!e.option || e.option->count() == 0) return;
   if (auto* s = std::get_if<std::string*>(&e.target)) **s = e.text;
   else if (auto* d = std::get_if<double*>(&e.target)) **d = number_from_text(e.key, e.text);
-  else if (auto* i = std::get_if<int*>(&e.target)) **i = integer_from_text(e.key, e.text);
+  else if (auto* i = std::get_if<Integer>(&e.target)) *i->value = integer_from_text(e.key, e.text, i->range);
   else if (auto* b = std::get_if<bool*>(&e.target)) **b = true;
   else if (auto* either = std::get_if<NumberOrWord>(&e.target)) {
     *either->word_given = e.text == either->word;
@@ -192,6 +198,9 @@ void RunOptions::resolve() {
   }
   if (verbose_ && quiet_) throw UsageError("--verbose and --quiet exclude each other");
   spdlog::set_level(verbose_ ? spdlog::level::debug : quiet_ ? spdlog::level::warn : spdlog::level::info);
+  if (!(std::isfinite(time_limit_) && time_limit_ >= 0))
+    throw UsageError(fmt::format("--time-limit needs a finite number of seconds >= 0, got {}", time_limit_));
+  if (command_) set_time_limit(time_limit_);  // a run built in code keeps its program's limit
   if (!config_path_.empty()) read_run_file(config_path_);
   for (auto& e : entries_) from_command_line(*e);
   for (const auto& [first, others] : exclusive_) {
@@ -205,7 +214,7 @@ void RunOptions::resolve() {
       // the "not set" of --iterations).
       Entry& dropped = a.source == Source::file ? a : b;
       dropped.source = Source::fallback;
-      if (auto* i = std::get_if<int*>(&dropped.target)) **i = -1;
+      if (auto* i = std::get_if<Integer>(&dropped.target)) *i->value = -1;
     }
   }
 }
@@ -240,8 +249,8 @@ Json RunOptions::config() const {
       if (!(*s)->empty()) out[e->key] = **s;
     } else if (auto* d = std::get_if<double*>(&e->target)) {
       out[e->key] = **d;
-    } else if (auto* i = std::get_if<int*>(&e->target)) {
-      out[e->key] = **i;
+    } else if (auto* i = std::get_if<Integer>(&e->target)) {
+      out[e->key] = *i->value;
     } else if (auto* b = std::get_if<bool*>(&e->target)) {
       out[e->key] = **b;
     } else if (auto* either = std::get_if<NumberOrWord>(&e->target)) {

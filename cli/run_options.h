@@ -19,9 +19,16 @@ namespace sqe::cli {
 
 using Json = nlohmann::ordered_json;  // keys stay in declaration order, so reports read well
 
+/// The values an integer option accepts, on the command line and in a run file alike.
+struct IntegerRange {
+  int min, max;
+};
+/// The largest count an option accepts (iterations, steps, frames, threads).
+constexpr int kMaxCount = 1000000;
+
 class RunOptions {
  public:
-  /// Registers --config, --verbose and --quiet on `command`. Without a command (a run built in
+  /// Registers --config, --verbose, --quiet and --time-limit on `command`. Without a command (a run built in
   /// code, e.g. by `sqe demo`) nothing is ever "given" and the bound variables are the values.
   explicit RunOptions(CLI::App* command = nullptr);
   RunOptions(const RunOptions&) = delete;  // CLI11 holds pointers into the entries
@@ -32,7 +39,9 @@ class RunOptions {
   CLI::Option* add(const std::string& key, std::string& value, const std::string& help,
                    const std::string& value_names = "TEXT", bool positional = false);
   CLI::Option* add(const std::string& key, double& value, const std::string& help);
-  CLI::Option* add(const std::string& key, int& value, const std::string& help);
+  /// An integer in `range` (both ends included); anything else is a UsageError naming the key
+  /// (and the run file), from either source.
+  CLI::Option* add(const std::string& key, int& value, const std::string& help, IntegerRange range);
   /// A number that may be one word instead: "--key NUMBER" or "--key WORD" (--beta auto); in a
   /// run file a number or the string WORD; config() writes WORD when it was given, else the
   /// number. `word_given` is set when WORD was given (and `value` keeps its default), cleared
@@ -51,9 +60,10 @@ class RunOptions {
 
   /// Merges the run file (if --config was given) and the command line into the bound variables,
   /// and sets the log level from --verbose / --quiet.
-  /// Throws UsageError for an unknown key (naming it and the file), a value of the wrong type,
-  /// text that is not a number, arguments CLI11 left over, or exclusive options given together;
-  /// InvalidArgument when the run file cannot be read or parsed.
+  /// Throws UsageError for an unknown key (naming it and the file), a value of the wrong type or
+  /// out of its range, text that is not a number, arguments CLI11 left over, or exclusive options
+  /// given together; InvalidArgument when the run file cannot be read (read_run_file in
+  /// run_file.h). Messages quote at most a short excerpt of a value.
   void resolve();
 
   /// True when `key` was given on the command line or in the run file.
@@ -78,7 +88,11 @@ class RunOptions {
     bool* word_given;
     std::string word;
   };
-  using Target = std::variant<std::string*, double*, int*, bool*, std::vector<std::string>*, NumberOrWord>;
+  struct Integer {
+    int* value;
+    IntegerRange range;
+  };
+  using Target = std::variant<std::string*, double*, Integer, bool*, std::vector<std::string>*, NumberOrWord>;
   struct Entry {
     std::string key;
     Target target;
@@ -99,6 +113,7 @@ class RunOptions {
   std::vector<std::pair<std::string, std::vector<std::string>>> exclusive_;
   std::string config_path_;
   bool verbose_ = false, quiet_ = false;
+  double time_limit_ = 0;  // --time-limit: not part of config() (it does not change a result)
 };
 
 }  // namespace sqe::cli

@@ -18,6 +18,20 @@
 namespace sqe::cli {
 namespace {
 
+/// `text` for a one-line comment: line ends and other control characters escaped as \n, \r,
+/// \t or \xHH, so the file written stays a file its reader reads.
+std::string one_line(const std::string& text) {
+  std::string line;
+  for (const char c : text) {
+    if (c == '\n') line += "\\n";
+    else if (c == '\r') line += "\\r";
+    else if (c == '\t') line += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) line += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else line += c;
+  }
+  return line;
+}
+
 struct SelectRequest {
   std::string mesh_path, spec_file, out_path, report_path;
   std::vector<std::string> spec;
@@ -70,7 +84,7 @@ class SelectCommand : public Command {
     }
     outputs.write(r_.out_path, [&](std::ostream& out) {
       out << "# index x y" << (handles.positions.cols() == 3 ? " z" : "") << " (0-based), written by sqe select from "
-          << (r_.spec_file.empty() ? "'" + spec_text + "'" : r_.spec_file) << "\n";
+          << one_line(r_.spec_file.empty() ? "'" + spec_text + "'" : r_.spec_file) << "\n";
       for (size_t h = 0; h < handles.vertices.size(); ++h) {
         out << handles.vertices[h];
         for (Index a = 0; a < handles.positions.cols(); ++a) out << " " << handles.positions(static_cast<Index>(h), a);

@@ -1,13 +1,16 @@
-# libFuzzer target over the mesh readers and the handle-file parser (configure with clang: CXX=clang++ and
-# -DSQE_BUILD_FUZZERS=ON). Only the reader sources are compiled with the fuzzer and sanitizer
-# instrumentation, so the target builds in seconds and fuzzes what it feeds.
+# libFuzzer targets over the mesh readers (with validate_mesh) and the handle-file parser, and over
+# the handle path files and run files (configure with clang: CXX=clang++ and -DSQE_BUILD_FUZZERS=ON).
+# Only the reader sources are compiled with the fuzzer and sanitizer instrumentation, so the
+# targets build in seconds and fuzz what they feed.
 add_executable(sqe_fuzz_mesh_readers
   fuzz_mesh_readers.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/mesh_io_read.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/gmsh_reader.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/text_tokenizer.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/file_names.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/input_file.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/handle_regions.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_validation.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/topology.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/boundary_surface.cpp
   ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_generators.cpp
@@ -19,3 +22,20 @@ target_link_libraries(sqe_fuzz_mesh_readers PRIVATE Eigen3::Eigen TBB::tbb)
 set(SQE_FUZZ_FLAGS -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_compile_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})
 target_link_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+add_executable(sqe_fuzz_text_inputs
+  fuzz_text_inputs.cpp
+  ${PROJECT_SOURCE_DIR}/cli/run_file.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/handle_paths_io.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/text_tokenizer.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/input_file.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_generators.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
+  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)
+target_include_directories(sqe_fuzz_text_inputs PRIVATE ${PROJECT_SOURCE_DIR}/cli
+  ${PROJECT_SOURCE_DIR}/framework/core/include ${PROJECT_SOURCE_DIR}/framework/io/include)
+target_link_libraries(sqe_fuzz_text_inputs PRIVATE Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_options(sqe_fuzz_text_inputs PRIVATE ${SQE_FUZZ_FLAGS})
+target_link_options(sqe_fuzz_text_inputs PRIVATE ${SQE_FUZZ_FLAGS})

@@ -3,8 +3,9 @@
 // .node text, a NUL byte, the .ele text). Handle files (regions and explicit lines) are parsed
 // against a generated mesh that (first byte / 7) % 4 picks: a planar grid, a disk surface, a tet
 // box, or the disk surface with 2D positions (pins).
-// A ParseError is the expected answer to a bad file; anything else escaping read_mesh, a crash, a
-// sanitizer report, a hang or an allocation beyond -rss_limit_mb is a bug.
+// A mesh that reads is validated too (validate_mesh). A ParseError (MeshError from validation) is
+// the expected answer to a bad file; anything else escaping, a crash, a sanitizer report, a hang
+// or an allocation beyond -rss_limit_mb is a bug.
 #include <unistd.h>
 
 #include <cstddef>
@@ -18,6 +19,7 @@
 #include "sqe/io/handle_regions.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_generators.h"
+#include "sqe/mesh_validation.h"
 
 namespace {
 
@@ -59,8 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
     write_file(stem + "." + ext, body, length);
   }
   try {
-    sqe::read_mesh(stem + "." + ext);
+    sqe::validate_mesh(sqe::read_mesh(stem + "." + ext).mesh, "fuzz");
   } catch (const sqe::ParseError&) {
+  } catch (const sqe::MeshError&) {
   }
   return 0;
 }

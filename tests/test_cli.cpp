@@ -200,7 +200,7 @@ TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
       {base() + "--solver cg:max_iterations=2,preconditioner=jacobi", "cg: no convergence in 2 iterations", 1},
       {"deform " + mesh_ + " --handles " + handles_, "missing required option --out", 2},
       {base() + "--frobnicate", "unknown option --frobnicate", 2},
-      {base() + "--threads lots", "option --threads needs an integer, got 'lots'", 2},
+      {base() + "--threads lots", "option --threads needs an integer in [0, 1000000], got 'lots'", 2},
       {"transmogrify", "unknown command 'transmogrify'", 2},
   };
   for (const Case& c : cases) {

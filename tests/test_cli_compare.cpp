@@ -124,6 +124,7 @@ TEST_F(CliCompare, DeformReportsTheGapOfEveryStepToTheCeresOptimum) {
 
 TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   const std::string dir = test::temp_path("compare_bad");
+  std::filesystem::remove_all(dir);
   struct Case {
     std::string methods, message;
   };
@@ -137,13 +138,26 @@ TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
       {"arap:smooth=2", "unknown key 'smooth' (known: beta, iterations)"},
       {"arap,arap", "method 'arap' is given twice"},
       {"asap,,arap", "--methods: empty method"},
+      {"arap:beta=0.2:beta=0.3", "method 'arap:beta=0.2:beta=0.3': 'beta' is given twice"},
+      {"arap:beta=0.2,arap:beta=0.20", "method 'arap:beta=0.20' is given twice"},
+      {"'arap,asap '", "method 'asap ': unknown method 'asap '"},
   };
   for (const Case& c : cases) {
     const CliRun run = run_cli("compare " + mesh_ + " --handles " + handles_ + " --methods " + c.methods + " --out-dir " + dir);
     EXPECT_EQ(run.exit_code, 1) << c.methods << "\n" << run.output;
     EXPECT_NE(run.output.find(c.message), std::string::npos) << c.methods << "\n" << run.output;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/compare.json")) << c.methods;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << c.methods;  // not even the folder is made
   }
+  // A figure wider than a PNG may be is refused before the methods run; the folders it made go.
+  std::string many = "asap";
+  for (int k = 1; k < 80; ++k) many += ",asap:beta=0." + std::to_string(100 + k).substr(1);
+  const CliRun wide = run_cli("compare " + mesh_ + " --handles " + handles_ + " --methods " + many + " --out-dir " + dir + "/a/b");
+  EXPECT_EQ(wide.exit_code, 1) << wide.output.substr(0, 2000);
+  EXPECT_NE(wide.output.find("compare.png: 80 panels make a figure"), std::string::npos) << wide.output.substr(0, 2000);
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  const CliRun unreadable = run_cli("compare " + test::temp_path("none.obj") + " --handles " + handles_ + " --out-dir " + dir + "/a/b");
+  EXPECT_EQ(unreadable.exit_code, 1) << unreadable.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
 }  // namespace

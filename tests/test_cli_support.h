@@ -19,12 +19,11 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-/// Runs the program with `arguments` (in `dir` when given); stdout and stderr together.
-CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
-  const std::string command =
-      (dir.empty() ? "" : "cd '" + dir + "' && ") + std::string(SQE_CLI_PATH) + " " + arguments + " 2>&1";
+/// Runs `command` with /bin/sh; stdout and stderr together, and the exit code (128 + signal when
+/// it was killed).
+CliRun run_shell(const std::string& command) {
   CliRun run{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer;
   size_t n;
@@ -32,6 +31,11 @@ CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return run;
+}
+
+/// Runs the program with `arguments` (in `dir` when given); stdout and stderr together.
+CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
+  return run_shell((dir.empty() ? "" : "cd '" + dir + "' && ") + std::string(SQE_CLI_PATH) + " " + arguments);
 }
 
 std::string read_text(const std::string& path) {

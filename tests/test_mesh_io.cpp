@@ -269,5 +269,111 @@ TEST(AtomicFile, OutputFilesAreCommittedTogetherOrNotAtAll) {
     EXPECT_EQ(entry.path().filename().string().find(".sqe-"), std::string::npos) << entry.path();
 }
 
+/// The names in `dir` that are temporaries or kept old files of a commit (".NAME.sqe-...").
+std::vector<std::string> commit_litter(const std::string& dir) {
+  std::vector<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename().string().find(".sqe-") != std::string::npos) found.push_back(entry.path().string());
+  return found;
+}
+
+TEST(AtomicFile, ASetIsPutBackWhenOneOfItsRenamesFails) {
+  const std::string dir = test::temp_path("set");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string first = dir + "/a.txt", second = dir + "/b.txt", stale = dir + "/stale.txt";
+  write_text(first, "old a");
+  write_text(second, "old b");
+  write_text(stale, "old stale");
+  {
+    OutputFiles files;
+    files.add_output(first, "--a");
+    files.add_output(second, "--b");
+    files.remove_at_commit(stale, "stale");
+    files.write(first, [](std::ostream& out) { out << "new a"; });
+    files.write(second, [](std::ostream& out) { out << "new b"; });
+    // Between the claim and the commit, b becomes a folder that is not empty: its rename fails
+    // after a's succeeded.
+    std::filesystem::remove(second);
+    std::filesystem::create_directories(second + "/inside");
+    try {
+      files.commit();
+      ADD_FAILURE() << "commit over a folder succeeded";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("b.txt (--b): cannot rename the temporary file into place"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("every output of the run was left as it was"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(read_text(first), "old a");
+  EXPECT_EQ(read_text(stale), "old stale");
+  EXPECT_TRUE(std::filesystem::is_directory(second + "/inside"));
+  EXPECT_EQ(commit_litter(dir), std::vector<std::string>());
+  // The same set commits once the way is clear; the stale file goes with it.
+  std::filesystem::remove_all(second);
+  OutputFiles files;
+  files.add_output(first, "--a");
+  files.add_output(second, "--b");
+  files.remove_at_commit(stale, "stale");
+  files.write(first, [](std::ostream& out) { out << "new a"; });
+  files.write(second, [](std::ostream& out) { out << "new b"; });
+  files.commit();
+  EXPECT_EQ(read_text(first), "new a");
+  EXPECT_EQ(read_text(second), "new b");
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_EQ(commit_litter(dir), std::vector<std::string>());
+}
+
+/// Open descriptors of this process.
+size_t open_descriptors() {
+  size_t count = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) ++count;
+  return count;
+}
+
+TEST(AtomicFile, OutputsHoldNoDescriptorBetweenClaimAndCommit) {
+  const std::string dir = test::temp_path("many");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const size_t before = open_descriptors();
+  OutputFiles files;
+  for (int k = 0; k < 1500; ++k) files.add_output(dir + "/f" + std::to_string(k) + ".txt", "");
+  EXPECT_LE(open_descriptors(), before + 1);
+  for (int k = 0; k < 1500; ++k) files.write(dir + "/f" + std::to_string(k) + ".txt", [&](std::ostream& out) { out << k; });
+  EXPECT_LE(open_descriptors(), before + 1);
+  files.commit();
+  EXPECT_EQ(read_text(dir + "/f1499.txt"), "1499");
+  EXPECT_EQ(commit_litter(dir), std::vector<std::string>());
+}
+
+TEST(AtomicFile, FoldersAreRemovedAgainWithoutACommit) {
+  const std::string root = test::temp_path("folders");
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root);
+  {
+    OutputFiles files;
+    files.add_folder(root + "/a/b/c", "--out-dir");
+    EXPECT_TRUE(std::filesystem::is_directory(root + "/a/b/c"));
+    files.add_output(root + "/a/b/c/x.txt", "--out");
+  }
+  EXPECT_FALSE(std::filesystem::exists(root + "/a"));
+  {
+    OutputFiles files;
+    files.add_folder(root + "/a/b", "--out-dir");
+    files.write(root + "/a/b/x.txt", [](std::ostream& out) { out << "x"; });
+    files.commit();
+  }
+  EXPECT_EQ(read_text(root + "/a/b/x.txt"), "x");
+  write_text(root + "/file", "not a folder");
+  OutputFiles files;
+  try {
+    files.add_folder(root + "/file/sub", "--out-dir");
+    ADD_FAILURE() << "a folder under a file";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("file/sub (--out-dir): '" + root + "/file' is not a folder"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sqe

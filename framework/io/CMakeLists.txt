@@ -2,6 +2,7 @@
 sqe_add_component(io
   src/atomic_file.cpp
   src/file_names.cpp
+  src/input_file.cpp
   src/sha256.cpp
   src/mesh_io_read.cpp
   src/gmsh_reader.cpp

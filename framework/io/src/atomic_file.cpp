@@ -1,5 +1,6 @@
 #include "sqe/io/atomic_file.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -9,10 +10,13 @@
 #include <streambuf>
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "sqe/errors.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/io/sha256.h"
 
 namespace sqe {
@@ -20,35 +24,152 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The temporaries a signal handler removes: fixed storage, no allocation in the handler.
-// state: 0 free, 1 being filled, 2 a live temporary.
+// The temporaries a signal handler removes: storage the handler can walk without allocating or
+// locking. Slots come in chunks that are linked on demand and never freed, so any number of
+// temporaries is covered. state: 0 free, 1 being filled, 2 a live temporary.
 struct TemporarySlot {
   std::atomic<int> state{0};
-  char path[4096];
+  std::atomic<const char*> path{nullptr};  // owned by the registrant, unchanged while registered
+  std::atomic<bool> folder{false};         // a folder the run created: removed when empty
 };
-TemporarySlot g_temporaries[128];
+struct SlotChunk {
+  TemporarySlot slots[64];
+  std::atomic<SlotChunk*> next{nullptr};
+};
+SlotChunk g_first_chunk;
 
-int register_temporary(const std::string& path) {
-  if (path.size() >= sizeof(TemporarySlot::path)) return -1;
-  for (int i = 0; i < static_cast<int>(std::size(g_temporaries)); ++i) {
-    int expected = 0;
-    if (!g_temporaries[i].state.compare_exchange_strong(expected, 1)) continue;
-    std::memcpy(g_temporaries[i].path, path.c_str(), path.size() + 1);
-    g_temporaries[i].state.store(2);
-    return i;
+// While a commit renames its files, a signal only records itself: the commit finishes (or rolls
+// back) and then ends the process by it, so a set is never left half renamed by SIGINT.
+std::atomic<bool> g_committing{false};
+std::atomic<int> g_deferred_signal{0};
+
+TemporarySlot* register_temporary(const std::string& path, bool folder = false) {
+  for (SlotChunk* chunk = &g_first_chunk;;) {
+    for (auto& slot : chunk->slots) {
+      int expected = 0;
+      if (!slot.state.compare_exchange_strong(expected, 1)) continue;
+      slot.path.store(path.c_str());
+      slot.folder.store(folder);
+      slot.state.store(2);
+      return &slot;
+    }
+    SlotChunk* next = chunk->next.load();
+    if (!next) {
+      auto* fresh = new SlotChunk;  // never freed: a handler may be walking it
+      if (chunk->next.compare_exchange_strong(next, fresh)) next = fresh;
+      else delete fresh;  // another thread linked one first; `next` is it
+    }
+    chunk = next;
   }
-  return -1;  // more live temporaries than slots: removed on errors, not on signals
 }
 
-void unregister_temporary(int slot) {
-  if (slot >= 0) g_temporaries[slot].state.store(0);
+void unregister_temporary(TemporarySlot*& slot) {
+  if (slot) slot->state.store(0);
+  slot = nullptr;
 }
+
+/// The most nested folders a run creates that a signal removes again.
+constexpr int kMaxFolderDepth = 16;
+
+void remove_registered_temporaries() {
+  for (SlotChunk* chunk = &g_first_chunk; chunk; chunk = chunk->next.load())
+    for (auto& slot : chunk->slots)
+      if (slot.state.load() == 2 && !slot.folder.load()) ::unlink(slot.path.load());
+  // Then the folders, emptied now: one sweep per level, since slots are in no particular order.
+  for (int sweep = 0; sweep < kMaxFolderDepth; ++sweep)
+    for (SlotChunk* chunk = &g_first_chunk; chunk; chunk = chunk->next.load())
+      for (auto& slot : chunk->slots)
+        if (slot.state.load() == 2 && slot.folder.load()) ::rmdir(slot.path.load());
+}
+
+// The thread that writes and commits outputs (the one that installed the handlers). A signal
+// delivered to another thread (a worker of the thread pool) is passed on to it, so the cleanup
+// runs while that thread is stopped and cannot create a temporary meanwhile.
+pthread_t g_output_thread;
+std::atomic<bool> g_output_thread_known{false};
 
 extern "C" void remove_temporaries_and_reraise(int signal_number) {
-  for (auto& slot : g_temporaries)
-    if (slot.state.load() == 2) ::unlink(slot.path);
+  if (g_output_thread_known.load() && !pthread_equal(pthread_self(), g_output_thread)) {
+    pthread_kill(g_output_thread, signal_number);
+    return;
+  }
+  if (g_committing.load()) {
+    g_deferred_signal.store(signal_number);
+    return;
+  }
+  remove_registered_temporaries();
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
+}
+
+/// The signals that remove temporaries.
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXFSZ};
+
+/// Blocks the cleanup signals on this thread for its scope: between creating a temporary (or a
+/// folder) and registering it, a signal would leave it behind.
+class BlockSignals {
+ public:
+  BlockSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (const int s : kCleanupSignals) sigaddset(&set, s);
+    pthread_sigmask(SIG_BLOCK, &set, &previous_);
+  }
+  ~BlockSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  BlockSignals(const BlockSignals&) = delete;
+  BlockSignals& operator=(const BlockSignals&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
+/// Marks a commit in progress (signals deferred, see above); at the end of its scope a signal
+/// that arrived meanwhile ends the process as it would have.
+class DeferSignals {
+ public:
+  DeferSignals() { g_committing.store(true); }
+  ~DeferSignals() {
+    g_committing.store(false);
+    if (const int deferred = g_deferred_signal.exchange(0)) {
+      remove_registered_temporaries();
+      std::signal(deferred, SIG_DFL);
+      std::raise(deferred);
+    }
+  }
+  DeferSignals(const DeferSignals&) = delete;
+  DeferSignals& operator=(const DeferSignals&) = delete;
+};
+
+/// Exclusive advisory locks (flock) on the folders of a commit, taken in a fixed order and held
+/// until the end of the scope, so two runs committing into the same folder take turns and their
+/// sets never interleave. A folder that cannot be locked (e.g. a file system without flock) is
+/// committed into unlocked.
+class FolderLocks {
+ public:
+  explicit FolderLocks(std::vector<std::string> folders) {
+    std::sort(folders.begin(), folders.end());
+    folders.erase(std::unique(folders.begin(), folders.end()), folders.end());
+    for (const std::string& folder : folders) {
+      const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (fd < 0) continue;
+      while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+      }
+      fds_.push_back(fd);
+    }
+  }
+  ~FolderLocks() {
+    for (const int fd : fds_) ::close(fd);  // closing releases the lock
+  }
+  FolderLocks(const FolderLocks&) = delete;
+  FolderLocks& operator=(const FolderLocks&) = delete;
+
+ private:
+  std::vector<int> fds_;
+};
+
+std::string folder_of(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
 }
 
 /// An ostream buffer over a file descriptor (the temporary's, so the file written is the one
@@ -131,31 +252,86 @@ std::string describe(const std::string& path, const std::string& role) {
 struct OutputFiles::Output {
   std::string path, role, temporary;
   Identity identity;
-  int fd = -1;
-  int slot = -1;
+  dev_t temporary_device = 0;  // the file mkstemp created: a write reopens exactly it
+  ino_t temporary_inode = 0;
+  TemporarySlot* slot = nullptr;
   bool written = false;
   std::string sha256;  // of the bytes written
   uint64_t bytes = 0;
+};
+
+/// A folder add_folder() made (registered, so a signal removes it too when it is empty).
+struct OutputFiles::CreatedFolder {
+  std::string path;
+  TemporarySlot* slot = nullptr;
+};
+
+/// A file an earlier run wrote that this run's set replaces by nothing (remove_at_commit).
+struct OutputFiles::Removal {
+  std::string path, role;
 };
 
 OutputFiles::OutputFiles() = default;
 
 OutputFiles::~OutputFiles() {
   for (auto& o : outputs_) {
-    if (o->fd >= 0) ::close(o->fd);
     if (!o->temporary.empty()) ::unlink(o->temporary.c_str());
     unregister_temporary(o->slot);
+  }
+  // Folders this run created are removed again, deepest first, when nothing else is in them.
+  for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) {
+    if (!committed_) ::rmdir((*it)->path.c_str());
+    unregister_temporary((*it)->slot);
+  }
+}
+
+void OutputFiles::add_folder(const std::string& path, const std::string& role) {
+  const std::string what = describe(path, role);
+  if (path.empty()) throw InvalidArgument((role.empty() ? std::string("folder") : role) + ": empty path");
+  std::vector<fs::path> missing;
+  for (fs::path level = fs::path(path).lexically_normal(); !level.empty(); level = level.parent_path()) {
+    struct stat st;
+    if (::stat(level.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode))
+        throw InvalidArgument(what + ": '" + level.string() + "' is not a folder");
+      break;
+    }
+    missing.push_back(level);
+    if (level == level.parent_path()) break;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    auto folder = std::make_unique<CreatedFolder>();
+    folder->path = it->string();
+    {
+      const BlockSignals blocked;
+      if (::mkdir(folder->path.c_str(), 0777) != 0) {
+        if (errno == EEXIST) continue;  // made meanwhile by someone else: not ours to remove
+        throw InvalidArgument(what + ": cannot create the folder '" + folder->path + "': " + std::strerror(errno));
+      }
+      folder->slot = register_temporary(folder->path, true);
+    }
+    created_folders_.push_back(std::move(folder));
   }
 }
 
 void OutputFiles::add_input(const std::string& path, const std::string& role) {
   if (path.empty()) return;
-  const Identity input = identify(path);
-  for (const auto& o : outputs_)
-    if (same_file(o->identity, input))
-      throw InvalidArgument(describe(o->path, o->role) + ": is the same file as the " + role + " " + path +
-                            "; an output never replaces an input");
-  inputs_.emplace_back(path, role);
+  for (const std::string& file : mesh_files_read(path)) {
+    const Identity input = identify(file);
+    for (const auto& o : outputs_)
+      if (same_file(o->identity, input))
+        throw InvalidArgument(describe(o->path, o->role) + ": is the same file as the " + role + " " + file +
+                              "; an output never replaces an input");
+    // Hashed now, before its reader reads it and long before the run is named after the solve,
+    // so a file edited during the run does not lend the result its new content's id.
+    std::string content;
+    try {
+      content = sha256_of_file(file);
+    } catch (const Error&) {
+      content = "unreadable";  // its reader says why; the run id stays defined
+    }
+    inputs_.push_back({file, role, content});
+  }
 }
 
 void OutputFiles::add_output(const std::string& path, const std::string& role) {
@@ -169,7 +345,7 @@ void OutputFiles::add_output(const std::string& path, const std::string& role) {
   }
   const fs::path name = fs::path(path).filename();
   if (name.empty() || name == "." || name == "..") throw InvalidArgument(what + ": names a folder, not a file");
-  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  const fs::path folder = folder_of(path);
   if (::stat(folder.c_str(), &st) != 0)
     throw InvalidArgument(what + ": folder '" + folder.string() + "' does not exist");
   if (!S_ISDIR(st.st_mode)) throw InvalidArgument(what + ": '" + folder.string() + "' is not a folder");
@@ -178,23 +354,43 @@ void OutputFiles::add_output(const std::string& path, const std::string& role) {
   output->path = path;
   output->role = role;
   output->identity = identify(path);
-  for (const auto& [input, input_role] : inputs_)
-    if (same_file(output->identity, identify(input)))
-      throw InvalidArgument(what + ": is the same file as the " + input_role + " " + input +
+  for (const Input& input : inputs_)
+    if (same_file(output->identity, identify(input.path)))
+      throw InvalidArgument(what + ": is the same file as the " + input.role + " " + input.path +
                             "; an output never replaces an input");
   for (const auto& o : outputs_)
     if (same_file(output->identity, o->identity))
       throw InvalidArgument(what + ": is the same file as the output " + describe(o->path, o->role));
 
-  std::string pattern = (folder / ("." + name.string() + ".sqe-XXXXXX")).string();
-  const int fd = ::mkstemp(pattern.data());  // O_CREAT | O_EXCL: never an existing file or symlink
+  output->temporary = (folder / ("." + name.string() + ".sqe-XXXXXX")).string();
+  int fd = -1;
+  {
+    const BlockSignals blocked;
+    fd = ::mkstemp(output->temporary.data());  // O_CREAT | O_EXCL: never an existing file or symlink
+    if (fd >= 0) output->slot = register_temporary(output->temporary);
+  }
   if (fd < 0)
     throw InvalidArgument(what + ": cannot create a file in folder '" + folder.string() + "': " +
                           std::strerror(errno));
-  output->fd = fd;
-  output->temporary = pattern;
-  output->slot = register_temporary(pattern);
+  const bool known = ::fstat(fd, &st) == 0;
+  ::close(fd);  // reopened to be written: a run with many outputs holds no descriptor meanwhile
+  if (!known) {
+    ::unlink(output->temporary.c_str());
+    unregister_temporary(output->slot);
+    throw InvalidArgument(what + ": cannot examine its temporary file: " + std::strerror(errno));
+  }
+  output->temporary_device = st.st_dev;
+  output->temporary_inode = st.st_ino;
   outputs_.push_back(std::move(output));
+}
+
+void OutputFiles::remove_at_commit(const std::string& path, const std::string& role) {
+  const Identity removed = identify(path);
+  for (const Input& input : inputs_)
+    if (same_file(removed, identify(input.path)))
+      throw InvalidArgument(describe(path, role) + ": is the same file as the " + input.role + " " + input.path +
+                            "; an input is never removed");
+  removals_.push_back({path, role});
 }
 
 void OutputFiles::write(const std::string& path, const std::function<void(std::ostream&)>& write) {
@@ -206,17 +402,36 @@ void OutputFiles::write(const std::string& path, const std::function<void(std::o
     output = outputs_.back().get();
   }
   const std::string what = describe(output->path, output->role);
-  if (output->written && (::ftruncate(output->fd, 0) != 0 || ::lseek(output->fd, 0, SEEK_SET) != 0))
-    throw Error(what + ": cannot rewrite the temporary file: " + std::strerror(errno));
   output->written = false;
+  // The temporary mkstemp made, and no other file put under its name since (O_NOFOLLOW, inode).
+  const int fd = ::open(output->temporary.c_str(), O_WRONLY | O_TRUNC | O_NOFOLLOW | O_CLOEXEC);
+  struct stat st;
+  if (fd < 0 || ::fstat(fd, &st) != 0 || st.st_dev != output->temporary_device ||
+      st.st_ino != output->temporary_inode) {
+    const int reason = fd < 0 ? errno : EEXIST;
+    if (fd >= 0) ::close(fd);
+    throw Error(what + ": cannot reopen its temporary file " + output->temporary + ": " + std::strerror(reason));
+  }
   Sha256 hash;
-  auto buffer = std::make_unique<DescriptorBuffer>(output->fd, hash);
+  auto buffer = std::make_unique<DescriptorBuffer>(fd, hash);
   std::ostream out(buffer.get());
   out.precision(17);
-  write(out);
+  try {
+    write(out);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
   out.flush();
-  if (!out || buffer->error())
-    throw Error(what + ": write failed: " + std::strerror(buffer->error() ? buffer->error() : EIO));
+  const int error = !out || buffer->error() ? (buffer->error() ? buffer->error() : EIO) : 0;
+  // A replaced file keeps its permission bits; a new one gets 0666 minus the umask.
+  const mode_t umask_bits = ::umask(0);
+  ::umask(umask_bits);
+  const mode_t mode = ::stat(output->path.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~umask_bits);
+  const int mode_error = ::fchmod(fd, mode) == 0 ? 0 : errno;
+  const int close_error = ::close(fd) == 0 ? 0 : errno;
+  if (error || close_error) throw Error(what + ": write failed: " + std::strerror(error ? error : close_error));
+  if (mode_error) throw Error(what + ": cannot set the permissions: " + std::strerror(mode_error));
   output->bytes = hash.size();
   output->sha256 = hash.hex_digest();
   output->written = true;
@@ -232,41 +447,90 @@ std::vector<OutputFiles::Written> OutputFiles::written() const {
 const std::string& OutputFiles::name_run(const std::string& description) {
   Sha256 hash;
   hash.update(description);
-  for (const auto& [path, role] : inputs_) {
-    std::string content;
-    try {
-      content = sha256_of_file(path);
-    } catch (const Error&) {
-      content = "unreadable";  // its reader says why; the run id stays defined
-    }
-    hash.update("\n" + role + " " + content);
-  }
+  for (const Input& input : inputs_) hash.update("\n" + input.role + " " + input.sha256);
   run_id_ = hash.hex_digest().substr(0, 16);
   return run_id_;
 }
 
+namespace {
+
+/// One file of a commit: `path` gets `incoming` (a temporary, or "" for a removal); the file it
+/// held is kept as `backup` until the whole set is in place, and put back otherwise.
+struct CommitStep {
+  std::string path, incoming, backup, what;
+  bool had_old = false, done = false;
+};
+
+/// A unique name in the folder of `path` for keeping its old file during a commit.
+std::string backup_name(const std::string& path) {
+  std::string pattern = (fs::path(folder_of(path)) / ("." + fs::path(path).filename().string() + ".sqe-old-XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return "";
+  ::close(fd);
+  return pattern;
+}
+
+/// Puts back what the steps done so far replaced, last first.
+void roll_back(std::vector<CommitStep>& steps) {
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    if (!it->done) continue;
+    if (it->had_old) ::rename(it->backup.c_str(), it->path.c_str());
+    else if (!it->incoming.empty()) ::unlink(it->path.c_str());
+  }
+  for (const CommitStep& step : steps)
+    if (!step.backup.empty()) ::unlink(step.backup.c_str());  // gone when rolled back; else unused
+}
+
+}  // namespace
+
 void OutputFiles::commit() {
   for (const auto& o : outputs_)
     if (!o->written) throw Error(describe(o->path, o->role) + ": never written; no output was replaced");
-  const mode_t umask_bits = ::umask(0);
-  ::umask(umask_bits);
-  for (auto& o : outputs_) {
-    struct stat st;
-    const mode_t mode = ::stat(o->path.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~umask_bits);
-    const std::string what = describe(o->path, o->role);
-    if (::fchmod(o->fd, mode) != 0) throw Error(what + ": cannot set the permissions: " + std::strerror(errno));
-    const int closed = ::close(o->fd);
-    o->fd = -1;
-    if (closed != 0) throw Error(what + ": write failed: " + std::strerror(errno));
+  std::vector<CommitStep> steps;
+  std::vector<std::string> folders;
+  for (const auto& o : outputs_) {
+    steps.push_back({o->path, o->temporary, "", describe(o->path, o->role)});
+    folders.push_back(folder_of(o->path));
   }
+  for (const Removal& r : removals_) {
+    steps.push_back({r.path, "", "", describe(r.path, r.role)});
+    folders.push_back(folder_of(r.path));
+  }
+  const DeferSignals deferred;
+  const FolderLocks locks(folders);
+  // The old files are kept under a second name (a hard link: the file itself stays in place)
+  // until every new one is in place; a file system without hard links commits without them.
+  for (CommitStep& step : steps) {
+    struct stat st;
+    if (::lstat(step.path.c_str(), &st) != 0) continue;
+    step.backup = backup_name(step.path);
+    if (step.backup.empty()) continue;
+    ::unlink(step.backup.c_str());
+    if (::link(step.path.c_str(), step.backup.c_str()) == 0) {
+      step.had_old = true;
+    } else {
+      step.backup.clear();
+    }
+  }
+  for (CommitStep& step : steps) {
+    const bool moved = step.incoming.empty() ? (::unlink(step.path.c_str()) == 0 || errno == ENOENT)
+                                             : ::rename(step.incoming.c_str(), step.path.c_str()) == 0;
+    if (!moved) {
+      const int reason = errno;
+      roll_back(steps);
+      throw Error(step.what + ": cannot " + (step.incoming.empty() ? "remove it" : "rename the temporary file into place") +
+                  ": " + std::strerror(reason) + "; every output of the run was left as it was");
+    }
+    step.done = true;
+  }
+  for (const CommitStep& step : steps)
+    if (step.had_old) ::unlink(step.backup.c_str());
   for (auto& o : outputs_) {
-    if (std::rename(o->temporary.c_str(), o->path.c_str()) != 0)
-      throw Error(describe(o->path, o->role) + ": cannot rename the temporary file into place: " +
-                  std::strerror(errno));
     unregister_temporary(o->slot);
-    o->slot = -1;
     o->temporary.clear();
   }
+  for (auto& folder : created_folders_) unregister_temporary(folder->slot);  // they hold the outputs now
+  committed_ = true;
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
@@ -280,8 +544,11 @@ void remove_temporaries_on_signals() {
   struct sigaction action {};
   action.sa_handler = remove_temporaries_and_reraise;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
-  for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
+  for (const int s : kCleanupSignals) sigaddset(&action.sa_mask, s);  // one cleanup at a time
+  action.sa_flags = 0;  // the handler resets the action itself (a forwarded signal needs it)
+  g_output_thread = pthread_self();
+  g_output_thread_known.store(true);
+  for (const int s : kCleanupSignals) {
     struct sigaction previous {};
     if (::sigaction(s, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;  // e.g. nohup
     ::sigaction(s, &action, nullptr);

@@ -9,12 +9,17 @@
 #include <map>
 
 #include "sqe/errors.h"
+#include "sqe/io/input_file.h"
 #include "sqe/io/text_tokenizer.h"
 
 namespace sqe {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+/// The largest turn of a rigid path, in degrees: far more turns than any flow's steps follow, and
+/// small enough that angle times radius stays a number.
+constexpr double kMaxRigidDegrees = 1e9;
 
 std::string coordinates_text(const Eigen::VectorXd& p) {
   std::string text;
@@ -53,6 +58,7 @@ class PathReader {
   }
 
   HandlePaths finish() {
+    check_keyframe_speeds();
     HandlePaths paths;
     paths.dimension = d_;
     for (auto& [vertex, keys] : keys_) {
@@ -109,6 +115,35 @@ class PathReader {
     keys[time] = p;
   }
 
+  /// Fails unless every position and velocity the motion of `group` gives over s in [0, 1] is
+  /// finite: bounded by |center| + |translation| + radius and |angle| radius + |translation|.
+  void check_in_range(const RigidPath& group) const {
+    double radius = 0;
+    for (Index v = 0; v < group.rest.rows(); ++v)
+      radius = std::max(radius, (group.rest.row(v).transpose() - group.center).stableNorm());
+    const double reach = group.center.stableNorm() + group.translation.stableNorm() + radius;
+    const double speed = std::abs(group.angle) * radius + group.translation.stableNorm();
+    if (!std::isfinite(reach) || !std::isfinite(speed))
+      tokens_.fail("the rigid motion moves its vertices out of range (positions or velocities are not finite)");
+  }
+
+  /// Fails, naming the keyframe's line, unless the velocity of every segment of every keyframed
+  /// path is finite (two finite keyframes can still be too far apart).
+  void check_keyframe_speeds() const {
+    for (const auto& [vertex, keys] : keys_) {
+      double previous_time = 0.0;
+      Eigen::VectorXd previous = rest_.vertices.row(vertex).transpose();
+      for (const auto& [time, position] : keys) {
+        if (time > previous_time && !((position - previous) / (time - previous_time)).allFinite())
+          throw ParseError(tokens_.path() + ":" + std::to_string(key_lines_.at(vertex).at(time)) +
+                           ": the path of vertex " + std::to_string(vertex) +
+                           " moves too fast to represent (its velocity is not finite)");
+        previous_time = time;
+        previous = position;
+      }
+    }
+  }
+
   /// The next `count` numbers after keyword f[i] (i is moved past them).
   Eigen::VectorXd numbers(const std::vector<std::string>& f, size_t& i, int count) {
     const std::string keyword = f[i++];
@@ -141,18 +176,22 @@ class PathReader {
       if (seen[keyword]) tokens_.fail("'" + keyword + "' is given twice");
       seen[keyword] = true;
       if (keyword == "angle") {
-        group.angle = numbers(f, i, 1)(0) * kPi / 180.0;
+        const double degrees = numbers(f, i, 1)(0);
+        if (std::abs(degrees) > kMaxRigidDegrees)
+          tokens_.fail("angle " + f[i - 1] + " is more than the 1e9 degrees a rigid path may turn");
+        group.angle = degrees * kPi / 180.0;
       } else if (keyword == "axis") {
         if (d_ == 2) tokens_.fail("'axis' is for tet meshes: planar rigid motions rotate about +z");
         const Eigen::Vector3d axis = numbers(f, i, 3);
-        if (!(axis.norm() > 1e-12)) tokens_.fail("the rotation axis has zero length");
-        group.axis = axis.normalized();
+        if (!(axis.stableNorm() > 1e-12)) tokens_.fail("the rotation axis has zero length");
+        group.axis = axis.stableNormalized();  // no overflow for huge components
       } else if (keyword == "about") {
         group.center = numbers(f, i, d_);
       } else {
         group.translation = numbers(f, i, d_);
       }
     }
+    check_in_range(group);
     rigid_.push_back(std::move(group));
   }
 
@@ -169,10 +208,7 @@ class PathReader {
 }  // namespace
 
 HandlePaths read_handle_paths(const std::string& path, const Mesh& rest) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a handle path file");
-  std::ifstream in(path);
-  if (!in) throw ParseError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_input_file(path, "handle path");
   if (rest.dimension() != 2 && rest.dimension() != 3) throw ParseError(path + ": the mesh must be 2D or 3D");
   TextTokenizer tokens(in, path);
   PathReader reader(tokens, rest);

@@ -15,6 +15,7 @@
 
 #include "sqe/boundary_surface.h"
 #include "sqe/errors.h"
+#include "sqe/io/input_file.h"
 #include "sqe/io/text_tokenizer.h"
 #include "sqe/topology.h"
 
@@ -78,7 +79,7 @@ class HandleReader {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw ParseError(source_ + ":" + std::to_string(line_) + ": " + what);
+    throw ParseError(source_ + ":" + std::to_string(line_) + ": " + shortened(what));
   }
 
   double number(const std::string& token, const std::string& what) const {
@@ -216,8 +217,8 @@ class HandleReader {
       while (about < t.size() && t[about] != "about") ++about;
       const auto a = numbers(t, at + 1, about, 3, "axis", "ax ay az");
       axis = Eigen::Vector3d(a[0], a[1], a[2]);
-      if (!(axis.norm() > 0)) fail("rotation axis must not be zero");
-      axis.normalize();
+      if (!(axis.stableNorm() > 0)) fail("rotation axis must not be zero");
+      axis = axis.stableNormalized();  // no overflow for huge components
       at = about;
     }
     if (at >= t.size() || t[at] != "about")
@@ -226,8 +227,10 @@ class HandleReader {
     const auto c = numbers(t, at + 1, t.size(), d, "about", coordinate_names("c", dimension_));
     const Eigen::VectorXd centre = Eigen::Map<const Eigen::VectorXd>(c.data(), static_cast<Index>(d));
     // Quarter turns get exact cosines and sines, so "rotate 90" moves grid points onto grid points.
-    double cosine = std::cos(degrees * M_PI / 180), sine = std::sin(degrees * M_PI / 180);
-    double turn = std::fmod(degrees, 360.0);
+    // The angle is reduced first (exactly), so a huge one stays an angle and not inf.
+    const double reduced = std::fmod(degrees, 360.0);
+    double cosine = std::cos(reduced * M_PI / 180), sine = std::sin(reduced * M_PI / 180);
+    double turn = reduced;
     if (turn < 0) turn += 360;
     if (turn == 0) cosine = 1, sine = 0;
     if (turn == 90) cosine = 0, sine = 1;
@@ -262,6 +265,8 @@ class HandleReader {
   }
 
   void add(Index v, const Eigen::VectorXd& position) {
+    if (!position.allFinite())
+      fail("the target of vertex " + std::to_string(v) + " is not finite: the motion moves it out of range");
     long& first = line_of_[static_cast<size_t>(v)];
     if (first)
       fail("conflicting constraints: vertex " + std::to_string(v) + " is already constrained on line " + std::to_string(first));
@@ -295,10 +300,7 @@ HandleSet parse_handles(std::istream& in, const std::string& source, const Mesh&
 }
 
 HandleSet read_handles(const std::string& path, const Mesh& rest, int dimension) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a handle file");
-  std::ifstream in(path);
-  if (!in) throw ParseError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_input_file(path, "handle");
   return parse_handles(in, path, rest, dimension);
 }
 

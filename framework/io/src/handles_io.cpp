@@ -5,38 +5,27 @@
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <sstream>
-
-#include <filesystem>
 
 #include "sqe/io/atomic_file.h"
 #include "sqe/io/handle_regions.h"
 #include "sqe/errors.h"
+#include "sqe/io/input_file.h"
+#include "sqe/io/text_tokenizer.h"
 
 namespace sqe {
 
 HandleSet read_handles(const std::string& path, Index vertex_count, int dimension) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a handle file");
-  std::ifstream in(path);
-  if (!in) throw ParseError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_input_file(path, "handle");
   auto fail = [&](long line, const std::string& what) {
-    throw ParseError(path + ":" + std::to_string(line) + ": " + what);
+    throw ParseError(path + ":" + std::to_string(line) + ": " + shortened(what));
   };
   std::vector<std::vector<double>> rows;
   HandleSet handles;
   std::map<Index, long> line_of;
-  std::string text;
-  long line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    const auto hash = text.find('#');
-    if (hash != std::string::npos) text.resize(hash);
-    std::istringstream tokens(text);
-    std::vector<std::string> fields;
-    std::string field;
-    while (tokens >> field) fields.push_back(field);
-    if (fields.empty()) continue;
+  TextTokenizer lines(in, path);
+  std::vector<std::string> fields;
+  while (lines.next_line(fields)) {
+    const long line = lines.line();
     if (is_region_keyword(fields[0]))
       fail(line, "region line '" + fields[0] + " ...' needs the mesh: read this file with read_handles(path, rest_mesh)");
     if (static_cast<int>(fields.size()) != 1 + dimension)

@@ -20,6 +20,7 @@
 #include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/io/file_names.h"
+#include "sqe/io/input_file.h"
 #include "sqe/io/text_tokenizer.h"
 #include "raw_mesh.h"
 
@@ -27,11 +28,7 @@ namespace sqe {
 namespace io_detail {
 
 std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw ParseError(path + ": is a folder, not a mesh file");
-  std::ifstream in(path, mode);
-  if (!in) throw ParseError(path + ": cannot open: " + std::strerror(errno));
-  return in;
+  return open_input_file(path, "mesh", mode);
 }
 
 void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
@@ -548,9 +545,14 @@ RawMesh read_medit(const std::string& path) {
 
 // --- TetGen .node / .ele --------------------------------------------------------------------
 
-RawMesh read_tetgen(const std::string& path) {
+/// The .node and .ele files of the TetGen pair that `path` (either of them) names.
+std::pair<std::string, std::string> tetgen_pair(const std::string& path) {
   const std::string stem = path.substr(0, path.find_last_of('.'));
-  const std::string node_path = stem + ".node", ele_path = stem + ".ele";
+  return {stem + ".node", stem + ".ele"};
+}
+
+RawMesh read_tetgen(const std::string& path) {
+  const auto [node_path, ele_path] = tetgen_pair(path);
   RawMesh raw;
   raw.tetrahedral = true;
   long base = 0;
@@ -693,6 +695,13 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   } catch (const std::length_error&) {
     throw ParseError(path + ": out of memory while reading the mesh");
   }
+}
+
+std::vector<std::string> mesh_files_read(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext != "node" && ext != "ele") return {path};
+  const auto [node_path, ele_path] = tetgen_pair(path);
+  return {node_path, ele_path};
 }
 
 }  // namespace sqe

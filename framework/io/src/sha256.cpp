@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "sqe/errors.h"
+#include "sqe/io/input_file.h"
 
 namespace sqe {
 namespace {
@@ -99,6 +100,7 @@ std::string sha256_hex(const std::string& text) {
 }
 
 std::string sha256_of_file(const std::string& path) {
+  check_regular_input(path, "hashed");  // a device or pipe may never end
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot be read for its hash: " + std::strerror(errno));
   Sha256 hash;

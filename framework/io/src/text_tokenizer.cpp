@@ -16,6 +16,10 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' |
 
 }  // namespace
 
+std::string shortened(const std::string& text, size_t limit) {
+  return text.size() <= limit ? text : text.substr(0, limit) + "...";
+}
+
 bool parse_integer(const std::string& token, long long min, long long max, long long& value) {
   const char* begin = token.data();
   const char* end = begin + token.size();
@@ -42,9 +46,28 @@ bool parse_double(const std::string& token, double& value) {
 TextTokenizer::TextTokenizer(std::istream& in, std::string path, bool strip_comments)
     : in_(in), path_(std::move(path)), strip_comments_(strip_comments) {}
 
+bool TextTokenizer::read_line(std::string& text) {
+  text.clear();
+  std::streambuf* buffer = in_.rdbuf();
+  if (!buffer || !in_.good()) return false;
+  for (;;) {
+    const std::streambuf::int_type c = buffer->sbumpc();
+    if (std::streambuf::traits_type::eq_int_type(c, std::streambuf::traits_type::eof())) {
+      in_.setstate(std::ios::eofbit);
+      return !text.empty();
+    }
+    if (c == '\n') return true;
+    if (text.size() == kMaxLineBytes) {
+      ++line_;
+      fail("line longer than the " + std::to_string(kMaxLineBytes >> 20) + " MiB a line may be");
+    }
+    text.push_back(static_cast<char>(c));
+  }
+}
+
 bool TextTokenizer::next_line(std::vector<std::string>& tokens) {
   std::string text;
-  while (std::getline(in_, text)) {
+  while (read_line(text)) {
     ++line_;
     if (strip_comments_) {
       const auto hash = text.find('#');
@@ -74,7 +97,7 @@ bool TextTokenizer::next_token(std::string& token) {
 }
 
 void TextTokenizer::fail(const std::string& what) const {
-  throw ParseError(path_ + (line_ > 0 ? ":" + std::to_string(line_) : std::string()) + ": " + what);
+  throw ParseError(path_ + (line_ > 0 ? ":" + std::to_string(line_) : std::string()) + ": " + shortened(what));
 }
 
 long long TextTokenizer::integer(const std::string& token, long long min, long long max, const std::string& what) const {

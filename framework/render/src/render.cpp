@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -290,6 +291,15 @@ void check_image_format(const std::string& path) {
                           " (known: .png .svg)");
 }
 
+void check_figure_size(const std::string& path, long long panels, const RenderOptions& options) {
+  const long long width = panels * options.panel_width + kColorbarWidth;
+  const long long limit = lowercase_extension(path) == "png" ? kMaxPngWidth : std::numeric_limits<int>::max();
+  if (width > limit)
+    throw InvalidArgument(path + ": " + std::to_string(panels) + " panels make a figure " + std::to_string(width) +
+                          " pixels wide, more than the " + std::to_string(limit) +
+                          " an image may be (fewer panels, or .svg)");
+}
+
 namespace {
 
 void render(OutputFiles* files, const std::string& path, const std::vector<RenderPanel>& panels,
@@ -303,6 +313,7 @@ void render(OutputFiles* files, const std::string& path, const std::vector<Rende
       throw InvalidArgument(path + ": panel '" + p.title + "' has " + std::to_string(p.values.size()) +
                             " values for " + std::to_string(p.mesh.element_count()) + " triangles");
   }
+  check_figure_size(path, static_cast<long long>(panels.size()), options);
   const auto [width, height] = render_size(static_cast<int>(panels.size()), options);
   const std::string ext = lowercase_extension(path);
   std::string bytes;

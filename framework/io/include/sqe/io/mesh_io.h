@@ -44,6 +44,10 @@ struct ReadResult {
 /// PLY, the byte offset ("FILE: byte N: "); running out of memory is a ParseError naming the file too.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 
+/// The files read_mesh(path) opens: `path`, or for TetGen (.node or .ele) both files of the pair,
+/// .node first. Outputs must not replace any of them, and a run id hashes all of them.
+std::vector<std::string> mesh_files_read(const std::string& path);
+
 /// Named per-element scalar field, for PLY and VTK output.      values: |T|
 struct ElementField {
   std::string name;

@@ -30,7 +30,8 @@ class Sha256 {
 /// SHA-256 of `text`, 64 hex digits.
 std::string sha256_hex(const std::string& text);
 
-/// SHA-256 of a file's bytes, 64 hex digits. Throws Error naming `path` when it cannot be read.
+/// SHA-256 of a file's bytes, 64 hex digits. Throws Error naming `path` when it cannot be read or
+/// is not a regular file (a device or pipe may never end).
 std::string sha256_of_file(const std::string& path);
 
 }  // namespace sqe

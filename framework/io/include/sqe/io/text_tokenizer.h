@@ -2,6 +2,7 @@
 // The lexer shared by the text mesh readers (OBJ, OFF, PLY ascii, Medit, TetGen): lines split into
 // whitespace-separated tokens, '#' comments stripped where the format has them, and strict number
 // parsing. Failures are ParseErrors that start with "FILE:LINE:".
+#include <cstddef>
 #include <istream>
 #include <string>
 #include <vector>
@@ -16,16 +17,25 @@ bool parse_integer(const std::string& token, long long min, long long max, long 
 /// False on trailing characters or an empty token.
 bool parse_double(const std::string& token, double& value);
 
+/// `text` cut to at most `limit` characters and marked "..." when cut: messages quote tokens of
+/// an input, and a token can be as long as a line.
+std::string shortened(const std::string& text, size_t limit = 200);
+
+/// The longest line a text input may have (a polygon of some 100 000 corners): a longer one is a
+/// ParseError, so an endless line never grows without bound.
+constexpr size_t kMaxLineBytes = 1u << 20;
+
 /// Lines and tokens of one text file, with the number of the line read last.
-/// Reads the stream with std::getline only, so a binary payload after a text header (PLY) can be
-/// read from the same stream afterwards.
+/// Reads the stream up to each line end only, so a binary payload after a text header (PLY) can
+/// be read from the same stream afterwards.
 class TextTokenizer {
  public:
   /// `in` must outlive the tokenizer; `path` names the file in messages. With `strip_comments`,
   /// text from '#' to the end of a line is ignored.
   TextTokenizer(std::istream& in, std::string path, bool strip_comments = true);
 
-  /// The tokens of the next line that has any; false at end of file.
+  /// The tokens of the next line that has any; false at end of file. Throws ParseError
+  /// "PATH:LINE: line longer than ..." for a line of more than kMaxLineBytes.
   bool next_line(std::vector<std::string>& tokens);
   /// The next token, across line ends (for formats where line breaks mean nothing: Medit).
   bool next_token(std::string& token);
@@ -48,6 +58,7 @@ class TextTokenizer {
   std::string path_;
   bool strip_comments_;
   long line_ = 0;
+  bool read_line(std::string& text);
   std::vector<std::string> pending_;  // tokens of the current line not yet taken by next_token
   size_t cursor_ = 0;
 };

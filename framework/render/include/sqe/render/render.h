@@ -81,6 +81,13 @@ void render_panels(OutputFiles& files, const std::string& path, const std::vecto
 /// work that produces it.
 void check_image_format(const std::string& path);
 
+/// The widest PNG figure Cairo can encode, in pixels.
+constexpr int kMaxPngWidth = 32767;
+/// Throws InvalidArgument (naming `path`, the panel count and the width) when `panels` panels make
+/// a PNG wider than kMaxPngWidth or overflow any size: for checking a figure before the work that
+/// fills it (an SVG has no such limit).
+void check_figure_size(const std::string& path, long long panels, const RenderOptions& options = {});
+
 /// The colour scale [low, high] of `values` (non-finite ones ignored): NaN low means 0, NaN high
 /// the 99th percentile; high > low always (low + 1 when the values are constant).
 std::pair<double, double> colour_range(std::vector<double> values, double low, double high);
