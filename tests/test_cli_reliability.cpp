@@ -578,6 +578,22 @@ TEST_F(CliOutputs, AFlowReplacesTheFramesOfAnEarlierLongerOne) {
   EXPECT_FALSE(std::filesystem::exists(flow_dir + "/frame_0003.obj"));
 }
 
+TEST_F(CliOutputs, ConcurrentFlowsIntoOneFolderLeaveTheSetOfOneRun) {
+  const std::string paths = test::temp_path("paths.txt"), flow_dir = test::temp_path("flow");
+  std::ofstream(paths) << "rigid 0-10 angle 0\nrigid 44-54 angle 30\n";
+  const std::string flow = std::string(SQE_CLI_PATH) + " flow " + mesh_ + " --paths " + paths + " --out-dir " +
+                           flow_dir + " --steps 40";
+  const CliRun both = run_shell(flow + " --beta 0.1 & " + flow + " --beta 0.2 & wait");
+  ASSERT_EQ(both.exit_code, 0) << both.output;
+  const std::string run = read_json(flow_dir + "/report.json")["run"];
+  for (const std::string& name : frames_in(flow_dir)) {
+    if (name.size() < 4 || name.substr(name.size() - 4) != ".obj") continue;
+    const std::string text = read_text(flow_dir + "/" + name);
+    EXPECT_EQ(text.substr(0, text.find('\n')), "# written by sqe, run " + run) << name;
+  }
+  EXPECT_EQ(temporaries_in(flow_dir), std::vector<std::string>());
+}
+
 TEST_F(CliOutputs, AFlowOfManyStepsNeedsFewDescriptorsAndCleansUpOnSignals) {
   const std::string paths = test::temp_path("paths.txt"), flow_dir = test::temp_path("flow");
   std::ofstream(paths) << "rigid 0-10 angle 0\nrigid 44-54 angle 30\n";

@@ -111,8 +111,10 @@ class OutputFiles {
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// Installs handlers for SIGINT, SIGTERM, SIGHUP, SIGPIPE and SIGXFSZ that remove the temporaries
-/// of every live OutputFiles, then end the process by the signal as before (a signal ignored
-/// when it is called stays ignored). For programs, once, early.
+/// of every live OutputFiles and the folders they created, then end the process by the signal as
+/// before (a signal ignored when it is called stays ignored). For programs, once, early, from the
+/// thread that writes the outputs: a signal delivered to another thread is passed on to it, so
+/// the cleanup never races a temporary being created.
 void remove_temporaries_on_signals();
 
 }  // namespace sqe
