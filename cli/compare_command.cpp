@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "input_mesh.h"
 #include "method_spec.h"
+#include "progress.h"
 #include "report.h"
 #include "run_options.h"
 #include "usage_error.h"
@@ -67,6 +68,11 @@ struct Row {
   bool converged = true;
   // Parametrisations: the UV quality (distortion above holds its conformal / isometric parts).
 };
+
+/// Progress and the --time-limit of one method's local/global iteration.
+std::function<void(int, double)> method_progress(const MethodSpec& spec, const LocalGlobalOptions& iteration) {
+  return iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations);
+}
 
 CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {
   CeresOptions options;
@@ -139,6 +145,7 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     options.beta = spec.beta;
     options.solver = solver;
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
+    options.iteration.on_iteration = method_progress(spec, options.iteration);
     take_summary(row, deform_planar(mesh, handles, options));
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -180,6 +187,7 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
   } else {
     options.method = parse_name<ParametrizeMethod>(spec.name);
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
+    options.iteration.on_iteration = method_progress(spec, options.iteration);
     take_summary(row, parametrize(disk, pins, options));
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -281,6 +289,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
 
   std::vector<Row> rows;
   for (const MethodSpec& spec : specs) {
+    check_time_limit("compare before " + spec.text);  // the Ceres references have no callback
     spdlog::info("compare: {}", spec.text);
     rows.push_back(r.parametrize ? run_parametrization(spec, mesh, r.pins_path.empty() ? nullptr : &handles, r, solver)
                                  : run_deformation(spec, mesh, handles, r, solver));

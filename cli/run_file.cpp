@@ -28,11 +28,13 @@ std::string run_file_text(const std::string& path) {
   if (static_cast<unsigned long long>(st.st_size) > kMaxRunFileBytes) throw too_large();
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidArgument(path + ": cannot open");
-  std::string text(kMaxRunFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxRunFileBytes) throw too_large();  // it grew since stat
+  }
   if (in.bad()) throw InvalidArgument(path + ": cannot read");
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxRunFileBytes) throw too_large();  // it grew since stat
   return text;
 }
 

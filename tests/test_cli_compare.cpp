@@ -160,5 +160,17 @@ TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
+TEST_F(CliCompare, TheTimeLimitStopsALongMethodAndWritesNothing) {
+  const std::string dir = test::temp_path("compare_limited");
+  std::filesystem::remove_all(dir);
+  const CliRun run = run_cli("compare " + mesh_ + " --handles " + handles_ +
+                             " --methods asap,arap:iterations=1000000 --time-limit 0.3 --out-dir " + dir);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("time limit of 0.3 s reached (--time-limit) in arap:iterations=1000000 step"),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 }  // namespace
 }  // namespace sqe
