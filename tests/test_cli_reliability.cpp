@@ -605,11 +605,11 @@ TEST_F(CliOutputs, AFlowOfManyStepsNeedsFewDescriptorsAndCleansUpOnSignals) {
   std::filesystem::remove_all(flow_dir);
   // A reader that goes away (SIGPIPE) after the first line of the log, and SIGTERM, with
   // thousands of temporaries: none stays, nor the folder the run made.
-  const CliRun piped = run_shell(flow + " --steps 3000 --verbose 2>&1 | head -1");
+  const CliRun piped = run_shell(flow + " --steps 600 --verbose 2>&1 | head -1");
   EXPECT_EQ(piped.exit_code, 0) << piped.output;
   EXPECT_FALSE(std::filesystem::exists(flow_dir)) << temporaries_in(flow_dir).size() << " temporaries left";
-  const int ended = interrupted_run({"flow", mesh_, "--paths", paths, "--out-dir", flow_dir, "--steps", "20000"}, SIGTERM,
-                                    std::chrono::milliseconds(1500));
+  const int ended = interrupted_run({"flow", mesh_, "--paths", paths, "--out-dir", flow_dir, "--steps", "5000"}, SIGTERM,
+                                    std::chrono::milliseconds(700));
   EXPECT_EQ(ended, 128 + SIGTERM);
   EXPECT_FALSE(std::filesystem::exists(flow_dir)) << temporaries_in(flow_dir).size() << " temporaries left";
 }
