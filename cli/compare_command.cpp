@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "input_mesh.h"
 #include "method_spec.h"
+#include "progress.h"
 #include "report.h"
 #include "run_options.h"
 #include "usage_error.h"
@@ -67,6 +68,11 @@ struct Row {
   bool converged = true;
   // Parametrisations: the UV quality (distortion above holds its conformal / isometric parts).
 };
+
+/// Progress and the --time-limit of one method's local/global iteration.
+std::function<void(int, double)> method_progress(const MethodSpec& spec, const LocalGlobalOptions& iteration) {
+  return iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations);
+}
 
 CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {
   CeresOptions options;
@@ -139,6 +145,7 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     options.beta = spec.beta;
     options.solver = solver;
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
+    options.iteration.on_iteration = method_progress(spec, options.iteration);
     take_summary(row, deform_planar(mesh, handles, options));
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -180,6 +187,7 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
   } else {
     options.method = parse_name<ParametrizeMethod>(spec.name);
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
+    options.iteration.on_iteration = method_progress(spec, options.iteration);
     take_summary(row, parametrize(disk, pins, options));
   }
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -255,12 +263,11 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   name_run(outputs, "compare", o);
   auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
   if (!r.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(r.out_dir, ec);
-    if (ec) throw InvalidArgument(r.out_dir + " (--out-dir): cannot create the folder: " + ec.message());
+    outputs.add_folder(r.out_dir, "--out-dir");
     for (const MethodSpec& spec : specs) outputs.add_output(file_of(spec.text + ".obj"), "--out-dir result");
     outputs.add_output(file_of("compare.json"), "--out-dir table");
     outputs.add_output(file_of("compare.png"), "--out-dir figure");
+    check_figure_size(file_of("compare.png"), static_cast<long long>(specs.size()));
   }
   if (!r.report_path.empty()) outputs.add_output(r.report_path, "--report");
 
@@ -282,6 +289,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
 
   std::vector<Row> rows;
   for (const MethodSpec& spec : specs) {
+    check_time_limit("compare before " + spec.text);  // the Ceres references have no callback
     spdlog::info("compare: {}", spec.text);
     rows.push_back(r.parametrize ? run_parametrization(spec, mesh, r.pins_path.empty() ? nullptr : &handles, r, solver)
                                  : run_deformation(spec, mesh, handles, r, solver));
@@ -367,9 +375,9 @@ class CompareCommand : public Command {
     o.add("out-dir", r.out_dir, "write DIR/<method>.obj, DIR/compare.json and DIR/compare.png", "DIR");
     o.add("report", r.report_path, "the table as JSON", "R.json");
     o.add("solver", r.solver, "linear backend of the sqe methods", "NAME[:key=value,...]");
-    o.add("threads", r.threads, "threads of the sqe methods (0: all cores)");
-    o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)");
-    o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)");
+    o.add("threads", r.threads, "threads of the sqe methods (0: all cores)", {0, kMaxCount});
+    o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)", {1, kMaxCount});
+    o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)", {1, kMaxCount});
     o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
     o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
     app_->allow_extras();

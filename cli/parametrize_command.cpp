@@ -76,13 +76,13 @@ class ParametrizeCommand : public Command {
     o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
     o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
     o.add("solver", r.solver, solver_help(), "NAME[:key=value,...]");
-    o.add("threads", r.threads, "oneTBB threads, 0: all cores");
+    o.add("threads", r.threads, "oneTBB threads, 0: all cores", {0, kMaxCount});
     o.add("png", r.png_path, "figure of the UV layout coloured by conformal distortion", "OUT.png|OUT.svg");
-    o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps");
+    o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps", {0, kMaxCount});
     o.add("tolerance", r.tolerance, "arap, slim: iterate until the relative change of the energy is below T");
-    o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance");
+    o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance", {1, kMaxCount});
     o.add("local-step", r.local_step, std::string("arap: ") + kLocalStepHelp + "; default coupled", "independent|coupled");
-    o.add("sweeps", r.sweeps, kSweepsHelp);
+    o.add("sweeps", r.sweeps, kSweepsHelp, {1, 100});
     o.exclusive("iterations", {"tolerance", "max-iterations"});
     app_->allow_extras();
   }
@@ -96,7 +96,6 @@ class ParametrizeCommand : public Command {
     if (r.mesh_path.empty()) throw UsageError("parametrize needs exactly one MESH argument");
     options_.require("out");
     r.threads = checked_thread_count(r.threads);
-    if (r.iterations < -1) throw UsageError("--iterations must be >= 0");
     const ThreadLimit limit(r.threads);
     ParametrizeOptions options;
     options.method = parse_name<ParametrizeMethod>(r.method);
@@ -107,7 +106,7 @@ class ParametrizeCommand : public Command {
     options.iteration.iterations = r.iterations;
     options.iteration.tolerance = r.tolerance;
     options.iteration.max_iterations = r.max_iterations;
-    options.iteration.on_iteration = terminal_progress(r.method, r.iterations >= 0 ? r.iterations : r.max_iterations);
+    options.iteration.on_iteration = iteration_progress(r.method, r.iterations >= 0 ? r.iterations : r.max_iterations);
     apply_local_step(options.iteration, r.local_step, r.sweeps);
     const bool arap = options.method == ParametrizeMethod::arap;
     const bool slim = options.method == ParametrizeMethod::slim;

@@ -200,7 +200,7 @@ TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
       {base() + "--solver cg:max_iterations=2,preconditioner=jacobi", "cg: no convergence in 2 iterations", 1},
       {"deform " + mesh_ + " --handles " + handles_, "missing required option --out", 2},
       {base() + "--frobnicate", "unknown option --frobnicate", 2},
-      {base() + "--threads lots", "option --threads needs an integer, got 'lots'", 2},
+      {base() + "--threads lots", "option --threads needs an integer in [0, 1000000], got 'lots'", 2},
       {"transmogrify", "unknown command 'transmogrify'", 2},
   };
   for (const Case& c : cases) {
@@ -407,8 +407,8 @@ TEST_F(Cli, CoupledLocalStepDescendsAndIsReported) {
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.output.find("unknown local step 'smooth' (choices: independent, coupled)"), std::string::npos) << unknown.output;
   const CliRun sweeps = run_cli(base() + "--energy arap --local-step coupled --sweeps 0");
-  EXPECT_EQ(sweeps.exit_code, 1);
-  EXPECT_NE(sweeps.output.find("--sweeps must be in [1, 100], got 0"), std::string::npos) << sweeps.output;
+  EXPECT_EQ(sweeps.exit_code, 2);
+  EXPECT_NE(sweeps.output.find("option --sweeps needs an integer in [1, 100], got '0'"), std::string::npos) << sweeps.output;
   const CliRun independent_sweeps = run_cli(base() + "--energy arap --sweeps 3");
   EXPECT_EQ(independent_sweeps.exit_code, 1);
   EXPECT_NE(independent_sweeps.output.find("--sweeps does not apply with --local-step independent"), std::string::npos)
