@@ -277,19 +277,26 @@ void expect_stationary_point_of_j(const Energy& energy, const std::vector<Index>
   EXPECT_LT(coupled.run.result.energy, independent.run.result.energy) << what << " beta " << beta;
 }
 
+/// Both ends of jittered_grid(8, 4, ...) held, the right one turned by 1.2 rad and moved: a
+/// bend strong enough that the two local steps end apart for beta > 0.
+void strongly_bent_strip(const Mesh& mesh, std::vector<Index>& handles, Eigen::MatrixXd& targets) {
+  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
+  targets.resize(static_cast<Index>(handles.size()), 2);
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(1.2).toRotationMatrix();
+  for (size_t h = 0; h < handles.size(); ++h) {
+    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
+    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-2.0, 4.0))).transpose();
+  }
+}
+
 /// Started at the optimum of ||F - R(F)||^2_{W_n} (Ceres), the paper's iteration climbs away
 /// from it towards its own fixed point for beta > 0: the run returns its best step and says how
 /// often the objective rose; the coupled one never rises.
 TEST(LocalGlobal, ARisingRunReturnsItsBestStep) {
   const Mesh mesh = test::jittered_grid(8, 4, 3);
   std::vector<Index> handles;
-  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
-  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 2);
-  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(1.2).toRotationMatrix();
-  for (size_t h = 0; h < handles.size(); ++h) {
-    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
-    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-2.0, 4.0))).transpose();
-  }
+  Eigen::MatrixXd targets;
+  strongly_bent_strip(mesh, handles, targets);
   const SmoothingNorm norm = norm_of(mesh, 0.3);
   const VertexConstraints constraints = VertexConstraints::hard(handles);
   const ReferenceResult optimum = minimize_with_ceres(CeresPlanarArap(mesh), norm, constraints, targets, Eigen::MatrixXd(), mesh.vertices);
@@ -319,13 +326,8 @@ TEST(LocalGlobal, ARisingRunReturnsItsBestStep) {
 TEST(JointRotationReference, CoupledPlanarArapEndsAtAStationaryPointOfJ) {
   const Mesh mesh = test::jittered_grid(8, 4, 3);
   std::vector<Index> handles;
-  for (Index j = 0; j <= 4; ++j) handles.push_back(j * 9), handles.push_back(j * 9 + 8);
-  Eigen::MatrixXd targets(static_cast<Index>(handles.size()), 2);
-  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(1.2).toRotationMatrix();
-  for (size_t h = 0; h < handles.size(); ++h) {
-    const Eigen::Vector2d p = mesh.vertices.row(handles[h]).transpose();
-    targets.row(static_cast<Index>(h)) = (p.x() < 1 ? p : Eigen::Vector2d(turn * p + Eigen::Vector2d(-2.0, 4.0))).transpose();
-  }
+  Eigen::MatrixXd targets;
+  strongly_bent_strip(mesh, handles, targets);
   const PlanarArapEnergy arap(mesh);
   for (const double beta : {0.1, 0.3}) expect_stationary_point_of_j(arap, handles, targets, mesh.vertices, beta, "planar arap");
 }
