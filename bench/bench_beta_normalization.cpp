@@ -213,7 +213,7 @@ struct Run {
   double ratio = 0;       // E_R / E_P
 };
 
-Run run(const Study& study, int tessellation, int level, PlanarEnergy energy, BetaNormalization normalization, double beta) {
+Run run(const Study& study, int tessellation, int level, const std::string& energy, BetaNormalization normalization, double beta) {
   PlanarDeformOptions options;
   options.energy = energy;
   options.beta = beta;
@@ -240,9 +240,9 @@ double matched_beta(const Mesh& mesh, BetaNormalization normalization, double b)
   return odds / (1.0 + odds);
 }
 
-void print_study(const Study& study, PlanarEnergy energy) {
+void print_study(const Study& study, const std::string& energy) {
   const int tess = static_cast<int>(study.tessellations.size());
-  std::printf("\n### %s, %s\n\n", study.name.c_str(), to_string(energy).c_str());
+  std::printf("\n### %s, %s\n\n", study.name.c_str(), energy.c_str());
   for (int k = 0; k < tess; ++k) {
     const Eigen::VectorXd area = element_measures(study.meshes[k][0]);
     std::printf("%s: %d / %d / %d triangles, level-0 area max/min %.1f\n", study.tessellations[k].c_str(),
@@ -301,7 +301,7 @@ int main(int argc, char** argv) {
     std::vector<Study> studies = {bar_study()};
     if (!path.empty()) studies.push_back(mesh_study(path));
     for (const Study& study : studies)
-      for (PlanarEnergy energy : {PlanarEnergy::asap, PlanarEnergy::arap}) print_study(study, energy);
+      for (const std::string energy : {"asap", "arap"}) print_study(study, energy);
     if (path.empty()) std::printf("\n(no real mesh: give one or set SQE_DATA_DIR)\n");
   } catch (const Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
               static_cast<long>(handles.moved), degrees, shift, mean_edge_length(mesh));
   std::printf("| energy | beta | flips @50 | flips @conv | steps | converged | E_P | E_SR | ms / step |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
-  for (const SurfaceEnergy energy : {SurfaceEnergy::arap, SurfaceEnergy::arap_spokes})
+  for (const std::string energy : {"arap", "arap-spokes"})
     for (const double beta : {0.0, 0.2, 0.4}) {
       // The start of deform_surface (rigid fit of the handles, handles set), then the iteration
       // with one factorisation, timed alone.
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
       options.iteration.iterations = 0;
       const Eigen::MatrixXd start = deform_surface(mesh, handles.hard, {}, options).result.positions;
       std::unique_ptr<Energy> form;
-      if (energy == SurfaceEnergy::arap) form = std::make_unique<SurfaceArapEnergy>(mesh);
+      if (energy == "arap") form = std::make_unique<SurfaceArapEnergy>(mesh);
       else form = std::make_unique<SpokesAndRimsArapEnergy>(mesh);
       SmoothingNormOptions norm_options;
       norm_options.beta = beta;
@@ -112,12 +112,12 @@ int main(int argc, char** argv) {
       const LocalGlobalResult r = minimize_local_global(minimizer, start, handles.hard.positions, {}, converge);
       const double per_step = 1e3 * seconds_since(t0) / std::max(r.iterations, 1);
       std::string e_sr = "-";
-      if (energy == SurfaceEnergy::arap_spokes && beta == 0.0) {
+      if (energy == "arap-spokes" && beta == 0.0) {
         const auto& spokes = static_cast<const SpokesAndRimsArapEnergy&>(*form);
         e_sr = std::to_string(3.0 * r.result.integral_energy +
                               spokes.rotation_spread(spokes.vertex_rotations(r.result.positions)));
       }
-      std::printf("| %s | %.1f | %zu | %zu | %d | %s | %.6g | %s | %.1f |\n", to_string(energy).c_str(), beta,
+      std::printf("| %s | %.1f | %zu | %zu | %d | %s | %.6g | %s | %.1f |\n", energy.c_str(), beta,
                   surface_flipped_triangles(mesh, at50.result.positions).size(),
                   surface_flipped_triangles(mesh, r.result.positions).size(), r.iterations,
                   r.converged ? "yes" : "no", r.result.integral_energy, e_sr.c_str(), per_step);

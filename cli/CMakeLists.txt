@@ -1,26 +1,35 @@
-# The sqe program. Its libraries (CLI11, nlohmann-json, fmt, spdlog) are the program's only: the
-# sqe library targets do not link them.
+# The sqe program: the library sqe::cli (every command, entered by sqe::cli::run in <sqe/cli.h>)
+# and the thin main of `sqe`. A program that registers its own energies or solvers links
+# sqe::cli and calls run() to get every command for them (examples/custom_energy_cli.cpp). Its
+# libraries (CLI11, nlohmann-json, fmt, spdlog) are the program's only: the sqe library targets
+# do not link them.
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
-add_executable(sqe_cli main.cpp run_options.cpp report.cpp deform_command.cpp parametrize_command.cpp
+add_library(sqe_cli_library STATIC run.cpp run_options.cpp report.cpp deform_command.cpp parametrize_command.cpp
   render_command.cpp demo_command.cpp check_command.cpp progress.cpp input_mesh.cpp
-  flow_command.cpp select_command.cpp)
-set_target_properties(sqe_cli PROPERTIES OUTPUT_NAME sqe)
+  flow_command.cpp select_command.cpp registry_commands.cpp)
+add_library(sqe::cli ALIAS sqe_cli_library)
+target_include_directories(sqe_cli_library PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 if(TARGET CLI11::CLI11)
-  target_link_libraries(sqe_cli PRIVATE CLI11::CLI11)
+  target_link_libraries(sqe_cli_library PRIVATE CLI11::CLI11)
 else()  # header-only; some distributions ship no CMake config
   find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
-  target_include_directories(sqe_cli SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+  target_include_directories(sqe_cli_library SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 endif()
-target_link_libraries(sqe_cli PRIVATE sqe::sqe nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
-# `sqe compare` runs the Ceres references: only in a build that has them.
+target_link_libraries(sqe_cli_library PUBLIC sqe::sqe PRIVATE nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
+# `sqe compare` and --reference ceres run the Ceres references: only in a build that has them.
 if(TARGET sqe::references)
-  target_sources(sqe_cli PRIVATE compare_command.cpp method_spec.cpp reference_gap.cpp)
-  target_link_libraries(sqe_cli PRIVATE sqe::references)
-  target_compile_definitions(sqe_cli PRIVATE SQE_WITH_REFERENCES)
+  target_sources(sqe_cli_library PRIVATE compare_command.cpp method_spec.cpp reference_gap.cpp)
+  target_link_libraries(sqe_cli_library PUBLIC sqe::references)
+  target_compile_definitions(sqe_cli_library PUBLIC SQE_WITH_REFERENCES)
 endif()
+target_compile_options(sqe_cli_library PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(sqe_cli main.cpp)
+set_target_properties(sqe_cli PROPERTIES OUTPUT_NAME sqe)
+target_link_libraries(sqe_cli PRIVATE sqe::cli)
 target_compile_options(sqe_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS sqe_cli RUNTIME DESTINATION bin)

@@ -24,6 +24,9 @@ std::unique_ptr<Command> add_demo_command(CLI::App& program);
 std::unique_ptr<Command> add_check_command(CLI::App& program);
 std::unique_ptr<Command> add_flow_command(CLI::App& program);
 std::unique_ptr<Command> add_select_command(CLI::App& program);
+/// `sqe energies` / `sqe solvers`: the registered energies and solvers with their options.
+std::unique_ptr<Command> add_energies_command(CLI::App& program);
+std::unique_ptr<Command> add_solvers_command(CLI::App& program);
 #ifdef SQE_WITH_REFERENCES
 std::unique_ptr<Command> add_compare_command(CLI::App& program);
 #endif

@@ -135,7 +135,8 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
                    PlanarArapEnergy(mesh), norm);
   } else {
     PlanarDeformOptions options;
-    options.energy = parse_name<PlanarEnergy>(spec.name);
+    options.energy = spec.name;
+    options.energy_parameters = spec.parameters;
     options.beta = spec.beta;
     options.solver = solver;
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
@@ -224,7 +225,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
                               : "asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective";
   const std::vector<MethodSpec> specs = parse_method_specs(r.methods);
   for (const MethodSpec& spec : specs) {
-    const bool deformation_only = spec.name == "asap" || spec.name == "larap" || spec.name == "poisson";
+    const bool deformation_only = is_planar_energy_method(spec.name) && spec.name != "arap";
     if (r.parametrize && deformation_only)
       throw InvalidArgument("method '" + spec.text + "' is a deformation; with --parametrize the methods are lscm, arap, "
                             "slim, ceres-arap, ceres-injective");
@@ -360,7 +361,7 @@ class CompareCommand : public Command {
     o.add_flag("parametrize", r.parametrize, "compare parametrisations of a disk (methods lscm, arap, slim, ceres-*)");
     o.add("pins", r.pins_path, "--parametrize: pins 'index u v' (default: lscm's two, arap's first)", "FILE");
     o.add("methods", r.methods,
-          "comma-separated methods NAME[:beta=B][:iterations=K], NAME one of " + names +
+          "comma-separated methods NAME[:beta=B][:iterations=K][:key=value], NAME one of " + names +
               " (default: asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective; with --parametrize "
               "lscm,lscm:beta=0.2,arap,arap:beta=0.2,ceres-arap,ceres-injective)",
           "LIST");

@@ -36,8 +36,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields; tets: VTK cell fields)", "OUT");
   o.add("report", r.report_path, "JSON report, with the resolved configuration as \"config\"", "REPORT.json");
   o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
-  o.add("energy", r.energy, "energy (surfaces: " + choices<SurfaceEnergy>() + "; tets: " + choices<VolumeEnergy>() + ")",
-        choices<PlanarEnergy>());
+  o.add("energy", r.energy, energy_help(), "NAME[:key=value,...]");
   o.add_number_or_word("beta", r.beta, r.beta_auto, "auto",
                        "smoothness weight in [0, 1), or auto: the smallest beta without flipped triangles (planar, "
                        "surfaces; see --beta-max, --beta-tolerance)");
@@ -79,8 +78,15 @@ LocalGlobalOptions iteration_options(const DeformRequest& r) {
   return iteration;
 }
 
-/// The keys of an ARAP run's stopping rule that take part: steps, or tolerance and cap.
-void keep_iteration_keys(RunOptions& o, const DeformRequest& r) {
+/// The keys of a local/global run's start (`default_start` when not given) and stopping rule
+/// that take part: steps, or tolerance and cap. A linear energy refuses them all.
+void keep_start_and_iteration_keys(RunOptions& o, DeformRequest& r, bool iterates, const std::string& default_start) {
+  if (!iterates) {
+    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
+      o.refuse(key, "to --energy " + r.energy + " (a linear solve; only local/global energies iterate)");
+    return;
+  }
+  if (r.init.empty()) r.init = default_start;
   if (r.iterations >= 0) {
     o.omit("tolerance");
     o.omit("max-iterations");
@@ -89,21 +95,26 @@ void keep_iteration_keys(RunOptions& o, const DeformRequest& r) {
   }
 }
 
-/// The energy of a surface run: a name of the SurfaceEnergy table, or an error that says which
-/// names surfaces take.
-SurfaceEnergy surface_energy(const DeformRequest& r) {
-  for (const std::string& name : names<SurfaceEnergy>())
-    if (name == r.energy) return parse_name<SurfaceEnergy>(name);
-  throw InvalidArgument(r.mesh_path + ": energy '" + r.energy + "' is planar and the mesh is a surface in 3D; surfaces "
-                        "are deformed with --energy " + choices<SurfaceEnergy>());
+/// --soft-weight takes part only with --soft-handles and must be a finite number > 0.
+void check_soft_weight(RunOptions& o, const DeformRequest& r) {
+  if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
+  if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
+    throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
 }
 
-/// The energy of a planar run; a surface-only name gets an error that says so.
-PlanarEnergy planar_energy(const DeformRequest& r) {
-  for (const std::string& name : names<PlanarEnergy>())
-    if (name == r.energy) return parse_name<PlanarEnergy>(name);
-  throw InvalidArgument(r.mesh_path + ": energy '" + r.energy + "' is for surfaces in 3D and the mesh is planar; planar "
-                        "meshes are deformed with --energy " + choices<PlanarEnergy>());
+/// The registered energy of --energy for a mesh of `kind` (the kind's default when none is
+/// given, which r.energy then records) and its options resolved into `parameters`. Throws
+/// InvalidArgument "MESH: why" for a name not registered for the kind or bad options.
+EnergyDescription deform_energy(DeformRequest& r, MeshKind kind, EnergyParameters& parameters) {
+  if (r.energy.empty()) r.energy = default_energy(kind);
+  const EnergyChoice choice = parse_energy_choice(r.energy);
+  try {
+    EnergyDescription description = find_energy(choice.name, kind);
+    parameters = resolve_energy_parameters(description, choice.given);
+    return description;
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(r.mesh_path + ": " + e.what());
+  }
 }
 
 /// The report's first keys, the same for every kind of mesh: command, mesh, `kind` (surface,
@@ -140,7 +151,7 @@ void check_reference(const DeformRequest& r) {
 
 /// Refuses --reference for an energy without a Ceres counterpart.
 void refuse_reference(RunOptions& o, const DeformRequest& r, bool has_reference) {
-  if (!has_reference) o.refuse("reference", "to --energy " + r.energy + " (the Ceres reference is of arap)");
+  if (!has_reference) o.refuse("reference", "to --energy " + r.energy + " (it has no residual form for Ceres)");
 }
 
 /// --beta-max and --beta-tolerance take part only with --beta auto.
@@ -150,39 +161,33 @@ void keep_beta_search_keys(RunOptions& o, const DeformRequest& r) {
   o.refuse("beta-tolerance", "without --beta auto");
 }
 
-/// Fails fast (before the mesh is read) on a name in neither the planar nor the surface table.
+/// Fails fast (before the mesh is read) on a malformed --energy or a name registered for no
+/// kind of mesh.
 void check_energy_name(const std::string& energy) {
-  for (const std::string& name : names<SurfaceEnergy>())
-    if (name == energy) return;
-  parse_name<PlanarEnergy>(energy);
+  if (energy.empty()) return;
+  const std::string name = parse_energy_choice(energy).name;
+  if (!is_energy_name(name))
+    throw InvalidArgument("unknown energy '" + name + "'; known energies: " + join_names(energy_names()));
 }
 
 /// Deformation of a surface in 3D (ARAP, spokes-and-rims ARAP, Laplacian editing): hard handles
 /// from --handles, soft ones from --soft-handles, "index x y z" lines.
 DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
                                  const SolverOptions& solver, double read_seconds, Clock::time_point start) {
-  const SurfaceEnergy energy = surface_energy(r);
-  const bool iterates = energy != SurfaceEnergy::laplacian;
-  refuse_reference(o, r, energy == SurfaceEnergy::arap);
+  SurfaceDeformOptions options;
+  const EnergyDescription energy = deform_energy(r, MeshKind::surface, options.energy_parameters);
+  options.energy = energy.name;
+  const bool iterates = energy.solve == EnergySolve::local_global;
+  refuse_reference(o, r, static_cast<bool>(energy.reference));
   const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
   if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
-  if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
-  if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
-    throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
-  if (iterates) {
-    if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
-    keep_iteration_keys(o, r);
-  } else {
-    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
-      o.refuse(key, "to --energy " + r.energy + " (a linear solve; only the arap energies iterate)");
-  }
+  check_soft_weight(o, r);
+  keep_start_and_iteration_keys(o, r, iterates, to_string(SurfaceStart::rigid_fit));
 
   auto t = Clock::now();
   const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
   const double validate_seconds = seconds_since(t);
-  SurfaceDeformOptions options;
-  options.energy = energy;
   options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
   options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
   options.solver = solver;
@@ -237,8 +242,8 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
-    report["reference"] = surface_arap_reference(mesh, hard, soft, r.soft_weight, options.beta, options.beta_normalization,
-                                                 result.energy_history, result.result.positions);
+    report["reference"] = reference_gap(energy, options.energy_parameters, mesh, hard, soft, r.soft_weight, options.beta,
+                                        options.beta_normalization, result.energy_history, result.result.positions);
 #endif
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
@@ -258,9 +263,10 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
 /// --soft-handles, "index x y z" lines; VTK output gets the per-tet quality as cell fields.
 DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
                                 const SolverOptions& solver, double read_seconds, Clock::time_point start) {
-  if (r.energy != "arap" && r.energy != "asap")
-    throw InvalidArgument(r.mesh_path + ": energy '" + r.energy + "' is planar and the mesh is tetrahedral; tets are deformed with --energy " +
-                          choices<VolumeEnergy>());
+  VolumeDeformOptions options;
+  const EnergyDescription energy = deform_energy(r, MeshKind::tet, options.energy_parameters);
+  options.energy = energy.name;
+  const bool iterates = energy.solve == EnergySolve::local_global;
   const std::string format = lowercase_extension(r.out_path);
   if (format != "vtk" && format != "mesh")
     throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh (--out)");
@@ -270,23 +276,18 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");
   if (r.beta_auto) throw InvalidArgument("--beta auto is for planar and surface deformation, not tet meshes");
-  if (r.soft_handles_path.empty()) o.refuse("soft-weight", "without --soft-handles");
-  if (!(std::isfinite(r.soft_weight) && r.soft_weight > 0))
-    throw InvalidArgument(fmt::format("--soft-weight must be a finite number > 0, got {}", r.soft_weight));
-  if (r.init.empty()) r.init = to_string(SurfaceStart::rigid_fit);
-  keep_iteration_keys(o, r);
+  check_soft_weight(o, r);
+  keep_start_and_iteration_keys(o, r, iterates, to_string(SurfaceStart::rigid_fit));
 
   auto t = Clock::now();
   const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
   const double validate_seconds = seconds_since(t);
-  VolumeDeformOptions options;
-  options.energy = parse_name<VolumeEnergy>(r.energy);
   options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
   options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
   options.solver = solver;
-  options.iteration = iteration_options(r);
+  if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
-  options.init = parse_name<SurfaceStart>(r.init);
+  if (iterates) options.init = parse_name<SurfaceStart>(r.init);
   const VolumeDeformResult result = deform_volume(mesh, hard, soft, options);
   end_terminal_progress();
   log_solve(r.energy + " volume", result);
@@ -330,14 +331,14 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   report["soft_handles"] = soft.vertices.size();
   report["soft_weight"] = r.soft_weight;
   report["max_handle_residual"] = result.max_handle_residual;
-  report["init"] = r.init;
+  if (iterates) report["init"] = r.init;
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   report["config"] = o.config();
   const bool finite = std::isfinite(q.isometric.max) && std::isfinite(q.conformal.max);
   outcome.summary = fmt::format("{} volume beta={}: E_P={:g} E_R={:g} inverted={} isometric_max={:g}{} -> {}{}", r.energy,
                                 options.beta, outcome.integral_energy, outcome.variation_energy, outcome.flips,
-                                q.isometric.max, iteration_note(result, options.iteration, true), r.out_path,
+                                q.isometric.max, iteration_note(result, options.iteration, iterates), r.out_path,
                                 result_warning(q.inverted.size(), mesh.element_count(), finite, result.converged));
   if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
   outputs.commit();
@@ -361,7 +362,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   options.solver = parse_solver_config(r.solver);
   r.solver = solver_config_string(options.solver);  // the report records the resolved form
   make_linear_solver(options.solver);               // unknown names fail before any work
-  check_planar_names(options);
+  check_beta(options.beta);
   // Every output is checked (and its temporary created) before any work; they are renamed into
   // place together at the end, or not at all. The run file is not an input here: it is read
   // whole first, and `--config report.json` rewriting its own report is how a run is repeated.
@@ -384,20 +385,17 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   } catch (const MeshError&) {
     return run_surface_deform(r, o, outputs, read.mesh, options.solver, read_seconds, start);
   }
-  options.energy = planar_energy(r);
+  const EnergyDescription energy = deform_energy(r, MeshKind::planar, options.energy_parameters);
+  options.energy = energy.name;
   o.refuse("soft-handles", "to a planar mesh (soft handles are for surfaces)");
   o.refuse("soft-weight", "to a planar mesh (soft handles are for surfaces)");
-  const bool arap = options.energy == PlanarEnergy::arap;
+  const bool arap = energy.solve == EnergySolve::local_global;
   const bool tikhonov = options.regularizer != Regularizer::energy_smoothness && options.regularizer != Regularizer::none;
-  refuse_reference(o, r, arap && !tikhonov);
+  refuse_reference(o, r, energy.reference && !tikhonov);
+  keep_start_and_iteration_keys(o, r, arap, to_string(ArapStart::asap));
   if (arap) {
-    if (r.init.empty()) r.init = to_string(ArapStart::asap);
     options.init = parse_name<ArapStart>(r.init);
     options.iteration = iteration_options(r);
-    keep_iteration_keys(o, r);
-  } else {
-    for (const char* key : {"init", "iterations", "tolerance", "max-iterations"})
-      o.refuse(key, "to --energy " + r.energy + " (a linear solve; only arap iterates)");
   }
   const HandleSet handles = read_handles(r.handles_path, mesh);
   const double validate_seconds = seconds_since(t);
@@ -455,8 +453,9 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
-    report["reference"] = planar_arap_reference(mesh, handles, options.regularizer == Regularizer::none ? 0.0 : beta,
-                                                options.beta_normalization, result.energy_history, result.result.positions);
+    report["reference"] = reference_gap(energy, options.energy_parameters, mesh, handles, HandleSet{}, 1.0,
+                                        options.regularizer == Regularizer::none ? 0.0 : beta, options.beta_normalization,
+                                        result.energy_history, result.result.positions);
 #endif
   report["config"] = o.config();
   const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&

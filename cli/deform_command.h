@@ -15,7 +15,7 @@ struct DeformRequest {
   std::string out_path;
   std::string report_path;  // empty: no report file
   bool report_elements = false;  // per-element arrays in the report, too
-  std::string energy = "asap";
+  std::string energy;  // NAME[:key=value,...]; empty: the mesh kind's default (asap planar, arap surfaces and tets)
   double beta = 0.0;
   bool beta_auto = false;        // --beta auto: search the smallest flip-free beta (beta_search.h)
   double beta_max = 0.9;         // --beta auto: largest beta tried

@@ -22,7 +22,7 @@ class DemoCommand : public Command {
       : app_(program.add_subcommand("demo", "deform a generated bar for three betas and draw the results")),
         options_(app_) {
     options_.add("out-dir", dir_, "folder for the meshes, reports and figure", "DIR");
-    options_.add("energy", energy_, "energy", choices<PlanarEnergy>());
+    options_.add("energy", energy_, "planar energy", energy_choices(MeshKind::planar));
     options_.add("solver", solver_, solver_help(), "NAME[:key=value,...]");
     options_.add("threads", threads_, "oneTBB threads, 0: all cores");
     app_->allow_extras();
@@ -58,7 +58,10 @@ class DemoCommand : public Command {
     figure.rest_path = mesh_path;
     figure.handles_path = handles_path;
     figure.titles = "beta = 0,beta = 0.2,beta = 0.4";
-    figure.energy = energy_ == "poisson" || energy_ == "laplacian" ? "asap" : energy_;  // render colours per triangle
+    // render colours per triangle: a per-vertex energy's figure shows the asap density
+    const bool per_element = find_energy(parse_energy_choice(energy_).name, MeshKind::planar).discretisation ==
+                             Discretisation::per_element;
+    figure.energy = per_element ? energy_ : "asap";
     for (const double beta : {0.0, 0.2, 0.4}) {
       const std::string name = fmt::format("bar_beta{:.1f}", beta);
       DeformRequest request;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -34,10 +35,16 @@ double number(const std::string& spec, const std::string& key, const std::string
 
 }  // namespace
 
-const std::vector<std::string>& compare_method_names() {
-  static const std::vector<std::string> names{"asap",       "larap",           "arap", "poisson",
-                                              "ceres-arap", "ceres-injective", "lscm", "slim"};
+std::vector<std::string> compare_method_names() {
+  std::vector<std::string> names = energy_names(MeshKind::planar);
+  for (const char* name : {"ceres-arap", "ceres-injective", "lscm", "slim"})
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.emplace_back(name);
   return names;
+}
+
+bool is_planar_energy_method(const std::string& name) {
+  const std::vector<std::string> names = energy_names(MeshKind::planar);
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 std::vector<MethodSpec> parse_method_specs(const std::string& list) {
@@ -49,12 +56,20 @@ std::vector<MethodSpec> parse_method_specs(const std::string& list) {
     MethodSpec spec;
     spec.text = text;
     spec.name = parts.front();
-    const auto& names = compare_method_names();
+    const std::vector<std::string> names = compare_method_names();
     if (std::find(names.begin(), names.end(), spec.name) == names.end()) {
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw InvalidArgument("method '" + text + "': unknown method '" + spec.name + "'; known methods: " + known);
     }
+    const bool energy = is_planar_energy_method(spec.name);
+    const std::optional<EnergyDescription> description =
+        energy ? std::optional<EnergyDescription>(find_energy(spec.name, MeshKind::planar)) : std::nullopt;
+    const bool iterates = (description && description->solve == EnergySolve::local_global) || spec.name == "slim" ||
+                          spec.name.rfind("ceres-", 0) == 0;
+    std::vector<std::string> option_keys;
+    if (description)
+      for (const EnergyOption& option : description->options) option_keys.push_back(option.key);
     for (size_t i = 1; i < parts.size(); ++i) {
       const size_t equals = parts[i].find('=');
       if (equals == std::string::npos) throw InvalidArgument("method '" + text + "': '" + parts[i] + "' is not key=value");
@@ -66,14 +81,25 @@ std::vector<MethodSpec> parse_method_specs(const std::string& list) {
         if (!(spec.beta >= 0 && spec.beta < 1))
           throw InvalidArgument("method '" + text + "': beta must be in [0, 1), got " + value);
       } else if (key == "iterations") {
-        if (spec.name != "arap" && spec.name != "slim" && spec.name.rfind("ceres-", 0) != 0)  // linear: asap, larap, poisson, lscm
+        if (!iterates)  // linear: asap, larap, poisson, lscm
           throw InvalidArgument("method '" + text + "': iterations does not apply to " + spec.name + " (a linear solve)");
         const double k = number(text, key, value);
         if (k < 1 || k != std::floor(k) || k > 1e7)
           throw InvalidArgument("method '" + text + "': iterations must be a whole number in [1, 1e7], got " + value);
         spec.iterations = static_cast<int>(k);
+      } else if (std::find(option_keys.begin(), option_keys.end(), key) != option_keys.end()) {
+        spec.parameters[key] = number(text, key, value);
       } else {
-        throw InvalidArgument("method '" + text + "': unknown key '" + key + "' (known: beta, iterations)");
+        std::vector<std::string> known{"beta", "iterations"};
+        known.insert(known.end(), option_keys.begin(), option_keys.end());
+        throw InvalidArgument("method '" + text + "': unknown key '" + key + "' (known: " + join_names(known) + ")");
+      }
+    }
+    if (description) {
+      try {
+        resolve_energy_parameters(*description, spec.parameters);
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument("method '" + text + "': " + e.what());
       }
     }
     if (!seen.insert(text).second) throw InvalidArgument("method '" + text + "' is given twice");

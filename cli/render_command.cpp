@@ -10,9 +10,6 @@
 #include "render_command.h"
 #include "run_options.h"
 #include "sqe/apps/deformation_metrics.h"
-#include "sqe/energies/linear_planar_deformation.h"
-#include "sqe/energies/planar_arap.h"
-#include "sqe/energies/surface_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/io/handles_io.h"
@@ -51,7 +48,10 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("rest", r.rest_path, "the rest mesh (planar, or a surface: drawn shaded)", "REST_MESH");
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
-  o.add("energy", r.energy, "colour by this energy's density (poisson: not drawn; surfaces: arap)", "asap|larap|arap");
+  o.add("energy", r.energy,
+        "colour by this per-element energy's density; planar " + energy_choices(MeshKind::planar) + " (asap), surfaces " +
+            energy_choices(MeshKind::surface) + " (arap)",
+        "NAME[:key=value,...]");
   o.add("view", r.view,
         "surfaces: the camera, 'auto' (the first result's principal axes, then turned by 30, 20 degrees) or azimuth "
         "(turn about the y axis) and elevation (tilt) in degrees",
@@ -87,21 +87,19 @@ std::string render_results(const RenderRequest& r) {
     std::string t;
     while (std::getline(s, t, ',')) titles.push_back(t);
   }
-  const PlanarEnergy energy_kind = parse_name<PlanarEnergy>(r.energy);
-  std::unique_ptr<Energy> energy;
-  if (surface) {
-    if (energy_kind != PlanarEnergy::arap)
-      throw InvalidArgument(r.rest_path + ": a surface is coloured by the arap energy density, not '" + r.energy + "'");
-    energy = std::make_unique<SurfaceArapEnergy>(rest);
-  } else if (energy_kind == PlanarEnergy::asap) {
-    energy = std::make_unique<AsapEnergy>(rest);
-  } else if (energy_kind == PlanarEnergy::larap) {
-    energy = std::make_unique<LarapEnergy>(rest);
-  } else if (energy_kind == PlanarEnergy::arap) {
-    energy = std::make_unique<PlanarArapEnergy>(rest);
-  } else {
-    throw InvalidArgument("render colours by asap, larap or arap energy density, not '" + r.energy + "'");
+  const MeshKind kind = surface ? MeshKind::surface : MeshKind::planar;
+  const std::string energy_text = r.energy.empty() ? default_energy(kind) : r.energy;
+  const EnergyChoice choice = parse_energy_choice(energy_text);
+  EnergyDescription description;
+  try {
+    description = find_energy(choice.name, kind);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(r.rest_path + ": " + e.what());
   }
+  if (description.discretisation != Discretisation::per_element)
+    throw InvalidArgument(r.rest_path + ": render colours by a per-element energy's density (" +
+                          per_element_energy_names(kind) + "), not '" + choice.name + "'");
+  const std::unique_ptr<Energy> energy = make_energy(description, rest, choice.given);
   const SmoothingNorm norm(rest);
   const Eigen::VectorXd area = element_measures(rest);
   std::vector<RenderPanel> panels;
@@ -124,7 +122,7 @@ std::string render_results(const RenderRequest& r) {
     panels.push_back(std::move(panel));
   }
   RenderOptions options;
-  options.colorbar_label = r.energy + " density";
+  options.colorbar_label = choice.name + " density";
   options.azimuth_degrees = view.first;
   options.elevation_degrees = view.second;
   options.principal_axes = r.view == "auto";

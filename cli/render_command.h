@@ -13,7 +13,7 @@ struct RenderRequest {
   std::string rest_path;
   std::string handles_path;  // empty: no handles marked
   std::string titles;        // comma-separated; missing ones: the file names
-  std::string energy = "asap";
+  std::string energy;         // NAME[:key=value,...]; empty: the mesh kind's default (asap planar, arap surfaces)
   std::string view = "auto";  // surfaces: the camera, "auto" or "AZIMUTH,ELEVATION" degrees (see RenderOptions)
 };
 

@@ -4,6 +4,7 @@
 # and its SLIM proxy.
 sqe_add_component(energies
   src/akap.cpp
+  src/builtin_energies.cpp
   src/deformation_gradient.cpp
   src/linear_planar_deformation.cpp
   src/gradient_field.cpp

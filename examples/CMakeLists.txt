@@ -19,3 +19,9 @@ foreach(entry IN LISTS SQE_EXAMPLES)
   add_executable(example_${name} ${file}.cpp)
   target_link_libraries(example_${name} PRIVATE sqe::sqe)
 endforeach()
+
+# A program of its own that registers an energy and runs the sqe command line with it.
+if(TARGET sqe::cli)
+  add_executable(example_custom_energy_cli custom_energy_cli.cpp)
+  target_link_libraries(example_custom_energy_cli PRIVATE sqe::cli)
+endif()

@@ -59,7 +59,7 @@ int main() {
   handles.positions.resize(4, 2);
   handles.positions << 0, 0, 0, 1, 2.6, 1.2, 2.4, 2.1;
   sqe::PlanarDeformOptions options;
-  options.energy = sqe::PlanarEnergy::arap;
+  options.energy = "arap";
   options.beta = 0.3;
   options.iteration.iterations = 10;
   options.solver = sqe::parse_solver_config("sparselu:pivot_threshold=1");

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       for (double beta : {0.0, 0.2, 0.4}) {
         // [snippet:fig1]
         PlanarDeformOptions options;
-        options.energy = parse_name<PlanarEnergy>(energy);
+        options.energy = energy;
         options.beta = beta;
         options.iteration.iterations = 14;  // arap: ASAP start + 14 steps, as the authors' demo
         const PlanarDeformResult r = deform_planar(scene.mesh, scene.handles, options);

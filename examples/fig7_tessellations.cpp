@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
         std::vector<Eigen::MatrixXd> images;
         for (int k = 0; k < 3; ++k) {
           PlanarDeformOptions options;
-          options.energy = parse_name<PlanarEnergy>(energy);
+          options.energy = energy;
           options.beta = beta;
           options.iteration.iterations = 14;
           const HandleSet handles = corner_handles(meshes[k]);

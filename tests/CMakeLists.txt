@@ -44,6 +44,7 @@ add_executable(sqe_tests
   test_per_vertex.cpp
   test_handle_regions.cpp
   test_cli_select.cpp
+  test_energy_registry.cpp
 )
 # The CLI tests read its JSON reports.
 find_package(nlohmann_json 3 REQUIRED)
@@ -69,6 +70,24 @@ target_compile_definitions(sqe_tests PRIVATE
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
 gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60)
+
+# A program that registers its own energy and runs the command line (examples/custom_energy_cli.cpp).
+if(TARGET example_custom_energy_cli)
+  target_sources(sqe_tests PRIVATE test_cli_registered_energy.cpp)
+  target_compile_definitions(sqe_tests PRIVATE SQE_CUSTOM_ENERGY_CLI_PATH="$<TARGET_FILE:example_custom_energy_cli>")
+  add_dependencies(sqe_tests example_custom_energy_cli)
+endif()
+
+# The example run files write what they wrote when run_file_outputs.sha256 was recorded (meshes,
+# figures, reports without their timings): a change to sqe must leave them byte-identical, or
+# say so by recording them again (tools/run_file_digests.py SQE SOURCE WORK > run_file_outputs.sha256).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND TARGET sqe_cli)
+  add_test(NAME run_file_outputs
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_file_digests.py $<TARGET_FILE:sqe_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/run_file_outputs
+            ${CMAKE_CURRENT_SOURCE_DIR}/run_file_outputs.sha256)
+endif()
 
 # The examples run as smoke tests (they must exit 0 and write their figures).
 set(SQE_EXAMPLE_OUT ${CMAKE_CURRENT_BINARY_DIR}/tmp/examples)

@@ -39,7 +39,7 @@ TEST_P(ArapRigid, RigidMotionOfTheHandlesMovesTheMeshRigidly) {
   handles.positions.resize(3, 2);
   for (int h = 0; h < 3; ++h) handles.positions.row(h) = expected.row(handles.vertices[h]);
   PlanarDeformOptions options;
-  options.energy = PlanarEnergy::arap;
+  options.energy = "arap";
   options.beta = GetParam();
   options.iteration.iterations = 5;
   const PlanarDeformResult r = deform_planar(mesh, handles, options);
@@ -63,7 +63,7 @@ TEST(Arap, EnergyNeverIncreasesForBetaZeroAndFactorisesOnce) {
   handles.positions << 0, 0, 0, 1, 5.5, 4.5, 4.5, 4.5;
   for (const char* init : {"asap", "rest", "larap"}) {
     PlanarDeformOptions options;
-    options.energy = PlanarEnergy::arap;
+    options.energy = "arap";
     options.init = parse_name<ArapStart>(init);
     options.iteration.iterations = 30;
     const PlanarDeformResult r = deform_planar(mesh, handles, options);
@@ -89,7 +89,7 @@ TEST(Arap, IteratesToToleranceWithACap) {
   const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
   const HandleSet handles = stretched_corners();
   PlanarDeformOptions options;
-  options.energy = PlanarEnergy::arap;
+  options.energy = "arap";
   options.iteration.tolerance = 1e-6;
   const PlanarDeformResult converged = deform_planar(mesh, handles, options);
   EXPECT_TRUE(converged.converged);
@@ -116,7 +116,7 @@ TEST(Arap, FixedIterationsWithoutEveryEvaluationGiveTheSameBits) {
   const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
   const HandleSet handles = stretched_corners();
   PlanarDeformOptions options;
-  options.energy = PlanarEnergy::arap;
+  options.energy = "arap";
   options.iteration.iterations = 12;
   const PlanarDeformResult every = deform_planar(mesh, handles, options);
   options.iteration.evaluate_every_iteration = false;
@@ -147,7 +147,7 @@ TEST(PlanarEnergies, HandlesAtRestGiveTheRestMeshForEveryEnergyAndBeta) {
   for (const std::string& energy : planar_deformation_energies())
     for (double beta : {0.0, 0.3, 0.7}) {
       PlanarDeformOptions options;
-      options.energy = parse_name<PlanarEnergy>(energy);
+      options.energy = energy;
       options.beta = beta;
       options.iteration.iterations = 3;
       const PlanarDeformResult r = deform_planar(mesh, handles, options);

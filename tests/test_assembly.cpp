@@ -218,7 +218,7 @@ TEST(Assembly, ArapAndParametrisationAreBitIdenticalForOneAndManyThreads) {
   auto run = [&](int threads) {
     const ThreadLimit limit(threads);
     PlanarDeformOptions options;
-    options.energy = PlanarEnergy::arap;
+    options.energy = "arap";
     options.beta = 0.3;
     options.iteration.iterations = 10;
     ParametrizeOptions uv;

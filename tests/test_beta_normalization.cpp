@@ -78,7 +78,7 @@ TEST(BetaNormalization, GradientDeformationIsInvariantUnderUniformScaling) {
   handles.positions << 0, 0, 8, 1.5, 0, 4, 7, 5;
   HandleSet scaled_handles = handles;
   scaled_handles.positions *= s;
-  for (PlanarEnergy energy : {PlanarEnergy::asap, PlanarEnergy::arap}) {
+  for (const std::string energy : {"asap", "arap"}) {
     PlanarDeformOptions options;
     options.energy = energy;
     options.beta = 0.3;
@@ -86,14 +86,14 @@ TEST(BetaNormalization, GradientDeformationIsInvariantUnderUniformScaling) {
     options.iteration.iterations = 5;
     const PlanarDeformResult a = deform_planar(mesh, handles, options), b = deform_planar(scaled, scaled_handles, options);
     const double tolerance = 1e-12 * bounding_box_diagonal(mesh.vertices);
-    EXPECT_LT((b.result.positions / s - a.result.positions).cwiseAbs().maxCoeff(), tolerance) << to_string(energy);
+    EXPECT_LT((b.result.positions / s - a.result.positions).cwiseAbs().maxCoeff(), tolerance) << energy;
     // E_P and E_R both scale as s^2 (E_R carries L^2 = s^2 area), so their ratio stays.
     EXPECT_NEAR(b.result.variation_energy / b.result.integral_energy, a.result.variation_energy / a.result.integral_energy,
                 1e-9 * a.result.variation_energy / a.result.integral_energy);
     // The paper's weights are not scale free: the same beta gives another result.
     options.beta_normalization = BetaNormalization::paper;
     const PlanarDeformResult p = deform_planar(mesh, handles, options), q = deform_planar(scaled, scaled_handles, options);
-    EXPECT_GT((q.result.positions / s - p.result.positions).cwiseAbs().maxCoeff(), 1e-6) << to_string(energy);
+    EXPECT_GT((q.result.positions / s - p.result.positions).cwiseAbs().maxCoeff(), 1e-6) << energy;
   }
 }
 

@@ -103,7 +103,7 @@ struct Bar {
   }
 };
 
-PlanarDeformOptions planar(PlanarEnergy energy, double beta = 0.0) {
+PlanarDeformOptions planar(const std::string& energy, double beta = 0.0) {
   PlanarDeformOptions o;
   o.energy = energy;
   o.beta = beta;
@@ -113,7 +113,7 @@ PlanarDeformOptions planar(PlanarEnergy energy, double beta = 0.0) {
 
 TEST(BetaSearchPlanar, LarapBarFindsTheSmallestFlipFreeBetaWithOneAnalysisForBetaAboveZero) {
   const Bar bar;
-  const PlanarDeformOptions options = planar(PlanarEnergy::larap);
+  const PlanarDeformOptions options = planar("larap");
   ASSERT_FALSE(deform_planar(bar.mesh, bar.handles, options).flipped.empty()) << "the case needs flips at beta 0";
   const PlanarBetaSearch found = deform_planar_auto_beta(bar.mesh, bar.handles, options);
   const BetaSearchResult& s = found.search;
@@ -122,10 +122,10 @@ TEST(BetaSearchPlanar, LarapBarFindsTheSmallestFlipFreeBetaWithOneAnalysisForBet
   EXPECT_TRUE(found.result.flipped.empty());
   EXPECT_EQ(s.distortion_metric, "isometric max");
   // Independent fresh solves: the chosen beta is flip-free, beta - tolerance is not.
-  const PlanarDeformResult at = deform_planar(bar.mesh, bar.handles, planar(PlanarEnergy::larap, s.beta));
+  const PlanarDeformResult at = deform_planar(bar.mesh, bar.handles, planar("larap", s.beta));
   EXPECT_TRUE(at.flipped.empty());
   EXPECT_LT((at.result.positions - found.result.result.positions).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_FALSE(deform_planar(bar.mesh, bar.handles, planar(PlanarEnergy::larap, s.beta - 0.01)).flipped.empty());
+  EXPECT_FALSE(deform_planar(bar.mesh, bar.handles, planar("larap", s.beta - 0.01)).flipped.empty());
   // One analysis for every beta (beta 0 has the facet pattern too); one factorisation per trial.
   int positive_analyses = 0;
   double flipping_below = -1;  // the largest flipping trial beta under the chosen one
@@ -148,7 +148,7 @@ TEST(BetaSearchPlanar, AsapFlipFreeAtZeroIsOneTrial) {
   handles.vertices = {0, 8, 36, 44};
   handles.positions.resize(4, 2);
   for (Index h = 0; h < 4; ++h) handles.positions.row(h) = 1.1 * mesh.vertices.row(handles.vertices[h]);  // a scaling
-  const PlanarBetaSearch found = deform_planar_auto_beta(mesh, handles, planar(PlanarEnergy::asap));
+  const PlanarBetaSearch found = deform_planar_auto_beta(mesh, handles, planar("asap"));
   EXPECT_EQ(found.search.outcome, BetaOutcome::flip_free);
   EXPECT_EQ(found.search.beta, 0.0);
   ASSERT_EQ(found.search.trials.size(), 1u);
@@ -158,7 +158,7 @@ TEST(BetaSearchPlanar, AsapFlipFreeAtZeroIsOneTrial) {
 
 TEST(BetaSearchPlanar, ArapWarmStartsAndSharesTheAnalysis) {
   const Bar bar;
-  PlanarDeformOptions options = planar(PlanarEnergy::arap);
+  PlanarDeformOptions options = planar("arap");
   options.iteration.iterations = 5;
   const PlanarBetaSearch found = deform_planar_auto_beta(bar.mesh, bar.handles, options);
   const BetaSearchResult& s = found.search;
@@ -177,9 +177,9 @@ TEST(BetaSearchPlanar, ArapWarmStartsAndSharesTheAnalysis) {
 
 TEST(BetaSearchPlanar, RefusesWhatItCannotSearch) {
   const Bar bar;
-  PlanarDeformOptions options = planar(PlanarEnergy::laplacian);
+  PlanarDeformOptions options = planar("laplacian");
   EXPECT_THROW(deform_planar_auto_beta(bar.mesh, bar.handles, options), InvalidArgument);
-  options = planar(PlanarEnergy::asap);
+  options = planar("asap");
   options.regularizer = Regularizer::tikhonov_u1;
   EXPECT_THROW(deform_planar_auto_beta(bar.mesh, bar.handles, options), InvalidArgument);
 }

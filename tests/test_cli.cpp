@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sqe/apps/option_names.h"
+#include "sqe/energies/builtin_energies.h"
 #include "sqe/io/handles_io.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/linear_solver.h"
@@ -171,9 +172,17 @@ TEST_F(Cli, SurfaceDeformWithHardAndSoftHandles) {
   const Json report = read_json(report_);
   EXPECT_EQ(report["surface"], true);
   EXPECT_EQ(report["soft_handles"], 1);
+  // Without --energy a surface is deformed with arap, as it is in Python and coloured in render.
+  const std::string unnamed = test::temp_path("cli_unnamed.json");
+  ASSERT_EQ(run_cli("deform " + patch + " --handles " + hard + " --iterations 2 --out " + out_ + " --report " + unnamed).exit_code, 0);
+  EXPECT_EQ(read_json(unnamed)["energy"], "arap");
+  EXPECT_EQ(read_json(unnamed)["config"]["energy"], "arap");
   const CliRun planar_energy = run_cli("deform " + patch + " --energy asap --handles " + hard + " --out " + out_);
   EXPECT_EQ(planar_energy.exit_code, 1);
-  EXPECT_NE(planar_energy.output.find("surfaces are deformed with --energy arap"), std::string::npos) << planar_energy.output;
+  EXPECT_NE(planar_energy.output.find(": energy 'asap' is for planar and tet meshes, not surface meshes; surface meshes "
+                                      "take: arap, arap-spokes, laplacian"),
+            std::string::npos)
+      << planar_energy.output;
 }
 
 TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
@@ -356,6 +365,7 @@ TEST_F(Cli, SurfaceDeformationDrawsAShadedFigure) {
   const CliRun render = run_cli("render " + figure + " --rest " + patch + " --handles " + hard + " " + out_ + " " + patch +
                                 " --titles deformed,rest --energy arap --view 10,60");
   EXPECT_EQ(run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy arap --view auto").exit_code, 0);
+  EXPECT_EQ(run_cli("render " + figure + " --rest " + patch + " " + out_).exit_code, 0);  // surfaces: arap by default
   ASSERT_EQ(render.exit_code, 0) << render.output;
   EXPECT_NE(render.output.find("2 panels"), std::string::npos) << render.output;
   const std::string glb = test::temp_path("surface.glb");
@@ -368,7 +378,8 @@ TEST_F(Cli, SurfaceDeformationDrawsAShadedFigure) {
   EXPECT_NE(bad_view.output.find("--view needs 'auto' or AZIMUTH,ELEVATION"), std::string::npos) << bad_view.output;
   const CliRun planar_energy = run_cli("render " + figure + " --rest " + patch + " " + out_ + " --energy asap");
   EXPECT_EQ(planar_energy.exit_code, 1);
-  EXPECT_NE(planar_energy.output.find("a surface is coloured by the arap energy density"), std::string::npos)
+  EXPECT_NE(planar_energy.output.find(patch + ": energy 'asap' is for planar and tet meshes, not surface meshes"),
+            std::string::npos)
       << planar_energy.output;
 }
 
@@ -452,17 +463,21 @@ TEST(CliDocs, EveryDocumentedCommandRuns) {
   }
 }
 
+std::string cli_alternatives(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : "|") + name;
+  return out;
+}
+
 template <typename Enum>
 std::string alternatives() {
-  std::string out;
-  for (const std::string& name : names<Enum>()) out += (out.empty() ? "" : "|") + name;
-  return out;
+  return cli_alternatives(names<Enum>());
 }
 
 TEST(CliDocs, SynopsisListsTheNameTables) {
   const std::string docs = read_text(std::string(SQE_SOURCE_DIR) + "/docs/cli.md");
   for (const std::string& option :
-       {"--energy " + alternatives<PlanarEnergy>(), "--regularizer " + alternatives<Regularizer>(),
+       {"--energy " + cli_alternatives(energy_names(MeshKind::planar)), "--regularizer " + alternatives<Regularizer>(),
         "--init " + alternatives<ArapStart>(), "--init " + alternatives<SurfaceStart>(),
         "--method " + alternatives<ParametrizeMethod>(), "--init " + alternatives<ParametrizeStart>()})
     EXPECT_NE(docs.find(option), std::string::npos) << "docs/cli.md does not list " << option;

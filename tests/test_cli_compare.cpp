@@ -129,7 +129,8 @@ TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   };
   const std::vector<Case> cases = {
       {"asap,bogus",
-       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective, lscm, slim"},
+       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, laplacian, ceres-arap, ceres-injective, "
+       "lscm, slim"},
       {"asap:beta=1", "method 'asap:beta=1': beta must be in [0, 1), got 1"},
       {"asap:beta=x", "method 'asap:beta=x': beta needs a finite number, got 'x'"},
       {"asap:iterations=3", "iterations does not apply to asap (a linear solve)"},

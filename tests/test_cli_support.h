@@ -19,10 +19,9 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-/// Runs the program with `arguments` (in `dir` when given); stdout and stderr together.
-CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
-  const std::string command =
-      (dir.empty() ? "" : "cd '" + dir + "' && ") + std::string(SQE_CLI_PATH) + " " + arguments + " 2>&1";
+/// Runs `program` with `arguments` (in `dir` when given); stdout and stderr together.
+inline CliRun run_program(const std::string& program, const std::string& arguments, const std::string& dir = "") {
+  const std::string command = (dir.empty() ? "" : "cd '" + dir + "' && ") + program + " " + arguments + " 2>&1";
   CliRun run{-1, ""};
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
@@ -32,6 +31,11 @@ CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return run;
+}
+
+/// Runs the sqe program with `arguments` (in `dir` when given); stdout and stderr together.
+inline CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
+  return run_program(SQE_CLI_PATH, arguments, dir);
 }
 
 std::string read_text(const std::string& path) {

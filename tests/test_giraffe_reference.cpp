@@ -52,7 +52,7 @@ TEST_P(GiraffeReference, ReproducesAuthorsSolution) {
   validate_mesh(mesh, mesh_path);
   const Handles handles = read_reference_handles(ref + "handles.txt");
   PlanarDeformOptions options;
-  options.energy = parse_name<PlanarEnergy>(energy_name);
+  options.energy = energy_name;
   options.beta = std::stod(beta_text);
   options.init = ArapStart::asap;
   options.iteration.iterations = 14;

@@ -32,7 +32,7 @@ TEST(InjectiveReference, StaysFlipFreeWhereLocalGlobalArapFolds) {
   for (const double x : {1.5, 2.5}) {
     const HandleSet handles = dragged_centre(square, x);
     PlanarDeformOptions arap;
-    arap.energy = PlanarEnergy::arap;
+    arap.energy = "arap";
     const PlanarDeformResult folded = deform_planar(square, handles, arap);
     const InjectiveResult injective = injective_planar_deformation(square, handles);
     const std::vector<Index> flips = flipped_triangles(square, injective.positions);

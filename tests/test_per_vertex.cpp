@@ -406,7 +406,7 @@ TEST(SpokesAndRimsArap, RigidHandlesGiveTheRigidMotionWithSmoothing) {
   const Eigen::MatrixXd moved = (mesh.vertices * R.transpose()).rowwise() + Eigen::RowVector3d(0.1, 0.2, 0.3);
   const HandleSet hard = handles_at(mesh, patch_handles(6), moved);
   SurfaceDeformOptions options;
-  options.energy = SurfaceEnergy::arap_spokes;
+  options.energy = "arap-spokes";
   options.beta = 0.4;
   options.init = SurfaceStart::rest;
   options.iteration.tolerance = 1e-14;
@@ -485,13 +485,13 @@ TEST(PerVertexCli, ArapSpokesDeformsSurfaces) {
   EXPECT_EQ(json["energy"], "arap-spokes");
   EXPECT_EQ(json["iterations"], 15);
   SurfaceDeformOptions options;
-  options.energy = SurfaceEnergy::arap_spokes;
+  options.energy = "arap-spokes";
   options.beta = 0.2;
   options.iteration.iterations = 15;
   const SurfaceDeformResult library = deform_surface(mesh, handles, {}, options);
   EXPECT_LT((read_mesh(out).mesh.vertices - library.result.positions).cwiseAbs().maxCoeff(), 1e-9);
   // Per-triangle and spokes-and-rims ARAP are different energies: different results.
-  options.energy = SurfaceEnergy::arap;
+  options.energy = "arap";
   EXPECT_GT((deform_surface(mesh, handles, {}, options).result.positions - library.result.positions).cwiseAbs().maxCoeff(), 1e-4);
 
   const std::string grid = test::temp_path("pv_grid2.obj"), gh = test::temp_path("pv_grid2_h.txt");
@@ -504,7 +504,7 @@ TEST(PerVertexCli, ArapSpokesDeformsSurfaces) {
 
 TEST(PerVertexCli, HelpAndDocsListTheSurfaceEnergies) {
   std::string names;
-  for (const std::string& name : ::sqe::names<SurfaceEnergy>()) names += (names.empty() ? "" : "|") + name;
+  for (const std::string& name : ::sqe::energy_names(MeshKind::surface)) names += (names.empty() ? "" : "|") + name;
   EXPECT_EQ(names, "arap|arap-spokes|laplacian");
   const CliRun help = run_cli("deform --help");
   EXPECT_NE(help.output.find(names), std::string::npos) << help.output;

@@ -20,7 +20,7 @@ HandleSet handles_at(const Mesh& mesh, const std::vector<Index>& vertices, doubl
 
 TEST(PlanarEditSession, EditsMatchDeformPlanarWithTheHandlesOfTheMoment) {
   const Mesh mesh = test::jittered_grid(12, 9, 21);  // 130 vertices, vertex (i, j) = 13 j + i
-  for (PlanarEnergy energy : {PlanarEnergy::asap, PlanarEnergy::poisson}) {
+  for (const std::string energy : {"asap", "poisson"}) {
     PlanarDeformOptions options;
     options.energy = energy;
     options.beta = 0.3;
@@ -28,7 +28,7 @@ TEST(PlanarEditSession, EditsMatchDeformPlanarWithTheHandlesOfTheMoment) {
     PlanarEditSession session(mesh, handles_at(mesh, {0, 12, 117}, 0.3), options);
     auto check = [&](const char* step) {
       const Eigen::MatrixXd expected = deform_planar(mesh, session.handles(), options).result.positions;
-      EXPECT_LT(relative_difference(session.solve(), expected), 1e-9) << to_string(energy) << ", " << step;
+      EXPECT_LT(relative_difference(session.solve(), expected), 1e-9) << energy << ", " << step;
     };
     check("construction");
     session.add_handles(handles_at(mesh, {60, 129}, -0.2));
@@ -69,7 +69,7 @@ TEST(PlanarEditSession, BadEdits) {
   EXPECT_EQ(message([&] { session.move_handles(Eigen::MatrixXd::Zero(3, 2)); }),
             "move_handles: positions are 3 x 2, expected 2 x 2 (one row per handle, in the order of handles())");
   EXPECT_EQ(session.handles().vertices, (std::vector<Index>{0, 6}));
-  options.energy = PlanarEnergy::arap;
+  options.energy = "arap";
   EXPECT_THROW(PlanarEditSession(mesh, handles_at(mesh, {0, 6}, 0.1), options), InvalidArgument);
 }
 

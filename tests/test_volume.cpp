@@ -124,7 +124,7 @@ TEST_P(VolumeRigid, RigidMotionOfTheHandlesMovesTheBoxRigidly) {
   const Eigen::MatrixXd expected = (box.vertices * some_rotation().transpose()).rowwise() + shift.transpose();
   const std::vector<Index> corners = {0, 3, 12, 63};  // (0,0,0), (1,0,0), (0,1,0), (1,1,1): not coplanar
   for (const auto& vertices : {box_boundary(box, Eigen::Vector3d::Ones()), corners})
-    for (VolumeEnergy energy : {VolumeEnergy::arap, VolumeEnergy::asap})
+    for (const std::string energy : {"arap", "asap"})
       for (SurfaceStart init : {SurfaceStart::rigid_fit, SurfaceStart::rest}) {
         if (init == SurfaceStart::rest && vertices.size() == corners.size()) continue;  // 4 handles from rest: a long way
         VolumeDeformOptions options;
@@ -133,7 +133,7 @@ TEST_P(VolumeRigid, RigidMotionOfTheHandlesMovesTheBoxRigidly) {
         options.init = init;
         options.iteration.iterations = init == SurfaceStart::rest ? 200 : 5;
         const VolumeDeformResult r = deform_volume(box, handles_at(vertices, expected), {}, options);
-        const std::string what = to_string(energy) + " " + to_string(init) + " handles " + std::to_string(vertices.size());
+        const std::string what = energy + " " + to_string(init) + " handles " + std::to_string(vertices.size());
         EXPECT_LT((r.result.positions - expected).cwiseAbs().maxCoeff(), 1e-10) << what;
         EXPECT_LT(r.result.energy, 1e-20) << what;
         EXPECT_TRUE(r.quality.inverted.empty()) << what;
@@ -194,8 +194,8 @@ TEST(VolumeArap, EnergyNeverIncreasesOverLocalGlobalSteps) {
   const Mesh bar = tet_box(12, 3, 3, 4.0, 1.0, 1.0);
   const HandleSet handles = bent_bar_handles(bar, -0.9);
   for (double beta : {0.0, 0.3})
-    for (VolumeEnergy energy : {VolumeEnergy::arap, VolumeEnergy::asap}) {
-      const std::string what = to_string(energy) + " beta " + std::to_string(beta);
+    for (const std::string energy : {"arap", "asap"}) {
+      const std::string what = energy + " beta " + std::to_string(beta);
       VolumeDeformOptions options;
       options.energy = energy;
       options.beta = beta;
@@ -212,7 +212,7 @@ TEST(VolumeArap, EnergyNeverIncreasesOverLocalGlobalSteps) {
 
       // The global step alone, for any beta.
       std::unique_ptr<Energy> e;
-      if (energy == VolumeEnergy::arap) e = std::make_unique<VolumeArapEnergy>(bar);
+      if (energy == "arap") e = std::make_unique<VolumeArapEnergy>(bar);
       else e = std::make_unique<VolumeAsapEnergy>(bar);
       const SmoothingNorm norm(bar, {beta, {}, false});
       const EnergyMinimizer minimizer(*e, norm, VertexConstraints::of(handles));
@@ -237,13 +237,13 @@ TEST(VolumeAsap, ReproducesAUniformScalingThatArapCannot) {
     options.beta = beta;
     options.init = SurfaceStart::rest;
     options.iteration.iterations = 200;
-    options.energy = VolumeEnergy::asap;
+    options.energy = "asap";
     const VolumeDeformResult asap = deform_volume(box, handles, {}, options);
     EXPECT_LT((asap.result.positions - scaled).cwiseAbs().maxCoeff(), 1e-10) << beta;
     EXPECT_LT(asap.result.energy, 1e-20) << beta;
     EXPECT_NEAR(asap.quality.conformal.max, 1.0, 1e-9) << beta;
     EXPECT_NEAR(asap.quality.volume.min, s * s * s, 1e-8) << beta;
-    options.energy = VolumeEnergy::arap;
+    options.energy = "arap";
     const VolumeDeformResult arap = deform_volume(box, handles, {}, options);
     // Every tet of the scaled box has F = 1.6 Q, rotation target Q: E_P = (1.6 - 1)^2 |Q|^2 V = 1.08
     // for the unit box. (The positions are the scaled box even so: with every boundary vertex
@@ -260,13 +260,13 @@ TEST(VolumeAsap, RefusesCoincidentTargetsAndArapNeedsOnlyOneHandle) {
   same.positions.resize(2, 3);
   same.positions << 1, 1, 1, 1, 1, 1;
   VolumeDeformOptions options;
-  options.energy = VolumeEnergy::asap;
+  options.energy = "asap";
   EXPECT_THROW(deform_volume(box, same, {}, options), InvalidArgument);
   HandleSet one;
   one.vertices = {0};
   one.positions = Eigen::RowVector3d(0.5, 0, 0);
   EXPECT_THROW(deform_volume(box, one, {}, options), InvalidArgument);  // the scale is free
-  options.energy = VolumeEnergy::arap;
+  options.energy = "arap";
   options.iteration.iterations = 3;
   const VolumeDeformResult r = deform_volume(box, one, {}, options);
   EXPECT_LT((r.result.positions.rowwise() - Eigen::RowVector3d(0.5, 0, 0) - box.vertices).cwiseAbs().maxCoeff(), 1e-12);
@@ -436,7 +436,7 @@ TEST(VolumeCli, DeformWritesVtkCellFieldsAndTheVolumeMetrics) {
     EXPECT_LT((deformed.vertices.row(handles.vertices[i]) - handles.positions.row(static_cast<Index>(i))).norm(), 1e-4);
 
   for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
-           {" --energy larap", "tets are deformed with --energy arap|asap"},
+           {" --energy larap", "energy 'larap' is for planar meshes, not tet meshes; tet meshes take: arap, asap"},
            {" --energy arap --regularizer tikhonov-u1", "planar only"},
            {" --energy arap --out " + test::temp_path("o.obj"), "tet meshes are written as .vtk or .mesh"}}) {
     const CliRun refused = run_cli("deform " + mesh_path + " --handles " + handles_path + arguments +

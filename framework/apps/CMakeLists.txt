@@ -11,5 +11,6 @@ sqe_add_component(apps
   src/volume_metrics.cpp
   src/parametrization.cpp
   src/slim_parametrization.cpp
-  src/per_vertex_deformation.cpp)
+  src/per_vertex_deformation.cpp
+  src/registered_energy.cpp)
 target_link_libraries(sqe_apps PUBLIC sqe::energies sqe::backends sqe::core)

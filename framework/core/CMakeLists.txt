@@ -22,6 +22,7 @@ sqe_add_component(core
   src/quadratic_problem.cpp
   src/editable_quadratic_problem.cpp
   src/energy_minimizer.cpp
+  src/energy_registry.cpp
   src/local_global.cpp
   src/parallelism.cpp)
 target_link_libraries(sqe_core PUBLIC Eigen3::Eigen TBB::tbb)

@@ -3,5 +3,6 @@
 # Built only when Ceres is found.
 sqe_add_component(references
   src/ceres_minimizer.cpp
+  src/energy_reference.cpp
   src/injective_deformation.cpp)
 target_link_libraries(sqe_references PUBLIC sqe::core sqe::energies Ceres::ceres)

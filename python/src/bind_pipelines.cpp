@@ -12,6 +12,7 @@
 #include "sqe/apps/parametrization.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/apps/surface_deformation.h"
+#include "sqe/energy_registry.h"
 #include "sqe/errors.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
@@ -38,6 +39,15 @@ LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double to
   return o;
 }
 
+/// The registered energy `text` ("NAME[:key=value,...]"; empty: the kind's default) for a mesh
+/// of `kind`, its options resolved into `parameters`.
+EnergyDescription chosen_energy(const std::string& text, MeshKind kind, EnergyParameters& parameters) {
+  const EnergyChoice choice = parse_energy_choice(text.empty() ? default_energy(kind) : text);
+  EnergyDescription description = find_energy(choice.name, kind);
+  parameters = resolve_energy_parameters(description, choice.given);
+  return description;
+}
+
 HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
                      const std::string& positions, Index vertex_count, int dimension) {
   HandleSet h;
@@ -53,8 +63,10 @@ py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, con
                                 const std::string& energy, double beta, bool scale_invariant, const std::string& regularizer,
                                 const SolverOptions& solver, const LocalGlobalOptions& iteration, const std::string& init,
                                 const py::object& soft_handles, const py::object& soft_targets, double soft_weight) {
-  if (energy != "arap")
-    throw InvalidArgument("energy '" + energy + "' is planar and the mesh is a surface in 3D; surfaces are deformed with energy=\"arap\"");
+  SurfaceDeformOptions options;
+  const EnergyDescription description = chosen_energy(energy, MeshKind::surface, options.energy_parameters);
+  options.energy = description.name;
+  const bool iterates = description.solve == EnergySolve::local_global;
   const Regularizer reg = parse_name<Regularizer>(regularizer);
   if (reg != Regularizer::energy_smoothness && reg != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
@@ -67,7 +79,6 @@ py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, con
     throw InvalidArgument("soft_handles and soft_targets go together: give both or neither");
   if (!soft_handles.is_none())
     soft = handle_set(soft_handles, soft_targets, "soft_handles", "soft_targets", mesh.vertex_count(), 3);
-  SurfaceDeformOptions options;
   options.beta = reg == Regularizer::none ? 0.0 : beta;
   options.scale_invariant = scale_invariant;
   options.solver = solver;
@@ -82,12 +93,12 @@ py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, con
   const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
   py::dict report = solve_report(result, mesh, flipped);
   report["surface"] = true;
-  report["energy"] = energy;
+  report["energy"] = energy.empty() ? description.name : energy;
   report["beta"] = options.beta;
   report["handles"] = hard.vertices.size();
   report["soft_handles"] = soft.vertices.size();
   report["max_handle_residual"] = result.max_handle_residual;
-  report["init"] = to_string(options.init);
+  if (iterates) report["init"] = to_string(options.init);
   return py::make_tuple(std::move(result.result.positions), report);
 }
 
@@ -97,13 +108,15 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
                         const std::string& init, bool scale_invariant, const std::string& regularizer,
                         const py::object& soft_handles, const py::object& soft_targets, double soft_weight, int threads) {
   PlanarDeformOptions options;
-  options.energy = parse_name<PlanarEnergy>(energy);
+  if (!energy.empty() && !is_energy_name(parse_energy_choice(energy).name))  // fails before any work
+    throw InvalidArgument("unknown energy '" + parse_energy_choice(energy).name + "'; known energies: " +
+                          join_names(energy_names()));
   options.beta = beta;
   options.scale_invariant = scale_invariant;
   options.regularizer = parse_name<Regularizer>(regularizer);
   options.solver = parse_solver_config(solver_config);
   make_linear_solver(options.solver);  // unknown names fail before any work
-  check_planar_names(options);
+  check_beta(options.beta);
   const LocalGlobalOptions iteration = stopping_rule(iterations, tolerance, max_iterations);
   const ThreadLimit limit(checked_threads(threads));
 
@@ -117,12 +130,15 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
                                  iteration, init, soft_handles, soft_targets, soft_weight);
   }
   if (!soft_handles.is_none()) throw InvalidArgument("soft handles are for surfaces; the mesh is planar");
-  const bool arap = options.energy == PlanarEnergy::arap;
+  const EnergyDescription description = chosen_energy(energy, MeshKind::planar, options.energy_parameters);
+  options.energy = description.name;
+  const bool arap = description.solve == EnergySolve::local_global;
   if (arap) {
     options.init = parse_name<ArapStart>(init.empty() ? to_string(ArapStart::asap) : init);
     options.iteration = iteration;
   } else if (!init.empty() || iterations) {
-    throw InvalidArgument("init and iterations apply to energy=\"arap\" (energy \"" + energy + "\" is a linear solve)");
+    throw InvalidArgument("init and iterations apply to local/global energies such as energy=\"arap\" (energy \"" +
+                          options.energy + "\" is a linear solve)");
   }
   const HandleSet hs = handle_set(handles, targets, "handles", "targets", mesh.vertex_count(), 2);
   PlanarDeformResult result;
@@ -132,7 +148,7 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
   }
   py::dict report = solve_report(result, mesh, result.flipped);
   report["surface"] = false;
-  report["energy"] = energy;
+  report["energy"] = energy.empty() ? description.name : energy;
   report["beta"] = beta;
   report["E_T"] = result.result.extra_energy;
   py::dict distortion;
@@ -187,18 +203,51 @@ py::tuple parametrize_arrays(const py::object& V, const py::object& F, const std
   return py::make_tuple(std::move(result.uv), report);
 }
 
+/// The registry as Python sees it: one dict per (name, mesh kind).
+py::list registered_energy_list() {
+  py::list out;
+  for (const EnergyDescription& e : registered_energies()) {
+    py::dict d;
+    d["name"] = e.name;
+    d["mesh"] = to_string(e.mesh_kind);
+    d["discretisation"] = to_string(e.discretisation);
+    d["solve"] = to_string(e.solve);
+    d["summary"] = e.summary;
+    py::list options;
+    for (const EnergyOption& option : e.options) {
+      py::dict o;
+      o["key"] = option.key;
+      o["help"] = option.help;
+      o["default"] = option.default_value;
+      o["min"] = option.min;
+      o["max"] = option.max;
+      o["integer"] = option.integer;
+      options.append(o);
+    }
+    d["options"] = options;
+    d["reference"] = static_cast<bool>(e.reference);
+    out.append(d);
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_pipelines(py::module_& m) {
+  m.def("energies", &registered_energy_list,
+        "The registered energies, one dict per name and mesh kind: name, mesh (planar | surface | tet),\n"
+        "discretisation, solve (linear | local-global), summary, options (key, help, default, min, max,\n"
+        "integer), reference (whether a Ceres reference exists). deform(energy=...) takes every name of\n"
+        "the mesh's kind.");
   m.def("deform", &deform_arrays, py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("targets"),
-        py::arg("energy") = "asap", py::arg("beta") = 0.0, py::arg("solver") = "auto",
+        py::arg("energy") = "", py::arg("beta") = 0.0, py::arg("solver") = "auto",
         py::arg("iterations") = py::none(), py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000,
         py::arg("init") = "", py::arg("scale_invariant") = false, py::arg("regularizer") = "energy-smoothness",
         py::arg("soft_handles") = py::none(), py::arg("soft_targets") = py::none(), py::arg("soft_weight") = 1e3,
         py::arg("threads") = 0,
         "Deforms a triangle mesh as `sqe deform` does, returning (positions, report).\n"
-        "V: N x 2 (or N x 3 with z = 0): planar, energy asap | larap | arap | poisson; N x 3: a surface,\n"
-        "energy arap. F: T x 3 integer. handles: H vertex indices, targets: H x 2 (planar) or H x 3.\n"
+        "V: N x 2 (or N x 3 with z = 0): planar; N x 3: a surface. energy: a registered energy of the mesh's\n"
+        "kind, NAME[:key=value,...] (sqe.energies() lists them; default asap planar, arap surfaces). F: T x 3 integer. handles: H vertex indices, targets: H x 2 (planar) or H x 3.\n"
         "Surfaces also take soft_handles / soft_targets pulled with soft_weight. arap iterates\n"
         "`iterations` steps, or until the relative change is below `tolerance` (None, the default).\n"
         "The defaults are the program's; report has the keys of its JSON report.");

@@ -9,9 +9,6 @@
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/energies/arap_parametrization.h"
 #include "sqe/energies/lscm.h"
-#include "sqe/energies/planar_arap.h"
-#include "sqe/energies/spokes_rims_arap.h"
-#include "sqe/energies/surface_arap.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -161,18 +158,16 @@ PlanarBetaSearch deform_planar_auto_beta(const Mesh& mesh, const HandleSet& hand
   if (options.regularizer != Regularizer::energy_smoothness)
     throw InvalidArgument("beta auto searches the beta of W_n: it needs the regularizer energy-smoothness, not " +
                           to_string(options.regularizer));
-  if (options.energy == PlanarEnergy::laplacian)
-    throw InvalidArgument("beta auto is for the per-triangle energies (asap, larap, arap, poisson), not laplacian");
+  const EnergyDescription description = find_energy(options.energy, MeshKind::planar);
+  if (description.discretisation != Discretisation::per_element)
+    throw InvalidArgument("beta auto is for the per-triangle energies (" + per_element_energy_names(MeshKind::planar) +
+                          "), not " + options.energy);
   check_beta_search(search_options);
-  const bool arap = options.energy == PlanarEnergy::arap;
+  const bool iterates = description.solve == EnergySolve::local_global;
+  const std::string& stage = options.energy;
   const VertexConstraints constraints = VertexConstraints::of(handles);
-  std::unique_ptr<Energy> energy;
-  if (arap) {
-    energy = std::make_unique<PlanarArapEnergy>(mesh);
-  } else {
-    energy = make_linear_planar_energy(options.energy, mesh);
-    check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", to_string(options.energy));
-  }
+  const auto energy = make_energy(description, mesh, options.energy_parameters);
+  if (!iterates) check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", stage);
   TrialNorms norms(mesh, options.scale_invariant, options.beta_normalization);
   KeptMinimizer kept;
   std::vector<PlanarDeformResult> results;
@@ -183,36 +178,30 @@ PlanarBetaSearch deform_planar_auto_beta(const Mesh& mesh, const HandleSet& hand
     PlanarDeformResult out;
     const SmoothingNorm& norm = norms.next(beta);
     out.smoothing_norm_seconds = seconds_since(start);
-    if (!arap) {
-      const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, to_string(options.energy));
-      out.result = minimizer.solve(handles.positions);
-      if (!out.result.status.success) throw SolverError(to_string(options.energy) + ": " + out.result.status.message);
-      out.times += minimizer.setup_times();
-      out.times += out.result.times;
-      out.energy_history = {out.result.energy};
-      record_solver(out, minimizer);
+    if (!iterates) {
+      const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, stage);
+      solve_linear_into(out, minimizer, handles.positions, {}, stage);
     } else {
       Eigen::MatrixXd state;
       if (!results.empty()) {
         state = results.back().result.positions;  // warm start
       } else if (options.init != ArapStart::rest) {
         // The first trial starts as deform_planar does: the linear start of the same beta.
-        const auto initial = make_linear_planar_energy(options.init == ArapStart::asap ? PlanarEnergy::asap : PlanarEnergy::larap, mesh);
-        const std::string stage = "arap start (" + to_string(options.init) + ")";
-        check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles", "the arap start (" + to_string(options.init) + ")");
+        const auto initial = make_linear_planar_energy(to_string(options.init), mesh);
+        const std::string start_stage = stage + " start (" + to_string(options.init) + ")";
+        check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles", "the " + start_stage);
         KeptMinimizer once;
-        const EnergyMinimizer& init = once.at(*initial, norm, constraints, options.solver, trial, stage);
-        const MinimizerResult r = init.solve(handles.positions);
-        if (!r.status.success) throw SolverError(stage + ": " + r.status.message);
-        out.times += init.setup_times();
-        out.times += r.times;
-        state = r.positions;
+        const EnergyMinimizer& init = once.at(*initial, norm, constraints, options.solver, trial, start_stage);
+        SolveSummary solved;
+        solve_linear_into(solved, init, handles.positions, {}, start_stage);
+        out.times += solved.times;
+        state = solved.result.positions;
       } else {
         state = mesh.vertices;
         for (size_t h = 0; h < handles.vertices.size(); ++h) state.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
       }
-      const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, "arap global step");
-      iterate_into(out, minimizer, state, handles.positions, {}, options.iteration, "arap global step");
+      const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, stage + " global step");
+      iterate_into(out, minimizer, state, handles.positions, {}, options.iteration, stage + " global step");
       note_iteration(trial, out);
     }
     out.flipped = flipped_triangles(mesh, out.result.positions);
@@ -238,13 +227,13 @@ SurfaceBetaSearch deform_surface_auto_beta(const Mesh& surface, const HandleSet&
   if (!has_positions_of(hard, 3) || !has_positions_of(soft, 3))
     throw InvalidArgument("surface handles need one 3D position per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
-  if (options.energy == SurfaceEnergy::laplacian)
-    throw InvalidArgument("beta auto is for the per-triangle surface energies (arap, arap-spokes), not laplacian");
+  const EnergyDescription description = find_energy(options.energy, MeshKind::surface);
+  if (description.discretisation != Discretisation::per_element)
+    throw InvalidArgument("beta auto is for the per-triangle surface energies (" +
+                          per_element_energy_names(MeshKind::surface) + "), not " + options.energy);
   check_beta_search(search_options);
-  std::unique_ptr<Energy> energy;
-  if (options.energy == SurfaceEnergy::arap_spokes) energy = std::make_unique<SpokesAndRimsArapEnergy>(surface);
-  else energy = std::make_unique<SurfaceArapEnergy>(surface);
-  const std::string stage = options.energy == SurfaceEnergy::arap_spokes ? "arap-spokes surface" : "arap surface";
+  const auto energy = make_energy(description, surface, options.energy_parameters);
+  const std::string stage = options.energy + " surface";
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
   TrialNorms norms(surface, options.scale_invariant, options.beta_normalization);
   KeptMinimizer kept;
@@ -258,7 +247,7 @@ SurfaceBetaSearch deform_surface_auto_beta(const Mesh& surface, const HandleSet&
     const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, stage);
     const Eigen::MatrixXd state =
         results.empty() ? deformation_start(surface, hard, soft, options.init) : results.back().result.positions;
-    iterate_into(out, minimizer, state, hard.positions, soft.positions, options.iteration, stage);
+    minimize_into(out, description.solve, minimizer, state, hard.positions, soft.positions, options.iteration, stage);
     note_iteration(trial, out);
     out.max_handle_residual =
         std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));

@@ -1,5 +1,6 @@
 #include "sqe/apps/per_vertex_deformation.h"
 
+#include "sqe/apps/registered_energy.h"
 #include "sqe/backends.h"
 #include "sqe/energies/laplacian_editing.h"
 #include "sqe/errors.h"
@@ -23,27 +24,24 @@ Eigen::VectorXd vertex_shares_to_elements(const Mesh& mesh, const Eigen::VectorX
   return out;
 }
 
-SolveSummary deform_laplacian(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
-                              const LaplacianDeformOptions& options) {
+SolveSummary deform_per_vertex(const Energy& energy, const HandleSet& hard, const HandleSet& soft,
+                               const LaplacianDeformOptions& options, const std::string& stage) {
+  const Mesh& mesh = energy.mesh();
   const int d = mesh.dimension();
   if (!has_positions_of(hard, d) || !has_positions_of(soft, d))
-    throw InvalidArgument("Laplacian editing handles need one position of " + std::to_string(d) +
-                          " coordinates per vertex");
+    throw InvalidArgument(stage + " handles need one position of " + std::to_string(d) + " coordinates per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
-  const LaplacianEditingEnergy energy(mesh);
   const PiecewiseLinearSmoothingNorm norm(mesh, PiecewiseLinearSmoothingNormOptions{options.beta, options.scale_invariant, options.beta_normalization});
   const EnergyMinimizer minimizer(energy, norm, VertexConstraints::of(hard, soft, options.soft_weight), options.solver);
-  if (!minimizer.factorization_status().success)
-    throw SolverError("laplacian: " + minimizer.factorization_status().message);
   SolveSummary out;
-  out.result = minimizer.solve(hard.positions, soft.positions);
-  if (!out.result.status.success) throw SolverError("laplacian: " + out.result.status.message);
+  solve_linear_into(out, minimizer, hard.positions, soft.positions, stage);
   out.result.element_energy = vertex_shares_to_elements(mesh, out.result.element_energy);
-  out.times += minimizer.setup_times();
-  out.times += out.result.times;
-  out.energy_history = {out.result.energy};
-  record_solver(out, minimizer);
   return out;
+}
+
+SolveSummary deform_laplacian(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
+                              const LaplacianDeformOptions& options) {
+  return deform_per_vertex(LaplacianEditingEnergy(mesh), hard, soft, options, "laplacian");
 }
 
 }  // namespace sqe

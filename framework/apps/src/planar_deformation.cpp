@@ -6,48 +6,33 @@
 #include <chrono>
 
 #include "sqe/backends.h"
-#include "sqe/energies/gradient_field.h"
-#include "sqe/energies/linear_planar_deformation.h"
-#include "sqe/energies/planar_arap.h"
 #include "sqe/energies/tikhonov.h"
 #include "sqe/errors.h"
 #include "sqe/gradient_operator.h"
 
 namespace sqe {
-namespace {
 
-/// Solves one linear energy; throws SolverError naming the stage on failure.
-MinimizerResult solve_linear(const EnergyMinimizer& minimizer, const HandleSet& handles, const std::string& stage) {
-  if (!minimizer.factorization_status().success)
-    throw SolverError(stage + ": " + minimizer.factorization_status().message);
-  MinimizerResult r = minimizer.solve(handles.positions);
-  if (!r.status.success) throw SolverError(stage + ": " + r.status.message);
-  return r;
+std::unique_ptr<Energy> make_linear_planar_energy(const std::string& energy, const Mesh& mesh,
+                                                  const EnergyParameters& parameters) {
+  const EnergyDescription description = find_energy(energy, MeshKind::planar);
+  if (description.solve != EnergySolve::linear || description.discretisation != Discretisation::per_element)
+    throw InvalidArgument("energy '" + energy + "' is not a linear per-element energy");
+  return make_energy(description, mesh, parameters);
 }
 
-}  // namespace
+std::vector<std::string> planar_deformation_energies() { return energy_names(MeshKind::planar); }
 
-std::unique_ptr<Energy> make_linear_planar_energy(PlanarEnergy energy, const Mesh& mesh) {
-  if (energy == PlanarEnergy::asap) return std::make_unique<AsapEnergy>(mesh);
-  if (energy == PlanarEnergy::larap) return std::make_unique<LarapEnergy>(mesh);
-  if (energy == PlanarEnergy::poisson) {
-    Eigen::MatrixXd identity(2 * mesh.element_count(), 2);
-    for (Index t = 0; t < mesh.element_count(); ++t) identity.middleRows(2 * t, 2).setIdentity();
-    return std::make_unique<PoissonEnergy>(mesh, identity);
-  }
-  throw InvalidArgument("energy '" + to_string(energy) + "' is not linear");
+void check_planar_names(const PlanarDeformOptions& options) {
+  check_beta(options.beta);
+  resolve_energy_parameters(find_energy(options.energy, MeshKind::planar), options.energy_parameters);
 }
-
-std::vector<std::string> planar_deformation_energies() { return names<PlanarEnergy>(); }
-
-void check_planar_names(const PlanarDeformOptions& options) { check_beta(options.beta); }
 
 PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
   if (!mesh.is_planar()) throw MeshError("planar deformation needs a planar triangle mesh with 2 coordinates");
   if (handles.positions.cols() != 2 || handles.positions.rows() != static_cast<Index>(handles.vertices.size()))
     throw InvalidArgument("handles need one 2D position per vertex");
-  const bool arap = options.energy == PlanarEnergy::arap;
   check_planar_names(options);
+  const EnergyDescription description = find_energy(options.energy, MeshKind::planar);
   const bool smoothing = options.regularizer == Regularizer::energy_smoothness;
   const bool tikhonov = !smoothing && options.regularizer != Regularizer::none;
   TikhonovRegularizer regularizer;
@@ -62,44 +47,42 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   out.smoothing_norm_seconds = seconds_since(t0);
   const VertexConstraints constraints = VertexConstraints::of(handles);
 
-  if (options.energy == PlanarEnergy::laplacian) {
+  const bool per_vertex = description.discretisation == Discretisation::per_vertex;
+  if (per_vertex && tikhonov)
+    throw InvalidArgument("Tikhonov baselines are for the per-triangle energies, not " + options.energy);
+  const auto energy = make_energy(description, mesh, options.energy_parameters);
+  const std::string& stage = options.energy;
+  if (per_vertex) {
     // Per vertex (sec. 4.2): its own norm, W_n of the piecewise-linear setting.
-    if (tikhonov) throw InvalidArgument("Tikhonov baselines are for the per-triangle energies, not laplacian");
     LaplacianDeformOptions laplacian;
     laplacian.beta = smoothing ? options.beta : 0.0;
     laplacian.scale_invariant = options.scale_invariant;
     laplacian.beta_normalization = options.beta_normalization;
     laplacian.solver = options.solver;
-    static_cast<SolveSummary&>(out) = deform_laplacian(mesh, handles, HandleSet{}, laplacian);
-  } else if (!arap) {
-    const auto energy = make_linear_planar_energy(options.energy, mesh);
-    check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", to_string(options.energy));
+    static_cast<SolveSummary&>(out) = deform_per_vertex(*energy, handles, HandleSet{}, laplacian, stage);
+  } else if (description.solve == EnergySolve::linear) {
+    check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", stage);
     const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-    out.result = solve_linear(minimizer, handles, to_string(options.energy));
-    out.times += minimizer.setup_times();
-    out.times += out.result.times;
-    out.energy_history = {out.result.energy};
-    record_solver(out, minimizer);
+    solve_linear_into(out, minimizer, handles.positions, {}, stage);
   } else {
     Eigen::MatrixXd start = mesh.vertices;
     if (options.init != ArapStart::rest) {
-      const auto initial = make_linear_planar_energy(options.init == ArapStart::asap ? PlanarEnergy::asap : PlanarEnergy::larap, mesh);
-      check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles",
-                             "the arap start (" + to_string(options.init) + ")");
+      const std::string start_stage = stage + " start (" + to_string(options.init) + ")";
+      const auto initial = make_linear_planar_energy(to_string(options.init), mesh);
+      check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles", "the " + start_stage);
       const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
       const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-      const MinimizerResult r = solve_linear(init, handles, "arap start (" + to_string(options.init) + ")");
-      out.times += init.setup_times();
-      out.times += r.times;
-      start = r.positions;
+      SolveSummary solved;
+      solve_linear_into(solved, init, handles.positions, {}, start_stage);
+      out.times += solved.times;
+      start = solved.result.positions;
     } else {
       for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
     }
-    const PlanarArapEnergy energy(mesh);
-    const ExtraRows extra = tikhonov ? tikhonov_rows(energy, regularizer, options.beta) : ExtraRows{};
-    const EnergyMinimizer minimizer(energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-    iterate_into(out, minimizer, start, handles.positions, {}, options.iteration, "arap global step");
+    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
+    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
+    iterate_into(out, minimizer, start, handles.positions, {}, options.iteration, stage + " global step");
   }
   out.flipped = flipped_triangles(mesh, out.result.positions);
   out.distortion = planar_distortion(mesh, out.result.positions);

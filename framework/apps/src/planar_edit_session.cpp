@@ -26,7 +26,7 @@ PlanarEditSession::PlanarEditSession(const Mesh& planar_mesh, const HandleSet& h
     throw InvalidArgument("planar edit session: only the energy-smoothness regulariser (W_n), not '" +
                           to_string(options.regularizer) + "'");
   check_planar_names(options);
-  energy_ = make_linear_planar_energy(options.energy, mesh_);  // throws for arap, laplacian
+  energy_ = make_linear_planar_energy(options.energy, mesh_, options.energy_parameters);  // throws for arap, laplacian
   coupled_ = energy_->form() == EnergyForm::coupled;
   check_constraints_fix_kernel(mesh_, handles.vertices, energy_->constrained_vertices_needed());
   SmoothingNormOptions norm_options;

@@ -7,10 +7,6 @@
 
 #include "sqe/apps/per_vertex_deformation.h"
 #include "sqe/backends.h"
-#include "sqe/energies/arap_parametrization.h"
-#include "sqe/energies/lscm.h"
-#include "sqe/energies/spokes_rims_arap.h"
-#include "sqe/energies/surface_arap.h"
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
 
@@ -55,14 +51,16 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
     out.max_handle_residual =
         std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
   };
-  if (options.energy == SurfaceEnergy::laplacian) {
+  const EnergyDescription description = find_energy(options.energy, MeshKind::surface);
+  const auto energy = make_energy(description, surface, options.energy_parameters);
+  if (description.discretisation == Discretisation::per_vertex) {
     LaplacianDeformOptions laplacian;
     laplacian.beta = options.beta;
     laplacian.scale_invariant = options.scale_invariant;
     laplacian.beta_normalization = options.beta_normalization;
     laplacian.solver = options.solver;
     laplacian.soft_weight = options.soft_weight;
-    static_cast<SolveSummary&>(out) = deform_laplacian(surface, hard, soft, laplacian);
+    static_cast<SolveSummary&>(out) = deform_per_vertex(*energy, hard, soft, laplacian, options.energy);
     record_handle_residual();
     return out;
   }
@@ -71,14 +69,11 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   norm_options.scale_invariant = options.scale_invariant;
   norm_options.normalization = options.beta_normalization;
   const SmoothingNorm norm(surface, norm_options);
-  std::unique_ptr<Energy> energy;
-  if (options.energy == SurfaceEnergy::arap_spokes) energy = std::make_unique<SpokesAndRimsArapEnergy>(surface);
-  else energy = std::make_unique<SurfaceArapEnergy>(surface);
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
   const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
   const Eigen::MatrixXd start = deformation_start(surface, hard, soft, options.init);
-  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration,
-               options.energy == SurfaceEnergy::arap_spokes ? "arap-spokes surface" : "arap surface");
+  minimize_into(out, description.solve, minimizer, start, hard.positions, soft.positions, options.iteration,
+                options.energy + " surface");
   record_handle_residual();
   return out;
 }

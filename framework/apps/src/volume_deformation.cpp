@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "sqe/apps/surface_deformation.h"
-#include "sqe/energies/volume_arap.h"
 #include "sqe/errors.h"
 #include "sqe/smoothing_norm.h"
 
@@ -22,12 +21,11 @@ VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const 
   norm_options.scale_invariant = options.scale_invariant;
   norm_options.normalization = options.beta_normalization;
   const SmoothingNorm norm(tets, norm_options);  // interior faces, B = face areas, A = volumes
-  std::unique_ptr<Energy> energy;
-  if (options.energy == VolumeEnergy::arap)
-    energy = std::make_unique<VolumeArapEnergy>(tets);
-  else
-    energy = std::make_unique<VolumeAsapEnergy>(tets);
-  const std::string name = to_string(options.energy);
+  const EnergyDescription description = find_energy(options.energy, MeshKind::tet);
+  if (description.discretisation != Discretisation::per_element)
+    throw InvalidArgument("volume deformation needs a per-element energy, not " + options.energy);
+  const auto energy = make_energy(description, tets, options.energy_parameters);
+  const std::string& name = options.energy;
   HandleSet all = hard;  // ASAP's scale: the targets of hard and soft handles may not all coincide
   all.vertices.insert(all.vertices.end(), soft.vertices.begin(), soft.vertices.end());
   all.positions.resize(hard.positions.rows() + soft.positions.rows(), 3);
@@ -38,7 +36,8 @@ VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const 
   const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
   const Eigen::MatrixXd start = deformation_start(tets, hard, soft, options.init);
   VolumeDeformResult out;
-  iterate_into(out, minimizer, start, hard.positions, soft.positions, options.iteration, name + " volume");
+  minimize_into(out, description.solve, minimizer, start, hard.positions, soft.positions, options.iteration,
+                name + " volume");
   out.max_handle_residual =
       std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
   out.quality = volume_quality(tets, out.result.positions);

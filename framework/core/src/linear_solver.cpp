@@ -9,10 +9,14 @@
 #include <sstream>
 #include <utility>
 
+#include "config_words.h"
 #include "sqe/errors.h"
 
 namespace sqe {
 namespace {
+
+using detail::round_trip;
+using detail::usable_in_config;
 
 struct Entry {
   std::string name;
@@ -37,21 +41,6 @@ std::optional<Entry> find_entry(const std::string& name) {
   for (const auto& entry : r.entries)
     if (entry.name == name) return entry;
   return std::nullopt;
-}
-
-/// Names and keys share the config syntax NAME:key=value,key=value.
-bool usable_in_config(const std::string& word) {
-  return !word.empty() && word.find_first_of(":,= ") == std::string::npos;
-}
-
-/// The shortest %g form of `value` that reads back as the same double.
-std::string round_trip(double value) {
-  char text[40];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(text, sizeof text, "%.*g", precision, value);
-    if (std::strtod(text, nullptr) == value) break;
-  }
-  return text;
 }
 
 bool contains(const std::vector<std::string>& names, const std::string& name) {

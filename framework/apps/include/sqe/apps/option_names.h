@@ -1,10 +1,11 @@
 #pragma once
-// The pipelines' choices as enums, each with ONE name table. The parser, the error messages, the
-// program's --help, its run files and reports, and the docs all read these tables, so a name
-// cannot be accepted in one place and refused in another.
+// The pipelines' closed choices as enums, each with ONE name table. The parser, the error
+// messages, the program's --help, its run files and reports, and the docs all read these tables,
+// so a name cannot be accepted in one place and refused in another. Energies are open instead:
+// they are looked up by name in the energy registry (sqe/energy_registry.h).
 //
-//   const PlanarEnergy e = parse_name<PlanarEnergy>("arap");  // throws InvalidArgument if unknown
-//   to_string(e) == "arap";  names<PlanarEnergy>() == {"asap", "larap", "arap", "poisson", "laplacian"}
+//   const ArapStart s = parse_name<ArapStart>("larap");  // throws InvalidArgument if unknown
+//   to_string(s) == "larap";  names<ArapStart>() == {"asap", "larap", "rest"}
 #include <array>
 #include <string>
 #include <utility>
@@ -15,14 +16,6 @@
 #include "sqe/errors.h"
 
 namespace sqe {
-
-/// Planar deformation energy: ASAP and LARAP (linear, sec. 5.1), ARAP (local/global, sec. 5.2),
-/// Poisson (fit the rest pose's gradients, eq. 15-16), Laplacian editing (per vertex, sec. 4.2).
-enum class PlanarEnergy { asap, larap, arap, poisson, laplacian };
-
-/// Surface deformation energy: per-triangle ARAP (sec. 5.3), spokes-and-rims ARAP (per-vertex
-/// rotations, Sorkine and Alexa 2007 / Chao et al. 2010), Laplacian editing (per vertex, sec. 4.2).
-enum class SurfaceEnergy { arap, arap_spokes, laplacian };
 
 /// The regularisation of a planar deformation: the energy's own smoothness (W_n, the paper's),
 /// none (beta ignored: A_n), or a Tikhonov baseline (1-beta) E_P + beta E_R^T on u or on the
@@ -35,10 +28,6 @@ enum class ArapStart { asap, larap, rest };
 /// Start of surface ARAP: the rest pose moved by the rigid motion that best fits the handles, or
 /// the rest pose itself.
 enum class SurfaceStart { rigid_fit, rest };
-
-/// Volumetric deformation energy of tet meshes: ARAP (closest rotation per tet) or ASAP (closest
-/// similarity per tet), both local/global.
-enum class VolumeEnergy { arap, asap };
 
 /// Parametrisation method: LSCM (linear), ARAP (local/global, started from ParametrizeStart) or
 /// SLIM (symmetric Dirichlet from a Tutte start, flip-free line search: never folds).
@@ -55,24 +44,6 @@ enum class BetaOutcome { flip_free, min_distortion };
 /// energies: ..."), `entries` pairs every value with its one spelling.
 template <typename Enum>
 struct NameTable;
-
-template <>
-struct NameTable<PlanarEnergy> {
-  static constexpr const char* kind = "energy";
-  static constexpr const char* kinds = "energies";
-  static constexpr std::array<std::pair<PlanarEnergy, const char*>, 5> entries{{
-      {PlanarEnergy::asap, "asap"}, {PlanarEnergy::larap, "larap"}, {PlanarEnergy::arap, "arap"},
-      {PlanarEnergy::poisson, "poisson"}, {PlanarEnergy::laplacian, "laplacian"}}};
-};
-
-template <>
-struct NameTable<SurfaceEnergy> {
-  static constexpr const char* kind = "surface energy";
-  static constexpr const char* kinds = "surface energies";
-  static constexpr std::array<std::pair<SurfaceEnergy, const char*>, 3> entries{{
-      {SurfaceEnergy::arap, "arap"}, {SurfaceEnergy::arap_spokes, "arap-spokes"},
-      {SurfaceEnergy::laplacian, "laplacian"}}};
-};
 
 template <>
 struct NameTable<Regularizer> {
@@ -99,14 +70,6 @@ struct NameTable<SurfaceStart> {
   static constexpr const char* kinds = "surface ARAP starts";
   static constexpr std::array<std::pair<SurfaceStart, const char*>, 2> entries{{
       {SurfaceStart::rigid_fit, "rigid-fit"}, {SurfaceStart::rest, "rest"}}};
-};
-
-template <>
-struct NameTable<VolumeEnergy> {
-  static constexpr const char* kind = "volume energy";
-  static constexpr const char* kinds = "volume energies";
-  static constexpr std::array<std::pair<VolumeEnergy, const char*>, 2> entries{{
-      {VolumeEnergy::arap, "arap"}, {VolumeEnergy::asap, "asap"}}};
 };
 
 template <>

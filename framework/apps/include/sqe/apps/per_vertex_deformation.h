@@ -5,6 +5,8 @@
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
 
+#include <string>
+
 namespace sqe {
 
 struct LaplacianDeformOptions {
@@ -18,6 +20,13 @@ struct LaplacianDeformOptions {
   /// Weight of each soft handle (penalty w |u_i - target_i|^2).
   double soft_weight = 1e3;
 };
+
+/// A per-vertex energy (Energy::elements are the mesh's vertices, as LaplacianEditingEnergy's)
+/// minimised in the piecewise-linear W_n with hard and soft handles (|handles| x d positions) by
+/// one linear solve. result.element_energy is per triangle, as deform_laplacian's. Throws as
+/// deform_laplacian, SolverError "stage: why".
+SolveSummary deform_per_vertex(const Energy& energy, const HandleSet& hard, const HandleSet& soft,
+                               const LaplacianDeformOptions& options, const std::string& stage);
 
 /// Laplacian editing (LaplacianEditingEnergy) of a planar (2 coordinates) or surface (3) mesh
 /// with hard and soft handles (|handles| x d positions). result.element_energy is per triangle:

@@ -1,21 +1,26 @@
 #pragma once
-// Planar deformation end to end: energy (asap, larap, arap, poisson, laplacian), W_n, handles,
-// factorisation, the ARAP iteration, and the quality metrics every report carries.
+// Planar deformation end to end: a registered planar energy (asap, larap, arap, poisson,
+// laplacian or a user's: sqe/energy_registry.h), W_n, handles, factorisation, the local/global
+// iteration, and the quality metrics every report carries.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/apps/option_names.h"
+#include "sqe/apps/registered_energy.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
 
 namespace sqe {
 
 struct PlanarDeformOptions {
-  /// asap, larap (linear, sec. 5.1), arap (local/global, sec. 5.2), poisson (fit the rest pose's
-  /// gradients, eq. 15-16), laplacian (per vertex, sec. 4.2: deform_laplacian; Tikhonov refused).
-  PlanarEnergy energy = PlanarEnergy::asap;
+  /// A planar energy of the registry: asap, larap (linear, sec. 5.1), arap (local/global, sec.
+  /// 5.2), poisson (fit the rest pose's gradients, eq. 15-16), laplacian (per vertex, sec. 4.2:
+  /// deform_per_vertex; Tikhonov refused), or a user's.
+  std::string energy = "asap";
+  /// The energy's options (EnergyDescription::options), key to value; missing keys take their defaults.
+  EnergyParameters energy_parameters;
   double beta = 0.0;
   bool scale_invariant = false;  // alias of beta_normalization = scale
   /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
@@ -25,10 +30,10 @@ struct PlanarDeformOptions {
   /// (1-beta) E_P + beta E_R^T (see tikhonov.h).
   Regularizer regularizer = Regularizer::energy_smoothness;
   SolverOptions solver;
-  /// arap: start from asap (default, as the paper authors' demo), larap or rest, each solved
-  /// with the same beta and handles.
+  /// Local/global energies (arap): start from asap (default, as the paper authors' demo), larap
+  /// or rest, each solved with the same beta and handles.
   ArapStart init = ArapStart::asap;
-  /// arap: number of steps or tolerance (see LocalGlobalOptions).
+  /// Local/global energies: number of steps or tolerance (see LocalGlobalOptions).
   LocalGlobalOptions iteration;
 };
 
@@ -41,15 +46,17 @@ struct PlanarDeformResult : SolveSummary {
   double smoothing_norm_seconds = 0;
 };
 
-/// The linear planar energies on `mesh`: asap, larap, poisson (targets: the rest pose's
-/// gradients, the identity). Throws InvalidArgument for arap and laplacian.
-std::unique_ptr<Energy> make_linear_planar_energy(PlanarEnergy energy, const Mesh& mesh);
+/// A linear per-element planar energy of the registry on `mesh` (asap, larap, poisson: targets
+/// the rest pose's gradients, or a user's). Throws InvalidArgument for an unknown name, bad
+/// options, or a local/global (arap) or per-vertex (laplacian) energy.
+std::unique_ptr<Energy> make_linear_planar_energy(const std::string& energy, const Mesh& mesh,
+                                                  const EnergyParameters& parameters = {});
 
-/// Names of PlanarDeformOptions::energy (names<PlanarEnergy>()).
+/// Names of PlanarDeformOptions::energy: the registry's planar energies.
 std::vector<std::string> planar_deformation_energies();
 
-/// Throws InvalidArgument for beta outside [0, 1): the checks that need no mesh (names are
-/// checked where they are parsed, by parse_name).
+/// Throws InvalidArgument for beta outside [0, 1), an energy that is not a registered planar
+/// one or options it does not take: the checks that need no mesh.
 void check_planar_names(const PlanarDeformOptions& options);
 
 /// Deforms a planar mesh (validated, 2 coordinates) with hard handles. Throws InvalidArgument

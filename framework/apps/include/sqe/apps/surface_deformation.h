@@ -6,16 +6,20 @@
 #include <vector>
 
 #include "sqe/apps/option_names.h"
+#include "sqe/apps/registered_energy.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
 
 namespace sqe {
 
 struct SurfaceDeformOptions {
-  /// arap (per-triangle rotations, sec. 5.3), arap-spokes (per-vertex rotations,
-  /// SpokesAndRimsArapEnergy; both local/global with SmoothingNorm) or laplacian (one linear
-  /// solve with PiecewiseLinearSmoothingNorm: deform_laplacian; init and iteration unused).
-  SurfaceEnergy energy = SurfaceEnergy::arap;
+  /// A surface energy of the registry: arap (per-triangle rotations, sec. 5.3), arap-spokes
+  /// (per-vertex rotations, SpokesAndRimsArapEnergy; both local/global with SmoothingNorm),
+  /// laplacian (one linear solve with PiecewiseLinearSmoothingNorm: deform_per_vertex; init and
+  /// iteration unused), or a user's.
+  std::string energy = "arap";
+  /// The energy's options (EnergyDescription::options); missing keys take their defaults.
+  EnergyParameters energy_parameters;
   double beta = 0.0;
   bool scale_invariant = false;  // alias of beta_normalization = scale
   /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sqe/apps/option_names.h"
+#include "sqe/apps/registered_energy.h"
 #include "sqe/apps/volume_metrics.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
@@ -13,7 +14,11 @@
 namespace sqe {
 
 struct VolumeDeformOptions {
-  VolumeEnergy energy = VolumeEnergy::arap;
+  /// A tet energy of the registry: arap (closest rotation per tet), asap (closest similarity per
+  /// tet), both local/global, or a user's.
+  std::string energy = "arap";
+  /// The energy's options (EnergyDescription::options); missing keys take their defaults.
+  EnergyParameters energy_parameters;
   double beta = 0.0;
   bool scale_invariant = false;  // alias of beta_normalization = scale
   /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
