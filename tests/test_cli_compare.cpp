@@ -113,7 +113,7 @@ TEST_F(CliCompare, DeformReportsTheGapOfEveryStepToTheCeresOptimum) {
                                   out + " --report " + report);
   ASSERT_EQ(smoothed.exit_code, 0) << smoothed.output;
   const Json paper = read_json(report)["reference"];
-  EXPECT_EQ(paper["objective"], "rotations eliminated");
+  EXPECT_EQ(paper["objective"], "residual form");
   // Started from the run's result, Ceres finds the optimum of that basin: never above the run's end.
   EXPECT_GT(paper["from_result"]["gap"].back().get<double>(), -1e-9);
   EXPECT_EQ(paper["from_result"]["gap"].size(), paper["gap"].size());
@@ -143,7 +143,8 @@ TEST_F(CliCompare, BadMethodListsAreRefusedBeforeAnyWork) {
   };
   const std::vector<Case> cases = {
       {"asap,bogus",
-       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, ceres-arap, ceres-injective, lscm, slim"},
+       "method 'bogus': unknown method 'bogus'; known methods: asap, larap, arap, poisson, laplacian, ceres-arap, ceres-injective, "
+       "lscm, slim"},
       {"asap:beta=1", "method 'asap:beta=1': beta must be in [0, 1), got 1"},
       {"asap:beta=x", "method 'asap:beta=x': beta needs a finite number, got 'x'"},
       {"asap:iterations=3", "iterations does not apply to asap (a linear solve)"},

@@ -21,7 +21,7 @@ struct CliRun {
 
 /// Runs `command` with /bin/sh; stdout and stderr together, and the exit code (128 + signal when
 /// it was killed).
-CliRun run_shell(const std::string& command) {
+inline CliRun run_shell(const std::string& command) {
   CliRun run{-1, ""};
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return run;
@@ -33,9 +33,14 @@ CliRun run_shell(const std::string& command) {
   return run;
 }
 
-/// Runs the program with `arguments` (in `dir` when given); stdout and stderr together.
-CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
-  return run_shell((dir.empty() ? "" : "cd '" + dir + "' && ") + std::string(SQE_CLI_PATH) + " " + arguments);
+/// Runs `program` with `arguments` (in `dir` when given); stdout and stderr together.
+inline CliRun run_program(const std::string& program, const std::string& arguments, const std::string& dir = "") {
+  return run_shell((dir.empty() ? "" : "cd '" + dir + "' && ") + program + " " + arguments);
+}
+
+/// Runs the sqe program with `arguments` (in `dir` when given); stdout and stderr together.
+inline CliRun run_cli(const std::string& arguments, const std::string& dir = "") {
+  return run_program(SQE_CLI_PATH, arguments, dir);
 }
 
 std::string read_text(const std::string& path) {
