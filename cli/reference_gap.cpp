@@ -39,7 +39,8 @@ Json reference_gap(const EnergyDescription& energy, const EnergyParameters& para
         times(assemble_operator(*made), unknowns_from_positions(*made, solved.result.positions)) - solved.result.residual;
     auto solve = [&](const Eigen::MatrixXd& start, const Eigen::MatrixXd& targets) {
       const ReferenceResult r = minimize_joint_rotations_with_ceres(*made, norm, constraints, hard.positions,
-                                                                    soft_positions, start, targets);
+                                                                    soft_positions, start, targets)
+                                    .result;
       return run_json(r.energy, r.iterations, r.converged, r.seconds, solved.energy_history);
     };
     out.update(solve(solved.start, assemble_target(*made, solved.start)));
