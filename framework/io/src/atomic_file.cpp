@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <streambuf>
 
 #include <fcntl.h>
@@ -27,13 +28,19 @@ namespace fs = std::filesystem;
 // The temporaries a signal handler removes: storage the handler can walk without allocating or
 // locking. Slots come in chunks that are linked on demand and never freed, so any number of
 // temporaries is covered. state: 0 free, 1 being filled, 2 a live temporary.
+struct SlotChunk;
 struct TemporarySlot {
   std::atomic<int> state{0};
   std::atomic<const char*> path{nullptr};  // owned by the registrant, unchanged while registered
   std::atomic<bool> folder{false};         // a folder the run created: removed when empty
+  SlotChunk* chunk = nullptr;              // the chunk it is in
 };
 struct SlotChunk {
+  SlotChunk() {
+    for (auto& slot : slots) slot.chunk = this;
+  }
   TemporarySlot slots[64];
+  std::atomic<int> used{0};  // slots taken: a full chunk is skipped without looking at its slots
   std::atomic<SlotChunk*> next{nullptr};
 };
 SlotChunk g_first_chunk;
@@ -45,13 +52,16 @@ std::atomic<int> g_deferred_signal{0};
 
 TemporarySlot* register_temporary(const std::string& path, bool folder = false) {
   for (SlotChunk* chunk = &g_first_chunk;;) {
-    for (auto& slot : chunk->slots) {
-      int expected = 0;
-      if (!slot.state.compare_exchange_strong(expected, 1)) continue;
-      slot.path.store(path.c_str());
-      slot.folder.store(folder);
-      slot.state.store(2);
-      return &slot;
+    if (chunk->used.load() < static_cast<int>(std::size(chunk->slots))) {
+      for (auto& slot : chunk->slots) {
+        int expected = 0;
+        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
+        chunk->used.fetch_add(1);
+        slot.path.store(path.c_str());
+        slot.folder.store(folder);
+        slot.state.store(2);
+        return &slot;
+      }
     }
     SlotChunk* next = chunk->next.load();
     if (!next) {
@@ -64,7 +74,10 @@ TemporarySlot* register_temporary(const std::string& path, bool folder = false) 
 }
 
 void unregister_temporary(TemporarySlot*& slot) {
-  if (slot) slot->state.store(0);
+  if (slot) {
+    slot->state.store(0);
+    slot->chunk->used.fetch_sub(1);
+  }
   slot = nullptr;
 }
 
@@ -260,6 +273,39 @@ struct OutputFiles::Output {
   uint64_t bytes = 0;
 };
 
+/// A file the run reads, as it was when added.
+struct OutputFiles::Input {
+  std::string path, role;
+  Identity identity;
+  std::string sha256;  // of the content when it was added, or "unreadable"
+};
+
+/// The outputs by the path they were claimed with, and by the file they name (same_file's rule:
+/// device and inode between files that exist, the canonical path otherwise), so claiming and
+/// writing each of many outputs costs a lookup, not a pass over the others.
+struct OutputFiles::Index {
+  std::map<std::string, Output*> by_path;
+  std::map<std::pair<dev_t, ino_t>, const Output*> existing;
+  std::map<std::string, const Output*> missing;  // by canonical path
+  std::map<std::string, const Output*> every;    // by canonical path
+
+  const Output* same_file_as(const Identity& id) const {
+    if (id.exists) {
+      if (const auto it = existing.find({id.device, id.inode}); it != existing.end()) return it->second;
+      if (const auto it = missing.find(id.canonical); it != missing.end()) return it->second;
+      return nullptr;
+    }
+    const auto it = every.find(id.canonical);
+    return it == every.end() ? nullptr : it->second;
+  }
+  void add(Output* output) {
+    by_path.emplace(output->path, output);
+    if (output->identity.exists) existing.emplace(std::make_pair(output->identity.device, output->identity.inode), output);
+    else missing.emplace(output->identity.canonical, output);
+    every.emplace(output->identity.canonical, output);
+  }
+};
+
 /// A folder add_folder() made (registered, so a signal removes it too when it is empty).
 struct OutputFiles::CreatedFolder {
   std::string path;
@@ -271,7 +317,7 @@ struct OutputFiles::Removal {
   std::string path, role;
 };
 
-OutputFiles::OutputFiles() = default;
+OutputFiles::OutputFiles() : index_(std::make_unique<Index>()) {}
 
 OutputFiles::~OutputFiles() {
   for (auto& o : outputs_) {
@@ -318,10 +364,9 @@ void OutputFiles::add_input(const std::string& path, const std::string& role) {
   if (path.empty()) return;
   for (const std::string& file : mesh_files_read(path)) {
     const Identity input = identify(file);
-    for (const auto& o : outputs_)
-      if (same_file(o->identity, input))
-        throw InvalidArgument(describe(o->path, o->role) + ": is the same file as the " + role + " " + file +
-                              "; an output never replaces an input");
+    if (const Output* o = index_->same_file_as(input))
+      throw InvalidArgument(describe(o->path, o->role) + ": is the same file as the " + role + " " + file +
+                            "; an output never replaces an input");
     // Hashed now, before its reader reads it and long before the run is named after the solve,
     // so a file edited during the run does not lend the result its new content's id.
     std::string content;
@@ -330,7 +375,7 @@ void OutputFiles::add_input(const std::string& path, const std::string& role) {
     } catch (const Error&) {
       content = "unreadable";  // its reader says why; the run id stays defined
     }
-    inputs_.push_back({file, role, content});
+    inputs_.push_back({file, role, input, content});
   }
 }
 
@@ -355,12 +400,11 @@ void OutputFiles::add_output(const std::string& path, const std::string& role) {
   output->role = role;
   output->identity = identify(path);
   for (const Input& input : inputs_)
-    if (same_file(output->identity, identify(input.path)))
+    if (same_file(output->identity, input.identity))
       throw InvalidArgument(what + ": is the same file as the " + input.role + " " + input.path +
                             "; an output never replaces an input");
-  for (const auto& o : outputs_)
-    if (same_file(output->identity, o->identity))
-      throw InvalidArgument(what + ": is the same file as the output " + describe(o->path, o->role));
+  if (const Output* o = index_->same_file_as(output->identity))
+    throw InvalidArgument(what + ": is the same file as the output " + describe(o->path, o->role));
 
   output->temporary = (folder / ("." + name.string() + ".sqe-XXXXXX")).string();
   int fd = -1;
@@ -381,22 +425,22 @@ void OutputFiles::add_output(const std::string& path, const std::string& role) {
   }
   output->temporary_device = st.st_dev;
   output->temporary_inode = st.st_ino;
+  index_->add(output.get());
   outputs_.push_back(std::move(output));
 }
 
 void OutputFiles::remove_at_commit(const std::string& path, const std::string& role) {
   const Identity removed = identify(path);
   for (const Input& input : inputs_)
-    if (same_file(removed, identify(input.path)))
+    if (same_file(removed, input.identity))
       throw InvalidArgument(describe(path, role) + ": is the same file as the " + input.role + " " + input.path +
                             "; an input is never removed");
   removals_.push_back({path, role});
 }
 
 void OutputFiles::write(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  Output* output = nullptr;
-  for (auto& o : outputs_)
-    if (o->path == path) output = o.get();
+  const auto found = index_->by_path.find(path);
+  Output* output = found == index_->by_path.end() ? nullptr : found->second;
   if (!output) {
     add_output(path, "");
     output = outputs_.back().get();

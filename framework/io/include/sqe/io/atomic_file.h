@@ -99,10 +99,10 @@ class OutputFiles {
   std::vector<Removal> removals_;
   std::vector<std::unique_ptr<CreatedFolder>> created_folders_;  // outermost first
   bool committed_ = false;
-  struct Input {
-    std::string path, role, sha256;  // sha256: of the content when it was added, or "unreadable"
-  };
+  struct Input;
+  struct Index;
   std::vector<Input> inputs_;
+  std::unique_ptr<Index> index_;  // the outputs by path and by file, for the checks of add_output
   std::string run_id_;
 };
 
