@@ -52,8 +52,8 @@ RunOptions::RunOptions(CLI::App* command) : command_(command) {
   command_->add_flag("--verbose", verbose_, "notes, stage timings and per-iteration progress on stderr");
   command_->add_flag("--quiet", quiet_, "warnings and errors only on stderr");
   command_->add_option("--time-limit", time_limit_,
-                       "stop with an error, writing nothing, once a long iteration has run this many seconds "
-                       "(0: no limit)")
+                       "a run still iterating this many seconds after it started stops with an error and writes "
+                       "nothing (0: no limit)")
       ->type_name("SECONDS");
 }
 
