@@ -16,6 +16,7 @@
 #include "sqe/errors.h"
 #include "sqe/local_global.h"
 #include "sqe/mesh_generators.h"
+#include "sqe/parallelism.h"
 #include "sqe/smoothed_normal_matrix.h"
 #include "sqe/sparse_products.h"
 #include "test_support.h"
@@ -219,6 +220,29 @@ TEST(CoupledLocalStep, IsThePapersStepBitForBitAtBetaZero) {
     const LocalGlobalRun coupled = run(s, 0.0, LocalStep::coupled, 6, 3);
     EXPECT_EQ(independent.result.energy_history, coupled.result.energy_history) << s.name;
     EXPECT_TRUE(independent.result.result.positions == coupled.result.result.positions) << s.name;
+  }
+}
+
+TEST(CoupledLocalStep, GivesTheSameBitsForAnyThreadCount) {
+  // Large enough that every colour spans several parallel chunks.
+  const Mesh strip = test::jittered_grid(64, 24, 11);
+  const Scene wide = with_end_handles("wide planar arap", std::make_shared<PlanarArapEnergy>(strip), 0.0, 64.0,
+                                      [](const Eigen::VectorXd& p) {
+                                        return Eigen::VectorXd(Eigen::Rotation2Dd(1.5) * (p - Eigen::Vector2d(32, 12)) +
+                                                               Eigen::Vector2d(20, 30));
+                                      });
+  for (const Scene& s : {wide, tet_scene(false)}) {
+    LocalGlobalRun one, two;
+    {
+      const ThreadLimit limit(1);
+      one = run(s, 0.3, LocalStep::coupled, 8, 2);
+    }
+    {
+      const ThreadLimit limit(2);
+      two = run(s, 0.3, LocalStep::coupled, 8, 2);
+    }
+    EXPECT_TRUE(one.result.result.positions == two.result.result.positions) << s.name;
+    EXPECT_EQ(one.result.energy_history, two.result.energy_history) << s.name;
   }
 }
 
