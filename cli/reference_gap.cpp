@@ -30,6 +30,8 @@ Json reference_gap(const EnergyDescription& energy, const EnergyParameters& para
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, soft_weight);
   const Eigen::MatrixXd soft_positions = soft.vertices.empty() ? Eigen::MatrixXd() : soft.positions;
   const bool joint = solved.local_step && *solved.local_step == LocalStep::coupled;
+  // A linear energy's run has no start of its own: its solution is where Ceres starts.
+  const Eigen::MatrixXd& start = solved.start.size() > 0 ? solved.start : solved.result.positions;
   Json out = {{"method", "ceres"}, {"objective", joint ? "joint" : "residual form"}};
   if (joint) {
     // Both starts' targets: each element fitted to its own F (where the coupled run starts), and
@@ -43,7 +45,7 @@ Json reference_gap(const EnergyDescription& energy, const EnergyParameters& para
                                     .result;
       return run_json(r.energy, r.iterations, r.converged, r.seconds, solved.energy_history);
     };
-    out.update(solve(solved.start, assemble_target(*made, solved.start)));
+    out.update(solve(start, assemble_target(*made, start)));
     out["from_result"] = solve(solved.result.positions, result_targets);
     return out;
   }
@@ -52,7 +54,7 @@ Json reference_gap(const EnergyDescription& energy, const EnergyParameters& para
     const ReferenceSolution r = energy.reference(mesh, parameters, norm, constraints, hard.positions, soft_positions, start);
     return run_json(r.energy, r.iterations, r.converged, r.seconds, solved.energy_history);
   };
-  out.update(solve(solved.start));
+  out.update(solve(start));
   out["from_result"] = solve(solved.result.positions);
   return out;
 }

@@ -16,7 +16,8 @@ namespace sqe::cli {
 /// The report's "reference" object for the local/global run `solved` of `energy`: {"method":
 /// "ceres", "objective", "energy", "iterations", "converged", "seconds", "gap": [(E_k - E*) / E*
 /// for every entry of solved.energy_history], "from_result": {the same for Ceres started from the
-/// run's result}}. Ceres starts from the run's own start (solved.start), so that the gap compares
+/// run's result}}. Ceres starts from the run's own start (solved.start; a linear energy's solution
+/// for runs without one), so that the gap compares
 /// two methods from one initial guess; "from_result" tells the gap to the optimum of the run's
 /// basin. The objective is the one the run minimises: the energy in its residual form
 /// (EnergyDescription::reference; ARAP with its rotations eliminated, ||F - R(F)||^2_{W_n}) for
