@@ -1,5 +1,5 @@
 // What beta > 0 costs on planar ASAP (n = 4, coupled, four corner handles) with CHOLMOD, on
-// planar_grid squares of about 250k and 1M triangles (issue 9). Three tables:
+// planar_grid squares of about 250k and 1M triangles. Three tables:
 //   1. E^T W_n E: through D_n E (the assembly before SmoothedNormalMatrix), the direct build, and
 //      the in-place refill of a flow step; beta 0 and 0.4.
 //   2. CHOLMOD orderings (default, amd, metis, nesdis) on the free block QuadraticProblem
@@ -12,8 +12,8 @@
 // `sqe_bench_beta_cost [--repeats R] [--threads T] [--tables 123] [triangles ...]` (defaults: 3,
 // all, 123, 250000). Times are wall seconds with process CPU seconds in parentheses (the machine
 // is shared: CPU time is the steadier one).
-// Builds against the library before issue 9 too (no refill column, no ordering option, no
-// cancelling couplings there): docs/benchmarks.md has the before/after table.
+// It also builds against older library versions (without the refill column, the ordering option
+// and the cancelling couplings), for comparisons: docs/benchmarks.md.
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
@@ -103,7 +103,7 @@ SmoothingNorm make_norm(const Mesh& mesh, double beta) {
   return SmoothingNorm(mesh, options);
 }
 
-/// E^T W_n E with D_n E formed: the assembly the library used before issue 9.
+/// E^T W_n E with D_n E formed: the direct assembly, the baseline the fused one is measured against.
 SparseMatrix normal_through_differences(const SmoothingNorm& norm, const RowMatrix& E) {
   const int n = norm.components_of(E.rows());
   Eigen::VectorXd integral(E.rows());

@@ -216,8 +216,8 @@ struct Run {
 Run run(const Study& study, int tessellation, int level, const std::string& energy, BetaNormalization normalization, double beta) {
   PlanarDeformOptions options;
   options.energy = energy;
-  options.beta = beta;
-  options.beta_normalization = normalization;
+  options.norm.beta = beta;
+  options.norm.normalization = normalization;
   options.iteration.iterations = 14;
   const PlanarDeformResult r = deform_planar(study.meshes[tessellation][level], study.handles[tessellation][level], options);
   Run out;

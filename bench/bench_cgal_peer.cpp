@@ -1,4 +1,4 @@
-// Peer comparison with CGAL 5.5's Surface_mesh_deformation (issue 9): on the same surface, the
+// Peer comparison with CGAL 5.5's Surface_mesh_deformation: on the same surface, the
 // same hard handles (the lowest 5% of the vertices along z fixed, the highest 5% rotated by 30
 // degrees about the x axis through their centroid and moved by 0.1 of the height along x) and the
 // same number of iterations, the set-up (CGAL: ROI, control vertices, preprocess; sqe: energy,

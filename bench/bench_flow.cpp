@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     for (const auto integrator : {sqe::FlowIntegrator::euler, sqe::FlowIntegrator::rk4}) {
       if (steps < 1) break;  // steps 0: the parts of one stage only
       sqe::FlowOptions options;
-      options.beta = 0.3;
+      options.norm.beta = 0.3;
       options.solver = solver;
       options.steps = steps;
       options.integrator = integrator;

@@ -1,4 +1,4 @@
-// Peer comparison with libigl (issue 9), measured in one run: libigl is not a Debian package, so
+// Peer comparison with libigl, measured in one run: libigl is not a Debian package, so
 // this target exists only when CMake is given a libigl checkout (-DSQE_LIBIGL_INCLUDE_DIR=
 // <libigl>/include; header-only, Eigen is the only dependency it needs here). Same mesh, pins,
 // handles, start and iteration count for both:

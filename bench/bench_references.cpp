@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     const sqe::HandleSet handles = bend(bar, nx, ny);
     for (const double beta : {0.0, 0.2}) {
       sqe::PlanarDeformOptions asap;
-      asap.beta = beta;
+      asap.norm.beta = beta;
       asap.solver = sqe::parse_solver_config("cholmod");
       const Eigen::MatrixXd start = sqe::deform_planar(bar, handles, asap).result.positions;
       sqe::SmoothingNormOptions norm_options;

@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
       // with one factorisation, timed alone.
       SurfaceDeformOptions options;
       options.energy = energy;
-      options.beta = beta;
-      options.scale_invariant = true;
+      options.norm.beta = beta;
+      options.norm.scale_invariant = true;
       options.iteration.iterations = 0;
       const Eigen::MatrixXd start = deform_surface(mesh, handles.hard, {}, options).result.positions;
       std::unique_ptr<Energy> form;

@@ -50,7 +50,7 @@ void run(const std::string& name, const sqe::Mesh& bar, int axis, double degrees
   const sqe::HandleSet handles = twisted_bar_handles(bar, axis, degrees * M_PI / 180.0, squash);
   for (double beta : {0.0, 0.2, 0.4}) {
     sqe::VolumeDeformOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     options.iteration.tolerance = 1e-6;
     options.solver = sqe::parse_solver_config("cholmod");
     // The same run with no iteration: set-up (norm, assembly, factorisation), start and metrics.

@@ -124,7 +124,7 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
   } else if (spec.name == "ceres-arap") {
     // Started from ASAP of the same beta and handles, as local/global ARAP is.
     PlanarDeformOptions asap;
-    asap.beta = spec.beta;
+    asap.norm.beta = spec.beta;
     asap.solver = solver;
     const PlanarDeformResult start_pose = deform_planar(mesh, handles, asap);
     const SmoothingNorm norm = norm_with(mesh, spec.beta);
@@ -137,7 +137,7 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     PlanarDeformOptions options;
     options.energy = spec.name;
     options.energy_parameters = spec.parameters;
-    options.beta = spec.beta;
+    options.norm.beta = spec.beta;
     options.solver = solver;
     if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
     take_summary(row, deform_planar(mesh, handles, options));
@@ -156,7 +156,7 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
   row.spec = spec;
   const auto start = Clock::now();
   ParametrizeOptions options;
-  options.beta = spec.beta;
+  options.norm.beta = spec.beta;
   options.solver = solver;
   if (spec.name == "ceres-injective") {
     if (pins) spdlog::info("note: ceres-injective parametrises without pins (its energy fixes no rigid motion to pin)");
@@ -238,9 +238,8 @@ int run_compare(CompareRequest& r, RunOptions& o) {
     o.refuse("pins", "without --parametrize (deformations take --handles)");
     o.require("handles");
   }
-  const SolverOptions solver = parse_solver_config(r.solver);
+  const SolverOptions solver = parse_registered_solver_config(r.solver);
   r.solver = solver_config_string(solver);
-  make_linear_solver(solver);
   if (r.ceres_threads < 1) throw InvalidArgument(fmt::format("--ceres-threads must be >= 1, got {}", r.ceres_threads));
   if (r.ceres_iterations < 1)
     throw InvalidArgument(fmt::format("--ceres-iterations must be >= 1, got {}", r.ceres_iterations));

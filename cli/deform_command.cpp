@@ -132,6 +132,15 @@ void add_request_keys(Json& report, const DeformRequest& r, double beta, const c
   report["regularizer"] = r.regularizer;
 }
 
+/// W_n's options of the request: `beta` and the normalisation of --beta-normalization /
+/// --scale-invariant.
+SmoothingNormOptions norm_options(const DeformRequest& r, double beta) {
+  SmoothingNormOptions norm;
+  norm.beta = beta;
+  norm.normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
+  return norm;
+}
+
 /// The hard handles of --handles and the soft ones of --soft-handles (none: 0 x 3), surfaces and tets.
 std::pair<HandleSet, HandleSet> read_hard_and_soft_handles(const DeformRequest& r, const Mesh& mesh) {
   HandleSet hard = read_handles(r.handles_path, mesh), soft;
@@ -188,8 +197,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   auto t = Clock::now();
   const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
   const double validate_seconds = seconds_since(t);
-  options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
-  options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
+  options.norm = norm_options(r, regularizer == Regularizer::none ? 0.0 : r.beta);
   options.solver = solver;
   if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
@@ -202,7 +210,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
     SurfaceBetaSearch found = deform_surface_auto_beta(mesh, hard, soft, options, beta_search_options(r.beta_max, r.beta_tolerance));
     search = std::move(found.search);
     result = std::move(found.result);
-    options.beta = search->beta;
+    options.norm.beta = search->beta;
   } else {
     result = deform_surface(mesh, hard, soft, options);
   }
@@ -217,7 +225,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
   if (!r.png_path.empty()) {
     RenderPanel panel;
-    panel.title = fmt::format("{} surface, beta = {}", r.energy, options.beta);
+    panel.title = fmt::format("{} surface, beta = {}", r.energy, options.norm.beta);
     panel.mesh = deformed;
     panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
     panel.handles = hard.vertices;
@@ -232,7 +240,7 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   outcome.flips = static_cast<long>(flipped.size());
   outcome.total_seconds = seconds_since(start);
   Json& report = outcome.report;
-  add_request_keys(report, r, options.beta, "surface");
+  add_request_keys(report, r, options.norm.beta, "surface");
   add_solve_keys(report, result, mesh, flipped, r.report_elements);
   report["handles"] = hard.vertices.size();
   report["soft_handles"] = soft.vertices.size();
@@ -242,13 +250,13 @@ DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& o
   if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
-    report["reference"] = reference_gap(energy, options.energy_parameters, mesh, hard, soft, r.soft_weight, options.beta,
-                                        options.beta_normalization, result.energy_history, result.result.positions);
+    report["reference"] = reference_gap(energy, options.energy_parameters, mesh, hard, soft, r.soft_weight, options.norm.beta,
+                                        options.norm.normalization, result.energy_history, result.result.positions);
 #endif
   report["output"] = r.out_path;
   report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
   report["config"] = o.config();
-  outcome.summary = fmt::format("{} surface beta={}: E_P={:g} E_R={:g} flips={}{}{} -> {}{}", r.energy, options.beta,
+  outcome.summary = fmt::format("{} surface beta={}: E_P={:g} E_R={:g} flips={}{}{} -> {}{}", r.energy, options.norm.beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
                                 iteration_note(result, options.iteration, iterates),
                                 search ? beta_search_note(*search) : "", r.out_path,
@@ -282,8 +290,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   auto t = Clock::now();
   const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
   const double validate_seconds = seconds_since(t);
-  options.beta = regularizer == Regularizer::none ? 0.0 : r.beta;
-  options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
+  options.norm = norm_options(r, regularizer == Regularizer::none ? 0.0 : r.beta);
   options.solver = solver;
   if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
@@ -304,7 +311,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
               {"inverted", flipped_field(q.inverted, mesh.element_count())}});
   if (!r.png_path.empty()) {
     // The boundary surface, shaded, each face coloured by its tet's isometric distortion.
-    const RenderPanel panel = element_panel(fmt::format("{} volume, beta = {}", r.energy, options.beta), deformed,
+    const RenderPanel panel = element_panel(fmt::format("{} volume, beta = {}", r.energy, options.norm.beta), deformed,
                                             q.isometric_per_element, q.inverted, hard.vertices);
     RenderOptions render;
     render.colorbar_label = "isometric distortion";
@@ -320,7 +327,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   outcome.isometric_max = q.isometric.max;
   outcome.total_seconds = seconds_since(start);
   Json& report = outcome.report;
-  add_request_keys(report, r, options.beta, "volume");
+  add_request_keys(report, r, options.norm.beta, "volume");
   add_solve_keys(report, result, mesh, q.inverted, r.report_elements);  // flips, flipped: the inverted tets
   report.erase("triangles");
   report["tetrahedra"] = mesh.element_count();
@@ -337,7 +344,7 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   report["config"] = o.config();
   const bool finite = std::isfinite(q.isometric.max) && std::isfinite(q.conformal.max);
   outcome.summary = fmt::format("{} volume beta={}: E_P={:g} E_R={:g} inverted={} isometric_max={:g}{} -> {}{}", r.energy,
-                                options.beta, outcome.integral_energy, outcome.variation_energy, outcome.flips,
+                                options.norm.beta, outcome.integral_energy, outcome.variation_energy, outcome.flips,
                                 q.isometric.max, iteration_note(result, options.iteration, iterates), r.out_path,
                                 result_warning(q.inverted.size(), mesh.element_count(), finite, result.converged));
   if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
@@ -354,15 +361,13 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   PlanarDeformOptions options;
   check_energy_name(r.energy);
   check_reference(r);
-  options.beta = r.beta_auto ? 0.0 : r.beta;
-  options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
+  options.norm = norm_options(r, r.beta_auto ? 0.0 : r.beta);
   options.regularizer = parse_name<Regularizer>(r.regularizer);
   keep_beta_search_keys(o, r);
   if (r.beta_auto) beta_search_options(r.beta_max, r.beta_tolerance);  // checked before any work
-  options.solver = parse_solver_config(r.solver);
+  options.solver = parse_registered_solver_config(r.solver);
   r.solver = solver_config_string(options.solver);  // the report records the resolved form
-  make_linear_solver(options.solver);               // unknown names fail before any work
-  check_beta(options.beta);
+  check_norm_options(options.norm);
   // Every output is checked (and its temporary created) before any work; they are renamed into
   // place together at the end, or not at all. The run file is not an input here: it is read
   // whole first, and `--config report.json` rewriting its own report is how a run is repeated.
@@ -454,7 +459,7 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = reference_gap(energy, options.energy_parameters, mesh, handles, HandleSet{}, 1.0,
-                                        options.regularizer == Regularizer::none ? 0.0 : beta, options.beta_normalization,
+                                        options.regularizer == Regularizer::none ? 0.0 : beta, options.norm.normalization,
                                         result.energy_history, result.result.positions);
 #endif
   report["config"] = o.config();

@@ -108,12 +108,11 @@ class FlowCommand : public Command {
     if (r_.frames < 0 || r_.frames > r_.steps) throw UsageError("--frames must be in [0, --steps]");
     if (r_.frames == 0) r_.frames = r_.steps;
     options.steps = r_.steps;
-    if (!(r_.beta >= 0.0 && r_.beta < 1.0)) throw InvalidArgument(fmt::format("--beta must be in [0, 1), got {}", r_.beta));
-    options.beta = r_.beta;
-    options.beta_normalization = resolve_beta_normalization(r_.beta_normalization, r_.scale_invariant);
-    options.solver = parse_solver_config(r_.solver);
+    options.norm.beta = r_.beta;
+    options.norm.normalization = resolve_beta_normalization(r_.beta_normalization, r_.scale_invariant);
+    check_norm_options(options.norm);
+    options.solver = parse_registered_solver_config(r_.solver);
     r_.solver = solver_config_string(options.solver);
-    make_linear_solver(options.solver);  // unknown names fail before any work
 
     // The folder is made now (its outputs' temporaries live in it) and removed again if the
     // run fails before anything was written into it.
@@ -230,8 +229,8 @@ class FlowCommand : public Command {
     report["elements"] = mesh.element_count();
     report["energy"] = r_.energy;
     report["beta"] = r_.beta;
-    report["beta_normalization"] = to_string(options.beta_normalization);
-    report["scale_invariant"] = options.beta_normalization == BetaNormalization::scale;
+    report["beta_normalization"] = to_string(options.norm.normalization);
+    report["scale_invariant"] = options.norm.normalization == BetaNormalization::scale;
     report["integrator"] = r_.integrator;
     report["steps"] = r_.steps;
     report["handles"] = paths.handle_vertices().size();

@@ -96,9 +96,9 @@ class ParametrizeCommand : public Command {
     const ThreadLimit limit(r.threads);
     ParametrizeOptions options;
     options.method = parse_name<ParametrizeMethod>(r.method);
-    options.beta = r.beta;
-    options.beta_normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
-    options.solver = parse_solver_config(r.solver);
+    options.norm.beta = r.beta;
+    options.norm.normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
+    options.solver = parse_registered_solver_config(r.solver);
     r.solver = solver_config_string(options.solver);
     options.iteration.iterations = r.iterations;
     options.iteration.tolerance = r.tolerance;
@@ -125,7 +125,7 @@ class ParametrizeCommand : public Command {
       for (const char* key : {"init", "tutte", "iterations", "tolerance", "max-iterations"})
         options_.refuse(key, "to --method lscm (a linear solve; only arap and slim iterate)");
     }
-    check_beta(options.beta);
+    check_norm_options(options.norm);
     if (r.beta_auto) {
       if (slim) throw InvalidArgument("--beta auto does not apply to --method slim: it never flips (beta only smooths its proxy)");
       beta_search_options(r.beta_max, r.beta_tolerance);  // checked before any work
@@ -133,7 +133,6 @@ class ParametrizeCommand : public Command {
       options_.refuse("beta-max", "without --beta auto");
       options_.refuse("beta-tolerance", "without --beta auto");
     }
-    make_linear_solver(options.solver);
     if (iterative) check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
     // Every output is checked (and its temporary created) before any work; they are renamed
     // into place together at the end, or not at all (the run file may be rewritten: it is read
@@ -204,8 +203,8 @@ class ParametrizeCommand : public Command {
     report["mesh"] = r.mesh_path;
     report["method"] = r.method;
     report["beta"] = beta;
-    report["beta_normalization"] = to_string(options.beta_normalization);
-    report["scale_invariant"] = options.beta_normalization == BetaNormalization::scale;
+    report["beta_normalization"] = to_string(options.norm.normalization);
+    report["scale_invariant"] = options.norm.normalization == BetaNormalization::scale;
     add_solve_keys(report, result, mesh, result.flipped, r.report_elements);
     report["distortion"] = Json{{"conformal", summary_json(result.distortion.conformal)},
                                 {"area", summary_json(result.distortion.area)},

@@ -60,7 +60,7 @@ int main() {
   handles.positions << 0, 0, 0, 1, 2.6, 1.2, 2.4, 2.1;
   sqe::PlanarDeformOptions options;
   options.energy = "arap";
-  options.beta = 0.3;
+  options.norm.beta = 0.3;
   options.iteration.iterations = 10;
   options.solver = sqe::parse_solver_config("sparselu:pivot_threshold=1");
   const sqe::PlanarDeformResult mine = sqe::deform_planar(mesh, handles, options);

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
         // [snippet:fig1]
         PlanarDeformOptions options;
         options.energy = energy;
-        options.beta = beta;
+        options.norm.beta = beta;
         options.iteration.iterations = 14;  // arap: ASAP start + 14 steps, as the authors' demo
         const PlanarDeformResult r = deform_planar(scene.mesh, scene.handles, options);
         // [/snippet:fig1]

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
           soft_handles = moved;
         }
         SurfaceDeformOptions options;
-        options.beta = beta;
+        options.norm.beta = beta;
         options.soft_weight = 10.0;
         options.iteration.iterations = 60;
         const SurfaceDeformResult r = deform_surface(surface, hard_handles, soft_handles, options);

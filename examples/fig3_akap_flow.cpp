@@ -50,7 +50,7 @@ void run(const std::string& name, const Mesh& rest, const HandlePaths& paths, in
   for (const double beta : {0.0, 0.2, 0.4}) {
     // [snippet:fig3]
     FlowOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     options.steps = steps;
     options.integrator = FlowIntegrator::rk4;
     options.solver = parse_solver_config("auto");

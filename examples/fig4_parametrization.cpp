@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
         // [snippet:fig4]
         ParametrizeOptions options;
         options.method = parse_name<ParametrizeMethod>(method);
-        options.beta = beta;
+        options.norm.beta = beta;
         options.iteration.iterations = 50;
         const ParametrizeResult r = parametrize(surface, &pins, options);
         // [/snippet:fig4]

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     for (double beta : {0.25, 0.5}) {
       std::vector<RenderPanel> panels;
       for (const char* regularizer : {"energy-smoothness", "tikhonov-u1", "tikhonov-u2", "tikhonov-d1", "tikhonov-d2"}) {
-        options.beta = beta;
+        options.norm.beta = beta;
         options.regularizer = parse_name<Regularizer>(regularizer);
         const PlanarDeformResult r = deform_planar(scene.mesh, scene.handles, options);
         examples::print_row(regularizer, beta, r);

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
         for (int k = 0; k < 3; ++k) {
           PlanarDeformOptions options;
           options.energy = energy;
-          options.beta = beta;
+          options.norm.beta = beta;
           options.iteration.iterations = 14;
           const HandleSet handles = corner_handles(meshes[k]);
           const PlanarDeformResult r = deform_planar(meshes[k], handles, options);

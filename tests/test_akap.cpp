@@ -348,7 +348,7 @@ FlowResult flow(const Mesh& mesh, const std::string& paths_text, int steps, Flow
   FlowOptions options;
   options.steps = steps;
   options.integrator = integrator;
-  options.beta = beta;
+  options.norm.beta = beta;
   return continuous_deformation(mesh, read_handle_paths(path, mesh), options);
 }
 

@@ -40,7 +40,7 @@ TEST_P(ArapRigid, RigidMotionOfTheHandlesMovesTheMeshRigidly) {
   for (int h = 0; h < 3; ++h) handles.positions.row(h) = expected.row(handles.vertices[h]);
   PlanarDeformOptions options;
   options.energy = "arap";
-  options.beta = GetParam();
+  options.norm.beta = GetParam();
   options.iteration.iterations = 5;
   const PlanarDeformResult r = deform_planar(mesh, handles, options);
   EXPECT_LT((r.result.positions - expected).cwiseAbs().maxCoeff(), 1e-10);
@@ -148,7 +148,7 @@ TEST(PlanarEnergies, HandlesAtRestGiveTheRestMeshForEveryEnergyAndBeta) {
     for (double beta : {0.0, 0.3, 0.7}) {
       PlanarDeformOptions options;
       options.energy = energy;
-      options.beta = beta;
+      options.norm.beta = beta;
       options.iteration.iterations = 3;
       const PlanarDeformResult r = deform_planar(mesh, handles, options);
       EXPECT_LT((r.result.positions - mesh.vertices).cwiseAbs().maxCoeff(), 1e-11) << energy << " " << beta;

@@ -1,7 +1,9 @@
 // ASAP (sec. 5.1): the local operator, zero-energy solutions for every beta, an analytic energy.
 #include <Eigen/Geometry>
 
+#include "sqe/apps/beta_search.h"
 #include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/energies/deformation_gradient.h"
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energy_minimizer.h"
@@ -211,6 +213,35 @@ TEST(Larap, IdentityHasZeroEnergyRotationDoesNot) {
   const Eigen::Matrix2d R = Eigen::Rotation2Dd(EIGEN_PI / 2).toRotationMatrix();
   const Eigen::MatrixXd r = minimizer.residual(transformed(mesh.vertices, R, Eigen::Vector2d::Zero()));
   EXPECT_NEAR(norm.integral_part(r), 50.0, 1e-10);
+}
+
+TEST(PlanarPipeline, TheNormOptionsReachW_nWholeFacetWeightsIncluded) {
+  // The pipeline's one SmoothingNormOptions goes to W_n as given: facet weights of zero leave
+  // (1 - beta) A_n, whose minimiser with hard handles is beta = 0's; weights of one are W_n's.
+  const Mesh mesh = test::jittered_grid(8, 6, 4);
+  HandleSet handles;
+  handles.vertices = {0, 8, 54, 62};
+  handles.positions = mesh.vertices(handles.vertices, Eigen::all);
+  handles.positions.row(3) += Eigen::RowVector2d(1.0, 2.0);
+  PlanarDeformOptions plain;
+  const Eigen::MatrixXd unsmoothed = deform_planar(mesh, handles, plain).result.positions;
+  PlanarDeformOptions options;
+  options.norm.beta = 0.5;
+  const Eigen::MatrixXd smoothed = deform_planar(mesh, handles, options).result.positions;
+  const Index facets = interior_facets(mesh).count();
+  options.norm.facet_weights = Eigen::VectorXd::Ones(facets);
+  EXPECT_EQ(deform_planar(mesh, handles, options).result.positions, smoothed);
+  options.norm.facet_weights = Eigen::VectorXd::Zero(facets);
+  EXPECT_LT((deform_planar(mesh, handles, options).result.positions - unsmoothed).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_GT((smoothed - unsmoothed).cwiseAbs().maxCoeff(), 1e-3);
+  // --beta auto keeps the weights in every trial: with zero weights no beta changes the result.
+  const PlanarBetaSearch found = deform_planar_auto_beta(mesh, handles, options);
+  EXPECT_LT((found.result.result.positions - unsmoothed).cwiseAbs().maxCoeff(), 1e-10);
+  options.norm.facet_weights(0) = -1.0;
+  EXPECT_THROW(deform_planar(mesh, handles, options), InvalidArgument);
+  options.norm.facet_weights = {};
+  options.norm.beta = 1.0;
+  EXPECT_THROW(check_norm_options(options.norm), InvalidArgument);
 }
 
 }  // namespace

@@ -219,11 +219,11 @@ TEST(Assembly, ArapAndParametrisationAreBitIdenticalForOneAndManyThreads) {
     const ThreadLimit limit(threads);
     PlanarDeformOptions options;
     options.energy = "arap";
-    options.beta = 0.3;
+    options.norm.beta = 0.3;
     options.iteration.iterations = 10;
     ParametrizeOptions uv;
     uv.method = ParametrizeMethod::arap;
-    uv.beta = 0.2;
+    uv.norm.beta = 0.2;
     uv.iteration.iterations = 5;
     return std::make_pair(deform_planar(mesh, handles, options).result.positions, parametrize(patch, nullptr, uv).uv);
   };

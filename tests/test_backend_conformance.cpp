@@ -301,7 +301,7 @@ Mesh graded_mesh() {
   return mesh;
 }
 
-/// The two well-posed but ill-conditioned problems cholmod used to refuse (issue 7), built from
+/// Two well-posed but ill-conditioned problems a too strict singularity check would refuse, built from
 /// their matrices: a Poisson problem (G^T A_n G, the cotangent Laplacian) with one soft pin of
 /// weight 1e6 and no hard constraint (pivot ratio 5e-7); ARAP's global step with a second-order
 /// Tikhonov regulariser (tikhonov-u2, beta 0.3) and four corner handles on a graded mesh (1e-7).
@@ -384,7 +384,7 @@ TEST(PivotRatio, LdltAndCholmodReportTheSameMeasure) {
     ASSERT_TRUE(ldlt.pivot_ratio && cholmod.pivot_ratio) << m.name;
     // The pivots depend on the fill-reducing ordering (Eigen's AMD; CHOLMOD's own AMD or METIS,
     // postordered), so the two agree to a factor, not to round-off: measured within 1.5x here,
-    // where the square root the ldlt adapter used to take put them up to 1500x apart.
+    // which a square root of the pivots would put far apart.
     EXPECT_LT(std::abs(std::log2(*ldlt.pivot_ratio / *cholmod.pivot_ratio)), 1.0)
         << m.name << ": ldlt " << *ldlt.pivot_ratio << ", cholmod " << *cholmod.pivot_ratio;
   }

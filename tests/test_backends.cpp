@@ -246,6 +246,26 @@ TEST(Backends, UserBackendsDeclareTheirOwnOptionKeys) {
   EXPECT_EQ(solver->factorization_count(), 2);
 }
 
+TEST(Backends, NamesAreCheckedWithoutMakingASolver) {
+  int made = 0;
+  register_linear_solver("test_counted", [&made](const SolverOptions& o) {
+    ++made;
+    return std::make_unique<RecordingSolver>(o);
+  }, {"fill"});
+  struct Unregister {
+    ~Unregister() { unregister_linear_solver("test_counted"); }
+  } unregister;
+  EXPECT_EQ(parse_registered_solver_config("test_counted:fill=3").backend.at("fill"), "3");
+  check_linear_solver(parse_solver_config("test_counted"));
+  EXPECT_EQ(made, 0);  // checked against the registry, no backend built
+  EXPECT_THROW(parse_registered_solver_config("umfpack"), InvalidArgument);
+  SolverOptions stray = parse_solver_config("ldlt");
+  stray.backend["fill"] = "10";
+  EXPECT_THROW(check_linear_solver(stray), InvalidArgument);
+  make_linear_solver(parse_solver_config("test_counted"));
+  EXPECT_EQ(made, 1);
+}
+
 TEST(Backends, QuadraticProblemTakesAUserSolver) {
   const Fixture f;
   const RowMatrix E = assemble_operator(f.energy);

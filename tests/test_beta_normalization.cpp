@@ -81,8 +81,8 @@ TEST(BetaNormalization, GradientDeformationIsInvariantUnderUniformScaling) {
   for (const std::string energy : {"asap", "arap"}) {
     PlanarDeformOptions options;
     options.energy = energy;
-    options.beta = 0.3;
-    options.beta_normalization = BetaNormalization::gradient;
+    options.norm.beta = 0.3;
+    options.norm.normalization = BetaNormalization::gradient;
     options.iteration.iterations = 5;
     const PlanarDeformResult a = deform_planar(mesh, handles, options), b = deform_planar(scaled, scaled_handles, options);
     const double tolerance = 1e-12 * bounding_box_diagonal(mesh.vertices);
@@ -91,7 +91,7 @@ TEST(BetaNormalization, GradientDeformationIsInvariantUnderUniformScaling) {
     EXPECT_NEAR(b.result.variation_energy / b.result.integral_energy, a.result.variation_energy / a.result.integral_energy,
                 1e-9 * a.result.variation_energy / a.result.integral_energy);
     // The paper's weights are not scale free: the same beta gives another result.
-    options.beta_normalization = BetaNormalization::paper;
+    options.norm.normalization = BetaNormalization::paper;
     const PlanarDeformResult p = deform_planar(mesh, handles, options), q = deform_planar(scaled, scaled_handles, options);
     EXPECT_GT((q.result.positions / s - p.result.positions).cwiseAbs().maxCoeff(), 1e-6) << energy;
   }

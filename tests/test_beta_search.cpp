@@ -106,7 +106,7 @@ struct Bar {
 PlanarDeformOptions planar(const std::string& energy, double beta = 0.0) {
   PlanarDeformOptions o;
   o.energy = energy;
-  o.beta = beta;
+  o.norm.beta = beta;
   o.solver = parse_solver_config("ldlt");
   return o;
 }
@@ -218,7 +218,7 @@ TEST(BetaSearchParametrize, LscmEqualsAFreshRunAtTheChosenBeta) {
   ParametrizeOptions options;
   options.solver = parse_solver_config("ldlt");
   const ParametrizeBetaSearch found = parametrize_auto_beta(patch, nullptr, options);
-  options.beta = found.search.beta;
+  options.norm.beta = found.search.beta;
   const ParametrizeResult fresh = parametrize(patch, nullptr, options);
   EXPECT_LT((fresh.uv - found.result.uv).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_EQ(found.search.distortion_metric, "conformal max");

@@ -1,4 +1,4 @@
-// The boundary surface of a tet mesh (issue 10): closed, the face count of the box subdivision,
+// The boundary surface of a tet mesh: closed, the face count of the box subdivision,
 // outward (its divergence-theorem volume is the sum of the tet volumes), each face on its tet;
 // and the OBJ / PLY writers, which write it for tet meshes.
 #include <Eigen/Geometry>

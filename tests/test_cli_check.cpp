@@ -1,4 +1,4 @@
-// `sqe check` on tet meshes (issue 10): the quality summary in the report, slivers refused unless
+// `sqe check` on tet meshes: the quality summary in the report, slivers refused unless
 // --allow-slivers, inverted tets always refused; .msh input.
 #include <Eigen/Geometry>
 #include <cmath>

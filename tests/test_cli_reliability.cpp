@@ -1,4 +1,4 @@
-// Issue 8: outputs all or nothing and never over an input; degenerate constraints and unchecked
+// Outputs all or nothing and never over an input; degenerate constraints and unchecked
 // options refused up front; results that should not pass unremarked say so on the summary line.
 #include <fcntl.h>
 #include <spawn.h>

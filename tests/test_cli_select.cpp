@@ -1,4 +1,4 @@
-// `sqe select` (issue 12) and region handle files through the program: the explicit list select
+// `sqe select` and region handle files through the program: the explicit list select
 // writes drives `sqe deform` to the same result, bit for bit, as the region file itself.
 #include <fstream>
 #include <sstream>

@@ -155,7 +155,7 @@ TEST(EnergyRegistry, AUsersEnergyRunsThroughThePlanarPipelineByName) {
   const HandleSet handles = bar_handles(mesh, 1.0);
   PlanarDeformOptions poisson;
   poisson.energy = "poisson";
-  poisson.beta = 0.3;
+  poisson.norm.beta = 0.3;
   PlanarDeformOptions options = poisson;
   options.energy = "scaled-poisson";
   const PlanarDeformResult same = deform_planar(mesh, handles, options);
@@ -170,7 +170,7 @@ TEST(EnergyRegistry, AUsersEnergyRunsThroughThePlanarPipelineByName) {
   options.energy_parameters = {{"scale", 2.0}};
   const PlanarBetaSearch found = deform_planar_auto_beta(mesh, handles, options);
   ASSERT_FALSE(found.search.trials.empty());
-  options.beta = found.search.beta;
+  options.norm.beta = found.search.beta;
   EXPECT_LT((found.result.result.positions - deform_planar(mesh, handles, options).result.positions).cwiseAbs().maxCoeff(),
             1e-9);
 }
@@ -184,7 +184,7 @@ TEST(EnergyRegistry, ALocalGlobalEnergyIteratesOnEveryKindOfMesh) {
   const Mesh mesh = test::jittered_grid(8, 6, 2);
   PlanarDeformOptions arap;
   arap.energy = "arap";
-  arap.beta = 0.2;
+  arap.norm.beta = 0.2;
   arap.iteration.iterations = 4;
   PlanarDeformOptions copy = arap;
   copy.energy = "arap-copy";

@@ -53,7 +53,7 @@ TEST_P(GiraffeReference, ReproducesAuthorsSolution) {
   const Handles handles = read_reference_handles(ref + "handles.txt");
   PlanarDeformOptions options;
   options.energy = energy_name;
-  options.beta = std::stod(beta_text);
+  options.norm.beta = std::stod(beta_text);
   options.init = ArapStart::asap;
   options.iteration.iterations = 14;
   const PlanarDeformResult deformed = deform_planar(mesh, {handles.vertices, handles.positions}, options);

@@ -1,4 +1,4 @@
-// The Gmsh .msh reader (issue 10): ASCII 2.2 and 4.1 give the same mesh as the same tets written
+// The Gmsh .msh reader: ASCII 2.2 and 4.1 give the same mesh as the same tets written
 // as Medit; node tags need not be contiguous; lower-dimensional elements are ignored with a note;
 // hostile files are refused with the file and the line.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Handle files with regions (issue 12): box, sphere and boundary selections checked against the
+// Handle files with regions: box, sphere and boundary selections checked against the
 // vertices known from the generators' layouts, exact quarter-turn rotations, roi, and every error
 // with its message.
 #include <algorithm>

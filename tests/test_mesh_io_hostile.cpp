@@ -1,4 +1,4 @@
-// Hostile files (issue 8, "Readers"): huge counts, numbers that are not integers where indices or
+// Hostile files: huge counts, numbers that are not integers where indices or
 // counts belong, overflowing arithmetic. Each is refused quickly, with the file and the line (or
 // the byte offset in binary PLY), and never with a raw library message.
 #include <cstring>

@@ -129,7 +129,7 @@ TEST(LaplacianEditing, TranslatedHandlesTranslateThePlanarMesh) {
   const HandleSet handles = handles_at(mesh, boundary, moved);
   for (const double beta : {0.0, 0.5}) {
     LaplacianDeformOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     const SolveSummary s = deform_laplacian(mesh, handles, {}, options);
     EXPECT_LT((s.result.positions - moved).cwiseAbs().maxCoeff(), 1e-10) << "beta " << beta;
     EXPECT_LT(s.result.energy, 1e-18);
@@ -205,8 +205,8 @@ TEST(PiecewiseLinearSmoothingNorm, ScaleInvariantSolutionScalesWithTheMesh) {
   big_handles.positions *= 10.0;
   for (const bool invariant : {true, false}) {
     LaplacianDeformOptions options;
-    options.beta = 0.5;
-    options.scale_invariant = invariant;
+    options.norm.beta = 0.5;
+    options.norm.scale_invariant = invariant;
     const Eigen::MatrixXd small_u = deform_laplacian(mesh, handles, {}, options).result.positions;
     const Eigen::MatrixXd big_u = deform_laplacian(big, big_handles, {}, options).result.positions;
     const double difference = (big_u / 10.0 - small_u).cwiseAbs().maxCoeff();
@@ -407,7 +407,7 @@ TEST(SpokesAndRimsArap, RigidHandlesGiveTheRigidMotionWithSmoothing) {
   const HandleSet hard = handles_at(mesh, patch_handles(6), moved);
   SurfaceDeformOptions options;
   options.energy = "arap-spokes";
-  options.beta = 0.4;
+  options.norm.beta = 0.4;
   options.init = SurfaceStart::rest;
   options.iteration.tolerance = 1e-14;
   options.iteration.max_iterations = 3000;
@@ -441,7 +441,7 @@ TEST(PerVertexCli, LaplacianDeformsPlanarMeshesAndSurfaces) {
   handles.positions.resize(4, 2);
   handles.positions << 0, 0, 0, 2, 4, 1.5, 3, 3;
   LaplacianDeformOptions options;
-  options.beta = 0.3;
+  options.norm.beta = 0.3;
   const SolveSummary library = deform_laplacian(planar, handles, {}, options);
   EXPECT_LT((back.vertices.leftCols(2) - library.result.positions).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NEAR(json["E_P"].get<double>(), library.result.integral_energy, 1e-9 * library.result.integral_energy);
@@ -486,7 +486,7 @@ TEST(PerVertexCli, ArapSpokesDeformsSurfaces) {
   EXPECT_EQ(json["iterations"], 15);
   SurfaceDeformOptions options;
   options.energy = "arap-spokes";
-  options.beta = 0.2;
+  options.norm.beta = 0.2;
   options.iteration.iterations = 15;
   const SurfaceDeformResult library = deform_surface(mesh, handles, {}, options);
   EXPECT_LT((read_mesh(out).mesh.vertices - library.result.positions).cwiseAbs().maxCoeff(), 1e-9);

@@ -23,7 +23,7 @@ TEST(PlanarEditSession, EditsMatchDeformPlanarWithTheHandlesOfTheMoment) {
   for (const std::string energy : {"asap", "poisson"}) {
     PlanarDeformOptions options;
     options.energy = energy;
-    options.beta = 0.3;
+    options.norm.beta = 0.3;
     options.solver = parse_solver_config("cholmod");
     PlanarEditSession session(mesh, handles_at(mesh, {0, 12, 117}, 0.3), options);
     auto check = [&](const char* step) {

@@ -262,7 +262,7 @@ TEST(Slim, SmoothedProxyStillNeverFlipsAndIsThreadCountIndependent) {
   ParametrizeOptions options;
   options.method = ParametrizeMethod::slim;
   options.iteration.iterations = 8;
-  options.beta = 0.3;
+  options.norm.beta = 0.3;
   const ParametrizeResult all = parametrize(surface, nullptr, options);
   EXPECT_TRUE(all.flipped.empty());
   for (size_t k = 1; k < all.energy_history.size(); ++k) EXPECT_LT(all.energy_history[k], all.energy_history[k - 1]);

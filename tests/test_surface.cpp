@@ -68,7 +68,7 @@ TEST(Lscm, PlanarMeshPinnedAtItsOwnVerticesIsReproduced) {
   for (int p = 0; p < 2; ++p) pins.positions.row(p) = mesh.vertices.row(pins.vertices[p]).head<2>();
   for (double beta : {0.0, 0.3, 0.7}) {
     ParametrizeOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     const ParametrizeResult r = parametrize(mesh, &pins, options);
     EXPECT_LT((r.uv - mesh.vertices.leftCols(2)).cwiseAbs().maxCoeff(), 1e-11) << beta;
     EXPECT_LT(r.result.energy, 1e-20);
@@ -206,8 +206,8 @@ TEST(Lscm, RotationAndUniformScalingGiveTheSameMapUpToTheSameSimilarity) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   for (double beta : {0.0, 0.4}) {
     ParametrizeOptions options;
-    options.beta = beta;
-    options.scale_invariant = beta > 0;  // beta's meaning is tied to the mesh's units otherwise
+    options.norm.beta = beta;
+    options.norm.scale_invariant = beta > 0;  // beta's meaning is tied to the mesh's units otherwise
     const ParametrizeResult base = parametrize(patch, nullptr, options);
     const ParametrizeResult turned = parametrize(rotated(patch, R), nullptr, options);
     const ParametrizeResult grown = parametrize(rotated(patch, R, 2.5), nullptr, options);
@@ -282,7 +282,7 @@ TEST(SurfaceArap, RigidMotionOfAllHandlesIsReproducedForAnyBeta) {
   soft.positions.row(0) = expected.row(80);
   for (double beta : {0.0, 0.3, 0.7}) {
     SurfaceDeformOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     options.iteration.iterations = 40;
     const SurfaceDeformResult r = deform_surface(patch, hard, soft, options);
     EXPECT_LT((r.result.positions - expected).cwiseAbs().maxCoeff(), 1e-6) << beta;

@@ -1,4 +1,4 @@
-// Tet quality in mesh_validation (issue 10): the volume-length ratio of known tets, the sliver
+// Tet quality in mesh_validation: the volume-length ratio of known tets, the sliver
 // rule of ValidationOptions, and the summary sqe check reports.
 #include <cmath>
 #include <sstream>

@@ -27,7 +27,7 @@ TEST_P(Tikhonov, MinimisesItsCombinedEnergy) {
   const Bar bar;
   const double beta = 0.25;
   PlanarDeformOptions options;
-  options.beta = beta;
+  options.norm.beta = beta;
   options.regularizer = parse_name<Regularizer>(GetParam());
   const PlanarDeformResult regularised = deform_planar(bar.mesh, bar.handles, options);
   options.regularizer = Regularizer::none;
@@ -66,7 +66,7 @@ TEST(Tikhonov, FirstOrderChangesAZeroEnergySolutionEnergySmoothnessDoesNot) {
   HandleSet handles = bar.handles;
   for (int h = 0; h < 4; ++h) handles.positions.row(h) = expected.row(handles.vertices[h]);
   PlanarDeformOptions options;
-  options.beta = 0.5;
+  options.norm.beta = 0.5;
   options.regularizer = Regularizer::energy_smoothness;
   const PlanarDeformResult ours = deform_planar(bar.mesh, handles, options);
   EXPECT_LT((ours.result.positions - expected).cwiseAbs().maxCoeff(), 1e-10);

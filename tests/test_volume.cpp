@@ -129,7 +129,7 @@ TEST_P(VolumeRigid, RigidMotionOfTheHandlesMovesTheBoxRigidly) {
         if (init == SurfaceStart::rest && vertices.size() == corners.size()) continue;  // 4 handles from rest: a long way
         VolumeDeformOptions options;
         options.energy = energy;
-        options.beta = GetParam();
+        options.norm.beta = GetParam();
         options.init = init;
         options.iteration.iterations = init == SurfaceStart::rest ? 200 : 5;
         const VolumeDeformResult r = deform_volume(box, handles_at(vertices, expected), {}, options);
@@ -198,7 +198,7 @@ TEST(VolumeArap, EnergyNeverIncreasesOverLocalGlobalSteps) {
       const std::string what = energy + " beta " + std::to_string(beta);
       VolumeDeformOptions options;
       options.energy = energy;
-      options.beta = beta;
+      options.norm.beta = beta;
       options.init = SurfaceStart::rest;
       options.iteration.iterations = 40;
       const VolumeDeformResult r = deform_volume(bar, handles, {}, options);
@@ -234,7 +234,7 @@ TEST(VolumeAsap, ReproducesAUniformScalingThatArapCannot) {
   const HandleSet handles = handles_at(box_boundary(box, Eigen::Vector3d::Ones()), scaled);
   for (double beta : {0.0, 0.3}) {
     VolumeDeformOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     options.init = SurfaceStart::rest;
     options.iteration.iterations = 200;
     options.energy = "asap";
@@ -308,7 +308,7 @@ TEST(VolumeArap, TwistedBarConvergesWithoutInvertedTets) {
   // Recorded (tolerance 1e-6 on the relative energy change, rigid-fit start).
   for (const Case& c : {Case{0.0, 0.05914281908, 68}, Case{0.2, 0.1738781765, 23}}) {
     VolumeDeformOptions options;
-    options.beta = c.beta;
+    options.norm.beta = c.beta;
     options.iteration.tolerance = 1e-6;
     const VolumeDeformResult r = deform_volume(bar, handles, {}, options);
     EXPECT_TRUE(r.converged) << c.beta;
@@ -328,7 +328,7 @@ TEST(VolumeArap, SmoothingRemovesTheInvertedTetsOfASquashedTwist) {
   VolumeDeformOptions options;
   options.iteration.tolerance = 1e-6;
   const VolumeDeformResult plain = deform_volume(bar, handles, {}, options);
-  options.beta = 0.2;
+  options.norm.beta = 0.2;
   const VolumeDeformResult smoothed = deform_volume(bar, handles, {}, options);
   // Measured: 6 inverted tets, max isometric 916, 185 steps; smoothed: none, 1.645, 59 steps.
   EXPECT_TRUE(plain.converged);
@@ -350,7 +350,7 @@ TEST(VolumeArap, RealBarTwistedBy90DegreesHasNoInvertedTets) {
   const HandleSet handles = twisted_bar_handles(bar, 2, 0.5 * M_PI);
   for (double beta : {0.0, 0.2}) {
     VolumeDeformOptions options;
-    options.beta = beta;
+    options.norm.beta = beta;
     options.iteration.tolerance = 1e-6;
     const VolumeDeformResult r = deform_volume(bar, handles, {}, options);
     EXPECT_TRUE(r.converged) << beta;
@@ -360,7 +360,7 @@ TEST(VolumeArap, RealBarTwistedBy90DegreesHasNoInvertedTets) {
   // Twisted and pushed in by half its length (docs/volumes.md): beta = 0.2 stays free of inverted
   // tets (beta = 0 measured: 37 inverted at the 1000-step cap).
   VolumeDeformOptions options;
-  options.beta = 0.2;
+  options.norm.beta = 0.2;
   options.iteration.tolerance = 1e-6;
   const VolumeDeformResult r = deform_volume(bar, twisted_bar_handles(bar, 2, 0.5 * M_PI, 0.5), {}, options);
   EXPECT_TRUE(r.converged);

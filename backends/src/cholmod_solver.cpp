@@ -83,17 +83,15 @@ constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 
 /// split=auto splits the factorisation in two halves (cholmod_bisected.h) from this many
 /// unknowns on, when ordering is auto. Below it METIS's bisection costs about what the second
-/// thread saves (LSCM of 160k triangles, 162k unknowns: analysis and factorisation 0.46 s whole,
-/// 0.36 s split: bisection 0.085 s, the halves' analysis 0.075 s and factorisation 0.20 s).
+/// thread saves (docs/benchmarks.md).
 constexpr Eigen::Index kSplitFromUnknowns = 50000;
 /// The largest separator split=auto takes: its dense blocks (S and the two T_k) take 24 s^2
-/// bytes (4000: 384 MB). Measured separators: LSCM of 160k triangles 276; planar ASAP (n = 4)
-/// 250k triangles 710 at beta 0 and 1064 at beta 0.4, 1M triangles 1416 and 2138.
+/// bytes; the separators of the meshes the benchmarks run are well below it (docs/benchmarks.md).
 constexpr Eigen::Index kLargestAutoSeparator = 4000;
 /// split=auto also factorises whole when the separator's dense step (~s^3 flops) would exceed
-/// this share of the halves' factorisation flops (1M ASAP at beta 0.4: 9.8e9 of ~2e11).
+/// this share of the halves' factorisation flops.
 constexpr double kLargestDenseShare = 0.25;
-/// The largest separator split=always takes (memory: 24 s^2 bytes, 864 MB).
+/// The largest separator split=always takes (memory: 24 s^2 bytes).
 constexpr Eigen::Index kLargestSeparator = 6000;
 
 /// `matrix`, or a compressed copy of it kept in `copy` when it is not: the split reads the

@@ -39,6 +39,14 @@ LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double to
   return o;
 }
 
+/// W_n's options of a call: beta and the scale-invariant flag.
+SmoothingNormOptions norm_of(double beta, bool scale_invariant) {
+  SmoothingNormOptions norm;
+  norm.beta = beta;
+  norm.scale_invariant = scale_invariant;
+  return norm;
+}
+
 /// The registered energy `text` ("NAME[:key=value,...]"; empty: the kind's default) for a mesh
 /// of `kind`, its options resolved into `parameters`.
 EnergyDescription chosen_energy(const std::string& text, MeshKind kind, EnergyParameters& parameters) {
@@ -60,7 +68,7 @@ HandleSet handle_set(const py::handle& vertices, const py::handle& targets, cons
 }
 
 py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, const py::object& targets,
-                                const std::string& energy, double beta, bool scale_invariant, const std::string& regularizer,
+                                const std::string& energy, const SmoothingNormOptions& norm, const std::string& regularizer,
                                 const SolverOptions& solver, const LocalGlobalOptions& iteration, const std::string& init,
                                 const py::object& soft_handles, const py::object& soft_targets, double soft_weight) {
   SurfaceDeformOptions options;
@@ -79,8 +87,8 @@ py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, con
     throw InvalidArgument("soft_handles and soft_targets go together: give both or neither");
   if (!soft_handles.is_none())
     soft = handle_set(soft_handles, soft_targets, "soft_handles", "soft_targets", mesh.vertex_count(), 3);
-  options.beta = reg == Regularizer::none ? 0.0 : beta;
-  options.scale_invariant = scale_invariant;
+  options.norm = norm;
+  if (reg == Regularizer::none) options.norm.beta = 0.0;
   options.solver = solver;
   options.iteration = iteration;
   options.soft_weight = soft_weight;
@@ -94,7 +102,7 @@ py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, con
   py::dict report = solve_report(result, mesh, flipped);
   report["surface"] = true;
   report["energy"] = energy.empty() ? description.name : energy;
-  report["beta"] = options.beta;
+  report["beta"] = options.norm.beta;
   report["handles"] = hard.vertices.size();
   report["soft_handles"] = soft.vertices.size();
   report["max_handle_residual"] = result.max_handle_residual;
@@ -111,12 +119,10 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
   if (!energy.empty() && !is_energy_name(parse_energy_choice(energy).name))  // fails before any work
     throw InvalidArgument("unknown energy '" + parse_energy_choice(energy).name + "'; known energies: " +
                           join_names(energy_names()));
-  options.beta = beta;
-  options.scale_invariant = scale_invariant;
+  options.norm = norm_of(beta, scale_invariant);
   options.regularizer = parse_name<Regularizer>(regularizer);
-  options.solver = parse_solver_config(solver_config);
-  make_linear_solver(options.solver);  // unknown names fail before any work
-  check_beta(options.beta);
+  options.solver = parse_registered_solver_config(solver_config);
+  check_norm_options(options.norm);
   const LocalGlobalOptions iteration = stopping_rule(iterations, tolerance, max_iterations);
   const ThreadLimit limit(checked_threads(threads));
 
@@ -126,7 +132,7 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
   try {
     mesh = to_planar(input);
   } catch (const MeshError&) {
-    return deform_surface_arrays(input, handles, targets, energy, beta, scale_invariant, regularizer, options.solver,
+    return deform_surface_arrays(input, handles, targets, energy, options.norm, regularizer, options.solver,
                                  iteration, init, soft_handles, soft_targets, soft_weight);
   }
   if (!soft_handles.is_none()) throw InvalidArgument("soft handles are for surfaces; the mesh is planar");
@@ -168,11 +174,9 @@ py::tuple parametrize_arrays(const py::object& V, const py::object& F, const std
   ParametrizeOptions options;
   options.method = parse_name<ParametrizeMethod>(method);
   options.init = parse_name<ParametrizeStart>(init);
-  options.beta = beta;
-  check_beta(beta);
-  options.scale_invariant = scale_invariant;
-  options.solver = parse_solver_config(solver_config);
-  make_linear_solver(options.solver);
+  options.norm = norm_of(beta, scale_invariant);
+  check_norm_options(options.norm);
+  options.solver = parse_registered_solver_config(solver_config);
   options.iteration = stopping_rule(iterations, tolerance, max_iterations);
   const ThreadLimit limit(checked_threads(threads));
 

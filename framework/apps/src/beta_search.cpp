@@ -116,14 +116,12 @@ class KeptMinimizer {
 /// The W_n of every trial: the current one, replaced only after the minimizers refer to the next.
 class TrialNorms {
  public:
-  TrialNorms(const Mesh& mesh, bool scale_invariant, BetaNormalization normalization)
-      : mesh_(mesh), scale_invariant_(scale_invariant), normalization_(normalization) {}
+  /// Every trial's W_n is `options` with the trial's beta.
+  TrialNorms(const Mesh& mesh, const SmoothingNormOptions& options) : mesh_(mesh), options_(options) {}
   /// W_n of `beta`, kept with the previous one until the next call.
   const SmoothingNorm& next(double beta) {
-    SmoothingNormOptions options;
+    SmoothingNormOptions options = options_;
     options.beta = beta;
-    options.scale_invariant = scale_invariant_;
-    options.normalization = normalization_;
     options.facet_pattern_at_zero = true;  // one analysis for beta = 0 and every beta > 0
     previous_ = std::move(current_);
     current_ = std::make_unique<SmoothingNorm>(mesh_, options);
@@ -132,8 +130,7 @@ class TrialNorms {
 
  private:
   const Mesh& mesh_;
-  bool scale_invariant_;
-  BetaNormalization normalization_;
+  SmoothingNormOptions options_;
   std::unique_ptr<SmoothingNorm> current_, previous_;
 };
 
@@ -168,7 +165,7 @@ PlanarBetaSearch deform_planar_auto_beta(const Mesh& mesh, const HandleSet& hand
   const VertexConstraints constraints = VertexConstraints::of(handles);
   const auto energy = make_energy(description, mesh, options.energy_parameters);
   if (!iterates) check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", stage);
-  TrialNorms norms(mesh, options.scale_invariant, options.beta_normalization);
+  TrialNorms norms(mesh, options.norm);
   KeptMinimizer kept;
   std::vector<PlanarDeformResult> results;
 
@@ -235,7 +232,7 @@ SurfaceBetaSearch deform_surface_auto_beta(const Mesh& surface, const HandleSet&
   const auto energy = make_energy(description, surface, options.energy_parameters);
   const std::string stage = options.energy + " surface";
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
-  TrialNorms norms(surface, options.scale_invariant, options.beta_normalization);
+  TrialNorms norms(surface, options.norm);
   KeptMinimizer kept;
   std::vector<SurfaceDeformResult> results;
 
@@ -281,7 +278,7 @@ ParametrizeBetaSearch parametrize_auto_beta(const Mesh& surface, const HandleSet
     check_targets_distinct(pins, lscm.constrained_vertices_needed(), "pins", "lscm");
   const VertexConstraints lscm_constraints = VertexConstraints::of(pins);
   HandleSet arap_pins;  // fixed by the first trial (the default pins: the first, where its start put it)
-  TrialNorms norms(surface, options.scale_invariant, options.beta_normalization);
+  TrialNorms norms(surface, options.norm);
   KeptMinimizer kept_lscm, kept_arap;
   std::vector<ParametrizeResult> results;
 

@@ -49,13 +49,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-SmoothingNormOptions norm_options(const FlowOptions& options) {
-  SmoothingNormOptions norm;
-  norm.beta = options.beta;
-  norm.scale_invariant = options.scale_invariant;
-  norm.normalization = options.beta_normalization;
-  return norm;
-}
+SmoothingNormOptions norm_options(const FlowOptions& options) { return options.norm; }
 
 /// The velocity solves of one flow: the minimizer is made at the first solve (analysis and
 /// factorisation) and refactorised for the AKAP energy of every later shape.
@@ -130,8 +124,7 @@ FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, co
   if (!rest.is_planar() && !rest.is_tetrahedral())
     throw MeshError("continuous deformation needs a planar triangle mesh or a tetrahedral mesh, not a surface");
   if (options.steps < 1) throw InvalidArgument("the flow needs steps >= 1, got " + std::to_string(options.steps));
-  if (!(options.beta >= 0.0 && options.beta < 1.0))
-    throw InvalidArgument("beta must be in [0, 1), got " + std::to_string(options.beta));
+  check_norm_options(options.norm);
   if (paths.dimension != rest.dimension())
     throw InvalidArgument("the handle paths are " + std::to_string(paths.dimension) + "D, the mesh " +
                           std::to_string(rest.dimension()) + "D");

@@ -126,13 +126,9 @@ Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm
 ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
-  SmoothingNormOptions norm_options;
-  norm_options.beta = options.beta;
-  norm_options.scale_invariant = options.scale_invariant;
-  norm_options.normalization = options.beta_normalization;
   // The norm's interior edges serve the boundary loops, the topology check and the default pins
-  // too (one sort of all half-edges: ~11 ms at 160k triangles, not two).
-  const SmoothingNorm norm(surface, norm_options);
+  // too (one sort of all half-edges, not two).
+  const SmoothingNorm norm(surface, options.norm);
   const std::vector<std::vector<Index>> loops = boundary_loops(surface, norm.facets());
   check_disk_topology(surface, loops, norm.facets().count(), "");
   ParametrizeResult out;

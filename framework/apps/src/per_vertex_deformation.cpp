@@ -31,7 +31,10 @@ SolveSummary deform_per_vertex(const Energy& energy, const HandleSet& hard, cons
   if (!has_positions_of(hard, d) || !has_positions_of(soft, d))
     throw InvalidArgument(stage + " handles need one position of " + std::to_string(d) + " coordinates per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
-  const PiecewiseLinearSmoothingNorm norm(mesh, PiecewiseLinearSmoothingNormOptions{options.beta, options.scale_invariant, options.beta_normalization});
+  if (options.norm.facet_weights.size() != 0)
+    throw InvalidArgument(stage + ": facet weights are for the per-element W_n, not the per-vertex one");
+  const PiecewiseLinearSmoothingNorm norm(
+      mesh, PiecewiseLinearSmoothingNormOptions{options.norm.beta, options.norm.scale_invariant, options.norm.normalization});
   const EnergyMinimizer minimizer(energy, norm, VertexConstraints::of(hard, soft, options.soft_weight), options.solver);
   SolveSummary out;
   solve_linear_into(out, minimizer, hard.positions, soft.positions, stage);

@@ -23,7 +23,7 @@ std::unique_ptr<Energy> make_linear_planar_energy(const std::string& energy, con
 std::vector<std::string> planar_deformation_energies() { return energy_names(MeshKind::planar); }
 
 void check_planar_names(const PlanarDeformOptions& options) {
-  check_beta(options.beta);
+  check_norm_options(options.norm);
   resolve_energy_parameters(find_energy(options.energy, MeshKind::planar), options.energy_parameters);
 }
 
@@ -39,10 +39,8 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   if (tikhonov) regularizer = parse_tikhonov(to_string(options.regularizer));
   PlanarDeformResult out;
   auto t0 = std::chrono::steady_clock::now();
-  SmoothingNormOptions norm_options;
-  norm_options.beta = smoothing ? options.beta : 0.0;
-  norm_options.scale_invariant = options.scale_invariant;
-  norm_options.normalization = options.beta_normalization;
+  SmoothingNormOptions norm_options = options.norm;
+  if (!smoothing) norm_options.beta = 0.0;  // none and Tikhonov: A_n, beta weighs the baseline
   const SmoothingNorm norm(mesh, norm_options);
   out.smoothing_norm_seconds = seconds_since(t0);
   const VertexConstraints constraints = VertexConstraints::of(handles);
@@ -55,14 +53,12 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
   if (per_vertex) {
     // Per vertex (sec. 4.2): its own norm, W_n of the piecewise-linear setting.
     LaplacianDeformOptions laplacian;
-    laplacian.beta = smoothing ? options.beta : 0.0;
-    laplacian.scale_invariant = options.scale_invariant;
-    laplacian.beta_normalization = options.beta_normalization;
+    laplacian.norm = norm_options;
     laplacian.solver = options.solver;
     static_cast<SolveSummary&>(out) = deform_per_vertex(*energy, handles, HandleSet{}, laplacian, stage);
   } else if (description.solve == EnergySolve::linear) {
     check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", stage);
-    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
+    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.norm.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
     solve_linear_into(out, minimizer, handles.positions, {}, stage);
   } else {
@@ -71,7 +67,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
       const std::string start_stage = stage + " start (" + to_string(options.init) + ")";
       const auto initial = make_linear_planar_energy(to_string(options.init), mesh);
       check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles", "the " + start_stage);
-      const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.beta) : ExtraRows{};
+      const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.norm.beta) : ExtraRows{};
       const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
       SolveSummary solved;
       solve_linear_into(solved, init, handles.positions, {}, start_stage);
@@ -80,7 +76,7 @@ PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, con
     } else {
       for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
     }
-    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.beta) : ExtraRows{};
+    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.norm.beta) : ExtraRows{};
     const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
     iterate_into(out, minimizer, start, handles.positions, {}, options.iteration, stage + " global step");
   }

@@ -29,10 +29,7 @@ PlanarEditSession::PlanarEditSession(const Mesh& planar_mesh, const HandleSet& h
   energy_ = make_linear_planar_energy(options.energy, mesh_, options.energy_parameters);  // throws for arap, laplacian
   coupled_ = energy_->form() == EnergyForm::coupled;
   check_constraints_fix_kernel(mesh_, handles.vertices, energy_->constrained_vertices_needed());
-  SmoothingNormOptions norm_options;
-  norm_options.beta = options.beta;
-  norm_options.scale_invariant = options.scale_invariant;
-  norm_ = std::make_unique<SmoothingNorm>(mesh_, norm_options);
+  norm_ = std::make_unique<SmoothingNorm>(mesh_, options.norm);
   E_ = assemble_operator(*energy_);
   targets_ = assemble_target(*energy_);
   problem_ = std::make_unique<EditableQuadraticProblem>(E_, *norm_, Constraints{unknowns_of(handles.vertices), {}, {}},

@@ -55,20 +55,14 @@ SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, c
   const auto energy = make_energy(description, surface, options.energy_parameters);
   if (description.discretisation == Discretisation::per_vertex) {
     LaplacianDeformOptions laplacian;
-    laplacian.beta = options.beta;
-    laplacian.scale_invariant = options.scale_invariant;
-    laplacian.beta_normalization = options.beta_normalization;
+    laplacian.norm = options.norm;
     laplacian.solver = options.solver;
     laplacian.soft_weight = options.soft_weight;
     static_cast<SolveSummary&>(out) = deform_per_vertex(*energy, hard, soft, laplacian, options.energy);
     record_handle_residual();
     return out;
   }
-  SmoothingNormOptions norm_options;
-  norm_options.beta = options.beta;
-  norm_options.scale_invariant = options.scale_invariant;
-  norm_options.normalization = options.beta_normalization;
-  const SmoothingNorm norm(surface, norm_options);
+  const SmoothingNorm norm(surface, options.norm);
   const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
   const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
   const Eigen::MatrixXd start = deformation_start(surface, hard, soft, options.init);

@@ -15,12 +15,8 @@ VolumeDeformResult deform_volume(const Mesh& tets, const HandleSet& hard, const 
   if (!has_positions_of(hard, 3) || !has_positions_of(soft, 3))
     throw InvalidArgument("volume handles need one 3D position per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
-  check_beta(options.beta);
-  SmoothingNormOptions norm_options;
-  norm_options.beta = options.beta;
-  norm_options.scale_invariant = options.scale_invariant;
-  norm_options.normalization = options.beta_normalization;
-  const SmoothingNorm norm(tets, norm_options);  // interior faces, B = face areas, A = volumes
+  check_norm_options(options.norm);
+  const SmoothingNorm norm(tets, options.norm);  // interior faces, B = face areas, A = volumes
   const EnergyDescription description = find_energy(options.energy, MeshKind::tet);
   if (description.discretisation != Discretisation::per_element)
     throw InvalidArgument("volume deformation needs a per-element energy, not " + options.energy);

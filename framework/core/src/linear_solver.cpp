@@ -198,7 +198,10 @@ std::vector<std::string> linear_solver_option_keys(const std::string& name) {
   return entry ? entry->option_keys : std::vector<std::string>{};
 }
 
-std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
+namespace {
+
+/// The registry entry of options.name after the checks of check_linear_solver.
+Entry checked_entry(const SolverOptions& options) {
   const std::string invalid = options.validate();
   if (!invalid.empty()) throw InvalidArgument("solver options: " + invalid);
   const auto entry = find_entry(options.name);
@@ -212,7 +215,22 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
   for (const auto& item : options.backend)
     if (!contains(entry->option_keys, item.first))
       throw InvalidArgument("solver '" + options.name + "' has no option '" + item.first + "'");
-  auto solver = entry->factory(options);
+  return *entry;
+}
+
+}  // namespace
+
+void check_linear_solver(const SolverOptions& options) { checked_entry(options); }
+
+SolverOptions parse_registered_solver_config(const std::string& config) {
+  SolverOptions options = parse_solver_config(config);
+  check_linear_solver(options);
+  return options;
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
+  const Entry entry = checked_entry(options);
+  auto solver = entry.factory(options);
   if (!solver) throw InvalidArgument("solver '" + options.name + "': the factory returned no solver");
   return solver;
 }

@@ -105,7 +105,7 @@ std::uint64_t mesh_fingerprint(const Mesh& mesh) {
     return hash;
   };
   // FNV-1a of fixed 64 KiB chunks in parallel, then of the chunk hashes in order: the same value
-  // for any number of threads (a serial FNV of a 1M-triangle mesh is 20 MB, byte by byte).
+  // for any number of threads (a serial FNV would walk the whole mesh byte by byte).
   constexpr size_t kChunk = size_t{1} << 16;
   auto chunked = [&](std::uint64_t hash, const void* data, size_t bytes) {
     const unsigned char* p = static_cast<const unsigned char*>(data);

@@ -260,7 +260,7 @@ void QuadraticProblem::form_and_factorize() {
   if (formed_) {
     norm_->update_normal_matrix(E_, normal, normal_cache_);
   } else {
-    // The refill plan of E^T N E is about as large as E^T N E itself (312 MB at 1M triangles)
+    // The refill plan of E^T N E is about as large as E^T N E itself
     // and only a refactorize uses it: the first formation keeps none (it is gone before the
     // factorisation, the memory peak), the first refactorize keeps one for the next.
     std::unique_ptr<NormalMatrixCache> none;

@@ -89,6 +89,14 @@ Eigen::VectorXd weighted_facet_jumps(const InteriorFacets& facets, const Eigen::
 
 }  // namespace
 
+void check_norm_options(const SmoothingNormOptions& options) {
+  check_beta(options.beta);
+  effective_normalization(options.scale_invariant, options.normalization);
+  for (Eigen::Index e = 0; e < options.facet_weights.size(); ++e)
+    if (!(std::isfinite(options.facet_weights(e)) && options.facet_weights(e) >= 0.0))
+      throw InvalidArgument("facet weight " + std::to_string(e) + " must be finite and >= 0");
+}
+
 BetaNormalization effective_normalization(bool scale_invariant, BetaNormalization normalization) {
   if (!scale_invariant) return normalization;
   if (normalization == BetaNormalization::gradient)
@@ -129,16 +137,13 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
       normalization_(effective_normalization(options.scale_invariant, options.normalization)),
       facets_(interior_facets(mesh)),
       areas_(element_measures(mesh)) {
-  check_beta(options.beta);
+  check_norm_options(options);
   facet_weights_ = normalization_ == BetaNormalization::gradient ? facet_gradient_weights(mesh, facets_)
                                                                  : facet_measures(mesh, facets_);
   if (options.facet_weights.size() != 0) {
     if (options.facet_weights.size() != facets_.count())
       throw InvalidArgument("facet_weights has " + std::to_string(options.facet_weights.size()) +
                             " entries, the mesh has " + std::to_string(facets_.count()) + " interior facets");
-    for (Index e = 0; e < facets_.count(); ++e)
-      if (!std::isfinite(options.facet_weights(e)) || options.facet_weights(e) < 0.0)
-        throw InvalidArgument("facet weight " + std::to_string(e) + " must be finite and >= 0");
     facet_weights_ = facet_weights_.cwiseProduct(options.facet_weights);
   }
   if (normalization_ == BetaNormalization::scale) facet_weights_ *= mean_edge_length(mesh);

@@ -43,7 +43,8 @@ struct HalfFacet {
 /// bucket (readers and Mesh checks refuse them earlier; this keeps the sort safe regardless).
 /// A mesh's half-facets grouped by bucket: bucket b holds those whose smallest vertex is b
 /// (values[start[b] .. start[b + 1]), sorted), the last bucket the out-of-range ones.
-/// (The values uninitialised before the scatter: 28 bytes a half-facet, 84 MB at 1M triangles.)
+/// (The values are left uninitialised before the parallel scatter: a serial zeroing of them
+/// would cost about as much as the scatter.)
 using HalfFacetAllocator = detail::UninitializedAllocator<HalfFacet>;
 using BucketedHalfFacets = detail::Buckets<HalfFacet, HalfFacetAllocator>;
 

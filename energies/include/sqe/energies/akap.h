@@ -3,7 +3,7 @@
 // al. 2011): a velocity field v on a shape x(s) is as close as possible to an infinitesimal rigid
 // motion (a Killing field), whose Jacobian is skew-symmetric.
 //
-// Convention (NOTES.md): F_t = G_t(x) V_t is the transpose of the Jacobian J_t of v on element t,
+// Convention (eq. 12): F_t = G_t(x) V_t is the transpose of the Jacobian J_t of v on element t,
 // with G_t (M x K) the gradient operator of eq. (12) evaluated on the *current* shape x(s), not on
 // the rest mesh. The residual is
 //     r_t = vec(F_t + F_t^T)            (column-wise vec, M*M components, symmetric matrix)

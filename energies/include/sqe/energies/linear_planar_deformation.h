@@ -33,8 +33,8 @@ class AsapEnergy final : public LinearPlanarDeformationEnergy {
   /// (u_i, v_j), the sign given by the direction of edge ij in it times the sign of its area,
   /// so only boundary edges keep theirs; and across an interior edge the jumps of grad u and
   /// grad v are both normal to it, so the variation term adds no u-v coupling at all. Half of
-  /// the stored entries of E^T W_n E (factorisation 45 % fewer flops at 250k triangles, beta
-  /// 0.4; docs/benchmarks.md for what the orderings cost).
+  /// the stored entries of E^T W_n E, and a factorisation with markedly fewer flops
+  /// (docs/benchmarks.md for what the orderings cost).
   std::shared_ptr<const CancellingCouplings> cancelling_couplings() const override;
 };
 

@@ -5,7 +5,8 @@
 namespace sqe {
 
 /// Least-squares conformal maps (sec. 5.5): coupled, n = 3, d = 2 (u, v per vertex), residual
-/// G_t u + n_t x G_t v (zero for an orientation-preserving conformal map; NOTES.md), target 0.
+/// G_t u + n_t x G_t v (zero for an orientation-preserving conformal map, with n_t the outward
+/// normal and G_t of eq. 12), target 0.
 class LscmEnergy final : public Energy {
  public:
   explicit LscmEnergy(Mesh surface);

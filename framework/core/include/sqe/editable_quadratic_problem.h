@@ -33,7 +33,7 @@ struct EditOptions {
   /// factorisation is cheaper (docs/handles.md: p of about 100 to 160 for planar ASAP at 100k and
   /// 1M triangles, cholmod). >= 0; 0 refactorises on every edit.
   Index max_extra_unknowns = 64;
-  /// Z = K^{-1} M (|F0| x p) is kept while |F0| * p <= this many doubles (default 16M = 128 MB);
+  /// Z = K^{-1} M (|F0| x p) is kept while |F0| * p <= this many doubles (default 16M);
   /// beyond, a solve back-substitutes twice instead of multiplying by Z. >= 0.
   Index kept_columns_budget = Index(1) << 24;
   /// An edit that leaves the system singular (the constraints no longer fix the energy's kernel)

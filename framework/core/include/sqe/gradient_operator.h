@@ -12,7 +12,8 @@ namespace sqe {
 /// G_t of element t: m x k, row a = derivative along world axis a, column j = vertex j of the
 /// element (eq. 12 for planar triangles, m = 2; surface triangles and tets: m = 3). For a
 /// function with values U_t (k x d) at the element's vertices, G_t U_t is the m x d gradient,
-/// the transpose of the Jacobian (NOTES.md convention).
+/// the transpose of the Jacobian (the convention of eq. 12: rows are derivatives, columns the
+/// function's components).
 Eigen::MatrixXd element_gradient(const Mesh& mesh, Index t);
 
 /// element_gradient(mesh, t) written to the top-left m x k block of `g` (the rest untouched),

@@ -37,11 +37,10 @@ struct DirectOptions {
   /// A factorisation whose pivot ratio min(D) / max(D) (see SolverStatus::pivot_ratio) is at most
   /// singular_pivot_threshold(*this, n) = max(singular_pivot_ratio, 10 n eps) is reported as
   /// numerically singular: its smallest pivot is round-off. In [0, 1); 0 disables the check.
-  /// The n-dependent part is there because round-off pivots grow with n: a Laplacian with no
-  /// constraint measures 1e-16..1e-14 at n <= 1e4 but 4e-12 at n = 9e4 (ldlt). Well-posed but
-  /// ill-conditioned systems measure far above both: a Poisson problem with one soft pin of
-  /// weight 1e6 5e-7, ARAP with a Tikhonov regulariser on a graded mesh 1e-7, LSCM on 640k faces
-  /// 1e-7 (threshold 1.4e-9 there).
+  /// The n-dependent part is there because round-off pivots grow with n; well-posed but
+  /// ill-conditioned systems (a stiff soft pin, a Tikhonov regulariser on a graded mesh, large
+  /// LSCM problems) have pivot ratios orders of magnitude above both terms
+  /// (tests/test_backend_conformance.cpp).
   double singular_pivot_ratio = 1e-12;
   bool operator==(const DirectOptions& other) const { return singular_pivot_ratio == other.singular_pivot_ratio; }
 };
@@ -116,7 +115,7 @@ class LinearSolver {
   /// A hint that many solves with this factorisation follow (a local/global iteration): a
   /// backend may turn its factor into a form that back-substitutes faster, once, at the cost of
   /// about one solve (cholmod: the supernodal factor becomes a simplicial one without the zeros
-  /// of its relaxed supernodes, 1.5-2.2x faster solves with 1-3 right-hand sides). Later solves
+  /// of its relaxed supernodes, whose back-substitution with few right-hand sides is faster). Later solves
   /// equal earlier ones to rounding, not bit for bit. Safe to call with concurrent solves; does
   /// nothing without a valid factorisation. The next factorize starts from the analysis again.
   void prepare_repeated_solves() const;
@@ -172,6 +171,11 @@ std::vector<std::string> linear_solver_option_keys(const std::string& name);
 /// (IterativeOptions) and singular_pivot_ratio (DirectOptions).
 std::vector<std::string> builtin_solver_option_keys();
 
+/// Checks `options` as make_linear_solver does, without making a solver: valid options
+/// (validate()), a registered name (the message lists the names that exist), backend keys the
+/// solver declared. For refusing a bad --solver before any work. Throws InvalidArgument.
+void check_linear_solver(const SolverOptions& options);
+
 /// Creates a solver by options.name from the registry. Throws InvalidArgument for invalid options
 /// (the message of validate()), an unknown name (the message lists the names that exist), a
 /// backend key the solver did not declare, or whatever the solver's factory throws.
@@ -183,6 +187,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options);
 /// a malformed item, a value that does not parse, an unknown key (the message lists the known
 /// ones) or an invalid option. NAME itself is looked up by make_linear_solver.
 SolverOptions parse_solver_config(const std::string& config);
+
+/// parse_solver_config and check_linear_solver: the solver value a program takes from its
+/// --solver option, with its name checked against the registry before any work.
+SolverOptions parse_registered_solver_config(const std::string& config);
 
 /// The config string of `options` in the form parse_solver_config reads, every built-in key
 /// included; parse_solver_config of it gives back equal options (the program records it in run

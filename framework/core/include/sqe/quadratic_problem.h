@@ -142,7 +142,7 @@ class QuadraticProblem {
   /// E^T N E (before elimination and without soft terms).          N x N
   /// A formation that keeps no refill plan (the first one; every one of a norm without a cache,
   /// Norm::update_normal_matrix) frees E^T N E once its blocks are split off, before the
-  /// factorisation (the memory peak: 312 MB of the 1M-triangle ASAP at beta 0.4). The next call
+  /// factorisation (so that the matrix and its factor are never held at once). The next call
   /// forms it again from E and the norm as they are then (the same bits when neither changed
   /// since the factorisation: change E in place after reading it, or refactorize first) and
   /// keeps it until the next formation. Safe with concurrent calls.

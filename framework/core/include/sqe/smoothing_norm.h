@@ -19,8 +19,8 @@ struct SmoothingNormOptions {
   /// on the mesh's units. When true, B is multiplied by the mean edge length, which gives the W_n
   /// of the mesh scaled to unit mean edge length (up to a constant factor that changes no
   /// minimiser): beta then means the same on a mesh and on any scaled copy of it.
-  /// Alias of normalization = scale, kept for existing callers: true selects `scale` (it is an
-  /// error to combine it with normalization = gradient).
+  /// Alias of normalization = scale: true selects `scale` (it is an error to combine it with
+  /// normalization = gradient).
   bool scale_invariant = false;
   /// The normalisation of B (default: the paper's).
   BetaNormalization normalization = BetaNormalization::paper;
@@ -119,5 +119,10 @@ class SmoothingNorm final : public Norm {
 
 /// Checks beta in [0, 1) and throws InvalidArgument saying what it got otherwise.
 void check_beta(double beta);
+
+/// The checks of `options` that need no mesh, the ones SmoothingNorm makes: beta in [0, 1)
+/// (check_beta), scale_invariant not combined with the gradient normalisation, facet weights
+/// finite and >= 0. Throws InvalidArgument saying which is wrong.
+void check_norm_options(const SmoothingNormOptions& options);
 
 }  // namespace sqe

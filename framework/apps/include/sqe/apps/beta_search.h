@@ -72,7 +72,7 @@ void check_beta_search(const BetaSearchOptions& options);
 /// `evaluate` throws.
 BetaSearchResult search_beta(const std::function<BetaTrial(double beta)>& evaluate, const BetaSearchOptions& options = {});
 
-/// deform_planar with beta chosen by search_beta (options.beta is ignored): flips are
+/// deform_planar with beta chosen by search_beta (options.norm.beta is ignored): flips are
 /// flipped_triangles, the distortion metric is the isometric max. Energies asap, larap, poisson
 /// and arap with the energy-smoothness regulariser; others throw InvalidArgument. Throws as
 /// deform_planar otherwise.
@@ -83,7 +83,7 @@ struct PlanarBetaSearch {
 PlanarBetaSearch deform_planar_auto_beta(const Mesh& planar_mesh, const HandleSet& handles,
                                          const PlanarDeformOptions& options, const BetaSearchOptions& search = {});
 
-/// deform_surface with beta chosen by search_beta (options.beta is ignored): flips are
+/// deform_surface with beta chosen by search_beta (options.norm.beta is ignored): flips are
 /// surface_flipped_triangles, the metric the isometric max of surface_distortion. Energies arap
 /// and arap-spokes; laplacian throws InvalidArgument.
 struct SurfaceBetaSearch {
@@ -93,7 +93,7 @@ struct SurfaceBetaSearch {
 SurfaceBetaSearch deform_surface_auto_beta(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
                                            const SurfaceDeformOptions& options, const BetaSearchOptions& search = {});
 
-/// parametrize with beta chosen by search_beta (options.beta is ignored): flips are
+/// parametrize with beta chosen by search_beta (options.norm.beta is ignored): flips are
 /// uv_flipped_triangles, the metric the conformal max (lscm) or the isometric max (arap). ARAP
 /// with the default pins keeps the first pin where the first trial's start put it. Throws
 /// InvalidArgument for slim (it never flips).

@@ -7,7 +7,7 @@
 //
 // W_n is built once on the rest mesh (areas, volumes and facet weights of the rest pose): beta
 // keeps one meaning for the whole flow, W_n is not rebuilt every stage, and it is what the paper
-// prescribes for every energy (NOTES.md); AKAP flows are near-isometric, so rest and current
+// prescribes for every energy (sec. 4.1: W_n depends only on the rest mesh and beta); AKAP flows are near-isometric, so rest and current
 // measures differ little.
 #include <functional>
 #include <vector>
@@ -17,6 +17,7 @@
 #include "sqe/handle_paths.h"
 #include "sqe/linear_solver.h"
 #include "sqe/mesh.h"
+#include "sqe/smoothing_norm.h"
 
 namespace sqe {
 
@@ -69,11 +70,8 @@ struct FlowStep {
 
 struct FlowOptions {
   FlowEnergy energy = FlowEnergy::akap;
-  double beta = 0.0;  // in [0, 1)
-  bool scale_invariant = false;  // alias of beta_normalization = scale
-  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
-  /// scale_invariant above is an alias of BetaNormalization::scale.
-  BetaNormalization beta_normalization = BetaNormalization::paper;
+  /// W_n: beta in [0, 1), its normalisation and per-facet weights (SmoothingNormOptions).
+  SmoothingNormOptions norm;
   SolverOptions solver;
   int steps = 10;  // >= 1, step size 1 / steps
   FlowIntegrator integrator = FlowIntegrator::rk4;

@@ -8,6 +8,7 @@
 #include "sqe/apps/option_names.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
+#include "sqe/smoothing_norm.h"
 
 namespace sqe {
 
@@ -29,11 +30,8 @@ struct ParametrizeOptions {
   /// arap: start from lscm (default, as Liu et al.; same pins and beta) or harmonic (boundary on
   /// a circle of the surface's area, interior harmonic with cotan weights: no crushed interior).
   ParametrizeStart init = ParametrizeStart::lscm;
-  double beta = 0.0;
-  bool scale_invariant = false;  // alias of beta_normalization = scale
-  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
-  /// scale_invariant above is an alias of BetaNormalization::scale.
-  BetaNormalization beta_normalization = BetaNormalization::paper;
+  /// W_n: beta in [0, 1), its normalisation and per-facet weights (SmoothingNormOptions).
+  SmoothingNormOptions norm;
   /// slim: edge weights of the Tutte start (boundary on a circle of the surface's area).
   TutteWeights tutte = TutteWeights::uniform;
   SolverOptions solver;

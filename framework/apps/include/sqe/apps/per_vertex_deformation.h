@@ -4,18 +4,16 @@
 #include "sqe/beta_normalization.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
+#include "sqe/smoothing_norm.h"
 
 #include <string>
 
 namespace sqe {
 
 struct LaplacianDeformOptions {
-  double beta = 0.0;
-  /// PiecewiseLinearSmoothingNormOptions::scale_invariant (A_mn times the squared mean edge length).
-  bool scale_invariant = false;  // alias of beta_normalization = scale
-  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
-  /// scale_invariant above is an alias of BetaNormalization::scale.
-  BetaNormalization beta_normalization = BetaNormalization::paper;
+  /// W_n of sec. 4.2: beta in [0, 1) and its normalisation (SmoothingNormOptions; facet
+  /// weights are for the per-element norm and must be empty here).
+  SmoothingNormOptions norm;
   SolverOptions solver;
   /// Weight of each soft handle (penalty w |u_i - target_i|^2).
   double soft_weight = 1e3;

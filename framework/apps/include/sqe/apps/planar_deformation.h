@@ -11,6 +11,7 @@
 #include "sqe/apps/registered_energy.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
+#include "sqe/smoothing_norm.h"
 
 namespace sqe {
 
@@ -21,11 +22,8 @@ struct PlanarDeformOptions {
   std::string energy = "asap";
   /// The energy's options (EnergyDescription::options), key to value; missing keys take their defaults.
   EnergyParameters energy_parameters;
-  double beta = 0.0;
-  bool scale_invariant = false;  // alias of beta_normalization = scale
-  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
-  /// scale_invariant above is an alias of BetaNormalization::scale.
-  BetaNormalization beta_normalization = BetaNormalization::paper;
+  /// W_n: beta in [0, 1), its normalisation and per-facet weights (SmoothingNormOptions).
+  SmoothingNormOptions norm;
   /// energy-smoothness (W_n, the default), none (beta ignored: A_n) or a Tikhonov baseline:
   /// (1-beta) E_P + beta E_R^T (see tikhonov.h).
   Regularizer regularizer = Regularizer::energy_smoothness;

@@ -9,6 +9,7 @@
 #include "sqe/apps/registered_energy.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
+#include "sqe/smoothing_norm.h"
 
 namespace sqe {
 
@@ -20,11 +21,8 @@ struct SurfaceDeformOptions {
   std::string energy = "arap";
   /// The energy's options (EnergyDescription::options); missing keys take their defaults.
   EnergyParameters energy_parameters;
-  double beta = 0.0;
-  bool scale_invariant = false;  // alias of beta_normalization = scale
-  /// The normalisation of the smoothing norm (BetaNormalization in smoothing_norm.h); the flag
-  /// scale_invariant above is an alias of BetaNormalization::scale.
-  BetaNormalization beta_normalization = BetaNormalization::paper;
+  /// W_n: beta in [0, 1), its normalisation and per-facet weights (SmoothingNormOptions).
+  SmoothingNormOptions norm;
   SolverOptions solver;
   LocalGlobalOptions iteration;
   /// Weight of each soft handle (penalty w |u_i - target_i|^2).
