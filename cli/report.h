@@ -11,8 +11,8 @@
 
 namespace sqe::cli {
 
-/// How many flipped element indices a report lists without --report-elements (a 1M-triangle
-/// run must not write megabytes of indices by default; the mesh output has them as a field).
+/// How many flipped element indices a report lists without --report-elements (a large run must
+/// not write megabytes of indices by default; the mesh output has them as a field).
 constexpr size_t kFlippedListed = 20;
 
 /// {"min", "mean", "max"} of a summary.

@@ -134,10 +134,9 @@ class CholmodSolver final : public LinearSolver {
     set_ordering(llt_.cholmod(), ordering_);
     llt_.analyze_and_keep(matrix);
     // "auto": nested dissection when AMD's factorisation would cost more than about 60 000
-    // flops per unknown. Its analysis takes time in proportion to the unknowns (5-12x AMD's),
-    // what it saves in proportion to the flops; on the measured systems (ASAP 250k / 1M at
-    // beta 0 and 0.4, LSCM 160k / 640k, docs/benchmarks.md) AMD wins below 47 000 flops per
-    // unknown and nested dissection above 70 000.
+    // flops per unknown. Its analysis takes time in proportion to the unknowns (several times
+    // AMD's), what it saves in proportion to the flops, so it pays only for dense enough
+    // factors (docs/benchmarks.md has the systems this threshold was chosen on).
     const cholmod_common& common = llt_.cholmod();
     if (ordering_ == "auto" && llt_.info() == Eigen::Success &&
         common.fl >= kNestedDissectionFlopsPerUnknown * static_cast<double>(matrix.rows())) {

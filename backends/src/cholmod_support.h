@@ -11,8 +11,7 @@ namespace sqe {
 /// While alive, lets OpenMP give the calling thread's parallel regions fewer threads than they
 /// ask for (dynamic adjustment: no more than the idle cores). CHOLMOD's factorisation asks for
 /// CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) in its gather and scatter loops whatever the
-/// machine; on 2 cores beside oneTBB's workers the surplus threads spin and wait (LSCM set-up
-/// of a 91k-triangle disk: ~12 % of it). Those loops write disjoint entries, so the factor has
+/// machine; on few cores beside oneTBB's workers the surplus threads spin and wait. Those loops write disjoint entries, so the factor has
 /// the same bits for any team size. The thread's setting is restored afterwards; the setting is
 /// per thread, so every thread that factorises makes its own.
 class FewerOpenMpThreads {

@@ -141,8 +141,9 @@ bool SolverOptions::is_valid(std::string* error) const {
 
 double singular_pivot_threshold(const DirectOptions& options, Eigen::Index n) {
   if (options.singular_pivot_ratio == 0.0) return 0.0;
-  // Measured: round-off pivots of singular grid Laplacians are about 0.2 n eps; 10 n eps leaves
-  // a margin of 50 below and, at n = 640k, of 70 above the smallest well-posed ratio seen (1e-7).
+  // Round-off pivots of singular problems grow like a small multiple of n eps; 10 n eps stays
+  // well above them and well below the ratios of well-posed, ill-conditioned problems
+  // (tests/test_backend_conformance.cpp).
   const double round_off = 10.0 * static_cast<double>(n) * std::numeric_limits<double>::epsilon();
   return std::max(options.singular_pivot_ratio, round_off);
 }

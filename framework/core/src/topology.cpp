@@ -18,7 +18,7 @@ namespace {
 
 using Triple = std::array<Index, 3>;
 
-// Written out: std::array's == calls memcmp, a tenth of building W_n at 1M triangles.
+// Written out: std::array's == calls memcmp, which is slow in this hot comparison.
 bool same(const Triple& a, const Triple& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
 bool before(const Triple& a, const Triple& b) {
   if (a[0] != b[0]) return a[0] < b[0];

@@ -26,8 +26,8 @@ Eigen::Vector2d singular_values(const Eigen::Matrix2d& F);
 /// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
 /// never a reflection. For det F > 0 and F not close to singular (det F > 1e-6 |F|_F^3) this is
 /// the orthogonal polar factor of F, computed by Higham's scaled Newton iteration
-/// X <- (g X + X^-T / g) / 2 (g = sqrt(|X^-1|_F / |X|_F)), about 6 steps of 3 x 3 inverses: ~5x
-/// cheaper than the SVD, equal to it to round-off (1e-15 relative; not bit for bit). Flat and
+/// X <- (g X + X^-T / g) / 2 (g = sqrt(|X^-1|_F / |X|_F)), a few steps of 3 x 3 inverses:
+/// cheaper than the SVD, equal to it to round-off (not bit for bit). Flat and
 /// inverted F take the same iteration on a completed matrix (try_completed_polar_rotation_3d);
 /// the rest the fixed-size SVD. No heap allocation. (Not an overload of the planar closest_rotation: an
 /// Eigen expression argument would make the call ambiguous.)

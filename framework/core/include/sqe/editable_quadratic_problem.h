@@ -30,8 +30,7 @@ struct EditOptions {
   /// construction-time constraints, extra unknowns 0) when an edit would make p = |released| +
   /// |added| exceed this. Each extra unknown costs one back-substitution at the edit and makes
   /// every solve a little slower; around a factorisation's worth of back-substitutions the new
-  /// factorisation is cheaper (docs/handles.md: p of about 100 to 160 for planar ASAP at 100k and
-  /// 1M triangles, cholmod). >= 0; 0 refactorises on every edit.
+  /// factorisation is cheaper (docs/handles.md measures where). >= 0; 0 refactorises on every edit.
   Index max_extra_unknowns = 64;
   /// Z = K^{-1} M (|F0| x p) is kept while |F0| * p <= this many doubles (default 16M);
   /// beyond, a solve back-substitutes twice instead of multiplying by Z. >= 0.
