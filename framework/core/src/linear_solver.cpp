@@ -141,8 +141,9 @@ bool SolverOptions::is_valid(std::string* error) const {
 
 double singular_pivot_threshold(const DirectOptions& options, Eigen::Index n) {
   if (options.singular_pivot_ratio == 0.0) return 0.0;
-  // Measured: round-off pivots of singular grid Laplacians are about 0.2 n eps; 10 n eps leaves
-  // a margin of 50 below and, at n = 640k, of 70 above the smallest well-posed ratio seen (1e-7).
+  // Round-off pivots of singular problems grow like a small multiple of n eps; 10 n eps stays
+  // well above them and well below the ratios of well-posed, ill-conditioned problems
+  // (tests/test_backend_conformance.cpp).
   const double round_off = 10.0 * static_cast<double>(n) * std::numeric_limits<double>::epsilon();
   return std::max(options.singular_pivot_ratio, round_off);
 }
@@ -198,7 +199,10 @@ std::vector<std::string> linear_solver_option_keys(const std::string& name) {
   return entry ? entry->option_keys : std::vector<std::string>{};
 }
 
-std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
+namespace {
+
+/// The registry entry of options.name after the checks of check_linear_solver.
+Entry checked_entry(const SolverOptions& options) {
   const std::string invalid = options.validate();
   if (!invalid.empty()) throw InvalidArgument("solver options: " + invalid);
   const auto entry = find_entry(options.name);
@@ -212,7 +216,22 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
   for (const auto& item : options.backend)
     if (!contains(entry->option_keys, item.first))
       throw InvalidArgument("solver '" + options.name + "' has no option '" + item.first + "'");
-  auto solver = entry->factory(options);
+  return *entry;
+}
+
+}  // namespace
+
+void check_linear_solver(const SolverOptions& options) { checked_entry(options); }
+
+SolverOptions parse_registered_solver_config(const std::string& config) {
+  SolverOptions options = parse_solver_config(config);
+  check_linear_solver(options);
+  return options;
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options) {
+  const Entry entry = checked_entry(options);
+  auto solver = entry.factory(options);
   if (!solver) throw InvalidArgument("solver '" + options.name + "': the factory returned no solver");
   return solver;
 }

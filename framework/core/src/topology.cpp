@@ -18,7 +18,7 @@ namespace {
 
 using Triple = std::array<Index, 3>;
 
-// Written out: std::array's == calls memcmp, a tenth of building W_n at 1M triangles.
+// Written out: std::array's == calls memcmp, which is slow in this hot comparison.
 bool same(const Triple& a, const Triple& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
 bool before(const Triple& a, const Triple& b) {
   if (a[0] != b[0]) return a[0] < b[0];
@@ -43,7 +43,8 @@ struct HalfFacet {
 /// bucket (readers and Mesh checks refuse them earlier; this keeps the sort safe regardless).
 /// A mesh's half-facets grouped by bucket: bucket b holds those whose smallest vertex is b
 /// (values[start[b] .. start[b + 1]), sorted), the last bucket the out-of-range ones.
-/// (The values uninitialised before the scatter: 28 bytes a half-facet, 84 MB at 1M triangles.)
+/// (The values are left uninitialised before the parallel scatter: a serial zeroing of them
+/// would cost about as much as the scatter.)
 using HalfFacetAllocator = detail::UninitializedAllocator<HalfFacet>;
 using BucketedHalfFacets = detail::Buckets<HalfFacet, HalfFacetAllocator>;
 
