@@ -34,15 +34,7 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
   report["iterations"] = solved.iterations;
   report["converged"] = solved.converged;
   report["energy_history"] = solved.energy_history;
-  if (solved.local_step) {
-    report["local_step"] = to_string(*solved.local_step);
-    report["best_step"] = solved.best_step;
-    report["last_step"] = solved.iterations;
-    report["increases"] = solved.increases;
-    report["longest_increase_run"] = solved.longest_increase_run;
-    report["last_relative_decrease"] = solved.last_relative_decrease;
-    report["fitted_objective"] = solved.fitted_objective;
-  }
+  put_local_step_fields(report, solved);
   report["solver"] = solved.solver;
   report["factorizations"] = solved.factorizations;
   if (solved.pivot_ratio) report["pivot_ratio"] = *solved.pivot_ratio;

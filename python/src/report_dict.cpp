@@ -28,15 +28,7 @@ py::dict solve_report(const SolveSummary& solved, const Mesh& mesh, const std::v
   r["iterations"] = solved.iterations;
   r["converged"] = solved.converged;
   r["energy_history"] = solved.energy_history;
-  if (solved.local_step) {
-    r["local_step"] = to_string(*solved.local_step);
-    r["best_step"] = solved.best_step;
-    r["last_step"] = solved.iterations;
-    r["increases"] = solved.increases;
-    r["longest_increase_run"] = solved.longest_increase_run;
-    r["last_relative_decrease"] = solved.last_relative_decrease;
-    r["fitted_objective"] = solved.fitted_objective;
-  }
+  put_local_step_fields(r, solved);
   r["solver"] = solved.solver;
   r["factorizations"] = solved.factorizations;
   if (solved.pivot_ratio) r["pivot_ratio"] = *solved.pivot_ratio;

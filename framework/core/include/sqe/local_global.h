@@ -106,6 +106,21 @@ struct SolveSummary {
   StageTimes times;                    // all stages summed
 };
 
+/// The local/global fields of `solved`, when it ran a local step, into a report keyed by
+/// strings (the program's JSON report, the Python report dict): local_step, best_step,
+/// last_step, increases, longest_increase_run, last_relative_decrease, fitted_objective.
+template <class Report>
+void put_local_step_fields(Report& report, const SolveSummary& solved) {
+  if (!solved.local_step) return;
+  report["local_step"] = to_string(*solved.local_step);
+  report["best_step"] = solved.best_step;
+  report["last_step"] = solved.iterations;
+  report["increases"] = solved.increases;
+  report["longest_increase_run"] = solved.longest_increase_run;
+  report["last_relative_decrease"] = solved.last_relative_decrease;
+  report["fitted_objective"] = solved.fitted_objective;
+}
+
 /// Records which backend solved `minimizer`'s system in `out`: solver, factorizations, pivot_ratio.
 void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer);
 
