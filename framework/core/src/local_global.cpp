@@ -56,7 +56,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   // next global step.
   StageTimes times;
   // The targets of state x: fitted to x alone (independent), or the coupled descent from the
-  // previous targets `from` (the independent fit of x when there are none). With `energy`, also
+  // better of the previous targets `from` (if any) and that fit. With `energy`, also
   // the energy of x against them (the stopping rule), in the same pass over the sites when the
   // norm allows it (EnergyMinimizer::targets_and_energy).
   auto local_step = [&](const Eigen::MatrixXd& x, const Eigen::MatrixXd* from, double* energy = nullptr) {
