@@ -46,6 +46,7 @@ add_executable(sqe_tests
   test_handle_regions.cpp
   test_cli_select.cpp
   test_energy_registry.cpp
+  test_problems.cpp
 )
 # The CLI tests read its JSON reports.
 find_package(nlohmann_json 3 REQUIRED)

@@ -64,8 +64,8 @@ TEST(PlanarEditSession, BadEdits) {
             "add_handles: vertex 42 out of range [0, 42)");
   EXPECT_EQ(message([&] { session.remove_handles({5}); }), "remove_handles: vertex 5 is not a handle");
   EXPECT_EQ(message([&] { session.remove_handles({6}); }),
-            "remove_handles: vertices 6: remove_hard: removing unknowns 12 and 13 leaves the system singular (2 "
-            "direction(s) without stiffness): the constraints left do not fix the energy's kernel");
+            "remove_handles: vertices 6: remove hard vertices: 1 of 1 connected components is left floating by the "
+            "constraints: component 0 (42 vertices, e.g. vertex 0) has 1 constrained vertices, the energy needs 2");
   EXPECT_EQ(message([&] { session.move_handles(Eigen::MatrixXd::Zero(3, 2)); }),
             "move_handles: positions are 3 x 2, expected 2 x 2 (one row per handle, in the order of handles())");
   EXPECT_EQ(session.handles().vertices, (std::vector<Index>{0, 6}));

@@ -24,6 +24,7 @@ sqe_add_component(core
   src/energy_minimizer.cpp
   src/energy_registry.cpp
   src/local_global.cpp
+  src/problem.cpp
   src/coupled_local_step.cpp
   src/parallelism.cpp)
 target_link_libraries(sqe_core PUBLIC Eigen3::Eigen TBB::tbb)

@@ -7,8 +7,7 @@
 #include <optional>
 
 #include "sqe/apps/deformation_metrics.h"
-#include "sqe/energies/arap_parametrization.h"
-#include "sqe/energies/lscm.h"
+#include "sqe/apps/problems.h"
 #include "sqe/errors.h"
 
 namespace sqe {
@@ -86,64 +85,50 @@ BetaSearchResult search_beta(const std::function<BetaTrial(double beta)>& evalua
 
 namespace {
 
-/// One stage's minimizer kept over the trials: built at the first beta, refactorised with the
-/// norm of every later one. Counts the analyses and factorisations of each trial.
-class KeptMinimizer {
- public:
-  /// Builds the minimizer for `norm` or refactorises it with it; adds this call's analyses and
-  /// factorisations to `trial`. Throws SolverError "stage: why" when the factorisation fails.
-  const EnergyMinimizer& at(const Energy& energy, const SmoothingNorm& norm, const VertexConstraints& constraints,
-                            const SolverOptions& solver, BetaTrial& trial, const std::string& stage) {
-    int analyses = 0, factorizations = 0;
-    if (minimizer_) {
-      analyses = minimizer_->problem().analysis_count();
-      factorizations = minimizer_->problem().factorization_count();
-      minimizer_->refactorize(norm);
+/// The search over one problem object of kind `Kind` (PlanarProblem, SurfaceProblem,
+/// ParametrizationProblem): the first trial (beta = 0) builds it with `make`, every later one
+/// sets its beta (the symbolic analysis kept: the norm keeps the facet pattern at beta = 0) and,
+/// for a local/global energy, starts from the previous trial's result. `measure` fills a trial's
+/// flips and distortion from its result; every trial's result is kept for the chosen one.
+template <class Kind, class Result>
+struct ProblemSearch {
+  std::function<std::unique_ptr<Kind>()> make;
+  std::function<void(const Result&, BetaTrial&)> measure;
+  std::unique_ptr<Kind> problem;
+  std::vector<Result> results;
+  int analyses = 0, factorizations = 0;  // of the trials before
+
+  BetaTrial operator()(double beta) {
+    const auto start = std::chrono::steady_clock::now();
+    BetaTrial trial;
+    if (!problem) {
+      problem = make();
     } else {
-      minimizer_ = std::make_unique<EnergyMinimizer>(energy, norm, constraints, solver);
+      problem->set_beta(beta);
+      if (problem->iterates()) problem->set_start(results.back().result.positions);  // warm start
     }
-    trial.analyses += minimizer_->problem().analysis_count() - analyses;
-    trial.factorizations += minimizer_->problem().factorization_count() - factorizations;
-    if (!minimizer_->factorization_status().success)
-      throw SolverError(stage + ": " + minimizer_->factorization_status().message);
-    return *minimizer_;
+    Result out = problem->solve();
+    trial.analyses = problem->analysis_count() - analyses;
+    trial.factorizations = problem->factorization_count() - factorizations;
+    analyses = problem->analysis_count();
+    factorizations = problem->factorization_count();
+    if (problem->iterates()) {
+      trial.iterations = out.iterations;
+      trial.converged = out.converged;
+    }
+    measure(out, trial);
+    trial.seconds = seconds_since(start);
+    results.push_back(std::move(out));
+    return trial;
   }
-
- private:
-  std::unique_ptr<EnergyMinimizer> minimizer_;
 };
 
-/// The W_n of every trial: the current one, replaced only after the minimizers refer to the next.
-class TrialNorms {
- public:
-  /// Every trial's W_n is `options` with the trial's beta.
-  TrialNorms(const Mesh& mesh, const SmoothingNormOptions& options) : mesh_(mesh), options_(options) {}
-  /// W_n of `beta`, kept with the previous one until the next call.
-  const SmoothingNorm& next(double beta) {
-    SmoothingNormOptions options = options_;
-    options.beta = beta;
-    options.facet_pattern_at_zero = true;  // one analysis for beta = 0 and every beta > 0
-    previous_ = std::move(current_);
-    current_ = std::make_unique<SmoothingNorm>(mesh_, options);
-    return *current_;
-  }
-
- private:
-  const Mesh& mesh_;
-  SmoothingNormOptions options_;
-  std::unique_ptr<SmoothingNorm> current_, previous_;
-};
-
-/// The local/global steps of a trial's solve.
-void note_iteration(BetaTrial& trial, const SolveSummary& summary) {
-  trial.iterations = summary.iterations;
-  trial.converged = summary.converged;
-}
-
-/// The chosen trial's result out of all kept ones, with the search.
-template <typename Result>
-Result take_chosen(std::vector<Result>& results, const BetaSearchResult& search) {
-  return std::move(results.at(search.chosen_trial));
+/// Norm options of the first trial: beta 0 with the facet pattern of every beta > 0, so that
+/// one symbolic analysis serves all trials.
+SmoothingNormOptions first_trial_norm(SmoothingNormOptions norm) {
+  norm.beta = 0.0;
+  norm.facet_pattern_at_zero = true;
+  return norm;
 }
 
 }  // namespace
@@ -160,60 +145,18 @@ PlanarBetaSearch deform_planar_auto_beta(const Mesh& mesh, const HandleSet& hand
     throw InvalidArgument("beta auto is for the per-triangle energies (" + per_element_energy_names(MeshKind::planar) +
                           "), not " + options.energy);
   check_beta_search(search_options);
-  const bool iterates = description.solve == EnergySolve::local_global;
-  const std::string& stage = options.energy;
-  const VertexConstraints constraints = VertexConstraints::of(handles);
-  const auto energy = make_energy(description, mesh, options.energy_parameters);
-  if (!iterates) check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", stage);
-  TrialNorms norms(mesh, options.norm);
-  KeptMinimizer kept;
-  std::vector<PlanarDeformResult> results;
-
-  auto evaluate = [&](double beta) {
-    const auto start = std::chrono::steady_clock::now();
-    BetaTrial trial;
-    PlanarDeformResult out;
-    const SmoothingNorm& norm = norms.next(beta);
-    out.smoothing_norm_seconds = seconds_since(start);
-    if (!iterates) {
-      const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, stage);
-      solve_linear_into(out, minimizer, handles.positions, {}, stage);
-    } else {
-      Eigen::MatrixXd state;
-      if (!results.empty()) {
-        state = results.back().result.positions;  // warm start
-      } else if (options.init != ArapStart::rest) {
-        // The first trial starts as deform_planar does: the linear start of the same beta.
-        const auto initial = make_linear_planar_energy(to_string(options.init), mesh);
-        const std::string start_stage = stage + " start (" + to_string(options.init) + ")";
-        check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles", "the " + start_stage);
-        KeptMinimizer once;
-        const EnergyMinimizer& init = once.at(*initial, norm, constraints, options.solver, trial, start_stage);
-        SolveSummary solved;
-        solve_linear_into(solved, init, handles.positions, {}, start_stage);
-        out.times += solved.times;
-        state = solved.result.positions;
-      } else {
-        state = mesh.vertices;
-        for (size_t h = 0; h < handles.vertices.size(); ++h) state.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
-      }
-      const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, stage + " global step");
-      iterate_into(out, minimizer, state, handles.positions, {}, options.iteration, stage + " global step");
-      note_iteration(trial, out);
-    }
-    out.flipped = flipped_triangles(mesh, out.result.positions);
-    out.distortion = planar_distortion(mesh, out.result.positions);
-    out.max_handle_residual = max_handle_residual(out.result.positions, handles);
+  PlanarDeformOptions first = options;
+  first.norm = first_trial_norm(options.norm);
+  ProblemSearch<PlanarProblem, PlanarDeformResult> trials;
+  trials.make = [&] { return std::make_unique<PlanarProblem>(mesh, handles, first); };
+  trials.measure = [](const PlanarDeformResult& out, BetaTrial& trial) {
     trial.flips = static_cast<long>(out.flipped.size());
     trial.max_distortion = out.distortion.isometric.max;
-    trial.seconds = seconds_since(start);
-    results.push_back(std::move(out));
-    return trial;
   };
   PlanarBetaSearch found;
-  found.search = search_beta(evaluate, search_options);
+  found.search = search_beta(std::ref(trials), search_options);
   found.search.distortion_metric = "isometric max";
-  found.result = take_chosen(results, found.search);
+  found.result = std::move(trials.results.at(found.search.chosen_trial));
   return found;
 }
 
@@ -229,35 +172,18 @@ SurfaceBetaSearch deform_surface_auto_beta(const Mesh& surface, const HandleSet&
     throw InvalidArgument("beta auto is for the per-triangle surface energies (" +
                           per_element_energy_names(MeshKind::surface) + "), not " + options.energy);
   check_beta_search(search_options);
-  const auto energy = make_energy(description, surface, options.energy_parameters);
-  const std::string stage = options.energy + " surface";
-  const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
-  TrialNorms norms(surface, options.norm);
-  KeptMinimizer kept;
-  std::vector<SurfaceDeformResult> results;
-
-  auto evaluate = [&](double beta) {
-    const auto start = std::chrono::steady_clock::now();
-    BetaTrial trial;
-    SurfaceDeformResult out;
-    const SmoothingNorm& norm = norms.next(beta);
-    const EnergyMinimizer& minimizer = kept.at(*energy, norm, constraints, options.solver, trial, stage);
-    const Eigen::MatrixXd state =
-        results.empty() ? deformation_start(surface, hard, soft, options.init) : results.back().result.positions;
-    minimize_into(out, description.solve, minimizer, state, hard.positions, soft.positions, options.iteration, stage);
-    note_iteration(trial, out);
-    out.max_handle_residual =
-        std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
+  SurfaceDeformOptions first = options;
+  first.norm = first_trial_norm(options.norm);
+  ProblemSearch<SurfaceProblem, SurfaceDeformResult> trials;
+  trials.make = [&] { return std::make_unique<SurfaceProblem>(surface, hard, soft, first); };
+  trials.measure = [&](const SurfaceDeformResult& out, BetaTrial& trial) {
     trial.flips = static_cast<long>(surface_flipped_triangles(surface, out.result.positions).size());
     trial.max_distortion = surface_distortion(surface, out.result.positions).isometric.max;
-    trial.seconds = seconds_since(start);
-    results.push_back(std::move(out));
-    return trial;
   };
   SurfaceBetaSearch found;
-  found.search = search_beta(evaluate, search_options);
+  found.search = search_beta(std::ref(trials), search_options);
   found.search.distortion_metric = "isometric max";
-  found.result = take_chosen(results, found.search);
+  found.result = std::move(trials.results.at(found.search.chosen_trial));
   return found;
 }
 
@@ -269,74 +195,19 @@ ParametrizeBetaSearch parametrize_auto_beta(const Mesh& surface, const HandleSet
   check_beta_search(search_options);
   if (options.method == ParametrizeMethod::slim)
     throw InvalidArgument("beta search: slim never flips (beta only smooths its proxy); search lscm or arap");
-  const HandleSet pins = user_pins ? *user_pins : default_pins(surface);
-  if (!has_positions_of(pins, 2)) throw InvalidArgument("pins need one (u, v) per vertex");
   const bool arap = options.method == ParametrizeMethod::arap;
-  const LscmEnergy lscm(surface);
-  const ArapParametrizationEnergy rigid(surface);
-  if (!arap || options.init == ParametrizeStart::lscm)
-    check_targets_distinct(pins, lscm.constrained_vertices_needed(), "pins", "lscm");
-  const VertexConstraints lscm_constraints = VertexConstraints::of(pins);
-  HandleSet arap_pins;  // fixed by the first trial (the default pins: the first, where its start put it)
-  TrialNorms norms(surface, options.norm);
-  KeptMinimizer kept_lscm, kept_arap;
-  std::vector<ParametrizeResult> results;
-
-  auto evaluate = [&](double beta) {
-    const auto start = std::chrono::steady_clock::now();
-    BetaTrial trial;
-    ParametrizeResult out;
-    out.pins = pins;
-    const SmoothingNorm& norm = norms.next(beta);
-    Eigen::MatrixXd state;
-    const bool first = results.empty();
-    if (!arap || (first && options.init == ParametrizeStart::lscm)) {
-      const EnergyMinimizer& conformal = kept_lscm.at(lscm, norm, lscm_constraints, options.solver, trial, "lscm");
-      MinimizerResult r = conformal.solve(pins.positions);
-      if (!r.status.success) throw SolverError("lscm: " + r.status.message);
-      out.times += conformal.setup_times();
-      out.times += r.times;
-      record_solver(out, conformal);
-      state = r.positions;
-      if (!arap) {
-        out.result = std::move(r);
-        out.energy_history = {out.result.energy};
-      }
-    }
-    if (arap) {
-      if (!first) {
-        state = results.back().uv;  // warm start
-      } else if (options.init == ParametrizeStart::harmonic) {
-        state = harmonic_disk_map(surface, norm, options.solver);
-        ++trial.analyses;  // its own minimizer: one analysis, one factorisation
-        ++trial.factorizations;
-      }
-      if (first) {
-        arap_pins = pins;
-        if (!user_pins) {
-          arap_pins.vertices.resize(1);
-          arap_pins.positions = state.row(arap_pins.vertices[0]);
-        }
-      }
-      const EnergyMinimizer& minimizer =
-          kept_arap.at(rigid, norm, VertexConstraints::of(arap_pins), options.solver, trial, "arap");
-      iterate_into(out, minimizer, state, arap_pins.positions, {}, options.iteration, "arap");
-      note_iteration(trial, out);
-      out.pins = arap_pins;
-    }
-    out.uv = out.result.positions;
-    out.flipped = uv_flipped_triangles(surface, out.uv);
-    out.distortion = uv_distortion(surface, out.uv);
+  ParametrizeOptions first = options;
+  first.norm = first_trial_norm(options.norm);
+  ProblemSearch<ParametrizationProblem, ParametrizeResult> trials;
+  trials.make = [&] { return std::make_unique<ParametrizationProblem>(surface, user_pins, first); };
+  trials.measure = [arap](const ParametrizeResult& out, BetaTrial& trial) {
     trial.flips = static_cast<long>(out.flipped.size());
     trial.max_distortion = arap ? out.distortion.isometric.max : out.distortion.conformal.max;
-    trial.seconds = seconds_since(start);
-    results.push_back(std::move(out));
-    return trial;
   };
   ParametrizeBetaSearch found;
-  found.search = search_beta(evaluate, search_options);
+  found.search = search_beta(std::ref(trials), search_options);
   found.search.distortion_metric = arap ? "isometric max" : "conformal max";
-  found.result = take_chosen(results, found.search);
+  found.result = std::move(trials.results.at(found.search.chosen_trial));
   return found;
 }
 

@@ -1,5 +1,6 @@
 #include "sqe/apps/parametrization.h"
 
+#include "sqe/apps/problems.h"
 #include "sqe/apps/slim_parametrization.h"
 
 #include <Eigen/SVD>
@@ -123,11 +124,124 @@ Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm
   return r.positions;
 }
 
-ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
+namespace {
+
+/// LSCM or ARAP parametrisation as an energy description of surfaces (not registered: the
+/// registry's surface energies deform; these map to the plane).
+EnergyDescription parametrization_description(const Mesh& surface, const ParametrizeOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
+  if (options.method == ParametrizeMethod::slim)
+    throw InvalidArgument("slim is not a problem of W_n's form: parametrize runs it");
+  EnergyDescription d;
+  d.mesh_kind = MeshKind::surface;
+  if (options.method == ParametrizeMethod::lscm) {
+    d.name = "lscm";
+    d.solve = EnergySolve::linear;
+    d.make = [](const Mesh& mesh, const EnergyParameters&) { return std::make_unique<LscmEnergy>(mesh); };
+  } else {
+    d.name = "arap";
+    d.solve = EnergySolve::local_global;
+    d.make = [](const Mesh& mesh, const EnergyParameters&) { return std::make_unique<ArapParametrizationEnergy>(mesh); };
+  }
+  return d;
+}
+
+ProblemOptions parametrization_problem_options(const ParametrizeOptions& options) {
+  ProblemOptions p;
+  p.norm = options.norm;
+  p.solver = options.solver;
+  p.iteration = options.iteration;
+  return p;
+}
+
+}  // namespace
+
+ParametrizationProblem::ParametrizationProblem(const Mesh& surface, const HandleSet* user_pins,
+                                               const ParametrizeOptions& options)
+    : Problem(surface, parametrization_description(surface, options), HandleSet{}, HandleSet{},
+              parametrization_problem_options(options)),
+      parametrize_(options),
+      user_pins_(user_pins != nullptr) {
   // The norm's interior edges serve the boundary loops, the topology check and the default pins
   // too (one sort of all half-edges, not two).
+  build_norm();
+  const SmoothingNorm& smoothing = static_cast<const SmoothingNorm&>(norm());
+  const std::vector<std::vector<Index>> loops = boundary_loops(mesh_, smoothing.facets());
+  check_disk_topology(mesh_, loops, smoothing.facets().count(), "");
+  pins_ = user_pins ? *user_pins : default_pins(mesh_, loops);
+  if (pins_.positions.cols() != 2 || pins_.positions.rows() != static_cast<Index>(pins_.vertices.size()))
+    throw InvalidArgument("pins need one (u, v) per vertex");
+  hard_ = pins_;
+  if (iterates()) {
+    arap_start_ = solve_start();
+    // ARAP fixes the scale itself: with the default pins only the first is kept, where the start
+    // puts it (a second pin at the 3D distance would force the chord length of the surface onto
+    // the map). User pins are kept as given.
+    if (!user_pins_) {
+      hard_.vertices.resize(1);
+      hard_.positions = arap_start_->positions.row(hard_.vertices[0]);
+    }
+  } else {
+    check_targets_distinct(pins_, energy_->constrained_vertices_needed(), "pins", "lscm");
+  }
+  build_minimizer();
+}
+
+ParametrizationProblem::~ParametrizationProblem() = default;
+
+ParametrizationProblem::Start ParametrizationProblem::solve_start() {
+  Start start;
+  const SmoothingNorm& smoothing = static_cast<const SmoothingNorm&>(norm());
+  if (parametrize_.init == ParametrizeStart::harmonic) {
+    start.positions = harmonic_disk_map(mesh_, smoothing, options_.solver);
+    add_counts(1, 1);  // its own minimizer: one analysis, one factorisation
+    return start;
+  }
+  const LscmEnergy lscm(mesh_);
+  check_targets_distinct(pins_, lscm.constrained_vertices_needed(), "pins", "lscm");
+  std::unique_ptr<EnergyMinimizer> conformal;
+  count(nullptr, [&]() -> const EnergyMinimizer& {
+    conformal = std::make_unique<EnergyMinimizer>(lscm, smoothing, VertexConstraints::of(pins_), options_.solver);
+    return *conformal;
+  });
+  if (!conformal->factorization_status().success) throw SolverError("lscm: " + conformal->factorization_status().message);
+  const MinimizerResult r = conformal->solve(pins_.positions);
+  if (!r.status.success) throw SolverError("lscm: " + r.status.message);
+  start.cost.times += conformal->setup_times();
+  start.cost.times += r.times;
+  record_solver(start.cost, *conformal);
+  start.positions = r.positions;
+  return start;
+}
+
+void ParametrizationProblem::changed(Change change) {
+  if (change == Change::norm) arap_start_.reset();  // the start of another norm is solved again
+}
+
+Eigen::MatrixXd ParametrizationProblem::default_start(SolveSummary& out, const ProgressCallback& progress) {
+  if (!begin_stage(progress, "arap start (" + to_string(parametrize_.init) + ")", 0)) return {};
+  if (!arap_start_) arap_start_ = solve_start();
+  out.times += arap_start_->cost.times;
+  arap_start_->cost = SolveSummary{};  // its cost counts once
+  return arap_start_->positions;
+}
+
+ParametrizeResult ParametrizationProblem::solve(const ProgressCallback& progress) {
+  ParametrizeResult out;
+  static_cast<SolveSummary&>(out) = solve_summary(progress);
+  out.pins = hard_;
+  if (out.result.positions.size() == 0) return out;  // stopped before a result
+  out.uv = out.result.positions;
+  out.flipped = uv_flipped_triangles(mesh_, out.uv);
+  out.distortion = uv_distortion(mesh_, out.uv);
+  return out;
+}
+
+ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, const ParametrizeOptions& options) {
+  if (options.method != ParametrizeMethod::slim) return ParametrizationProblem(surface, user_pins, options).solve();
+  if (surface.simplex_size() != 3 || surface.dimension() != 3)
+    throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
   const SmoothingNorm norm(surface, options.norm);
   const std::vector<std::vector<Index>> loops = boundary_loops(surface, norm.facets());
   check_disk_topology(surface, loops, norm.facets().count(), "");
@@ -135,67 +249,26 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   out.pins = user_pins ? *user_pins : default_pins(surface, loops);
   if (out.pins.positions.cols() != 2 || out.pins.positions.rows() != static_cast<Index>(out.pins.vertices.size()))
     throw InvalidArgument("pins need one (u, v) per vertex");
-  const VertexConstraints constraints = VertexConstraints::of(out.pins);
-
-  if (options.method == ParametrizeMethod::slim) {
-    // E_SD fixes scale and rotation itself: one pinned vertex (the first default pin, where the
-    // Tutte map puts it) removes the translations. A user pin moves the start onto it (E_SD is
-    // translation invariant); more pins cannot be met by a flip-free start in general.
-    if (user_pins && out.pins.vertices.size() != 1)
-      throw InvalidArgument("slim takes at most one pin (it fixes the translation; the energy fixes scale and rotation), got " +
-                            std::to_string(out.pins.vertices.size()));
-    auto clock = std::chrono::steady_clock::now();
-    Eigen::MatrixXd start = tutte_disk_map(surface, options.tutte, options.solver);
-    const Index pin = out.pins.vertices[0];
-    if (pin < 0 || pin >= surface.vertex_count())
-      throw InvalidArgument("slim: pin vertex " + std::to_string(pin) + " is out of range [0, " +
-                            std::to_string(surface.vertex_count()) + ")");
-    if (user_pins) start.rowwise() += out.pins.positions.row(0) - start.row(pin);
-    const double tutte_seconds = seconds_since(clock);
-    SlimResult slim = minimize_slim(surface, start, pin, norm, options.solver, options.iteration);
-    slim.times.factorization += tutte_seconds;  // the Tutte solve: its assembly and factorisation
-    out.stop_reason = slim.stop_reason;
-    static_cast<SolveSummary&>(out) = std::move(slim);
-    out.pins.vertices.resize(1);
-    out.pins.positions = out.result.positions.row(pin);
-    out.uv = out.result.positions;
-    out.flipped = uv_flipped_triangles(surface, out.uv);
-    out.distortion = uv_distortion(surface, out.uv);
-    return out;
-  }
-
-  Eigen::MatrixXd start;  // of ARAP
-  if (options.method == ParametrizeMethod::lscm || options.init == ParametrizeStart::lscm) {
-    const LscmEnergy lscm(surface);
-    check_targets_distinct(out.pins, lscm.constrained_vertices_needed(), "pins", "lscm");
-    const EnergyMinimizer conformal(lscm, norm, constraints, options.solver);
-    if (!conformal.factorization_status().success) throw SolverError("lscm: " + conformal.factorization_status().message);
-    MinimizerResult r = conformal.solve(out.pins.positions);
-    if (!r.status.success) throw SolverError("lscm: " + r.status.message);
-    out.times += conformal.setup_times();
-    out.times += r.times;
-    record_solver(out, conformal);
-    start = r.positions;
-    if (options.method == ParametrizeMethod::lscm) {
-      out.result = std::move(r);
-      out.energy_history = {out.result.energy};
-    }
-  }
-  if (options.method == ParametrizeMethod::arap) {
-    if (options.init == ParametrizeStart::harmonic) start = harmonic_disk_map(surface, norm, options.solver);
-    // ARAP fixes the scale itself: with the default pins only the first is kept, where the start
-    // puts it (a second pin at the 3D distance would force the chord length of the surface onto
-    // the map). User pins are kept as given.
-    HandleSet arap_pins = out.pins;
-    if (!user_pins) {
-      arap_pins.vertices.resize(1);
-      arap_pins.positions = start.row(arap_pins.vertices[0]);
-    }
-    const ArapParametrizationEnergy arap(surface);
-    const EnergyMinimizer rigid(arap, norm, {arap_pins.vertices, {}, {}}, options.solver);
-    iterate_into(out, rigid, start, arap_pins.positions, {}, options.iteration, "arap");
-    out.pins = arap_pins;
-  }
+  // E_SD fixes scale and rotation itself: one pinned vertex (the first default pin, where the
+  // Tutte map puts it) removes the translations. A user pin moves the start onto it (E_SD is
+  // translation invariant); more pins cannot be met by a flip-free start in general.
+  if (user_pins && out.pins.vertices.size() != 1)
+    throw InvalidArgument("slim takes at most one pin (it fixes the translation; the energy fixes scale and rotation), got " +
+                          std::to_string(out.pins.vertices.size()));
+  auto clock = std::chrono::steady_clock::now();
+  Eigen::MatrixXd start = tutte_disk_map(surface, options.tutte, options.solver);
+  const Index pin = out.pins.vertices[0];
+  if (pin < 0 || pin >= surface.vertex_count())
+    throw InvalidArgument("slim: pin vertex " + std::to_string(pin) + " is out of range [0, " +
+                          std::to_string(surface.vertex_count()) + ")");
+  if (user_pins) start.rowwise() += out.pins.positions.row(0) - start.row(pin);
+  const double tutte_seconds = seconds_since(clock);
+  SlimResult slim = minimize_slim(surface, start, pin, norm, options.solver, options.iteration);
+  slim.times.factorization += tutte_seconds;  // the Tutte solve: its assembly and factorisation
+  out.stop_reason = slim.stop_reason;
+  static_cast<SolveSummary&>(out) = std::move(slim);
+  out.pins.vertices.resize(1);
+  out.pins.positions = out.result.positions.row(pin);
   out.uv = out.result.positions;
   out.flipped = uv_flipped_triangles(surface, out.uv);
   out.distortion = uv_distortion(surface, out.uv);

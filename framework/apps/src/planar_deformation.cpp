@@ -1,6 +1,7 @@
 #include "sqe/apps/planar_deformation.h"
 
 #include "sqe/apps/per_vertex_deformation.h"
+#include "sqe/apps/problems.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,63 +28,97 @@ void check_planar_names(const PlanarDeformOptions& options) {
   resolve_energy_parameters(find_energy(options.energy, MeshKind::planar), options.energy_parameters);
 }
 
-PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
+namespace {
+
+/// The registered planar energy of `options`, checked as deform_planar checks it.
+EnergyDescription planar_description(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
   if (!mesh.is_planar()) throw MeshError("planar deformation needs a planar triangle mesh with 2 coordinates");
   if (handles.positions.cols() != 2 || handles.positions.rows() != static_cast<Index>(handles.vertices.size()))
     throw InvalidArgument("handles need one 2D position per vertex");
   check_planar_names(options);
-  const EnergyDescription description = find_energy(options.energy, MeshKind::planar);
-  const bool smoothing = options.regularizer == Regularizer::energy_smoothness;
-  const bool tikhonov = !smoothing && options.regularizer != Regularizer::none;
-  TikhonovRegularizer regularizer;
-  if (tikhonov) regularizer = parse_tikhonov(to_string(options.regularizer));
-  PlanarDeformResult out;
-  auto t0 = std::chrono::steady_clock::now();
-  SmoothingNormOptions norm_options = options.norm;
-  if (!smoothing) norm_options.beta = 0.0;  // none and Tikhonov: A_n, beta weighs the baseline
-  const SmoothingNorm norm(mesh, norm_options);
-  out.smoothing_norm_seconds = seconds_since(t0);
-  const VertexConstraints constraints = VertexConstraints::of(handles);
+  return find_energy(options.energy, MeshKind::planar);
+}
 
-  const bool per_vertex = description.discretisation == Discretisation::per_vertex;
-  if (per_vertex && tikhonov)
+ProblemOptions planar_problem_options(const PlanarDeformOptions& options, const EditOptions& edit) {
+  ProblemOptions p;
+  p.edit = edit;
+  p.energy_parameters = options.energy_parameters;
+  p.norm = options.norm;
+  p.solver = options.solver;
+  p.iteration = options.iteration;
+  return p;
+}
+
+}  // namespace
+
+PlanarProblem::PlanarProblem(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options,
+                             const EditOptions& edit)
+    : Problem(mesh, planar_description(mesh, handles, options), handles, HandleSet{},
+              planar_problem_options(options, edit)),
+      planar_(options) {
+  const bool smoothing = options.regularizer == Regularizer::energy_smoothness;
+  if (!smoothing && options.regularizer != Regularizer::none) tikhonov_ = parse_tikhonov(to_string(options.regularizer));
+  if (description_.discretisation == Discretisation::per_vertex && tikhonov_)
     throw InvalidArgument("Tikhonov baselines are for the per-triangle energies, not " + options.energy);
-  const auto energy = make_energy(description, mesh, options.energy_parameters);
-  const std::string& stage = options.energy;
-  if (per_vertex) {
-    // Per vertex (sec. 4.2): its own norm, W_n of the piecewise-linear setting.
-    LaplacianDeformOptions laplacian;
-    laplacian.norm = norm_options;
-    laplacian.solver = options.solver;
-    static_cast<SolveSummary&>(out) = deform_per_vertex(*energy, handles, HandleSet{}, laplacian, stage);
-  } else if (description.solve == EnergySolve::linear) {
-    check_targets_distinct(handles, energy->constrained_vertices_needed(), "handles", stage);
-    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.norm.beta) : ExtraRows{};
-    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-    solve_linear_into(out, minimizer, handles.positions, {}, stage);
-  } else {
-    Eigen::MatrixXd start = mesh.vertices;
-    if (options.init != ArapStart::rest) {
-      const std::string start_stage = stage + " start (" + to_string(options.init) + ")";
-      const auto initial = make_linear_planar_energy(to_string(options.init), mesh);
-      check_targets_distinct(handles, initial->constrained_vertices_needed(), "handles", "the " + start_stage);
-      const ExtraRows extra = tikhonov ? tikhonov_rows(*initial, regularizer, options.norm.beta) : ExtraRows{};
-      const EnergyMinimizer init(*initial, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-      SolveSummary solved;
-      solve_linear_into(solved, init, handles.positions, {}, start_stage);
-      out.times += solved.times;
-      start = solved.result.positions;
-    } else {
-      for (size_t h = 0; h < handles.vertices.size(); ++h) start.row(handles.vertices[h]) = handles.positions.row(static_cast<Index>(h));
-    }
-    const ExtraRows extra = tikhonov ? tikhonov_rows(*energy, regularizer, options.norm.beta) : ExtraRows{};
-    const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver, tikhonov ? &extra : nullptr);
-    iterate_into(out, minimizer, start, handles.positions, {}, options.iteration, stage + " global step");
+  if (description_.discretisation == Discretisation::per_element && !iterates())
+    check_targets_distinct(hard_, energy_->constrained_vertices_needed(), "handles", stage());
+  build();
+}
+
+PlanarProblem::~PlanarProblem() = default;
+
+SmoothingNormOptions PlanarProblem::norm_options_for_build() const {
+  SmoothingNormOptions norm = options_.norm;
+  if (planar_.regularizer != Regularizer::energy_smoothness) norm.beta = 0.0;  // none and Tikhonov: A_n
+  return norm;
+}
+
+std::unique_ptr<ExtraRows> PlanarProblem::extra_rows(const Energy& energy) const {
+  if (!tikhonov_) return nullptr;
+  return std::make_unique<ExtraRows>(tikhonov_rows(energy, *tikhonov_, options_.norm.beta));
+}
+
+void PlanarProblem::changed(Change change) {
+  if (change == Change::targets) return;  // the start's system serves any targets
+  start_minimizer_.reset();
+  start_extra_.reset();
+}
+
+Eigen::MatrixXd PlanarProblem::default_start(SolveSummary& out, const ProgressCallback& progress) {
+  if (planar_.init == ArapStart::rest) return rest_with_hard_targets();
+  const std::string start_stage = stage() + " start (" + to_string(planar_.init) + ")";
+  if (!begin_stage(progress, start_stage, 0)) return {};
+  if (!start_minimizer_) {
+    if (!start_energy_) start_energy_ = make_linear_planar_energy(to_string(planar_.init), mesh_);
+    check_targets_distinct(hard_, start_energy_->constrained_vertices_needed(), "handles", "the " + start_stage);
+    start_extra_ = extra_rows(*start_energy_);
+    count(nullptr, [&]() -> const EnergyMinimizer& {
+      start_minimizer_ = std::make_unique<EnergyMinimizer>(*start_energy_, norm(), VertexConstraints::of(hard_),
+                                                           options_.solver, start_extra_.get());
+      return *start_minimizer_;
+    });
   }
-  out.flipped = flipped_triangles(mesh, out.result.positions);
-  out.distortion = planar_distortion(mesh, out.result.positions);
-  out.max_handle_residual = max_handle_residual(out.result.positions, handles);
+  SolveSummary solved;
+  solve_linear_into(solved, *start_minimizer_, hard_.positions, {}, start_stage);
+  out.times += solved.times;
+  return solved.result.positions;
+}
+
+PlanarDeformResult PlanarProblem::solve(const ProgressCallback& progress) {
+  PlanarDeformResult out;
+  static_cast<SolveSummary&>(out) = solve_summary(progress);
+  out.smoothing_norm_seconds = norm_seconds();
+  if (out.result.positions.size() == 0) return out;  // stopped before a result
+  if (description_.discretisation == Discretisation::per_vertex)
+    out.result.element_energy = vertex_shares_to_elements(mesh_, out.result.element_energy);
+  out.flipped = flipped_triangles(mesh_, out.result.positions);
+  out.distortion = planar_distortion(mesh_, out.result.positions);
+  out.max_handle_residual = max_handle_residual(out.result.positions, hard_);
   return out;
+}
+
+PlanarDeformResult deform_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options) {
+  return PlanarProblem(mesh, handles, options).solve();
 }
 
 }  // namespace sqe

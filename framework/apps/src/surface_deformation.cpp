@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include "sqe/apps/per_vertex_deformation.h"
+#include "sqe/apps/problems.h"
 #include "sqe/backends.h"
 #include "sqe/energies/surface_geometry.h"
 #include "sqe/errors.h"
@@ -39,37 +40,64 @@ Eigen::MatrixXd deformation_start(const Mesh& mesh, const HandleSet& hard, const
   return start;
 }
 
-SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
-                                   const SurfaceDeformOptions& options) {
+namespace {
+
+/// The registered surface energy of `options`, checked as deform_surface checks it.
+EnergyDescription surface_description(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
+                                      const SurfaceDeformOptions& options) {
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("surface deformation needs a triangle mesh with 3 coordinates per vertex");
   if (!has_positions_of(hard, 3) || !has_positions_of(soft, 3))
     throw InvalidArgument("surface handles need one 3D position per vertex");
   if (!(options.soft_weight > 0.0)) throw InvalidArgument("soft handle weight must be > 0");
+  return find_energy(options.energy, MeshKind::surface);
+}
+
+}  // namespace
+
+ProblemOptions deformation_problem_options(const EnergyParameters& parameters, const SmoothingNormOptions& norm,
+                                           const SolverOptions& solver, const LocalGlobalOptions& iteration,
+                                           double soft_weight) {
+  ProblemOptions p;
+  p.energy_parameters = parameters;
+  p.norm = norm;
+  p.solver = solver;
+  p.iteration = iteration;
+  p.soft_weight = soft_weight;
+  return p;
+}
+
+SurfaceProblem::SurfaceProblem(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
+                               const SurfaceDeformOptions& options)
+    : Problem(surface, surface_description(surface, hard, soft, options), hard, soft,
+              deformation_problem_options(options.energy_parameters, options.norm, options.solver, options.iteration,
+                                          options.soft_weight)),
+      init_(options.init) {
+  build();
+}
+
+std::string SurfaceProblem::stage() const {
+  return description_.discretisation == Discretisation::per_vertex ? description_.name : description_.name + " surface";
+}
+
+Eigen::MatrixXd SurfaceProblem::default_start(SolveSummary&, const ProgressCallback&) {
+  return deformation_start(mesh_, hard_, soft_, init_);
+}
+
+SurfaceDeformResult SurfaceProblem::solve(const ProgressCallback& progress) {
   SurfaceDeformResult out;
-  auto record_handle_residual = [&] {
-    out.max_handle_residual =
-        std::max(max_handle_residual(out.result.positions, hard), max_handle_residual(out.result.positions, soft));
-  };
-  const EnergyDescription description = find_energy(options.energy, MeshKind::surface);
-  const auto energy = make_energy(description, surface, options.energy_parameters);
-  if (description.discretisation == Discretisation::per_vertex) {
-    LaplacianDeformOptions laplacian;
-    laplacian.norm = options.norm;
-    laplacian.solver = options.solver;
-    laplacian.soft_weight = options.soft_weight;
-    static_cast<SolveSummary&>(out) = deform_per_vertex(*energy, hard, soft, laplacian, options.energy);
-    record_handle_residual();
-    return out;
-  }
-  const SmoothingNorm norm(surface, options.norm);
-  const VertexConstraints constraints = VertexConstraints::of(hard, soft, options.soft_weight);
-  const EnergyMinimizer minimizer(*energy, norm, constraints, options.solver);
-  const Eigen::MatrixXd start = deformation_start(surface, hard, soft, options.init);
-  minimize_into(out, description.solve, minimizer, start, hard.positions, soft.positions, options.iteration,
-                options.energy + " surface");
-  record_handle_residual();
+  static_cast<SolveSummary&>(out) = solve_summary(progress);
+  if (out.result.positions.size() == 0) return out;  // stopped before a result
+  if (description_.discretisation == Discretisation::per_vertex)
+    out.result.element_energy = vertex_shares_to_elements(mesh_, out.result.element_energy);
+  out.max_handle_residual =
+      std::max(max_handle_residual(out.result.positions, hard_), max_handle_residual(out.result.positions, soft_));
   return out;
+}
+
+SurfaceDeformResult deform_surface(const Mesh& surface, const HandleSet& hard, const HandleSet& soft,
+                                   const SurfaceDeformOptions& options) {
+  return SurfaceProblem(surface, hard, soft, options).solve();
 }
 
 }  // namespace sqe

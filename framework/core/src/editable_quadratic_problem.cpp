@@ -26,9 +26,7 @@ std::string unknown_list(const std::vector<Index>& unknowns) {
 
 }  // namespace
 
-EditableQuadraticProblem::EditableQuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
-                                                   const SolverOptions& solver, const EditOptions& edit)
-    : E_(E), norm_(norm), solver_options_(solver), options_(edit) {
+void EditableQuadraticProblem::check_options(const EditOptions& edit) {
   if (edit.max_extra_unknowns < 0)
     throw InvalidArgument("edit options: max_extra_unknowns must be >= 0, got " + std::to_string(edit.max_extra_unknowns));
   if (edit.kept_columns_budget < 0)
@@ -37,11 +35,28 @@ EditableQuadraticProblem::EditableQuadraticProblem(const RowMatrix& E, const Nor
   if (!(edit.singular_tolerance > 0.0 && edit.singular_tolerance < 1.0))
     throw InvalidArgument("edit options: singular_tolerance must be in (0, 1), got " +
                           std::to_string(edit.singular_tolerance));
+}
+
+EditableQuadraticProblem::EditableQuadraticProblem(const RowMatrix& E, const Norm& norm, const Constraints& constraints,
+                                                   const SolverOptions& solver, const EditOptions& edit)
+    : E_(E), norm_(&norm), solver_options_(solver), options_(edit) {
+  check_options(edit);
   base_ = std::make_unique<QuadraticProblem>(E, norm, constraints, solver);
   soft_.assign(base_->unknowns(), 0);
   for (Index u : constraints.soft) soft_[u] = 1;
   rebuild_positions();
   hard_ = constraints.hard;
+}
+
+EditableQuadraticProblem::EditableQuadraticProblem(std::unique_ptr<QuadraticProblem> base, const RowMatrix& E,
+                                                   const Norm& norm, const SolverOptions& solver, const EditOptions& edit)
+    : E_(E), norm_(&norm), solver_options_(solver), options_(edit), base_(std::move(base)) {
+  check_options(edit);
+  if (!base_) throw InvalidArgument("edit session: no problem to adopt");
+  soft_.assign(base_->unknowns(), 0);
+  for (Index u : base_->constraints().soft) soft_[u] = 1;
+  rebuild_positions();
+  hard_ = base_->constraints().hard;
 }
 
 EditableQuadraticProblem::~EditableQuadraticProblem() = default;
@@ -132,10 +147,35 @@ void EditableQuadraticProblem::apply(const std::vector<Index>& next) {
   hard_ = next;
 }
 
+const SolverStatus& EditableQuadraticProblem::refactorize() {
+  if (extra_.empty()) {
+    base_->refactorize();
+    rebuild_positions();
+  } else {
+    Constraints c = base_->constraints();
+    c.hard = hard_;
+    factorizations_before_ += base_->factorization_count();
+    base_ = std::make_unique<QuadraticProblem>(E_, *norm_, c, solver_options_);
+    rebuild_positions();
+  }
+  return base_->factorization_status();
+}
+
+const SolverStatus& EditableQuadraticProblem::refactorize(const Norm& norm) {
+  if (extra_.empty()) {
+    base_->refactorize(norm);
+    norm_ = &norm;
+    rebuild_positions();
+    return base_->factorization_status();
+  }
+  norm_ = &norm;
+  return refactorize();
+}
+
 void EditableQuadraticProblem::rebuild_base(const std::vector<Index>& hard) {
   Constraints c = base_->constraints();
   c.hard = hard;
-  auto problem = std::make_unique<QuadraticProblem>(E_, norm_, c, solver_options_);
+  auto problem = std::make_unique<QuadraticProblem>(E_, *norm_, c, solver_options_);
   if (!problem->factorization_status().success && base_->factorization_status().success)
     throw InvalidArgument("leaves the system singular (refactorised: " + problem->factorization_status().message +
                           "): the constraints left do not fix the energy's kernel");
@@ -296,7 +336,7 @@ SolveResult EditableQuadraticProblem::solve(const Eigen::MatrixXd& c, const Eige
   Eigen::MatrixXd fixed = Eigen::MatrixXd::Zero(static_cast<Index>(base.hard.size()), m);
   for (size_t k = 0; k < hard_.size(); ++k)
     if (base_hard_position_[hard_[k]] >= 0) fixed.row(base_hard_position_[hard_[k]]) = hard_values.row(static_cast<Index>(k));
-  const Eigen::MatrixXd full_rhs = E_.transpose() * norm_.apply(c);  // E^T N c
+  const Eigen::MatrixXd full_rhs = E_.transpose() * norm_->apply(c);  // E^T N c
   Eigen::MatrixXd f(nf, m);
   for (Index r = 0; r < nf; ++r) f.row(r) = full_rhs.row(free[r]);
   if (fixed.rows() > 0) f -= base_->free_fixed_block() * fixed;

@@ -65,7 +65,7 @@ std::vector<Index> unknowns_of(const Energy& energy, const std::vector<Index>& v
 
 EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const VertexConstraints& constraints,
                                  const SolverOptions& solver, const ExtraRows* extra)
-    : energy_(&energy), norm_(&norm), vertex_constraints_(constraints) {
+    : energy_(&energy), norm_(&norm), vertex_constraints_(constraints), solver_options_(solver) {
   check_norm_matches(energy, norm);
   if (constraints.soft_vertices.size() != constraints.soft_weights.size())
     throw InvalidArgument("soft constraints need one weight per vertex");
@@ -112,10 +112,14 @@ const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
   energy_ = &energy;
   E_ = std::move(E);  // the problem references E_ (or system_): same objects, new values
   if (extra_) system_ = stack_rows(E_, extra_->rows);
-  problem_->set_cancelling_couplings(energy.cancelling_couplings());
-  problem_->refactorize();
+  if (edits_) {
+    edits_->refactorize();
+  } else {
+    problem_->set_cancelling_couplings(energy.cancelling_couplings());
+    problem_->refactorize();
+  }
   setup_.factorization = seconds_since(start);
-  return problem_->factorization_status();
+  return factorization_status();
 }
 
 const SolverStatus& EnergyMinimizer::refactorize(const Norm& norm) {
@@ -124,15 +128,82 @@ const SolverStatus& EnergyMinimizer::refactorize(const Norm& norm) {
   if (extra_) {
     // The new stacked norm takes over from the old one only once the problem refers to it.
     auto stacked = std::make_unique<StackedNorm>(norm, E_.rows(), extra_->scale * extra_->weights);
-    problem_->refactorize(*stacked);
+    if (edits_)
+      edits_->refactorize(*stacked);
+    else
+      problem_->refactorize(*stacked);
     system_norm_ = std::move(stacked);
+  } else if (edits_) {
+    edits_->refactorize(norm);
   } else {
     problem_->refactorize(norm);
   }
   norm_ = &norm;
   setup_.assembly = 0;  // E is kept
   setup_.factorization = seconds_since(start);
-  return problem_->factorization_status();
+  return factorization_status();
+}
+
+EditableQuadraticProblem& EnergyMinimizer::edits(const EditOptions& edit) {
+  if (!edits_) {
+    const RowMatrix& system = extra_ ? system_ : E_;
+    const Norm& norm = extra_ ? static_cast<const Norm&>(*system_norm_) : *norm_;
+    edits_ = std::make_unique<EditableQuadraticProblem>(std::move(problem_), system, norm, solver_options_, edit);
+  }
+  return *edits_;
+}
+
+namespace {
+
+/// Throws InvalidArgument naming `what` unless every vertex is in range and listed once;
+/// `mark` (|V|, zero) gets 1 at each.
+void check_vertex_list(const std::vector<Index>& vertices, Index vertex_count, std::vector<char>& mark, const char* what) {
+  for (Index v : vertices) {
+    if (v < 0 || v >= vertex_count)
+      throw InvalidArgument(std::string(what) + ": vertex " + std::to_string(v) + " out of range [0, " +
+                            std::to_string(vertex_count) + ")");
+    if (mark[v]) throw InvalidArgument(std::string(what) + ": vertex " + std::to_string(v) + " is listed twice");
+    mark[v] = 1;
+  }
+}
+
+}  // namespace
+
+void EnergyMinimizer::add_hard_vertices(const std::vector<Index>& vertices, const EditOptions& edit) {
+  const Index n = energy_->mesh().vertex_count();
+  std::vector<char> listed(n, 0), taken(n, 0);
+  check_vertex_list(vertices, n, listed, "add hard vertices");
+  for (Index v : vertex_constraints_.hard_vertices) taken[v] = 1;
+  for (Index v : vertex_constraints_.soft_vertices) taken[v] = 2;
+  for (Index v : vertices)
+    if (taken[v])
+      throw InvalidArgument("add hard vertices: vertex " + std::to_string(v) +
+                            (taken[v] == 1 ? " is hard already" : " has a soft constraint"));
+  if (vertices.empty()) return;
+  edits(edit).add_hard(unknowns_of(*energy_, vertices));
+  vertex_constraints_.hard_vertices.insert(vertex_constraints_.hard_vertices.end(), vertices.begin(), vertices.end());
+}
+
+void EnergyMinimizer::remove_hard_vertices(const std::vector<Index>& vertices, const EditOptions& edit) {
+  const Index n = energy_->mesh().vertex_count();
+  std::vector<char> listed(n, 0), hard(n, 0);
+  check_vertex_list(vertices, n, listed, "remove hard vertices");
+  for (Index v : vertex_constraints_.hard_vertices) hard[v] = 1;
+  for (Index v : vertices)
+    if (!hard[v]) throw InvalidArgument("remove hard vertices: vertex " + std::to_string(v) + " is not hard");
+  if (vertices.empty()) return;
+  std::vector<Index> kept;
+  for (Index v : vertex_constraints_.hard_vertices)
+    if (!listed[v]) kept.push_back(v);
+  std::vector<Index> constrained = kept;
+  constrained.insert(constrained.end(), vertex_constraints_.soft_vertices.begin(), vertex_constraints_.soft_vertices.end());
+  try {
+    check_constraints_fix_kernel(energy_->mesh(), constrained, energy_->constrained_vertices_needed());
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string("remove hard vertices: ") + e.what());
+  }
+  edits(edit).remove_hard(unknowns_of(*energy_, vertices));
+  vertex_constraints_.hard_vertices = std::move(kept);
 }
 
 Eigen::MatrixXd unknowns_from_positions(const Energy& energy, const Eigen::MatrixXd& positions) {
@@ -221,9 +292,9 @@ MinimizerResult EnergyMinimizer::solve_with_targets(const Eigen::MatrixXd& c, co
   if (extra_) {
     Eigen::MatrixXd stacked(c.rows() + extra_->target.rows(), c.cols());
     stacked << c, extra_->target;
-    solved = problem_->solve(stacked, hard, soft, guess);
+    solved = edits_ ? edits_->solve(stacked, hard, soft, guess) : problem_->solve(stacked, hard, soft, guess);
   } else {
-    solved = problem_->solve(c, hard, soft, guess);
+    solved = edits_ ? edits_->solve(c, hard, soft, guess) : problem_->solve(c, hard, soft, guess);
   }
   result.times.solve = seconds_since(start);
   result.status = solved.status;

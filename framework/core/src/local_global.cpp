@@ -33,10 +33,10 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
                                         const LocalGlobalOptions& options) {
   if (options.iterations < 0 && (!(options.tolerance > 0.0) || options.max_iterations < 1))
     throw InvalidArgument("local/global iteration needs a tolerance > 0 and max_iterations >= 1");
-  if (!options.evaluate_every_iteration && (options.iterations < 0 || options.on_iteration))
+  if (!options.evaluate_every_iteration && (options.iterations < 0 || options.on_iteration || options.keep_going))
     throw InvalidArgument(
-        "evaluate_every_iteration = false needs a fixed number of iterations and no on_iteration callback "
-        "(the stopping rule and the callback need every state's energy)");
+        "evaluate_every_iteration = false needs a fixed number of iterations and no on_iteration or keep_going "
+        "callback (the stopping rule and the callbacks need every state's energy)");
   if (options.sweeps < 1) throw InvalidArgument("local/global iteration needs sweeps >= 1, got " + std::to_string(options.sweeps));
   LocalGlobalResult out;
   out.local_step = options.local_step;
@@ -146,6 +146,11 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       best_targets = std::move(previous_targets);
     }
     if (options.on_iteration) options.on_iteration(out.iterations, after);
+    if (options.keep_going && !last && !options.keep_going(out.iterations, after)) {
+      out.stopped = true;
+      out.converged = false;
+      break;
+    }
     if (options.iterations < 0 && std::abs(before - after) <= options.tolerance * std::max(std::abs(before), 1e-300)) {
       out.converged = true;
       break;
@@ -170,16 +175,17 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
 
 void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
                   const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
-                  const LocalGlobalOptions& options, const std::string& stage) {
+                  const LocalGlobalOptions& options, const std::string& stage, bool with_setup_times) {
   if (!minimizer.factorization_status().success) throw SolverError(stage + ": " + minimizer.factorization_status().message);
   LocalGlobalResult iterated = minimize_local_global(minimizer, start, hard_positions, soft_positions, options);
   if (!iterated.result.status.success) throw SolverError(stage + ": " + iterated.result.status.message);
-  out.times += minimizer.setup_times();
+  if (with_setup_times) out.times += minimizer.setup_times();
   out.times += iterated.result.times;
   out.result = std::move(iterated.result);
   out.energy_history = std::move(iterated.energy_history);
   out.iterations = iterated.iterations;
   out.converged = iterated.converged;
+  out.stopped = iterated.stopped;
   out.best_step = iterated.best_step;
   out.increases = iterated.increases;
   out.longest_increase_run = iterated.longest_increase_run;
@@ -192,7 +198,7 @@ void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eig
 
 void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer) {
   out.solver = minimizer.problem().solver().name();
-  out.factorizations = minimizer.problem().factorization_count();
+  out.factorizations = minimizer.factorization_count();
   out.pivot_ratio = minimizer.factorization_status().pivot_ratio;
 }
 

@@ -58,6 +58,12 @@ class EditableQuadraticProblem {
                            const SolverOptions& solver = {}, const EditOptions& edit = {}) = delete;
   EditableQuadraticProblem(const RowMatrix& E, const Norm&& norm, const Constraints& constraints,
                            const SolverOptions& solver = {}, const EditOptions& edit = {}) = delete;
+  /// Adopts `base`, a problem the caller built on `E` and `norm` (with a solver object of its
+  /// own, say), as the kept factorisation: no new factorisation; its constraints are those of
+  /// construction. `solver` is what a refactorisation beyond max_extra_unknowns builds. Throws
+  /// InvalidArgument for a null base or invalid edit options.
+  EditableQuadraticProblem(std::unique_ptr<QuadraticProblem> base, const RowMatrix& E, const Norm& norm,
+                           const SolverOptions& solver, const EditOptions& edit = {});
   ~EditableQuadraticProblem();
   EditableQuadraticProblem(EditableQuadraticProblem&&) noexcept;
 
@@ -73,6 +79,14 @@ class EditableQuadraticProblem {
   /// Refactorises now for the current constraints (extra unknowns become 0). Returns the new
   /// factorization_status().
   const SolverStatus& refactorize_for_edits();
+  /// E's values changed in place, pattern kept (QuadraticProblem::refactorize): without extra
+  /// unknowns the kept factorisation is refactorised with its symbolic analysis; with them the
+  /// problem is built again for the current constraints. Returns the new factorization_status().
+  const SolverStatus& refactorize();
+  /// The same for a new norm over the same sites (QuadraticProblem::refactorize(norm)); the
+  /// problem refers to `norm` from now on (it must outlive the problem or the next refactorize).
+  const SolverStatus& refactorize(const Norm& norm);
+  const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
 
   /// As QuadraticProblem::solve with hard_values in the order of hard() (|hard()| x m). Const
   /// and safe to call from several threads at once. Throws InvalidArgument for mismatched shapes
@@ -111,7 +125,7 @@ class EditableQuadraticProblem {
   };
 
   const RowMatrix& E_;
-  const Norm& norm_;
+  const Norm* norm_;  // rebound by refactorize(norm)
   SolverOptions solver_options_;
   EditOptions options_;
   std::unique_ptr<QuadraticProblem> base_;
@@ -135,6 +149,8 @@ class EditableQuadraticProblem {
   /// A new base problem with hard unknowns `hard` (a numeric factorisation). Throws
   /// InvalidArgument (state unchanged) when that factorisation fails and the old one had not.
   void rebuild_base(const std::vector<Index>& hard);
+  /// Throws InvalidArgument unless the edit options are valid.
+  static void check_options(const EditOptions& edit);
   /// Positions of the base's free and hard unknowns, no extras.
   void rebuild_positions();
   void clear_extras();

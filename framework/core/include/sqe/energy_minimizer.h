@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "sqe/assembly.h"
+#include "sqe/editable_quadratic_problem.h"
 #include "sqe/handles.h"
 #include "sqe/norm.h"
 #include "sqe/quadratic_problem.h"
@@ -142,12 +143,32 @@ class EnergyMinimizer {
   const SolverStatus& refactorize(const Norm& norm);
   const SolverStatus& refactorize(const Norm&& norm) = delete;  // would dangle
 
+  /// Makes `vertices` hard as well (every coordinate), appended to constraints().hard_vertices
+  /// in the given order; their positions follow in the hard positions of every later solve.
+  /// No new factorisation: the first edit keeps the factorisation as an EditableQuadraticProblem
+  /// (Schur complement of the kept factor; refactorised only beyond edit.max_extra_unknowns,
+  /// `edit` read at the first edit). Throws InvalidArgument (nothing changed) for a vertex out
+  /// of range, hard already, soft, or listed twice.
+  void add_hard_vertices(const std::vector<Index>& vertices, const EditOptions& edit = {});
+  /// The vertices stop being hard; the others keep their order. Throws InvalidArgument (nothing
+  /// changed) for a vertex that is not hard or listed twice, or when the constraints left do
+  /// not fix the energy's kernel on every component.
+  void remove_hard_vertices(const std::vector<Index>& vertices, const EditOptions& edit = {});
+  /// Whether hard vertices were added or removed since construction (solves then go through
+  /// the edit session).
+  bool edited() const { return edits_ != nullptr; }
+  /// Numeric factorisations so far, over every refactorisation of an edit session.
+  int factorization_count() const {
+    return edits_ ? edits_->factorization_count() : problem_->factorization_count();
+  }
+
   /// Many solves follow (an iteration): QuadraticProblem::prepare_repeated_solves.
-  void prepare_repeated_solves() const { problem_->prepare_repeated_solves(); }
+  void prepare_repeated_solves() const { problem().prepare_repeated_solves(); }
 
   const RowMatrix& energy_operator() const { return E_; }
-  const QuadraticProblem& problem() const { return *problem_; }
-  const SolverStatus& factorization_status() const { return problem_->factorization_status(); }
+  /// The problem whose factorisation is kept (after edits: the edit session's base).
+  const QuadraticProblem& problem() const { return edits_ ? edits_->base() : *problem_; }
+  const SolverStatus& factorization_status() const { return problem().factorization_status(); }
   /// Times of the set-up: assembly of E, factorisation.
   const StageTimes& setup_times() const { return setup_; }
 
@@ -165,6 +186,8 @@ class EnergyMinimizer {
 
  private:
   void fill_energies(MinimizerResult& result) const;
+  /// The edit session, adopting problem_ at the first edit.
+  EditableQuadraticProblem& edits(const EditOptions& edit);
   /// Throws InvalidArgument unless positions are |V| x d and targets n sites x columns.
   void check_evaluation(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& targets) const;
   void add_extra_energy(MinimizerResult& result, const Eigen::MatrixXd& unknowns) const;
@@ -182,7 +205,9 @@ class EnergyMinimizer {
   std::unique_ptr<ExtraRows> extra_;
   RowMatrix system_;                    // [E; extra rows] when there are extra rows
   std::unique_ptr<StackedNorm> system_norm_;
-  std::unique_ptr<QuadraticProblem> problem_;
+  std::unique_ptr<QuadraticProblem> problem_;     // until the first edit
+  std::unique_ptr<EditableQuadraticProblem> edits_;  // from the first edit on
+  SolverOptions solver_options_;
   StageTimes setup_;
 };
 

@@ -32,6 +32,10 @@ struct LocalGlobalOptions {
   /// Called after every step with the number of steps done and the objective (progress
   /// reporting); empty: nothing is called. Runs on the calling thread.
   std::function<void(int iteration, double objective)> on_iteration;
+  /// Asked after every step (after on_iteration) with the steps done and the objective;
+  /// returning false ends the iteration there: the result holds the best state so far and says
+  /// `stopped`. Empty: never stops early. Runs on the calling thread.
+  std::function<bool(int iteration, double objective)> keep_going;
   /// false (with iterations >= 0 and no on_iteration): evaluate only the start and the final
   /// state, so energy_history has two entries: what CGAL's deform(N, 0) does. The positions
   /// are the same bits either way; the evaluation of a state (residual, E_P, E_R, element
@@ -52,6 +56,8 @@ struct LocalGlobalResult {
   int iterations = 0;
   /// Tolerance reached (always true for a fixed number of iterations that all succeeded).
   bool converged = false;
+  /// LocalGlobalOptions::keep_going returned false: the iteration ended before its rule said so.
+  bool stopped = false;
   /// The step whose state `result` holds: the lowest objective of energy_history after the
   /// start (which need not meet the hard constraints). It is the last step (== iterations)
   /// unless an earlier step's objective is lower than the last one's by more than the tolerance
@@ -93,6 +99,7 @@ struct SolveSummary {
   std::vector<double> energy_history;  // iterative methods: the objective at the start and after every step
   int iterations = 0;                  // local/global steps run
   bool converged = true;
+  bool stopped = false;                // a progress callback ended the solve early
   int best_step = 0;                   // iterative methods: the step whose state `result` holds
   int increases = 0;                   // iterative methods: steps whose objective rose
   int longest_increase_run = 0;        // ... and the longest run of them
@@ -124,10 +131,11 @@ void put_local_step_fields(Report& report, const SolveSummary& solved) {
 /// Records which backend solved `minimizer`'s system in `out`: solver, factorizations, pivot_ratio.
 void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer);
 
-/// Runs minimize_local_global with `minimizer` and records it in `out` (times add up). Throws
-/// SolverError "stage: why" when the factorisation or a solve fails.
+/// Runs minimize_local_global with `minimizer` and records it in `out` (times add up, the
+/// minimizer's set-up included unless `with_setup_times` is false: a system solved before).
+/// Throws SolverError "stage: why" when the factorisation or a solve fails.
 void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eigen::MatrixXd& start,
                   const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
-                  const LocalGlobalOptions& options, const std::string& stage);
+                  const LocalGlobalOptions& options, const std::string& stage, bool with_setup_times = true);
 
 }  // namespace sqe

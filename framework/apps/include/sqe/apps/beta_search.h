@@ -9,11 +9,11 @@
 // a flipping beta and a flip-free one `tolerance` apart, the smallest such pair of the bracket's
 // first flip-free interval.
 //
-// The pipelines keep one EnergyMinimizer per stage over all trials: a trial at a new beta builds
-// a SmoothingNorm and refactorises the minimizer with it (EnergyMinimizer::refactorize(norm)).
-// Every beta > 0 gives E^T W_n E the same pattern, so all trials at beta > 0 share one symbolic
-// analysis; beta = 0 (A_n alone) has a smaller pattern and its own analysis. Local/global
-// energies start every trial after the first from the previous trial's result (warm start)
+// The search keeps one problem object (sqe/apps/problems.h) over all trials: a trial at a new
+// beta sets it (Problem::set_beta: a new SmoothingNorm, the kept minimizer refactorised with it).
+// The first trial's norm has the facet pattern of every beta > 0 at beta = 0
+// (SmoothingNormOptions::facet_pattern_at_zero), so all trials share one symbolic analysis.
+// Local/global energies start every trial after the first from the previous trial's result (warm start)
 // instead of their usual start (ASAP, LSCM, rigid fit), so a trial's result can differ from a
 // run with that numeric beta by the local minimum the iteration settles in; linear energies
 // give the same result either way.

@@ -1,23 +1,23 @@
 #pragma once
 // An interactive planar deformation session: a linear energy (asap, larap, poisson) whose handle
-// set changes (handles added, removed, moved) on one factorisation (EditableQuadraticProblem).
+// set changes (handles added, removed, moved) on one factorisation: a PlanarProblem
+// (sqe/apps/problems.h) with the names and messages of an editor.
 #include <memory>
 #include <vector>
 
 #include "sqe/apps/planar_deformation.h"
-#include "sqe/editable_quadratic_problem.h"
-#include "sqe/smoothing_norm.h"
+#include "sqe/apps/problems.h"
 
 namespace sqe {
 
 class PlanarEditSession {
  public:
   /// `planar_mesh` (validated, 2 coordinates) is copied; `handles`: hard handle vertices and their
-  /// positions (|handles| x 2). Uses options.energy (asap, larap or poisson), beta,
-  /// scale_invariant and solver; regularizer must be energy-smoothness. Assembles E, W_n and
-  /// factorises once. Throws MeshError (not planar), InvalidArgument (another energy or
-  /// regulariser, handles that do not fix the energy's kernel, bad handles) or SolverError (the
-  /// factorisation failed).
+  /// positions (|handles| x 2). Uses options.energy (a linear per-element energy: asap, larap,
+  /// poisson or a user's), the norm and the solver; regularizer must be energy-smoothness.
+  /// Assembles E, W_n and factorises once. Throws MeshError (not planar), InvalidArgument
+  /// (another energy or regulariser, handles that do not fix the energy's kernel, bad handles)
+  /// or SolverError (the factorisation failed).
   PlanarEditSession(const Mesh& planar_mesh, const HandleSet& handles, const PlanarDeformOptions& options,
                     const EditOptions& edit = {});
   ~PlanarEditSession();
@@ -32,27 +32,17 @@ class PlanarEditSession {
   /// New positions for every handle, in the order of handles() (|handles| x 2).
   void move_handles(const Eigen::MatrixXd& positions);
   /// The handles now: vertices in order (construction's not removed, then added) and positions.
-  const HandleSet& handles() const { return handles_; }
+  const HandleSet& handles() const { return problem_->hard(); }
 
   /// The deformed positions (|V| x 2) for the current handles: back-substitution only. Throws
   /// SolverError when the solve fails.
-  Eigen::MatrixXd solve() const;
+  Eigen::MatrixXd solve();
   /// Numeric factorisations so far (1 unless an edit went beyond max_extra_unknowns).
   int factorization_count() const { return problem_->factorization_count(); }
-  const EditableQuadraticProblem& problem() const { return *problem_; }
+  const PlanarProblem& problem() const { return *problem_; }
 
  private:
-  Mesh mesh_;
-  std::unique_ptr<Energy> energy_;
-  std::unique_ptr<SmoothingNorm> norm_;
-  RowMatrix E_;
-  Eigen::MatrixXd targets_;  // c: sites x columns
-  bool coupled_;
-  HandleSet handles_;
-  std::unique_ptr<EditableQuadraticProblem> problem_;
-
-  /// The unknowns of `vertices` (2 v, 2 v + 1 when coupled, v otherwise).
-  std::vector<Index> unknowns_of(const std::vector<Index>& vertices) const;
+  std::unique_ptr<PlanarProblem> problem_;
 };
 
 }  // namespace sqe
