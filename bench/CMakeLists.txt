@@ -66,7 +66,7 @@ add_executable(sqe_bench_edits bench_edits.cpp)
 target_link_libraries(sqe_bench_edits PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_edits PROPERTIES EXCLUDE_FROM_ALL ON)
 
-# Peer comparison with CGAL's Surface_mesh_deformation (issue 9): set-up and time per iteration of
+# Peer comparison with CGAL's Surface_mesh_deformation: set-up and time per iteration of
 # CGAL SPOKES_AND_RIMS / ORIGINAL_ARAP (SparseLU, CHOLMOD) against sqe surface ARAP on the same
 # mesh, handles and iteration count (docs/benchmarks.md). Only when CGAL (header-only, Debian
 # libcgal-dev) and CHOLMOD are found; configuring without them skips this target.
@@ -83,7 +83,7 @@ if(NOT TARGET sqe_bench_cgal_peer)
   message(STATUS "sqe: CGAL not found; sqe_bench_cgal_peer is disabled")
 endif()
 
-# The cost of beta > 0 (issue 9): E^T W_n E through D_n E vs direct vs refill, CHOLMOD orderings
+# The cost of beta > 0: E^T W_n E through D_n E vs direct vs refill, CHOLMOD orderings
 # (fill, flops, analyse, factorise), the whole ASAP run at beta 0 and 0.4 (docs/benchmarks.md).
 if(SQE_WITH_CHOLMOD)
   add_executable(sqe_bench_beta_cost bench_beta_cost.cpp)
@@ -97,7 +97,7 @@ add_executable(sqe_bench_lscm bench_lscm.cpp)
 target_link_libraries(sqe_bench_lscm PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_lscm PROPERTIES EXCLUDE_FROM_ALL ON)
 
-# Peer comparison with libigl (issue 9): LSCM end to end, ARAP parametrisation and surface ARAP
+# Peer comparison with libigl: LSCM end to end, ARAP parametrisation and surface ARAP
 # per iteration against igl::lscm / igl::arap on the same meshes, pins and handles
 # (docs/benchmarks.md). libigl is not a Debian package: the target exists only when configured
 # with -DSQE_LIBIGL_INCLUDE_DIR=<a libigl checkout>/include (header-only use).

@@ -1,7 +1,7 @@
 // Time per local/global iteration (local step + global step, the factorisation excluded) of the
 // three ARAP energies at about 20k and 160k triangles, for beta 0 and 0.2. Prints a table;
-// `sqe_bench_arap_iteration [repeats]`. Written against the library API that the first wave had
-// too, so the same file measures an older build (docs/benchmarks.md: before/after).
+// `sqe_bench_arap_iteration [repeats]`. Uses only calls that builds without <sqe/sqe.h> have too,
+// so that one source times two builds side by side (a before / after comparison).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

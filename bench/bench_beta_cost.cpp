@@ -1,7 +1,7 @@
 // What beta > 0 costs on planar ASAP (n = 4, coupled, four corner handles) with CHOLMOD, on
 // planar_grid squares of about 250k and 1M triangles. Three tables:
-//   1. E^T W_n E: through D_n E (the assembly before SmoothedNormalMatrix), the direct build, and
-//      the in-place refill of a flow step; beta 0 and 0.4.
+//   1. E^T W_n E: through D_n E (formed, then a weighted Gram product: the baseline), the direct
+//      build (SmoothedNormalMatrix) and the in-place refill of a flow step; beta 0 and 0.4.
 //   2. CHOLMOD orderings (default, amd, metis, nesdis) on the free block QuadraticProblem
 //      factorises (ASAP's cancelling u-v couplings left out, where the library names them):
 //      nnz(L), flops, analyse and factorise times (CHOLMOD called directly, as the cholmod
@@ -12,8 +12,8 @@
 // `sqe_bench_beta_cost [--repeats R] [--threads T] [--tables 123] [triangles ...]` (defaults: 3,
 // all, 123, 250000). Times are wall seconds with process CPU seconds in parentheses (the machine
 // is shared: CPU time is the steadier one).
-// It also builds against older library versions (without the refill column, the ordering option
-// and the cancelling couplings), for comparisons: docs/benchmarks.md.
+// The refill column and the cancelling couplings are compiled in only where the library has
+// them (__has_include), so that one source times two builds side by side.
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
@@ -208,8 +208,7 @@ struct RunTimes {
 };
 
 /// One whole run, each stage timed once.
-/// `all_entries`: keep ASAP's cancelling u-v couplings in the factorised block (as before they
-/// were named).
+/// `all_entries`: keep ASAP's cancelling u-v couplings in the factorised block (what they cost).
 RunTimes whole_run(long triangles, double beta, const std::string& solver, bool all_entries) {
   RunTimes t;
   const double c0 = cpu_seconds();
@@ -306,7 +305,7 @@ int main(int argc, char** argv) {
     std::printf("| triangles | solver | beta | assemble E (s) | W_n (s) | problem (s) | solve (s) | total (s) | CPU (s) |\n"
                 "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
 #ifdef SQE_HAS_REFILL
-    // "+all": ASAP's cancelling couplings kept (as before ASAP named them).
+    // "+all": ASAP's cancelling couplings kept (what leaving them out saves).
     const std::vector<std::string> solvers = {"cholmod", "cholmod+all", "cholmod:split=never",
                                               "cholmod:split=never+all", "cholmod:ordering=nesdis"};
 #else

@@ -10,8 +10,8 @@
 //   - sqe surface ARAP, energies arap (per-triangle) and arap-spokes, beta 0 and 0.2, solvers
 //     cholmod and ldlt, minimize_local_global with N iterations from the rest pose (its first
 //     local step gives R_i = I, so the first global step is CGAL's first iteration), all threads (2 here) and, for arap-spokes beta 0 cholmod, one thread and
-//     without the target cache (every vertex rotation fitted once per incident triangle, the
-//     local step before the cache), and for arap-spokes cholmod beta 0 and 0.2 with only the
+//     without the target cache (every vertex rotation fitted once per incident triangle: what
+//     the cache saves), and for arap-spokes cholmod beta 0 and 0.2 with only the
 //     start and final state evaluated (LocalGlobalOptions::evaluate_every_iteration = false).
 // sqe's time per iteration splits into the local step (targets), the global step (right-hand
 // side and back-substitution) and the rest (the evaluation of every new state: residual and
@@ -222,8 +222,8 @@ struct SqeMethod {
   bool evaluate_every_iteration = true;  // false: start and end only, as CGAL's deform(N, 0)
 };
 
-/// `energy` without its target cache: the local step of arap-spokes before the cache, for the
-/// before / after rows.
+/// `energy` without its target cache (every vertex rotation fitted per incident triangle), for
+/// the rows that show what the cache saves.
 class WithoutTargetCache final : public sqe::Energy {
  public:
   explicit WithoutTargetCache(const sqe::Energy& energy) : energy_(energy) {}

@@ -10,8 +10,8 @@
 //     default) against sqe arap-spokes, and igl's per-triangle (ELEMENTS) against sqe arap.
 //     Handles: the lowest and highest 5 % of the vertices along z, the highest moved by 0.1 of
 //     the height along x.
-// sqe: beta 0 and 0.2 (the goal: 0.5x libigl at beta 0, 1x for beta > 0; libigl has no
-// beta), cholmod, all threads; its iteration also evaluates the energy of every state (the
+// sqe: beta 0 and 0.2 (libigl has no beta: its one run is the yardstick of both; the goals are in
+// docs/benchmarks.md), cholmod, all threads; its iteration also evaluates the energy of every state (the
 // stopping rule), libigl's does not. libigl: its defaults (Eigen's SimplicialLLT, one thread).
 // Set-up is excluded on both sides: arap_precomputation (libigl's right-hand-side operator K and
 // its factorisation) and sqe's EnergyMinimizer with prepare_repeated_solves (the same two).

@@ -168,10 +168,10 @@ int main(int argc, char** argv) {
       const std::string suffix = "/" + std::to_string(t) + "/beta:" + (beta == 0.0 ? "0" : "0.4");
       benchmark::RegisterBenchmark(("EtWE" + suffix).c_str(), normal_matrix, t, beta)->Unit(benchmark::kMillisecond);
       for (const std::string solver : {"ldlt", "cholmod", "cg"}) {
-        // CG needs ~7k (beta 0) to ~19k (beta 0.4) iterations at 100k triangles with four
-        // handles; at 1M it would run for hours, so it is measured up to 100k only.
+        // CG needs thousands of iterations on these systems (four point handles; counts in
+        // docs/benchmarks.md): at 1M it would run for hours, so it runs up to 100k only.
         if (solver == "cg" && t >= 1000000) continue;
-        // Simplicial LDLT at 1M triangles takes minutes: measured once.
+        // Simplicial LDLT at 1M triangles takes minutes: one iteration.
         const int repeats = t >= 1000000 ? 1 : 0;
         auto* f = benchmark::RegisterBenchmark(("factorize/" + solver + suffix).c_str(), factorize, t, beta, solver);
         auto* s = benchmark::RegisterBenchmark(("solve/" + solver + suffix).c_str(), solve, t, beta, solver);

@@ -4,8 +4,8 @@
 // elimination and whatever else the set-up precomputes), and one solve with that solver (the
 // right-hand side: E^T N c restricted to the free unknowns, minus the hard-constraint terms).
 // LSCM (coupled, two pins) and ARAP parametrisation (per coordinate, one pin), beta 0 and 0.2.
-// `sqe_bench_setup [repeats]` prints medians in milliseconds. Written against the API that the
-// build before the precomputed right-hand side had too (docs/benchmarks.md: before/after).
+// `sqe_bench_setup [repeats]` prints medians in milliseconds. Uses only calls that builds without a
+// precomputed right-hand side have too, so that one source times two builds side by side.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

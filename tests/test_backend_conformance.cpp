@@ -305,8 +305,7 @@ Mesh graded_mesh() {
 /// their matrices: a Poisson problem (G^T A_n G, the cotangent Laplacian) with one soft pin of
 /// weight 1e6 and no hard constraint (pivot ratio 5e-7); ARAP's global step with a second-order
 /// Tikhonov regulariser (tikhonov-u2, beta 0.3) and four corner handles on a graded mesh (1e-7).
-/// Before the fix, ldlt measured the square root of these and cholmod refused both at its
-/// threshold 1e-6.
+/// A check that took the square root of these ratios, or refused below 1e-6, would reject both.
 struct IllConditioned {
   Mesh mesh = graded_mesh();
   RowMatrix G = gradient_operator(mesh);
@@ -365,7 +364,7 @@ TEST(PivotRatio, WellPosedIllConditionedProblemsSolveWithEveryBackend) {
               tolerance * arap_reference.solution.cwiseAbs().maxCoeff())
         << name;
   }
-  // The regime of the issue: below the old threshold 1e-6, above the round-off of singular ones.
+  // The regime this guards: below 1e-6, above the round-off of singular ones.
   const auto poisson_ratio = f.poisson("ldlt").factorization_status().pivot_ratio;
   const auto arap_ratio = f.arap_tikhonov("ldlt").factorization_status().pivot_ratio;
   ASSERT_TRUE(poisson_ratio && arap_ratio);
@@ -383,8 +382,8 @@ TEST(PivotRatio, LdltAndCholmodReportTheSameMeasure) {
     const SolverStatus cholmod = unchecked_factorization("cholmod", m.matrix);
     ASSERT_TRUE(ldlt.pivot_ratio && cholmod.pivot_ratio) << m.name;
     // The pivots depend on the fill-reducing ordering (Eigen's AMD; CHOLMOD's own AMD or METIS,
-    // postordered), so the two agree to a factor, not to round-off: measured within 1.5x here,
-    // which a square root of the pivots would put far apart.
+    // postordered), so the two agree to a factor, not to round-off: within 2x (the bound
+    // below), which a square root of the pivots would put far apart.
     EXPECT_LT(std::abs(std::log2(*ldlt.pivot_ratio / *cholmod.pivot_ratio)), 1.0)
         << m.name << ": ldlt " << *ldlt.pivot_ratio << ", cholmod " << *cholmod.pivot_ratio;
   }

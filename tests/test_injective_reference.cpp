@@ -113,8 +113,8 @@ TEST(InjectiveReference, CurvedDiskParametrizationIsFlipFree) {
             << ")\n";
 }
 
-// The camel head, where local/global ARAP parametrisation folds 700+ triangles (issue notes):
-// the injective reference has none.
+// The camel head, where local/global ARAP parametrisation folds hundreds of triangles (the table
+// of docs/surfaces.md): the injective reference has none.
 TEST(InjectiveReference, CamelHeadParametrizationIsFlipFree) {
   SQE_REQUIRE_DATA_FILE(path, "public/disk_camelhead.off");
   const Mesh disk = read_mesh(path).mesh;

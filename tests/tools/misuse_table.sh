@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The misuse table of issue 8: hostile files and user mistakes run against the program, each
+# The misuse table: hostile files and user mistakes run against the program, each
 # under a time (20 s) and memory (4 GB) limit, classified as refused cleanly (exit 1 or 2 with
 # "sqe: error:" or "sqe: " naming what is wrong), a valid run (exit 0, and the check given),
 # crashed (a signal, a sanitizer report), hung (the time limit), wrong output (exit 0 where a

@@ -34,8 +34,8 @@ struct LocalGlobalOptions {
   std::function<void(int iteration, double objective)> on_iteration;
   /// false (with iterations >= 0 and no on_iteration): evaluate only the start and the final
   /// state, so energy_history has two entries: what CGAL's deform(N, 0) does. The positions
-  /// are the same bits either way; the evaluation of a state (residual, E_P, E_R, element
-  /// energies) is 10-15% of an ARAP iteration.
+  /// are the same bits either way; what it saves is the evaluation of every state in between
+  /// (residual, E_P, E_R, element energies; its share of an iteration: docs/benchmarks.md).
   bool evaluate_every_iteration = true;
   LocalStep local_step = LocalStep::independent;
   /// Coupled local step: passes over the elements per iteration, >= 1.
