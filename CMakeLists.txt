@@ -63,6 +63,8 @@ if(SQE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The API reference (Doxygen): target sqe_api_docs, test api_docs.
+add_subdirectory(docs)
 if(SQE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

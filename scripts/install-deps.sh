@@ -21,6 +21,7 @@ packages=(
   python3-meshio                 # the tests that read our outputs back with an independent reader
   libtinygltf-dev                # reads the .glb files back in the tests (an independent reader)
   libcgal-dev                    # benchmark only: the CGAL peer comparison (bench/bench_cgal_peer.cpp, header-only)
+  doxygen                        # the API reference (target sqe_api_docs, test api_docs)
 )
 missing=()
 for p in "${packages[@]}"; do

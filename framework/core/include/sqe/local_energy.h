@@ -63,9 +63,11 @@ class LocalEnergy : public Energy {
 };
 
 /// Base of energies written as a residual. Derived implements one template
-///   template <class T>
-///   void residual(Index t, const Eigen::Matrix<T, K, D>& U, const Eigen::MatrixXd& state,
-///                 Eigen::Matrix<T, N, R>& r) const;
+/// ```
+/// template <class T>
+/// void residual(Index t, const Eigen::Matrix<T, K, D>& U, const Eigen::MatrixXd& state,
+///               Eigen::Matrix<T, N, R>& r) const;
+/// ```
 /// with U_t the element's K vertices' unknowns (row j = vertex j of the element, as in the
 /// mesh), R = 1 (coupled) or D (per-coordinate: column c of r may depend on column c of U only,
 /// and the same way for every c), `state` the current solution (|V| x D, may be empty) that
