@@ -12,6 +12,7 @@ pybind11_add_module(sqe_python
   src/bind_errors.cpp
   src/bind_mesh_io.cpp
   src/bind_pipelines.cpp
+  src/bind_problems.cpp
   src/bind_norm.cpp
   src/bind_minimizers.cpp
   src/bind_generators.cpp)

@@ -16,6 +16,8 @@ void bind_pipelines(py::module_& m);
 void bind_norm(py::module_& m);
 /// QuadraticProblem, ArrayEnergy, Minimizer.
 void bind_minimizers(py::module_& m);
+/// Problem: a deformation problem kept between calls.
+void bind_problems(py::module_& m);
 /// planar_grid, tet_box, torus, uv_sphere, curved_patch.
 void bind_generators(py::module_& m);
 

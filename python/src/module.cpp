@@ -10,6 +10,7 @@ PYBIND11_MODULE(sqe, m) {
   sqe::python::bind_errors(m);
   sqe::python::bind_mesh_io(m);
   sqe::python::bind_pipelines(m);
+  sqe::python::bind_problems(m);
   sqe::python::bind_norm(m);
   sqe::python::bind_minimizers(m);
   sqe::python::bind_generators(m);

@@ -1,0 +1,269 @@
+// sqe.Problem: a deformation problem that lives between calls (sqe/apps/problems.h) on arrays:
+// planar, surface or tet meshes, new targets without refactorising, beta changed keeping the
+// analysis, handles added and removed, a progress callback, and Ctrl-C between iterations.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "array_checks.h"
+#include "bindings.h"
+#include "mesh_arrays.h"
+#include "report_dict.h"
+#include "sqe/apps/problems.h"
+#include "sqe/errors.h"
+#include "sqe/mesh_validation.h"
+#include "sqe/parallelism.h"
+
+namespace sqe::python {
+namespace {
+
+/// One of the deformation kinds, chosen by the mesh: tets (F of shape (T, 4)), planar (z = 0 or
+/// two coordinates) or a surface.
+class PythonProblem {
+ public:
+  PythonProblem(const py::object& V, const py::object& F, const py::object& handles, const py::object& targets,
+                const std::string& energy, double beta, const std::string& solver, const std::optional<int>& iterations,
+                double tolerance, int max_iterations, const std::string& init, bool scale_invariant,
+                const py::object& soft_handles, const py::object& soft_targets, double soft_weight,
+                const std::string& local_step, int sweeps, int threads)
+      : threads_(threads) {
+    if (threads < 0) throw InvalidArgument("threads must be >= 0 (0: all cores), got " + std::to_string(threads));
+    if (iterations && *iterations < 0) throw InvalidArgument("iterations must be >= 0 (None: until the tolerance)");
+    if (!(tolerance > 0 && tolerance < 1)) throw InvalidArgument("tolerance must be in (0, 1), got " + std::to_string(tolerance));
+    if (max_iterations < 1) throw InvalidArgument("max_iterations must be >= 1, got " + std::to_string(max_iterations));
+    if (sweeps < 1 || sweeps > 100) throw InvalidArgument("sweeps must be in [1, 100], got " + std::to_string(sweeps));
+    LocalGlobalOptions iteration;
+    iteration.iterations = iterations ? *iterations : -1;
+    iteration.tolerance = tolerance;
+    iteration.max_iterations = max_iterations;
+    iteration.local_step = parse_local_step(local_step);
+    iteration.sweeps = sweeps;
+    SmoothingNormOptions norm;
+    norm.beta = beta;
+    norm.scale_invariant = scale_invariant;
+    check_norm_options(norm);
+    const SolverOptions solver_options = parse_registered_solver_config(solver);
+    if (soft_handles.is_none() != soft_targets.is_none())
+      throw InvalidArgument("soft_handles and soft_targets go together: give both or neither");
+    const ThreadLimit limit(threads_);
+
+    Mesh mesh = mesh_from_arrays(V, F, {3, 4});
+    validate_mesh(mesh, "mesh");
+    MeshKind kind = mesh.is_tetrahedral() ? MeshKind::tet : MeshKind::surface;
+    if (kind == MeshKind::surface) {
+      try {
+        mesh = to_planar(mesh);
+        kind = MeshKind::planar;
+      } catch (const MeshError&) {
+      }
+    }
+    const int d = kind == MeshKind::planar ? 2 : 3;
+    const HandleSet hard = handle_set(handles, targets, "handles", "targets", mesh.vertex_count(), d);
+    HandleSet soft;
+    soft.positions.resize(0, d);
+    if (!soft_handles.is_none()) {
+      if (kind == MeshKind::planar) throw InvalidArgument("soft handles are for surfaces and tets; the mesh is planar");
+      soft = handle_set(soft_handles, soft_targets, "soft_handles", "soft_targets", mesh.vertex_count(), d);
+    }
+    const EnergyChoice choice = parse_energy_choice(energy.empty() ? default_energy(kind) : energy);
+    const EnergyParameters parameters = resolve_energy_parameters(find_energy(choice.name, kind), choice.given);
+    py::gil_scoped_release unlocked;
+    if (kind == MeshKind::planar) {
+      PlanarDeformOptions o;
+      o.energy = choice.name;
+      o.energy_parameters = parameters;
+      o.norm = norm;
+      o.solver = solver_options;
+      o.iteration = iteration;
+      if (!init.empty()) o.init = parse_name<ArapStart>(init);
+      auto p = std::make_unique<PlanarProblem>(mesh, hard, o);
+      solve_ = [q = p.get(), this](const ProgressCallback& progress) {
+        PlanarDeformResult r = q->solve(progress);
+        return finish(r, r.flipped, r.max_handle_residual);
+      };
+      problem_ = std::move(p);
+    } else if (kind == MeshKind::surface) {
+      SurfaceDeformOptions o;
+      o.energy = choice.name;
+      o.energy_parameters = parameters;
+      o.norm = norm;
+      o.solver = solver_options;
+      o.iteration = iteration;
+      o.soft_weight = soft_weight;
+      if (!init.empty()) o.init = parse_name<SurfaceStart>(init);
+      auto p = std::make_unique<SurfaceProblem>(mesh, hard, soft, o);
+      solve_ = [q = p.get(), this](const ProgressCallback& progress) {
+        SurfaceDeformResult r = q->solve(progress);
+        const std::vector<Index> flipped =
+            r.result.positions.size() ? surface_flipped_triangles(q->mesh(), r.result.positions) : std::vector<Index>{};
+        return finish(r, flipped, r.max_handle_residual);
+      };
+      problem_ = std::move(p);
+    } else {
+      VolumeDeformOptions o;
+      o.energy = choice.name;
+      o.energy_parameters = parameters;
+      o.norm = norm;
+      o.solver = solver_options;
+      o.iteration = iteration;
+      o.soft_weight = soft_weight;
+      if (!init.empty()) o.init = parse_name<SurfaceStart>(init);
+      auto p = std::make_unique<VolumeProblem>(mesh, hard, soft, o);
+      solve_ = [q = p.get(), this](const ProgressCallback& progress) {
+        VolumeDeformResult r = q->solve(progress);
+        return finish(r, r.quality.inverted, r.max_handle_residual);
+      };
+      problem_ = std::move(p);
+    }
+  }
+
+  /// (positions, report); `progress(dict)` after every stage start and step, False stops.
+  py::tuple solve(const py::object& progress) {
+    const ThreadLimit limit(threads_);
+    std::optional<py::error_already_set> raised;
+    // Runs with the interpreter unlocked; takes it to check for Ctrl-C and call `progress`.
+    const ProgressCallback callback = [&](const ProblemProgress& p) {
+      py::gil_scoped_acquire locked;
+      if (PyErr_CheckSignals() != 0) {
+        raised.emplace();
+        return false;
+      }
+      if (progress.is_none()) return true;
+      try {
+        py::dict d;
+        d["stage"] = p.stage;
+        d["step"] = p.step;
+        d["steps"] = p.steps;
+        d["objective"] = p.objective;
+        d["seconds"] = p.seconds;
+        const py::object answer = progress(d);
+        return answer.is_none() || answer.cast<bool>();
+      } catch (py::error_already_set& e) {
+        raised.emplace(std::move(e));
+        return false;
+      }
+    };
+    Solved solved;
+    {
+      py::gil_scoped_release unlocked;
+      solved = solve_(callback);
+    }
+    if (raised) throw std::move(*raised);
+    py::dict report = solve_report(solved.summary, problem_->mesh(), solved.flipped);
+    report["stopped"] = solved.summary.stopped;
+    report["energy"] = problem_->description().name;
+    report["mesh_kind"] = to_string(problem_->kind());
+    report["beta"] = problem_->options().norm.beta;
+    report["handles"] = problem_->hard().vertices.size();
+    report["soft_handles"] = problem_->soft().vertices.size();
+    report["max_handle_residual"] = solved.max_handle_residual;
+    report["analyses"] = problem_->analysis_count();
+    report["problem_factorizations"] = problem_->factorization_count();
+    if (!solved.summary.result.status.success) report["status"] = solved.summary.result.status.message;
+    return py::make_tuple(std::move(solved.summary.result.positions), report);
+  }
+
+  void set_targets(const py::object& targets) {
+    problem_->set_hard_targets(real_matrix(targets, "targets", shape(problem_->hard().vertices.size()),
+                                           static_cast<Eigen::Index>(problem_->hard().vertices.size()), {dimension()}));
+  }
+  void set_soft_targets(const py::object& targets) {
+    problem_->set_soft_targets(real_matrix(targets, "soft_targets", shape(problem_->soft().vertices.size()),
+                                           static_cast<Eigen::Index>(problem_->soft().vertices.size()), {dimension()}));
+  }
+  void set_beta(double beta) {
+    const ThreadLimit limit(threads_);
+    py::gil_scoped_release unlocked;
+    problem_->set_beta(beta);
+  }
+  void add_handles(const py::object& vertices, const py::object& targets) {
+    const ThreadLimit limit(threads_);
+    const HandleSet more = handle_set(vertices, targets, "vertices", "targets", problem_->mesh().vertex_count(), dimension());
+    py::gil_scoped_release unlocked;
+    problem_->add_hard_handles(more);
+  }
+  void remove_handles(const py::object& vertices) {
+    const ThreadLimit limit(threads_);
+    const std::vector<Index> list = index_vector(vertices, "vertices", "(K,)", -1, problem_->mesh().vertex_count());
+    py::gil_scoped_release unlocked;
+    problem_->remove_hard_handles(list);
+  }
+  void set_start(const py::object& start) {
+    if (start.is_none()) return problem_->set_start(Eigen::MatrixXd());
+    problem_->set_start(real_matrix(start, "start", "(N, " + std::to_string(dimension()) + ")",
+                                    problem_->mesh().vertex_count(), {dimension()}));
+  }
+
+  const Problem& problem() const { return *problem_; }
+  int dimension() const { return problem_->mesh().dimension(); }
+
+ private:
+  struct Solved {
+    SolveSummary summary;
+    std::vector<Index> flipped;
+    double max_handle_residual = 0;
+  };
+  int threads_;
+  std::unique_ptr<Problem> problem_;
+  std::function<Solved(const ProgressCallback&)> solve_;
+
+  static HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
+                              const std::string& positions, Index vertex_count, int d) {
+    HandleSet h;
+    h.vertices = index_vector(vertices, names, "(H,)", -1, vertex_count);
+    h.positions = real_matrix(targets, positions, "(H, " + std::to_string(d) + ") with H = len(" + names + ") = " +
+                                                      std::to_string(h.vertices.size()),
+                              static_cast<Eigen::Index>(h.vertices.size()), {d});
+    return h;
+  }
+  std::string shape(size_t rows) const { return "(" + std::to_string(rows) + ", " + std::to_string(dimension()) + ")"; }
+  Solved finish(SolveSummary& r, std::vector<Index> flipped, double residual) const {
+    return Solved{std::move(r), std::move(flipped), residual};
+  }
+};
+
+}  // namespace
+
+void bind_problems(py::module_& m) {
+  py::class_<PythonProblem>(m, "Problem",
+                            "A deformation problem kept between calls: the mesh, a registered energy, W_n, the handles\n"
+                            "and the factorisation. solve() as often as needed; set_targets() moves the handles without\n"
+                            "refactorising, set_beta() refactorises keeping the analysis, add_handles()/remove_handles()\n"
+                            "edit the handle set on the kept factorisation. V: (N, 2) or (N, 3); F: (T, 3) triangles\n"
+                            "(planar when z = 0, else a surface) or (T, 4) tets. The other arguments are deform()'s.")
+      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&, const std::string&, double,
+                    const std::string&, const std::optional<int>&, double, int, const std::string&, bool, const py::object&,
+                    const py::object&, double, const std::string&, int, int>(),
+           py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("targets"), py::arg("energy") = "",
+           py::arg("beta") = 0.0, py::arg("solver") = "auto", py::arg("iterations") = py::none(),
+           py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000, py::arg("init") = "",
+           py::arg("scale_invariant") = false, py::arg("soft_handles") = py::none(), py::arg("soft_targets") = py::none(),
+           py::arg("soft_weight") = 1e3, py::arg("local_step") = "independent", py::arg("sweeps") = 1,
+           py::arg("threads") = 0)
+      .def("solve", &PythonProblem::solve, py::arg("progress") = py::none(),
+           "(positions (N, d), report). progress: called with a dict (stage, step, steps, objective, seconds)\n"
+           "when a stage begins and after every local/global step; returning False stops the solve after\n"
+           "that step (report['stopped'] is True, positions the best state so far). Ctrl-C raises\n"
+           "KeyboardInterrupt at the next step; exceptions raised by progress propagate the same way.")
+      .def("set_targets", &PythonProblem::set_targets, py::arg("targets"),
+           "New positions of the handles, (H, d) in the order of handles: no refactorisation.")
+      .def("set_soft_targets", &PythonProblem::set_soft_targets, py::arg("soft_targets"))
+      .def("set_beta", &PythonProblem::set_beta, py::arg("beta"), "W_n with another beta in [0, 1), analysis kept.")
+      .def("add_handles", &PythonProblem::add_handles, py::arg("vertices"), py::arg("targets"),
+           "New hard handles (K,) with targets (K, d), appended to handles: no refactorisation.")
+      .def("remove_handles", &PythonProblem::remove_handles, py::arg("vertices"),
+           "The vertices stop being handles (the others keep their order).")
+      .def("set_start", &PythonProblem::set_start, py::arg("start"),
+           "Start of later local/global solves, (N, d) (e.g. the previous result); None: the energy's own start.")
+      .def_property_readonly("handles", [](const PythonProblem& p) { return p.problem().hard().vertices; })
+      .def_property_readonly("targets", [](const PythonProblem& p) { return p.problem().hard().positions; })
+      .def_property_readonly("beta", [](const PythonProblem& p) { return p.problem().options().norm.beta; })
+      .def_property_readonly("energy", [](const PythonProblem& p) { return p.problem().description().name; })
+      .def_property_readonly("mesh_kind", [](const PythonProblem& p) { return to_string(p.problem().kind()); })
+      .def_property_readonly("analyses", [](const PythonProblem& p) { return p.problem().analysis_count(); })
+      .def_property_readonly("factorizations", [](const PythonProblem& p) { return p.problem().factorization_count(); });
+}
+
+}  // namespace sqe::python
