@@ -1,5 +1,6 @@
 #include "progress.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -33,22 +34,26 @@ void check_time_limit(const std::string& what) {
                             time_limit_seconds, what));
 }
 
-std::function<void(int, double)> iteration_progress(const std::string& stage, int cap) {
+std::function<void(int, double)> iteration_progress(const std::string& stage, int cap, bool tolerance_ends) {
   const bool terminal = isatty(STDERR_FILENO);
   const bool shown = spdlog::get_level() <= spdlog::level::info;
   const auto start = Clock::now();
   auto last_note = start;
-  return [stage, cap, start, last_note, terminal, shown](int iteration, double objective) mutable {
+  return [stage, cap, tolerance_ends, start, last_note, terminal, shown](int iteration, double objective) mutable {
     check_time_limit(fmt::format("{} step {}", stage, iteration));
     if (!shown || seconds_since(start) < 1.0) return;
+    const double elapsed = seconds_since(start);
+    // Steps so far at their mean pace: the cap is an upper bound when a tolerance ends the run.
+    const double left = iteration > 0 ? elapsed / iteration * std::max(cap - iteration, 0) : 0.0;
     if (terminal) {
-      fmt::print(stderr, "\r{}: step {}/{}  objective {:.6g}   ", stage, iteration, cap, objective);
+      fmt::print(stderr, "\r{}: step {}/{}  objective {:.6g}  {:.0f} s, {}{:.0f} s left   ", stage, iteration, cap,
+                 objective, elapsed, tolerance_ends ? "at most " : "", left);
       std::fflush(stderr);
       progress_drawn = true;
     } else if (seconds_since(last_note) >= kProgressNoteSeconds) {
       last_note = Clock::now();
-      fmt::print(stderr, "{}: step {}/{}  objective {:.6g}  ({:.0f} s)\n", stage, iteration, cap, objective,
-                 seconds_since(start));
+      fmt::print(stderr, "{}: step {}/{}  objective {:.6g}  ({:.0f} s, {}{:.0f} s left)\n", stage, iteration, cap,
+                 objective, elapsed, tolerance_ends ? "at most " : "", left);
       std::fflush(stderr);
     }
   };

@@ -20,9 +20,11 @@ void set_time_limit(double seconds);
 void check_time_limit(const std::string& what);
 
 /// A LocalGlobalOptions::on_iteration callback (also called per flow step): checks the time
-/// limit and shows "STAGE: step k/CAP  objective E" on stderr, redrawn on a terminal, a line
-/// every kProgressNoteSeconds elsewhere; nothing above the info log level.
-std::function<void(int, double)> iteration_progress(const std::string& stage, int cap);
+/// limit and shows "STAGE: step k/CAP  objective E  T s, R s left" on stderr (R: the steps left
+/// at the mean pace so far; "at most R" when `tolerance_ends`, a tolerance may end the run before
+/// CAP), redrawn on a terminal, a line every kProgressNoteSeconds elsewhere; nothing above the
+/// info log level.
+std::function<void(int, double)> iteration_progress(const std::string& stage, int cap, bool tolerance_ends = false);
 
 /// Ends the progress line (a newline) if one was drawn on a terminal.
 void end_terminal_progress();
