@@ -9,12 +9,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "commands.h"
+#include "command_run.h"
 #include "input_mesh.h"
 #include "method_spec.h"
 #include "progress.h"
-#include "report.h"
-#include "run_options.h"
 #include "usage_error.h"
 #include <Eigen/Geometry>
 
@@ -50,6 +48,9 @@ struct CompareRequest {
   int ceres_iterations = 200;
   std::string ceres_linear_solver = "SPARSE_NORMAL_CHOLESKY";
   bool triangulate = false;
+  // The subcommand and its line of --help (DeclaredCommand).
+  static constexpr const char* command = "compare";
+  static constexpr const char* summary = "run several methods on one deformation or parametrisation, tabulated";
 };
 
 /// One method's result and its measures.
@@ -69,9 +70,12 @@ struct Row {
   // Parametrisations: the UV quality (distortion above holds its conformal / isometric parts).
 };
 
-/// Progress and the --time-limit of one method's local/global iteration.
-std::function<void(int, double)> method_progress(const MethodSpec& spec, const LocalGlobalOptions& iteration) {
-  return iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations);
+/// A method's local/global iteration: its own step count, if it has one, and progress with the
+/// --time-limit.
+void set_method_iteration(LocalGlobalOptions& iteration, const MethodSpec& spec) {
+  if (spec.iterations > 0) iteration.iterations = spec.iterations;
+  iteration.on_iteration =
+      iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations);
 }
 
 CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {
@@ -107,6 +111,14 @@ void measure_arap(Row& row, const Energy& arap, const Mesh& mesh) {
   const MinimizerResult energy = evaluate_energy(arap, SmoothingNorm(mesh), row.positions, row.positions);
   row.arap_energy = energy.integral_energy;
   row.arap_per_element = energy.element_energy;
+}
+
+/// The measures of a row every method gets: its time since `start`, its ARAP energy
+/// (measure_arap) and its symmetric Dirichlet energy.
+void measure_row(Row& row, Clock::time_point start, const Energy& arap, const Mesh& mesh) {
+  row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  measure_arap(row, arap, mesh);
+  row.symmetric_dirichlet = symmetric_dirichlet_energy(mesh, row.positions);
 }
 
 SmoothingNorm norm_with(const Mesh& mesh, double beta) {
@@ -145,13 +157,10 @@ Row run_deformation(const MethodSpec& spec, const Mesh& mesh, const HandleSet& h
     options.energy_parameters = spec.parameters;
     options.norm.beta = spec.beta;
     options.solver = solver;
-    if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
-    options.iteration.on_iteration = method_progress(spec, options.iteration);
+    set_method_iteration(options.iteration, spec);
     take_summary(row, deform_planar(mesh, handles, options));
   }
-  row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  measure_arap(row, PlanarArapEnergy(mesh), mesh);
-  row.symmetric_dirichlet = symmetric_dirichlet_energy(mesh, row.positions);
+  measure_row(row, start, PlanarArapEnergy(mesh), mesh);
   row.flipped = flipped_triangles(mesh, row.positions);
   row.distortion = planar_distortion(mesh, row.positions);
   return row;
@@ -187,13 +196,10 @@ Row run_parametrization(const MethodSpec& spec, const Mesh& disk, const HandleSe
                    ArapParametrizationEnergy(disk), norm);
   } else {
     options.method = parse_name<ParametrizeMethod>(spec.name);
-    if (spec.iterations > 0) options.iteration.iterations = spec.iterations;
-    options.iteration.on_iteration = method_progress(spec, options.iteration);
+    set_method_iteration(options.iteration, spec);
     take_summary(row, parametrize(disk, pins, options));
   }
-  row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  measure_arap(row, ArapParametrizationEnergy(disk), disk);
-  row.symmetric_dirichlet = symmetric_dirichlet_energy(disk, row.positions);
+  measure_row(row, start, ArapParametrizationEnergy(disk), disk);
   row.flipped = uv_flipped_triangles(disk, row.positions);
   const UvDistortion uv = uv_distortion(disk, row.positions);
   row.distortion.conformal = uv.conformal;
@@ -224,10 +230,32 @@ std::string cell(double x) { return std::isnan(x) ? "-" : fmt::format("{:.4g}", 
 
 Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
-int run_compare(CompareRequest& r, RunOptions& o) {
-  const auto start = Clock::now();
-  r.threads = checked_thread_count(r.threads);
-  const ThreadLimit limit(r.threads);
+void bind_compare_options(RunOptions& o, CompareRequest& r) {
+  std::string names;
+  for (const auto& n : compare_method_names()) names += (names.empty() ? "" : "|") + n;
+  o.add("mesh", r.mesh_path, "rest mesh (planar; with --parametrize a disk surface)", "MESH", true);
+  o.add("handles", r.handles_path, "hard handles, lines 'index x y'", "FILE");
+  o.add_flag("parametrize", r.parametrize, "compare parametrisations of a disk (methods lscm, arap, slim, ceres-*)");
+  o.add("pins", r.pins_path, "--parametrize: pins 'index u v' (default: lscm's two, arap's first)", "FILE");
+  o.add("methods", r.methods,
+        "comma-separated methods NAME[:beta=B][:iterations=K][:key=value], NAME one of " + names +
+            " (default: asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective; with --parametrize "
+            "lscm,lscm:beta=0.2,arap,arap:beta=0.2,ceres-arap,ceres-injective)",
+        "LIST");
+  o.add("out-dir", r.out_dir, "write DIR/<method>.obj, DIR/compare.json and DIR/compare.png", "DIR");
+  o.add_report(r.report_path, "the table as JSON", "R.json");
+  o.add("solver", r.solver, "linear backend of the sqe methods", "NAME[:key=value,...]");
+  o.add("threads", r.threads, "threads of the sqe methods (0: all cores)", {0, kMaxCount});
+  o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)", {1, kMaxCount});
+  o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)", {1, kMaxCount});
+  o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
+  o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
+}
+
+void run_compare(CompareRequest& r, RunOptions& o) {
+  if (r.mesh_path.empty()) throw UsageError("compare needs exactly one MESH argument");
+  CommandRun run("compare", o);
+  run.limit_threads(r.threads);
   if (r.methods.empty())
     r.methods = r.parametrize ? "lscm,lscm:beta=0.2,arap,arap:beta=0.2,ceres-arap,ceres-injective"
                               : "asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective";
@@ -246,8 +274,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
     o.refuse("pins", "without --parametrize (deformations take --handles)");
     o.require("handles");
   }
-  const SolverOptions solver = parse_registered_solver_config(r.solver);
-  r.solver = solver_config_string(solver);
+  const SolverOptions solver = run.solver(r.solver);
   if (r.ceres_threads < 1) throw InvalidArgument(fmt::format("--ceres-threads must be >= 1, got {}", r.ceres_threads));
   if (r.ceres_iterations < 1)
     throw InvalidArgument(fmt::format("--ceres-iterations must be >= 1, got {}", r.ceres_iterations));
@@ -256,11 +283,11 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   if (const std::string error = ceres_check.validate(); !error.empty()) throw InvalidArgument("--ceres-linear-solver: " + error);
 
   // Every output is claimed before any work and written together at the end.
-  OutputFiles outputs;
+  OutputFiles& outputs = run.outputs();
   outputs.add_input(r.mesh_path, "mesh");
   outputs.add_input(r.handles_path, "--handles");
   outputs.add_input(r.pins_path, "--pins");
-  name_run(outputs, "compare", o);
+  run.name();
   auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
   if (!r.out_dir.empty()) {
     outputs.add_folder(r.out_dir, "--out-dir");
@@ -271,16 +298,11 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   }
   if (!r.report_path.empty()) outputs.add_output(r.report_path, "--report");
 
-  Mesh mesh = read_input_mesh(r.mesh_path, r.triangulate).mesh;
-  validate_mesh(mesh, r.mesh_path);
+  Mesh mesh = run.read_mesh(r.mesh_path, r.triangulate);
   if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": compare needs a triangle mesh");
   HandleSet handles;
   if (r.parametrize) {
-    if (mesh.dimension() == 2) {  // a planar mesh is a surface in z = 0
-      mesh.vertices.conservativeResize(Eigen::NoChange, 3);
-      mesh.vertices.col(2).setZero();
-    }
-    check_disk_topology(mesh, r.mesh_path);
+    mesh = disk_surface(std::move(mesh), r.mesh_path);
     if (!r.pins_path.empty()) handles = read_handles(r.pins_path, mesh, 2);
   } else {
     mesh = to_planar(mesh);
@@ -326,7 +348,7 @@ int run_compare(CompareRequest& r, RunOptions& o) {
   }
   Json report{{"command", "compare"}, {"mesh", r.mesh_path}, {"parametrize", r.parametrize},
               {r.parametrize ? "pins" : "handles", r.parametrize ? r.pins_path : r.handles_path}, {"methods", table},
-              {"total_seconds", std::chrono::duration<double>(Clock::now() - start).count()}, {"config", o.config()}};
+              {"total_seconds", run.elapsed()}, {"config", run.config()}};
   if (!r.out_dir.empty()) {
     std::vector<RenderPanel> panels;
     const Eigen::VectorXd area = element_measures(mesh);
@@ -349,54 +371,11 @@ int run_compare(CompareRequest& r, RunOptions& o) {
     render_panels(outputs, file_of("compare.png"), panels, render);
     write_report(outputs, file_of("compare.json"), report);
   }
-  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
-  outputs.commit();
-  return 0;
+  run.commit(r.report_path, report);
 }
-
-class CompareCommand : public Command {
- public:
-  explicit CompareCommand(CLI::App& program)
-      : app_(program.add_subcommand("compare", "run several methods on one deformation or parametrisation, tabulated")),
-        options_(app_) {
-    RunOptions& o = options_;
-    CompareRequest& r = request_;
-    std::string names;
-    for (const auto& n : compare_method_names()) names += (names.empty() ? "" : "|") + n;
-    o.add("mesh", r.mesh_path, "rest mesh (planar; with --parametrize a disk surface)", "MESH", true);
-    o.add("handles", r.handles_path, "hard handles, lines 'index x y'", "FILE");
-    o.add_flag("parametrize", r.parametrize, "compare parametrisations of a disk (methods lscm, arap, slim, ceres-*)");
-    o.add("pins", r.pins_path, "--parametrize: pins 'index u v' (default: lscm's two, arap's first)", "FILE");
-    o.add("methods", r.methods,
-          "comma-separated methods NAME[:beta=B][:iterations=K][:key=value], NAME one of " + names +
-              " (default: asap,asap:beta=0.4,arap,arap:beta=0.2,ceres-arap,ceres-injective; with --parametrize "
-              "lscm,lscm:beta=0.2,arap,arap:beta=0.2,ceres-arap,ceres-injective)",
-          "LIST");
-    o.add("out-dir", r.out_dir, "write DIR/<method>.obj, DIR/compare.json and DIR/compare.png", "DIR");
-    o.add("report", r.report_path, "the table as JSON", "R.json");
-    o.add("solver", r.solver, "linear backend of the sqe methods", "NAME[:key=value,...]");
-    o.add("threads", r.threads, "threads of the sqe methods (0: all cores)", {0, kMaxCount});
-    o.add("ceres-threads", r.ceres_threads, "Ceres threads (results are deterministic for a fixed count)", {1, kMaxCount});
-    o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)", {1, kMaxCount});
-    o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
-    o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
-    app_->allow_extras();
-  }
-  int run() override {
-    options_.resolve();
-    if (request_.mesh_path.empty()) throw UsageError("compare needs exactly one MESH argument");
-    return run_compare(request_, options_);
-  }
-  const CLI::App& app() const override { return *app_; }
-
- private:
-  CLI::App* app_;
-  CompareRequest request_;
-  RunOptions options_;
-};
 
 }  // namespace
 
-std::unique_ptr<Command> add_compare_command(CLI::App& program) { return std::make_unique<CompareCommand>(program); }
+std::unique_ptr<Command> add_compare_command(CLI::App& program) { return declared_command(program, bind_compare_options, run_compare); }
 
 }  // namespace sqe::cli

@@ -1,6 +1,5 @@
 #include "deform_command.h"
 
-#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -9,9 +8,8 @@
 
 #include "beta_normalization_option.h"
 #include "choices.h"
-#include "commands.h"
-#include "input_mesh.h"
-#include "progress.h"
+#include "command_run.h"
+#include "iteration_options.h"
 #ifdef SQE_WITH_REFERENCES
 #include "reference_gap.h"
 #endif
@@ -34,7 +32,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add("mesh", r.mesh_path, "rest mesh (.obj .off .ply .mesh .node); planar, a surface in 3D, or tetrahedra", "MESH", true);
   o.add("handles", r.handles_path, "hard handles, lines 'index x y' (planar) or 'index x y z' (surface, tets)", "FILE");
   o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields; tets: VTK cell fields)", "OUT");
-  o.add("report", r.report_path, "JSON report, with the resolved configuration as \"config\"", "REPORT.json");
+  o.add_report(r.report_path);
   o.add_flag("report-elements", r.report_elements, "per-element arrays in the report (element_energy, all flipped)");
   o.add("energy", r.energy, energy_help(), "NAME[:key=value,...]");
   o.add_number_or_word("beta", r.beta, r.beta_auto, "auto",
@@ -67,17 +65,10 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
+/// The iteration of a local/global deformation, its stopping rule checked first.
 LocalGlobalOptions iteration_options(const DeformRequest& r) {
   check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
-  LocalGlobalOptions iteration;
-  iteration.iterations = r.iterations;
-  iteration.tolerance = r.tolerance;
-  iteration.max_iterations = r.max_iterations;
-  iteration.on_iteration = iteration_progress("arap", r.iterations >= 0 ? r.iterations : r.max_iterations);
-  apply_local_step(iteration, r.local_step, r.sweeps);
-  return iteration;
+  return local_global_options("arap", r.iterations, r.tolerance, r.max_iterations, r.local_step, r.sweeps);
 }
 
 /// The keys of a local/global run's start (`default_start` when not given) and stopping rule
@@ -89,13 +80,7 @@ void keep_start_and_iteration_keys(RunOptions& o, DeformRequest& r, bool iterate
     return;
   }
   if (r.init.empty()) r.init = default_start;
-  if (r.local_step != "coupled") o.refuse("sweeps", "with --local-step " + r.local_step + " (only the coupled step sweeps)");
-  if (r.iterations >= 0) {
-    o.omit("tolerance");
-    o.omit("max-iterations");
-  } else {
-    o.omit("iterations");
-  }
+  keep_stopping_keys(o, r.iterations, r.local_step);
 }
 
 /// --soft-weight takes part only with --soft-handles and must be a finite number > 0.
@@ -120,6 +105,14 @@ EnergyDescription deform_energy(DeformRequest& r, MeshKind kind, EnergyParameter
   }
 }
 
+/// deform_energy for a mesh of `kind`, its name and options set in the pipeline's `options`.
+template <typename Options>
+EnergyDescription set_energy(DeformRequest& r, MeshKind kind, Options& options) {
+  EnergyDescription energy = deform_energy(r, kind, options.energy_parameters);
+  options.energy = energy.name;
+  return energy;
+}
+
 /// The report's first keys, the same for every kind of mesh: command, mesh, `kind` (surface,
 /// volume; null for planar) = true, energy, beta (as run), beta_normalization (always, as run),
 /// scale_invariant (true for the scale normalisation), regularizer.
@@ -133,23 +126,6 @@ void add_request_keys(Json& report, const DeformRequest& r, double beta, const c
   report["beta_normalization"] = to_string(normalization);
   report["scale_invariant"] = normalization == BetaNormalization::scale;
   report["regularizer"] = r.regularizer;
-}
-
-/// W_n's options of the request: `beta` and the normalisation of --beta-normalization /
-/// --scale-invariant.
-SmoothingNormOptions norm_options(const DeformRequest& r, double beta) {
-  SmoothingNormOptions norm;
-  norm.beta = beta;
-  norm.normalization = resolve_beta_normalization(r.beta_normalization, r.scale_invariant);
-  return norm;
-}
-
-/// The hard handles of --handles and the soft ones of --soft-handles (none: 0 x 3), surfaces and tets.
-std::pair<HandleSet, HandleSet> read_hard_and_soft_handles(const DeformRequest& r, const Mesh& mesh) {
-  HandleSet hard = read_handles(r.handles_path, mesh), soft;
-  soft.positions.resize(0, 3);
-  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
-  return {std::move(hard), std::move(soft)};
 }
 
 /// --reference: empty or "ceres" (in a build with the Ceres references).
@@ -173,6 +149,14 @@ void keep_beta_search_keys(RunOptions& o, const DeformRequest& r) {
   o.refuse("beta-tolerance", "without --beta auto");
 }
 
+/// The beta search of --beta auto, checked (InvalidArgument).
+BetaSearchOptions search_options(const DeformRequest& r) { return beta_search_options(r.beta_max, r.beta_tolerance); }
+
+/// The report's "beta_search" of a run that searched its beta.
+void add_search_key(Json& report, const std::optional<BetaSearchResult>& search, const DeformRequest& r) {
+  if (search) report["beta_search"] = beta_search_json(*search, search_options(r));
+}
+
 /// Fails fast (before the mesh is read) on a malformed --energy or a name registered for no
 /// kind of mesh.
 void check_energy_name(const std::string& energy) {
@@ -182,131 +166,171 @@ void check_energy_name(const std::string& energy) {
     throw InvalidArgument("unknown energy '" + name + "'; known energies: " + join_names(energy_names()));
 }
 
-/// Deformation of a surface in 3D (ARAP, spokes-and-rims ARAP, Laplacian editing): hard handles
-/// from --handles, soft ones from --soft-handles, "index x y z" lines.
-DeformOutcome run_surface_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
-                                 const SolverOptions& solver, double read_seconds, Clock::time_point start) {
-  SurfaceDeformOptions options;
-  const EnergyDescription energy = deform_energy(r, MeshKind::surface, options.energy_parameters);
-  options.energy = energy.name;
-  const bool iterates = energy.solve == EnergySolve::local_global;
-  refuse_reference(o, r, static_cast<bool>(energy.reference));
+/// The regularisation of a surface or tet run: energy-smoothness or none (Tikhonov is planar).
+Regularizer soft_handle_regularizer(const DeformRequest& r) {
   const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
   if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
     throw InvalidArgument("Tikhonov baselines are planar only");
+  return regularizer;
+}
+
+/// The hard handles of --handles and the soft ones of --soft-handles (none: 0 x 3) of a surface or
+/// tet run, read against `mesh` (the end of its validation), and the options the two kinds share:
+/// W_n (beta 0 under --regularizer none), the solver, the local/global iteration and start, the
+/// soft weight. --soft-weight and the start and stopping keys are checked first.
+template <typename Options>
+std::pair<HandleSet, HandleSet> soft_handle_run(CommandRun& run, RunOptions& o, DeformRequest& r, const Mesh& mesh,
+                                                Regularizer regularizer, const SolverOptions& solver, bool iterates,
+                                                Options& options) {
   check_soft_weight(o, r);
   keep_start_and_iteration_keys(o, r, iterates, to_string(SurfaceStart::rigid_fit));
-
-  auto t = Clock::now();
-  const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
-  const double validate_seconds = seconds_since(t);
-  options.norm = norm_options(r, regularizer == Regularizer::none ? 0.0 : r.beta);
+  HandleSet hard = read_handles(r.handles_path, mesh), soft;
+  soft.positions.resize(0, 3);
+  if (!r.soft_handles_path.empty()) soft = read_handles(r.soft_handles_path, mesh);
+  run.validated();
+  options.norm = CommandRun::norm_options(regularizer == Regularizer::none ? 0.0 : r.beta, r.beta_normalization,
+                                          r.scale_invariant);
   options.solver = solver;
   if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
   if (iterates) options.init = parse_name<SurfaceStart>(r.init);
-  std::optional<BetaSearchResult> search;
-  SurfaceDeformResult result;
-  if (r.beta_auto) {
-    if (regularizer != Regularizer::energy_smoothness)
-      throw InvalidArgument("--beta auto searches the beta of W_n: it does not apply to --regularizer " + r.regularizer);
-    SurfaceBetaSearch found = deform_surface_auto_beta(mesh, hard, soft, options, beta_search_options(r.beta_max, r.beta_tolerance));
-    search = std::move(found.search);
-    result = std::move(found.result);
-    options.norm.beta = search->beta;
-  } else {
-    result = deform_surface(mesh, hard, soft, options);
-  }
-  end_terminal_progress();
-  log_solve(r.energy + " surface", result);
-  const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
-  Mesh deformed = mesh;
-  deformed.vertices = result.result.positions;
-  t = Clock::now();
-  name_run(outputs, "deform", o);  // after the solve: the options as run
-  write_mesh(outputs, r.out_path, deformed,
-             {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
-  if (!r.png_path.empty()) {
-    RenderPanel panel;
-    panel.title = fmt::format("{} surface, beta = {}", r.energy, options.norm.beta);
-    panel.mesh = deformed;
-    panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
-    panel.handles = hard.vertices;
-    panel.flipped = flipped;
-    render_panels(outputs, r.png_path, {panel});
-  }
-  const double write_seconds = seconds_since(t);
+  return {std::move(hard), std::move(soft)};
+}
 
-  DeformOutcome outcome;
-  outcome.integral_energy = result.result.integral_energy;
-  outcome.variation_energy = result.result.variation_energy;
-  outcome.flips = static_cast<long>(flipped.size());
-  outcome.total_seconds = seconds_since(start);
-  Json& report = outcome.report;
-  add_request_keys(report, r, options.norm.beta, "surface");
-  add_solve_keys(report, result, mesh, flipped, r.report_elements);
+/// The report's handle keys of a surface or tet run: handles, soft_handles, soft_weight,
+/// max_handle_residual, and init when it iterates.
+void add_soft_handle_keys(Json& report, const DeformRequest& r, const HandleSet& hard, const HandleSet& soft,
+                          double max_handle_residual, bool iterates) {
   report["handles"] = hard.vertices.size();
   report["soft_handles"] = soft.vertices.size();
   report["soft_weight"] = r.soft_weight;
-  report["max_handle_residual"] = result.max_handle_residual;
+  report["max_handle_residual"] = max_handle_residual;
   if (iterates) report["init"] = r.init;
-  if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
+}
+
+/// `mesh` with its vertices at `positions`.
+Mesh moved_to(const Mesh& mesh, const Eigen::MatrixXd& positions) {
+  Mesh moved = mesh;
+  moved.vertices = positions;
+  return moved;
+}
+
+/// The figure's panel of a planar or surface result: `deformed` coloured by the energy density of
+/// `solved` on the rest `mesh`, handles marked, flips outlined.
+RenderPanel energy_panel(const std::string& title, const Mesh& deformed, const Mesh& mesh, const SolveSummary& solved,
+                         const std::vector<Index>& handles, const std::vector<Index>& flipped) {
+  RenderPanel panel;
+  panel.title = title;
+  panel.mesh = deformed;
+  panel.values = solved.result.element_energy.cwiseQuotient(element_measures(mesh));
+  panel.handles = handles;
+  panel.flipped = flipped;
+  return panel;
+}
+
+/// The outcome's numbers every kind of mesh shares.
+DeformOutcome deform_outcome(const SolveSummary& solved, size_t flips, const CommandRun& run) {
+  DeformOutcome outcome;
+  outcome.integral_energy = solved.result.integral_energy;
+  outcome.variation_energy = solved.result.variation_energy;
+  outcome.flips = static_cast<long>(flips);
+  outcome.total_seconds = run.elapsed();
+  return outcome;
+}
+
+// The solves: what the library computes for each kind of mesh, nothing of the run around it.
+
+Solved<PlanarDeformResult> solve_planar(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options,
+                                        const DeformRequest& r) {
+  if (r.beta_auto) return searched(deform_planar_auto_beta(mesh, handles, options, search_options(r)));
+  return {deform_planar(mesh, handles, options), std::nullopt};
+}
+
+Solved<SurfaceDeformResult> solve_surface(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
+                                          const SurfaceDeformOptions& options, const DeformRequest& r) {
+  if (r.beta_auto) return searched(deform_surface_auto_beta(mesh, hard, soft, options, search_options(r)));
+  return {deform_surface(mesh, hard, soft, options), std::nullopt};
+}
+
+VolumeDeformResult solve_volume(const Mesh& mesh, const HandleSet& hard, const HandleSet& soft,
+                                const VolumeDeformOptions& options) {
+  return deform_volume(mesh, hard, soft, options);
+}
+
+/// Deformation of a surface in 3D (ARAP, spokes-and-rims ARAP, Laplacian editing): hard handles
+/// from --handles, soft ones from --soft-handles, "index x y z" lines.
+DeformOutcome run_surface_deform(CommandRun& run, DeformRequest& r, RunOptions& o, const Mesh& mesh,
+                                 const SolverOptions& solver) {
+  SurfaceDeformOptions options;
+  const EnergyDescription energy = set_energy(r, MeshKind::surface, options);
+  const bool iterates = energy.solve == EnergySolve::local_global;
+  refuse_reference(o, r, static_cast<bool>(energy.reference));
+  const Regularizer regularizer = soft_handle_regularizer(r);
+  const auto [hard, soft] = soft_handle_run(run, o, r, mesh, regularizer, solver, iterates, options);
+  if (r.beta_auto && regularizer != Regularizer::energy_smoothness)
+    throw InvalidArgument("--beta auto searches the beta of W_n: it does not apply to --regularizer " + r.regularizer);
+
+  const Solved<SurfaceDeformResult> solved = solve_surface(mesh, hard, soft, options, r);
+  const SurfaceDeformResult& result = solved.result;
+  if (solved.search) options.norm.beta = solved.search->beta;
+  log_solve(r.energy + " surface", result);
+  const std::vector<Index> flipped = surface_flipped_triangles(mesh, result.result.positions);
+  const Mesh deformed = moved_to(mesh, result.result.positions);
+  run.begin_writing();  // after the solve: the options as run
+  write_mesh(run.outputs(), r.out_path, deformed,
+             {{"energy", result.result.element_energy}, {"flipped", flipped_field(flipped, mesh.element_count())}});
+  if (!r.png_path.empty())
+    render_panels(run.outputs(), r.png_path,
+                  {energy_panel(fmt::format("{} surface, beta = {}", r.energy, options.norm.beta), deformed, mesh, result,
+                                hard.vertices, flipped)});
+  run.end_writing();
+
+  DeformOutcome outcome = deform_outcome(result, flipped.size(), run);
+  Json& report = outcome.report;
+  add_request_keys(report, r, options.norm.beta, "surface");
+  add_solve_keys(report, result, mesh, flipped, r.report_elements);
+  add_soft_handle_keys(report, r, hard, soft, result.max_handle_residual, iterates);
+  add_search_key(report, solved.search, r);
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = reference_gap(energy, options.energy_parameters, mesh, hard, soft, r.soft_weight, options.norm.beta,
                                         options.norm.normalization, result);
 #endif
   report["output"] = r.out_path;
-  report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
-  report["config"] = o.config();
+  report["timings"] = run.timings(result.times);
+  report["config"] = run.config();
   outcome.summary = fmt::format("{} surface beta={}: E_P={:g} E_R={:g} flips={}{}{} -> {}{}", r.energy, options.norm.beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
                                 iteration_note(result, options.iteration, iterates),
-                                search ? beta_search_note(*search) : "", r.out_path,
+                                solved.search ? beta_search_note(*solved.search) : "", r.out_path,
                                 result_warning(flipped.size(), mesh.element_count(),
                                                std::isfinite(outcome.integral_energy), result.converged));
-  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
-  outputs.commit();
+  run.commit(r.report_path, report);
   return outcome;
 }
 
 /// Volumetric ARAP / ASAP deformation of a tet mesh: hard handles from --handles, soft ones from
 /// --soft-handles, "index x y z" lines; VTK output gets the per-tet quality as cell fields.
-DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& outputs, const Mesh& mesh,
-                                const SolverOptions& solver, double read_seconds, Clock::time_point start) {
+DeformOutcome run_volume_deform(CommandRun& run, DeformRequest& r, RunOptions& o, const Mesh& mesh,
+                                const SolverOptions& solver) {
   VolumeDeformOptions options;
-  const EnergyDescription energy = deform_energy(r, MeshKind::tet, options.energy_parameters);
-  options.energy = energy.name;
+  const EnergyDescription energy = set_energy(r, MeshKind::tet, options);
   const bool iterates = energy.solve == EnergySolve::local_global;
   const std::string format = lowercase_extension(r.out_path);
   if (format != "vtk" && format != "mesh")
     throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh (--out)");
-  const Regularizer regularizer = parse_name<Regularizer>(r.regularizer);
-  if (regularizer != Regularizer::energy_smoothness && regularizer != Regularizer::none)
-    throw InvalidArgument("Tikhonov baselines are planar only");
+  const Regularizer regularizer = soft_handle_regularizer(r);
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");
   if (r.beta_auto) throw InvalidArgument("--beta auto is for planar and surface deformation, not tet meshes");
-  check_soft_weight(o, r);
-  keep_start_and_iteration_keys(o, r, iterates, to_string(SurfaceStart::rigid_fit));
+  const auto [hard, soft] = soft_handle_run(run, o, r, mesh, regularizer, solver, iterates, options);
 
-  auto t = Clock::now();
-  const auto [hard, soft] = read_hard_and_soft_handles(r, mesh);
-  const double validate_seconds = seconds_since(t);
-  options.norm = norm_options(r, regularizer == Regularizer::none ? 0.0 : r.beta);
-  options.solver = solver;
-  if (iterates) options.iteration = iteration_options(r);
-  options.soft_weight = r.soft_weight;
-  if (iterates) options.init = parse_name<SurfaceStart>(r.init);
-  const VolumeDeformResult result = deform_volume(mesh, hard, soft, options);
-  end_terminal_progress();
+  const VolumeDeformResult result = solve_volume(mesh, hard, soft, options);
   log_solve(r.energy + " volume", result);
   const VolumeQuality& q = result.quality;
-  Mesh deformed = mesh;
-  deformed.vertices = result.result.positions;
-  t = Clock::now();
-  name_run(outputs, "deform", o);  // after the solve: the options as run
-  write_mesh(outputs, r.out_path, deformed,
+  const Mesh deformed = moved_to(mesh, result.result.positions);
+  run.begin_writing();  // after the solve: the options as run
+  write_mesh(run.outputs(), r.out_path, deformed,
              {{"energy_density", result.result.element_energy.cwiseQuotient(element_measures(mesh))},
               {"isometric", q.isometric_per_element},
               {"conformal", q.conformal_per_element},
@@ -319,16 +343,12 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
     RenderOptions render;
     render.colorbar_label = "isometric distortion";
     render.low = 1.0;
-    render_panels(outputs, r.png_path, {panel}, render);
+    render_panels(run.outputs(), r.png_path, {panel}, render);
   }
-  const double write_seconds = seconds_since(t);
+  run.end_writing();
 
-  DeformOutcome outcome;
-  outcome.integral_energy = result.result.integral_energy;
-  outcome.variation_energy = result.result.variation_energy;
-  outcome.flips = static_cast<long>(q.inverted.size());
+  DeformOutcome outcome = deform_outcome(result, q.inverted.size(), run);
   outcome.isometric_max = q.isometric.max;
-  outcome.total_seconds = seconds_since(start);
   Json& report = outcome.report;
   add_request_keys(report, r, options.norm.beta, "volume");
   add_solve_keys(report, result, mesh, q.inverted, r.report_elements);  // flips, flipped: the inverted tets
@@ -337,64 +357,24 @@ DeformOutcome run_volume_deform(DeformRequest& r, RunOptions& o, OutputFiles& ou
   report["inverted"] = q.inverted.size();
   report["distortion"] = Json{{"conformal", summary_json(q.conformal)}, {"isometric", summary_json(q.isometric)}};
   report["volume_ratio"] = summary_json(q.volume);
-  report["handles"] = hard.vertices.size();
-  report["soft_handles"] = soft.vertices.size();
-  report["soft_weight"] = r.soft_weight;
-  report["max_handle_residual"] = result.max_handle_residual;
-  if (iterates) report["init"] = r.init;
+  add_soft_handle_keys(report, r, hard, soft, result.max_handle_residual, iterates);
   report["output"] = r.out_path;
-  report["timings"] = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
-  report["config"] = o.config();
+  report["timings"] = run.timings(result.times);
+  report["config"] = run.config();
   const bool finite = std::isfinite(q.isometric.max) && std::isfinite(q.conformal.max);
   outcome.summary = fmt::format("{} volume beta={}: E_P={:g} E_R={:g} inverted={} isometric_max={:g}{} -> {}{}", r.energy,
                                 options.norm.beta, outcome.integral_energy, outcome.variation_energy, outcome.flips,
                                 q.isometric.max, iteration_note(result, options.iteration, iterates), r.out_path,
                                 result_warning(q.inverted.size(), mesh.element_count(), finite, result.converged));
-  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
-  outputs.commit();
+  run.commit(r.report_path, report);
   return outcome;
 }
 
-}  // namespace
-
-DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
-  const auto start = Clock::now();
-  r.threads = checked_thread_count(r.threads);
-  const ThreadLimit limit(r.threads);
-  PlanarDeformOptions options;
-  check_energy_name(r.energy);
-  check_reference(r);
-  options.norm = norm_options(r, r.beta_auto ? 0.0 : r.beta);
-  options.regularizer = parse_name<Regularizer>(r.regularizer);
-  keep_beta_search_keys(o, r);
-  if (r.beta_auto) beta_search_options(r.beta_max, r.beta_tolerance);  // checked before any work
-  options.solver = parse_registered_solver_config(r.solver);
-  r.solver = solver_config_string(options.solver);  // the report records the resolved form
-  check_norm_options(options.norm);
-  // Every output is checked (and its temporary created) before any work; they are renamed into
-  // place together at the end, or not at all. The run file is not an input here: it is read
-  // whole first, and `--config report.json` rewriting its own report is how a run is repeated.
-  OutputFiles outputs;
-  claim_outputs(outputs,
-                {{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
-                r.out_path, r.png_path, r.report_path);
-
-  auto t = Clock::now();
-  ReadResult read = read_input_mesh(r.mesh_path, r.triangulate);
-  const double read_seconds = seconds_since(t);
-
-  t = Clock::now();
-  validate_mesh(read.mesh, r.mesh_path);
-  if (read.mesh.is_tetrahedral())
-    return run_volume_deform(r, o, outputs, read.mesh, options.solver, read_seconds, start);
-  Mesh mesh;
-  try {
-    mesh = to_planar(read.mesh);
-  } catch (const MeshError&) {
-    return run_surface_deform(r, o, outputs, read.mesh, options.solver, read_seconds, start);
-  }
-  const EnergyDescription energy = deform_energy(r, MeshKind::planar, options.energy_parameters);
-  options.energy = energy.name;
+/// Deformation of a planar mesh: hard handles from --handles, "index x y" lines; `options` holds
+/// what run_deform resolved before the mesh was read (W_n, regularizer, solver).
+DeformOutcome run_planar_deform(CommandRun& run, DeformRequest& r, RunOptions& o, const Mesh& mesh,
+                                PlanarDeformOptions& options) {
+  const EnergyDescription energy = set_energy(r, MeshKind::planar, options);
   o.refuse("soft-handles", "to a planar mesh (soft handles are for surfaces)");
   o.refuse("soft-weight", "to a planar mesh (soft handles are for surfaces)");
   const bool arap = energy.solve == EnergySolve::local_global;
@@ -406,47 +386,25 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
     options.iteration = iteration_options(r);
   }
   const HandleSet handles = read_handles(r.handles_path, mesh);
-  const double validate_seconds = seconds_since(t);
+  run.validated();
 
-  std::optional<BetaSearchResult> search;
-  PlanarDeformResult result;
-  if (r.beta_auto) {
-    PlanarBetaSearch found = deform_planar_auto_beta(mesh, handles, options, beta_search_options(r.beta_max, r.beta_tolerance));
-    search = std::move(found.search);
-    result = std::move(found.result);
-  } else {
-    result = deform_planar(mesh, handles, options);
-  }
-  const double beta = search ? search->beta : r.beta;  // as run
-  end_terminal_progress();
+  const Solved<PlanarDeformResult> solved = solve_planar(mesh, handles, options, r);
+  const PlanarDeformResult& result = solved.result;
+  const double beta = solved.search ? solved.search->beta : r.beta;  // as run
   log_solve(r.energy, result);
 
-  Mesh deformed = mesh;
-  deformed.vertices = result.result.positions;
-  t = Clock::now();
-  name_run(outputs, "deform", o);  // after the solve: the options as run
-  write_mesh(outputs, r.out_path, deformed,
+  const Mesh deformed = moved_to(mesh, result.result.positions);
+  run.begin_writing();  // after the solve: the options as run
+  write_mesh(run.outputs(), r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(result.flipped, mesh.element_count())}});
-  const double write_seconds = seconds_since(t);
+  run.end_writing();
+  if (!r.png_path.empty())
+    render_panels(run.outputs(), r.png_path,
+                  {energy_panel(fmt::format("{}, beta = {}", r.energy, beta), deformed, mesh, result, handles.vertices,
+                                result.flipped)});
 
-  if (!r.png_path.empty()) {
-    RenderPanel panel;
-    panel.title = fmt::format("{}, beta = {}", r.energy, beta);
-    panel.mesh = deformed;
-    panel.values = result.result.element_energy.cwiseQuotient(element_measures(mesh));
-    panel.handles = handles.vertices;
-    panel.flipped = result.flipped;
-    render_panels(outputs, r.png_path, {panel});
-  }
-
-  DeformOutcome outcome;
-  outcome.integral_energy = result.result.integral_energy;
-  outcome.variation_energy = result.result.variation_energy;
-  outcome.flips = static_cast<long>(result.flipped.size());
+  DeformOutcome outcome = deform_outcome(result, result.flipped.size(), run);
   outcome.isometric_max = result.distortion.isometric.max;
-  outcome.total_seconds = seconds_since(start);
-  Json timings = timings_json(read_seconds, validate_seconds, result.times, write_seconds, outcome.total_seconds);
-  timings["smoothing_norm"] = result.smoothing_norm_seconds;
   Json& report = outcome.report;
   add_request_keys(report, r, beta, nullptr);
   report["E_T"] = result.result.extra_energy;
@@ -456,56 +414,71 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   report["handles"] = handles.vertices.size();
   report["max_handle_residual"] = result.max_handle_residual;
   report["output"] = r.out_path;
-  report["timings"] = timings;
+  report["timings"] = run.timings(result.times);
+  report["timings"]["smoothing_norm"] = result.smoothing_norm_seconds;
   if (arap) report["init"] = r.init;
-  if (search) report["beta_search"] = beta_search_json(*search, beta_search_options(r.beta_max, r.beta_tolerance));
+  add_search_key(report, solved.search, r);
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = reference_gap(energy, options.energy_parameters, mesh, handles, HandleSet{}, 1.0,
                                         options.regularizer == Regularizer::none ? 0.0 : beta, options.norm.normalization,
                                         result);
 #endif
-  report["config"] = o.config();
+  report["config"] = run.config();
   const bool finite = std::isfinite(result.distortion.conformal.max) && std::isfinite(result.distortion.isometric.max) &&
                       std::isfinite(result.distortion.conformal.mean) && std::isfinite(result.distortion.isometric.mean);
   outcome.summary = fmt::format("{} beta={}: E_P={:g} E_R={:g} flips={}{}{} -> {}{}", r.energy, beta,
                                 outcome.integral_energy, outcome.variation_energy, outcome.flips,
                                 iteration_note(result, options.iteration, arap),
-                                search ? beta_search_note(*search) : "", r.out_path,
+                                solved.search ? beta_search_note(*solved.search) : "", r.out_path,
                                 result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
-  if (!r.report_path.empty()) write_report(outputs, r.report_path, report);
-  outputs.commit();
+  run.commit(r.report_path, report);
   return outcome;
+}
+
+}  // namespace
+
+DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
+  CommandRun run("deform", o);
+  run.limit_threads(r.threads);
+  check_energy_name(r.energy);
+  check_reference(r);
+  PlanarDeformOptions options;
+  options.norm = CommandRun::norm_options(r.beta_auto ? 0.0 : r.beta, r.beta_normalization, r.scale_invariant);
+  options.regularizer = parse_name<Regularizer>(r.regularizer);
+  keep_beta_search_keys(o, r);
+  if (r.beta_auto) search_options(r);  // checked before any work
+  options.solver = run.solver(r.solver);  // the report records the resolved form
+  check_norm_options(options.norm);
+  // Every output is checked (and its temporary created) before any work; they are renamed into
+  // place together at the end, or not at all. The run file is not an input here: it is read
+  // whole first, and `--config report.json` rewriting its own report is how a run is repeated.
+  run.claim({{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
+            r.out_path, r.png_path, r.report_path);
+
+  const Mesh read = run.read_mesh(r.mesh_path, r.triangulate);
+  if (read.is_tetrahedral()) return run_volume_deform(run, r, o, read, options.solver);
+  Mesh mesh;
+  try {
+    mesh = to_planar(read);
+  } catch (const MeshError&) {
+    return run_surface_deform(run, r, o, read, options.solver);
+  }
+  return run_planar_deform(run, r, o, mesh, options);
 }
 
 namespace {
 
-class DeformCommand : public Command {
- public:
-  explicit DeformCommand(CLI::App& program)
-      : app_(program.add_subcommand("deform", "deform a planar mesh or a surface with handles")), options_(app_) {
-    bind_deform_options(options_, request_);
-    app_->allow_extras();  // left-overs are refused by RunOptions::resolve in the program's words
-  }
-  int run() override {
-    options_.resolve();
-    if (request_.mesh_path.empty()) throw UsageError("deform needs exactly one MESH argument");
-    options_.require("handles");
-    options_.require("out");
-    const DeformOutcome outcome = run_deform(request_, options_);
-    fmt::print("{}\n", outcome.summary);
-    return 0;
-  }
-  const CLI::App& app() const override { return *app_; }
-
- private:
-  CLI::App* app_;
-  DeformRequest request_;
-  RunOptions options_;
-};
+/// `sqe deform`: the run file's or command line's request, run.
+void deform(DeformRequest& r, RunOptions& o) {
+  if (r.mesh_path.empty()) throw UsageError("deform needs exactly one MESH argument");
+  o.require("handles");
+  o.require("out");
+  fmt::print("{}\n", run_deform(r, o).summary);
+}
 
 }  // namespace
 
-std::unique_ptr<Command> add_deform_command(CLI::App& program) { return std::make_unique<DeformCommand>(program); }
+std::unique_ptr<Command> add_deform_command(CLI::App& program) { return declared_command(program, bind_deform_options, deform); }
 
 }  // namespace sqe::cli

@@ -36,6 +36,9 @@ struct DeformRequest {
   std::string reference;      // "ceres": the report gets the gap of every arap step to the optimum
   std::string local_step = "independent";  // arap: LocalStep name
   int sweeps = 1;                           // arap, coupled local step: passes per step
+  // The subcommand and its line of --help (DeclaredCommand).
+  static constexpr const char* command = "deform";
+  static constexpr const char* summary = "deform a planar mesh or a surface with handles";
 };
 
 /// Declares deform's options (flags, run-file keys, report config) bound to `request`: the one

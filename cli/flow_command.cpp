@@ -1,7 +1,6 @@
 // `sqe flow MESH --paths FILE --out-dir DIR`: continuous deformation (AKAP, sec. 5.4) of a planar
 // triangle mesh or a tet mesh whose handles follow paths; frames, final shape, a ParaView .pvd
 // collection and a report with one entry per step, all written at the end or not at all.
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,11 +12,8 @@
 
 #include "beta_normalization_option.h"
 #include "choices.h"
-#include "commands.h"
-#include "input_mesh.h"
+#include "command_run.h"
 #include "progress.h"
-#include "report.h"
-#include "run_options.h"
 #include "sqe/apps/continuous_deformation.h"
 #include "sqe/errors.h"
 #include "sqe/render/render.h"
@@ -29,8 +25,6 @@
 
 namespace sqe::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct FlowRequest {
   std::string mesh_path;
@@ -46,6 +40,9 @@ struct FlowRequest {
   std::string beta_normalization;  // empty: paper (scale with scale_invariant)
   std::string solver = "auto";
   int threads = 0;
+  // The subcommand and its line of --help (DeclaredCommand).
+  static constexpr const char* command = "flow";
+  static constexpr const char* summary = "continuous deformation (AKAP) along handle paths";
 };
 
 void bind_flow_options(RunOptions& o, FlowRequest& r) {
@@ -108,187 +105,155 @@ Json step_json(const FlowStep& s) {
               {"seconds", s.seconds}};
 }
 
-class FlowCommand : public Command {
- public:
-  explicit FlowCommand(CLI::App& program)
-      : app_(program.add_subcommand("flow", "continuous deformation (AKAP) along handle paths")), options_(app_) {
-    bind_flow_options(options_, r_);
-    app_->allow_extras();
+/// The mesh of a flow: planar triangles or tets, read and validated.
+Mesh read_flow_mesh(CommandRun& run, const FlowRequest& r) {
+  Mesh read = run.read_mesh(r.mesh_path, false);
+  if (read.is_tetrahedral()) return read;
+  try {
+    return to_planar(read);
+  } catch (const MeshError&) {
+    throw MeshError(r.mesh_path + ": the flow needs a planar triangle mesh or a tet mesh, not a surface in 3D");
   }
+}
 
-  int run() override {
-    options_.resolve();
-    if (r_.mesh_path.empty()) throw UsageError("flow needs exactly one MESH argument");
-    options_.require("paths");
-    options_.require("out-dir");
-    const auto start = Clock::now();
-    r_.threads = checked_thread_count(r_.threads);
-    const ThreadLimit limit(r_.threads);
-    FlowOptions options;
-    options.energy = parse_name<FlowEnergy>(r_.energy);
-    options.integrator = parse_name<FlowIntegrator>(r_.integrator);
-    if (r_.frames > r_.steps) throw UsageError("--frames must be in [0, --steps]");
-    if (r_.frames == 0) r_.frames = r_.steps;
-    options.steps = r_.steps;
-    options.norm.beta = r_.beta;
-    options.norm.normalization = resolve_beta_normalization(r_.beta_normalization, r_.scale_invariant);
-    check_norm_options(options.norm);
-    options.solver = parse_registered_solver_config(r_.solver);
-    r_.solver = solver_config_string(options.solver);
+void run_flow(FlowRequest& r, RunOptions& o) {
+  if (r.mesh_path.empty()) throw UsageError("flow needs exactly one MESH argument");
+  o.require("paths");
+  o.require("out-dir");
+  CommandRun run("flow", o);
+  run.limit_threads(r.threads);
+  FlowOptions options;
+  options.energy = parse_name<FlowEnergy>(r.energy);
+  options.integrator = parse_name<FlowIntegrator>(r.integrator);
+  if (r.frames > r.steps) throw UsageError("--frames must be in [0, --steps]");
+  if (r.frames == 0) r.frames = r.steps;
+  options.steps = r.steps;
+  options.norm = CommandRun::norm(r.beta, r.beta_normalization, r.scale_invariant);
+  options.solver = run.solver(r.solver);
 
-    // The folder is made now (its outputs' temporaries live in it); `outputs` removes it again if
-    // the run fails.
-    OutputFiles outputs;
-    outputs.add_folder(r_.out_dir, "--out-dir");
-    return flow(options, start, outputs);
+  // The folder is made now (its outputs' temporaries live in it); the run removes it again if it
+  // fails.
+  OutputFiles& outputs = run.outputs();
+  outputs.add_folder(r.out_dir, "--out-dir");
+  const Mesh mesh = read_flow_mesh(run, r);
+  const bool tets = mesh.is_tetrahedral();
+  const HandlePaths paths = read_handle_paths(r.paths_path, mesh);
+  run.validated();
+
+  // Every output is claimed before the flow runs.
+  const std::string frame_ext = tets ? ".vtk" : ".obj";
+  const std::set<int> frame_at = frame_steps(r.steps, r.frames);
+  auto in_dir = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
+  auto frame_name = [](int step) { return fmt::format("frame_{:04d}", step); };
+  outputs.add_input(r.mesh_path, "mesh");
+  outputs.add_input(r.paths_path, "--paths");
+  run.name();
+  std::vector<int> written{0};
+  written.insert(written.end(), frame_at.begin(), frame_at.end());
+  std::set<std::string> frame_files;
+  for (int step : written) {
+    for (const std::string& ext : {frame_ext, std::string(".vtu")}) {
+      frame_files.insert(frame_name(step) + ext);
+      outputs.add_output(in_dir(frame_name(step) + ext), "--out-dir");
+    }
   }
-  const CLI::App& app() const override { return *app_; }
+  remove_stale_frames(outputs, r.out_dir, frame_files);
+  const std::string final_path = in_dir(std::string("final") + frame_ext);
+  outputs.add_output(final_path, "--out-dir");
+  outputs.add_output(in_dir("flow.pvd"), "--out-dir");
+  outputs.add_output(in_dir("report.json"), "--out-dir");
+  if (r.png) outputs.add_output(in_dir("flow.png"), "--png");
+  // The figure's frames: s = 1/4, 1/2, 3/4, 1 (the nearest step at or after each).
+  std::set<int> pictured;
+  for (int k = 1; k <= 4; ++k) pictured.insert(std::max(1, (k * r.steps + 3) / 4));
+  std::vector<RenderPanel> panels;
+  auto picture = [&](double time, const Eigen::MatrixXd& x) {
+    Mesh frame = mesh;
+    frame.vertices = x;
+    const ShapeQuality q = shape_quality(mesh, x);
+    panels.push_back(element_panel(fmt::format("s = {:.2f}", time), frame, q.isometric,
+                                   tets ? std::vector<Index>() : q.flipped));
+  };
+  if (r.png) picture(0.0, mesh.vertices);
 
- private:
-  int flow(FlowOptions& options, Clock::time_point start, OutputFiles& outputs) {
-    auto t = Clock::now();
-    ReadResult read = read_input_mesh(r_.mesh_path, false);
-    const double read_seconds = seconds_since(t);
-    t = Clock::now();
-    validate_mesh(read.mesh, r_.mesh_path);
-    Mesh mesh;
-    if (read.mesh.is_tetrahedral()) {
-      mesh = std::move(read.mesh);
-    } else {
-      try {
-        mesh = to_planar(read.mesh);
-      } catch (const MeshError&) {
-        throw MeshError(r_.mesh_path + ": the flow needs a planar triangle mesh or a tet mesh, not a surface in 3D");
-      }
-    }
-    const bool tets = mesh.is_tetrahedral();
-    const HandlePaths paths = read_handle_paths(r_.paths_path, mesh);
-    const double validate_seconds = seconds_since(t);
+  std::vector<std::pair<double, std::string>> collection;
+  auto write_frame = [&](int step, double time, const Eigen::MatrixXd& x) {
+    Mesh frame = mesh;
+    frame.vertices = x;
+    const ShapeQuality q = shape_quality(mesh, x);
+    const std::vector<ElementField> fields{{"isometric", q.isometric},
+                                           {"flipped", flipped_field(q.flipped, mesh.element_count())}};
+    write_mesh(outputs, in_dir(frame_name(step) + frame_ext), frame, fields);
+    write_vtu(outputs, in_dir(frame_name(step) + ".vtu"), frame, fields);
+    collection.emplace_back(time, frame_name(step) + ".vtu");
+  };
+  write_frame(0, 0.0, mesh.vertices);
+  auto progress = iteration_progress("flow", r.steps);
+  options.on_step = [&](const FlowStep& s, const Eigen::MatrixXd& x) {
+    progress(s.step, s.energy);
+    spdlog::debug("flow step {}/{}: s={:g} E={:g} flips={} isometric max={:g} factorizations={}", s.step, r.steps,
+                  s.time, s.energy, s.flips, s.isometric.max, s.factorizations);
+    if (frame_at.count(s.step)) write_frame(s.step, s.time, x);
+    if (r.png && pictured.count(s.step)) picture(s.time, x);
+  };
+  const FlowResult result = continuous_deformation(mesh, paths, options);  // the solve
+  end_terminal_progress();
 
-    // Every output is claimed before the flow runs.
-    const std::string frame_ext = tets ? ".vtk" : ".obj";
-    const std::set<int> frame_at = frame_steps(r_.steps, r_.frames);
-    auto in_dir = [&](const std::string& name) { return (std::filesystem::path(r_.out_dir) / name).string(); };
-    auto frame_name = [](int step) { return fmt::format("frame_{:04d}", step); };
-    outputs.add_input(r_.mesh_path, "mesh");
-    outputs.add_input(r_.paths_path, "--paths");
-    name_run(outputs, "flow", options_);
-    std::vector<int> written{0};
-    written.insert(written.end(), frame_at.begin(), frame_at.end());
-    std::set<std::string> frame_files;
-    for (int step : written) {
-      for (const std::string& ext : {frame_ext, std::string(".vtu")}) {
-        frame_files.insert(frame_name(step) + ext);
-        outputs.add_output(in_dir(frame_name(step) + ext), "--out-dir");
-      }
-    }
-    remove_stale_frames(outputs, r_.out_dir, frame_files);
-    const std::string final_path = in_dir(std::string("final") + frame_ext);
-    outputs.add_output(final_path, "--out-dir");
-    outputs.add_output(in_dir("flow.pvd"), "--out-dir");
-    outputs.add_output(in_dir("report.json"), "--out-dir");
-    if (r_.png) outputs.add_output(in_dir("flow.png"), "--png");
-    // The figure's frames: s = 1/4, 1/2, 3/4, 1 (the nearest step at or after each).
-    std::set<int> pictured;
-    for (int k = 1; k <= 4; ++k) pictured.insert(std::max(1, (k * r_.steps + 3) / 4));
-    std::vector<RenderPanel> panels;
-    auto picture = [&](double time, const Eigen::MatrixXd& x) {
-      Mesh frame = mesh;
-      frame.vertices = x;
-      const ShapeQuality q = shape_quality(mesh, x);
-      panels.push_back(element_panel(fmt::format("s = {:.2f}", time), frame, q.isometric,
-                                     tets ? std::vector<Index>() : q.flipped));
-    };
-    if (r_.png) picture(0.0, mesh.vertices);
-
-    std::vector<std::pair<double, std::string>> collection;
-    auto write_frame = [&](int step, double time, const Eigen::MatrixXd& x) {
-      Mesh frame = mesh;
-      frame.vertices = x;
-      const ShapeQuality q = shape_quality(mesh, x);
-      Eigen::VectorXd flipped = Eigen::VectorXd::Zero(mesh.element_count());
-      for (Index e : q.flipped) flipped(e) = 1.0;
-      const std::vector<ElementField> fields{{"isometric", q.isometric}, {"flipped", flipped}};
-      write_mesh(outputs, in_dir(frame_name(step) + frame_ext), frame, fields);
-      write_vtu(outputs, in_dir(frame_name(step) + ".vtu"), frame, fields);
-      collection.emplace_back(time, frame_name(step) + ".vtu");
-    };
-    write_frame(0, 0.0, mesh.vertices);
-    auto progress = iteration_progress("flow", r_.steps);
-    options.on_step = [&](const FlowStep& s, const Eigen::MatrixXd& x) {
-      progress(s.step, s.energy);
-      spdlog::debug("flow step {}/{}: s={:g} E={:g} flips={} isometric max={:g} factorizations={}", s.step, r_.steps,
-                    s.time, s.energy, s.flips, s.isometric.max, s.factorizations);
-      if (frame_at.count(s.step)) write_frame(s.step, s.time, x);
-      if (r_.png && pictured.count(s.step)) picture(s.time, x);
-    };
-    const FlowResult result = continuous_deformation(mesh, paths, options);
-    end_terminal_progress();
-
-    t = Clock::now();
-    Mesh final_mesh = mesh;
-    final_mesh.vertices = result.positions;
-    Eigen::VectorXd flipped = Eigen::VectorXd::Zero(mesh.element_count());
-    for (Index e : result.quality.flipped) flipped(e) = 1.0;
-    write_mesh(outputs, final_path, final_mesh, {{"isometric", result.quality.isometric}, {"flipped", flipped}});
-    write_pvd(outputs, in_dir("flow.pvd"), collection);
-    if (r_.png) {
-      RenderOptions render;
-      render.colorbar_label = "isometric distortion";
-      render.low = 1.0;
-      render_panels(outputs, in_dir("flow.png"), panels, render);
-    }
-    const double write_seconds = seconds_since(t);
-
-    Json report;
-    report["command"] = "flow";
-    report["mesh"] = r_.mesh_path;
-    report["element_type"] = tets ? "tetrahedra" : "triangles";
-    report["vertices"] = mesh.vertex_count();
-    report["elements"] = mesh.element_count();
-    report["energy"] = r_.energy;
-    report["beta"] = r_.beta;
-    report["beta_normalization"] = to_string(options.norm.normalization);
-    report["scale_invariant"] = options.norm.normalization == BetaNormalization::scale;
-    report["integrator"] = r_.integrator;
-    report["steps"] = r_.steps;
-    report["handles"] = paths.handle_vertices().size();
-    report["solver"] = r_.solver;
-    report["analyses"] = result.analyses;
-    report["factorizations"] = result.factorizations;
-    report["max_handle_error"] = result.max_handle_error;
-    report["flips"] = result.quality.flipped.size();
-    report["isometric"] = summary_json(result.quality.isometric_summary);
-    Json steps = Json::array();
-    for (const FlowStep& s : result.steps) steps.push_back(step_json(s));
-    report["per_step"] = steps;
-    Json frames = Json::array();
-    for (const auto& [time, file] : collection) frames.push_back(Json{{"time", time}, {"file", file}});
-    report["frames"] = frames;
-    report["final"] = final_path;
-    report["threads"] = active_thread_count();
-    const double total = seconds_since(start);
-    report["timings"] = Json{{"read", read_seconds}, {"validate", validate_seconds}, {"flow", result.seconds},
-                             {"write", write_seconds}, {"total", total}};
-    report["config"] = options_.config();
-    write_report(outputs, in_dir("report.json"), report);
-    outputs.commit();
-
-    fmt::print("{} flow {} steps={} beta={}: flips={} isometric max={:g} analyses={} factorizations={} -> {}{}\n",
-               r_.energy, r_.integrator, r_.steps, r_.beta, result.quality.flipped.size(),
-               result.quality.isometric_summary.max, result.analyses, result.factorizations, r_.out_dir,
-               result_warning(result.quality.flipped.size(), mesh.element_count(),
-                              std::isfinite(result.quality.isometric_summary.max), true));
-    return 0;
+  run.begin_writing();
+  Mesh final_mesh = mesh;
+  final_mesh.vertices = result.positions;
+  write_mesh(outputs, final_path, final_mesh,
+             {{"isometric", result.quality.isometric}, {"flipped", flipped_field(result.quality.flipped, mesh.element_count())}});
+  write_pvd(outputs, in_dir("flow.pvd"), collection);
+  if (r.png) {
+    RenderOptions render;
+    render.colorbar_label = "isometric distortion";
+    render.low = 1.0;
+    render_panels(outputs, in_dir("flow.png"), panels, render);
   }
+  run.end_writing();
 
-  CLI::App* app_;
-  FlowRequest r_;
-  RunOptions options_;
-};
+  Json report;
+  report["command"] = "flow";
+  report["mesh"] = r.mesh_path;
+  report["element_type"] = tets ? "tetrahedra" : "triangles";
+  report["vertices"] = mesh.vertex_count();
+  report["elements"] = mesh.element_count();
+  report["energy"] = r.energy;
+  report["beta"] = r.beta;
+  report["beta_normalization"] = to_string(options.norm.normalization);
+  report["scale_invariant"] = options.norm.normalization == BetaNormalization::scale;
+  report["integrator"] = r.integrator;
+  report["steps"] = r.steps;
+  report["handles"] = paths.handle_vertices().size();
+  report["solver"] = r.solver;
+  report["analyses"] = result.analyses;
+  report["factorizations"] = result.factorizations;
+  report["max_handle_error"] = result.max_handle_error;
+  report["flips"] = result.quality.flipped.size();
+  report["isometric"] = summary_json(result.quality.isometric_summary);
+  Json steps = Json::array();
+  for (const FlowStep& s : result.steps) steps.push_back(step_json(s));
+  report["per_step"] = steps;
+  Json frames = Json::array();
+  for (const auto& [time, file] : collection) frames.push_back(Json{{"time", time}, {"file", file}});
+  report["frames"] = frames;
+  report["final"] = final_path;
+  report["threads"] = active_thread_count();
+  report["timings"] = Json{{"read", run.read_seconds()}, {"validate", run.validate_seconds()}, {"flow", result.seconds},
+                           {"write", run.write_seconds()}, {"total", run.elapsed()}};
+  report["config"] = run.config();
+  run.commit(in_dir("report.json"), report);
+
+  fmt::print("{} flow {} steps={} beta={}: flips={} isometric max={:g} analyses={} factorizations={} -> {}{}\n",
+             r.energy, r.integrator, r.steps, r.beta, result.quality.flipped.size(),
+             result.quality.isometric_summary.max, result.analyses, result.factorizations, r.out_dir,
+             result_warning(result.quality.flipped.size(), mesh.element_count(),
+                            std::isfinite(result.quality.isometric_summary.max), true));
+}
 
 }  // namespace
 
-std::unique_ptr<Command> add_flow_command(CLI::App& program) { return std::make_unique<FlowCommand>(program); }
+std::unique_ptr<Command> add_flow_command(CLI::App& program) { return declared_command(program, bind_flow_options, run_flow); }
 
 }  // namespace sqe::cli

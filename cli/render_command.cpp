@@ -6,9 +6,8 @@
 #include <fmt/format.h>
 
 #include "choices.h"
-#include "commands.h"
+#include "command_run.h"
 #include "render_command.h"
-#include "run_options.h"
 #include "sqe/apps/deformation_metrics.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
@@ -138,31 +137,14 @@ std::string render_results(const RenderRequest& r) {
 
 namespace {
 
-class RenderCommand : public Command {
- public:
-  explicit RenderCommand(CLI::App& program)
-      : app_(program.add_subcommand("render", "draw results of one rest mesh side by side")), options_(app_) {
-    bind_render_options(options_, request_);
-    app_->allow_extras();
-  }
-  int run() override {
-    options_.resolve();
-    if (request_.out_path.empty() || request_.result_paths.empty())
-      throw UsageError("render needs OUT.png and at least one RESULT mesh");
-    options_.require("rest");
-    fmt::print("{}\n", render_results(request_));
-    return 0;
-  }
-  const CLI::App& app() const override { return *app_; }
-
- private:
-  CLI::App* app_;
-  RenderRequest request_;
-  RunOptions options_;
-};
+void render_figure(RenderRequest& r, RunOptions& o) {
+  if (r.out_path.empty() || r.result_paths.empty()) throw UsageError("render needs OUT.png and at least one RESULT mesh");
+  o.require("rest");
+  fmt::print("{}\n", render_results(r));
+}
 
 }  // namespace
 
-std::unique_ptr<Command> add_render_command(CLI::App& program) { return std::make_unique<RenderCommand>(program); }
+std::unique_ptr<Command> add_render_command(CLI::App& program) { return declared_command(program, bind_render_options, render_figure); }
 
 }  // namespace sqe::cli

@@ -15,6 +15,9 @@ struct RenderRequest {
   std::string titles;        // comma-separated; missing ones: the file names
   std::string energy;         // NAME[:key=value,...]; empty: the mesh kind's default (asap planar, arap surfaces)
   std::string view = "auto";  // surfaces: the camera, "auto" or "AZIMUTH,ELEVATION" degrees (see RenderOptions)
+  // The subcommand and its line of --help (DeclaredCommand).
+  static constexpr const char* command = "render";
+  static constexpr const char* summary = "draw results of one rest mesh side by side";
 };
 
 /// Declares render's options bound to `request`.

@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include "progress.h"
 #include "usage_error.h"
 
 #include <cmath>
@@ -41,26 +42,34 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
   report["threads"] = active_thread_count();
 }
 
+namespace {
+
+/// What a beta search, or one of its trials, cost: analyses, factorizations, seconds.
+void add_cost_keys(Json& object, int analyses, int factorizations, double seconds) {
+  object["analyses"] = analyses;
+  object["factorizations"] = factorizations;
+  object["seconds"] = seconds;
+}
+
+}  // namespace
+
 Json beta_search_json(const BetaSearchResult& search, const BetaSearchOptions& options) {
   Json trials = Json::array();
-  for (const BetaTrial& t : search.trials)
-    trials.push_back(Json{{"beta", t.beta},
-                          {"flips", t.flips},
-                          {"max_distortion", t.max_distortion},
-                          {"iterations", t.iterations},
-                          {"converged", t.converged},
-                          {"analyses", t.analyses},
-                          {"factorizations", t.factorizations},
-                          {"seconds", t.seconds}});
-  return Json{{"outcome", to_string(search.outcome)},
-              {"beta", search.beta},
-              {"distortion_metric", search.distortion_metric},
-              {"analyses", search.analyses},
-              {"factorizations", search.factorizations},
-              {"seconds", search.seconds},
-              {"beta_max", options.beta_max},
-              {"tolerance", options.tolerance},
-              {"trials", trials}};
+  for (const BetaTrial& t : search.trials) {
+    Json trial{{"beta", t.beta},
+               {"flips", t.flips},
+               {"max_distortion", t.max_distortion},
+               {"iterations", t.iterations},
+               {"converged", t.converged}};
+    add_cost_keys(trial, t.analyses, t.factorizations, t.seconds);
+    trials.push_back(trial);
+  }
+  Json out{{"outcome", to_string(search.outcome)}, {"beta", search.beta}, {"distortion_metric", search.distortion_metric}};
+  add_cost_keys(out, search.analyses, search.factorizations, search.seconds);
+  out["beta_max"] = options.beta_max;
+  out["tolerance"] = options.tolerance;
+  out["trials"] = trials;
+  return out;
 }
 
 std::string beta_search_note(const BetaSearchResult& search) {
@@ -117,24 +126,6 @@ void claim_outputs(OutputFiles& files, const std::vector<std::pair<std::string, 
   if (!report.empty()) files.add_output(report, "--report");
 }
 
-void check_stopping_rule(int iterations, double tolerance, int max_iterations) {
-  if (iterations >= 0) return;
-  if (!(std::isfinite(tolerance) && tolerance > 0))
-    throw InvalidArgument(fmt::format("--tolerance must be a finite number > 0, got {}", tolerance));
-  if (max_iterations < 1) throw InvalidArgument(fmt::format("--max-iterations must be >= 1, got {}", max_iterations));
-}
-
-const char* const kLocalStepHelp =
-    "local/global: independent (the paper's: each rotation fitted to its own element) or coupled (each rotation "
-    "the best given its neighbours' in W_n: the energy decreases at every step for any beta)";
-const char* const kSweepsHelp = "--local-step coupled: passes over the elements per local step, in [1, 100]";
-
-void apply_local_step(LocalGlobalOptions& iteration, const std::string& local_step, int sweeps) {
-  iteration.local_step = parse_local_step(local_step);
-  if (sweeps < 1 || sweeps > 100) throw InvalidArgument(fmt::format("--sweeps must be in [1, 100], got {}", sweeps));
-  iteration.sweeps = sweeps;
-}
-
 int checked_thread_count(int requested) {
   if (requested < 0) throw UsageError("--threads must be >= 0");
   const int hardware = hardware_thread_count();
@@ -173,6 +164,7 @@ std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions&
 }
 
 void log_solve(const std::string& what, const SolveSummary& solved) {
+  end_terminal_progress();
   for (size_t k = 0; k < solved.energy_history.size() && solved.energy_history.size() > 1; ++k)
     spdlog::debug("{}: step {}: objective {:.12g}", what, k, solved.energy_history[k]);
   spdlog::debug("{}: solver {}, {} factorization(s); assembly {:.3f} s, factorization {:.3f} s, solve {:.3f} s", what,

@@ -1,6 +1,8 @@
 #pragma once
 // The pieces every JSON report shares (nlohmann-json, keys in insertion order).
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_options.h"
@@ -46,17 +48,6 @@ void write_report(OutputFiles& files, const std::string& path, const Json& repor
 void claim_outputs(OutputFiles& files, const std::vector<std::pair<std::string, std::string>>& inputs,
                    const std::string& out, const std::string& png, const std::string& report);
 
-/// An ARAP stopping rule, checked before any work: with `iterations` < 0 (iterate to the
-/// tolerance) the tolerance must be finite and > 0 and the cap >= 1 (InvalidArgument).
-void check_stopping_rule(int iterations, double tolerance, int max_iterations);
-
-/// The local step of a local/global run: `local_step` a LocalStep name (InvalidArgument
-/// otherwise), `sweeps` in [1, 100] (InvalidArgument otherwise); sets both in `iteration`.
-void apply_local_step(LocalGlobalOptions& iteration, const std::string& local_step, int sweeps);
-/// The help of --local-step and --sweeps, the same for every command.
-extern const char* const kLocalStepHelp;
-extern const char* const kSweepsHelp;
-
 /// --threads checked (UsageError below 0) and clamped to the hardware threads, with a note.
 /// Returns the count to run with (0: all cores).
 int checked_thread_count(int requested);
@@ -75,6 +66,18 @@ Eigen::VectorXd flipped_field(const std::vector<Index>& flipped, Index element_c
 /// in R steps in a row)" when it rose in 3 or more consecutive steps.
 std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions& iteration, bool iterative);
 
+/// A solve's result and, with --beta auto, the search that chose its beta.
+template <typename Result>
+struct Solved {
+  Result result;
+  std::optional<BetaSearchResult> search;
+};
+/// The Solved of a beta search (PlanarBetaSearch, SurfaceBetaSearch, ParametrizeBetaSearch).
+template <typename Found>
+auto searched(Found found) {
+  return Solved<decltype(found.result)>{std::move(found.result), std::move(found.search)};
+}
+
 /// The "beta_search" object of a `--beta auto` report: outcome, beta, distortion_metric,
 /// analyses, factorizations, seconds, beta_max, tolerance and every trial (beta, flips,
 /// max_distortion, iterations, converged, analyses, factorizations, seconds).
@@ -86,7 +89,8 @@ std::string beta_search_note(const BetaSearchResult& search);
 /// BetaSearchOptions from --beta-max and --beta-tolerance, checked (InvalidArgument).
 BetaSearchOptions beta_search_options(double beta_max, double tolerance);
 
-/// Per-iteration progress (debug level: --verbose) and stage timings of a finished solve.
+/// Ends the progress line of a finished solve (end_terminal_progress in progress.h) and logs its
+/// per-iteration progress (debug level: --verbose) and stage timings.
 void log_solve(const std::string& what, const SolveSummary& solved);
 
 }  // namespace sqe::cli

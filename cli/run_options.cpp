@@ -91,6 +91,10 @@ CLI::Option* RunOptions::add_number_or_word(const std::string& key, double& valu
   return attach(*entries_.back(), fmt::format("{} (default {})", help, value), "NUMBER|" + word, false);
 }
 
+CLI::Option* RunOptions::add_report(std::string& path, const std::string& help, const std::string& value_name) {
+  return add("report", path, help, value_name);
+}
+
 CLI::Option* RunOptions::add_flag(const std::string& key, bool& value, const std::string& help) {
   entries_.push_back(new_entry(key, &value));
   return attach(*entries_.back(), help, "", false);

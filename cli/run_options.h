@@ -48,6 +48,12 @@ class RunOptions {
   /// when a number was.
   CLI::Option* add_number_or_word(const std::string& key, double& value, bool& word_given, const std::string& word,
                                   const std::string& help);
+  /// "--report PATH" (`value_name` in --help), the run's JSON report: one of its outputs, written
+  /// last (CommandRun::commit).
+  CLI::Option* add_report(std::string& path, const std::string& help = kReportHelp,
+                          const std::string& value_name = "REPORT.json");
+  /// The help of --report of a command whose report is a run file of it.
+  static constexpr const char* kReportHelp = "JSON report, with the resolved configuration as \"config\"";
   /// "--key" without a value (true when present).
   CLI::Option* add_flag(const std::string& key, bool& value, const std::string& help);
   /// The remaining positionals, e.g. the result meshes of `sqe render`.

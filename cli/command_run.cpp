@@ -1,0 +1,72 @@
+#include "command_run.h"
+
+#include "beta_normalization_option.h"
+#include "input_mesh.h"
+#include "sqe/energy_minimizer.h"
+
+namespace sqe::cli {
+
+CommandRun::CommandRun(std::string command, const RunOptions& options)
+    : command_(std::move(command)), options_(options), start_(Clock::now()), phase_(start_) {}
+
+void CommandRun::limit_threads(int& threads) {
+  threads = checked_thread_count(threads);
+  threads_.emplace(threads);
+}
+
+SolverOptions CommandRun::solver(std::string& text) {
+  SolverOptions solver = parse_registered_solver_config(text);
+  text = solver_config_string(solver);
+  return solver;
+}
+
+SmoothingNormOptions CommandRun::norm_options(double beta, const std::string& normalization, bool scale_invariant) {
+  SmoothingNormOptions norm;
+  norm.beta = beta;
+  norm.normalization = resolve_beta_normalization(normalization, scale_invariant);
+  return norm;
+}
+
+SmoothingNormOptions CommandRun::norm(double beta, const std::string& normalization, bool scale_invariant) {
+  const SmoothingNormOptions options = norm_options(beta, normalization, scale_invariant);
+  check_norm_options(options);
+  return options;
+}
+
+void CommandRun::claim(const std::vector<std::pair<std::string, std::string>>& inputs, const std::string& out,
+                       const std::string& png, const std::string& report) {
+  claim_outputs(outputs_, inputs, out, png, report);
+}
+
+Mesh CommandRun::read_mesh(const std::string& path, bool triangulate, const ValidationOptions& validation) {
+  auto t = Clock::now();
+  ReadResult read = read_input_mesh(path, triangulate);
+  read_seconds_ = seconds_since(t);
+  phase_ = Clock::now();
+  validate_mesh(read.mesh, path, validation);
+  return std::move(read.mesh);
+}
+
+void CommandRun::validated() { validate_seconds_ = seconds_since(phase_); }
+
+void CommandRun::name() { name_run(outputs_, command_, options_); }
+
+void CommandRun::begin_writing() {
+  if (outputs_.run_id().empty()) name();
+  phase_ = Clock::now();
+}
+
+void CommandRun::end_writing() { write_seconds_ = seconds_since(phase_); }
+
+double CommandRun::elapsed() const { return seconds_since(start_); }
+
+Json CommandRun::timings(const StageTimes& stages) const {
+  return timings_json(read_seconds_, validate_seconds_, stages, write_seconds_, elapsed());
+}
+
+void CommandRun::commit(const std::string& report_path, const Json& report) {
+  if (!report_path.empty()) write_report(outputs_, report_path, report);
+  outputs_.commit();
+}
+
+}  // namespace sqe::cli
