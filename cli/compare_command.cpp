@@ -75,7 +75,8 @@ struct Row {
 void set_method_iteration(LocalGlobalOptions& iteration, const MethodSpec& spec) {
   if (spec.iterations > 0) iteration.iterations = spec.iterations;
   iteration.on_iteration =
-      iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations);
+      iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations,
+                         iteration.iterations < 0);
 }
 
 CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {

@@ -33,7 +33,7 @@ LocalGlobalOptions local_global_options(const std::string& stage, int iterations
   iteration.iterations = iterations;
   iteration.tolerance = tolerance;
   iteration.max_iterations = max_iterations;
-  iteration.on_iteration = iteration_progress(stage, iterations >= 0 ? iterations : max_iterations);
+  iteration.on_iteration = iteration_progress(stage, iterations >= 0 ? iterations : max_iterations, iterations < 0);
   apply_local_step(iteration, local_step, sweeps);
   return iteration;
 }
