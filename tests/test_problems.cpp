@@ -4,6 +4,8 @@
 // the stages and steps and stops a solve cleanly.
 #include "sqe/apps/problems.h"
 
+#include "sqe/apps/continuous_deformation.h"
+
 #include "sqe/errors.h"
 #include "sqe/mesh_generators.h"
 #include "test_support.h"
@@ -197,6 +199,66 @@ TEST(Problem, ProgressSeesStagesAndStepsAndStopsCleanly) {
   EXPECT_FALSE(none.result.status.success);
   EXPECT_NE(none.result.status.message.find("stopped by the progress callback"), std::string::npos);
   EXPECT_EQ(none.result.positions.size(), 0);
+}
+
+/// A planar grid whose left column stays and whose right column turns 90 degrees about its middle.
+struct TurningStrip {
+  Mesh mesh = planar_grid(8, 3, 4.0, 1.5);  // vertex i + 9 j at (i / 2, j / 2)
+  HandlePaths paths;
+  TurningStrip() {
+    RigidPath still, turn;
+    for (int j = 0; j <= 3; ++j) {
+      still.vertices.push_back(9 * j);
+      turn.vertices.push_back(9 * j + 8);
+    }
+    for (RigidPath* r : {&still, &turn}) {
+      r->rest.resize(static_cast<Index>(r->vertices.size()), 2);
+      for (size_t k = 0; k < r->vertices.size(); ++k) r->rest.row(static_cast<Index>(k)) = mesh.vertices.row(r->vertices[k]);
+      r->center = Eigen::Vector2d(4.0, 0.75);
+      r->translation = Eigen::Vector2d::Zero();
+    }
+    turn.angle = std::acos(0.0);
+    paths.rigid = {still, turn};
+  }
+};
+
+TEST(FlowProblem, ANewBetaMatchesAFreshFlowWithTheAnalysisKept) {
+  const TurningStrip strip;
+  FlowOptions options;
+  options.steps = 6;
+  options.norm.beta = 0.2;
+  FlowProblem flow(strip.mesh, strip.paths, options);
+  const FlowResult first = flow.solve();
+  EXPECT_LT(relative_difference(first.positions, continuous_deformation(strip.mesh, strip.paths, options).positions), 1e-13);
+  const int analyses = flow.analysis_count();
+  flow.set_beta(0.5);
+  options.norm.beta = 0.5;
+  const FlowResult second = flow.solve();
+  EXPECT_LT(relative_difference(second.positions, continuous_deformation(strip.mesh, strip.paths, options).positions), 1e-10);
+  EXPECT_GT(relative_difference(second.positions, first.positions), 1e-6);
+  EXPECT_EQ(flow.analysis_count(), analyses);  // every beta > 0: one pattern
+}
+
+TEST(FlowProblem, ProgressStopsTheFlowAfterAStepWithThatStepsShape) {
+  const TurningStrip strip;
+  FlowOptions options;
+  options.steps = 5;
+  std::vector<Eigen::MatrixXd> frames;
+  options.on_step = [&](const FlowStep&, const Eigen::MatrixXd& x) { frames.push_back(x); };
+  FlowProblem flow(strip.mesh, strip.paths, options);
+  std::vector<int> steps;
+  const FlowResult stopped = flow.solve([&](const ProblemProgress& p) {
+    steps.push_back(p.step);
+    return p.step < 2;
+  });
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_EQ(stopped.steps.size(), 2u);
+  EXPECT_EQ(steps, (std::vector<int>{0, 1, 2}));
+  frames.clear();
+  const FlowResult whole = flow.solve();
+  EXPECT_FALSE(whole.stopped);
+  ASSERT_EQ(frames.size(), 5u);
+  EXPECT_EQ((stopped.positions - frames[1]).cwiseAbs().maxCoeff(), 0.0);  // the same bits as the whole flow's step 2
 }
 
 }  // namespace

@@ -49,12 +49,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-SmoothingNormOptions norm_options(const FlowOptions& options) { return options.norm; }
-
 /// A piece of a time step that no keyframe cuts: its stages see one segment of every path.
 struct Interval {
   double begin = 0, end = 0;
 };
+
+}  // namespace
+
+namespace detail {
 
 /// The velocity solves of one flow: the minimizer is made at the first solve (analysis and
 /// factorisation) and refactorised for the AKAP energy of every later shape.
@@ -62,8 +64,15 @@ class VelocitySolver {
  public:
   VelocitySolver(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options)
       : rest_(rest), paths_(paths), options_(options), handles_(paths.handle_vertices()),
-        norm_(rest, norm_options(options)) {
+        norm_(std::make_unique<SmoothingNorm>(rest, options.norm)) {
     every_vertex_ = static_cast<Index>(handles_.size()) == rest.vertex_count();
+  }
+
+  /// W_n of `options` from now on; a velocity system made already is refactorised with it.
+  void set_norm(const SmoothingNormOptions& options) {
+    auto norm = std::make_unique<SmoothingNorm>(rest_, options);
+    if (minimizer_) minimizer_->refactorize(*norm);
+    norm_ = std::move(norm);
   }
 
   /// Puts the handles of `x` (|V| x dim) on their paths at time s.
@@ -81,12 +90,12 @@ class VelocitySolver {
     if (every_vertex_) {
       v.resize(rest_.vertex_count(), rest_.dimension());
       for (size_t h = 0; h < handles_.size(); ++h) v.row(handles_[h]) = handle_velocities.row(static_cast<Index>(h));
-      if (record) fill(*record, evaluate_energy(*energy, norm_, v));
+      if (record) fill(*record, evaluate_energy(*energy, *norm_, v));
       energy_ = std::move(energy);
       return v;
     }
     if (!minimizer_) {
-      minimizer_ = std::make_unique<EnergyMinimizer>(*energy, norm_, VertexConstraints::hard(handles_), options_.solver);
+      minimizer_ = std::make_unique<EnergyMinimizer>(*energy, *norm_, VertexConstraints::hard(handles_), options_.solver);
     } else {
       minimizer_->refactorize(*energy);
     }
@@ -102,7 +111,7 @@ class VelocitySolver {
   }
 
   int analyses() const { return minimizer_ ? minimizer_->problem().analysis_count() : 0; }
-  int factorizations() const { return minimizer_ ? minimizer_->problem().factorization_count() : 0; }
+  int factorizations() const { return minimizer_ ? minimizer_->factorization_count() : 0; }
   const std::vector<Index>& handles() const { return handles_; }
 
  private:
@@ -116,38 +125,85 @@ class VelocitySolver {
   const HandlePaths& paths_;
   const FlowOptions& options_;
   std::vector<Index> handles_;
-  SmoothingNorm norm_;
+  std::unique_ptr<SmoothingNorm> norm_;
   bool every_vertex_ = false;
   std::unique_ptr<Energy> energy_;  // the energy the minimizer refers to
   std::unique_ptr<EnergyMinimizer> minimizer_;
 };
 
-}  // namespace
+}  // namespace detail
 
-FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options) {
-  const auto start = Clock::now();
-  if (!rest.is_planar() && !rest.is_tetrahedral())
+FlowProblem::FlowProblem(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options)
+    : rest_(rest), paths_(paths), options_(options) {
+  if (!rest_.is_planar() && !rest_.is_tetrahedral())
     throw MeshError("continuous deformation needs a planar triangle mesh or a tetrahedral mesh, not a surface");
-  if (options.steps < 1) throw InvalidArgument("the flow needs steps >= 1, got " + std::to_string(options.steps));
-  check_norm_options(options.norm);
-  if (paths.dimension != rest.dimension())
-    throw InvalidArgument("the handle paths are " + std::to_string(paths.dimension) + "D, the mesh " +
-                          std::to_string(rest.dimension()) + "D");
-  VelocitySolver solver(rest, paths, options);
-  if (solver.handles().empty()) throw InvalidArgument("the flow needs handles: the path file has none");
-  check_constraints_fix_kernel(rest, solver.handles(), rest.dimension() == 2 ? 2 : 3);
+  if (options_.steps < 1) throw InvalidArgument("the flow needs steps >= 1, got " + std::to_string(options_.steps));
+  check_norm_options(options_.norm);
+  check_paths(paths_);
+  solver_ = std::make_unique<detail::VelocitySolver>(rest_, paths_, options_);
+}
 
+FlowProblem::~FlowProblem() = default;
+
+void FlowProblem::check_paths(const HandlePaths& paths) const {
+  if (paths.dimension != rest_.dimension())
+    throw InvalidArgument("the handle paths are " + std::to_string(paths.dimension) + "D, the mesh " +
+                          std::to_string(rest_.dimension()) + "D");
+  const std::vector<Index> handles = paths.handle_vertices();
+  if (handles.empty()) throw InvalidArgument("the flow needs handles: the path file has none");
+  check_constraints_fix_kernel(rest_, handles, rest_.dimension() == 2 ? 2 : 3);
+}
+
+int FlowProblem::analysis_count() const { return analyses_before_ + solver_->analyses(); }
+int FlowProblem::factorization_count() const { return factorizations_before_ + solver_->factorizations(); }
+
+void FlowProblem::set_beta(double beta) {
+  SmoothingNormOptions norm = options_.norm;
+  norm.beta = beta;
+  set_norm_options(norm);
+}
+
+void FlowProblem::set_norm_options(const SmoothingNormOptions& norm) {
+  check_norm_options(norm);
+  solver_->set_norm(norm);
+  options_.norm = norm;
+}
+
+void FlowProblem::set_paths(const HandlePaths& paths) {
+  check_paths(paths);
+  const bool same_handles = paths.handle_vertices() == paths_.handle_vertices();
+  paths_ = paths;
+  if (same_handles) return;
+  analyses_before_ += solver_->analyses();
+  factorizations_before_ += solver_->factorizations();
+  solver_ = std::make_unique<detail::VelocitySolver>(rest_, paths_, options_);
+}
+
+FlowResult FlowProblem::solve(const ProgressCallback& progress) {
+  const auto start = Clock::now();
+  auto heard = [&](int step, double objective) {
+    if (!progress) return true;
+    ProblemProgress p;
+    p.stage = "flow";
+    p.step = step;
+    p.steps = options_.steps;
+    p.objective = objective;
+    p.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return progress(p);
+  };
   FlowResult result;
-  Eigen::MatrixXd x = rest.vertices;
-  for (int k = 0; k < options.steps; ++k) {
+  Eigen::MatrixXd x = rest_.vertices;
+  result.stopped = !heard(0, std::numeric_limits<double>::quiet_NaN());
+  detail::VelocitySolver& solver = *solver_;
+  for (int k = 0; k < options_.steps && !result.stopped; ++k) {
     const auto step_start = Clock::now();
-    const double s = static_cast<double>(k) / options.steps;
+    const double s = static_cast<double>(k) / options_.steps;
     FlowStep record;
     record.step = k + 1;
-    record.time = static_cast<double>(k + 1) / options.steps;  // 1 exactly at the end
+    record.time = static_cast<double>(k + 1) / options_.steps;  // 1 exactly at the end
     // The step in pieces at the keyframes inside it: a handle's velocity jumps there, and an
     // integrator sees a smooth field only within one piece.
-    std::vector<double> cuts = paths.keyframe_times_inside(s, record.time);
+    std::vector<double> cuts = paths_.keyframe_times_inside(s, record.time);
     cuts.insert(cuts.begin(), s);
     cuts.push_back(record.time);
     for (size_t p = 0; p + 1 < cuts.size(); ++p) {
@@ -155,7 +211,7 @@ FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, co
       const double dt = piece.end - piece.begin;
       solver.place_handles(piece.begin, x);
       const Eigen::MatrixXd k1 = solver.velocity(piece.begin, piece, x, p == 0 ? &record : nullptr, k + 1);
-      if (options.integrator == FlowIntegrator::euler) {
+      if (options_.integrator == FlowIntegrator::euler) {
         x += dt * k1;
         continue;
       }
@@ -172,25 +228,31 @@ FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, co
       x += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     solver.place_handles(record.time, x);  // handles end each step exactly on their paths
-    const ShapeQuality quality = shape_quality(rest, x);
+    const ShapeQuality quality = shape_quality(rest_, x);
     record.flips = static_cast<Index>(quality.flipped.size());
     record.isometric = quality.isometric_summary;
-    record.analyses = solver.analyses();
-    record.factorizations = solver.factorizations();
+    record.analyses = analysis_count();
+    record.factorizations = factorization_count();
     record.seconds = std::chrono::duration<double>(Clock::now() - step_start).count();
-    if (options.on_step) options.on_step(record, x);
+    if (options_.on_step) options_.on_step(record, x);
     result.steps.push_back(record);
+    result.stopped = k + 1 < options_.steps && !heard(k + 1, record.energy);
   }
   result.positions = x;
-  result.quality = shape_quality(rest, x);
-  result.analyses = solver.analyses();
-  result.factorizations = solver.factorizations();
-  const Eigen::MatrixXd targets = paths.positions(1.0);
+  result.quality = shape_quality(rest_, x);
+  result.analyses = analysis_count();
+  result.factorizations = factorization_count();
+  const double end = result.steps.empty() ? 0.0 : result.steps.back().time;
+  const Eigen::MatrixXd targets = paths_.positions(end);
   for (size_t i = 0; i < solver.handles().size(); ++i)
     result.max_handle_error =
         std::max(result.max_handle_error, (x.row(solver.handles()[i]) - targets.row(static_cast<Index>(i))).norm());
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
+}
+
+FlowResult continuous_deformation(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options) {
+  return FlowProblem(rest, paths, options).solve();
 }
 
 }  // namespace sqe

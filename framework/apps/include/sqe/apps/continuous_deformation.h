@@ -17,6 +17,7 @@
 #include "sqe/handle_paths.h"
 #include "sqe/linear_solver.h"
 #include "sqe/mesh.h"
+#include "sqe/problem.h"
 #include "sqe/smoothing_norm.h"
 
 namespace sqe {
@@ -86,6 +87,57 @@ struct FlowResult {
   int analyses = 0, factorizations = 0;
   double max_handle_error = 0;  // max |x_h(1) - path_h(1)| over the handles (0: set exactly)
   double seconds = 0;
+  /// A progress callback ended the flow early: positions, quality and max_handle_error are
+  /// those at the end of the last step run (steps.size() < FlowOptions::steps).
+  bool stopped = false;
+};
+
+namespace detail {
+class VelocitySolver;
+}
+
+/// A flow kept between calls (the problem object of continuous deformation): the rest mesh, the
+/// handle paths, W_n and the velocity system. Every solve runs the whole flow from the rest
+/// pose; the velocity operator changes every stage, so what a later solve keeps is W_n and the
+/// symbolic analysis of the velocity system.
+class FlowProblem {
+ public:
+  /// `rest` and `paths` are copied. Throws as continuous_deformation (MeshError: a surface;
+  /// InvalidArgument: options, paths of another dimension, no handles, handles that do not fix
+  /// the kernel).
+  FlowProblem(const Mesh& rest, const HandlePaths& paths, const FlowOptions& options);
+  ~FlowProblem();
+  FlowProblem(const FlowProblem&) = delete;
+  FlowProblem& operator=(const FlowProblem&) = delete;
+
+  /// Runs the flow. `progress` hears stage "flow" at step 0 and after every step (objective:
+  /// the step's velocity energy); returning false ends the flow after that step (stopped).
+  /// Throws MeshError (an element degenerates) or SolverError naming the step.
+  FlowResult solve(const ProgressCallback& progress = {});
+  /// W_n with another beta in [0, 1) (or other norm options): the velocity system is
+  /// refactorised with the analysis kept.
+  void set_beta(double beta);
+  void set_norm_options(const SmoothingNormOptions& norm);
+  /// New paths of the same dimension; with the same handle vertices the velocity system is
+  /// kept, otherwise built again at the next solve. Throws InvalidArgument as the constructor.
+  void set_paths(const HandlePaths& paths);
+
+  const Mesh& rest() const { return rest_; }
+  const HandlePaths& paths() const { return paths_; }
+  const FlowOptions& options() const { return options_; }
+  /// Symbolic analyses and numeric factorisations of the velocity systems so far, over every
+  /// solve.
+  int analysis_count() const;
+  int factorization_count() const;
+
+ private:
+  Mesh rest_;
+  HandlePaths paths_;
+  FlowOptions options_;
+  std::unique_ptr<detail::VelocitySolver> solver_;
+  int analyses_before_ = 0, factorizations_before_ = 0;  // of velocity systems replaced
+  /// Throws InvalidArgument unless `paths` suit the rest mesh and fix its kernel.
+  void check_paths(const HandlePaths& paths) const;
 };
 
 /// Runs the flow of `rest` (a planar triangle mesh or a tet mesh; |V| x dim rest positions)
