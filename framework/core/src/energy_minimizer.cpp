@@ -224,7 +224,8 @@ MinimizerResult evaluate_energy(const Energy& energy, const Norm& norm, const Ei
   check_positions(energy, positions);
   MinimizerResult result;
   result.positions = positions;
-  result.residual = assemble_operator(energy) * unknowns_from_positions(energy, positions) - assemble_target(energy, state);
+  result.residual = product_minus(assemble_operator(energy), unknowns_from_positions(energy, positions),
+                                  assemble_target(energy, state));  // r = E u - c as the minimizer forms it
   fill_norm_energies(norm, result);
   return result;
 }
