@@ -1,10 +1,10 @@
 # sqe::backends — one adapter per linear solver (Eigen LDLT, CHOLMOD, CG), registered by name in
-# the core's registry. CHOLMOD stays private: no SuiteSparse header is public.
+# sqe::solve's registry. CHOLMOD stays private: no SuiteSparse header is public.
 sqe_add_component(backends
   src/builtin_solvers.cpp
   src/ldlt_solver.cpp
   src/cg_solver.cpp)
-target_link_libraries(sqe_backends PUBLIC sqe::core)
+target_link_libraries(sqe_backends PUBLIC sqe::solve)
 if(SQE_WITH_CHOLMOD)
   target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp src/cholmod_bisected.cpp src/cholmod_support.cpp)
   target_link_libraries(sqe_backends PRIVATE SuiteSparse::CHOLMOD)

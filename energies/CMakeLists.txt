@@ -21,4 +21,4 @@ sqe_add_component(energies
   src/symmetric_dirichlet.cpp
   src/tutte.cpp
   src/uneven_edge_couplings.cpp)
-target_link_libraries(sqe_energies PUBLIC sqe::core)
+target_link_libraries(sqe_energies PUBLIC sqe::solve)

@@ -1,6 +1,12 @@
 # The framework's parts, each its own target; dependencies point one way:
-#   core <- backends, energies, io <- apps, render;  core <- references (with Ceres);
+#   mesh <- operators <- solve <- backends, energies <- apps;
+#   mesh <- io <- render;  solve, energies <- references (with Ceres);
+#   sqe::core = mesh + operators + solve (an interface target);
 #   sqe::sqe = all of them but references.
+# tests/check_part_includes.py checks that no header of a part includes one of a part above it.
+add_subdirectory(mesh)
+add_subdirectory(operators)
+add_subdirectory(solve)
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(apps)

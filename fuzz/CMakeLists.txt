@@ -10,14 +10,14 @@ add_executable(sqe_fuzz_mesh_readers
   ${PROJECT_SOURCE_DIR}/framework/io/src/file_names.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/input_file.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/handle_regions.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_validation.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/topology.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/boundary_surface.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_generators.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)
-target_include_directories(sqe_fuzz_mesh_readers PRIVATE ${PROJECT_SOURCE_DIR}/framework/core/include ${PROJECT_SOURCE_DIR}/framework/io/include)
-# TBB: the facet sort and the element measures of the core sources run in parallel.
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/mesh_validation.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/topology.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/boundary_surface.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/mesh_generators.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/errors.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/mesh.cpp)
+target_include_directories(sqe_fuzz_mesh_readers PRIVATE ${PROJECT_SOURCE_DIR}/framework/mesh/include ${PROJECT_SOURCE_DIR}/framework/io/include)
+# TBB: the facet sort and the element measures of the mesh sources run in parallel.
 target_link_libraries(sqe_fuzz_mesh_readers PRIVATE Eigen3::Eigen TBB::tbb)
 set(SQE_FUZZ_FLAGS -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_compile_options(sqe_fuzz_mesh_readers PRIVATE ${SQE_FUZZ_FLAGS})
@@ -31,11 +31,11 @@ add_executable(sqe_fuzz_text_inputs
   ${PROJECT_SOURCE_DIR}/framework/io/src/handle_paths_io.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/text_tokenizer.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/input_file.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh_generators.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/errors.cpp
-  ${PROJECT_SOURCE_DIR}/framework/core/src/mesh.cpp)
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/mesh_generators.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/errors.cpp
+  ${PROJECT_SOURCE_DIR}/framework/mesh/src/mesh.cpp)
 target_include_directories(sqe_fuzz_text_inputs PRIVATE ${PROJECT_SOURCE_DIR}/cli
-  ${PROJECT_SOURCE_DIR}/framework/core/include ${PROJECT_SOURCE_DIR}/framework/io/include)
+  ${PROJECT_SOURCE_DIR}/framework/mesh/include ${PROJECT_SOURCE_DIR}/framework/io/include)
 target_link_libraries(sqe_fuzz_text_inputs PRIVATE Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(sqe_fuzz_text_inputs PRIVATE ${SQE_FUZZ_FLAGS})
 target_link_options(sqe_fuzz_text_inputs PRIVATE ${SQE_FUZZ_FLAGS})

@@ -26,7 +26,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 $sanitize" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 $sanitize" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
   -DSQE_BUILD_EXAMPLES=OFF -DSQE_BUILD_BENCHMARKS=OFF >/dev/null
-# The CLI tests run the program, so it is built (and sanitized) too.
+# sqe_tests: every part's test program; the CLI tests run the program, so it is built (and
+# sanitized) too.
 cmake --build build-asan -j "$jobs" --target sqe_tests sqe_cli
 t1=$(date +%s)
 echo "run-sanitizers: build $((t1 - t0)) s"
@@ -34,9 +35,18 @@ echo "run-sanitizers: build $((t1 - t0)) s"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-echo "run-sanitizers: sqe_tests --gtest_filter=$filter (SQE_DATA_DIR=${SQE_DATA_DIR:-unset})"
-./build-asan/tests/sqe_tests --gtest_filter="$filter" --gtest_brief=1
+echo "run-sanitizers: build-asan/tests/sqe_*_tests --gtest_filter=$filter (SQE_DATA_DIR=${SQE_DATA_DIR:-unset})"
+# Every test program runs, and the run fails at the end if one of them failed.
+failed=()
+for program in ./build-asan/tests/sqe_*_tests; do
+  echo "run-sanitizers: $(basename "$program")"
+  "$program" --gtest_filter="$filter" --gtest_brief=1 || failed+=("$(basename "$program")")
+done
 t2=$(date +%s)
 echo "run-sanitizers: sanitized unit tests $((t2 - t1)) s"
 
 echo "run-sanitizers: total $((t2 - t0)) s"
+if [ "${#failed[@]}" -gt 0 ]; then
+  echo "run-sanitizers: failed: ${failed[*]}"
+  exit 1
+fi

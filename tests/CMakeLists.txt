@@ -1,88 +1,141 @@
 find_package(GTest REQUIRED)
-# test_render reads the PNGs back with Cairo.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 include(GoogleTest)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
-add_executable(sqe_tests
+# One test program per part, linking that part and what it depends on. The programs that solve
+# also link sqe::backends (the built-in implementations of sqe::solve's solver interface, registered
+# by register_builtin_solvers.cpp); the solve and backend tests build their systems from built-in
+# energies, and the apps tests read and write meshes with sqe::io. Tests that read ../shared/data
+# find it through SQE_DATA_DIR and skip (saying why) without it.
+#   sqe_test_program(NAME SOURCES files... LINKS targets... [SOURCE_DIR])
+# SOURCE_DIR: the tests read files of the source tree (SQE_SOURCE_DIR).
+function(sqe_test_program name)
+  cmake_parse_arguments(arg "SOURCE_DIR" "" "SOURCES;LINKS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LINKS} GTest::gtest_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  if(arg_SOURCE_DIR)
+    target_compile_definitions(${name} PRIVATE SQE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  add_dependencies(sqe_tests ${name})
+endfunction()
+# Builds every test program (the scripts build this target).
+add_custom_target(sqe_tests)
+
+sqe_test_program(sqe_mesh_tests LINKS sqe::mesh SOURCES
+  test_tet_quality.cpp
+  test_topology.cpp)
+
+sqe_test_program(sqe_operator_tests LINKS sqe::operators SOURCES
+  test_element_facets.cpp
+  test_smoothing_norm.cpp)
+
+sqe_test_program(sqe_solve_tests LINKS sqe::solve sqe::backends sqe::energies SOURCES
+  register_builtin_solvers.cpp
+  test_quadratic_problem.cpp
+  test_editable_quadratic_problem.cpp
+  test_energy_interface.cpp
+  test_coupled_local_step.cpp
+  test_smoothed_normal_matrix.cpp)
+
+sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
+  register_builtin_solvers.cpp
+  test_backends.cpp
+  test_backend_conformance.cpp)
+
+sqe_test_program(sqe_energy_tests LINKS sqe::energies SOURCES
+  test_rotation_fit.cpp)
+
+sqe_test_program(sqe_io_tests LINKS sqe::io SOURCE_DIR SOURCES
   test_mesh_io.cpp
   test_mesh_io_hostile.cpp
   test_mesh_io_meshio.cpp
   test_gmsh_reader.cpp
   test_boundary_surface.cpp
-  test_tet_quality.cpp
   test_text_tokenizer.cpp
   test_sha256.cpp
+  test_handle_regions.cpp)
+
+sqe_test_program(sqe_apps_tests LINKS sqe::apps sqe::io SOURCE_DIR SOURCES
+  register_builtin_solvers.cpp
   test_bad_inputs.cpp
-  test_topology.cpp
-  test_smoothing_norm.cpp
-  test_beta_normalization.cpp
-  test_smoothed_normal_matrix.cpp
   test_assembly.cpp
-  test_backends.cpp
-  test_backend_conformance.cpp
   test_cholmod_split.cpp
-  test_quadratic_problem.cpp
-  test_beta_search.cpp
-  test_editable_quadratic_problem.cpp
   test_planar_edit_session.cpp
   test_asap.cpp
   test_arap.cpp
-  test_coupled_local_step.cpp
-  test_rotation_fit.cpp
   test_tikhonov.cpp
-  test_render.cpp
   test_surface.cpp
   test_slim.cpp
-  test_volume.cpp
   test_giraffe_reference.cpp
-  test_cli.cpp
-  test_cli_reliability.cpp
-  test_cli_check.cpp
-  test_docs.cpp
-  test_energy_interface.cpp
   test_akap.cpp
-  test_per_vertex.cpp
-  test_handle_regions.cpp
-  test_cli_select.cpp
-  test_energy_registry.cpp
-)
-# The CLI tests read its JSON reports.
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(sqe_tests PRIVATE sqe::sqe GTest::gtest_main TBB::tbb PkgConfig::CAIRO nlohmann_json::nlohmann_json)
-# The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
-find_package(TinyGLTF CONFIG QUIET)
-if(TinyGLTF_FOUND)
-  target_sources(sqe_tests PRIVATE test_gltf.cpp)
-  target_link_libraries(sqe_tests PRIVATE TinyGLTF::TinyGLTF)
-else()
-  message(STATUS "sqe: TinyGLTF not found; the glTF writer is not read back in the tests")
+  test_beta_normalization.cpp
+  test_energy_registry.cpp)
+
+if(TARGET sqe::render)
+  # test_render reads the PNGs back with Cairo.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCES
+    test_render.cpp)
+  # The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
+  find_package(TinyGLTF CONFIG QUIET)
+  if(TinyGLTF_FOUND)
+    target_sources(sqe_render_tests PRIVATE test_gltf.cpp)
+    target_link_libraries(sqe_render_tests PRIVATE TinyGLTF::TinyGLTF)
+  else()
+    message(STATUS "sqe: TinyGLTF not found; the glTF writer is not read back in the tests")
+  endif()
 endif()
+
 # Nonlinear references (sqe::references) exist only when Ceres was found.
 if(TARGET sqe::references)
-  target_sources(sqe_tests PRIVATE test_ceres_reference.cpp test_injective_reference.cpp test_cli_compare.cpp)
-  target_link_libraries(sqe_tests PRIVATE sqe::references)
+  sqe_test_program(sqe_reference_tests LINKS sqe::references sqe::apps sqe::io SOURCES
+    register_builtin_solvers.cpp
+    test_ceres_reference.cpp
+    test_injective_reference.cpp)
 endif()
-target_compile_options(sqe_tests PRIVATE -Wall -Wextra)
-target_compile_definitions(sqe_tests PRIVATE
-  SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>"
-  SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-  SQE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-# Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
-gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60)
 
-# A program that registers its own energy and runs the command line (examples/custom_energy_cli.cpp).
-if(TARGET example_custom_energy_cli)
-  target_sources(sqe_tests PRIVATE test_cli_registered_energy.cpp)
-  target_compile_definitions(sqe_tests PRIVATE SQE_CUSTOM_ENERGY_CLI_PATH="$<TARGET_FILE:example_custom_energy_cli>")
-  add_dependencies(sqe_tests example_custom_energy_cli)
+# The program's tests run build/cli/sqe and read its JSON reports.
+if(TARGET sqe_cli)
+  find_package(nlohmann_json 3 REQUIRED)
+  sqe_test_program(sqe_cli_tests LINKS sqe::sqe nlohmann_json::nlohmann_json SOURCE_DIR SOURCES
+    register_builtin_solvers.cpp
+    test_cli.cpp
+    test_cli_reliability.cpp
+    test_cli_check.cpp
+    test_cli_select.cpp
+    test_cli_flow.cpp
+    test_cli_beta_normalization.cpp
+    test_beta_search.cpp
+    test_per_vertex.cpp
+    test_volume.cpp
+    test_docs.cpp)
+  target_compile_definitions(sqe_cli_tests PRIVATE SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>")
+  add_dependencies(sqe_cli_tests sqe_cli)
+  # `sqe compare` exists when the program links sqe::references.
+  if(TARGET sqe::references)
+    target_sources(sqe_cli_tests PRIVATE test_cli_compare.cpp)
+  endif()
+  # A program that registers its own energy and runs the command line (examples/custom_energy_cli.cpp).
+  if(TARGET example_custom_energy_cli)
+    target_sources(sqe_cli_tests PRIVATE test_cli_registered_energy.cpp)
+    target_compile_definitions(sqe_cli_tests PRIVATE SQE_CUSTOM_ENERGY_CLI_PATH="$<TARGET_FILE:example_custom_energy_cli>")
+    add_dependencies(sqe_cli_tests example_custom_energy_cli)
+  endif()
+endif()
+
+# No header of a part includes a header of a part above it (framework/CMakeLists.txt).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME part_includes COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_part_includes.py ${PROJECT_SOURCE_DIR})
 endif()
 
 # The example run files write what they wrote when run_file_outputs.sha256 was recorded (meshes,
 # figures, reports without their timings): a change to sqe must leave them byte-identical, or
 # say so by recording them again (tools/run_file_digests.py SQE SOURCE WORK > run_file_outputs.sha256).
-find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND AND TARGET sqe_cli)
   add_test(NAME run_file_outputs
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_file_digests.py $<TARGET_FILE:sqe_cli>

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "sqe/backends.h"
 #include "sqe/mesh.h"
 #include "sqe/mesh_generators.h"
 

@@ -12,4 +12,4 @@ sqe_add_component(io
   src/handle_regions.cpp
   src/handle_paths_io.cpp
   src/vtk_collection.cpp)
-target_link_libraries(sqe_io PUBLIC sqe::core)
+target_link_libraries(sqe_io PUBLIC sqe::mesh)

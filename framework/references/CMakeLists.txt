@@ -6,4 +6,4 @@ sqe_add_component(references
   src/energy_reference.cpp
   src/injective_deformation.cpp
   src/joint_rotation_reference.cpp)
-target_link_libraries(sqe_references PUBLIC sqe::core sqe::energies Ceres::ceres)
+target_link_libraries(sqe_references PUBLIC sqe::solve sqe::energies Ceres::ceres)

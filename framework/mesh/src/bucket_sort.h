@@ -1,6 +1,6 @@
 #pragma once
 // The parallel bucket sort behind half_facets (topology.cpp) and element_facets
-// (smoothed_normal_matrix.cpp): internal to sqe::core.
+// (smoothed_normal_matrix.cpp): internal to sqe::mesh and sqe::operators.
 #include <algorithm>
 #include <atomic>
 #include <memory>

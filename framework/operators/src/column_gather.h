@@ -1,6 +1,6 @@
 #pragma once
 // The parallel column gather behind weighted_gram (sparse_products.cpp) and
-// SmoothedNormalMatrix::build (smoothed_normal_matrix.cpp): internal to sqe::core.
+// SmoothedNormalMatrix::build (smoothed_normal_matrix.cpp): internal to sqe::operators.
 #include <algorithm>
 #include <vector>
 
