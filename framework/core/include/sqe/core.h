@@ -26,4 +26,5 @@
 #include "sqe/editable_quadratic_problem.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/local_global.h"
+#include "sqe/problem.h"
 #include "sqe/parallelism.h"
