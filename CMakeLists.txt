@@ -25,6 +25,8 @@ option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
 # libFuzzer targets of the mesh readers; need clang (see fuzz/README.md). Not run by ctest.
 option(SQE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 option(SQE_WITH_RENDER "Build sqe::render (PNG / SVG figures, needs Cairo)" ON)
+# The parts as shared libraries with SONAMEs (what the Debian package ships), or static archives.
+option(BUILD_SHARED_LIBS "Build the sqe parts as shared libraries" ON)
 
 # The Python module `import sqe` (python/): on by default when pybind11 is installed
 # (Debian: pybind11-dev python3-pybind11); built for /usr/bin/python3 unless Python3_EXECUTABLE is set.
@@ -33,7 +35,18 @@ option(SQE_BUILD_PYTHON "Build the Python module sqe (pybind11)" ${pybind11_FOUN
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(sqeVersion)
 include(sqeComponent)
+# Installed programs find the installed parts beside them ($ORIGIN/../lib) unless the library
+# folder is one the loader searches anyway; build-tree programs and tests use the build folders.
+list(FIND CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES "${CMAKE_INSTALL_FULL_LIBDIR}" _sqe_system_libdir)
+if(_sqe_system_libdir EQUAL -1 AND NOT DEFINED CMAKE_INSTALL_RPATH)
+  file(RELATIVE_PATH _sqe_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/${_sqe_bin_to_lib}")
+endif()
+# What has no install component of its own (the umbrella target's files) belongs to the headers
+# and CMake files, "dev" (cmake/packaging.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME dev)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -55,6 +68,7 @@ add_subdirectory(framework)
 
 if(SQE_BUILD_CLI)
   add_subdirectory(cli)
+  sqe_add_version(sqe_cli_library REVISION)  # `sqe --version`, the reports' "version"
 endif()
 if(SQE_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -74,9 +88,12 @@ if(SQE_BUILD_FUZZERS)
 endif()
 
 # An installed sqe is found with find_package(sqe [COMPONENTS core backends ...]).
-install(FILES cmake/FindCHOLMOD.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
+install(FILES cmake/FindCHOLMOD.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe COMPONENT dev)
 configure_package_config_file(cmake/sqeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sqeConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sqeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sqeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sqeConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe COMPONENT dev)
+
+# cpack -G DEB: the packages sqe and sqe-dev.
+include(packaging)

@@ -10,7 +10,7 @@ find_package(spdlog REQUIRED)
 
 add_library(sqe_cli_library STATIC run.cpp run_options.cpp run_file.cpp report.cpp deform_command.cpp parametrize_command.cpp
   render_command.cpp demo_command.cpp check_command.cpp progress.cpp input_mesh.cpp
-  flow_command.cpp select_command.cpp registry_commands.cpp)
+  flow_command.cpp select_command.cpp registry_commands.cpp version.cpp)
 add_library(sqe::cli ALIAS sqe_cli_library)
 target_include_directories(sqe_cli_library PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 if(TARGET CLI11::CLI11)
@@ -32,4 +32,4 @@ add_executable(sqe_cli main.cpp)
 set_target_properties(sqe_cli PROPERTIES OUTPUT_NAME sqe)
 target_link_libraries(sqe_cli PRIVATE sqe::cli)
 target_compile_options(sqe_cli PRIVATE -Wall -Wextra -Wpedantic)
-install(TARGETS sqe_cli RUNTIME DESTINATION bin)
+install(TARGETS sqe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

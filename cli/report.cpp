@@ -1,6 +1,7 @@
 #include "report.h"
 
 #include "usage_error.h"
+#include "version.h"
 
 #include <cmath>
 
@@ -82,8 +83,20 @@ Json timings_json(double read, double validate, const StageTimes& stages, double
               {"total", total}};
 }
 
+namespace {
+
+/// `report` with the program's version as its first key.
+Json versioned(const Json& report) {
+  Json full = Json::object();
+  full["version"] = version();
+  for (const auto& [key, value] : report.items()) full[key] = value;
+  return full;
+}
+
+}  // namespace
+
 void write_report(const std::string& path, const Json& report) {
-  write_file_atomically(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+  write_file_atomically(path, [&](std::ostream& out) { out << versioned(report).dump(2) << "\n"; });
 }
 
 std::string name_run(OutputFiles& files, const std::string& command, const RunOptions& options) {
@@ -93,7 +106,7 @@ std::string name_run(OutputFiles& files, const std::string& command, const RunOp
 }
 
 void write_report(OutputFiles& files, const std::string& path, const Json& report) {
-  Json full = report;
+  Json full = versioned(report);
   if (!files.run_id().empty()) full["run"] = files.run_id();
   Json outputs = Json::array();
   for (const OutputFiles::Written& w : files.written())

@@ -32,7 +32,8 @@ Json timings_json(double read, double validate, const StageTimes& stages, double
 /// change what is computed), so equal runs carry equal ids. Returns the id.
 std::string name_run(OutputFiles& files, const std::string& command, const RunOptions& options);
 
-/// Writes `report` (pretty-printed) atomically to `path`.
+/// Writes `report` (pretty-printed) atomically to `path`, with the program's version as its
+/// first key, "version".
 void write_report(const std::string& path, const Json& report);
 /// The same, as one output of `files` (in place at files.commit()), written after the run's other
 /// outputs: "run" (the id of files.run_id(), when named) and "outputs" (every output written so

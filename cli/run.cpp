@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "usage_error.h"
+#include "version.h"
 #include "sqe/errors.h"
 #include "sqe/io/atomic_file.h"
 #ifdef SQE_WITH_REFERENCES
@@ -40,6 +41,7 @@ int run(int argc, char** argv) {
   program.footer(kFooter);
   program.allow_extras();  // an unknown command is refused below, in the program's words
   program.require_subcommand(0, 1);
+  program.set_version_flag("--version", version_line(), "Print the program's version and exit");
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(add_deform_command(program));
   commands.push_back(add_parametrize_command(program));
@@ -66,6 +68,8 @@ int run(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
       return program.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+      return program.exit(e);
+    } catch (const CLI::CallForVersion& e) {
       return program.exit(e);
     } catch (const CLI::ParseError& e) {
       throw UsageError(e.what());

@@ -1,16 +1,67 @@
-# sqe_add_component(NAME SOURCES...): the static library sqe_NAME, exported as sqe::NAME in its own
-# export set (so a consumer can find_package(sqe COMPONENTS NAME) without the other parts), with
-# the part's include/ folder as its public include directory.
+# sqe_add_component(NAME SOURCES...): the library sqe_NAME (shared or static as BUILD_SHARED_LIBS
+# says), exported as sqe::NAME in its own export set (so a consumer can find_package(sqe
+# COMPONENTS NAME) without the other parts), with the part's include/ folder as its public
+# include directory.
+#
+# Install components: the shared library in "runtime", its namelink, a static library, the headers
+# and the CMake files in "dev" (the Debian packages sqe and sqe-dev, cmake/packaging.cmake).
 function(sqe_add_component name)
   add_library(sqe_${name} ${ARGN})
   add_library(sqe::${name} ALIAS sqe_${name})
-  set_target_properties(sqe_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  # VERSION names the file, SOVERSION the ABI: before 1.0 every minor version may break it
+  # (sqeConfigVersion.cmake accepts the same minor version only).
+  set_target_properties(sqe_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_include_directories(sqe_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(sqe_${name} PUBLIC cxx_std_17)
   target_compile_options(sqe_${name} PRIVATE -Wall -Wextra -Wpedantic)
-  install(TARGETS sqe_${name} EXPORT sqe-${name}-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(EXPORT sqe-${name}-targets NAMESPACE sqe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe)
+  # A shared part must name every part it uses (the dependencies point one way): an undefined
+  # symbol fails its link instead of its consumers'. Not with clang's sanitizers, whose runtime
+  # only the executables link.
+  if(BUILD_SHARED_LIBS AND NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_FLAGS MATCHES "sanitize"))
+    target_link_options(sqe_${name} PRIVATE LINKER:--no-undefined)
+  endif()
+  install(TARGETS sqe_${name} EXPORT sqe-${name}-targets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+  install(EXPORT sqe-${name}-targets NAMESPACE sqe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sqe COMPONENT dev)
+endfunction()
+
+# sqe_linked_components(TARGET OUT): the sqe_* library targets TARGET links, directly or through
+# other targets, in OUT (each once).
+function(sqe_linked_components target out)
+  set(seen "")
+  set(pending ${target})
+  while(pending)
+    list(POP_FRONT pending current)
+    get_target_property(aliased ${current} ALIASED_TARGET)
+    if(aliased)
+      set(current ${aliased})
+    endif()
+    if(current IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${current})
+    foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+      get_target_property(linked ${current} ${property})
+      foreach(item IN LISTS linked)
+        # $<LINK_ONLY:x> of a static library's private dependencies
+        string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+        if(TARGET ${item})
+          list(APPEND pending ${item})
+        endif()
+      endforeach()
+    endforeach()
+  endwhile()
+  set(found "")
+  foreach(t IN LISTS seen)
+    get_target_property(type ${t} TYPE)
+    if(t MATCHES "^sqe_" AND type MATCHES "^(SHARED|STATIC)_LIBRARY$")
+      list(APPEND found ${t})
+    endif()
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
 endfunction()

@@ -15,9 +15,16 @@ pybind11_add_module(sqe_python
   src/bind_norm.cpp
   src/bind_minimizers.cpp
   src/bind_generators.cpp)
-set_target_properties(sqe_python PROPERTIES OUTPUT_NAME sqe
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/site)
+# The package sqe/: the extension sqe._sqe beside __init__.py, py.typed and the stubs _sqe.pyi,
+# laid out in the build tree as it is installed (PYTHONPATH=build/python/site).
+set(SQE_PYTHON_PACKAGE_FILES __init__.py py.typed _sqe.pyi)
+set_target_properties(sqe_python PROPERTIES OUTPUT_NAME _sqe
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/site/sqe)
+foreach(file IN LISTS SQE_PYTHON_PACKAGE_FILES)
+  configure_file(sqe/${file} ${CMAKE_CURRENT_BINARY_DIR}/site/sqe/${file} COPYONLY)
+endforeach()
 target_compile_options(sqe_python PRIVATE -Wall -Wextra)
+sqe_add_version(sqe_python)  # sqe.__version__
 target_link_libraries(sqe_python PRIVATE sqe::apps sqe::io sqe::energies sqe::backends sqe::core)
 
 # Debian's interpreters look in PREFIX/lib/python3.X/dist-packages (/usr/local included), others
@@ -33,9 +40,21 @@ if(NOT SQE_PYTHON_INSTALL_DIR)
   set(SQE_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${site_name}
       CACHE STRING "Where cmake --install puts the sqe module, relative to the prefix")
 endif()
-install(TARGETS sqe_python LIBRARY DESTINATION ${SQE_PYTHON_INSTALL_DIR})
+set(package_dir ${SQE_PYTHON_INSTALL_DIR}/sqe)
+install(TARGETS sqe_python LIBRARY DESTINATION ${package_dir} COMPONENT python)
+list(TRANSFORM SQE_PYTHON_PACKAGE_FILES PREPEND sqe/ OUTPUT_VARIABLE package_files)
+install(FILES ${package_files} DESTINATION ${package_dir} COMPONENT python)
+# The installed module finds the shared parts in the prefix's library folder, or beside it: a
+# wheel (setup.py) installs the component "python" alone, which then carries the parts it links
+# (not in a full install, where they are in the library folder already).
+file(RELATIVE_PATH package_to_lib /prefix/${package_dir} /prefix/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(sqe_python PROPERTIES INSTALL_RPATH "$ORIGIN;$ORIGIN/${package_to_lib}")
+if(BUILD_SHARED_LIBS)
+  sqe_linked_components(sqe_python parts)
+  install(TARGETS ${parts} LIBRARY DESTINATION ${package_dir} COMPONENT python NAMELINK_SKIP EXCLUDE_FROM_ALL)
+endif()
 message(STATUS "sqe: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}); "
-               "build tree: PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/site, installs to PREFIX/${SQE_PYTHON_INSTALL_DIR}")
+               "build tree: PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/site, installs to PREFIX/${SQE_PYTHON_INSTALL_DIR}/sqe")
 
 if(SQE_BUILD_TESTS)
   add_subdirectory(tests)

@@ -21,6 +21,8 @@ packages=(
   python3-meshio                 # the tests that read our outputs back with an independent reader
   libtinygltf-dev                # reads the .glb files back in the tests (an independent reader)
   libcgal-dev                    # benchmark only: the CGAL peer comparison (bench/bench_cgal_peer.cpp, header-only)
+  python3-pip python3-venv python3-setuptools python3-wheel  # pip install . (pyproject.toml, setup.py) and its test
+  dpkg-dev file                  # cpack -G DEB: dpkg-shlibdeps finds the packages' dependencies
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -39,6 +39,7 @@ add_executable(sqe_tests
   test_cli.cpp
   test_cli_reliability.cpp
   test_cli_check.cpp
+  test_cli_version.cpp
   test_docs.cpp
   test_energy_interface.cpp
   test_akap.cpp
@@ -68,6 +69,8 @@ target_compile_definitions(sqe_tests PRIVATE
   SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>"
   SQE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
   SQE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# On that file only, so that a version change recompiles nothing else.
+set_source_files_properties(test_cli_version.cpp PROPERTIES COMPILE_DEFINITIONS SQE_PROJECT_VERSION="${PROJECT_VERSION}")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # Tests that read ../shared/data find it through SQE_DATA_DIR and skip (saying why) without it.
 gtest_discover_tests(sqe_tests DISCOVERY_TIMEOUT 60)
@@ -122,3 +125,6 @@ if(SQE_BUILD_EXAMPLES)
     set_tests_properties(consumer_project_${suffix} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# pip install . and the Debian packages, installed and run (label packaging).
+add_subdirectory(packaging)

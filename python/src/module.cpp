@@ -1,11 +1,13 @@
-// `import sqe`: the library's pipelines, norms and solvers on numpy arrays.
+// `import sqe` (sqe/__init__.py re-exports this extension, sqe._sqe): the library's pipelines,
+// norms and solvers on numpy arrays.
 #include "bindings.h"
 #include "sqe/backends.h"  // registers the built-in solvers
+#include "sqe/version.h"
 
-PYBIND11_MODULE(sqe, m) {
+PYBIND11_MODULE(_sqe, m) {
   m.doc() = "Smoothed quadratic energies on meshes: deformation, parametrisation, smoothing norms and "
             "quadratic problems on numpy arrays (scipy.sparse for sparse matrices).";
-  m.attr("__version__") = "0.1.0";
+  m.attr("__version__") = SQE_VERSION_STRING;
   sqe::register_builtin_solvers();
   sqe::python::bind_errors(m);
   sqe::python::bind_mesh_io(m);

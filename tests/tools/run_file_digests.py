@@ -8,8 +8,9 @@ change leaves them byte-identical.
 Runs `sqe demo --out-dir demo` and then every run file in WORK_DIR (emptied first). Meshes and
 figures are hashed as written. Reports are hashed after dropping what measures the machine rather
 than the result: "timings", every "seconds" and "*_seconds", and the outputs' list (it repeats the other files'
-hashes). Runs are deterministic for any thread count, so any other difference is a change of
-what sqe computes or writes.
+hashes), and the program's "version" (a release changes it, not what the runs compute). Runs are
+deterministic for any thread count, so any other difference is a change of what sqe computes or
+writes.
 """
 import hashlib
 import json
@@ -21,7 +22,7 @@ import sys
 
 def strip_times(value):
     if isinstance(value, dict):
-        return {k: strip_times(v) for k, v in value.items() if k not in ("timings", "outputs") and not k.endswith("seconds")}
+        return {k: strip_times(v) for k, v in value.items() if k not in ("timings", "outputs", "version") and not k.endswith("seconds")}
     if isinstance(value, list):
         return [strip_times(v) for v in value]
     return value
