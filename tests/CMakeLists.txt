@@ -110,12 +110,15 @@ if(TARGET sqe_cli)
     test_cli_select.cpp
     test_cli_flow.cpp
     test_cli_beta_normalization.cpp
+    test_cli_version.cpp
     test_beta_search.cpp
     test_per_vertex.cpp
     test_volume.cpp
     test_docs.cpp)
   target_compile_definitions(sqe_cli_tests PRIVATE SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>")
   add_dependencies(sqe_cli_tests sqe_cli)
+  # On that file only, so that a version change recompiles nothing else.
+  set_source_files_properties(test_cli_version.cpp PROPERTIES COMPILE_DEFINITIONS SQE_PROJECT_VERSION="${PROJECT_VERSION}")
   # `sqe compare` exists when the program links sqe::references.
   if(TARGET sqe::references)
     target_sources(sqe_cli_tests PRIVATE test_cli_compare.cpp)
@@ -176,3 +179,6 @@ if(SQE_BUILD_EXAMPLES)
     set_tests_properties(consumer_project_${suffix} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# pip install . and the Debian packages, installed and run (label packaging).
+add_subdirectory(packaging)
