@@ -2,7 +2,7 @@
 # pybind11-stubgen. python/tests/test_stubs.py checks them against the module (names,
 # parameters and their defaults, properties, exception bases). Array arguments take anything
 # numpy converts (lists included); the shapes are in the docstrings (help(sqe.deform)).
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 import numpy
 import scipy.sparse
