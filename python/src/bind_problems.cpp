@@ -69,14 +69,18 @@ class PythonProblem {
     }
     const EnergyChoice choice = parse_energy_choice(energy.empty() ? default_energy(kind) : energy);
     const EnergyParameters parameters = resolve_energy_parameters(find_energy(choice.name, kind), choice.given);
+    // The fields every kind's options share.
+    auto common = [&](auto options) {
+      options.energy = choice.name;
+      options.energy_parameters = parameters;
+      options.norm = norm;
+      options.solver = solver_options;
+      options.iteration = iteration;
+      return options;
+    };
     py::gil_scoped_release unlocked;
     if (kind == MeshKind::planar) {
-      PlanarDeformOptions o;
-      o.energy = choice.name;
-      o.energy_parameters = parameters;
-      o.norm = norm;
-      o.solver = solver_options;
-      o.iteration = iteration;
+      auto o = common(PlanarDeformOptions{});
       if (!init.empty()) o.init = parse_name<ArapStart>(init);
       auto p = std::make_unique<PlanarProblem>(mesh, hard, o);
       solve_ = [q = p.get(), this](const ProgressCallback& progress) {
@@ -85,12 +89,7 @@ class PythonProblem {
       };
       problem_ = std::move(p);
     } else if (kind == MeshKind::surface) {
-      SurfaceDeformOptions o;
-      o.energy = choice.name;
-      o.energy_parameters = parameters;
-      o.norm = norm;
-      o.solver = solver_options;
-      o.iteration = iteration;
+      auto o = common(SurfaceDeformOptions{});
       o.soft_weight = soft_weight;
       if (!init.empty()) o.init = parse_name<SurfaceStart>(init);
       auto p = std::make_unique<SurfaceProblem>(mesh, hard, soft, o);
@@ -102,12 +101,7 @@ class PythonProblem {
       };
       problem_ = std::move(p);
     } else {
-      VolumeDeformOptions o;
-      o.energy = choice.name;
-      o.energy_parameters = parameters;
-      o.norm = norm;
-      o.solver = solver_options;
-      o.iteration = iteration;
+      auto o = common(VolumeDeformOptions{});
       o.soft_weight = soft_weight;
       if (!init.empty()) o.init = parse_name<SurfaceStart>(init);
       auto p = std::make_unique<VolumeProblem>(mesh, hard, soft, o);

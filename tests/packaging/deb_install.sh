@@ -31,7 +31,9 @@ done
 dpkg-deb -c "$runtime" >"$work/runtime.list"
 dpkg-deb -c "$dev" >"$work/dev.list"
 grep -q "/usr/bin/sqe$" "$work/runtime.list" || { echo "deb_install: no /usr/bin/sqe in $runtime"; exit 1; }
-grep -q "/usr/lib/libsqe_core.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no libsqe_core in $runtime"; exit 1; }
+for part in mesh operators solve backends energies io apps; do
+  grep -q "/usr/lib/libsqe_$part.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no libsqe_$part in $runtime"; exit 1; }
+done
 grep -q "/usr/include/sqe/version.h$" "$work/dev.list" || { echo "deb_install: no headers in $dev"; exit 1; }
 grep -q "/usr/lib/cmake/sqe/sqeConfig.cmake$" "$work/dev.list" || { echo "deb_install: no CMake package in $dev"; exit 1; }
 t1=$(date +%s.%N)

@@ -90,8 +90,7 @@ SurfaceDeformResult SurfaceProblem::solve(const ProgressCallback& progress) {
   if (out.result.positions.size() == 0) return out;  // stopped before a result
   if (description_.discretisation == Discretisation::per_vertex)
     out.result.element_energy = vertex_shares_to_elements(mesh_, out.result.element_energy);
-  out.max_handle_residual =
-      std::max(max_handle_residual(out.result.positions, hard_), max_handle_residual(out.result.positions, soft_));
+  out.max_handle_residual = handle_residual(out.result.positions);
   return out;
 }
 

@@ -47,8 +47,7 @@ VolumeDeformResult VolumeProblem::solve(const ProgressCallback& progress) {
   VolumeDeformResult out;
   static_cast<SolveSummary&>(out) = solve_summary(progress);
   if (out.result.positions.size() == 0) return out;  // stopped before a result
-  out.max_handle_residual =
-      std::max(max_handle_residual(out.result.positions, hard_), max_handle_residual(out.result.positions, soft_));
+  out.max_handle_residual = handle_residual(out.result.positions);
   out.quality = volume_quality(mesh_, out.result.positions);
   return out;
 }

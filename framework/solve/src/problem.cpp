@@ -1,5 +1,6 @@
 #include "sqe/problem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sqe/errors.h"
@@ -176,6 +177,10 @@ Eigen::MatrixXd Problem::rest_with_hard_targets() const {
   Eigen::MatrixXd start = mesh_.vertices;
   for (size_t h = 0; h < hard_.vertices.size(); ++h) start.row(hard_.vertices[h]) = hard_.positions.row(static_cast<Index>(h));
   return start;
+}
+
+double Problem::handle_residual(const Eigen::MatrixXd& positions) const {
+  return std::max(max_handle_residual(positions, hard_), max_handle_residual(positions, soft_));
 }
 
 HandleSet Problem::all_handles() const {

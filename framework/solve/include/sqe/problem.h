@@ -155,6 +155,8 @@ class Problem {
   bool begin_stage(const ProgressCallback& progress, const std::string& stage, int steps) const;
   /// The rest pose with the hard handles at their targets.        |V| x d
   Eigen::MatrixXd rest_with_hard_targets() const;
+  /// The largest distance of a hard or soft handle from its target in `positions` (|V| x d).
+  double handle_residual(const Eigen::MatrixXd& positions) const;
   /// Hard then soft handles as one set (the scale of a similarity energy needs both).
   HandleSet all_handles() const;
   /// Seconds since the running solve began.
