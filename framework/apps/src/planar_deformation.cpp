@@ -62,7 +62,10 @@ PlanarProblem::PlanarProblem(const Mesh& mesh, const HandleSet& handles, const P
     throw InvalidArgument("Tikhonov baselines are for the per-triangle energies, not " + options.energy);
   if (description_.discretisation == Discretisation::per_element && !iterates())
     check_targets_distinct(hard_, energy_->constrained_vertices_needed(), "handles", stage());
-  build();
+  if (iterates() && options.init != ArapStart::rest)
+    build_norm();  // the energy's system after the start's (solve_summary): one factorisation at a time
+  else
+    build();
 }
 
 PlanarProblem::~PlanarProblem() = default;
@@ -78,28 +81,21 @@ std::unique_ptr<ExtraRows> PlanarProblem::extra_rows(const Energy& energy) const
   return std::make_unique<ExtraRows>(tikhonov_rows(energy, *tikhonov_, options_.norm.beta));
 }
 
-void PlanarProblem::changed(Change change) {
-  if (change == Change::targets) return;  // the start's system serves any targets
-  start_minimizer_.reset();
-  start_extra_.reset();
-}
-
 Eigen::MatrixXd PlanarProblem::default_start(SolveSummary& out, const ProgressCallback& progress) {
   if (planar_.init == ArapStart::rest) return rest_with_hard_targets();
   const std::string start_stage = stage() + " start (" + to_string(planar_.init) + ")";
   if (!begin_stage(progress, start_stage, 0)) return {};
-  if (!start_minimizer_) {
-    if (!start_energy_) start_energy_ = make_linear_planar_energy(to_string(planar_.init), mesh_);
-    check_targets_distinct(hard_, start_energy_->constrained_vertices_needed(), "handles", "the " + start_stage);
-    start_extra_ = extra_rows(*start_energy_);
-    count(nullptr, [&]() -> const EnergyMinimizer& {
-      start_minimizer_ = std::make_unique<EnergyMinimizer>(*start_energy_, norm(), VertexConstraints::of(hard_),
-                                                           options_.solver, start_extra_.get());
-      return *start_minimizer_;
-    });
-  }
+  if (!start_energy_) start_energy_ = make_linear_planar_energy(to_string(planar_.init), mesh_);
+  check_targets_distinct(hard_, start_energy_->constrained_vertices_needed(), "handles", "the " + start_stage);
+  const std::unique_ptr<ExtraRows> extra = extra_rows(*start_energy_);
+  std::unique_ptr<EnergyMinimizer> start;
+  count(nullptr, [&]() -> const EnergyMinimizer& {
+    start = std::make_unique<EnergyMinimizer>(*start_energy_, norm(), VertexConstraints::of(hard_), options_.solver,
+                                              extra.get());
+    return *start;
+  });
   SolveSummary solved;
-  solve_linear_into(solved, *start_minimizer_, hard_.positions, {}, start_stage);
+  solve_linear_into(solved, *start, hard_.positions, {}, start_stage);
   out.times += solved.times;
   return solved.result.positions;
 }

@@ -80,10 +80,20 @@ void Problem::build_minimizer() {
   });
 }
 
+EnergyMinimizer& Problem::ensure_minimizer() {
+  if (!minimizer_) build_minimizer();
+  return *minimizer_;
+}
+
 void Problem::rebuild_norm() {
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<Norm> norm = make_norm(description_.discretisation, norm_options_for_build());
   norm_seconds_ = seconds_since(start);
+  if (!minimizer_) {  // not built yet: it will be with this norm
+    changed(Change::norm);
+    norm_ = std::move(norm);
+    return;
+  }
   std::unique_ptr<ExtraRows> extra = extra_rows(*energy_);
   if (extra || extra_) {
     // The extra rows' weights depend on the norm options: the system is built again.
@@ -139,7 +149,7 @@ void Problem::set_soft_targets(const Eigen::MatrixXd& positions) {
 
 void Problem::add_hard_handles(const HandleSet& more) {
   check_handle_positions(more, mesh_.dimension(), "new hard handles");
-  const int factorizations = minimizer_->factorization_count();
+  const int factorizations = ensure_minimizer().factorization_count();
   minimizer_->add_hard_vertices(more.vertices, options_.edit);
   factorizations_ += minimizer_->factorization_count() - factorizations;
   const Index old = static_cast<Index>(hard_.vertices.size());
@@ -150,7 +160,7 @@ void Problem::add_hard_handles(const HandleSet& more) {
 }
 
 void Problem::remove_hard_handles(const std::vector<Index>& vertices) {
-  const int factorizations = minimizer_->factorization_count();
+  const int factorizations = ensure_minimizer().factorization_count();
   minimizer_->remove_hard_vertices(vertices, options_.edit);
   factorizations_ += minimizer_->factorization_count() - factorizations;
   std::vector<char> removed(mesh_.vertex_count(), 0);
@@ -226,6 +236,7 @@ SolveSummary Problem::solve_summary(const ProgressCallback& progress) {
   const std::string name = stage();
   if (!iterates()) {
     if (!begin_stage(progress, name, 0)) return stopped_before_result(out, name);
+    ensure_minimizer();
     if (!minimizer_->factorization_status().success)
       throw SolverError(name + ": " + minimizer_->factorization_status().message);
     out.result = minimizer_->solve(hard_.positions, soft_.positions);
@@ -258,6 +269,7 @@ SolveSummary Problem::solve_summary(const ProgressCallback& progress) {
     };
   }
   if (!begin_stage(progress, global, cap)) return stopped_before_result(out, global);
+  ensure_minimizer();  // after the start: a kind whose start solves a system of its own holds one at a time
   iterate_into(out, *minimizer_, start, hard_.positions, soft_.positions, iteration, global, with_setup);
   minimizer_solved_ = true;
   return out;

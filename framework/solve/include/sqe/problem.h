@@ -106,8 +106,10 @@ class Problem {
   const ProblemOptions& options() const { return options_; }
   const HandleSet& hard() const { return hard_; }
   const HandleSet& soft() const { return soft_; }
-  /// The norm and minimizer of the energy (after build()).
+  /// The norm of the energy (after build_norm()).
   const Norm& norm() const { return *norm_; }
+  /// The energy's minimizer: after build(), or for a kind that builds it when first needed
+  /// (a planar local/global energy with a linear start), after the first solve or edit.
   const EnergyMinimizer& minimizer() const { return *minimizer_; }
   bool iterates() const { return description_.solve == EnergySolve::local_global; }
   /// Symbolic analyses and numeric factorisations so far, over every system the problem built
@@ -120,7 +122,9 @@ class Problem {
  protected:
   /// Assembles the energy's system: W_n (build_norm), then E and the factorisation
   /// (build_minimizer). Kinds call it at the end of their constructor (their hooks are in
-  /// place then); a kind whose handles depend on W_n calls the two halves itself.
+  /// place then); a kind whose handles depend on W_n calls the two halves itself, and a kind
+  /// whose start solves a system of its own may leave build_minimizer to the first solve, so
+  /// that one factorisation is held at a time.
   void build();
   void build_norm();
   void build_minimizer();
@@ -181,6 +185,8 @@ class Problem {
   std::chrono::steady_clock::time_point solve_began_;
   /// Rebuilds W_n (and the minimizer: refactorised, or built again when extra rows change).
   void rebuild_norm();
+  /// The minimizer, built now if the kind deferred it.
+  EnergyMinimizer& ensure_minimizer();
 };
 
 /// Throws InvalidArgument unless `handles` has one position of `d` finite coordinates per vertex.

@@ -36,16 +36,14 @@ class PlanarProblem : public Problem {
   Eigen::MatrixXd default_start(SolveSummary& out, const ProgressCallback& progress) override;
   SmoothingNormOptions norm_options_for_build() const override;
   std::unique_ptr<ExtraRows> extra_rows(const Energy& energy) const override;
-  void changed(Change change) override;
   std::string iteration_stage() const override { return stage() + " global step"; }
 
  private:
   PlanarDeformOptions planar_;
   std::optional<TikhonovRegularizer> tikhonov_;
-  // The linear start of a local/global energy, built at its first use.
+  // The linear start of a local/global energy (its system is built for each solve that needs
+  // it and freed before the energy's own: set_start avoids it).
   std::unique_ptr<Energy> start_energy_;
-  std::unique_ptr<ExtraRows> start_extra_;
-  std::unique_ptr<EnergyMinimizer> start_minimizer_;
 };
 
 /// Surface deformation (deform_surface) as an object: hard and soft handles; local/global
