@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sqe/apps/parametrization.h"
+#include "sqe/apps/planar_deformation.h"
 #include "sqe/assembly.h"
 #include "sqe/energies/lscm.h"
 #include "sqe/errors.h"
@@ -198,6 +199,44 @@ TEST(CholmodSplit, ReportsWhatItCannotDo) {
   EXPECT_THROW(make_linear_solver(parse_solver_config("cholmod:split=always,ordering=metis")), InvalidArgument);
   EXPECT_NO_THROW(make_linear_solver(parse_solver_config("cholmod:split=never,ordering=metis")));
   EXPECT_EQ(linear_solver_option_keys("cholmod"), (std::vector<std::string>{"ordering", "split"}));
+}
+
+// Each half's nested dissection calls METIS, whose random state is global: run at once, the
+// halves' orderings (and so the factor's bits) varied from run to run on this 160k-triangle
+// system (every run differed; the analyses now take turns).
+TEST(CholmodSplit, TheSameBitsOnEveryRunAndForOneOrTwoThreads) {
+  if (!has_cholmod()) GTEST_SKIP() << "no cholmod backend in this build";
+  // 283 x 283 squares of the unit square, each split along the same diagonal.
+  const int cells = 283;
+  Mesh grid;
+  grid.vertices.resize((cells + 1) * (cells + 1), 2);
+  grid.elements.resize(2 * cells * cells, 3);
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i) grid.vertices.row(j * (cells + 1) + i) = Eigen::RowVector2d(i, j) / cells;
+  for (int j = 0, t = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i, t += 2) {
+      const int a = j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
+      grid.elements.row(t) << a, b, d;
+      grid.elements.row(t + 1) << a, d, c;
+    }
+  HandleSet handles;
+  std::vector<Index> right;
+  for (Index v = 0; v < grid.vertex_count(); ++v) {
+    if (grid.vertices(v, 0) < 1e-9) handles.vertices.push_back(v);
+    if (grid.vertices(v, 0) > 1 - 1e-9) right.push_back(v);
+  }
+  const size_t fixed = handles.vertices.size();
+  handles.vertices.insert(handles.vertices.end(), right.begin(), right.end());
+  handles.positions = grid.vertices(handles.vertices, Eigen::all);
+  handles.positions.bottomRows(static_cast<Index>(right.size())).rowwise() += Eigen::RowVector2d(0.3, 0.4);
+  ASSERT_GT(fixed, 0u);
+  PlanarDeformOptions options;
+  options.norm.beta = 0.3;
+  options.solver = parse_solver_config("cholmod");  // split=auto: split at this size
+  const Eigen::MatrixXd first = deform_planar(grid, handles, options).result.positions;
+  EXPECT_EQ((deform_planar(grid, handles, options).result.positions - first).cwiseAbs().maxCoeff(), 0.0);
+  const ThreadLimit one(1);
+  EXPECT_EQ((deform_planar(grid, handles, options).result.positions - first).cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace

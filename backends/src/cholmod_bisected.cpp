@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <mutex>
 
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
@@ -183,7 +184,15 @@ bool BisectedCholesky::analyze_half(Half& half, const Eigen::SparseMatrix<double
   half.flops = half.common.fl;
   if (half.factor && half.flops >= nested_dissection_from * static_cast<double>(size)) {
     std::vector<int> parent(static_cast<size_t>(half.interior)), member(static_cast<size_t>(half.interior));
-    if (cholmod_nested_dissection(&own, nullptr, 0, order.data(), parent.data(), member.data(), &half.common) >= 0) {
+    SuiteSparse_long dissected_parts;
+    {
+      // METIS keeps its random state in globals: the two halves' dissections, run at once,
+      // would interleave it and give orderings (and factors) that vary from run to run.
+      static std::mutex metis;
+      const std::lock_guard<std::mutex> one_at_a_time(metis);
+      dissected_parts = cholmod_nested_dissection(&own, nullptr, 0, order.data(), parent.data(), member.data(), &half.common);
+    }
+    if (dissected_parts >= 0) {
       cholmod_factor* dissected = analyse(order);
       if (dissected && half.common.fl < half.flops) {
         cholmod_free_factor(&half.factor, &half.common);
