@@ -6,6 +6,7 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(sqe_python
   src/module.cpp
   src/array_checks.cpp
+  src/call_options.cpp
   src/mesh_arrays.cpp
   src/report_dict.cpp
   src/array_energy.cpp

@@ -7,6 +7,7 @@
 
 #include "array_checks.h"
 #include "bindings.h"
+#include "call_options.h"
 #include "mesh_arrays.h"
 #include "report_dict.h"
 #include "sqe/apps/parametrization.h"
@@ -20,60 +21,6 @@
 namespace sqe::python {
 
 namespace {
-
-int checked_threads(int threads) {
-  if (threads < 0) throw InvalidArgument("threads must be >= 0 (0: all cores), got " + std::to_string(threads));
-  return threads;
-}
-
-/// The program's stopping rule: `iterations` steps exactly, or until `tolerance` (at most
-/// `max_iterations` steps).
-LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double tolerance, int max_iterations) {
-  LocalGlobalOptions o;
-  if (iterations && *iterations < 0) throw InvalidArgument("iterations must be >= 0 (None: until the tolerance)");
-  if (!(tolerance > 0 && tolerance < 1)) throw InvalidArgument("tolerance must be in (0, 1), got " + std::to_string(tolerance));
-  if (max_iterations < 1) throw InvalidArgument("max_iterations must be >= 1, got " + std::to_string(max_iterations));
-  o.iterations = iterations ? *iterations : -1;
-  o.tolerance = tolerance;
-  o.max_iterations = max_iterations;
-  return o;
-}
-
-/// `iteration` with the program's local step: a LocalStep name and sweeps in [1, 100].
-LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::string& local_step, int sweeps) {
-  iteration.local_step = parse_local_step(local_step);
-  if (sweeps < 1 || sweeps > 100) throw InvalidArgument("sweeps must be in [1, 100], got " + std::to_string(sweeps));
-  iteration.sweeps = sweeps;
-  return iteration;
-}
-
-/// W_n's options of a call: beta and the scale-invariant flag.
-SmoothingNormOptions norm_of(double beta, bool scale_invariant) {
-  SmoothingNormOptions norm;
-  norm.beta = beta;
-  norm.scale_invariant = scale_invariant;
-  return norm;
-}
-
-/// The registered energy `text` ("NAME[:key=value,...]"; empty: the kind's default) for a mesh
-/// of `kind`, its options resolved into `parameters`.
-EnergyDescription chosen_energy(const std::string& text, MeshKind kind, EnergyParameters& parameters) {
-  const EnergyChoice choice = parse_energy_choice(text.empty() ? default_energy(kind) : text);
-  EnergyDescription description = find_energy(choice.name, kind);
-  parameters = resolve_energy_parameters(description, choice.given);
-  return description;
-}
-
-HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
-                     const std::string& positions, Index vertex_count, int dimension) {
-  HandleSet h;
-  h.vertices = index_vector(vertices, names, "(H,)", -1, vertex_count);
-  const std::string d = std::to_string(dimension);
-  h.positions = real_matrix(targets, positions, "(H, " + d + ") with H = len(" + names + ") = " +
-                                                    std::to_string(h.vertices.size()),
-                            static_cast<Eigen::Index>(h.vertices.size()), {dimension});
-  return h;
-}
 
 py::tuple deform_surface_arrays(const Mesh& mesh, const py::object& handles, const py::object& targets,
                                 const std::string& energy, const SmoothingNormOptions& norm, const std::string& regularizer,

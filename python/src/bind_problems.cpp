@@ -9,6 +9,7 @@
 
 #include "array_checks.h"
 #include "bindings.h"
+#include "call_options.h"
 #include "mesh_arrays.h"
 #include "report_dict.h"
 #include "sqe/apps/problems.h"
@@ -28,21 +29,10 @@ class PythonProblem {
                 double tolerance, int max_iterations, const std::string& init, bool scale_invariant,
                 const py::object& soft_handles, const py::object& soft_targets, double soft_weight,
                 const std::string& local_step, int sweeps, int threads)
-      : threads_(threads) {
-    if (threads < 0) throw InvalidArgument("threads must be >= 0 (0: all cores), got " + std::to_string(threads));
-    if (iterations && *iterations < 0) throw InvalidArgument("iterations must be >= 0 (None: until the tolerance)");
-    if (!(tolerance > 0 && tolerance < 1)) throw InvalidArgument("tolerance must be in (0, 1), got " + std::to_string(tolerance));
-    if (max_iterations < 1) throw InvalidArgument("max_iterations must be >= 1, got " + std::to_string(max_iterations));
-    if (sweeps < 1 || sweeps > 100) throw InvalidArgument("sweeps must be in [1, 100], got " + std::to_string(sweeps));
-    LocalGlobalOptions iteration;
-    iteration.iterations = iterations ? *iterations : -1;
-    iteration.tolerance = tolerance;
-    iteration.max_iterations = max_iterations;
-    iteration.local_step = parse_local_step(local_step);
-    iteration.sweeps = sweeps;
-    SmoothingNormOptions norm;
-    norm.beta = beta;
-    norm.scale_invariant = scale_invariant;
+      : threads_(checked_threads(threads)) {
+    const LocalGlobalOptions iteration =
+        with_local_step(stopping_rule(iterations, tolerance, max_iterations), local_step, sweeps);
+    const SmoothingNormOptions norm = norm_of(beta, scale_invariant);
     check_norm_options(norm);
     const SolverOptions solver_options = parse_registered_solver_config(solver);
     if (soft_handles.is_none() != soft_targets.is_none())
@@ -67,11 +57,11 @@ class PythonProblem {
       if (kind == MeshKind::planar) throw InvalidArgument("soft handles are for surfaces and tets; the mesh is planar");
       soft = handle_set(soft_handles, soft_targets, "soft_handles", "soft_targets", mesh.vertex_count(), d);
     }
-    const EnergyChoice choice = parse_energy_choice(energy.empty() ? default_energy(kind) : energy);
-    const EnergyParameters parameters = resolve_energy_parameters(find_energy(choice.name, kind), choice.given);
+    EnergyParameters parameters;
+    const std::string name = chosen_energy(energy, kind, parameters).name;
     // The fields every kind's options share.
     auto common = [&](auto options) {
-      options.energy = choice.name;
+      options.energy = name;
       options.energy_parameters = parameters;
       options.norm = norm;
       options.solver = solver_options;
@@ -203,15 +193,6 @@ class PythonProblem {
   std::unique_ptr<Problem> problem_;
   std::function<Solved(const ProgressCallback&)> solve_;
 
-  static HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
-                              const std::string& positions, Index vertex_count, int d) {
-    HandleSet h;
-    h.vertices = index_vector(vertices, names, "(H,)", -1, vertex_count);
-    h.positions = real_matrix(targets, positions, "(H, " + std::to_string(d) + ") with H = len(" + names + ") = " +
-                                                      std::to_string(h.vertices.size()),
-                              static_cast<Eigen::Index>(h.vertices.size()), {d});
-    return h;
-  }
   std::string shape(size_t rows) const { return "(" + std::to_string(rows) + ", " + std::to_string(dimension()) + ")"; }
   Solved finish(SolveSummary& r, std::vector<Index> flipped, double residual) const {
     return Solved{std::move(r), std::move(flipped), residual};

@@ -126,6 +126,18 @@ Eigen::MatrixXd harmonic_disk_map(const Mesh& surface, const SmoothingNorm& norm
 
 namespace {
 
+/// Throws MeshError unless `surface` is a disk (its boundary loops from the norm's interior
+/// edges: one sort of all half-edges for the loops, the check and the default pins), and returns
+/// the user's pins (one (u, v) each, else InvalidArgument) or the default pair.
+HandleSet disk_pins(const Mesh& surface, const SmoothingNorm& norm, const HandleSet* user_pins) {
+  const std::vector<std::vector<Index>> loops = boundary_loops(surface, norm.facets());
+  check_disk_topology(surface, loops, norm.facets().count(), "");
+  HandleSet pins = user_pins ? *user_pins : default_pins(surface, loops);
+  if (pins.positions.cols() != 2 || pins.positions.rows() != static_cast<Index>(pins.vertices.size()))
+    throw InvalidArgument("pins need one (u, v) per vertex");
+  return pins;
+}
+
 /// LSCM or ARAP parametrisation as an energy description of surfaces (not registered: the
 /// registry's surface energies deform; these map to the plane).
 EnergyDescription parametrization_description(const Mesh& surface, const ParametrizeOptions& options) {
@@ -147,31 +159,17 @@ EnergyDescription parametrization_description(const Mesh& surface, const Paramet
   return d;
 }
 
-ProblemOptions parametrization_problem_options(const ParametrizeOptions& options) {
-  ProblemOptions p;
-  p.norm = options.norm;
-  p.solver = options.solver;
-  p.iteration = options.iteration;
-  return p;
-}
 
 }  // namespace
 
 ParametrizationProblem::ParametrizationProblem(const Mesh& surface, const HandleSet* user_pins,
                                                const ParametrizeOptions& options)
     : Problem(surface, parametrization_description(surface, options), HandleSet{}, HandleSet{},
-              parametrization_problem_options(options)),
+              deformation_problem_options({}, options.norm, options.solver, options.iteration)),
       parametrize_(options),
       user_pins_(user_pins != nullptr) {
-  // The norm's interior edges serve the boundary loops, the topology check and the default pins
-  // too (one sort of all half-edges, not two).
   build_norm();
-  const SmoothingNorm& smoothing = static_cast<const SmoothingNorm&>(norm());
-  const std::vector<std::vector<Index>> loops = boundary_loops(mesh_, smoothing.facets());
-  check_disk_topology(mesh_, loops, smoothing.facets().count(), "");
-  pins_ = user_pins ? *user_pins : default_pins(mesh_, loops);
-  if (pins_.positions.cols() != 2 || pins_.positions.rows() != static_cast<Index>(pins_.vertices.size()))
-    throw InvalidArgument("pins need one (u, v) per vertex");
+  pins_ = disk_pins(mesh_, static_cast<const SmoothingNorm&>(norm()), user_pins);
   hard_ = pins_;
   if (iterates()) {
     arap_start_ = solve_start();
@@ -243,12 +241,8 @@ ParametrizeResult parametrize(const Mesh& surface, const HandleSet* user_pins, c
   if (surface.simplex_size() != 3 || surface.dimension() != 3)
     throw MeshError("parametrisation needs a triangle mesh with 3 coordinates per vertex");
   const SmoothingNorm norm(surface, options.norm);
-  const std::vector<std::vector<Index>> loops = boundary_loops(surface, norm.facets());
-  check_disk_topology(surface, loops, norm.facets().count(), "");
   ParametrizeResult out;
-  out.pins = user_pins ? *user_pins : default_pins(surface, loops);
-  if (out.pins.positions.cols() != 2 || out.pins.positions.rows() != static_cast<Index>(out.pins.vertices.size()))
-    throw InvalidArgument("pins need one (u, v) per vertex");
+  out.pins = disk_pins(surface, norm, user_pins);
   // E_SD fixes scale and rotation itself: one pinned vertex (the first default pin, where the
   // Tutte map puts it) removes the translations. A user pin moves the start onto it (E_SD is
   // translation invariant); more pins cannot be met by a flip-free start in general.

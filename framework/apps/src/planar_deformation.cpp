@@ -39,22 +39,14 @@ EnergyDescription planar_description(const Mesh& mesh, const HandleSet& handles,
   return find_energy(options.energy, MeshKind::planar);
 }
 
-ProblemOptions planar_problem_options(const PlanarDeformOptions& options, const EditOptions& edit) {
-  ProblemOptions p;
-  p.edit = edit;
-  p.energy_parameters = options.energy_parameters;
-  p.norm = options.norm;
-  p.solver = options.solver;
-  p.iteration = options.iteration;
-  return p;
-}
 
 }  // namespace
 
 PlanarProblem::PlanarProblem(const Mesh& mesh, const HandleSet& handles, const PlanarDeformOptions& options,
                              const EditOptions& edit)
     : Problem(mesh, planar_description(mesh, handles, options), handles, HandleSet{},
-              planar_problem_options(options, edit)),
+              deformation_problem_options(options.energy_parameters, options.norm, options.solver, options.iteration,
+                                          ProblemOptions().soft_weight, edit)),
       planar_(options) {
   const bool smoothing = options.regularizer == Regularizer::energy_smoothness;
   if (!smoothing && options.regularizer != Regularizer::none) tikhonov_ = parse_tikhonov(to_string(options.regularizer));

@@ -57,8 +57,9 @@ EnergyDescription surface_description(const Mesh& surface, const HandleSet& hard
 
 ProblemOptions deformation_problem_options(const EnergyParameters& parameters, const SmoothingNormOptions& norm,
                                            const SolverOptions& solver, const LocalGlobalOptions& iteration,
-                                           double soft_weight) {
+                                           double soft_weight, const EditOptions& edit) {
   ProblemOptions p;
+  p.edit = edit;
   p.energy_parameters = parameters;
   p.norm = norm;
   p.solver = solver;

@@ -35,13 +35,17 @@ Problem::Problem(const Mesh& mesh, EnergyDescription description, const HandleSe
   check_handle_positions(soft_, d, "soft handles");
   if (!(options_.soft_weight > 0.0) || !std::isfinite(options_.soft_weight))
     throw InvalidArgument("soft handle weight must be a finite number > 0");
-  check_norm_options(options_.norm);
-  if (description_.discretisation == Discretisation::per_vertex && options_.norm.facet_weights.size() != 0)
-    throw InvalidArgument(description_.name + ": facet weights are for the per-element W_n, not the per-vertex one");
+  check_norm_options_for_energy(options_.norm);
   energy_ = make_energy(description_, mesh_, options_.energy_parameters);
 }
 
 Problem::~Problem() = default;
+
+void Problem::check_norm_options_for_energy(const SmoothingNormOptions& norm) const {
+  check_norm_options(norm);
+  if (description_.discretisation == Discretisation::per_vertex && norm.facet_weights.size() != 0)
+    throw InvalidArgument(description_.name + ": facet weights are for the per-element W_n, not the per-vertex one");
+}
 
 std::unique_ptr<Norm> Problem::make_norm(Discretisation discretisation, const SmoothingNormOptions& options) const {
   if (discretisation == Discretisation::per_vertex)
@@ -122,9 +126,7 @@ void Problem::set_beta(double beta) {
 }
 
 void Problem::set_norm_options(const SmoothingNormOptions& norm) {
-  check_norm_options(norm);
-  if (description_.discretisation == Discretisation::per_vertex && norm.facet_weights.size() != 0)
-    throw InvalidArgument(description_.name + ": facet weights are for the per-element W_n, not the per-vertex one");
+  check_norm_options_for_energy(norm);
   const SmoothingNormOptions before = options_.norm;
   options_.norm = norm;
   try {

@@ -183,6 +183,8 @@ class Problem {
   int analyses_ = 0, factorizations_ = 0;
   double norm_seconds_ = 0;
   std::chrono::steady_clock::time_point solve_began_;
+  /// check_norm_options, and no facet weights for a per-vertex energy (its W_n has no facets).
+  void check_norm_options_for_energy(const SmoothingNormOptions& norm) const;
   /// Rebuilds W_n (and the minimizer: refactorised, or built again when extra rows change).
   void rebuild_norm();
   /// The minimizer, built now if the kind deferred it.

@@ -14,10 +14,12 @@
 
 namespace sqe {
 
-/// The ProblemOptions of a deformation pipeline's options.
+/// The ProblemOptions of a pipeline's options (every kind's: planar, surface, tets,
+/// parametrisation).
 ProblemOptions deformation_problem_options(const EnergyParameters& parameters, const SmoothingNormOptions& norm,
                                            const SolverOptions& solver, const LocalGlobalOptions& iteration,
-                                           double soft_weight);
+                                           double soft_weight = ProblemOptions().soft_weight,
+                                           const EditOptions& edit = {});
 
 /// Planar deformation (deform_planar) as an object: a registered planar energy, hard handles,
 /// energy-smoothness, none or a Tikhonov baseline; local/global energies start from a linear

@@ -1,0 +1,56 @@
+#include "call_options.h"
+
+#include "array_checks.h"
+#include "sqe/errors.h"
+
+namespace sqe::python {
+
+int checked_threads(int threads) {
+  if (threads < 0) throw InvalidArgument("threads must be >= 0 (0: all cores), got " + std::to_string(threads));
+  return threads;
+}
+
+LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double tolerance, int max_iterations) {
+  LocalGlobalOptions o;
+  if (iterations && *iterations < 0) throw InvalidArgument("iterations must be >= 0 (None: until the tolerance)");
+  if (!(tolerance > 0 && tolerance < 1)) throw InvalidArgument("tolerance must be in (0, 1), got " + std::to_string(tolerance));
+  if (max_iterations < 1) throw InvalidArgument("max_iterations must be >= 1, got " + std::to_string(max_iterations));
+  o.iterations = iterations ? *iterations : -1;
+  o.tolerance = tolerance;
+  o.max_iterations = max_iterations;
+  return o;
+}
+
+LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::string& local_step, int sweeps) {
+  iteration.local_step = parse_local_step(local_step);
+  if (sweeps < 1 || sweeps > 100) throw InvalidArgument("sweeps must be in [1, 100], got " + std::to_string(sweeps));
+  iteration.sweeps = sweeps;
+  return iteration;
+}
+
+SmoothingNormOptions norm_of(double beta, bool scale_invariant) {
+  SmoothingNormOptions norm;
+  norm.beta = beta;
+  norm.scale_invariant = scale_invariant;
+  return norm;
+}
+
+EnergyDescription chosen_energy(const std::string& text, MeshKind kind, EnergyParameters& parameters) {
+  const EnergyChoice choice = parse_energy_choice(text.empty() ? default_energy(kind) : text);
+  EnergyDescription description = find_energy(choice.name, kind);
+  parameters = resolve_energy_parameters(description, choice.given);
+  return description;
+}
+
+HandleSet handle_set(const py::handle& vertices, const py::handle& targets, const std::string& names,
+                     const std::string& positions, Index vertex_count, int dimension) {
+  HandleSet h;
+  h.vertices = index_vector(vertices, names, "(H,)", -1, vertex_count);
+  const std::string d = std::to_string(dimension);
+  h.positions = real_matrix(targets, positions, "(H, " + d + ") with H = len(" + names + ") = " +
+                                                    std::to_string(h.vertices.size()),
+                            static_cast<Eigen::Index>(h.vertices.size()), {dimension});
+  return h;
+}
+
+}  // namespace sqe::python
