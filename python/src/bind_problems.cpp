@@ -219,8 +219,8 @@ void bind_problems(py::module_& m) {
            py::arg("threads") = 0)
       .def("solve", &PythonProblem::solve, py::arg("progress") = py::none(),
            "(positions (N, d), report). progress: called with a dict (stage, step, steps, objective, seconds)\n"
-           "when a stage begins and after every local/global step; returning False stops the solve after\n"
-           "that step (report['stopped'] is True, positions the best state so far). Ctrl-C raises\n"
+           "when a stage begins and after every local/global step but the last; returning False stops the\n"
+           "solve after that step (report['stopped'] is True, positions the best state so far). Ctrl-C raises\n"
            "KeyboardInterrupt at the next step; exceptions raised by progress propagate the same way.")
       .def("set_targets", &PythonProblem::set_targets, py::arg("targets"),
            "New positions of the handles, (H, d) in the order of handles: no refactorisation.")

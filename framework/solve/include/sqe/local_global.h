@@ -32,8 +32,8 @@ struct LocalGlobalOptions {
   /// Called after every step with the number of steps done and the objective (progress
   /// reporting); empty: nothing is called. Runs on the calling thread.
   std::function<void(int iteration, double objective)> on_iteration;
-  /// Asked after every step (after on_iteration) with the steps done and the objective;
-  /// returning false ends the iteration there: the result holds the best state so far and says
+  /// Asked after every step but the last (after on_iteration) with the steps done and the
+  /// objective; returning false ends the iteration there: the result holds the best state so far and says
   /// `stopped`. Empty: never stops early. Runs on the calling thread.
   std::function<bool(int iteration, double objective)> keep_going;
   /// false (with iterations >= 0 and no on_iteration): evaluate only the start and the final

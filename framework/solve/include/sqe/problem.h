@@ -28,8 +28,8 @@
 
 namespace sqe {
 
-/// What a progress callback hears: once when a stage begins (step 0) and after every step of a
-/// local/global stage.
+/// What a progress callback hears: once when a stage begins (step 0) and after every step but
+/// the last of a local/global stage (the last ends the stage anyway).
 struct ProblemProgress {
   std::string stage;  ///< e.g. "factorisation", "start (asap)", "arap global step"
   int step = 0;       ///< steps done in this stage

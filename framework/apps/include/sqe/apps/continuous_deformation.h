@@ -110,7 +110,7 @@ class FlowProblem {
   FlowProblem(const FlowProblem&) = delete;
   FlowProblem& operator=(const FlowProblem&) = delete;
 
-  /// Runs the flow. `progress` hears stage "flow" at step 0 and after every step (objective:
+  /// Runs the flow. `progress` hears stage "flow" at step 0 and after every step but the last (objective:
   /// the step's velocity energy); returning false ends the flow after that step (stopped).
   /// Throws MeshError (an element degenerates) or SolverError naming the step.
   FlowResult solve(const ProgressCallback& progress = {});
