@@ -80,7 +80,7 @@ if(TARGET sqe::render)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCES
-    test_render.cpp)
+    test_render.cpp test_figure_options.cpp)
   # The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
   find_package(TinyGLTF CONFIG QUIET)
   if(TinyGLTF_FOUND)
