@@ -31,6 +31,7 @@
 #include "sqe/references/injective_deformation.h"
 #include "sqe/references/planar_arap_reference.h"
 #include "sqe/references/surface_arap_reference.h"
+#include "figure_options.h"
 #include "sqe/render/render.h"
 
 namespace sqe::cli {
@@ -48,6 +49,7 @@ struct CompareRequest {
   int ceres_iterations = 200;
   std::string ceres_linear_solver = "SPARSE_NORMAL_CHOLESKY";
   bool triangulate = false;
+  FigureRequest figure = FigureRequest::seen_from("30,20");  // DIR/compare.png: size, font, clipping, camera
   // The subcommand and its line of --help (DeclaredCommand).
   static constexpr const char* command = "compare";
   static constexpr const char* summary = "run several methods on one deformation or parametrisation, tabulated";
@@ -251,6 +253,7 @@ void bind_compare_options(RunOptions& o, CompareRequest& r) {
   o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)", {1, kMaxCount});
   o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
   o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
+  bind_figure_options(o, r.figure, "DIR/compare.png");
 }
 
 void run_compare(CompareRequest& r, RunOptions& o) {
@@ -295,7 +298,10 @@ void run_compare(CompareRequest& r, RunOptions& o) {
     for (const MethodSpec& spec : specs) outputs.add_output(file_of(spec.text + ".obj"), "--out-dir result");
     outputs.add_output(file_of("compare.json"), "--out-dir table");
     outputs.add_output(file_of("compare.png"), "--out-dir figure");
-    check_figure_size(file_of("compare.png"), static_cast<long long>(specs.size()));
+    check_figure_size(file_of("compare.png"), static_cast<long long>(specs.size()), render_options(r.figure));
+    if (r.parametrize) o.refuse("rest-outline", "with --parametrize (the panels are UV layouts)");
+  } else {
+    refuse_figure_options(o, "without --out-dir (no figure is drawn)");
   }
   if (!r.report_path.empty()) outputs.add_output(r.report_path, "--report");
 
@@ -365,10 +371,12 @@ void run_compare(CompareRequest& r, RunOptions& o) {
       panel.values = row.arap_per_element.cwiseQuotient(area);
       panel.flipped = row.flipped;
       if (!r.parametrize || !r.pins_path.empty()) panel.handles = handles.vertices;
+      if (r.figure.rest_outline) panel.rest_outline = mesh.vertices;
       panels.push_back(std::move(panel));
     }
-    RenderOptions render;
+    RenderOptions render = render_options(r.figure);
     render.colorbar_label = "arap density";
+    render.same_scale = !r.parametrize;  // UV layouts have no common scale
     render_panels(outputs, file_of("compare.png"), panels, render);
     write_report(outputs, file_of("compare.json"), report);
   }

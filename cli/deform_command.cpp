@@ -48,7 +48,11 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
   o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface and tets " +
                             choices<SurfaceStart>() + " (rigid-fit)", "NAME");
-  o.add("png", r.png_path, "figure of the result coloured by energy density (surfaces and the boundary of tets: shaded, seen from azimuth 30, elevation 20 degrees)", "OUT.png|OUT.svg");
+  o.add("png", r.png_path,
+        "figure of the result coloured by energy density (tets: isometric distortion; surfaces and the boundary of "
+        "tets: shaded, seen from --view); handle regions tinted and outlined",
+        "OUT.png|OUT.svg");
+  bind_figure_options(o, r.figure, "--png");
   o.add("soft-handles", r.soft_handles_path, "surfaces and tets: soft handles, lines 'index x y z'", "FILE");
   o.add("soft-weight", r.soft_weight, "surfaces and tets: weight of each soft handle");
   o.add("iterations", r.iterations, "arap: exactly K local/global steps", {0, kMaxCount});
@@ -264,6 +268,7 @@ DeformOutcome run_surface_deform(CommandRun& run, DeformRequest& r, RunOptions& 
   SurfaceDeformOptions options;
   const EnergyDescription energy = set_energy(r, MeshKind::surface, options);
   const bool iterates = energy.solve == EnergySolve::local_global;
+  o.refuse("rest-outline", "to a surface (the outline is for planar figures)");
   refuse_reference(o, r, static_cast<bool>(energy.reference));
   const Regularizer regularizer = soft_handle_regularizer(r);
   const auto [hard, soft] = soft_handle_run(run, o, r, mesh, regularizer, solver, iterates, options);
@@ -282,7 +287,8 @@ DeformOutcome run_surface_deform(CommandRun& run, DeformRequest& r, RunOptions& 
   if (!r.png_path.empty())
     render_panels(run.outputs(), r.png_path,
                   {energy_panel(fmt::format("{} surface, beta = {}", r.energy, options.norm.beta), deformed, mesh, result,
-                                hard.vertices, flipped)});
+                                hard.vertices, flipped)},
+                  render_options(r.figure));
   run.end_writing();
 
   DeformOutcome outcome = deform_outcome(result, flipped.size(), run);
@@ -323,6 +329,7 @@ DeformOutcome run_volume_deform(CommandRun& run, DeformRequest& r, RunOptions& o
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");
   if (r.beta_auto) throw InvalidArgument("--beta auto is for planar and surface deformation, not tet meshes");
+  o.refuse("rest-outline", "to a tet mesh (the outline is for planar figures)");
   const auto [hard, soft] = soft_handle_run(run, o, r, mesh, regularizer, solver, iterates, options);
 
   const VolumeDeformResult result = solve_volume(mesh, hard, soft, options);
@@ -340,7 +347,7 @@ DeformOutcome run_volume_deform(CommandRun& run, DeformRequest& r, RunOptions& o
     // The boundary surface, shaded, each face coloured by its tet's isometric distortion.
     const RenderPanel panel = element_panel(fmt::format("{} volume, beta = {}", r.energy, options.norm.beta), deformed,
                                             q.isometric_per_element, q.inverted, hard.vertices);
-    RenderOptions render;
+    RenderOptions render = render_options(r.figure);
     render.colorbar_label = "isometric distortion";
     render.low = 1.0;
     render_panels(run.outputs(), r.png_path, {panel}, render);
@@ -398,10 +405,12 @@ DeformOutcome run_planar_deform(CommandRun& run, DeformRequest& r, RunOptions& o
   write_mesh(run.outputs(), r.out_path, deformed,
              {{"energy", result.result.element_energy}, {"flipped", flipped_field(result.flipped, mesh.element_count())}});
   run.end_writing();
-  if (!r.png_path.empty())
-    render_panels(run.outputs(), r.png_path,
-                  {energy_panel(fmt::format("{}, beta = {}", r.energy, beta), deformed, mesh, result, handles.vertices,
-                                result.flipped)});
+  if (!r.png_path.empty()) {
+    RenderPanel panel = energy_panel(fmt::format("{}, beta = {}", r.energy, beta), deformed, mesh, result,
+                                     handles.vertices, result.flipped);
+    if (r.figure.rest_outline) panel.rest_outline = mesh.vertices;
+    render_panels(run.outputs(), r.png_path, {panel}, render_options(r.figure));
+  }
 
   DeformOutcome outcome = deform_outcome(result, result.flipped.size(), run);
   outcome.isometric_max = result.distortion.isometric.max;
@@ -453,6 +462,8 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   // Every output is checked (and its temporary created) before any work; they are renamed into
   // place together at the end, or not at all. The run file is not an input here: it is read
   // whole first, and `--config report.json` rewriting its own report is how a run is repeated.
+  if (r.png_path.empty()) refuse_figure_options(o, "without --png");
+  else check_figure_size(r.png_path, 1, render_options(r.figure));  // before any work
   run.claim({{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
             r.out_path, r.png_path, r.report_path);
 

@@ -2,6 +2,7 @@
 // `sqe deform`: one planar or surface deformation from files, with its report.
 #include <string>
 
+#include "figure_options.h"
 #include "report.h"
 #include "run_options.h"
 
@@ -27,7 +28,8 @@ struct DeformRequest {
   std::string beta_normalization;     // empty: paper (scale with scale_invariant)
   bool triangulate = false;
   std::string init;               // empty: asap (planar arap), rigid-fit (surface)
-  std::string png_path;           // empty: no figure (.png or .svg), planar only
+  std::string png_path;           // empty: no figure (.png or .svg)
+  FigureRequest figure = FigureRequest::seen_from("30,20");  // --png's size, font, clipping, camera
   std::string soft_handles_path;  // surfaces: soft handles "index x y z"
   double soft_weight = 1e3;
   int iterations = -1;        // arap: exact steps (>= 0) or -1: until tolerance

@@ -16,6 +16,7 @@
 #include "progress.h"
 #include "sqe/apps/continuous_deformation.h"
 #include "sqe/errors.h"
+#include "figure_options.h"
 #include "sqe/render/render.h"
 #include "sqe/io/handle_paths_io.h"
 #include "sqe/io/mesh_io.h"
@@ -35,6 +36,7 @@ struct FlowRequest {
   int steps = 10;
   int frames = 0;  // 0: one per step
   bool png = false;  // DIR/flow.png: the rest shape and four frames
+  FigureRequest figure = FigureRequest::seen_from("30,20");  // --png's size, font, clipping, camera
   double beta = 0.0;
   bool scale_invariant = false;  // alias of beta_normalization = "scale"
   std::string beta_normalization;  // empty: paper (scale with scale_invariant)
@@ -56,7 +58,8 @@ void bind_flow_options(RunOptions& o, FlowRequest& r) {
   o.add("steps", r.steps, "time steps over s in [0, 1]", {1, kMaxCount});
   o.add("frames", r.frames, "frames written besides the rest shape, at most --steps (0: one per step)", {0, kMaxCount});
   o.add_flag("png", r.png, "write DIR/flow.png: the rest shape and the frames at s = 1/4, 1/2, 3/4, 1, coloured by "
-             "isometric distortion (tets: the boundary, shaded)");
+             "isometric distortion (tets: the boundary, shaded); one camera and zoom for all five");
+  bind_figure_options(o, r.figure, "--png");
   o.add("beta", r.beta, "smoothness weight in [0, 1)");
   o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
   o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
@@ -162,7 +165,13 @@ void run_flow(FlowRequest& r, RunOptions& o) {
   outputs.add_output(final_path, "--out-dir");
   outputs.add_output(in_dir("flow.pvd"), "--out-dir");
   outputs.add_output(in_dir("report.json"), "--out-dir");
-  if (r.png) outputs.add_output(in_dir("flow.png"), "--png");
+  if (r.png) {
+    outputs.add_output(in_dir("flow.png"), "--png");
+    check_figure_size(in_dir("flow.png"), 5, render_options(r.figure));  // before any work
+    if (tets) o.refuse("rest-outline", "to a tet mesh (the outline is for planar figures)");
+  } else {
+    refuse_figure_options(o, "without --png");
+  }
   // The figure's frames: s = 1/4, 1/2, 3/4, 1 (the nearest step at or after each).
   std::set<int> pictured;
   for (int k = 1; k <= 4; ++k) pictured.insert(std::max(1, (k * r.steps + 3) / 4));
@@ -173,6 +182,7 @@ void run_flow(FlowRequest& r, RunOptions& o) {
     const ShapeQuality q = shape_quality(mesh, x);
     panels.push_back(element_panel(fmt::format("s = {:.2f}", time), frame, q.isometric,
                                    tets ? std::vector<Index>() : q.flipped));
+    if (r.figure.rest_outline && time > 0) panels.back().rest_outline = mesh.vertices;
   };
   if (r.png) picture(0.0, mesh.vertices);
 
@@ -206,7 +216,7 @@ void run_flow(FlowRequest& r, RunOptions& o) {
              {{"isometric", result.quality.isometric}, {"flipped", flipped_field(result.quality.flipped, mesh.element_count())}});
   write_pvd(outputs, in_dir("flow.pvd"), collection);
   if (r.png) {
-    RenderOptions render;
+    RenderOptions render = render_options(r.figure);
     render.colorbar_label = "isometric distortion";
     render.low = 1.0;
     render_panels(outputs, in_dir("flow.png"), panels, render);

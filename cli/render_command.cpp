@@ -9,6 +9,7 @@
 #include "command_run.h"
 #include "render_command.h"
 #include "sqe/apps/deformation_metrics.h"
+#include "sqe/apps/volume_metrics.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/io/handles_io.h"
@@ -21,22 +22,17 @@
 namespace sqe::cli {
 namespace {
 
-/// "AZIMUTH,ELEVATION" in degrees, two finite numbers; "auto": the principal axes, then the
-/// default turn (30, 20).
-std::pair<double, double> parse_view(const std::string& text) {
-  if (text == "auto") return {30.0, 20.0};
-  const size_t comma = text.find(',');
-  try {
-    if (comma != std::string::npos) {
-      size_t used_a = 0, used_e = 0;
-      const std::string a = text.substr(0, comma), e = text.substr(comma + 1);
-      const double azimuth = std::stod(a, &used_a), elevation = std::stod(e, &used_e);
-      if (used_a == a.size() && used_e == e.size() && std::isfinite(azimuth) && std::isfinite(elevation))
-        return {azimuth, elevation};
-    }
-  } catch (const std::exception&) {
+constexpr const char* kFields = "energy|isometric|conformal";
+
+/// The per-element field `name` of `result` against `rest` (any kind): the distortions of the
+/// deformation gradients as deform and flow write them.   -> |T|
+Eigen::VectorXd distortion_field(const std::string& name, const Mesh& rest, const Mesh& result, bool surface) {
+  if (rest.is_tetrahedral()) {
+    const VolumeQuality q = volume_quality(rest, result.vertices);
+    return name == "isometric" ? q.isometric_per_element : q.conformal_per_element;
   }
-  throw InvalidArgument("--view needs 'auto' or AZIMUTH,ELEVATION in degrees (two finite numbers), got '" + text + "'");
+  const PlanarDistortion d = surface ? surface_distortion(rest, result.vertices) : planar_distortion(rest, result.vertices);
+  return name == "isometric" ? d.isometric_per_element : d.conformal_per_element;
 }
 
 }  // namespace
@@ -44,17 +40,20 @@ std::pair<double, double> parse_view(const std::string& text) {
 void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("output", r.out_path, "figure to write", "OUT.png|OUT.svg", true);
   o.add_list("results", r.result_paths, "deformed meshes of the rest mesh, one panel each");
-  o.add("rest", r.rest_path, "the rest mesh (planar, or a surface: drawn shaded)", "REST_MESH");
+  o.add("rest", r.rest_path, "the rest mesh (planar, a surface, or tets: their boundary; surfaces and tets drawn shaded)",
+        "REST_MESH");
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
   o.add("energy", r.energy,
-        "colour by this per-element energy's density; planar " + energy_choices(MeshKind::planar) + " (asap), surfaces " +
-            energy_choices(MeshKind::surface) + " (arap)",
+        "--field energy: colour by this per-element energy's density; planar " + energy_choices(MeshKind::planar) +
+            " (asap), surfaces " + energy_choices(MeshKind::surface) + " (arap), tets " + energy_choices(MeshKind::tet) +
+            " (arap)",
         "NAME[:key=value,...]");
-  o.add("view", r.view,
-        "surfaces: the camera, 'auto' (the first result's principal axes, then turned by 30, 20 degrees) or azimuth "
-        "(turn about the y axis) and elevation (tilt) in degrees",
-        "auto|AZIMUTH,ELEVATION");
+  o.add("field", r.field,
+        "colour by: energy (--energy's density), isometric (max(sigma1, 1/sigma_min)) or conformal "
+        "(sigma_max/sigma_min) distortion of each element, as deform and flow write them",
+        kFields);
+  bind_figure_options(o, r.figure, "the figure");
 }
 
 std::string render_results(const RenderRequest& r) {
@@ -64,20 +63,28 @@ std::string render_results(const RenderRequest& r) {
   for (const auto& [path, role] : inputs) outputs.add_input(path, role);
   const bool gltf = lowercase_extension(r.out_path) == "glb";
   if (!gltf) check_image_format(r.out_path);
-  if (!gltf) check_figure_size(r.out_path, static_cast<long long>(r.result_paths.size()));
+  if (!gltf) check_figure_size(r.out_path, static_cast<long long>(r.result_paths.size()), render_options(r.figure));
   if (gltf && r.result_paths.size() != 1)
     throw InvalidArgument(r.out_path + ": a .glb holds one result, got " + std::to_string(r.result_paths.size()));
   outputs.add_output(r.out_path, "figure");
   Mesh rest = read_mesh(r.rest_path).mesh;
   validate_mesh(rest, r.rest_path);
-  if (rest.is_tetrahedral()) throw MeshError(r.rest_path + ": render draws triangle meshes (planar or surfaces)");
-  bool surface = false;
-  try {
-    rest = to_planar(rest);
-  } catch (const MeshError&) {
-    surface = true;
+  if (r.field != "energy" && r.field != "isometric" && r.field != "conformal")
+    throw InvalidArgument("--field must be one of " + std::string(kFields) + ", got '" + r.field + "'");
+  if (r.field != "energy" && !r.energy.empty())
+    throw InvalidArgument("--energy does not apply to --field " + r.field + " (it names the energy of --field energy)");
+  const bool tets = rest.is_tetrahedral();
+  bool surface = tets;
+  if (!tets) {
+    try {
+      rest = to_planar(rest);
+    } catch (const MeshError&) {
+      surface = true;
+    }
   }
-  const std::pair<double, double> view = parse_view(r.view);
+  if (surface && r.figure.rest_outline)
+    throw InvalidArgument("--rest-outline is for planar meshes: " + r.rest_path + " is " + (tets ? "tetrahedral" : "a surface"));
+  RenderOptions options = render_options(r.figure);
   std::vector<Index> handle_vertices;
   if (!r.handles_path.empty())
     handle_vertices = read_handles(r.handles_path, rest).vertices;
@@ -87,7 +94,7 @@ std::string render_results(const RenderRequest& r) {
     std::string t;
     while (std::getline(s, t, ',')) titles.push_back(t);
   }
-  const MeshKind kind = surface ? MeshKind::surface : MeshKind::planar;
+  const MeshKind kind = tets ? MeshKind::tet : surface ? MeshKind::surface : MeshKind::planar;
   const std::string energy_text = r.energy.empty() ? default_energy(kind) : r.energy;
   const EnergyChoice choice = parse_energy_choice(energy_text);
   EnergyDescription description;
@@ -109,23 +116,25 @@ std::string render_results(const RenderRequest& r) {
     if (result.vertex_count() != rest.vertex_count() || result.elements != rest.elements)
       throw InvalidArgument(path + ": not a deformation of the rest mesh (different vertices or triangles)");
     if (surface) {
-      if (result.dimension() != 3) throw InvalidArgument(path + ": a deformed surface needs 3 coordinates per vertex");
+      if (result.dimension() != 3) throw InvalidArgument(path + ": a deformed " + (tets ? "tet mesh" : "surface") +
+                                                         " needs 3 coordinates per vertex");
     } else {
       result = to_planar(result);
     }
-    RenderPanel panel;
-    panel.title = i < titles.size() ? titles[i] : path;
-    panel.values = evaluate_energy(*energy, norm, result.vertices, result.vertices).element_energy.cwiseQuotient(area);
-    panel.flipped = surface ? surface_flipped_triangles(rest, result.vertices) : flipped_triangles(rest, result.vertices);
-    panel.handles = handle_vertices;
-    panel.mesh = std::move(result);
+    const Eigen::VectorXd values =
+        r.field == "energy" ? Eigen::VectorXd(evaluate_energy(*energy, norm, result.vertices, result.vertices)
+                                                  .element_energy.cwiseQuotient(area))
+                            : distortion_field(r.field, rest, result, surface);
+    const std::vector<Index> flipped = tets      ? volume_quality(rest, result.vertices).inverted
+                                       : surface ? surface_flipped_triangles(rest, result.vertices)
+                                                 : flipped_triangles(rest, result.vertices);
+    // Tets: the boundary surface, each face taking its tet's value (element_panel).
+    RenderPanel panel = element_panel(i < titles.size() ? titles[i] : path, result, values, flipped, handle_vertices);
+    if (r.figure.rest_outline) panel.rest_outline = rest.vertices;
     panels.push_back(std::move(panel));
   }
-  RenderOptions options;
-  options.colorbar_label = choice.name + " density";
-  options.azimuth_degrees = view.first;
-  options.elevation_degrees = view.second;
-  options.principal_axes = r.view == "auto";
+  options.colorbar_label = r.field == "energy" ? choice.name + " density" : r.field + " distortion";
+  if (r.field != "energy") options.low = 1.0;  // a rigid motion
   if (gltf) {
     write_gltf(outputs, r.out_path, panels.front().mesh, panels.front().values, panels.front().flipped);
   } else {

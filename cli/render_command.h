@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "figure_options.h"
 #include "run_options.h"
 
 namespace sqe::cli {
@@ -13,8 +14,9 @@ struct RenderRequest {
   std::string rest_path;
   std::string handles_path;  // empty: no handles marked
   std::string titles;        // comma-separated; missing ones: the file names
-  std::string energy;         // NAME[:key=value,...]; empty: the mesh kind's default (asap planar, arap surfaces)
-  std::string view = "auto";  // surfaces: the camera, "auto" or "AZIMUTH,ELEVATION" degrees (see RenderOptions)
+  std::string energy;  // NAME[:key=value,...]; empty: the mesh kind's default (asap planar, arap surfaces and tets)
+  std::string field = "energy";  // the colour: energy (--energy's density), isometric or conformal distortion
+  FigureRequest figure;          // size, resolution, font, clipping, --view, --rest-outline
   // The subcommand and its line of --help (DeclaredCommand).
   static constexpr const char* command = "render";
   static constexpr const char* summary = "draw results of one rest mesh side by side";

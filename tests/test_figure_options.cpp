@@ -251,7 +251,8 @@ TEST(FigureOptions, SvgOfALargeMeshIsSmall) {
   panel.title = "sphere";
   panel.mesh = uv_sphere(160, 320, 1.0);
   ASSERT_GT(panel.mesh.element_count(), 100000);
-  panel.values = panel.mesh.vertices.col(2).head(panel.mesh.element_count()).cwiseAbs();
+  panel.values.resize(panel.mesh.element_count());
+  for (sqe::Index t = 0; t < panel.mesh.element_count(); ++t) panel.values(t) = std::abs(panel.mesh.vertices(panel.mesh.elements(t, 0), 2));
   const std::string path = test::temp_path("figure_large.svg");
   render_panels(path, {panel});
   const auto bytes = std::filesystem::file_size(path);
