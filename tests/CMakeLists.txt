@@ -123,6 +123,11 @@ if(TARGET sqe_cli)
   if(TARGET sqe::references)
     target_sources(sqe_cli_tests PRIVATE test_cli_compare.cpp)
   endif()
+  # The figure options, checked on the PNGs' pixels (read back with Cairo).
+  if(TARGET sqe::render)
+    target_sources(sqe_cli_tests PRIVATE test_cli_figures.cpp)
+    target_link_libraries(sqe_cli_tests PRIVATE PkgConfig::CAIRO)
+  endif()
   # A program that registers its own energy and runs the command line (examples/custom_energy_cli.cpp).
   if(TARGET example_custom_energy_cli)
     target_sources(sqe_cli_tests PRIVATE test_cli_registered_energy.cpp)

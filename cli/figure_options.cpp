@@ -1,0 +1,67 @@
+// The figure options every command that draws shares, and their translation to RenderOptions.
+#include "figure_options.h"
+
+#include <cmath>
+
+#include "sqe/errors.h"
+
+namespace sqe::cli {
+namespace {
+
+constexpr const char* kFigureKeys[] = {"panel-width", "panel-height", "dpi", "font-size", "clip-percentile", "view",
+                                       "rest-outline"};
+
+/// "AZIMUTH,ELEVATION" in degrees, two finite numbers; "auto": the principal axes, then the
+/// default turn (30, 20).
+std::pair<double, double> parse_view(const std::string& text) {
+  if (text == "auto") return {30.0, 20.0};
+  const size_t comma = text.find(',');
+  try {
+    if (comma != std::string::npos) {
+      size_t used_a = 0, used_e = 0;
+      const std::string a = text.substr(0, comma), e = text.substr(comma + 1);
+      const double azimuth = std::stod(a, &used_a), elevation = std::stod(e, &used_e);
+      if (used_a == a.size() && used_e == e.size() && std::isfinite(azimuth) && std::isfinite(elevation))
+        return {azimuth, elevation};
+    }
+  } catch (const std::exception&) {
+  }
+  throw InvalidArgument("--view needs 'auto' or AZIMUTH,ELEVATION in degrees (two finite numbers), got '" + text + "'");
+}
+
+}  // namespace
+
+void bind_figure_options(RunOptions& o, FigureRequest& f, const std::string& flag) {
+  const std::string of = " of " + flag;
+  o.add("panel-width", f.panel_width, "width of each panel" + of + " in points (1/96 inch)", {48, 20000});
+  o.add("panel-height", f.panel_height, "height of each panel" + of + " in points", {64, 20000});
+  o.add("dpi", f.dpi, "resolution" + of + ": pixels per inch (96: one pixel per point; 300 for print)");
+  o.add("font-size", f.font_size, "titles" + of + " in points (the colour bar's texts: 3/4 of it)");
+  o.add("clip-percentile", f.clip_percentile,
+        "colour scale" + of + ": 0 to this percentile of the values, in (0, 100] (clipped ends get a triangle)");
+  o.add("view", f.view,
+        "surfaces and tets" + of + ": the camera, 'auto' (the first panel's principal axes, then turned by 30, 20 "
+        "degrees) or azimuth (turn about the y axis) and elevation (tilt) in degrees; one camera for every panel "
+        "(default: " + f.view + ")",
+        "auto|AZIMUTH,ELEVATION");
+  o.add_flag("rest-outline", f.rest_outline, "planar" + of + ": the rest shape's boundary, dashed, under each result");
+}
+
+void refuse_figure_options(RunOptions& o, const std::string& why) {
+  for (const char* key : kFigureKeys) o.refuse(key, why);
+}
+
+RenderOptions render_options(const FigureRequest& f, RenderOptions base) {
+  const auto [azimuth, elevation] = parse_view(f.view);
+  base.panel_width = f.panel_width;
+  base.panel_height = f.panel_height;
+  base.dpi = f.dpi;
+  base.font_size = f.font_size;
+  base.clip_percentile = f.clip_percentile;
+  base.azimuth_degrees = azimuth;
+  base.elevation_degrees = elevation;
+  base.principal_axes = f.view == "auto";
+  return base;
+}
+
+}  // namespace sqe::cli
