@@ -11,6 +11,7 @@ packages=(
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark
   libcairo2-dev        # PNG / SVG figures
+  fonts-dejavu-core    # the figures' sans-serif font (the tests check where its text lands)
   libcli11-dev         # the program's command line (CLI11, header-only)
   nlohmann-json3-dev   # the program's run files and reports
   libfmt-dev           # the program's messages

@@ -27,6 +27,7 @@ using render_detail::FigureLayout;
 
 constexpr double kMargin = 16;
 constexpr double kRasterOversampling = 2;  // an SVG's embedded image: pixels per figure pixel
+constexpr double kMaxRasterSide = 4096;
 const std::array<double, 3> kHandleColour = {0.95, 0.3, 0.1};
 
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
@@ -260,7 +261,9 @@ void draw_mesh(cairo_t* cr, const RenderPanel& panel, const PanelFrame& frame, c
 /// The mesh of a panel drawn into an image and painted into `cr` (an SVG of a large mesh stays small).
 void draw_mesh_as_image(cairo_t* cr, const RenderPanel& panel, int index, const PanelFrame& frame,
                         const RenderOptions& options, const ColourScale& scale, const Eigen::Matrix3d& camera) {
-  const double pixels = kRasterOversampling * options.dpi / 96.0;
+  // Twice the figure's resolution, at most kMaxRasterSide pixels along a panel's longer side.
+  const double pixels = std::min(kRasterOversampling * options.dpi / 96.0,
+                                 kMaxRasterSide / std::max(options.panel_width, options.panel_height));
   const int w = static_cast<int>(std::ceil(options.panel_width * pixels));
   const int h = static_cast<int>(std::ceil(options.panel_height * pixels));
   cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);

@@ -58,7 +58,8 @@ struct RenderOptions {
   /// each panel fills its own box (parametrisations of arbitrary scale).
   bool same_scale = true;
   /// SVG: panels of more triangles than this are painted as an embedded image (at twice the
-  /// figure's resolution) under vector titles and colour bar, so that large meshes stay small.
+  /// figure's resolution, at most 4096 pixels along a panel's longer side) under vector titles
+  /// and colour bar, so that large meshes stay small.
   long long svg_raster_triangles = 20000;
   bool draw_edges = true;
   /// Surfaces: the camera turns by azimuth about the y axis, then by elevation about its x axis,
