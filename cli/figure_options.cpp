@@ -8,9 +8,6 @@
 namespace sqe::cli {
 namespace {
 
-constexpr const char* kFigureKeys[] = {"panel-width", "panel-height", "dpi", "font-size", "clip-percentile", "view",
-                                       "rest-outline"};
-
 /// "AZIMUTH,ELEVATION" in degrees, two finite numbers; "auto": the principal axes, then the
 /// default turn (30, 20).
 std::pair<double, double> parse_view(const std::string& text) {
@@ -48,7 +45,7 @@ void bind_figure_options(RunOptions& o, FigureRequest& f, const std::string& fla
 }
 
 void refuse_figure_options(RunOptions& o, const std::string& why) {
-  for (const char* key : kFigureKeys) o.refuse(key, why);
+  for (const char* key : kFigureOptionKeys) o.refuse(key, why);
 }
 
 RenderOptions render_options(const FigureRequest& f, RenderOptions base) {

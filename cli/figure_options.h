@@ -24,6 +24,10 @@ struct FigureRequest {
   }
 };
 
+/// The figure options' keys: they change the picture, not what a run computes (nor its run id).
+inline constexpr const char* kFigureOptionKeys[] = {"panel-width", "panel-height", "dpi", "font-size",
+                                                     "clip-percentile", "view", "rest-outline"};
+
 /// Declares the figure options bound to `figure`; `figure_flag` names the option that asks for
 /// the figure (for the help texts, e.g. "--png").
 void bind_figure_options(RunOptions& options, FigureRequest& figure, const std::string& figure_flag);

@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "figure_options.h"
+
 #include "progress.h"
 #include "usage_error.h"
 #include "version.h"
@@ -111,6 +113,7 @@ void write_report(const std::string& path, const Json& report) {
 std::string name_run(OutputFiles& files, const std::string& command, const RunOptions& options) {
   Json config = options.config();
   for (const char* key : {"out", "png", "report", "out-dir", "threads", "verbose", "quiet", "config"}) config.erase(key);
+  for (const char* key : kFigureOptionKeys) config.erase(key);
   return files.name_run(command + " " + config.dump());
 }
 
