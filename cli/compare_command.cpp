@@ -253,7 +253,7 @@ void bind_compare_options(RunOptions& o, CompareRequest& r) {
   o.add("ceres-iterations", r.ceres_iterations, "Ceres trust-region iteration cap (ceres-arap)", {1, kMaxCount});
   o.add("ceres-linear-solver", r.ceres_linear_solver, "Ceres linear solver (ceres-arap)", "SPARSE_NORMAL_CHOLESKY|...");
   o.add_flag("triangulate", r.triangulate, "fan-triangulate convex polygons");
-  bind_figure_options(o, r.figure, "DIR/compare.png");
+  bind_figure_options(o, r.figure, "--out-dir");
 }
 
 void run_compare(CompareRequest& r, RunOptions& o) {

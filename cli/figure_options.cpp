@@ -29,19 +29,19 @@ std::pair<double, double> parse_view(const std::string& text) {
 }  // namespace
 
 void bind_figure_options(RunOptions& o, FigureRequest& f, const std::string& flag) {
-  const std::string of = " of " + flag;
-  o.add("panel-width", f.panel_width, "width of each panel" + of + " in points (1/96 inch)", {48, 20000});
-  o.add("panel-height", f.panel_height, "height of each panel" + of + " in points", {64, 20000});
-  o.add("dpi", f.dpi, "resolution" + of + ": pixels per inch (96: one pixel per point; 300 for print)");
-  o.add("font-size", f.font_size, "titles" + of + " in points (the colour bar's texts: 3/4 of it)");
+  const std::string of = flag.empty() ? "" : " (with " + flag + ")";
+  o.add("panel-width", f.panel_width, "width of each panel in points, 1/96 inch" + of, {48, 20000});
+  o.add("panel-height", f.panel_height, "height of each panel in points" + of, {64, 20000});
+  o.add("dpi", f.dpi, "pixels per inch of the PNG (96: one pixel per point; 300 for print)" + of);
+  o.add("font-size", f.font_size, "titles' size in points; the colour bar's texts are 3/4 of it" + of);
   o.add("clip-percentile", f.clip_percentile,
-        "colour scale" + of + ": 0 to this percentile of the values, in (0, 100] (clipped ends get a triangle)");
+        "the colour scale's top: this percentile of the values, in (0, 100]; clipped ends get a triangle" + of);
   o.add("view", f.view,
-        "surfaces and tets" + of + ": the camera, 'auto' (the first panel's principal axes, then turned by 30, 20 "
-        "degrees) or azimuth (turn about the y axis) and elevation (tilt) in degrees; one camera for every panel "
-        "(default: " + f.view + ")",
+        "surfaces and tets: the camera, 'auto' (the first panel's principal axes, then turned by 30, 20 degrees) "
+        "or azimuth (turn about the y axis) and elevation (tilt) in degrees; one camera for every panel (default: " +
+            f.view + ")" + of,
         "auto|AZIMUTH,ELEVATION");
-  o.add_flag("rest-outline", f.rest_outline, "planar" + of + ": the rest shape's boundary, dashed, under each result");
+  o.add_flag("rest-outline", f.rest_outline, "planar meshes: the rest shape's boundary, dashed, under each result" + of);
 }
 
 void refuse_figure_options(RunOptions& o, const std::string& why) {

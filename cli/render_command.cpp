@@ -53,7 +53,7 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
         "colour by: energy (--energy's density), isometric (max(sigma1, 1/sigma_min)) or conformal "
         "(sigma_max/sigma_min) distortion of each element, as deform and flow write them",
         kFields);
-  bind_figure_options(o, r.figure, "the figure");
+  bind_figure_options(o, r.figure, "");
 }
 
 std::string render_results(const RenderRequest& r) {
