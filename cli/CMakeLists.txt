@@ -26,6 +26,12 @@ if(TARGET sqe::references)
   target_link_libraries(sqe_cli_library PUBLIC sqe::references)
   target_compile_definitions(sqe_cli_library PUBLIC SQE_WITH_REFERENCES)
 endif()
+# `sqe edit`: only in a build with the editor (cpp-httplib, three.js).
+if(TARGET sqe::editor)
+  target_sources(sqe_cli_library PRIVATE edit_command.cpp)
+  target_link_libraries(sqe_cli_library PUBLIC sqe::editor)
+  target_compile_definitions(sqe_cli_library PUBLIC SQE_WITH_EDITOR)
+endif()
 target_compile_options(sqe_cli_library PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(sqe_cli main.cpp)

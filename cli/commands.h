@@ -27,6 +27,9 @@ std::unique_ptr<Command> add_select_command(CLI::App& program);
 /// `sqe energies` / `sqe solvers`: the registered energies and solvers with their options.
 std::unique_ptr<Command> add_energies_command(CLI::App& program);
 std::unique_ptr<Command> add_solvers_command(CLI::App& program);
+#ifdef SQE_WITH_EDITOR
+std::unique_ptr<Command> add_edit_command(CLI::App& program);
+#endif
 #ifdef SQE_WITH_REFERENCES
 std::unique_ptr<Command> add_compare_command(CLI::App& program);
 #endif

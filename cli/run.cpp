@@ -50,6 +50,9 @@ int run(int argc, char** argv) {
   commands.push_back(add_check_command(program));
   commands.push_back(add_flow_command(program));
   commands.push_back(add_select_command(program));
+#ifdef SQE_WITH_EDITOR
+  commands.push_back(add_edit_command(program));
+#endif
 #ifdef SQE_WITH_REFERENCES
   commands.push_back(add_compare_command(program));
 #endif

@@ -19,6 +19,9 @@ endif()
 if(SQE_WITH_RENDER)
   add_subdirectory(render)
 endif()
+# The editor of `sqe edit` (optional: it needs cpp-httplib and three.js).
+add_subdirectory(editor)
+set(SQE_WITH_EDITOR ${SQE_WITH_EDITOR} PARENT_SCOPE)
 
 # The umbrella target and its header <sqe/sqe.h>.
 sqe_add_interface_component(sqe sqe::core sqe::io sqe::backends sqe::energies sqe::apps)
