@@ -131,6 +131,25 @@ if(TARGET sqe_cli)
   endif()
 endif()
 
+# `sqe edit`: its session and server (sqe_editor_tests), and the page in headless Chromium driven
+# by puppeteer-core (tests/node, installed by scripts/install-deps.sh; exit 77: skipped).
+if(TARGET sqe::editor)
+  pkg_check_modules(SQE_TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  sqe_test_program(sqe_editor_tests LINKS sqe::editor PkgConfig::SQE_TEST_HTTPLIB nlohmann_json::nlohmann_json SOURCES
+    register_builtin_solvers.cpp
+    test_editor.cpp)
+  if(TARGET sqe_cli)
+    find_program(SQE_NODE node)
+    if(SQE_NODE)
+      add_test(NAME editor_browser COMMAND ${SQE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/node/editor_browser_test.mjs
+        $<TARGET_FILE:sqe_cli> ${CMAKE_CURRENT_BINARY_DIR}/tmp/editor_browser ${CMAKE_CURRENT_BINARY_DIR}/editor_screenshots)
+    else()
+      add_test(NAME editor_browser COMMAND sh -c "echo 'SKIP: no node (the browser test drives Chromium from node)'; exit 77")
+    endif()
+    set_tests_properties(editor_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS browser)
+  endif()
+endif()
+
 # No header of a part includes a header of a part above it (framework/CMakeLists.txt).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)

@@ -78,6 +78,7 @@
     camera.lookAt(centre);
     controls = new THREE.OrbitControls(camera, canvas);
     controls.target.copy(centre);
+    controls.update();  // the constructor aimed at the origin
     controls.enableRotate = !planar;
     controls.screenSpacePanning = true;
     controls.addEventListener('change', draw);
