@@ -111,3 +111,13 @@ if(SQE_LIBIGL_INCLUDE_DIR)
   target_link_libraries(sqe_bench_libigl_peer PRIVATE sqe::sqe)
   set_target_properties(sqe_bench_libigl_peer PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# `sqe edit` latency: drag frames in process and through the server, 10k-1M triangles and tets
+# (docs/editor.md).
+if(TARGET sqe::editor)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SQE_BENCH_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_executable(sqe_bench_editor bench_editor.cpp)
+  target_link_libraries(sqe_bench_editor PRIVATE sqe::editor PkgConfig::SQE_BENCH_HTTPLIB)
+  set_target_properties(sqe_bench_editor PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

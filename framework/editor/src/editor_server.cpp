@@ -373,6 +373,7 @@ EditorServer::EditorServer(EditorSession& session, EditorServerOptions options)
   display_of(session.rest(), s.display_triangles, s.display_element, s.boundary);
   httplib::Server& http = s.http;
   http.set_payload_max_length(64u << 20);
+  http.set_tcp_nodelay(true);  // a frame's reply goes out at once, not after the peer's delayed ACK
 
   // Every request: the token, and a Host header naming this server (DNS rebinding).
   http.set_pre_routing_handler([&s](const httplib::Request& req, httplib::Response& res) {
