@@ -23,6 +23,7 @@ PARTS = {
     "apps": ("framework/apps", ["core", "backends", "energies"]),
     "render": ("framework/render", ["io"]),
     "references": ("framework/references", ["solve", "energies"]),
+    "editor": ("framework/editor", ["apps", "io", "render"]),
     "sqe": ("framework", ["core", "io", "backends", "energies", "apps", "render"]),
 }
 
