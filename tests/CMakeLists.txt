@@ -139,6 +139,7 @@ if(TARGET sqe::editor)
     register_builtin_solvers.cpp
     test_editor.cpp)
   if(TARGET sqe_cli)
+    target_sources(sqe_cli_tests PRIVATE test_cli_edit.cpp)
     find_program(SQE_NODE node)
     if(SQE_NODE)
       add_test(NAME editor_browser COMMAND ${SQE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/node/editor_browser_test.mjs

@@ -43,7 +43,7 @@ inline CliRun run_cli(const std::string& arguments, const std::string& dir = "")
   return run_program(SQE_CLI_PATH, arguments, dir);
 }
 
-std::string read_text(const std::string& path) {
+inline std::string read_text(const std::string& path) {
   std::ifstream in(path);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
@@ -60,7 +60,7 @@ inline std::string without_run_id(std::string text) {
 using Json = nlohmann::ordered_json;
 
 /// The report at `path`; a null value (and a test failure) when it is not JSON.
-Json read_json(const std::string& path) {
+inline Json read_json(const std::string& path) {
   try {
     return Json::parse(read_text(path));
   } catch (const Json::exception& e) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <thread>
 
+#include "sqe/apps/beta_search.h"
 #include "sqe/apps/planar_deformation.h"
 #include "sqe/apps/volume_deformation.h"
 #include "sqe/editor/editor_server.h"
@@ -173,6 +174,19 @@ TEST(EditorSession, LocalGlobalFramesRunTheirStepsAndSettleMatchesTheBatchRun) {
   const EditorFrame settled = session.settle([] { return true; });
   EXPECT_EQ(settled.positions, batch.result.positions);
   EXPECT_EQ(settled.iterations, batch.iterations);
+}
+
+TEST(EditorSession, BetaAutoIsTheBetaOfTheProgramsSearch) {
+  const int nx = 16, ny = 4;
+  const Mesh mesh = planar_grid(nx, ny, 4, 1);
+  EditorSession session(mesh, {});
+  session.add_group(rest_group(mesh, column(nx, ny, 0), false, "left"));
+  session.add_group(rest_group(mesh, column(nx, ny, nx), true, "right"));
+  session.set_motion(1, turn_and_shift(150, -1.5, 1.0));  // folds at beta 0
+  const double beta = session.search_beta();
+  EXPECT_EQ(session.settings().beta, beta);
+  EXPECT_EQ(beta, deform_planar_auto_beta(mesh, session.handles(), planar_options("asap", 0)).search.beta);
+  EXPECT_GT(beta, 0);
 }
 
 TEST(EditorSession, TetMeshesDeformTheirVolume) {
