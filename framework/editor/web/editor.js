@@ -46,7 +46,7 @@
   let triangles = null;     // Uint32Array |F| x 3 (displayed)
   let triangleElement = null;
   let shown = null;         // Float64Array |V| x d: the positions drawn
-  let mesh = null, points = null, geometry = null;
+  let mesh = null, points = null, geometry = null, edges = null, edgePairs = null;
   let planar = false, diagonal = 1;
   let lastField = null, lastFlipped = new Set();
 
@@ -100,11 +100,21 @@
       : new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide });
     mesh = new THREE.Mesh(geometry, material);
     scene.add(mesh);
-    if (planar) {
-      const edges = new THREE.LineSegments(new THREE.WireframeGeometry(geometry),
-        new THREE.LineBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.15 }));
-      edges.name = 'edges';
-      if (nf <= 20000) mesh.add(edges);
+    if (planar && nf <= 200000) {
+      // The mesh's edges, each once (a pair of vertex indices), drawn as lines over the faces.
+      const seen = new Set(), pairs = [], n = shown.length / 2;
+      for (let f = 0; f < nf; ++f)
+        for (let k = 0; k < 3; ++k) {
+          const a = triangles[3 * f + k], b = triangles[3 * f + (k + 1) % 3];
+          const key = Math.min(a, b) * n + Math.max(a, b);
+          if (!seen.has(key)) { seen.add(key); pairs.push(a, b); }
+        }
+      edgePairs = Uint32Array.from(pairs);
+      const lines = new THREE.BufferGeometry();
+      lines.setAttribute('position', new THREE.BufferAttribute(new Float32Array(edgePairs.length * 3), 3));
+      edges = new THREE.LineSegments(lines, new THREE.LineBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.15 }));
+      edges.frustumCulled = false;
+      scene.add(edges);
     }
   }
 
@@ -118,8 +128,14 @@
     geometry.attributes.position.needsUpdate = true;
     if (!planar) geometry.computeVertexNormals();
     geometry.computeBoundingSphere();
-    const edges = mesh.getObjectByName('edges');
-    if (edges) { edges.geometry.dispose(); edges.geometry = new THREE.WireframeGeometry(geometry); }
+    if (edges) {
+      const q = edges.geometry.attributes.position.array;
+      for (let i = 0; i < edgePairs.length; ++i) {
+        const v = edgePairs[i] * 2;
+        q[3 * i] = shown[v]; q[3 * i + 1] = shown[v + 1]; q[3 * i + 2] = 0;
+      }
+      edges.geometry.attributes.position.needsUpdate = true;
+    }
   }
 
   // A perceptual ramp (viridis, 5 stops); flipped elements red.
@@ -179,11 +195,18 @@
     scene.add(points);
   }
 
-  let drawPending = false;
-  function draw() {
+  let drawPending = false, afterDraw = [];
+  function draw(then) {
+    if (then) afterDraw.push(then);
     if (drawPending) return;
     drawPending = true;
-    requestAnimationFrame(() => { drawPending = false; renderer.render(scene, camera); });
+    requestAnimationFrame(() => {
+      drawPending = false;
+      renderer.render(scene, camera);
+      const done = afterDraw;
+      afterDraw = [];
+      for (const f of done) f();
+    });
   }
 
   // ---- the panel ----
@@ -245,7 +268,7 @@
     $('undo').disabled = !h.can_undo; $('redo').disabled = !h.can_redo;
   }
 
-  function takeFrame(reply, started) {
+  function takeFrame(reply, started, moved) {
     const h = reply.header;
     const n = h.vertices * h.dimension;
     shown = new Float64Array(reply.buffer.slice(reply.offset, reply.offset + 8 * n));
@@ -253,7 +276,10 @@
     lastField = new Float32Array(reply.buffer.slice(at, at + 4 * h.field_size));
     at += 4 * h.field_size;
     lastFlipped = new Set(new Uint32Array(reply.buffer.slice(at, at + 4 * h.flipped)));
-    updatePositions(); updateColours(); updateHandles(); draw();
+    updatePositions(); updateColours(); updateHandles();
+    // The latency of a drag: from the pointer event of the motion this frame answers to the
+    // mesh drawn with it.
+    draw(() => { if (moved) latencies.push(performance.now() - moved); });
     frameCount += 1;
     lastSettled = h.settled;
     showStats(h, performance.now() - started);
@@ -261,6 +287,8 @@
 
   // ---- frames: one in flight, the latest motion wins, a settle when the mouse rests ----
   const motions = new Map();  // group -> {rotation, translation} not yet sent
+  let movedAt = 0;            // the time of the oldest pointer event those motions hold
+  const latencies = [];
   let inFlight = false, wanted = false, commitWanted = false, settleTimer = 0, lastSettled = false, frameCount = 0;
   let settling = false;
 
@@ -278,10 +306,11 @@
       const body = { field: $('field').value, motions: [...motions.entries()].map(([group, m]) => ({ group, ...m })) };
       if (commitWanted) { body.commit = true; commitWanted = false; }
       motions.clear();
-      const started = performance.now();
+      const started = performance.now(), moved = movedAt;
+      movedAt = 0;
       try {
         const reply = await request('/api/frame', body, true);
-        if (reply.header) { showError(null); takeFrame(reply, started); }
+        if (reply.header) { showError(null); takeFrame(reply, started, moved); }
       } catch (e) { showError(e); lastSettled = true; }
     }
     inFlight = false;
@@ -431,6 +460,7 @@
         g.rotation = dragging.rotation.slice();
       }
       motions.set(dragging.group, { rotation: g.rotation, translation: g.translation });
+      if (!movedAt) movedAt = ev.timeStamp || performance.now();
       requestFrame();
     } else if (stroke) {
       brushAt(ev.clientX, ev.clientY);
@@ -511,6 +541,8 @@
     positions: () => (shown ? Array.from(shown) : null),
     state: () => state,
     screenOf,
+    busy: () => inFlight || wanted,
+    latencies: () => latencies.slice(),
     idle: () => !inFlight && !wanted && !settling && !dragging && !stroke && lastSettled,
     frames: () => frameCount,
     saved: () => lastSaved,
