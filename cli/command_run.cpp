@@ -38,13 +38,17 @@ void CommandRun::claim(const std::vector<std::pair<std::string, std::string>>& i
   claim_outputs(outputs_, inputs, out, png, report);
 }
 
-Mesh CommandRun::read_mesh(const std::string& path, bool triangulate, const ValidationOptions& validation) {
+ReadResult CommandRun::read(const std::string& path, bool triangulate, const ValidationOptions& validation) {
   auto t = Clock::now();
   ReadResult read = read_input_mesh(path, triangulate);
   read_seconds_ = seconds_since(t);
   phase_ = Clock::now();
   validate_mesh(read.mesh, path, validation);
-  return std::move(read.mesh);
+  return read;
+}
+
+Mesh CommandRun::read_mesh(const std::string& path, bool triangulate, const ValidationOptions& validation) {
+  return std::move(read(path, triangulate, validation).mesh);
 }
 
 void CommandRun::validated() { validate_seconds_ = seconds_since(phase_); }

@@ -28,6 +28,7 @@
 #include "report.h"
 #include "run_options.h"
 #include "sqe/io/atomic_file.h"
+#include "sqe/io/mesh_io.h"
 #include "sqe/linear_solver.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
@@ -68,6 +69,8 @@ class CommandRun {
   /// `path`): the read is timed as "read", the validation as "validate" until validated().
   /// Throws what they throw.
   Mesh read_mesh(const std::string& path, bool triangulate, const ValidationOptions& validation = {});
+  /// read_mesh with what else the reader returned (notes, a tet file's own triangles).
+  ReadResult read(const std::string& path, bool triangulate, const ValidationOptions& validation = {});
   /// Ends the "validate" time (the mesh and what is read against it, e.g. handles, checked).
   void validated();
 

@@ -29,7 +29,7 @@
 namespace sqe::cli {
 
 void bind_deform_options(RunOptions& o, DeformRequest& r) {
-  o.add("mesh", r.mesh_path, "rest mesh (.obj .off .ply .mesh .node); planar, a surface in 3D, or tetrahedra", "MESH", true);
+  o.add("mesh", r.mesh_path, "rest mesh (.obj .off .ply .mesh .node/.ele .msh): planar, a surface in 3D, or tetrahedra (.mesh .node/.ele .msh)", "MESH", true);
   o.add("handles", r.handles_path, "hard handles, lines 'index x y' (planar) or 'index x y z' (surface, tets)", "FILE");
   o.add("out", r.out_path, "deformed mesh (PLY / VTK also get 'energy' and 'flipped' face fields; tets: VTK cell fields)", "OUT");
   o.add_report(r.report_path);
@@ -46,6 +46,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   o.add_flag("scale-invariant", r.scale_invariant, "scale-invariant smoothing norm (= --beta-normalization scale)");
   o.add("beta-normalization", r.beta_normalization, kBetaNormalizationHelp, choices<BetaNormalization>());
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
+  bind_mesh_quality_options(o, r.quality);
   o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface and tets " +
                             choices<SurfaceStart>() + " (rigid-fit)", "NAME");
   o.add("png", r.png_path, "figure of the result coloured by energy density (surfaces and the boundary of tets: shaded, seen from azimuth 30, elevation 20 degrees)", "OUT.png|OUT.svg");
@@ -291,6 +292,8 @@ DeformOutcome run_surface_deform(CommandRun& run, DeformRequest& r, RunOptions& 
   add_solve_keys(report, result, mesh, flipped, r.report_elements);
   add_soft_handle_keys(report, r, hard, soft, result.max_handle_residual, iterates);
   add_search_key(report, solved.search, r);
+  const PlanarDistortion distortion = surface_distortion(mesh, result.result.positions);
+  report["distortion"] = Json{{"conformal", summary_json(distortion.conformal)}, {"isometric", summary_json(distortion.isometric)}};
 #ifdef SQE_WITH_REFERENCES
   if (!r.reference.empty())
     report["reference"] = reference_gap(energy, options.energy_parameters, mesh, hard, soft, r.soft_weight, options.norm.beta,
@@ -317,8 +320,10 @@ DeformOutcome run_volume_deform(CommandRun& run, DeformRequest& r, RunOptions& o
   const EnergyDescription energy = set_energy(r, MeshKind::tet, options);
   const bool iterates = energy.solve == EnergySolve::local_global;
   const std::string format = lowercase_extension(r.out_path);
-  if (format != "vtk" && format != "mesh")
-    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh (--out)");
+  // OBJ, OFF and PLY hold the boundary surface (PLY: the fields per boundary face), as write_mesh writes tets.
+  if (format != "vtk" && format != "mesh" && format != "obj" && format != "off" && format != "ply")
+    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh, or their boundary as .obj, .off or "
+                          ".ply (--out)");
   const Regularizer regularizer = soft_handle_regularizer(r);
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");
@@ -456,8 +461,12 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
   run.claim({{r.mesh_path, "mesh"}, {r.handles_path, "--handles"}, {r.soft_handles_path, "--soft-handles"}},
             r.out_path, r.png_path, r.report_path);
 
-  const Mesh read = run.read_mesh(r.mesh_path, r.triangulate);
-  if (read.is_tetrahedral()) return run_volume_deform(run, r, o, read, options.solver);
+  const Mesh read = run.read_mesh(r.mesh_path, r.triangulate, validation_options(r.quality));
+  if (read.is_tetrahedral()) {
+    sliver_rule(read, r.mesh_path, r.quality);  // as sqe check: refused unless --allow-slivers
+    return run_volume_deform(run, r, o, read, options.solver);
+  }
+  o.refuse("allow-slivers", "to triangle meshes (slivers are tetrahedra)");
   Mesh mesh;
   try {
     mesh = to_planar(read);

@@ -2,6 +2,7 @@
 // `sqe deform`: one planar or surface deformation from files, with its report.
 #include <string>
 
+#include "mesh_quality_options.h"
 #include "report.h"
 #include "run_options.h"
 
@@ -26,6 +27,7 @@ struct DeformRequest {
   bool scale_invariant = false;       // alias of beta_normalization = "scale"
   std::string beta_normalization;     // empty: paper (scale with scale_invariant)
   bool triangulate = false;
+  MeshQualityChoice quality;  // --min-quality, --allow-slivers (tets): the rule of sqe check
   std::string init;               // empty: asap (planar arap), rigid-fit (surface)
   std::string png_path;           // empty: no figure (.png or .svg), planar only
   std::string soft_handles_path;  // surfaces: soft handles "index x y z"
@@ -38,7 +40,7 @@ struct DeformRequest {
   int sweeps = 1;                           // arap, coupled local step: passes per step
   // The subcommand and its line of --help (DeclaredCommand).
   static constexpr const char* command = "deform";
-  static constexpr const char* summary = "deform a planar mesh or a surface with handles";
+  static constexpr const char* summary = "deform a planar mesh, a surface or a tet mesh with handles";
 };
 
 /// Declares deform's options (flags, run-file keys, report config) bound to `request`: the one

@@ -73,7 +73,7 @@ void bind_parametrize_options(RunOptions& o, ParametrizeRequest& r) {
   o.add("iterations", r.iterations, "arap, slim: exactly K local/global steps", {0, kMaxCount});
   o.add("tolerance", r.tolerance, "arap, slim: iterate until the relative change of the energy is below T");
   o.add("max-iterations", r.max_iterations, "arap, slim: at most N steps when iterating to the tolerance", {1, kMaxCount});
-  o.add("local-step", r.local_step, std::string("arap: ") + kLocalStepHelp + "; default coupled", "independent|coupled");
+  o.add("local-step", r.local_step, std::string("arap: ") + kLocalStepHelp, "independent|coupled");
   o.add("sweeps", r.sweeps, kSweepsHelp, {1, 100});
   o.exclusive("iterations", {"tolerance", "max-iterations"});
 }

@@ -72,7 +72,9 @@ CLI::Option* RunOptions::attach(Entry& e, const std::string& help, const std::st
 CLI::Option* RunOptions::add(const std::string& key, std::string& value, const std::string& help,
                              const std::string& value_names, bool positional) {
   entries_.push_back(new_entry(key, &value));
-  return attach(*entries_.back(), help, value_names, positional);
+  // A value bound before declaration is the default: --help shows it (docs/cli.md lists the same).
+  const std::string shown = positional || value.empty() ? help : fmt::format("{} (default {})", help, value);
+  return attach(*entries_.back(), shown, value_names, positional);
 }
 
 CLI::Option* RunOptions::add(const std::string& key, double& value, const std::string& help) {
@@ -82,7 +84,12 @@ CLI::Option* RunOptions::add(const std::string& key, double& value, const std::s
 
 CLI::Option* RunOptions::add(const std::string& key, int& value, const std::string& help, IntegerRange range) {
   entries_.push_back(new_entry(key, Integer{&value, range}));
-  return attach(*entries_.back(), fmt::format("{} ({}..{})", help, range.min, range.max), "INT", false);
+  // A default outside the range means "not given" (e.g. --iterations of a run to a tolerance).
+  const bool has_default = value >= range.min && value <= range.max;
+  return attach(*entries_.back(),
+                has_default ? fmt::format("{} ({}..{}, default {})", help, range.min, range.max, value)
+                            : fmt::format("{} ({}..{})", help, range.min, range.max),
+                "INT", false);
 }
 
 CLI::Option* RunOptions::add_number_or_word(const std::string& key, double& value, bool& word_given,

@@ -16,6 +16,7 @@
 #include "sqe/apps/surface_deformation.h"
 #include "sqe/apps/volume_deformation.h"
 #include "sqe/energies/volume_arap.h"
+#include "sqe/boundary_surface.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/smoothing_norm.h"
 #include "test_cli_support.h"
@@ -435,10 +436,14 @@ TEST(VolumeCli, DeformWritesVtkCellFieldsAndTheVolumeMetrics) {
   for (size_t i = 0; i < handles.vertices.size(); ++i)
     EXPECT_LT((deformed.vertices.row(handles.vertices[i]) - handles.positions.row(static_cast<Index>(i))).norm(), 1e-4);
 
+  // To OBJ: the outward boundary surface of the result (README, docs/file-formats.md).
+  const std::string obj = test::temp_path("o.obj");
+  ASSERT_EQ(run_cli("deform " + mesh_path + " --handles " + handles_path + " --energy arap --out " + obj).exit_code, 0);
+  EXPECT_EQ(read_mesh(obj).mesh.element_count(), boundary_surface(box).face_count());
+
   for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
            {" --energy larap", "energy 'larap' is for planar meshes, not tet meshes; tet meshes take: arap, asap"},
-           {" --energy arap --regularizer tikhonov-u1", "planar only"},
-           {" --energy arap --out " + test::temp_path("o.obj"), "tet meshes are written as .vtk or .mesh"}}) {
+           {" --energy arap --regularizer tikhonov-u1", "planar only"}}) {
     const CliRun refused = run_cli("deform " + mesh_path + " --handles " + handles_path + arguments +
                                    (arguments.find("--out") == std::string::npos ? " --out " + out : ""));
     EXPECT_NE(refused.exit_code, 0) << arguments;

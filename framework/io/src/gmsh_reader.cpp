@@ -256,6 +256,7 @@ class GmshReader {
                                              static_cast<long long>(kept.elements.size())));
     }
     raw_.tetrahedral = tetrahedral;
+    if (tetrahedral) raw_.side_triangles = std::move(triangles_.elements);
     raw_.dimension = 3;  // gmsh always writes x y z; planar pipelines drop z = 0 (to_planar), as for OBJ
     raw_.elements = std::move(kept.elements);
     raw_.element_lines = std::move(kept.lines);

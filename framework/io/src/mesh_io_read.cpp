@@ -536,6 +536,7 @@ RawMesh read_medit(const std::string& path) {
     raw.tetrahedral = true;
     if (!triangles.empty())
       raw.notes.push_back("ignored " + std::to_string(triangles.size()) + " boundary triangles of the tetrahedral mesh");
+    raw.side_triangles = triangles;
   } else {
     raw.elements = triangles;
     raw.element_lines = triangle_lines;
@@ -660,6 +661,9 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
   if (polygons > 0) raw.notes.push_back("fan-triangulated " + std::to_string(polygons) + " convex polygons");
   ReadResult result;
   result.notes = raw.notes;
+  result.file_triangles.resize(static_cast<Index>(raw.side_triangles.size()), 3);
+  for (size_t f = 0; f < raw.side_triangles.size(); ++f)
+    for (Index a = 0; a < 3; ++a) result.file_triangles(static_cast<Index>(f), a) = static_cast<Index>(raw.side_triangles[f][a]);
   Mesh& mesh = result.mesh;
   mesh.vertices.resize(nv, raw.dimension);
   for (long i = 0; i < nv; ++i)

@@ -20,6 +20,9 @@ struct RawMesh {
   std::vector<long> element_lines;
   std::vector<std::array<double, 2>> uv;  // per vertex, when known
   std::vector<std::string> notes;
+  /// A tet mesh's own triangle elements (Medit Triangles, Gmsh type 2), 0-based: not part of the
+  /// mesh, kept for comparing with its boundary (ReadResult::file_triangles).
+  std::vector<std::vector<long>> side_triangles;
   bool locations_are_bytes = false;  // binary PLY: *_lines hold byte offsets
 };
 

@@ -26,6 +26,10 @@ struct ReadResult {
   /// What the reader changed or ignored (triangulated polygons, dropped boundary triangles of a
   /// tet mesh, ...), one line each.
   std::vector<std::string> notes;
+  /// The triangle elements a tet mesh's file holds besides its tets (Medit `Triangles`, Gmsh
+  /// type 2), 0-based, not part of `mesh` and not range-checked; usually its boundary, which
+  /// `sqe check` compares them with. Empty for other files.   |file triangles| x 3
+  Eigen::Matrix<Index, Eigen::Dynamic, 3, Eigen::RowMajor> file_triangles;
 };
 
 /// Reads a mesh, format by extension: .obj (v, vt, vn, f with v, v/vt, v//vn, v/vt/vn forms and
