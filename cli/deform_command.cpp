@@ -49,7 +49,7 @@ void bind_deform_options(RunOptions& o, DeformRequest& r) {
   bind_mesh_quality_options(o, r.quality);
   o.add("init", r.init, "arap start: planar " + choices<ArapStart>() + " (asap), surface and tets " +
                             choices<SurfaceStart>() + " (rigid-fit)", "NAME");
-  o.add("png", r.png_path, "figure of the result coloured by energy density (surfaces and the boundary of tets: shaded, seen from azimuth 30, elevation 20 degrees)", "OUT.png|OUT.svg");
+  o.add("png", r.png_path, "figure of the result coloured by energy density (tets: their boundary, coloured by isometric distortion; surfaces and tets shaded, seen from azimuth 30, elevation 20 degrees)", "OUT.png|OUT.svg");
   o.add("soft-handles", r.soft_handles_path, "surfaces and tets: soft handles, lines 'index x y z'", "FILE");
   o.add("soft-weight", r.soft_weight, "surfaces and tets: weight of each soft handle");
   o.add("iterations", r.iterations, "arap: exactly K local/global steps", {0, kMaxCount});

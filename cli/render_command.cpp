@@ -48,8 +48,8 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
   o.add("energy", r.energy,
-        "colour by this per-element energy's density; planar " + energy_choices(MeshKind::planar) + " (asap), surfaces " +
-            energy_choices(MeshKind::surface) + " (arap)",
+        "colour by this per-element energy's density; planar " + per_element_energy_names(MeshKind::planar) +
+            " (asap), surfaces " + per_element_energy_names(MeshKind::surface) + " (arap)",
         "NAME[:key=value,...]");
   o.add("view", r.view,
         "surfaces: the camera, 'auto' (the first result's principal axes, then turned by 30, 20 degrees) or azimuth "
