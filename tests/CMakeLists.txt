@@ -115,7 +115,8 @@ if(TARGET sqe_cli)
     test_per_vertex.cpp
     test_volume.cpp
     test_docs.cpp
-    test_docs_options.cpp)
+    test_docs_options.cpp
+    test_tutorial.cpp)
   target_compile_definitions(sqe_cli_tests PRIVATE SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>")
   add_dependencies(sqe_cli_tests sqe_cli)
   # On that file only, so that a version change recompiles nothing else.
