@@ -122,6 +122,12 @@ TEST_F(CliCheckTets, GmshInputWithItsNote) {
   EXPECT_EQ(report["elements"], 2);
   EXPECT_EQ(report["boundary_faces"], 6);
   EXPECT_EQ(report["interior_faces"], 1);
+  // Its triangle (1 2 3) is a face of the first tet only: part of the boundary, which agrees.
+  EXPECT_EQ(report["file_triangles"]["count"], 1);
+  EXPECT_EQ(report["file_triangles"]["on_boundary"], 1);
+  EXPECT_EQ(report["file_triangles"]["boundary_faces_not_in_file"], 5);
+  EXPECT_EQ(report["file_triangles"]["agrees"], true);
+  EXPECT_EQ(run.output.find("not the boundary"), std::string::npos) << run.output;
 }
 
 /// A Medit file of `tets` whose Triangles section lists `triangles` (0-based; written 1-based).
