@@ -53,7 +53,7 @@ RunOptions::RunOptions(CLI::App* command) : command_(command) {
   command_->add_flag("--quiet", quiet_, "warnings and errors only on stderr");
   command_->add_option("--time-limit", time_limit_,
                        "a run still iterating this many seconds after it started stops with an error and writes "
-                       "nothing (0: no limit)")
+                       "nothing (0: no limit) (default 0)")
       ->type_name("SECONDS");
 }
 
