@@ -6,6 +6,8 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(sqe_python
   src/module.cpp
   src/array_checks.cpp
+  src/arrays_out.cpp
+  src/progress_bridge.cpp
   src/call_options.cpp
   src/mesh_arrays.cpp
   src/report_dict.cpp
@@ -14,6 +16,8 @@ pybind11_add_module(sqe_python
   src/bind_mesh_io.cpp
   src/bind_pipelines.cpp
   src/bind_problems.cpp
+  src/bind_flow.cpp
+  src/bind_handles.cpp
   src/bind_norm.cpp
   src/bind_minimizers.cpp
   src/bind_generators.cpp)

@@ -2,7 +2,8 @@
 # pybind11-stubgen. python/tests/test_stubs.py checks them against the module (names,
 # parameters and their defaults, properties, exception bases). Array arguments take anything
 # numpy converts (lists included); the shapes are in the docstrings (help(sqe.deform)).
-from typing import Any, Callable, Dict, List, Optional, Tuple
+import os
+from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 import numpy
 import scipy.sparse
@@ -48,6 +49,18 @@ def parametrize(V: ArrayLike, F: ArrayLike, method: str = ..., beta: float = ...
                 pin_uv: Optional[ArrayLike] = ..., init: str = ..., iterations: Optional[int] = ...,
                 tolerance: float = ..., max_iterations: int = ..., scale_invariant: bool = ..., solver: str = ...,
                 threads: int = ..., local_step: str = ..., sweeps: int = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
+
+def flow(V: ArrayLike, F: ArrayLike, handles: Optional[ArrayLike] = ..., targets: Optional[ArrayLike] = ...,
+         times: Optional[ArrayLike] = ..., paths: Optional[Union[str, os.PathLike]] = ..., steps: int = ...,
+         integrator: str = ..., energy: str = ..., beta: float = ..., beta_normalization: str = ...,
+         scale_invariant: bool = ..., solver: str = ..., frames: int = ..., threads: int = ...,
+         progress: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
+
+# Handle files and region specs (docs/handles.md): (vertices (H,) int64, positions (H, d) float64).
+def read_handles(path: Union[str, os.PathLike], V: ArrayLike, F: ArrayLike,
+                 dimension: Optional[int] = ...) -> Tuple[NDArray[numpy.int64], NDArray[numpy.float64]]: ...
+def select(V: ArrayLike, F: ArrayLike, spec: str,
+           dimension: Optional[int] = ...) -> Tuple[NDArray[numpy.int64], NDArray[numpy.float64]]: ...
 
 class Problem:
     """A deformation problem kept between calls (planar, surface or tets)."""

@@ -11,6 +11,7 @@
 #include "bindings.h"
 #include "call_options.h"
 #include "mesh_arrays.h"
+#include "progress_bridge.h"
 #include "report_dict.h"
 #include "sqe/apps/problems.h"
 #include "sqe/errors.h"
@@ -106,35 +107,14 @@ class PythonProblem {
   /// (positions, report); `progress(dict)` after every stage start and step, False stops.
   py::tuple solve(const py::object& progress) {
     const ThreadLimit limit(threads_);
-    std::optional<py::error_already_set> raised;
-    // Runs with the interpreter unlocked; takes it to check for Ctrl-C and call `progress`.
-    const ProgressCallback callback = [&](const ProblemProgress& p) {
-      py::gil_scoped_acquire locked;
-      if (PyErr_CheckSignals() != 0) {
-        raised.emplace();
-        return false;
-      }
-      if (progress.is_none()) return true;
-      try {
-        py::dict d;
-        d["stage"] = p.stage;
-        d["step"] = p.step;
-        d["steps"] = p.steps;
-        d["objective"] = p.objective;
-        d["seconds"] = p.seconds;
-        const py::object answer = progress(d);
-        return answer.is_none() || answer.cast<bool>();
-      } catch (py::error_already_set& e) {
-        raised.emplace(std::move(e));
-        return false;
-      }
-    };
+    ProgressBridge bridge(progress);
+    const ProgressCallback callback = bridge.callback();
     Solved solved;
     {
       py::gil_scoped_release unlocked;
       solved = solve_(callback);
     }
-    if (raised) throw std::move(*raised);
+    bridge.rethrow_if_raised();
     py::dict report = solve_report(solved.summary, problem_->mesh(), solved.flipped);
     report["stopped"] = solved.summary.stopped;
     report["energy"] = problem_->description().name;

@@ -18,6 +18,10 @@ void bind_norm(py::module_& m);
 void bind_minimizers(py::module_& m);
 /// Problem: a deformation problem kept between calls.
 void bind_problems(py::module_& m);
+/// flow: continuous deformation along handle paths.
+void bind_flow(py::module_& m);
+/// read_handles, select: handle files and region specs.
+void bind_handles(py::module_& m);
 /// planar_grid, tet_box, torus, uv_sphere, curved_patch.
 void bind_generators(py::module_& m);
 

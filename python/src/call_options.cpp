@@ -1,6 +1,7 @@
 #include "call_options.h"
 
 #include "array_checks.h"
+#include "sqe/apps/option_names.h"
 #include "sqe/errors.h"
 
 namespace sqe::python {
@@ -28,10 +29,17 @@ LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::stri
   return iteration;
 }
 
-SmoothingNormOptions norm_of(double beta, bool scale_invariant) {
+SmoothingNormOptions norm_of(double beta, bool scale_invariant, const std::string& beta_normalization) {
   SmoothingNormOptions norm;
   norm.beta = beta;
-  norm.scale_invariant = scale_invariant;
+  if (beta_normalization.empty()) {
+    norm.normalization = scale_invariant ? BetaNormalization::scale : BetaNormalization::paper;
+    return norm;
+  }
+  norm.normalization = parse_name<BetaNormalization>(beta_normalization);
+  if (scale_invariant && norm.normalization != BetaNormalization::scale)
+    throw InvalidArgument("scale_invariant=True means beta_normalization=\"scale\"; it cannot be combined with "
+                          "beta_normalization=\"" + beta_normalization + "\"");
   return norm;
 }
 

@@ -26,8 +26,11 @@ LocalGlobalOptions stopping_rule(const std::optional<int>& iterations, double to
 /// `iteration` with the program's local step: a LocalStep name and sweeps in [1, 100].
 LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::string& local_step, int sweeps);
 
-/// W_n's options of a call: beta and the scale-invariant flag.
-SmoothingNormOptions norm_of(double beta, bool scale_invariant);
+/// W_n's options of a call: beta, the normalisation of B by name (BetaNormalization: paper,
+/// scale, gradient; empty: paper, or scale with `scale_invariant`) and the scale-invariant flag
+/// (an alias of "scale"). Throws InvalidArgument for an unknown name or a name other than scale
+/// with scale_invariant.
+SmoothingNormOptions norm_of(double beta, bool scale_invariant, const std::string& beta_normalization = "");
 
 /// The registered energy `text` ("NAME[:key=value,...]"; empty: the kind's default) for a mesh
 /// of `kind`, its options resolved into `parameters`.

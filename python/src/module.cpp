@@ -13,6 +13,8 @@ PYBIND11_MODULE(_sqe, m) {
   sqe::python::bind_mesh_io(m);
   sqe::python::bind_pipelines(m);
   sqe::python::bind_problems(m);
+  sqe::python::bind_flow(m);
+  sqe::python::bind_handles(m);
   sqe::python::bind_norm(m);
   sqe::python::bind_minimizers(m);
   sqe::python::bind_generators(m);
