@@ -40,15 +40,20 @@ def curved_patch(n: int, curvature: float) -> Tuple[NDArray[numpy.float64], NDAr
 
 # The program's pipelines: (result, report with the keys of the program's JSON report).
 def energies() -> List[Dict[str, Any]]: ...
-def deform(V: ArrayLike, F: ArrayLike, handles: ArrayLike, targets: ArrayLike, energy: str = ..., beta: float = ...,
+def deform(V: ArrayLike, F: ArrayLike, handles: ArrayLike, targets: ArrayLike, energy: str = ...,
+           beta: Union[float, str] = ...,
            solver: str = ..., iterations: Optional[int] = ..., tolerance: float = ..., max_iterations: int = ...,
            init: str = ..., scale_invariant: bool = ..., regularizer: str = ..., soft_handles: Optional[ArrayLike] = ...,
            soft_targets: Optional[ArrayLike] = ..., soft_weight: float = ..., threads: int = ...,
-           local_step: str = ..., sweeps: int = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
-def parametrize(V: ArrayLike, F: ArrayLike, method: str = ..., beta: float = ..., pins: Optional[ArrayLike] = ...,
+           local_step: str = ..., sweeps: int = ..., beta_normalization: str = ..., beta_max: Optional[float] = ...,
+           beta_tolerance: Optional[float] = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
+def parametrize(V: ArrayLike, F: ArrayLike, method: str = ..., beta: Union[float, str] = ...,
+                pins: Optional[ArrayLike] = ...,
                 pin_uv: Optional[ArrayLike] = ..., init: str = ..., iterations: Optional[int] = ...,
                 tolerance: float = ..., max_iterations: int = ..., scale_invariant: bool = ..., solver: str = ...,
-                threads: int = ..., local_step: str = ..., sweeps: int = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
+                threads: int = ..., local_step: str = ..., sweeps: int = ..., beta_normalization: str = ...,
+                tutte: str = ..., beta_max: Optional[float] = ...,
+                beta_tolerance: Optional[float] = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
 
 def flow(V: ArrayLike, F: ArrayLike, handles: Optional[ArrayLike] = ..., targets: Optional[ArrayLike] = ...,
          times: Optional[ArrayLike] = ..., paths: Optional[Union[str, os.PathLike]] = ..., steps: int = ...,
@@ -68,7 +73,8 @@ class Problem:
                  beta: float = ..., solver: str = ..., iterations: Optional[int] = ..., tolerance: float = ...,
                  max_iterations: int = ..., init: str = ..., scale_invariant: bool = ...,
                  soft_handles: Optional[ArrayLike] = ..., soft_targets: Optional[ArrayLike] = ...,
-                 soft_weight: float = ..., local_step: str = ..., sweeps: int = ..., threads: int = ...) -> None: ...
+                 soft_weight: float = ..., local_step: str = ..., sweeps: int = ..., threads: int = ...,
+                 beta_normalization: str = ...) -> None: ...
     def solve(self, progress: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = ...) -> Tuple[NDArray[numpy.float64], _Report]: ...
     def set_targets(self, targets: ArrayLike) -> None: ...
     def set_soft_targets(self, soft_targets: ArrayLike) -> None: ...

@@ -29,11 +29,11 @@ class PythonProblem {
                 const std::string& energy, double beta, const std::string& solver, const std::optional<int>& iterations,
                 double tolerance, int max_iterations, const std::string& init, bool scale_invariant,
                 const py::object& soft_handles, const py::object& soft_targets, double soft_weight,
-                const std::string& local_step, int sweeps, int threads)
+                const std::string& local_step, int sweeps, int threads, const std::string& beta_normalization)
       : threads_(checked_threads(threads)) {
     const LocalGlobalOptions iteration =
         with_local_step(stopping_rule(iterations, tolerance, max_iterations), local_step, sweeps);
-    const SmoothingNormOptions norm = norm_of(beta, scale_invariant);
+    const SmoothingNormOptions norm = norm_of(beta, scale_invariant, beta_normalization);
     check_norm_options(norm);
     const SolverOptions solver_options = parse_registered_solver_config(solver);
     if (soft_handles.is_none() != soft_targets.is_none())
@@ -190,13 +190,13 @@ void bind_problems(py::module_& m) {
                             "(planar when z = 0, else a surface) or (T, 4) tets. The other arguments are deform()'s.")
       .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&, const std::string&, double,
                     const std::string&, const std::optional<int>&, double, int, const std::string&, bool, const py::object&,
-                    const py::object&, double, const std::string&, int, int>(),
+                    const py::object&, double, const std::string&, int, int, const std::string&>(),
            py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("targets"), py::arg("energy") = "",
            py::arg("beta") = 0.0, py::arg("solver") = "auto", py::arg("iterations") = py::none(),
            py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000, py::arg("init") = "",
            py::arg("scale_invariant") = false, py::arg("soft_handles") = py::none(), py::arg("soft_targets") = py::none(),
            py::arg("soft_weight") = 1e3, py::arg("local_step") = "independent", py::arg("sweeps") = 1,
-           py::arg("threads") = 0)
+           py::arg("threads") = 0, py::arg("beta_normalization") = "")
       .def("solve", &PythonProblem::solve, py::arg("progress") = py::none(),
            "(positions (N, d), report). progress: called with a dict (stage, step, steps, objective, seconds)\n"
            "when a stage begins and after every local/global step but the last; returning False stops the\n"

@@ -43,6 +43,26 @@ SmoothingNormOptions norm_of(double beta, bool scale_invariant, const std::strin
   return norm;
 }
 
+BetaChoice beta_choice(const std::variant<double, std::string>& beta) {
+  if (const double* value = std::get_if<double>(&beta)) return BetaChoice{*value, false};
+  const std::string& word = std::get<std::string>(beta);
+  if (word != "auto") throw InvalidArgument("beta must be a number in [0, 1) or \"auto\", got \"" + word + "\"");
+  return BetaChoice{0.0, true};
+}
+
+std::optional<BetaSearchOptions> beta_search_of(const BetaChoice& beta, const std::optional<double>& beta_max,
+                                                const std::optional<double>& beta_tolerance) {
+  if (!beta.automatic) {
+    if (beta_max || beta_tolerance) throw InvalidArgument("beta_max and beta_tolerance apply only with beta=\"auto\"");
+    return std::nullopt;
+  }
+  BetaSearchOptions search;
+  if (beta_max) search.beta_max = *beta_max;
+  if (beta_tolerance) search.tolerance = *beta_tolerance;
+  check_beta_search(search);
+  return search;
+}
+
 EnergyDescription chosen_energy(const std::string& text, MeshKind kind, EnergyParameters& parameters) {
   const EnergyChoice choice = parse_energy_choice(text.empty() ? default_energy(kind) : text);
   EnergyDescription description = find_energy(choice.name, kind);

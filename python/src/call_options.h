@@ -6,7 +6,9 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 
+#include "sqe/apps/beta_search.h"
 #include "sqe/energy_registry.h"
 #include "sqe/handles.h"
 #include "sqe/local_global.h"
@@ -31,6 +33,21 @@ LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::stri
 /// (an alias of "scale"). Throws InvalidArgument for an unknown name or a name other than scale
 /// with scale_invariant.
 SmoothingNormOptions norm_of(double beta, bool scale_invariant, const std::string& beta_normalization = "");
+
+/// beta of a call: a number (W_n's beta, checked with the norm) or "auto", the smallest flip-free
+/// beta (sqe/apps/beta_search.h).
+struct BetaChoice {
+  double value = 0;  // 0 for "auto": the search's first trial
+  bool automatic = false;
+};
+/// Throws InvalidArgument for a string other than "auto".
+BetaChoice beta_choice(const std::variant<double, std::string>& beta);
+
+/// The search of beta="auto" (its beta_max and tolerance; None: the program's defaults 0.9, 0.01),
+/// or nothing without "auto", where giving either is an error (as `sqe deform` refuses
+/// --beta-max without --beta auto). Throws InvalidArgument.
+std::optional<BetaSearchOptions> beta_search_of(const BetaChoice& beta, const std::optional<double>& beta_max,
+                                                const std::optional<double>& beta_tolerance);
 
 /// The registered energy `text` ("NAME[:key=value,...]"; empty: the kind's default) for a mesh
 /// of `kind`, its options resolved into `parameters`.

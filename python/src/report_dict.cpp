@@ -15,6 +15,33 @@ py::dict summary_dict(const Summary& s) {
   return d;
 }
 
+py::dict beta_search_dict(const BetaSearchResult& search, const BetaSearchOptions& options) {
+  py::list trials;
+  for (const BetaTrial& t : search.trials) {
+    py::dict trial;
+    trial["beta"] = t.beta;
+    trial["flips"] = t.flips;
+    trial["max_distortion"] = t.max_distortion;
+    trial["iterations"] = t.iterations;
+    trial["converged"] = t.converged;
+    trial["analyses"] = t.analyses;
+    trial["factorizations"] = t.factorizations;
+    trial["seconds"] = t.seconds;
+    trials.append(trial);
+  }
+  py::dict d;
+  d["outcome"] = to_string(search.outcome);
+  d["beta"] = search.beta;
+  d["distortion_metric"] = search.distortion_metric;
+  d["analyses"] = search.analyses;
+  d["factorizations"] = search.factorizations;
+  d["seconds"] = search.seconds;
+  d["beta_max"] = options.beta_max;
+  d["tolerance"] = options.tolerance;
+  d["trials"] = trials;
+  return d;
+}
+
 py::dict solve_report(const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped) {
   py::dict r;
   r["E_P"] = solved.result.integral_energy;

@@ -124,5 +124,5 @@ def test_parametrize_equals_program(tmp_path, method):
 
     uv, ours = sqe.parametrize(V, F, method=method, beta=0.1)
     assert np.array_equal(uv, program_uv)
-    assert ours["pins"] == report["pins"]
+    assert ours["pins"].dtype == np.int64 and list(ours["pins"]) == report["pins"]
     assert ours["flips"] == report["flips"] == 0

@@ -18,9 +18,11 @@ def test_exception_hierarchy():
 
 def test_wrong_shapes_name_the_expected_shape():
     V, F = planar_grid(2, 2)
-    with pytest.raises(sqe.InvalidArgument, match=re.escape("F must be an integer array of shape (T, 3), got (10, 4)")):
+    with pytest.raises(sqe.InvalidArgument, match=re.escape("F must be an integer array of shape (T, 3) or (T, 4), got (10, 5)")):
+        sqe.deform(V, np.zeros((10, 5), dtype=int), [0], [[0, 0]])
+    with pytest.raises(sqe.MeshError, match="tetrahedra need 3D vertices"):
         sqe.deform(V, np.zeros((10, 4), dtype=int), [0], [[0, 0]])
-    with pytest.raises(ValueError, match=re.escape("F must be an integer array of shape (T, 3), got an array of dtype float64")):
+    with pytest.raises(ValueError, match=re.escape("F must be an integer array of shape (T, 3) or (T, 4), got an array of dtype float64")):
         sqe.deform(V, F.astype(float), [0], [[0, 0]])
     with pytest.raises(ValueError, match=re.escape("V must be a real array of shape (N, 2) or (N, 3), got (9, 4)")):
         sqe.deform(np.zeros((9, 4)), F, [0], [[0, 0]])
