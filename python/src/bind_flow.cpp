@@ -10,6 +10,7 @@
 #include <set>
 
 #include "array_checks.h"
+#include "array_like.h"
 #include "arrays_out.h"
 #include "bindings.h"
 #include "call_options.h"
@@ -108,11 +109,11 @@ std::set<int> frame_steps(int steps, int frames) {
   return chosen;
 }
 
-py::tuple flow_arrays(const py::object& V, const py::object& F, const py::object& handles, const py::object& targets,
-                      const py::object& times, const std::optional<std::filesystem::path>& paths_file, int steps,
+py::tuple flow_arrays(const ArrayLike& V, const ArrayLike& F, const OptionalArrayLike& handles,
+                      const OptionalArrayLike& targets, const OptionalArrayLike& times, const std::optional<std::filesystem::path>& paths_file, int steps,
                       const std::string& integrator, const std::string& energy, double beta,
                       const std::string& beta_normalization, bool scale_invariant, const std::string& solver,
-                      int frames, int threads, const py::object& progress) {
+                      int frames, int threads, const ProgressArg& progress) {
   FlowOptions options;
   options.energy = parse_name<FlowEnergy>(energy);
   options.integrator = parse_name<FlowIntegrator>(integrator);

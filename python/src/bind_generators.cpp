@@ -1,13 +1,13 @@
 // The library's generated meshes (sqe/mesh_generators.h) as (V, F) pairs: test and example input.
-#include <pybind11/eigen.h>
-
+#include "arrays_out.h"
 #include "bindings.h"
 #include "sqe/mesh_generators.h"
 
 namespace sqe::python {
 
 namespace {
-py::tuple arrays(Mesh mesh) { return py::make_tuple(std::move(mesh.vertices), std::move(mesh.elements)); }
+/// (V float64, F int64), C-contiguous.
+py::tuple arrays(const Mesh& mesh) { return py::make_tuple(real_array_out(mesh.vertices), index_array_out(mesh.elements)); }
 }  // namespace
 
 void bind_generators(py::module_& m) {

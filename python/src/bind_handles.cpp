@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "array_like.h"
 #include "arrays_out.h"
 #include "bindings.h"
 #include "mesh_arrays.h"
@@ -45,7 +46,7 @@ py::tuple handle_arrays(const HandleSet& handles) {
 void bind_handles(py::module_& m) {
   m.def(
       "read_handles",
-      [](const std::filesystem::path& path, const py::object& V, const py::object& F, const std::optional<int>& dimension) {
+      [](const std::filesystem::path& path, const ArrayLike& V, const ArrayLike& F, const std::optional<int>& dimension) {
         const Mesh mesh = selection_mesh(V, F);
         return handle_arrays(read_handles(path.string(), mesh, handle_dimension(mesh, dimension)));
       },
@@ -57,7 +58,7 @@ void bind_handles(py::module_& m) {
       "Raises sqe.ParseError 'FILE:LINE: ...' as `sqe deform --handles` does.");
   m.def(
       "select",
-      [](const py::object& V, const py::object& F, const std::string& spec, const std::optional<int>& dimension) {
+      [](const ArrayLike& V, const ArrayLike& F, const std::string& spec, const std::optional<int>& dimension) {
         const Mesh mesh = selection_mesh(V, F);
         std::istringstream in(spec);
         return handle_arrays(parse_handles(in, "SPEC '" + spec + "'", mesh, handle_dimension(mesh, dimension)));

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "array_checks.h"
+#include "array_like.h"
 #include "array_energy.h"
 #include "bindings.h"
 #include "mesh_arrays.h"
@@ -101,8 +102,8 @@ py::dict energies(const MinimizerResult& r) {
   return d;
 }
 
-std::shared_ptr<ArrayEnergy> make_array_energy(const py::object& V, const py::object& F, const py::object& operators,
-                                               const py::object& targets, int needed) {
+std::shared_ptr<ArrayEnergy> make_array_energy(const ArrayLike& V, const ArrayLike& F, const ArrayLike& operators,
+                                               const ArrayLike& targets, int needed) {
   Mesh mesh = mesh_from_arrays(V, F, {3, 4});
   validate_mesh(mesh, "mesh");
   const Eigen::Index T = mesh.element_count();
@@ -143,8 +144,8 @@ void bind_minimizers(py::module_& m) {
   py::class_<PythonProblem>(m, "QuadraticProblem",
       "minimise ||E u - c||^2_W + sum_s w_s (u_s - t_s)^2 subject to u_h = value_h (eq. 10).\n"
       "E^T W E is formed and its free block factorised once, here; solve() is back-substitution.")
-      .def(py::init([](const RowMatrix& E, std::shared_ptr<PythonNorm> norm, const py::object& hard,
-                       const py::object& soft, const py::object& soft_weights, const std::string& solver) {
+      .def(py::init([](const RowMatrix& E, std::shared_ptr<PythonNorm> norm, const ArrayLike& hard,
+                       const OptionalArrayLike& soft, const OptionalArrayLike& soft_weights, const std::string& solver) {
              if (!norm) throw InvalidArgument("norm must be an sqe.SmoothingNorm");
              auto p = std::make_unique<PythonProblem>();
              p->E = E;
@@ -162,8 +163,8 @@ void bind_minimizers(py::module_& m) {
            py::arg("soft_weights") = py::none(), py::arg("solver") = "auto",
            "E: n T x N (scipy.sparse or dense), norm: SmoothingNorm of the mesh, hard: indices of fixed\n"
            "unknowns, soft: indices pulled with soft_weights (> 0).")
-      .def("solve", [](const PythonProblem& p, const py::object& c, const py::object& hard_values,
-                       const py::object& soft_targets) -> py::object {
+      .def("solve", [](const PythonProblem& p, const ArrayLike& c, const ArrayLike& hard_values,
+                       const OptionalArrayLike& soft_targets) -> py::object {
              return solve_in_python(*p.problem, p.E.rows(), c, hard_values, soft_targets);
            },
            py::arg("c"), py::arg("hard_values"), py::arg("soft_targets") = py::none(),
@@ -178,8 +179,8 @@ void bind_minimizers(py::module_& m) {
   py::class_<PythonEditableProblem>(m, "EditableQuadraticProblem",
       "QuadraticProblem whose hard constraints can be edited (add_hard, remove_hard) on the kept\n"
       "factorisation (a Schur complement of the bordered system; docs/handles.md).")
-      .def(py::init([](const RowMatrix& E, std::shared_ptr<PythonNorm> norm, const py::object& hard,
-                       const py::object& soft, const py::object& soft_weights, const std::string& solver,
+      .def(py::init([](const RowMatrix& E, std::shared_ptr<PythonNorm> norm, const ArrayLike& hard,
+                       const OptionalArrayLike& soft, const OptionalArrayLike& soft_weights, const std::string& solver,
                        Eigen::Index max_extra_unknowns) {
              if (!norm) throw InvalidArgument("norm must be an sqe.SmoothingNorm");
              auto p = std::make_unique<PythonEditableProblem>();
@@ -199,18 +200,18 @@ void bind_minimizers(py::module_& m) {
            py::arg("E"), py::arg("norm"), py::arg("hard"), py::arg("soft") = py::none(),
            py::arg("soft_weights") = py::none(), py::arg("solver") = "auto", py::arg("max_extra_unknowns") = 64,
            "As QuadraticProblem; beyond max_extra_unknowns added + removed hard unknowns an edit refactorises.")
-      .def("add_hard", [](PythonEditableProblem& p, const py::object& unknowns) {
+      .def("add_hard", [](PythonEditableProblem& p, const ArrayLike& unknowns) {
              const std::vector<Index> u = index_vector(unknowns, "unknowns", "(K,)", -1, p.E.cols());
              py::gil_scoped_release unlocked;
              p.problem->add_hard(u);
            }, py::arg("unknowns"), "makes these unknowns hard; they go to the end of hard")
-      .def("remove_hard", [](PythonEditableProblem& p, const py::object& unknowns) {
+      .def("remove_hard", [](PythonEditableProblem& p, const ArrayLike& unknowns) {
              const std::vector<Index> u = index_vector(unknowns, "unknowns", "(K,)", -1, p.E.cols());
              py::gil_scoped_release unlocked;
              p.problem->remove_hard(u);
            }, py::arg("unknowns"), "frees these hard unknowns")
-      .def("solve", [](const PythonEditableProblem& p, const py::object& c, const py::object& hard_values,
-                       const py::object& soft_targets) {
+      .def("solve", [](const PythonEditableProblem& p, const ArrayLike& c, const ArrayLike& hard_values,
+                       const OptionalArrayLike& soft_targets) {
              return solve_in_python(*p.problem, p.E.rows(), c, hard_values, soft_targets);
            },
            py::arg("c"), py::arg("hard_values"), py::arg("soft_targets") = py::none(),
@@ -236,8 +237,8 @@ void bind_minimizers(py::module_& m) {
   py::class_<PythonMinimizer>(m, "Minimizer",
       "An energy, its smoothing norm and hard / soft vertex constraints, factorised once;\n"
       "solve() for new handle positions or new targets is back-substitution only.")
-      .def(py::init([](std::shared_ptr<ArrayEnergy> energy, std::shared_ptr<PythonNorm> norm, const py::object& hard,
-                       const py::object& soft, double soft_weight, const std::string& solver) {
+      .def(py::init([](std::shared_ptr<ArrayEnergy> energy, std::shared_ptr<PythonNorm> norm, const ArrayLike& hard,
+                       const OptionalArrayLike& soft, double soft_weight, const std::string& solver) {
              if (!energy || !norm) throw InvalidArgument("Minimizer needs an sqe.ArrayEnergy and an sqe.SmoothingNorm");
              auto p = std::make_unique<PythonMinimizer>();
              p->energy = std::move(energy);
@@ -255,8 +256,8 @@ void bind_minimizers(py::module_& m) {
            }),
            py::arg("energy"), py::arg("norm"), py::arg("hard"), py::arg("soft") = py::none(),
            py::arg("soft_weight") = 1.0, py::arg("solver") = "auto")
-      .def("solve", [](const PythonMinimizer& p, const py::object& hard_positions, const py::object& soft_positions,
-                       const py::object& targets) {
+      .def("solve", [](const PythonMinimizer& p, const ArrayLike& hard_positions, const OptionalArrayLike& soft_positions,
+                       const OptionalArrayLike& targets) {
              const int d = p.energy->coordinates();
              const auto& c = p.minimizer->constraints();
              const Eigen::MatrixXd H = real_matrix(hard_positions, "hard_positions",

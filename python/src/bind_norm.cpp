@@ -3,7 +3,9 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "array_like.h"
 #include "bindings.h"
+#include "call_options.h"
 #include "mesh_arrays.h"
 #include "python_norm.h"
 #include "sqe/errors.h"
@@ -36,20 +38,18 @@ void bind_norm(py::module_& m) {
       "W_n of a triangle mesh (A: triangle areas, B: interior edge lengths) or tet mesh (A: volumes,\n"
       "B: interior face areas), sec. 4.1 of the paper: W_n = (1 - beta) A_n + beta D_n^T B_n D_n\n"
       "with A_n = A (x) I_n, B_n = B (x) I_n, D_n = D (x) I_n.")
-      .def(py::init([](const py::object& V, const py::object& F, double beta, bool scale_invariant,
-                       const py::object& facet_weights) {
+      .def(py::init([](const ArrayLike& V, const ArrayLike& F, double beta, bool scale_invariant,
+                       const OptionalArrayLike& facet_weights, const std::string& beta_normalization) {
              Mesh mesh = mesh_from_arrays(V, F, {3, 4});
              validate_mesh(mesh, "mesh");
-             SmoothingNormOptions options;
-             options.beta = beta;
-             options.scale_invariant = scale_invariant;
+             SmoothingNormOptions options = norm_of(beta, scale_invariant, beta_normalization);
              if (!facet_weights.is_none())
                options.facet_weights = real_matrix(py::module_::import("numpy").attr("reshape")(facet_weights, py::make_tuple(-1, 1)),
                                                    "facet_weights", "(Ei,)", -1, {1}).col(0);
              return std::make_shared<PythonNorm>(std::move(mesh), options);
            }),
            py::arg("V"), py::arg("F"), py::arg("beta") = 0.0, py::arg("scale_invariant") = false,
-           py::arg("facet_weights") = py::none())
+           py::arg("facet_weights") = py::none(), py::arg("beta_normalization") = "")
       .def_property_readonly("beta", [](const PythonNorm& p) { return p.norm.beta(); })
       .def_property_readonly("elements", [](const PythonNorm& p) { return p.norm.sites(); }, "T")
       .def_property_readonly("interior_facets", [](const PythonNorm& p) { return p.norm.difference_operator().rows(); },

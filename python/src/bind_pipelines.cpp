@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "array_checks.h"
+#include "array_like.h"
 #include "arrays_out.h"
 #include "bindings.h"
 #include "call_options.h"
@@ -190,11 +191,11 @@ py::tuple deform_planar_arrays(const Mesh& mesh, const DeformCall& call) {
   return py::make_tuple(real_array_out(result.result.positions), report);
 }
 
-py::tuple deform_arrays(const py::object& V, const py::object& F, const py::object& handles, const py::object& targets,
+py::tuple deform_arrays(const ArrayLike& V, const ArrayLike& F, const ArrayLike& handles, const ArrayLike& targets,
                         const std::string& energy, const std::variant<double, std::string>& beta,
                         const std::string& solver_config, const std::optional<int>& iterations, double tolerance,
                         int max_iterations, const std::string& init, bool scale_invariant, const std::string& regularizer,
-                        const py::object& soft_handles, const py::object& soft_targets, double soft_weight, int threads,
+                        const OptionalArrayLike& soft_handles, const OptionalArrayLike& soft_targets, double soft_weight, int threads,
                         const std::string& local_step, int sweeps, const std::string& beta_normalization,
                         const std::optional<double>& beta_max, const std::optional<double>& beta_tolerance) {
   if (!energy.empty() && !is_energy_name(parse_energy_choice(energy).name))  // fails before any work
@@ -230,9 +231,9 @@ py::tuple deform_arrays(const py::object& V, const py::object& F, const py::obje
   return deform_planar_arrays(mesh, call);
 }
 
-py::tuple parametrize_arrays(const py::object& V, const py::object& F, const std::string& method,
-                             const std::variant<double, std::string>& beta, const py::object& pins,
-                             const py::object& pin_uv, const std::string& init, const std::optional<int>& iterations,
+py::tuple parametrize_arrays(const ArrayLike& V, const ArrayLike& F, const std::string& method,
+                             const std::variant<double, std::string>& beta, const OptionalArrayLike& pins,
+                             const OptionalArrayLike& pin_uv, const std::string& init, const std::optional<int>& iterations,
                              double tolerance, int max_iterations, bool scale_invariant, const std::string& solver_config,
                              int threads, const std::string& local_step, int sweeps, const std::string& beta_normalization,
                              const std::string& tutte, const std::optional<double>& beta_max,

@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "array_checks.h"
+#include "array_like.h"
+#include "arrays_out.h"
 #include "bindings.h"
 #include "call_options.h"
 #include "mesh_arrays.h"
@@ -25,10 +27,10 @@ namespace {
 /// two coordinates) or a surface.
 class PythonProblem {
  public:
-  PythonProblem(const py::object& V, const py::object& F, const py::object& handles, const py::object& targets,
+  PythonProblem(const ArrayLike& V, const ArrayLike& F, const ArrayLike& handles, const ArrayLike& targets,
                 const std::string& energy, double beta, const std::string& solver, const std::optional<int>& iterations,
                 double tolerance, int max_iterations, const std::string& init, bool scale_invariant,
-                const py::object& soft_handles, const py::object& soft_targets, double soft_weight,
+                const OptionalArrayLike& soft_handles, const OptionalArrayLike& soft_targets, double soft_weight,
                 const std::string& local_step, int sweeps, int threads, const std::string& beta_normalization)
       : threads_(checked_threads(threads)) {
     const LocalGlobalOptions iteration =
@@ -105,7 +107,7 @@ class PythonProblem {
   }
 
   /// (positions, report); `progress(dict)` after every stage start and step, False stops.
-  py::tuple solve(const py::object& progress) {
+  py::tuple solve(const ProgressArg& progress) {
     const ThreadLimit limit(threads_);
     ProgressBridge bridge(progress);
     const ProgressCallback callback = bridge.callback();
@@ -126,14 +128,14 @@ class PythonProblem {
     report["analyses"] = problem_->analysis_count();
     report["problem_factorizations"] = problem_->factorization_count();
     if (!solved.summary.result.status.success) report["status"] = solved.summary.result.status.message;
-    return py::make_tuple(std::move(solved.summary.result.positions), report);
+    return py::make_tuple(real_array_out(solved.summary.result.positions), report);
   }
 
-  void set_targets(const py::object& targets) {
+  void set_targets(const ArrayLike& targets) {
     problem_->set_hard_targets(real_matrix(targets, "targets", shape(problem_->hard().vertices.size()),
                                            static_cast<Eigen::Index>(problem_->hard().vertices.size()), {dimension()}));
   }
-  void set_soft_targets(const py::object& targets) {
+  void set_soft_targets(const ArrayLike& targets) {
     problem_->set_soft_targets(real_matrix(targets, "soft_targets", shape(problem_->soft().vertices.size()),
                                            static_cast<Eigen::Index>(problem_->soft().vertices.size()), {dimension()}));
   }
@@ -142,19 +144,19 @@ class PythonProblem {
     py::gil_scoped_release unlocked;
     problem_->set_beta(beta);
   }
-  void add_handles(const py::object& vertices, const py::object& targets) {
+  void add_handles(const ArrayLike& vertices, const ArrayLike& targets) {
     const ThreadLimit limit(threads_);
     const HandleSet more = handle_set(vertices, targets, "vertices", "targets", problem_->mesh().vertex_count(), dimension());
     py::gil_scoped_release unlocked;
     problem_->add_hard_handles(more);
   }
-  void remove_handles(const py::object& vertices) {
+  void remove_handles(const ArrayLike& vertices) {
     const ThreadLimit limit(threads_);
     const std::vector<Index> list = index_vector(vertices, "vertices", "(K,)", -1, problem_->mesh().vertex_count());
     py::gil_scoped_release unlocked;
     problem_->remove_hard_handles(list);
   }
-  void set_start(const py::object& start) {
+  void set_start(const OptionalArrayLike& start) {
     if (start.is_none()) return problem_->set_start(Eigen::MatrixXd());
     problem_->set_start(real_matrix(start, "start", "(N, " + std::to_string(dimension()) + ")",
                                     problem_->mesh().vertex_count(), {dimension()}));
@@ -188,9 +190,9 @@ void bind_problems(py::module_& m) {
                             "refactorising, set_beta() refactorises keeping the analysis, add_handles()/remove_handles()\n"
                             "edit the handle set on the kept factorisation. V: (N, 2) or (N, 3); F: (T, 3) triangles\n"
                             "(planar when z = 0, else a surface) or (T, 4) tets. The other arguments are deform()'s.")
-      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&, const std::string&, double,
-                    const std::string&, const std::optional<int>&, double, int, const std::string&, bool, const py::object&,
-                    const py::object&, double, const std::string&, int, int, const std::string&>(),
+      .def(py::init<const ArrayLike&, const ArrayLike&, const ArrayLike&, const ArrayLike&, const std::string&, double,
+                    const std::string&, const std::optional<int>&, double, int, const std::string&, bool,
+                    const OptionalArrayLike&, const OptionalArrayLike&, double, const std::string&, int, int, const std::string&>(),
            py::arg("V"), py::arg("F"), py::arg("handles"), py::arg("targets"), py::arg("energy") = "",
            py::arg("beta") = 0.0, py::arg("solver") = "auto", py::arg("iterations") = py::none(),
            py::arg("tolerance") = 1e-8, py::arg("max_iterations") = 1000, py::arg("init") = "",
@@ -212,8 +214,8 @@ void bind_problems(py::module_& m) {
            "The vertices stop being handles (the others keep their order).")
       .def("set_start", &PythonProblem::set_start, py::arg("start"),
            "Start of later local/global solves, (N, d) (e.g. the previous result); None: the energy's own start.")
-      .def_property_readonly("handles", [](const PythonProblem& p) { return p.problem().hard().vertices; })
-      .def_property_readonly("targets", [](const PythonProblem& p) { return p.problem().hard().positions; })
+      .def_property_readonly("handles", [](const PythonProblem& p) { return index_vector_out(p.problem().hard().vertices); })
+      .def_property_readonly("targets", [](const PythonProblem& p) { return real_array_out(p.problem().hard().positions); })
       .def_property_readonly("beta", [](const PythonProblem& p) { return p.problem().options().norm.beta; })
       .def_property_readonly("energy", [](const PythonProblem& p) { return p.problem().description().name; })
       .def_property_readonly("mesh_kind", [](const PythonProblem& p) { return to_string(p.problem().kind()); })

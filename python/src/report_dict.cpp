@@ -3,6 +3,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "arrays_out.h"
 #include "sqe/parallelism.h"
 
 namespace sqe::python {
@@ -48,7 +49,7 @@ py::dict solve_report(const SolveSummary& solved, const Mesh& mesh, const std::v
   r["E_R"] = solved.result.variation_energy;
   r["E"] = solved.result.energy;
   r["flips"] = flipped.size();
-  r["flipped"] = flipped;
+  r["flipped"] = index_vector_out(flipped);
   r["element_energy"] = solved.result.element_energy;
   r["vertices"] = mesh.vertex_count();
   r["triangles"] = mesh.element_count();

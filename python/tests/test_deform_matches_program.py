@@ -119,7 +119,7 @@ def test_parametrize_equals_program(tmp_path, method):
     V, F = sqe.read_mesh(str(tmp_path / "patch.obj"))
     run("parametrize", tmp_path / "patch.obj", "--method", method, "--beta", 0.1, "--out", tmp_path / "uv.obj",
         "--report", tmp_path / "report.json")
-    _, _, program_uv = sqe.read_mesh(str(tmp_path / "uv.obj"))
+    program_uv = sqe.read_mesh(str(tmp_path / "uv.obj")).uv
     report = json.loads((tmp_path / "report.json").read_text())
 
     uv, ours = sqe.parametrize(V, F, method=method, beta=0.1)

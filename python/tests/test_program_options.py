@@ -102,7 +102,7 @@ def test_slim_tutte_start_equals_program(tmp_path):
     V, F = sqe.read_mesh(str(tmp_path / "patch.obj"))
     run("parametrize", tmp_path / "patch.obj", "--method", "slim", "--tutte", "cotan", "--iterations", 5,
         "--out", tmp_path / "uv.obj", "--report", tmp_path / "report.json")
-    _, _, program_uv = sqe.read_mesh(str(tmp_path / "uv.obj"))
+    program_uv = sqe.read_mesh(str(tmp_path / "uv.obj")).uv
     uv, ours = sqe.parametrize(V, F, method="slim", tutte="cotan", iterations=5)
     assert np.array_equal(uv, program_uv)
     assert ours["tutte"] == "cotan" and ours["flips"] == 0

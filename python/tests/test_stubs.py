@@ -138,3 +138,19 @@ def test_classes_have_the_members_and_bases_of_their_bindings(class_name):
 def _pybind_object():
     """pybind11's common base of bound classes (not written in stubs)."""
     return _sqe.SmoothingNorm.__bases__[0]
+
+
+def test_no_argument_is_typed_object():
+    """help() shows what to pass: arrays are numpy.typing.ArrayLike, callbacks Callable, never `object`."""
+    untyped = []
+    for name in sorted(public_names(_sqe)):
+        value = getattr(_sqe, name)
+        members = [(name, value)]
+        if inspect.isclass(value):
+            members = [(name + "." + m, f) for m, f in vars(value).items() if m == "__init__" or not m.startswith("_")]
+        for label, f in members:
+            for line in (getattr(f, "__doc__", None) or "").splitlines():
+                match = re.match(r"^(?:\d+\. )?\w+\((.*)\) -> ", line)
+                if match and any(re.search(r":\s*object\b", p) for p in split_top_level(match.group(1))):
+                    untyped.append(label)
+    assert untyped == []
