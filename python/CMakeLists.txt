@@ -29,6 +29,12 @@ set_target_properties(sqe_python PROPERTIES OUTPUT_NAME _sqe
 foreach(file IN LISTS SQE_PYTHON_PACKAGE_FILES)
   configure_file(sqe/${file} ${CMAKE_CURRENT_BINARY_DIR}/site/sqe/${file} COPYONLY)
 endforeach()
+# Figures and glTF (sqe.render, render_panels, write_gltf) when sqe::render is built (Cairo).
+if(TARGET sqe::render)
+  target_sources(sqe_python PRIVATE src/bind_render.cpp)
+  target_compile_definitions(sqe_python PRIVATE SQE_PYTHON_WITH_RENDER)
+  target_link_libraries(sqe_python PRIVATE sqe::render)
+endif()
 target_compile_options(sqe_python PRIVATE -Wall -Wextra)
 sqe_add_version(sqe_python)  # sqe.__version__
 target_link_libraries(sqe_python PRIVATE sqe::apps sqe::io sqe::energies sqe::backends sqe::core)

@@ -84,6 +84,18 @@ def read_handles(path: Union[str, os.PathLike], V: ArrayLike, F: ArrayLike,
 def select(V: ArrayLike, F: ArrayLike, spec: str,
            dimension: Optional[int] = ...) -> Tuple[NDArray[numpy.int64], NDArray[numpy.float64]]: ...
 
+# Figures (.png, .svg) and binary glTF (.glb) as the program draws them (built with sqe::render).
+_View = Union[str, Tuple[float, float]]
+def render(path: Union[str, os.PathLike], V: ArrayLike, F: ArrayLike, values: Optional[ArrayLike] = ..., title: str = ...,
+           handles: Optional[ArrayLike] = ..., flipped: Optional[ArrayLike] = ..., width: int = ..., height: int = ...,
+           colorbar_label: str = ..., low: Optional[float] = ..., high: Optional[float] = ..., edges: bool = ...,
+           view: _View = ...) -> None: ...
+def render_panels(path: Union[str, os.PathLike], panels: List[Dict[str, Any]], width: int = ..., height: int = ...,
+                  colorbar_label: str = ..., low: Optional[float] = ..., high: Optional[float] = ..., edges: bool = ...,
+                  view: _View = ...) -> None: ...
+def write_gltf(path: Union[str, os.PathLike], V: ArrayLike, F: ArrayLike, values: Optional[ArrayLike] = ...,
+               flipped: Optional[ArrayLike] = ..., low: Optional[float] = ..., high: Optional[float] = ...) -> None: ...
+
 class Problem:
     """A deformation problem kept between calls (planar, surface or tets)."""
     def __init__(self, V: ArrayLike, F: ArrayLike, handles: ArrayLike, targets: ArrayLike, energy: str = ...,

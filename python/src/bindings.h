@@ -22,6 +22,8 @@ void bind_problems(py::module_& m);
 void bind_flow(py::module_& m);
 /// read_handles, select: handle files and region specs.
 void bind_handles(py::module_& m);
+/// render, render_panels, write_gltf (built with sqe::render).
+void bind_render(py::module_& m);
 /// planar_grid, tet_box, torus, uv_sphere, curved_patch.
 void bind_generators(py::module_& m);
 

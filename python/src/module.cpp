@@ -15,6 +15,9 @@ PYBIND11_MODULE(_sqe, m) {
   sqe::python::bind_problems(m);
   sqe::python::bind_flow(m);
   sqe::python::bind_handles(m);
+#ifdef SQE_PYTHON_WITH_RENDER
+  sqe::python::bind_render(m);
+#endif
   sqe::python::bind_norm(m);
   sqe::python::bind_minimizers(m);
   sqe::python::bind_generators(m);
