@@ -178,6 +178,7 @@ py::tuple flow_arrays(const ArrayLike& V, const ArrayLike& F, const OptionalArra
     frame["step"] = s.step;
     frame["time"] = s.time;
     frame["positions"] = real_array_out(x);
+    frame["isometric"] = real_vector_out(shape_quality(mesh, x).isometric);
     frame_list.append(frame);
   }
   report["frames"] = frame_list;
@@ -205,7 +206,8 @@ void bind_flow(py::module_& m) {
         "rigid lines). steps: time steps (step size 1 / steps); integrator rk4 | euler; beta in [0, 1) with\n"
         "beta_normalization paper | scale | gradient (scale_invariant: scale).\n"
         "report: the keys of the program's report.json (per_step: E, E_P, E_R, flips, isometric per step)\n"
-        "and frames: the positions after K steps chosen as `--frames K` chooses them (0: none).\n"
+        "and frames: dicts (step, time, positions (N, d), isometric (T,): each element's distortion) after the\n"
+        "K steps `--frames K` chooses (0: none).\n"
         "progress: called with a dict (stage 'flow', step, steps, objective, seconds) before the first\n"
         "step and after every step but the last; False stops after that step (report['stopped'], the\n"
         "positions at the end of the last step run). Ctrl-C raises KeyboardInterrupt at the next step.");

@@ -21,3 +21,12 @@ def test_python_blocks_run(page, tmp_path, monkeypatch):
     namespace = {}
     for block in blocks:
         exec(compile(block, page, "exec"), namespace)
+    # The page's pictures of the tutorial are the PNGs its blocks write (docs/images/NAME.png from
+    # NAME.png), each committed beside the page.
+    with open(os.path.join(ROOT, page)) as f:
+        pictures = re.findall(r"\(images/(python_[\w.]+\.png)\)", f.read())
+    for name in pictures:
+        assert (tmp_path / name).is_file(), f"{page} shows images/{name}, which no block writes"
+        assert os.path.isfile(os.path.join(ROOT, "docs", "images", name)), f"docs/images/{name} is not committed"
+    if page == "docs/python.md":
+        assert len(pictures) >= 5  # planar, surface, tets, parametrisation, flow

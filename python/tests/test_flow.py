@@ -102,6 +102,7 @@ def test_frames_are_the_programs_steps():
     assert [f["step"] for f in report["frames"]] == [4, 7, 10]
     assert [f["time"] for f in report["frames"]] == [0.4, 0.7, 1.0]
     assert np.array_equal(report["frames"][-1]["positions"], U)
+    assert np.array_equal(report["frames"][-1]["isometric"], report["element_isometric"])
     assert sqe.flow(V, F, handles, targets, steps=10)[1]["frames"] == []
 
 
