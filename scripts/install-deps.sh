@@ -18,6 +18,7 @@ packages=(
   pybind11-dev python3-pybind11  # the Python module (import sqe)
   python3-numpy python3-scipy    # its arrays and sparse matrices
   python3-pytest                 # its tests
+  python3-nbclient python3-nbconvert python3-ipykernel  # the test that runs examples/python_tutorial.ipynb
   python3-meshio                 # the tests that read our outputs back with an independent reader
   libtinygltf-dev                # reads the .glb files back in the tests (an independent reader)
   libcgal-dev                    # benchmark only: the CGAL peer comparison (bench/bench_cgal_peer.cpp, header-only)

@@ -6,7 +6,7 @@ if(TARGET sqe_cli)
   set(cli $<TARGET_FILE:sqe_cli>)
 endif()
 set(env PYTHONPATH=${site} SQE_CLI=${cli} SQE_SOURCE_DIR=${PROJECT_SOURCE_DIR} SQE_DATA_DIR=$ENV{SQE_DATA_DIR})
-foreach(topic deform_matches_program program_options problem flow handles render energies smoothing_norm quadratic_problem editable_quadratic_problem array_energy errors mesh_io docs_snippet stubs)
+foreach(topic deform_matches_program program_options problem flow handles render notebook energies smoothing_norm quadratic_problem editable_quadratic_problem array_energy errors mesh_io docs_snippet stubs)
   add_test(NAME python_${topic}
            COMMAND ${CMAKE_COMMAND} -E env ${env} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${topic}.py)
