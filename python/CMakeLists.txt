@@ -20,6 +20,7 @@ pybind11_add_module(sqe_python
   src/bind_handles.cpp
   src/bind_norm.cpp
   src/bind_minimizers.cpp
+  src/bind_builtin_energy.cpp
   src/bind_generators.cpp)
 # The package sqe/: the extension sqe._sqe beside __init__.py, py.typed and the stubs _sqe.pyi,
 # laid out in the build tree as it is installed (PYTHONPATH=build/python/site).

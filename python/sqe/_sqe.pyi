@@ -194,6 +194,8 @@ class ArrayEnergy:
     @property
     def coupled(self) -> bool: ...
 
+def builtin_energy(name: str, V: ArrayLike, F: ArrayLike, state: Optional[ArrayLike] = ...) -> ArrayEnergy: ...
+
 class Minimizer:
     """An energy, its smoothing norm and hard / soft vertex constraints, factorised once."""
     def __init__(self, energy: ArrayEnergy, norm: SmoothingNorm, hard: ArrayLike, soft: Optional[ArrayLike] = ...,

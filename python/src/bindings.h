@@ -16,6 +16,8 @@ void bind_pipelines(py::module_& m);
 void bind_norm(py::module_& m);
 /// QuadraticProblem, ArrayEnergy, Minimizer.
 void bind_minimizers(py::module_& m);
+/// builtin_energy: a registered energy as an ArrayEnergy (after bind_minimizers).
+void bind_builtin_energy(py::module_& m);
 /// Problem: a deformation problem kept between calls.
 void bind_problems(py::module_& m);
 /// flow: continuous deformation along handle paths.

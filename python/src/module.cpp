@@ -20,5 +20,6 @@ PYBIND11_MODULE(_sqe, m) {
 #endif
   sqe::python::bind_norm(m);
   sqe::python::bind_minimizers(m);
+  sqe::python::bind_builtin_energy(m);  // returns the ArrayEnergy bound just above
   sqe::python::bind_generators(m);
 }

@@ -52,3 +52,33 @@ def test_energies_of_another_kind_and_bad_options_are_refused():
     V, F = planar_grid(2, 2)
     with pytest.raises(sqe.InvalidArgument, match=re.escape("energy 'asap' has no option 'scale' (it has none)")):
         sqe.deform(V, F, [0, 8], V[[0, 8]], energy="asap:scale=2")
+
+
+@pytest.mark.parametrize("name,beta", [("asap", 0.3), ("larap", 0.0), ("poisson", 0.2)])
+def test_builtin_linear_energies_through_minimizer_equal_deform(name, beta):
+    V, F = sqe.planar_grid(8, 3, 4.0, 1.5)
+    handles = np.concatenate([np.flatnonzero(V[:, 0] == 0), np.flatnonzero(V[:, 0] == 4)])
+    targets = V[handles] + np.where(V[handles, :1] > 0, [[0.5, 1.0]], [[0.0, 0.0]])
+    energy = sqe.builtin_energy(name, V, F)
+    minimizer = sqe.Minimizer(energy, sqe.SmoothingNorm(V, F, beta=beta), handles)
+    U, energies = minimizer.solve(targets)
+    expected, report = sqe.deform(V, F, handles, targets, energy=name, beta=beta)
+    assert np.abs(U - expected).max() < 1e-12 * np.abs(expected).max()
+    assert abs(energies["E"] - report["E"]) <= 1e-12 * max(1.0, abs(report["E"]))
+
+
+def test_builtin_arap_targets_at_the_rest_pose_keep_it():
+    V, T = sqe.tet_box(3, 2, 2)
+    energy = sqe.builtin_energy("arap", V, T)  # targets: the identity rotations of the rest pose
+    assert energy.coordinates == 3
+    handles = np.array([0, 5, 17])
+    U, energies = sqe.Minimizer(energy, sqe.SmoothingNorm(V, T, beta=0.2), handles).solve(V[handles])
+    assert np.abs(U - V).max() < 1e-12 and energies["E"] < 1e-20
+
+
+def test_per_vertex_energies_are_not_array_energies():
+    V, F = sqe.planar_grid(3, 2)
+    with pytest.raises(sqe.InvalidArgument, match="'laplacian' is per vertex"):
+        sqe.builtin_energy("laplacian", V, F)
+    with pytest.raises(sqe.InvalidArgument, match="unknown energy 'bogus'"):
+        sqe.builtin_energy("bogus", V, F)
