@@ -31,14 +31,14 @@ struct EditRequest {
 void bind_edit_options(RunOptions& o, EditRequest& r) {
   o.add("mesh", r.mesh_path, "rest mesh: planar, a surface in 3D, or tetrahedra (as sqe deform reads)", "MESH", true);
   o.add("handles", r.handles_path, "handle file to start from (regions and explicit lines; docs/handles.md)", "FILE");
-  o.add("energy", r.energy, "a registered energy of the mesh's kind (default: asap planar, arap surfaces and tets)", "NAME");
+  o.add("energy", r.energy, "a registered energy of the mesh's kind (asap planar, arap surfaces and tets when not given)", "NAME");
   o.add("beta", r.beta, "smoothness weight in [0, 1) to start with (a slider on the page)");
   o.add("solver", r.solver, "linear solver NAME[:key=value,...] (sqe solvers)", "NAME");
   o.add("steps-per-frame", r.steps_per_frame, "local/global energies: warm-started steps per drag update", {1, 1000});
   o.add("port", r.port, "port on 127.0.0.1 (0: a free one)", {0, 65535});
-  o.add("host", r.host, "address to listen on (default 127.0.0.1: this machine only)", "ADDRESS");
+  o.add("host", r.host, "address to listen on (127.0.0.1: this machine only)", "ADDRESS");
   o.add("save-dir", r.save_folder, "folder Save writes to", "DIR");
-  o.add("save-name", r.save_name, "file names of Save: NAME_handles.txt, NAME_run.json, NAME.obj|.vtk, NAME.glb, NAME.png (default: the mesh's stem + _edit)", "NAME");
+  o.add("save-name", r.save_name, "file names of Save: NAME_handles.txt, NAME_run.json, NAME.obj|.vtk, NAME.glb, NAME.png (the mesh's stem + _edit when not given)", "NAME");
   o.add("threads", r.threads, "oneTBB threads, 0: all cores", {0, 1024});
   o.add_flag("triangulate", r.triangulate, "fan-split convex polygons");
 }
