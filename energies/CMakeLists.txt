@@ -10,6 +10,7 @@ sqe_add_component(energies
   src/gradient_field.cpp
   src/planar_arap.cpp
   src/rotation_fit.cpp
+  src/quaternion_rotation_fit.cpp
   src/tikhonov.cpp
   src/surface_geometry.cpp
   src/surface_arap.cpp

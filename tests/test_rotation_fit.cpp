@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "sqe/energies/rotation_fit.h"
 #include "sqe/energies/surface_geometry.h"
@@ -93,7 +94,7 @@ TEST(RotationFit, CompletedIterationEqualsTheSvdOnFlatAndInvertedMatrices) {
     if (try_polar_rotation_3d(F, R)) continue;
     if (!try_completed_polar_rotation_3d(F, R)) continue;
     ++completed;
-    EXPECT_EQ(closest_rotation_3d(F), R);
+    EXPECT_EQ(closest_rotation_3d_by_polar_or_svd(F), R);
     worst = std::max(worst, (R - closest_rotation_3d_svd(F)).norm() * (s2 - std::abs(s3)));
     EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
   }
@@ -115,7 +116,7 @@ TEST(RotationFit, NewtonPolarFactorEqualsTheSvdToRoundOff) {
     const bool took_fast_path = try_polar_rotation_3d(F, R);
     fast += took_fast_path;
     const Eigen::Matrix3d reference = closest_rotation_3d_svd(F);
-    const Eigen::Matrix3d result = closest_rotation_3d(F);
+    const Eigen::Matrix3d result = closest_rotation_3d_by_polar_or_svd(F);
     Eigen::Matrix3d completed;
     if (took_fast_path) {
       EXPECT_EQ(result, R);
@@ -149,7 +150,7 @@ TEST(RotationFit, FlatAndInvertedMatricesTakeTheCompletedIterationTheRestTheSvd)
   for (const Eigen::Matrix3d& F : {inverted, flat}) {
     Eigen::Matrix3d R;
     ASSERT_TRUE(try_completed_polar_rotation_3d(F, R));
-    EXPECT_EQ(closest_rotation_3d(F), R);
+    EXPECT_EQ(closest_rotation_3d_by_polar_or_svd(F), R);
     EXPECT_LT((R - closest_rotation_3d_svd(F)).norm(), 1e-14);
   }
   // Rank < 2, a strong reflection (det F + cof(F)/|F| < 0) and zero: the SVD, bit for bit.
@@ -157,12 +158,95 @@ TEST(RotationFit, FlatAndInvertedMatricesTakeTheCompletedIterationTheRestTheSvd)
     Eigen::Matrix3d R = Eigen::Matrix3d::Constant(7.0);
     EXPECT_FALSE(try_completed_polar_rotation_3d(F, R));
     EXPECT_EQ(R, Eigen::Matrix3d::Constant(7.0));
-    EXPECT_EQ(closest_rotation_3d(F), closest_rotation_3d_svd(F));
+    EXPECT_EQ(closest_rotation_3d_by_polar_or_svd(F), closest_rotation_3d_svd(F));
   }
   // det < 0: the closest rotation flips the smallest singular direction (tr(R^T F) = 2 + 1 - 0.5).
   EXPECT_NEAR(closest_rotation_3d(inverted).cwiseProduct(inverted).sum(), 2.5, 1e-14);
   Eigen::Matrix3d R;
   EXPECT_FALSE(try_polar_rotation_3d(Eigen::Matrix3d::Constant(std::nan("")), R));
+}
+
+/// A matrix of every kind the local steps see: well conditioned, flat (the covariance of a nearly
+/// planar one-ring), inverted (det < 0), nearly of rank 1, exactly of rank 2 or 1, a reflection;
+/// at scales 1e-8 .. 1e8. The singular values (s3 signed: < 0 for det < 0) in `s`.
+Eigen::Matrix3d matrix_of_kind(std::mt19937& rng, int kind, Eigen::Vector3d& s) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double scale = std::pow(10.0, 16.0 * unit(rng) - 8.0);
+  const double s2 = 0.05 + 0.95 * unit(rng);
+  switch (kind % 7) {
+    case 0: s = {1.0, s2, s2 * unit(rng)}; break;                                    // well conditioned
+    case 1: s = {1.0, s2, std::pow(10.0, -12.0 + 10.0 * unit(rng))}; break;          // flat
+    case 2: s = {1.0, s2, -0.9 * s2 * unit(rng)}; break;                             // inverted
+    case 3: s = {1.0, std::pow(10.0, -8.0 * unit(rng)), 0.0}; s(2) = s(1) * unit(rng); break;  // nearly rank 1
+    case 4: s = {1.0, s2, 0.0}; break;                                               // rank 2
+    case 5: s = {1.0, 0.0, 0.0}; break;                                              // rank 1
+    default: s = {1.0, s2, -s2}; break;                                              // a reflection
+  }
+  s *= scale;
+  return random_rotation(rng) * s.asDiagonal() * random_rotation(rng);
+}
+
+TEST(RotationFit, QuaternionFitEqualsTheSvdOnEveryKindOfMatrix) {
+  std::mt19937 rng(23);
+  double worst_weighted = 0.0, worst_separated = 0.0;
+  int quaternion[7] = {0}, total[7] = {0};
+  for (int k = 0; k < 70000; ++k) {
+    Eigen::Vector3d s;
+    const Eigen::Matrix3d F = matrix_of_kind(rng, k, s);
+    Eigen::Matrix3d R = Eigen::Matrix3d::Constant(7.0);
+    const bool taken = try_quaternion_rotation_3d(F, R);
+    quaternion[k % 7] += taken;
+    ++total[k % 7];
+    const Eigen::Matrix3d result = closest_rotation_3d(F);
+    if (taken) EXPECT_EQ(result, R);
+    else EXPECT_EQ(R, Eigen::Matrix3d::Constant(7.0));  // untouched
+    EXPECT_NEAR(result.determinant(), 1.0, 1e-14);
+    EXPECT_LT((result * result.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+    // The closest rotation's sensitivity is s1 / (s2 + s3) (s3 signed); where it is unique
+    // (s2 + s3 > 0) the fit agrees with the SVD to that times round-off.
+    const double gap = (s(1) + s(2)) / s(0);
+    if (gap > 1e-12) {
+      const double error = (result - closest_rotation_3d_svd(F)).norm();
+      worst_weighted = std::max(worst_weighted, error * gap);
+      if (gap > 1e-3) worst_separated = std::max(worst_separated, error);
+    }
+    // The maximum of tr(R^T F) over rotations is s1 + s2 + s3 (signed): the result attains it.
+    EXPECT_NEAR(result.cwiseProduct(F).sum(), s.sum(), 1e-14 * s(0));
+  }
+  EXPECT_LT(worst_weighted, 5e-15);
+  EXPECT_LT(worst_separated, 1e-12);
+  // Well conditioned, flat and rank 2 take the quaternion path, inverted ones nearly all (measured
+  // 99.75 %: the rest are close to reflections, s2 + s3 << s2); rank 1 and reflections (s2 + s3
+  // = 0: no unique closest rotation) never do.
+  for (int kind : {0, 1, 4}) EXPECT_EQ(quaternion[kind], total[kind]) << "kind " << kind;
+  EXPECT_GT(quaternion[2], 0.99 * total[2]);
+  EXPECT_EQ(quaternion[5], 0);
+  EXPECT_EQ(quaternion[6], 0);
+  Eigen::Matrix3d R;
+  EXPECT_FALSE(try_quaternion_rotation_3d(Eigen::Matrix3d::Zero(), R));
+  EXPECT_FALSE(try_quaternion_rotation_3d(Eigen::Matrix3d::Constant(std::nan("")), R));
+  EXPECT_FALSE(try_quaternion_rotation_3d(Eigen::Matrix3d::Constant(1e300) * 1e10, R));
+  // A proper rotation is its own closest rotation; a reflected one gets a rotation.
+  const Eigen::Matrix3d Q = random_rotation(rng);
+  EXPECT_LT((closest_rotation_3d(Q) - Q).norm(), 1e-15);
+  const Eigen::Matrix3d inverted = Q * Eigen::Vector3d(3.0, 2.0, -1.0).asDiagonal();
+  EXPECT_NEAR(closest_rotation_3d(inverted).cwiseProduct(inverted).sum(), 4.0, 1e-14);
+}
+
+TEST(RotationFit, BatchedFitHasTheBitsOfOneCallEach) {
+  std::mt19937 rng(29);
+  std::vector<Eigen::Matrix3d> F(1003), R(F.size());
+  Eigen::Vector3d s;
+  for (size_t k = 0; k < F.size(); ++k) F[k] = matrix_of_kind(rng, static_cast<int>(k * 5 % 7), s);
+  F[17] = Eigen::Matrix3d::Zero();
+  for (Index count : {Index(1), Index(3), Index(4), Index(1003)}) {
+    closest_rotations_3d(F.data(), R.data(), count);
+    for (Index k = 0; k < count; ++k) ASSERT_EQ(R[static_cast<size_t>(k)], closest_rotation_3d(F[static_cast<size_t>(k)])) << k;
+  }
+  // Batches starting anywhere (a thread's chunk): the same bits.
+  std::vector<Eigen::Matrix3d> shifted(F.size());
+  closest_rotations_3d(F.data() + 1, shifted.data() + 1, 1002);
+  for (size_t k = 1; k < F.size(); ++k) ASSERT_EQ(shifted[k], R[k]) << k;
 }
 
 /// The SVD construction of closest_surface_rotation (the paper's), written out.

@@ -78,15 +78,19 @@ SpokesAndRimsArapEnergy::SpokesAndRimsArapEnergy(Mesh surface) : GradientFieldEn
   });
 }
 
-Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::MatrixXd& state) const {
+Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_covariance_transposed(Index i, const Eigen::MatrixXd& state) const {
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
   for (Index k = cell_start_[static_cast<size_t>(i)]; k < cell_start_[static_cast<size_t>(i) + 1]; ++k) {
     const CellEdge& e = cell_edges_[static_cast<size_t>(k)];
     const Eigen::Vector3d deformed(state(e.a, 0) - state(e.b, 0), state(e.a, 1) - state(e.b, 1), state(e.a, 2) - state(e.b, 2));
     S.noalias() += e.rest * deformed.transpose();
   }
+  return S.transpose();
+}
+
+Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::MatrixXd& state) const {
   // S = U Sigma V^T gives R = V D U^T: the closest rotation to S^T.
-  return closest_rotation_3d(S.transpose());
+  return closest_rotation_3d(vertex_covariance_transposed(i, state));
 }
 
 std::vector<Eigen::Matrix3d> SpokesAndRimsArapEnergy::vertex_rotations(const Eigen::MatrixXd& state) const {
@@ -117,9 +121,16 @@ struct VertexRotations final : TargetCache {
 std::unique_ptr<const TargetCache> SpokesAndRimsArapEnergy::target_cache(const Eigen::MatrixXd& state) const {
   auto cache = std::make_unique<VertexRotations>();
   cache->rotations.resize(static_cast<size_t>(mesh_.vertex_count()));
-  // Each vertex writes its own slot: the same rotations for any thread count.
+  // Each vertex writes its own slot, the covariances of a batch fitted together
+  // (closest_rotations_3d: the bits of vertex_rotation): the same rotations for any thread count.
   tbb::parallel_for(tbb::blocked_range<Index>(0, mesh_.vertex_count()), [&](const tbb::blocked_range<Index>& range) {
-    for (Index i = range.begin(); i != range.end(); ++i) cache->rotations[static_cast<size_t>(i)] = vertex_rotation(i, state);
+    constexpr Index batch = 16;
+    Eigen::Matrix3d covariances[batch];
+    for (Index start = range.begin(); start < range.end(); start += batch) {
+      const Index count = std::min(batch, range.end() - start);
+      for (Index k = 0; k < count; ++k) covariances[k] = vertex_covariance_transposed(start + k, state);
+      closest_rotations_3d(covariances, &cache->rotations[static_cast<size_t>(start)], count);
+    }
   });
   return cache;
 }

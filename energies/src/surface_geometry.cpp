@@ -43,9 +43,12 @@ Eigen::Matrix<double, 3, 2> triangle_frame(const Mesh& mesh, Index t) {
 Eigen::Matrix3d closest_surface_rotation(const Eigen::Matrix3d& F, const Eigen::Vector3d& rest_normal,
                                          const Eigen::Vector3d& deformed_normal) {
   // F + n n'^T has the singular vectors of F and the pair (n, n') with singular value 1: where it
-  // is well conditioned with det > 0 its polar factor is the rotation below, found without an SVD.
+  // is well conditioned with det > 0 its polar factor (then its closest rotation) is the rotation
+  // below, found without an SVD.
+  const Eigen::Matrix3d completed = F + rest_normal * deformed_normal.transpose();
   Eigen::Matrix3d R;
-  if (try_polar_rotation_3d(F + rest_normal * deformed_normal.transpose(), R)) return R;
+  if (completed.determinant() > 0.0 && try_quaternion_rotation_3d(completed, R)) return R;
+  if (try_polar_rotation_3d(completed, R)) return R;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d S = svd.matrixU(), T = svd.matrixV();
   S.col(2) = rest_normal;      // the vanishing singular value is the last one

@@ -1,9 +1,13 @@
 #pragma once
 // The local step of every ARAP energy: the rotation closest to a 2 x 2 or 3 x 3 matrix. Closed
-// form in 2D, scaled Newton iteration for the polar factor in 3D (of a completed matrix for
-// nearly flat or inverted ones), with the SVD as the fallback where neither is the accurate
-// choice (strong reflections, rank < 2, zero).
+// form in 2D; in 3D the largest eigenvector of Horn's quaternion matrix (a fixed number of
+// Halley steps on its characteristic polynomial, several matrices at once) polished by Newton
+// steps on the rotations, then the scaled Newton iteration for the polar factor (of a completed
+// matrix for nearly flat or inverted ones), with the SVD as the last fallback (strong
+// reflections, rank < 2, zero).
 #include <Eigen/Core>
+
+#include "sqe/types.h"
 
 namespace sqe {
 
@@ -24,21 +28,38 @@ Eigen::Vector2d singular_values(const Eigen::Matrix2d& F);
 /// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD
 /// F = S Sigma T^T, R = S D T^T with D = diag(1, 1, sign det(S T^T)) — for an inverted F
 /// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
-/// never a reflection. For det F > 0 and F not close to singular (det F > 1e-6 |F|_F^3) this is
-/// the orthogonal polar factor of F, computed by Higham's scaled Newton iteration
-/// X <- (g X + X^-T / g) / 2 (g = sqrt(|X^-1|_F / |X|_F)), a few steps of 3 x 3 inverses:
-/// cheaper than the SVD, equal to it to round-off (not bit for bit). Flat and
-/// inverted F take the same iteration on a completed matrix (try_completed_polar_rotation_3d);
-/// the rest the fixed-size SVD. No heap allocation. (Not an overload of the planar closest_rotation: an
-/// Eigen expression argument would make the call ambiguous.)
+/// never a reflection. First try_quaternion_rotation_3d (flat, inverted and well-conditioned F
+/// alike), where it declines closest_rotation_3d_by_polar_or_svd. Equal to the SVD's to
+/// round-off (not bit for bit); the same bits as closest_rotations_3d. No heap allocation. (Not
+/// an overload of the planar closest_rotation: an Eigen expression argument would make the call
+/// ambiguous.)
 Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
 
-/// The fast path of closest_rotation_3d: true and R = the orthogonal polar factor of F when
+/// closest_rotation_3d of `count` matrices: R[k] for F[k], k < count, bit for bit the same as
+/// one call each (the quaternion fit runs four matrices in the lanes of one computation, and no
+/// lane depends on another), about twice as fast per matrix. F and R must not overlap.
+void closest_rotations_3d(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, Index count);
+
+/// The quaternion path of closest_rotation_3d: R(q) for the eigenvector q of the largest
+/// eigenvalue of Horn's matrix N(F) (q^T N q = tr(R(q)^T F)), from the adjugate of N - l I at
+/// l from four Halley steps, then Newton steps on the rotations (one, nearly always; at most
+/// three). True and R set where the Newton steps' Hessian tr(M) I - sym(M) (M = R^T F / |F|_F)
+/// is positive definite with det > 1e-6 (its eigenvalues s2 + s3, s1 + s3, s1 + s2 over |F|_F,
+/// s3 < 0 for det F < 0) and the last step is small enough that the next would be below
+/// round-off; false, R untouched, otherwise (rank < 2, strong reflections, zero, non-finite, or
+/// Halley not converged).
+bool try_quaternion_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
+
+/// closest_rotation_3d without the quaternion path: try_polar_rotation_3d, then
+/// try_completed_polar_rotation_3d, then the SVD.
+Eigen::Matrix3d closest_rotation_3d_by_polar_or_svd(const Eigen::Matrix3d& F);
+
+/// The polar path of closest_rotation_3d_by_polar_or_svd: true and R = the orthogonal polar factor of F when
 /// det F > 1e-6 |F|_F^3 and the Newton iteration converged (then R is the closest rotation);
 /// false, R untouched, otherwise.
 bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
 
-/// The second path of closest_rotation_3d, for flat (det F ~ 0, as the covariance of a nearly
+/// Its second path, for flat (det F ~ 0, as the covariance of a nearly
 /// planar one-ring) and inverted F: the polar factor of F + cof(F) / |F|_F, which has F's
 /// singular vectors and, unless F is a strong reflection or of rank < 2, is well conditioned
 /// with det > 0; its polar factor is then F's closest rotation. True and R set when that

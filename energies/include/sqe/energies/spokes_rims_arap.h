@@ -60,6 +60,9 @@ class SpokesAndRimsArapEnergy final : public GradientFieldEnergy {
   double rotation_spread(const std::vector<Eigen::Matrix3d>& rotations) const;
 
  private:
+  /// S_i^T: the matrix whose closest rotation is R_i.
+  Eigen::Matrix3d vertex_covariance_transposed(Index i, const Eigen::MatrixXd& state) const;
+
   struct CellEdge {
     Index a, b;              // deformed edge u_a - u_b, a < b
     Eigen::Vector3d rest;    // c_ab (x_a - x_b), c_ab summed over the cell's triangles at ab
