@@ -1,6 +1,10 @@
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <functional>
+#include <locale>
+#include <ostream>
+#include <type_traits>
 
 #include "sqe/boundary_surface.h"
 #include "sqe/io/atomic_file.h"
@@ -10,6 +14,35 @@
 
 namespace sqe {
 namespace {
+
+/// A number written as `out << value` writes it (for a double: %.{precision}g, the streams here
+/// are in the classic locale with the default float format) through std::to_chars, which
+/// formats several times faster than the stream's locale machinery: the same bytes.
+template <class T>
+struct Formatted {
+  T value;
+};
+template <class T>
+Formatted<T> formatted(T value) {
+  return {value};
+}
+
+template <class T>
+std::ostream& operator<<(std::ostream& out, Formatted<T> number) {
+  char text[64];
+  std::to_chars_result written;
+  if constexpr (std::is_floating_point_v<T>) {
+    if ((out.flags() & std::ios_base::floatfield) != std::ios_base::fmtflags{} || out.getloc() != std::locale::classic())
+      return out << number.value;
+    written = std::to_chars(text, text + sizeof text, number.value, std::chars_format::general,
+                            static_cast<int>(out.precision()));
+  } else {
+    if (out.getloc() != std::locale::classic()) return out << number.value;
+    written = std::to_chars(text, text + sizeof text, number.value);
+  }
+  if (written.ec != std::errc()) return out << number.value;
+  return out.write(text, written.ptr - text);
+}
 
 void check_fields(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
   for (const auto& f : fields)
@@ -52,7 +85,7 @@ void check_uv_storable(const std::string& path, const Mesh& mesh, UnstorableUv u
 }
 
 void write_position(std::ostream& out, const Mesh& mesh, Index v) {
-  for (int a = 0; a < 3; ++a) out << (a ? " " : "") << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
+  for (int a = 0; a < 3; ++a) out << (a ? " " : "") << formatted(a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
 }
 
 /// "written by sqe", plus ", run ID" when the files' run has been named: the header line that
@@ -79,13 +112,13 @@ void obj(OutputFiles* files, const std::string& path, const Mesh& input) {
       out << "\n";
     }
     if (with_uv)
-      for (Index v = 0; v < mesh.vertex_count(); ++v) out << "vt " << mesh.uv(v, 0) << " " << mesh.uv(v, 1) << "\n";
+      for (Index v = 0; v < mesh.vertex_count(); ++v) out << "vt " << formatted(mesh.uv(v, 0)) << " " << formatted(mesh.uv(v, 1)) << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) {
       out << "f";
       for (int a = 0; a < 3; ++a) {
         const Index v = mesh.elements(t, a) + 1;
-        out << " " << v;
-        if (with_uv) out << "/" << v;
+        out << " " << formatted(v);
+        if (with_uv) out << "/" << formatted(v);
       }
       out << "\n";
     }
@@ -105,7 +138,8 @@ void off(OutputFiles* files, const std::string& path, const Mesh& input, Unstora
       out << "\n";
     }
     for (Index t = 0; t < mesh.element_count(); ++t)
-      out << "3 " << mesh.elements(t, 0) << " " << mesh.elements(t, 1) << " " << mesh.elements(t, 2) << "\n";
+      out << "3 " << formatted(mesh.elements(t, 0)) << " " << formatted(mesh.elements(t, 1)) << " "
+          << formatted(mesh.elements(t, 2)) << "\n";
   });
 }
 
@@ -123,12 +157,13 @@ void ply(OutputFiles* files, const std::string& path, const Mesh& input, const s
     out << "end_header\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       write_position(out, mesh, v);
-      if (with_uv) out << " " << mesh.uv(v, 0) << " " << mesh.uv(v, 1);
+      if (with_uv) out << " " << formatted(mesh.uv(v, 0)) << " " << formatted(mesh.uv(v, 1));
       out << "\n";
     }
     for (Index t = 0; t < mesh.element_count(); ++t) {
-      out << "3 " << mesh.elements(t, 0) << " " << mesh.elements(t, 1) << " " << mesh.elements(t, 2);
-      for (const auto& f : face_fields) out << " " << f.values(t);
+      out << "3 " << formatted(mesh.elements(t, 0)) << " " << formatted(mesh.elements(t, 1)) << " "
+          << formatted(mesh.elements(t, 2));
+      for (const auto& f : face_fields) out << " " << formatted(f.values(t));
       out << "\n";
     }
   });
@@ -141,12 +176,12 @@ void medit(OutputFiles* files, const std::string& path, const Mesh& mesh, Unstor
     if (files && !files->run_id().empty()) out << "# " << written_by(files) << "\n";
     out << "MeshVersionFormatted 2\nDimension " << dim << "\nVertices\n" << mesh.vertex_count() << "\n";
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
-      for (int a = 0; a < dim; ++a) out << (a < mesh.dimension() ? mesh.vertices(v, a) : 0.0) << " ";
+      for (int a = 0; a < dim; ++a) out << formatted(a < mesh.dimension() ? mesh.vertices(v, a) : 0.0) << " ";
       out << "0\n";
     }
     out << (mesh.is_tetrahedral() ? "Tetrahedra\n" : "Triangles\n") << mesh.element_count() << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) {
-      for (int a = 0; a < mesh.simplex_size(); ++a) out << mesh.elements(t, a) + 1 << " ";
+      for (int a = 0; a < mesh.simplex_size(); ++a) out << formatted(mesh.elements(t, a) + 1) << " ";
       out << "0\n";
     }
     out << "End\n";
@@ -166,19 +201,19 @@ void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const st
     out << "CELLS " << mesh.element_count() << " " << mesh.element_count() * (k + 1) << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) {
       out << k;
-      for (int a = 0; a < k; ++a) out << " " << mesh.elements(t, a);
+      for (int a = 0; a < k; ++a) out << " " << formatted(mesh.elements(t, a));
       out << "\n";
     }
     out << "CELL_TYPES " << mesh.element_count() << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) out << (k == 4 ? 10 : 5) << "\n";  // VTK_TETRA, VTK_TRIANGLE
     if (has_uv(mesh)) {  // a FIELD array: meshio's legacy reader refuses TEXTURE_COORDINATES
       out << "POINT_DATA " << mesh.vertex_count() << "\nFIELD FieldData 1\nuv 2 " << mesh.vertex_count() << " double\n";
-      for (Index v = 0; v < mesh.vertex_count(); ++v) out << mesh.uv(v, 0) << " " << mesh.uv(v, 1) << "\n";
+      for (Index v = 0; v < mesh.vertex_count(); ++v) out << formatted(mesh.uv(v, 0)) << " " << formatted(mesh.uv(v, 1)) << "\n";
     }
     if (!cell_fields.empty()) out << "CELL_DATA " << mesh.element_count() << "\n";
     for (const auto& f : cell_fields) {
       out << "SCALARS " << f.name << " double 1\nLOOKUP_TABLE default\n";
-      for (Index t = 0; t < mesh.element_count(); ++t) out << f.values(t) << "\n";
+      for (Index t = 0; t < mesh.element_count(); ++t) out << formatted(f.values(t)) << "\n";
     }
   });
 }

@@ -3,6 +3,10 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define SQE_SHA256_X86 1
+#endif
 
 #include "sqe/errors.h"
 #include "sqe/io/input_file.h"
@@ -21,6 +25,51 @@ constexpr uint32_t kRound[64] = {
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
 uint32_t rotate_right(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+
+#ifdef SQE_SHA256_X86
+/// `blocks` 64-byte blocks through the x86 SHA extensions (Intel's SHA-NI: two rounds per
+/// sha256rnds2; the state kept as ABEF / CDGH): the same digest as the portable rounds, about
+/// five times faster.
+__attribute__((target("sha,sse4.1"))) void compress_with_sha_extensions(uint32_t* state, const uint8_t* data,
+                                                                          size_t blocks) {
+  const __m128i byte_swap = _mm_set_epi64x(0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL);
+  __m128i cdab = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(state)), 0xB1);
+  __m128i efgh = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(state + 4)), 0x1B);
+  __m128i abef = _mm_alignr_epi8(cdab, efgh, 8);
+  __m128i cdgh = _mm_blend_epi16(efgh, cdab, 0xF0);
+  for (size_t block = 0; block < blocks; ++block, data += 64) {
+    const __m128i abef_before = abef, cdgh_before = cdgh;
+    __m128i w[4];  // the message schedule, four words per group, the last four groups
+    for (int group = 0; group < 16; ++group) {
+      __m128i& words = w[group % 4];
+      if (group < 4) {
+        words = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(data + 16 * group)), byte_swap);
+      } else {
+        // W[g] = msg2(msg1(W[g-4], W[g-3]) + (W[g-2], W[g-1]) shifted by one word, W[g-1])
+        const __m128i& previous = w[(group + 3) % 4];
+        words = _mm_sha256msg1_epu32(words, w[(group + 1) % 4]);
+        words = _mm_add_epi32(words, _mm_alignr_epi8(previous, w[(group + 2) % 4], 4));
+        words = _mm_sha256msg2_epu32(words, previous);
+      }
+      __m128i message = _mm_add_epi32(words, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kRound + 4 * group)));
+      cdgh = _mm_sha256rnds2_epu32(cdgh, abef, message);
+      message = _mm_shuffle_epi32(message, 0x0E);
+      abef = _mm_sha256rnds2_epu32(abef, cdgh, message);
+    }
+    abef = _mm_add_epi32(abef, abef_before);
+    cdgh = _mm_add_epi32(cdgh, cdgh_before);
+  }
+  const __m128i feba = _mm_shuffle_epi32(abef, 0x1B);
+  const __m128i dchg = _mm_shuffle_epi32(cdgh, 0xB1);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(state), _mm_blend_epi16(feba, dchg, 0xF0));      // DCBA
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(state + 4), _mm_alignr_epi8(dchg, feba, 8));     // HGFE
+}
+
+bool has_sha_extensions() {
+  static const bool has = __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1");
+  return has;
+}
+#endif
 
 }  // namespace
 
@@ -62,9 +111,25 @@ void Sha256::compress(const uint8_t* block) {
   state_[7] += h;
 }
 
+void Sha256::compress_blocks(const uint8_t* data, size_t blocks) {
+#ifdef SQE_SHA256_X86
+  if (has_sha_extensions()) {
+    compress_with_sha_extensions(state_.data(), data, blocks);
+    return;
+  }
+#endif
+  for (size_t block = 0; block < blocks; ++block) compress(data + 64 * block);
+}
+
 void Sha256::update(const void* data, size_t bytes) {
   const auto* p = static_cast<const uint8_t*>(data);
   length_ += bytes;
+  if (filled_ == 0 && bytes >= block_.size()) {  // whole blocks straight from the input
+    const size_t blocks = bytes / block_.size();
+    compress_blocks(p, blocks);
+    p += blocks * block_.size();
+    bytes -= blocks * block_.size();
+  }
   while (bytes > 0) {
     const size_t take = std::min(bytes, block_.size() - filled_);
     std::memcpy(block_.data() + filled_, p, take);
@@ -72,8 +137,14 @@ void Sha256::update(const void* data, size_t bytes) {
     p += take;
     bytes -= take;
     if (filled_ == block_.size()) {
-      compress(block_.data());
+      compress_blocks(block_.data(), 1);
       filled_ = 0;
+      if (bytes >= block_.size()) {
+        const size_t blocks = bytes / block_.size();
+        compress_blocks(p, blocks);
+        p += blocks * block_.size();
+        bytes -= blocks * block_.size();
+      }
     }
   }
 }

@@ -20,7 +20,11 @@ class Sha256 {
   uint64_t size() const { return length_; }
 
  private:
+  /// The portable rounds of one 64-byte block.
   void compress(const uint8_t* block);
+  /// `blocks` consecutive 64-byte blocks: the x86 SHA extensions where the processor has them,
+  /// compress() otherwise.
+  void compress_blocks(const uint8_t* data, size_t blocks);
   std::array<uint32_t, 8> state_;
   std::array<uint8_t, 64> block_{};
   size_t filled_ = 0;
