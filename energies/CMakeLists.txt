@@ -23,3 +23,6 @@ sqe_add_component(energies
   src/tutte.cpp
   src/uneven_edge_couplings.cpp)
 target_link_libraries(sqe_energies PUBLIC sqe::solve)
+# One lane or four of the batched rotation fit: the same bits only if no a * b + c is fused.
+set_source_files_properties(src/quaternion_rotation_fit.cpp PROPERTIES COMPILE_OPTIONS
+                            "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>")

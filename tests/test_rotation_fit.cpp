@@ -197,9 +197,12 @@ TEST(RotationFit, QuaternionFitEqualsTheSvdOnEveryKindOfMatrix) {
     const bool taken = try_quaternion_rotation_3d(F, R);
     quaternion[k % 7] += taken;
     ++total[k % 7];
-    const Eigen::Matrix3d result = closest_rotation_3d(F);
+    Eigen::Matrix3d result;
+    closest_rotations_3d(&F, &result, 1);
     if (taken) EXPECT_EQ(result, R);
     else EXPECT_EQ(R, Eigen::Matrix3d::Constant(7.0));  // untouched
+    const Eigen::Matrix3d single = closest_rotation_3d(F);
+    if (s(1) + s(2) > 1e-3 * s(0)) EXPECT_LT((single - result).norm(), 1e-12);
     EXPECT_NEAR(result.determinant(), 1.0, 1e-14);
     EXPECT_LT((result * result.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
     // The closest rotation's sensitivity is s1 / (s2 + s3) (s3 signed); where it is unique
@@ -233,15 +236,17 @@ TEST(RotationFit, QuaternionFitEqualsTheSvdOnEveryKindOfMatrix) {
   EXPECT_NEAR(closest_rotation_3d(inverted).cwiseProduct(inverted).sum(), 4.0, 1e-14);
 }
 
-TEST(RotationFit, BatchedFitHasTheBitsOfOneCallEach) {
+TEST(RotationFit, BatchedFitDependsOnEachMatrixAloneBitForBit) {
   std::mt19937 rng(29);
   std::vector<Eigen::Matrix3d> F(1003), R(F.size());
   Eigen::Vector3d s;
   for (size_t k = 0; k < F.size(); ++k) F[k] = matrix_of_kind(rng, static_cast<int>(k * 5 % 7), s);
   F[17] = Eigen::Matrix3d::Zero();
-  for (Index count : {Index(1), Index(3), Index(4), Index(1003)}) {
+  std::vector<Eigen::Matrix3d> one(F.size());
+  for (size_t k = 0; k < F.size(); ++k) closest_rotations_3d(&F[k], &one[k], 1);
+  for (Index count : {Index(3), Index(4), Index(1003)}) {
     closest_rotations_3d(F.data(), R.data(), count);
-    for (Index k = 0; k < count; ++k) ASSERT_EQ(R[static_cast<size_t>(k)], closest_rotation_3d(F[static_cast<size_t>(k)])) << k;
+    for (Index k = 0; k < count; ++k) ASSERT_EQ(R[static_cast<size_t>(k)], one[static_cast<size_t>(k)]) << k;
   }
   // Batches starting anywhere (a thread's chunk): the same bits.
   std::vector<Eigen::Matrix3d> shifted(F.size());

@@ -103,16 +103,19 @@ constexpr int kLanes = 4;
 /// tests; the Newton check catches the rest.
 constexpr int kHalleySteps = 4;
 
-/// closest rotations of `lanes` <= kLanes matrices; ok[k] false where the fit is not accepted.
-void quaternion_rotations(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, bool* ok, int lanes) {
-  std::array<Eigen::Matrix3d, kLanes> G;
-  std::array<HornMatrix, kLanes> n;
-  std::array<double, kLanes> c0, c1, l;
-  for (int b = 0; b < kLanes; ++b) {
-    const Eigen::Matrix3d& f = F[b < lanes ? b : 0];
-    const double size = f.squaredNorm();
-    ok[b] = b < lanes && size > 0.0 && std::isfinite(size);
-    G[b] = f * (ok[b] ? 1.0 / std::sqrt(size) : 0.0);
+/// closest rotations of `Lanes` matrices; ok[k] false where the fit is not accepted. Every lane
+/// takes the same operations (this file is compiled without contracting a * b + c into fused
+/// multiply-adds, which a vectorised and a scalar loop could do differently), so one lane and
+/// four give the same bits.
+template <int Lanes>
+void quaternion_rotations(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, bool* ok) {
+  std::array<Eigen::Matrix3d, Lanes> G;
+  std::array<HornMatrix, Lanes> n;
+  std::array<double, Lanes> c0, c1, l;
+  for (int b = 0; b < Lanes; ++b) {
+    const double size = F[b].squaredNorm();
+    ok[b] = size > 0.0 && std::isfinite(size);
+    G[b] = F[b] * (ok[b] ? 1.0 / std::sqrt(size) : 0.0);
     n[b] = horn_matrix(G[b]);
     // det(N - l I) = l^4 - 2 l^2 + c1 l + c0 (|G|_F = 1), c1 = -8 det G.
     c0[b] = horn_determinant(n[b]);
@@ -120,14 +123,14 @@ void quaternion_rotations(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, bool* ok
     l[b] = 1.7320508075688772;
   }
   for (int step = 0; step < kHalleySteps; ++step)
-    for (int b = 0; b < kLanes; ++b) {
+    for (int b = 0; b < Lanes; ++b) {
       const double x = l[b], x2 = x * x;
       const double p = (x2 - 2.0) * x2 + c1[b] * x + c0[b];
       const double dp = (4.0 * x2 - 4.0) * x + c1[b];
       const double ddp = 12.0 * x2 - 4.0;
       l[b] = x - 2.0 * p * dp / (2.0 * dp * dp - p * ddp);
     }
-  for (int b = 0; b < lanes; ++b) {
+  for (int b = 0; b < Lanes; ++b) {
     if (!ok[b]) continue;
     const Eigen::Vector4d v = eigenvector(n[b], l[b]);
     const double size = v.squaredNorm();
@@ -142,20 +145,25 @@ void quaternion_rotations(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, bool* ok
 }  // namespace
 
 bool try_quaternion_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R) {
-  bool ok[kLanes];
-  Eigen::Matrix3d out[kLanes];
-  quaternion_rotations(&F, out, ok, 1);
-  if (ok[0]) R = out[0];
-  return ok[0];
+  bool ok;
+  Eigen::Matrix3d out;
+  quaternion_rotations<1>(&F, &out, &ok);
+  if (ok) R = out;
+  return ok;
 }
 
 void closest_rotations_3d(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, Index count) {
-  for (Index start = 0; start < count; start += kLanes) {
-    const int lanes = static_cast<int>(std::min<Index>(kLanes, count - start));
+  Index start = 0;
+  for (; start + kLanes <= count; start += kLanes) {
     bool ok[kLanes];
-    quaternion_rotations(F + start, R + start, ok, lanes);
-    for (int b = 0; b < lanes; ++b)
+    quaternion_rotations<kLanes>(F + start, R + start, ok);
+    for (int b = 0; b < kLanes; ++b)
       if (!ok[b]) R[start + b] = closest_rotation_3d_by_polar_or_svd(F[start + b]);
+  }
+  for (; start < count; ++start) {  // the same path, one lane
+    bool ok;
+    quaternion_rotations<1>(F + start, R + start, &ok);
+    if (!ok) R[start] = closest_rotation_3d_by_polar_or_svd(F[start]);
   }
 }
 

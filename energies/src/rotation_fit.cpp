@@ -120,8 +120,8 @@ Eigen::Matrix3d closest_rotation_3d_by_polar_or_svd(const Eigen::Matrix3d& F) {
 
 Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F) {
   Eigen::Matrix3d R;
-  if (try_quaternion_rotation_3d(F, R)) return R;
-  return closest_rotation_3d_by_polar_or_svd(F);
+  if (try_polar_rotation_3d(F, R) || try_quaternion_rotation_3d(F, R) || try_completed_polar_rotation_3d(F, R)) return R;
+  return closest_rotation_3d_svd(F);
 }
 
 }  // namespace sqe

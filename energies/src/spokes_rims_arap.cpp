@@ -89,8 +89,11 @@ Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_covariance_transposed(Index i, c
 }
 
 Eigen::Matrix3d SpokesAndRimsArapEnergy::vertex_rotation(Index i, const Eigen::MatrixXd& state) const {
-  // S = U Sigma V^T gives R = V D U^T: the closest rotation to S^T.
-  return closest_rotation_3d(vertex_covariance_transposed(i, state));
+  // S = U Sigma V^T gives R = V D U^T: the closest rotation to S^T (the target cache's path).
+  const Eigen::Matrix3d covariance = vertex_covariance_transposed(i, state);
+  Eigen::Matrix3d R;
+  closest_rotations_3d(&covariance, &R, 1);
+  return R;
 }
 
 std::vector<Eigen::Matrix3d> SpokesAndRimsArapEnergy::vertex_rotations(const Eigen::MatrixXd& state) const {
@@ -122,7 +125,8 @@ std::unique_ptr<const TargetCache> SpokesAndRimsArapEnergy::target_cache(const E
   auto cache = std::make_unique<VertexRotations>();
   cache->rotations.resize(static_cast<size_t>(mesh_.vertex_count()));
   // Each vertex writes its own slot, the covariances of a batch fitted together
-  // (closest_rotations_3d: the bits of vertex_rotation): the same rotations for any thread count.
+  // (closest_rotations_3d: the bits of vertex_rotation, wherever a batch starts): the same
+  // rotations for any thread count.
   tbb::parallel_for(tbb::blocked_range<Index>(0, mesh_.vertex_count()), [&](const tbb::blocked_range<Index>& range) {
     constexpr Index batch = 16;
     Eigen::Matrix3d covariances[batch];

@@ -47,8 +47,8 @@ Eigen::Matrix3d closest_surface_rotation(const Eigen::Matrix3d& F, const Eigen::
   // below, found without an SVD.
   const Eigen::Matrix3d completed = F + rest_normal * deformed_normal.transpose();
   Eigen::Matrix3d R;
-  if (completed.determinant() > 0.0 && try_quaternion_rotation_3d(completed, R)) return R;
   if (try_polar_rotation_3d(completed, R)) return R;
+  if (completed.determinant() > 0.0 && try_quaternion_rotation_3d(completed, R)) return R;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d S = svd.matrixU(), T = svd.matrixV();
   S.col(2) = rest_normal;      // the vanishing singular value is the last one

@@ -1,10 +1,10 @@
 #pragma once
 // The local step of every ARAP energy: the rotation closest to a 2 x 2 or 3 x 3 matrix. Closed
-// form in 2D; in 3D the largest eigenvector of Horn's quaternion matrix (a fixed number of
-// Halley steps on its characteristic polynomial, several matrices at once) polished by Newton
-// steps on the rotations, then the scaled Newton iteration for the polar factor (of a completed
-// matrix for nearly flat or inverted ones), with the SVD as the last fallback (strong
-// reflections, rank < 2, zero).
+// form in 2D; in 3D the scaled Newton iteration for the polar factor (well-conditioned
+// matrices, of a completed matrix for nearly flat or inverted ones) and the largest eigenvector
+// of Horn's quaternion matrix (a fixed number of Halley steps on its characteristic polynomial,
+// several matrices at once, polished by a Newton step on the rotations: flat and inverted ones),
+// with the SVD as the last fallback (strong reflections, rank < 2, zero).
 #include <Eigen/Core>
 
 #include "sqe/types.h"
@@ -28,19 +28,22 @@ Eigen::Vector2d singular_values(const Eigen::Matrix2d& F);
 /// The rotation closest to F (3 x 3) in the Frobenius norm with det = +1: in the SVD
 /// F = S Sigma T^T, R = S D T^T with D = diag(1, 1, sign det(S T^T)) — for an inverted F
 /// (det < 0) the column of the smallest singular value is negated, so the result is a rotation,
-/// never a reflection. First try_quaternion_rotation_3d (flat, inverted and well-conditioned F
-/// alike), where it declines closest_rotation_3d_by_polar_or_svd. Equal to the SVD's to
-/// round-off (not bit for bit); the same bits as closest_rotations_3d. No heap allocation. (Not
-/// an overload of the planar closest_rotation: an Eigen expression argument would make the call
-/// ambiguous.)
+/// never a reflection. Tried in turn: try_polar_rotation_3d (det F > 1e-6 |F|_F^3: the polar
+/// factor, a few Newton steps where F is well conditioned), try_quaternion_rotation_3d (flat and
+/// inverted F), try_completed_polar_rotation_3d, the SVD. Equal to the SVD's to round-off (not
+/// bit for bit). No heap allocation. (Not an overload of the planar closest_rotation: an Eigen
+/// expression argument would make the call ambiguous.)
 Eigen::Matrix3d closest_rotation_3d(const Eigen::Matrix3d& F);
 
-/// closest_rotation_3d of `count` matrices: R[k] for F[k], k < count, bit for bit the same as
-/// one call each (the quaternion fit runs four matrices in the lanes of one computation, and no
-/// lane depends on another), about twice as fast per matrix. F and R must not overlap.
+/// The closest rotations of `count` matrices, R[k] for F[k], quaternion path first (four matrices
+/// in the lanes of one computation), closest_rotation_3d_by_polar_or_svd where it declines: for
+/// flat matrices (the covariances of nearly planar one-rings) about half the time of
+/// closest_rotation_3d. R[k] depends on F[k] alone, bit for bit (not on count or on where a
+/// batch starts: one lane and four take the same operations). Equal to closest_rotation_3d to
+/// round-off. F and R must not overlap.
 void closest_rotations_3d(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, Index count);
 
-/// The quaternion path of closest_rotation_3d: R(q) for the eigenvector q of the largest
+/// The quaternion path of closest_rotations_3d (and closest_rotation_3d's second): R(q) for the eigenvector q of the largest
 /// eigenvalue of Horn's matrix N(F) (q^T N q = tr(R(q)^T F)), from the adjugate of N - l I at
 /// l from four Halley steps, then Newton steps on the rotations (one, nearly always; at most
 /// three). True and R set where the Newton steps' Hessian tr(M) I - sym(M) (M = R^T F / |F|_F)
@@ -50,11 +53,11 @@ void closest_rotations_3d(const Eigen::Matrix3d* F, Eigen::Matrix3d* R, Index co
 /// Halley not converged).
 bool try_quaternion_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
 
-/// closest_rotation_3d without the quaternion path: try_polar_rotation_3d, then
+/// The fallback of closest_rotations_3d: try_polar_rotation_3d, then
 /// try_completed_polar_rotation_3d, then the SVD.
 Eigen::Matrix3d closest_rotation_3d_by_polar_or_svd(const Eigen::Matrix3d& F);
 
-/// The polar path of closest_rotation_3d_by_polar_or_svd: true and R = the orthogonal polar factor of F when
+/// The polar path of closest_rotation_3d: true and R = the orthogonal polar factor of F when
 /// det F > 1e-6 |F|_F^3 and the Newton iteration converged (then R is the closest rotation);
 /// false, R untouched, otherwise.
 bool try_polar_rotation_3d(const Eigen::Matrix3d& F, Eigen::Matrix3d& R);
