@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""The `sqe` program timed as users run it: whole runs and stage by stage (docs/benchmarks.md).
+
+For every task (mesh x command) and thread count, `rounds` interleaved rounds: each round runs
+every program (the build under test and, with --baseline, another build) once per thread
+count, in turn. Per run: the wall time, the CPU time of the process (user + sys: on a loaded
+machine the steadier figure) and the report's stage timers (read, validate, assembly,
+factorization, solve, write, total). The table gives medians over the rounds, and with
+--baseline the median of the per-round ratios this / baseline. The machine's load (1-minute
+average) is printed before and after.
+
+Tasks: surface deformation (arap-spokes and arap, --iterations K; handles: the lowest 10 % of
+the vertices along the longest axis fixed, the highest 10 % moved by 0.2 of its length), and
+parametrisation of disks (lscm; arap with --iterations K). Per-iteration figures are
+(assembly + solve) / K: assembly holds the local steps, solve the back-substitutions.
+
+    python3 bench/program_table.py [--sqe build/cli/sqe] [--baseline OTHER_SQE [--baseline-libs DIR]]
+        [--data $SQE_DATA_DIR] [--rounds 5] [--iterations 10] [--threads 1,2] [--tasks lscm,arap-spokes,...]
+"""
+import argparse
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+SURFACES = ["public/closed_nefertiti_100k.obj", "public/closed_armadillo_29k.obj"]
+DISKS = ["public/disk_camelhead.off", "public/disk_horse_cut.obj"]
+STAGES = ["read", "validate", "assembly", "factorization", "solve", "write", "total"]
+
+
+def read_vertices(path):
+    """Vertex positions of an OBJ or OFF file (the handles' source)."""
+    vertices = []
+    with open(path) as f:
+        if path.endswith(".obj"):
+            for line in f:
+                if line.startswith("v "):
+                    vertices.append([float(x) for x in line.split()[1:4]])
+        else:
+            lines = [l for l in f.read().split("\n") if l.strip() and not l.startswith("#")]
+            count = int(lines[1].split()[0])
+            vertices = [[float(x) for x in l.split()[:3]] for l in lines[2:2 + count]]
+    return vertices
+
+
+def write_handles(mesh, out):
+    vertices = read_vertices(mesh)
+    extent = [max(v[a] for v in vertices) - min(v[a] for v in vertices) for a in range(3)]
+    axis = extent.index(max(extent))
+    low = min(v[axis] for v in vertices)
+    with open(out, "w") as f:
+        for i, v in enumerate(vertices):
+            t = (v[axis] - low) / extent[axis]
+            if t < 0.1 or t > 0.9:
+                w = list(v)
+                if t > 0.9:
+                    w[(axis + 1) % 3] += 0.2 * extent[axis]
+                f.write("%d %.17g %.17g %.17g\n" % (i, w[0], w[1], w[2]))
+
+
+def tasks(data, names, iterations, folder):
+    out = []
+    for rel in SURFACES:
+        mesh = os.path.join(data, rel)
+        if not os.path.exists(mesh):
+            continue
+        handles = os.path.join(folder, os.path.basename(rel) + ".handles.txt")
+        write_handles(mesh, handles)
+        for energy in ("arap-spokes", "arap"):
+            if energy in names:
+                out.append((f"{os.path.basename(rel)} {energy}", iterations,
+                            ["deform", mesh, "--handles", handles, "--energy", energy, "--iterations", str(iterations)], ".obj"))
+    for rel in DISKS:
+        mesh = os.path.join(data, rel)
+        if not os.path.exists(mesh):
+            continue
+        if "lscm" in names:
+            out.append((f"{os.path.basename(rel)} lscm", 0, ["parametrize", mesh, "--method", "lscm"], ".obj"))
+        if "arap-param" in names:
+            out.append((f"{os.path.basename(rel)} arap param.", iterations,
+                        ["parametrize", mesh, "--method", "arap", "--iterations", str(iterations)], ".obj"))
+    return out
+
+
+def run_once(program, libs, args, threads, folder, suffix):
+    out, report = os.path.join(folder, "out" + suffix), os.path.join(folder, "report.json")
+    env = dict(os.environ)
+    if libs:
+        env["LD_LIBRARY_PATH"] = libs
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    subprocess.run([program] + args + ["--threads", str(threads), "--out", out, "--report", report], env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    with open(report) as f:
+        timings = json.load(f)["timings"]
+    timings["wall"] = wall
+    timings["cpu"] = after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
+    return timings
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sqe", default="build/cli/sqe")
+    parser.add_argument("--baseline", help="another sqe program to compare against, run in the same rounds")
+    parser.add_argument("--baseline-libs", help="LD_LIBRARY_PATH for the baseline (a build's shared libraries)")
+    parser.add_argument("--data", default=os.environ.get("SQE_DATA_DIR", "../shared/data"))
+    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--iterations", type=int, default=10)
+    parser.add_argument("--threads", default="1,2")
+    parser.add_argument("--tasks", default="lscm,arap-spokes,arap,arap-param")
+    a = parser.parse_args()
+    threads = [int(t) for t in a.threads.split(",")]
+    programs = [("this", a.sqe, None)] + ([("baseline", a.baseline, a.baseline_libs)] if a.baseline else [])
+    print(f"load before: {os.getloadavg()[0]:.1f}")
+    with tempfile.TemporaryDirectory() as folder:
+        rows = []
+        for name, iterations, args, suffix in tasks(a.data, a.tasks.split(","), a.iterations, folder):
+            runs = {(p, t): [] for p, _, _ in programs for t in threads}
+            for r in range(a.rounds):
+                order = programs if r % 2 == 0 else programs[::-1]
+                for t in threads:
+                    for p, program, libs in order:
+                        runs[(p, t)].append(run_once(program, libs, args, t, folder, suffix))
+            for t in threads:
+                this = runs[("this", t)]
+                med = {k: statistics.median(x[k] for x in this) for k in STAGES + ["wall", "cpu"]}
+                per_iteration = (statistics.median((x["assembly"] + x["solve"]) / iterations for x in this) if iterations else None)
+                ratio = ""
+                if a.baseline:
+                    base = runs[("baseline", t)]
+                    ratio = " / ".join("%.3f" % statistics.median(x[k] / max(y[k], 1e-12) for x, y in zip(this, base))
+                                       for k in ("wall", "cpu", "assembly", "solve"))
+                rows.append((name, t, med, per_iteration, ratio))
+        print(f"load after: {os.getloadavg()[0]:.1f}\n")
+        head = "| task | threads | wall (s) | CPU (s) | " + " | ".join(STAGES) + " | per iteration (ms) |"
+        if a.baseline:
+            head += " this / baseline: wall / CPU / assembly / solve |"
+        print(head)
+        print("|---|---:|" + "---:|" * (len(STAGES) + 3) + ("---|" if a.baseline else ""))
+        for name, t, med, per_iteration, ratio in rows:
+            cells = [name, str(t), "%.3f" % med["wall"], "%.3f" % med["cpu"]] + ["%.3f" % med[k] for k in STAGES]
+            cells.append("%.1f" % (1e3 * per_iteration) if per_iteration is not None else "")
+            if a.baseline:
+                cells.append(ratio)
+            print("| " + " | ".join(cells) + " |")
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
