@@ -9,7 +9,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
 add_library(sqe_cli_library STATIC run.cpp run_options.cpp run_file.cpp report.cpp command_run.cpp iteration_options.cpp deform_command.cpp parametrize_command.cpp
-  render_command.cpp figure_options.cpp demo_command.cpp check_command.cpp progress.cpp input_mesh.cpp
+  render_command.cpp figure_options.cpp demo_command.cpp check_command.cpp mesh_quality_options.cpp progress.cpp input_mesh.cpp
   flow_command.cpp select_command.cpp registry_commands.cpp version.cpp)
 add_library(sqe::cli ALIAS sqe_cli_library)
 target_include_directories(sqe_cli_library PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -25,6 +25,12 @@ if(TARGET sqe::references)
   target_sources(sqe_cli_library PRIVATE compare_command.cpp method_spec.cpp reference_gap.cpp)
   target_link_libraries(sqe_cli_library PUBLIC sqe::references)
   target_compile_definitions(sqe_cli_library PUBLIC SQE_WITH_REFERENCES)
+endif()
+# `sqe edit`: only in a build with the editor (cpp-httplib, three.js).
+if(TARGET sqe::editor)
+  target_sources(sqe_cli_library PRIVATE edit_command.cpp)
+  target_link_libraries(sqe_cli_library PUBLIC sqe::editor)
+  target_compile_definitions(sqe_cli_library PUBLIC SQE_WITH_EDITOR)
 endif()
 target_compile_options(sqe_cli_library PRIVATE -Wall -Wextra -Wpedantic)
 

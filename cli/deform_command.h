@@ -3,6 +3,7 @@
 #include <string>
 
 #include "figure_options.h"
+#include "mesh_quality_options.h"
 #include "report.h"
 #include "run_options.h"
 
@@ -27,6 +28,7 @@ struct DeformRequest {
   bool scale_invariant = false;       // alias of beta_normalization = "scale"
   std::string beta_normalization;     // empty: paper (scale with scale_invariant)
   bool triangulate = false;
+  MeshQualityChoice quality;  // --min-quality, --allow-slivers (tets): the rule of sqe check
   std::string init;               // empty: asap (planar arap), rigid-fit (surface)
   std::string png_path;           // empty: no figure (.png or .svg)
   FigureRequest figure = FigureRequest::seen_from("30,20");  // --png's size, font, clipping, camera
@@ -40,7 +42,7 @@ struct DeformRequest {
   int sweeps = 1;                           // arap, coupled local step: passes per step
   // The subcommand and its line of --help (DeclaredCommand).
   static constexpr const char* command = "deform";
-  static constexpr const char* summary = "deform a planar mesh or a surface with handles";
+  static constexpr const char* summary = "deform a planar mesh, a surface or a tet mesh with handles";
 };
 
 /// Declares deform's options (flags, run-file keys, report config) bound to `request`: the one

@@ -45,9 +45,9 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
   o.add("handles", r.handles_path, "handles file: its vertices are marked", "FILE");
   o.add("titles", r.titles, "panel titles, comma-separated (default: the file names)", "a,b,...");
   o.add("energy", r.energy,
-        "--field energy: colour by this per-element energy's density; planar " + energy_choices(MeshKind::planar) +
-            " (asap), surfaces " + energy_choices(MeshKind::surface) + " (arap), tets " + energy_choices(MeshKind::tet) +
-            " (arap)",
+        "--field energy: colour by this per-element energy's density; planar " + per_element_energy_names(MeshKind::planar) +
+            " (asap), surfaces " + per_element_energy_names(MeshKind::surface) + " (arap), tets " +
+            per_element_energy_names(MeshKind::tet) + " (arap)",
         "NAME[:key=value,...]");
   o.add("field", r.field,
         "colour by: energy (--energy's density), isometric (max(sigma1, 1/sigma_min)) or conformal "

@@ -1,6 +1,7 @@
 #include "call_options.h"
 
 #include "array_checks.h"
+#include "sqe/apps/option_names.h"
 #include "sqe/errors.h"
 
 namespace sqe::python {
@@ -28,11 +29,38 @@ LocalGlobalOptions with_local_step(LocalGlobalOptions iteration, const std::stri
   return iteration;
 }
 
-SmoothingNormOptions norm_of(double beta, bool scale_invariant) {
+SmoothingNormOptions norm_of(double beta, bool scale_invariant, const std::string& beta_normalization) {
   SmoothingNormOptions norm;
   norm.beta = beta;
-  norm.scale_invariant = scale_invariant;
+  if (beta_normalization.empty()) {
+    norm.normalization = scale_invariant ? BetaNormalization::scale : BetaNormalization::paper;
+    return norm;
+  }
+  norm.normalization = parse_name<BetaNormalization>(beta_normalization);
+  if (scale_invariant && norm.normalization != BetaNormalization::scale)
+    throw InvalidArgument("scale_invariant=True means beta_normalization=\"scale\"; it cannot be combined with "
+                          "beta_normalization=\"" + beta_normalization + "\"");
   return norm;
+}
+
+BetaChoice beta_choice(const std::variant<double, std::string>& beta) {
+  if (const double* value = std::get_if<double>(&beta)) return BetaChoice{*value, false};
+  const std::string& word = std::get<std::string>(beta);
+  if (word != "auto") throw InvalidArgument("beta must be a number in [0, 1) or \"auto\", got \"" + word + "\"");
+  return BetaChoice{0.0, true};
+}
+
+std::optional<BetaSearchOptions> beta_search_of(const BetaChoice& beta, const std::optional<double>& beta_max,
+                                                const std::optional<double>& beta_tolerance) {
+  if (!beta.automatic) {
+    if (beta_max || beta_tolerance) throw InvalidArgument("beta_max and beta_tolerance apply only with beta=\"auto\"");
+    return std::nullopt;
+  }
+  BetaSearchOptions search;
+  if (beta_max) search.beta_max = *beta_max;
+  if (beta_tolerance) search.tolerance = *beta_tolerance;
+  check_beta_search(search);
+  return search;
 }
 
 EnergyDescription chosen_energy(const std::string& text, MeshKind kind, EnergyParameters& parameters) {
