@@ -2,6 +2,7 @@
 // `sqe deform`: one planar or surface deformation from files, with its report.
 #include <string>
 
+#include "figure_options.h"
 #include "mesh_quality_options.h"
 #include "report.h"
 #include "run_options.h"
@@ -29,7 +30,8 @@ struct DeformRequest {
   bool triangulate = false;
   MeshQualityChoice quality;  // --min-quality, --allow-slivers (tets): the rule of sqe check
   std::string init;               // empty: asap (planar arap), rigid-fit (surface)
-  std::string png_path;           // empty: no figure (.png or .svg), planar only
+  std::string png_path;           // empty: no figure (.png or .svg)
+  FigureRequest figure = FigureRequest::seen_from("30,20");  // --png's size, font, clipping, camera
   std::string soft_handles_path;  // surfaces: soft handles "index x y z"
   double soft_weight = 1e3;
   int iterations = -1;        // arap: exact steps (>= 0) or -1: until tolerance

@@ -80,7 +80,7 @@ if(TARGET sqe::render)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCES
-    test_render.cpp)
+    test_render.cpp test_figure_options.cpp)
   # The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
   find_package(TinyGLTF CONFIG QUIET)
   if(TinyGLTF_FOUND)
@@ -124,6 +124,11 @@ if(TARGET sqe_cli)
   # `sqe compare` exists when the program links sqe::references.
   if(TARGET sqe::references)
     target_sources(sqe_cli_tests PRIVATE test_cli_compare.cpp)
+  endif()
+  # The figure options, checked on the PNGs' pixels (read back with Cairo).
+  if(TARGET sqe::render)
+    target_sources(sqe_cli_tests PRIVATE test_cli_figures.cpp)
+    target_link_libraries(sqe_cli_tests PRIVATE PkgConfig::CAIRO)
   endif()
   # A program that registers its own energy and runs the command line (examples/custom_energy_cli.cpp).
   if(TARGET example_custom_energy_cli)
