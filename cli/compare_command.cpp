@@ -5,6 +5,7 @@
 // distance to the Ceres optimum and the time.
 #include <chrono>
 #include <filesystem>
+#include <map>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -24,6 +25,7 @@
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
+#include "sqe/io/file_names.h"
 #include "sqe/io/handles_io.h"
 #include "sqe/mesh_validation.h"
 #include "sqe/parallelism.h"
@@ -35,6 +37,9 @@
 
 namespace sqe::cli {
 namespace {
+
+/// The result file of a method in --out-dir: its spec without ':' and '=' ("arap_beta0.2.obj").
+std::string result_file_name(const MethodSpec& spec) { return file_name_part(spec.text) + ".obj"; }
 
 using Clock = std::chrono::steady_clock;
 
@@ -292,7 +297,14 @@ void run_compare(CompareRequest& r, RunOptions& o) {
   auto file_of = [&](const std::string& name) { return (std::filesystem::path(r.out_dir) / name).string(); };
   if (!r.out_dir.empty()) {
     outputs.add_folder(r.out_dir, "--out-dir");
-    for (const MethodSpec& spec : specs) outputs.add_output(file_of(spec.text + ".obj"), "--out-dir result");
+    std::map<std::string, std::string> method_of_file;  // two specs may not share a file
+    for (const MethodSpec& spec : specs) {
+      const std::string name = result_file_name(spec);
+      const auto [it, inserted] = method_of_file.emplace(name, spec.text);
+      if (!inserted)
+        throw UsageError("--methods: '" + it->second + "' and '" + spec.text + "' would both write " + name);
+      outputs.add_output(file_of(name), "--out-dir result");
+    }
     outputs.add_output(file_of("compare.json"), "--out-dir table");
     outputs.add_output(file_of("compare.png"), "--out-dir figure");
     check_figure_size(file_of("compare.png"), static_cast<long long>(specs.size()));
@@ -345,7 +357,8 @@ void run_compare(CompareRequest& r, RunOptions& o) {
                          {"distance_to_ceres", number_or_null(row.distance)},
                          {"iterations", row.iterations},
                          {"converged", row.converged},
-                         {"seconds", row.seconds}});
+                         {"seconds", row.seconds},
+                         {"file", r.out_dir.empty() ? Json() : Json(result_file_name(row.spec))}});
   }
   Json report{{"command", "compare"}, {"mesh", r.mesh_path}, {"parametrize", r.parametrize},
               {r.parametrize ? "pins" : "handles", r.parametrize ? r.pins_path : r.handles_path}, {"methods", table},
@@ -357,7 +370,7 @@ void run_compare(CompareRequest& r, RunOptions& o) {
       Mesh result = mesh;
       if (r.parametrize) result.uv = row.positions;  // the surface with its UVs as vt
       else result.vertices = row.positions;
-      write_mesh(outputs, file_of(row.spec.text + ".obj"), result);
+      write_mesh(outputs, file_of(result_file_name(row.spec)), result);
       RenderPanel panel;
       panel.title = row.spec.text;
       panel.mesh.vertices = row.positions;  // the deformed shape or the UV layout

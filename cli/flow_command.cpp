@@ -183,8 +183,9 @@ void run_flow(FlowRequest& r, RunOptions& o) {
     const ShapeQuality q = shape_quality(mesh, x);
     const std::vector<ElementField> fields{{"isometric", q.isometric},
                                            {"flipped", flipped_field(q.flipped, mesh.element_count())}};
-    write_mesh(outputs, in_dir(frame_name(step) + frame_ext), frame, fields);
-    write_vtu(outputs, in_dir(frame_name(step) + ".vtu"), frame, fields);
+    const std::vector<PointField> displacement{displacement_field(mesh, x)};
+    write_mesh(outputs, in_dir(frame_name(step) + frame_ext), frame, fields, UnstorableUv::drop, displacement);
+    write_mesh(outputs, in_dir(frame_name(step) + ".vtu"), frame, fields, UnstorableUv::drop, displacement);
     collection.emplace_back(time, frame_name(step) + ".vtu");
   };
   write_frame(0, 0.0, mesh.vertices);
@@ -203,7 +204,8 @@ void run_flow(FlowRequest& r, RunOptions& o) {
   Mesh final_mesh = mesh;
   final_mesh.vertices = result.positions;
   write_mesh(outputs, final_path, final_mesh,
-             {{"isometric", result.quality.isometric}, {"flipped", flipped_field(result.quality.flipped, mesh.element_count())}});
+             {{"isometric", result.quality.isometric}, {"flipped", flipped_field(result.quality.flipped, mesh.element_count())}},
+             UnstorableUv::drop, {displacement_field(mesh, result.positions)});
   write_pvd(outputs, in_dir("flow.pvd"), collection);
   if (r.png) {
     RenderOptions render;

@@ -52,6 +52,7 @@ sqe_test_program(sqe_io_tests LINKS sqe::io SOURCE_DIR SOURCES
   test_mesh_io.cpp
   test_mesh_io_hostile.cpp
   test_mesh_io_meshio.cpp
+  test_mesh_io_roundtrip.cpp
   test_gmsh_reader.cpp
   test_boundary_surface.cpp
   test_text_tokenizer.cpp

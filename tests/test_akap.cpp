@@ -14,7 +14,6 @@
 #include "sqe/gradient_operator.h"
 #include "sqe/io/handle_paths_io.h"
 #include "sqe/io/mesh_io.h"
-#include "sqe/io/vtk_collection.h"
 #include "sqe/smoothing_norm.h"
 #include "test_support.h"
 
@@ -485,7 +484,7 @@ TEST(FlowFrames, MeshioReadsTheVtuFramesWithTheirCellFields) {
     Eigen::VectorXd field(mesh.element_count());
     for (Index t = 0; t < field.size(); ++t) field(t) = 1.0 + t / 3.0;
     OutputFiles files;
-    write_vtu(files, path, mesh, {{"isometric", field}});
+    write_mesh(files, path, mesh, {{"isometric", field}});
     files.commit();
     std::string text;
     FILE* pipe = popen(("/usr/bin/python3 " + std::string(SQE_SOURCE_DIR) + "/tests/tools/meshio_summary.py '" + path + "' 2>&1").c_str(), "r");

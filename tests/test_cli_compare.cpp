@@ -2,6 +2,7 @@
 // (Ceres' ARAP optimum is where local/global ARAP converges at beta 0; the injective reference has
 // no flips where ARAP folds), outputs written together, bad method lists refused before any work.
 #include <filesystem>
+#include <set>
 #include <fstream>
 
 #include "sqe/io/mesh_io.h"
@@ -39,10 +40,14 @@ TEST_F(CliCompare, TableAgreesWithWhatTheMethodsAre) {
                              " --methods asap,asap:beta=0.4,arap:iterations=400,ceres-arap,ceres-injective --out-dir " + dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("ceres-injective"), std::string::npos) << run.output;
-  for (const char* file : {"asap.obj", "asap:beta=0.4.obj", "arap:iterations=400.obj", "ceres-arap.obj",
-                           "ceres-injective.obj", "compare.json", "compare.png"})
-    EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  // File names without ':' and '=' (Windows refuses both, shells quote '='); no other files.
+  const std::set<std::string> expected = {"asap.obj",        "asap_beta0.4.obj",    "arap_iterations400.obj", "ceres-arap.obj",
+                                          "ceres-injective.obj", "compare.json", "compare.png"};
+  std::set<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) found.insert(entry.path().filename().string());
+  EXPECT_EQ(found, expected);
   const Json report = read_json(dir + "/compare.json");
+  EXPECT_EQ((*row_of(report, "asap:beta=0.4"))["file"], "asap_beta0.4.obj");
   const Json* arap = row_of(report, "arap:iterations=400");
   const Json* ceres = row_of(report, "ceres-arap");
   const Json* injective = row_of(report, "ceres-injective");

@@ -190,7 +190,8 @@ TEST(MeshIo, UvSurvivesPlyAndVtk) {
   EXPECT_EQ(back.uv, mesh.uv);
   write_vtk(test::temp_path("uv.vtk"), mesh);
   const std::string vtk = read_text(test::temp_path("uv.vtk"));
-  EXPECT_NE(vtk.find("POINT_DATA 9\nFIELD FieldData 1\nuv 2 9 double\n0 0\n"), std::string::npos) << vtk;
+  EXPECT_NE(vtk.find("POINT_DATA 9\nTEXTURE_COORDINATES uv 2 double\n0 0\n"), std::string::npos) << vtk;
+  EXPECT_EQ(read_mesh(test::temp_path("uv.vtk")).mesh.uv, mesh.uv);
 }
 
 TEST(MeshIo, PlyReaderTakesTheUsualTextureCoordinateNames) {
@@ -211,7 +212,7 @@ TEST(MeshIo, FormatsWithoutUvRefuseToDropThemUnlessTold) {
   mesh.uv = mesh.vertices;
   const std::string off = test::temp_path("uv.off");
   EXPECT_EQ(error_of([&] { write_off(off, mesh); }),
-            off + ": OFF cannot store the mesh's texture coordinates (uv); write .obj, .ply or .vtk to keep them");
+            off + ": OFF cannot store the mesh's texture coordinates (uv); write .obj, .ply, .vtk or .vtu to keep them");
   EXPECT_THROW(write_mesh(off, mesh, {}, UnstorableUv::refuse), InvalidArgument);
   EXPECT_THROW(write_medit(test::temp_path("uv.mesh"), mesh), InvalidArgument);
   write_mesh(off, mesh);  // default: a deformed copy of a textured input keeps its geometry

@@ -80,24 +80,61 @@ class MeshIoMeshio : public ::testing::TestWithParam<std::string> {};
 TEST_P(MeshIoMeshio, ReadsGeometryUvAndFields) {
   const std::string python = python_with_meshio();
   if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
-  const Mesh mesh = textured_surface();
-  const Eigen::VectorXd energy = Eigen::VectorXd::LinSpaced(mesh.element_count(), 0.5, 2.0);
   const std::string format = GetParam();
+  Mesh mesh = textured_surface();
+  // meshio 5's legacy VTK reader refuses TEXTURE_COORDINATES (ParaView's texture coordinates),
+  // and STL has no UVs: those two are read without them (.vtu carries the UVs for meshio).
+  if (format == "vtk" || format == "stl") mesh.uv.resize(0, 0);
+  const Eigen::VectorXd energy = Eigen::VectorXd::LinSpaced(mesh.element_count(), 0.5, 2.0);
   const std::string path = test::temp_path("meshio." + format);
   write_mesh(path, mesh, {{"energy", energy}});
   const MeshioView view = read_with_meshio(python, path);
-  expect_rows(view, "points", mesh.vertices);
+  if (format != "stl") expect_rows(view, "points", mesh.vertices);
+  if (format == "stl") return;  // meshio numbers STL's welded vertices its own way: positions per corner below
   expect_rows(view, "cells triangle", mesh.elements.cast<double>());
   if (format == "ply") {  // u and v come as two scalar point arrays
     expect_rows(view, "point_data u", mesh.uv.col(0));
     expect_rows(view, "point_data v", mesh.uv.col(1));
-  } else {
+  } else if (format != "vtk") {
     expect_rows(view, format == "obj" ? "point_data obj:vt" : "point_data uv", mesh.uv);
   }
   if (format != "obj") expect_rows(view, "cell_data energy", energy);
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, MeshIoMeshio, ::testing::Values("obj", "ply", "vtk"));
+INSTANTIATE_TEST_SUITE_P(Formats, MeshIoMeshio, ::testing::Values("obj", "ply", "vtk", "vtu", "stl"));
+
+TEST(MeshioStl, EachCornerHasItsPosition) {
+  const std::string python = python_with_meshio();
+  if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
+  Mesh mesh = textured_surface();
+  const std::string path = test::temp_path("corners.stl");
+  write_mesh(path, mesh);
+  const MeshioView view = read_with_meshio(python, path);
+  const auto& points = view.sections.at("points");
+  const auto& cells = view.sections.at("cells triangle");
+  ASSERT_EQ(cells.size(), static_cast<size_t>(mesh.element_count())) << view.raw;
+  ASSERT_EQ(points.size(), static_cast<size_t>(mesh.vertex_count())) << view.raw;  // meshio welds too
+  for (Index t = 0; t < mesh.element_count(); ++t)
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(points[static_cast<size_t>(cells[t][a])][c], mesh.vertices(mesh.elements(t, a), c)) << t;
+}
+
+TEST(MeshioVtk, DisplacementVectorsAndTetFieldsOfAVtuAndVtk) {
+  const std::string python = python_with_meshio();
+  if (python.empty()) GTEST_SKIP() << "python3 with meshio (Debian: python3-meshio) is absent; skipping";
+  const Mesh box = tet_box(2, 2, 1);
+  Eigen::MatrixXd moved = box.vertices;
+  moved.col(0) *= 1.25;
+  const PointField displacement = displacement_field(box, moved);
+  for (const char* ext : {"vtk", "vtu"}) {
+    const std::string path = test::temp_path(std::string("displaced.") + ext);
+    write_mesh(path, box, {}, UnstorableUv::drop, {displacement});
+    const MeshioView view = read_with_meshio(python, path);
+    expect_rows(view, "cells tetra", box.elements.cast<double>());
+    expect_rows(view, "point_data displacement", displacement.values);
+  }
+}
 
 /// A tet box with distinct, non-round coordinates (so no vertex can be matched by accident).
 Mesh skewed_box() {

@@ -13,4 +13,15 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+std::string file_name_part(const std::string& text) {
+  std::string name;
+  for (char c : text) {
+    if (c == '=') continue;
+    const bool kept = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
+                      c == '+' || c == '-';
+    name.push_back(kept ? c : '_');
+  }
+  return name;
+}
+
 }  // namespace sqe

@@ -622,6 +622,7 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
   const size_t k = raw.tetrahedral ? 4 : 3;
   std::vector<std::array<long, 4>> elements;
   std::vector<long> lines;
+  std::vector<size_t> source;  // the raw element each element comes from
   long polygons = 0;
   for (size_t f = 0; f < raw.elements.size(); ++f) {
     const auto& e = raw.elements[f];
@@ -638,6 +639,7 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
     if (k == 4) {
       elements.push_back({e[0], e[1], e[2], e[3]});
       lines.push_back(line);
+      source.push_back(f);
       continue;
     }
     if (e.size() > 3) {
@@ -651,10 +653,12 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
       for (size_t a = 1; a + 1 < e.size(); ++a) {
         elements.push_back({e[0], e[a], e[a + 1], -1});
         lines.push_back(line);
+        source.push_back(f);
       }
     } else {
       elements.push_back({e[0], e[1], e[2], -1});
       lines.push_back(line);
+      source.push_back(f);
     }
   }
   if (polygons > 0) raw.notes.push_back("fan-triangulated " + std::to_string(polygons) + " convex polygons");
@@ -671,6 +675,12 @@ ReadResult finish_mesh(const std::string& path, RawMesh raw, const ReadOptions& 
     mesh.uv.resize(nv, 2);
     for (long i = 0; i < nv; ++i) mesh.uv.row(i) << raw.uv[i][0], raw.uv[i][1];
   }
+  for (const ElementField& field : raw.element_fields) {
+    ElementField kept{field.name, Eigen::VectorXd(static_cast<Index>(source.size()))};
+    for (size_t f = 0; f < source.size(); ++f) kept.values(static_cast<Index>(f)) = field.values(static_cast<Index>(source[f]));
+    result.element_fields.push_back(std::move(kept));
+  }
+  result.point_fields = std::move(raw.point_fields);
   return result;
 }
 
@@ -688,7 +698,10 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
     else if (ext == "mesh") raw = read_medit(path);
     else if (ext == "node" || ext == "ele") raw = read_tetgen(path);
     else if (ext == "msh") raw = io_detail::read_gmsh(path);
-    else throw ParseError(path + ": unknown mesh format '." + ext + "' (known: .obj .off .ply .mesh .node/.ele .msh)");
+    else if (ext == "vtk") raw = io_detail::read_legacy_vtk(path);
+    else if (ext == "vtu") raw = io_detail::read_vtu(path);
+    else if (ext == "stl") raw = io_detail::read_stl(path);
+    else throw ParseError(path + ": unknown mesh format '." + ext + "' (known: .obj .off .ply .mesh .node/.ele .msh .stl .vtk .vtu)");
     return finish_mesh(path, std::move(raw), options);
   } catch (const std::bad_alloc&) {
     throw ParseError(path + ": out of memory while reading the mesh");

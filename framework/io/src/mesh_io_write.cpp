@@ -1,3 +1,4 @@
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
 #include <functional>
@@ -48,7 +49,7 @@ bool has_uv(const Mesh& mesh) { return mesh.uv.rows() == mesh.vertex_count() && 
 void check_uv_storable(const std::string& path, const Mesh& mesh, UnstorableUv uv, const char* format) {
   if (uv == UnstorableUv::refuse && has_uv(mesh))
     throw InvalidArgument(path + ": " + format +
-                          " cannot store the mesh's texture coordinates (uv); write .obj, .ply or .vtk to keep them");
+                          " cannot store the mesh's texture coordinates (uv); write .obj, .ply, .vtk or .vtu to keep them");
 }
 
 void write_position(std::ostream& out, const Mesh& mesh, Index v) {
@@ -153,8 +154,43 @@ void medit(OutputFiles* files, const std::string& path, const Mesh& mesh, Unstor
   });
 }
 
-void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields) {
+void stl(OutputFiles* files, const std::string& path, const Mesh& input, UnstorableUv uv) {
+  const SurfaceToWrite surface = surface_to_write(path, input, {});
+  const Mesh& mesh = surface.mesh();
+  check_uv_storable(path, mesh, uv, "STL");
+  emit(files, path, [&](std::ostream& out) {
+    out << "solid " << written_by(files) << "\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      Eigen::Vector3d corner[3];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) corner[a](c) = c < mesh.dimension() ? mesh.vertices(mesh.elements(t, a), c) : 0.0;
+      Eigen::Vector3d normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
+      if (normal.norm() > 0.0) normal.normalize();
+      out << "facet normal " << normal(0) << " " << normal(1) << " " << normal(2) << "\nouter loop\n";
+      for (const auto& p : corner) out << "vertex " << p(0) << " " << p(1) << " " << p(2) << "\n";
+      out << "endloop\nendfacet\n";
+    }
+    out << "endsolid\n";
+  });
+}
+
+void check_point_fields(const std::string& path, const Mesh& mesh, const std::vector<PointField>& fields) {
+  for (const auto& f : fields)
+    if (f.values.rows() != mesh.vertex_count() || f.values.cols() < 1)
+      throw InvalidArgument(path + ": point field '" + f.name + "' has " + std::to_string(f.values.rows()) + " x " +
+                            std::to_string(f.values.cols()) + " values for " + std::to_string(mesh.vertex_count()) +
+                            " vertices");
+}
+
+void write_row(std::ostream& out, const Eigen::MatrixXd& values, Index r) {
+  for (Index c = 0; c < values.cols(); ++c) out << (c ? " " : "") << values(r, c);
+  out << "\n";
+}
+
+void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields,
+         const std::vector<PointField>& point_fields) {
   check_fields(path, mesh, cell_fields);
+  check_point_fields(path, mesh, point_fields);
   emit(files, path, [&](std::ostream& out) {
     const int k = mesh.simplex_size();
     out << "# vtk DataFile Version 3.0\n" << written_by(files) << "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS "
@@ -171,9 +207,23 @@ void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const st
     }
     out << "CELL_TYPES " << mesh.element_count() << "\n";
     for (Index t = 0; t < mesh.element_count(); ++t) out << (k == 4 ? 10 : 5) << "\n";  // VTK_TETRA, VTK_TRIANGLE
-    if (has_uv(mesh)) {  // a FIELD array: meshio's legacy reader refuses TEXTURE_COORDINATES
-      out << "POINT_DATA " << mesh.vertex_count() << "\nFIELD FieldData 1\nuv 2 " << mesh.vertex_count() << " double\n";
-      for (Index v = 0; v < mesh.vertex_count(); ++v) out << mesh.uv(v, 0) << " " << mesh.uv(v, 1) << "\n";
+    if (has_uv(mesh) || !point_fields.empty()) out << "POINT_DATA " << mesh.vertex_count() << "\n";
+    if (has_uv(mesh)) {
+      out << "TEXTURE_COORDINATES uv 2 double\n";
+      for (Index v = 0; v < mesh.vertex_count(); ++v) write_row(out, mesh.uv, v);
+    }
+    std::vector<const PointField*> others;  // neither scalars nor vectors: one FIELD block
+    for (const auto& f : point_fields) {
+      if (f.values.cols() == 3) out << "VECTORS " << f.name << " double\n";
+      else if (f.values.cols() == 1) out << "SCALARS " << f.name << " double 1\nLOOKUP_TABLE default\n";
+      else others.push_back(&f);
+      if (f.values.cols() == 1 || f.values.cols() == 3)
+        for (Index v = 0; v < mesh.vertex_count(); ++v) write_row(out, f.values, v);
+    }
+    if (!others.empty()) out << "FIELD FieldData " << others.size() << "\n";
+    for (const PointField* f : others) {
+      out << f->name << " " << f->values.cols() << " " << mesh.vertex_count() << " double\n";
+      for (Index v = 0; v < mesh.vertex_count(); ++v) write_row(out, f->values, v);
     }
     if (!cell_fields.empty()) out << "CELL_DATA " << mesh.element_count() << "\n";
     for (const auto& f : cell_fields) {
@@ -183,18 +233,82 @@ void vtk(OutputFiles* files, const std::string& path, const Mesh& mesh, const st
   });
 }
 
+/// One ASCII DataArray of a .vtu: the rows of `values` (|rows| x components).
+void vtu_array(std::ostream& out, const std::string& type, const std::string& name, const Eigen::MatrixXd& values) {
+  out << "<DataArray type=\"" << type << "\"";
+  if (!name.empty()) out << " Name=\"" << name << "\"";
+  out << " NumberOfComponents=\"" << values.cols() << "\" format=\"ascii\">\n";
+  for (Index r = 0; r < values.rows(); ++r) write_row(out, values, r);
+  out << "</DataArray>\n";
+}
+
+void vtu(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields,
+         const std::vector<PointField>& point_fields) {
+  check_fields(path, mesh, cell_fields);
+  check_point_fields(path, mesh, point_fields);
+  emit(files, path, [&](std::ostream& out) {
+    const int k = mesh.simplex_size();
+    out << "<?xml version=\"1.0\"?>\n<!-- " << written_by(files) << " -->\n"
+        << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << mesh.vertex_count() << "\" NumberOfCells=\""
+        << mesh.element_count() << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (Index v = 0; v < mesh.vertex_count(); ++v) {
+      write_position(out, mesh, v);
+      out << "\n";
+    }
+    out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) {
+      for (int a = 0; a < k; ++a) out << (a ? " " : "") << mesh.elements(t, a);
+      out << "\n";
+    }
+    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) out << static_cast<long long>(t + 1) * k << "\n";
+    out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+    for (Index t = 0; t < mesh.element_count(); ++t) out << (k == 4 ? 10 : 5) << "\n";  // VTK_TETRA, VTK_TRIANGLE
+    out << "</DataArray>\n</Cells>\n";
+    if (has_uv(mesh) || !point_fields.empty()) {
+      out << "<PointData";
+      if (has_uv(mesh)) out << " TCoords=\"uv\"";
+      const auto vectors = std::find_if(point_fields.begin(), point_fields.end(), [](const PointField& f) { return f.values.cols() == 3; });
+      if (vectors != point_fields.end()) out << " Vectors=\"" << vectors->name << "\"";
+      out << ">\n";
+      if (has_uv(mesh)) vtu_array(out, "Float64", "uv", mesh.uv);
+      for (const auto& f : point_fields) vtu_array(out, "Float64", f.name, f.values);
+      out << "</PointData>\n";
+    }
+    if (!cell_fields.empty()) {
+      out << "<CellData>\n";
+      for (const auto& f : cell_fields) vtu_array(out, "Float64", f.name, f.values);
+      out << "</CellData>\n";
+    }
+    out << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  });
+}
+
 void dispatch(OutputFiles* files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields,
-              UnstorableUv uv) {
+              UnstorableUv uv, const std::vector<PointField>& point_fields) {
   check_mesh_output_format(path);
   const std::string ext = lowercase_extension(path);
   if (ext == "obj") obj(files, path, mesh);
   else if (ext == "off") off(files, path, mesh, uv);
   else if (ext == "ply") ply(files, path, mesh, fields);
   else if (ext == "mesh") medit(files, path, mesh, uv);
-  else vtk(files, path, mesh, fields);
+  else if (ext == "stl") stl(files, path, mesh, uv);
+  else if (ext == "vtu") vtu(files, path, mesh, fields, point_fields);
+  else vtk(files, path, mesh, fields, point_fields);
 }
 
 }  // namespace
+
+PointField displacement_field(const Mesh& rest, const Eigen::MatrixXd& positions) {
+  if (positions.rows() != rest.vertex_count() || positions.cols() != rest.dimension())
+    throw InvalidArgument("displacement: " + std::to_string(positions.rows()) + " x " + std::to_string(positions.cols()) +
+                          " positions for a mesh of " + std::to_string(rest.vertex_count()) + " x " +
+                          std::to_string(rest.dimension()));
+  PointField field{"displacement", Eigen::MatrixXd::Zero(rest.vertex_count(), 3)};
+  field.values.leftCols(rest.dimension()) = positions - rest.vertices;
+  return field;
+}
 
 void write_obj(const std::string& path, const Mesh& mesh) { obj(nullptr, path, mesh); }
 void write_off(const std::string& path, const Mesh& mesh, UnstorableUv uv) { off(nullptr, path, mesh, uv); }
@@ -202,24 +316,31 @@ void write_ply(const std::string& path, const Mesh& mesh, const std::vector<Elem
   ply(nullptr, path, mesh, face_fields);
 }
 void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv) { medit(nullptr, path, mesh, uv); }
-void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields) {
-  vtk(nullptr, path, mesh, cell_fields);
+void write_stl(const std::string& path, const Mesh& mesh, UnstorableUv uv) { stl(nullptr, path, mesh, uv); }
+void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields,
+               const std::vector<PointField>& point_fields) {
+  vtk(nullptr, path, mesh, cell_fields, point_fields);
+}
+void write_vtu(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields,
+               const std::vector<PointField>& point_fields) {
+  vtu(nullptr, path, mesh, cell_fields, point_fields);
 }
 
 void check_mesh_output_format(const std::string& path) {
   const std::string ext = lowercase_extension(path);
-  if (ext != "obj" && ext != "off" && ext != "ply" && ext != "mesh" && ext != "vtk")
+  if (ext != "obj" && ext != "off" && ext != "ply" && ext != "mesh" && ext != "stl" && ext != "vtk" && ext != "vtu")
     throw InvalidArgument(path + ": " + (ext.empty() ? std::string("no extension") : "unknown output format '." + ext + "'") +
-                          " (known: .obj .off .ply .mesh .vtk)");
+                          " (known: .obj .off .ply .mesh .stl .vtk .vtu)");
 }
 
-void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv) {
-  dispatch(nullptr, path, mesh, fields, uv);
+void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields, UnstorableUv uv,
+                const std::vector<PointField>& point_fields) {
+  dispatch(nullptr, path, mesh, fields, uv, point_fields);
 }
 
 void write_mesh(OutputFiles& files, const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields,
-                UnstorableUv uv) {
-  dispatch(&files, path, mesh, fields, uv);
+                UnstorableUv uv, const std::vector<PointField>& point_fields) {
+  dispatch(&files, path, mesh, fields, uv, point_fields);
 }
 
 }  // namespace sqe

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sqe/io/mesh_io.h"
 #include "sqe/io/text_tokenizer.h"
 
 namespace sqe::io_detail {
@@ -21,6 +22,8 @@ struct RawMesh {
   std::vector<std::array<double, 2>> uv;  // per vertex, when known
   std::vector<std::string> notes;
   bool locations_are_bytes = false;  // binary PLY: *_lines hold byte offsets
+  std::vector<ElementField> element_fields;  // one value per entry of `elements`
+  std::vector<PointField> point_fields;      // one row per position
 };
 
 /// Opens `path` for reading; ParseError "PATH: cannot open: REASON" (or "is a folder") otherwise.
@@ -31,7 +34,13 @@ std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = s
 void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
                    RawMesh& raw);
 
-/// Gmsh .msh, ASCII format 2.2 or 4.1 (gmsh_reader.cpp).
+/// Gmsh .msh, format 2.2 or 4.1 (gmsh_reader.cpp).
 RawMesh read_gmsh(const std::string& path);
+/// Legacy VTK .vtk, ASCII or binary (vtk_reader.cpp).
+RawMesh read_legacy_vtk(const std::string& path);
+/// VTK XML .vtu (vtu_reader.cpp).
+RawMesh read_vtu(const std::string& path);
+/// STL, ASCII or binary, corners welded by exact equality (stl_reader.cpp).
+RawMesh read_stl(const std::string& path);
 
 }  // namespace sqe::io_detail

@@ -9,4 +9,9 @@ namespace sqe {
 /// (".obj") is a name, not an extension.
 std::string lowercase_extension(const std::string& path);
 
+/// `text` as part of a file name that every file system and shell takes: ':' becomes '_', '='
+/// is dropped, any other character outside [A-Za-z0-9._+-] becomes '_'
+/// ("arap:beta=0.2:iterations=50" -> "arap_beta0.2_iterations50").
+std::string file_name_part(const std::string& text);
+
 }  // namespace sqe

@@ -21,8 +21,32 @@ struct ReadOptions {
   bool triangulate_polygons = false;
 };
 
+/// Named per-element scalar field, for PLY and VTK output and what the VTK readers return.
+/// values: |T|
+struct ElementField {
+  std::string name;
+  Eigen::VectorXd values;
+};
+
+/// Named per-vertex field, for VTK output (legacy and XML) and what the VTK readers return.
+/// values: |V| x c, c >= 1 (3 components: a vector ParaView can warp by or draw as glyphs).
+struct PointField {
+  std::string name;
+  Eigen::MatrixXd values;
+};
+
+/// The point field "displacement": positions - rest.vertices, z = 0 added for planar meshes so
+/// that ParaView's Warp By Vector and Glyph filters take it.          positions: |V| x dim
+PointField displacement_field(const Mesh& rest, const Eigen::MatrixXd& positions);
+
 struct ReadResult {
   Mesh mesh;
+  /// Fields of a .vtk or .vtu file, in file order: one value per element of `mesh` (scalars
+  /// only; a value of a cell that is not an element of the mesh is dropped, of a polygon split by
+  /// triangulate_polygons repeated), and per vertex (any component count; the texture coordinates
+  /// go to mesh.uv instead). Empty for other formats.
+  std::vector<ElementField> element_fields;
+  std::vector<PointField> point_fields;
   /// What the reader changed or ignored (triangulated polygons, dropped boundary triangles of a
   /// tet mesh, ...), one line each.
   std::vector<std::string> notes;
@@ -47,12 +71,6 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 /// The files read_mesh(path) opens: `path`, or for TetGen (.node or .ele) both files of the pair,
 /// .node first. Outputs must not replace any of them, and a run id hashes all of them.
 std::vector<std::string> mesh_files_read(const std::string& path);
-
-/// Named per-element scalar field, for PLY and VTK output.      values: |T|
-struct ElementField {
-  std::string name;
-  Eigen::VectorXd values;
-};
 
 /// What a writer does with mesh.uv when its format cannot store texture coordinates (OFF, Medit).
 enum class UnstorableUv {
@@ -80,21 +98,36 @@ void write_ply(const std::string& path, const Mesh& mesh, const std::vector<Elem
 /// Medit .mesh (1-based) with Triangles or Tetrahedra. Medit has no texture coordinates: a mesh
 /// with uv is refused (InvalidArgument) unless `uv` is UnstorableUv::drop.
 void write_medit(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
+/// STL (ASCII, every coordinate with 17 significant digits so that it reads back to the same
+/// double): one facet per triangle with its unit normal. Triangle meshes, or the boundary of a tet
+/// mesh. STL has neither texture coordinates nor fields: a mesh with uv is refused
+/// (InvalidArgument) unless `uv` is UnstorableUv::drop. Fields are not written.
+void write_stl(const std::string& path, const Mesh& mesh, UnstorableUv uv = UnstorableUv::refuse);
 /// Legacy ASCII VTK unstructured grid (VTK_TRIANGLE 5 or VTK_TETRA 10 cells) with per-cell scalar
-/// fields (CELL_DATA SCALARS) and, when
-/// mesh.uv is present, POINT_DATA with a 2-component array `uv` (opens in ParaView and meshio).
+/// fields (CELL_DATA SCALARS) and POINT_DATA: mesh.uv as TEXTURE_COORDINATES `uv` (ParaView's
+/// texture coordinates; meshio 5's legacy reader refuses that section, read .vtu there), then each
+/// point field as VECTORS (3 components), SCALARS (1) or a FIELD array (any other count).
 /// Throws InvalidArgument (field of the wrong size).
-void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields = {});
-/// Picks the writer by extension (.obj .off .ply .mesh .vtk); throws InvalidArgument otherwise.
-/// `fields` go to PLY and VTK only. `uv` applies to OFF and Medit; the default drops texture
-/// coordinates there, for outputs where they are incidental (pass refuse where they are the result).
+void write_vtk(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields = {},
+               const std::vector<PointField>& point_fields = {});
+/// VTK XML unstructured grid (.vtu, ASCII, Float64 with 17 digits): the same content as
+/// write_vtk, mesh.uv as the PointData array `uv` marked TCoords, the first 3-component point
+/// field marked Vectors. Opens in ParaView (also in .pvd series) and meshio.
+/// Throws InvalidArgument (field of the wrong size).
+void write_vtu(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& cell_fields = {},
+               const std::vector<PointField>& point_fields = {});
+/// Picks the writer by extension (.obj .off .ply .mesh .stl .vtk .vtu); throws InvalidArgument
+/// otherwise. `fields` go to PLY and VTK, `point_fields` to VTK only. `uv` applies to OFF, Medit
+/// and STL; the default drops texture coordinates there, for outputs where they are incidental
+/// (pass refuse where they are the result).
 void write_mesh(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields = {},
-                UnstorableUv uv = UnstorableUv::drop);
+                UnstorableUv uv = UnstorableUv::drop, const std::vector<PointField>& point_fields = {});
 /// The same, as one output of `files`: written to its temporary, in place at files.commit().
 void write_mesh(OutputFiles& files, const std::string& path, const Mesh& mesh,
-                const std::vector<ElementField>& fields = {}, UnstorableUv uv = UnstorableUv::drop);
+                const std::vector<ElementField>& fields = {}, UnstorableUv uv = UnstorableUv::drop,
+                const std::vector<PointField>& point_fields = {});
 /// Throws InvalidArgument unless `path` has an extension write_mesh writes (.obj .off .ply .mesh
-/// .vtk): for checking an output before the work that produces it.
+/// .stl .vtk .vtu): for checking an output before the work that produces it.
 void check_mesh_output_format(const std::string& path);
 
 }  // namespace sqe
