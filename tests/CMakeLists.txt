@@ -80,8 +80,11 @@ if(TARGET sqe::render)
   # test_render reads the PNGs back with Cairo.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-  sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCES
-    test_render.cpp)
+  sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCE_DIR SOURCES
+    test_render.cpp
+    test_gltf_validator.cpp)
+  # The Khronos glTF validator (npm) goes here when the test installs it.
+  target_compile_definitions(sqe_render_tests PRIVATE SQE_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/gltf-validator")
   # The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
   find_package(TinyGLTF CONFIG QUIET)
   if(TinyGLTF_FOUND)
