@@ -317,8 +317,8 @@ DeformOutcome run_volume_deform(CommandRun& run, DeformRequest& r, RunOptions& o
   const EnergyDescription energy = set_energy(r, MeshKind::tet, options);
   const bool iterates = energy.solve == EnergySolve::local_global;
   const std::string format = lowercase_extension(r.out_path);
-  if (format != "vtk" && format != "mesh")
-    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh (--out)");
+  if (format != "vtk" && format != "vtu" && format != "mesh")
+    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk, .vtu or .mesh (--out)");
   const Regularizer regularizer = soft_handle_regularizer(r);
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");

@@ -127,9 +127,9 @@ void parametrize_mesh(ParametrizeRequest& r, RunOptions& o) {
   run.claim({{r.mesh_path, "mesh"}, {r.pins_path, "--pins"}}, r.out_path, r.png_path, r.report_path);
   // The texture coordinates are the result: a format without them would write the input back.
   const std::string out_format = lowercase_extension(r.out_path);
-  if (out_format == "off" || out_format == "mesh")
+  if (out_format == "off" || out_format == "mesh" || out_format == "stl")
     throw InvalidArgument(r.out_path + " (--out): ." + out_format +
-                          " cannot store texture coordinates, the result of parametrize (write .obj, .ply or .vtk)");
+                          " cannot store texture coordinates, the result of parametrize (write .obj, .ply, .vtk or .vtu)");
 
   Mesh mesh = run.read_mesh(r.mesh_path, r.triangulate);
   if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": parametrisation needs a triangle mesh, got tetrahedra");

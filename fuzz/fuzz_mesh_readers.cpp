@@ -1,6 +1,7 @@
 // libFuzzer target over every mesh reader and the handle-file parser. The first byte selects the
-// format (OBJ, OFF, PLY, Medit, TetGen, Gmsh, handles); the rest is the file (for TetGen: the
-// .node text, a NUL byte, the .ele text). Handle files (regions and explicit lines) are parsed
+// format: below 252 its value mod 7 (OBJ, OFF, PLY, Medit, TetGen, Gmsh, handles), 252 legacy
+// VTK, 253 VTU, 254 and 255 STL (the kept corpus predates these); the rest is the file (for
+// TetGen: the .node text, a NUL byte, the .ele text). Handle files (regions and explicit lines) are parsed
 // against a generated mesh that (first byte / 7) % 4 picks: a planar grid, a disk surface, a tet
 // box, or the disk surface with 2D positions (pins).
 // A mesh that reads is validated too (validate_mesh). A ParseError (MeshError from validation) is
@@ -25,6 +26,9 @@ namespace {
 
 const char* const kExtensions[] = {"obj", "off", "ply", "mesh", "node", "msh", "handles"};
 constexpr int kFormats = sizeof(kExtensions) / sizeof(kExtensions[0]);
+/// Selected by the first bytes 252 to 255.
+const char* const kLaterExtensions[] = {"vtk", "vtu", "stl", "stl"};
+constexpr int kFirstLater = 252;
 
 void write_file(const std::string& path, const char* data, size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -35,7 +39,7 @@ void write_file(const std::string& path, const char* data, size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   if (size < 1) return 0;
-  const char* ext = kExtensions[data[0] % kFormats];
+  const char* ext = data[0] >= kFirstLater ? kLaterExtensions[data[0] - kFirstLater] : kExtensions[data[0] % kFormats];
   const char* body = reinterpret_cast<const char*>(data + 1);
   const size_t length = size - 1;
   if (std::string(ext) == "handles") {

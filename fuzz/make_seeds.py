@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes fuzzing seeds: small valid meshes in every format the readers know, each prefixed with
-the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele, 5 msh, 6 + 7 m handle files on mesh m)."""
+the format selector byte of fuzz_mesh_readers.cpp (0 obj, 1 off, 2 ply, 3 mesh, 4 node+ele, 5 msh, 6 + 7 m handle files on mesh m,
+252 vtk, 253 vtu, 254 stl)."""
 import os
 import struct
 import sys
@@ -72,6 +73,45 @@ seed("cube41.msh", 5, msh41.encode())
 tri = f"$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n{len(grid)}\n" + "".join(f"{i + 1} {p(v)}\n" for i, v in enumerate(grid))
 tri += f"$EndNodes\n$Elements\n{len(tris)}\n" + "".join(f"{k + 1} 2 0 " + " ".join(str(i + 1) for i in t) + "\n" for k, t in enumerate(tris))
 seed("grid22.msh", 5, (tri + "$EndElements\n").encode())
+
+# Legacy VTK (ASCII with uv, fields and a 5.1 layout; BINARY big-endian), VTU (ascii, base64), STL (ASCII, binary).
+cells = "".join("3 " + " ".join(map(str, t)) + "\n" for t in tris)
+vtk = (f"# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS {len(grid)} double\n" + "".join(p(v) + "\n" for v in grid)
+       + f"CELLS {len(tris)} {4 * len(tris)}\n" + cells + f"CELL_TYPES {len(tris)}\n" + "5\n" * len(tris)
+       + f"POINT_DATA {len(grid)}\nTEXTURE_COORDINATES uv 2 double\n" + "".join(f"{v[0]} {v[1]}\n" for v in grid)
+       + f"VECTORS displacement double\n" + "".join(p(v) + "\n" for v in grid)
+       + f"CELL_DATA {len(tris)}\nSCALARS energy double 1\nLOOKUP_TABLE default\n" + "0.5\n" * len(tris))
+seed("grid.vtk", 252, vtk.encode())
+tet51 = (f"# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS {len(cube)} float\n" + "".join(p(v) + "\n" for v in cube)
+         + f"METADATA\nINFORMATION 0\n\nCELLS {len(tets) + 1} {4 * len(tets)}\nOFFSETS vtktypeint64\n" + " ".join(str(4 * k) for k in range(len(tets) + 1))
+         + "\nCONNECTIVITY vtktypeint64\n" + " ".join(str(i) for t in tets for i in t) + f"\nCELL_TYPES {len(tets)}\n" + "10\n" * len(tets))
+seed("cube51.vtk", 252, tet51.encode())
+binvtk = (f"# vtk DataFile Version 3.0\nt\nBINARY\nDATASET POLYDATA\nPOINTS {len(grid)} float\n").encode()
+binvtk += b"".join(struct.pack(">3f", *v) for v in grid) + f"\nPOLYGONS {len(tris)} {4 * len(tris)}\n".encode()
+binvtk += b"".join(struct.pack(">4i", 3, *t) for t in tris) + f"\nCELL_DATA {len(tris)}\nSCALARS e float 1\nLOOKUP_TABLE default\n".encode()
+binvtk += b"".join(struct.pack(">f", 0.5) for _ in tris) + b"\n"
+seed("grid_binary.vtk", 252, binvtk)
+import base64
+def b64(fmt, values):
+    data = struct.pack("<" + fmt * len(values), *values)
+    return base64.b64encode(struct.pack("<I", len(data)) + data).decode()
+flat = [x for v in grid for x in v]
+vtu = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">\n<UnstructuredGrid>\n'
+       f'<Piece NumberOfPoints="{len(grid)}" NumberOfCells="{len(tris)}">\n<Points>\n'
+       f'<DataArray type="Float64" NumberOfComponents="3" format="binary">{b64("d", flat)}</DataArray>\n</Points>\n<Cells>\n'
+       '<DataArray type="Int64" Name="connectivity" format="ascii">' + " ".join(str(i) for t in tris for i in t) + '</DataArray>\n'
+       f'<DataArray type="Int32" Name="offsets" format="binary">{b64("i", [3 * (k + 1) for k in range(len(tris))])}</DataArray>\n'
+       '<DataArray type="UInt8" Name="types" format="ascii">' + " ".join("5" for _ in tris) + '</DataArray>\n</Cells>\n'
+       '<PointData TCoords="uv"><DataArray type="Float32" Name="uv" NumberOfComponents="2" format="ascii">'
+       + " ".join(f"{v[0]} {v[1]}" for v in grid) + '</DataArray></PointData>\n'
+       '<CellData><DataArray type="Float64" Name="energy" format="ascii">' + " ".join("0.5" for _ in tris) + '</DataArray></CellData>\n'
+       '</Piece>\n</UnstructuredGrid>\n</VTKFile>\n')
+seed("grid.vtu", 253, vtu.encode())
+stl = "solid s\n" + "".join("facet normal 0 0 1\nouter loop\n" + "".join(f"vertex {p(grid[i])}\n" for i in t) + "endloop\nendfacet\n" for t in tris) + "endsolid s\n"
+seed("grid.stl", 254, stl.encode())
+binstl = b"binary stl".ljust(80, b" ") + struct.pack("<I", len(tris))
+binstl += b"".join(struct.pack("<12fH", 0, 0, 1, *grid[t[0]], *grid[t[1]], *grid[t[2]], 0) for t in tris)
+seed("grid_binary.stl", 254, binstl)
 
 # Handle files (selector 6 + 7 m: m = 0 planar grid 4 x 3 cells, 1 disk surface, 2 tet box, 3 disk
 # surface with 2D pins), every kind of line.

@@ -438,7 +438,7 @@ TEST(VolumeCli, DeformWritesVtkCellFieldsAndTheVolumeMetrics) {
   for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
            {" --energy larap", "energy 'larap' is for planar meshes, not tet meshes; tet meshes take: arap, asap"},
            {" --energy arap --regularizer tikhonov-u1", "planar only"},
-           {" --energy arap --out " + test::temp_path("o.obj"), "tet meshes are written as .vtk or .mesh"}}) {
+           {" --energy arap --out " + test::temp_path("o.obj"), "tet meshes are written as .vtk, .vtu or .mesh"}}) {
     const CliRun refused = run_cli("deform " + mesh_path + " --handles " + handles_path + arguments +
                                    (arguments.find("--out") == std::string::npos ? " --out " + out : ""));
     EXPECT_NE(refused.exit_code, 0) << arguments;

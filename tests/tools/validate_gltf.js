@@ -7,7 +7,7 @@ const path = require('path');
 
 let validator;
 try {
-  validator = require(path.join(process.argv[2], 'node_modules', 'gltf-validator'));
+  validator = require(path.join(path.resolve(process.argv[2]), 'node_modules', 'gltf-validator'));
 } catch (e) {
   console.error('cannot load gltf-validator from ' + process.argv[2] + ': ' + e.message);
   process.exit(2);
