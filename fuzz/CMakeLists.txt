@@ -6,6 +6,7 @@ add_executable(sqe_fuzz_mesh_readers
   fuzz_mesh_readers.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/mesh_io_read.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/gmsh_reader.cpp
+  ${PROJECT_SOURCE_DIR}/framework/io/src/gmsh_binary_reader.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/file_bytes.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/vtk_content.cpp
   ${PROJECT_SOURCE_DIR}/framework/io/src/vtk_reader.cpp

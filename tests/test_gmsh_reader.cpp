@@ -159,8 +159,9 @@ TEST(GmshReader, HostileFilesAreRefusedWithFileAndLine) {
   } cases[] = {
       {"", ": empty file"},
       {"$NOD\n1\n", ":1: not a Gmsh file: it starts with '$NOD', not $MeshFormat (MSH format 1, $NOD, is not read)"},
-      {"$MeshFormat\n4.1 1 8\n\x01\x00\x00\x00\n$EndMeshFormat\n",
-       ":2: binary .msh is not read: save it as ASCII (gmsh: Mesh.Binary = 0, or -format msh41 without -bin)"},
+      {"$MeshFormat\n2.2 1 8\n\x01",
+       ":2: binary .msh 2.2 is not read: save it as binary 4.1 or as ASCII (gmsh: Mesh.Binary = 0)"},
+      {"$MeshFormat\n4.1 1 8\n\x01", ": byte 20: truncated: the endianness int after the binary $MeshFormat line is missing"},
       {"$MeshFormat\n4 0 8\n$EndMeshFormat\n",
        ":2: MSH version '4' is not read (sqe reads ASCII 2.2 and 4.1; save as one of them)"},
       {"$MeshFormat\n2.2 0.0 8\n$EndMeshFormat\n", ":2: file type '0.0' is not an integer"},

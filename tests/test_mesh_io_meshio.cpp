@@ -184,9 +184,10 @@ TEST_P(MeshioGmsh, MshWrittenByMeshioReadsAsTheBox) {
   const ReadResult read = read_mesh(msh);
   EXPECT_EQ(read.mesh.elements, box.elements);
   EXPECT_LT((read.mesh.vertices - box.vertices).cwiseAbs().maxCoeff(), 1e-15);
+  if (GetParam() == "4.1 binary") EXPECT_EQ(read.mesh.vertices, box.vertices);  // doubles, bit for bit
 }
 
-INSTANTIATE_TEST_SUITE_P(Versions, MeshioGmsh, ::testing::Values("2.2", "4.1"));
+INSTANTIATE_TEST_SUITE_P(Versions, MeshioGmsh, ::testing::Values("2.2", "4.1", "4.1 binary"));
 
 }  // namespace
 }  // namespace sqe

@@ -6,6 +6,7 @@ sqe_add_component(io
   src/sha256.cpp
   src/mesh_io_read.cpp
   src/gmsh_reader.cpp
+  src/gmsh_binary_reader.cpp
   src/file_bytes.cpp
   src/vtk_content.cpp
   src/vtk_reader.cpp

@@ -18,8 +18,9 @@ namespace {
 constexpr long long kTagMax = std::numeric_limits<long long>::max();
 constexpr int kTriangle = 2, kTetrahedron = 4;
 
-/// Singular and plural names of the element types gmsh writes most, for the notes.
-std::string element_type_name(long long type, long long count) {
+}  // namespace
+
+std::string gmsh_element_type_name(long long type, long long count) {
   static const std::map<long long, std::pair<const char*, const char*>> names = {
       {1, {"line", "lines"}},
       {2, {"triangle", "triangles"}},
@@ -41,6 +42,10 @@ std::string element_type_name(long long type, long long count) {
   if (it == names.end()) return (count == 1 ? "element of type " : "elements of type ") + std::to_string(type);
   return count == 1 ? it->second.first : it->second.second;
 }
+
+namespace {
+
+std::string element_type_name(long long type, long long count) { return gmsh_element_type_name(type, count); }
 
 class GmshReader {
  public:
@@ -88,7 +93,7 @@ class GmshReader {
       text_.fail("MSH version '" + version + "' is not read (sqe reads ASCII 2.2 and 4.1; save as one of them)");
     }
     if (text_.integer(tokens_[1], 0, 1, "file type") == 1)
-      text_.fail("binary .msh is not read: save it as ASCII (gmsh: Mesh.Binary = 0, or -format msh41 without -bin)");
+      text_.fail("binary .msh " + version + " is not read: save it as binary 4.1 or as ASCII (gmsh: Mesh.Binary = 0)");
     text_.integer(tokens_[2], 1, 16, "data size");
     expect("$EndMeshFormat");
   }
@@ -281,6 +286,16 @@ class GmshReader {
 
 }  // namespace
 
-RawMesh read_gmsh(const std::string& path) { return GmshReader(path).read(); }
+RawMesh read_gmsh(const std::string& path) {
+  {  // binary 4.1 (file type 1) has its own reader
+    std::ifstream in = open_or_throw(path);
+    TextTokenizer text(in, path, false);
+    std::vector<std::string> tokens;
+    if (text.next_line(tokens) && tokens[0] == "$MeshFormat" && text.next_line(tokens) && tokens.size() == 3 &&
+        tokens[0] == "4.1" && tokens[1] == "1")
+      return read_gmsh_binary(path);
+  }
+  return GmshReader(path).read();
+}
 
 }  // namespace sqe::io_detail

@@ -34,8 +34,11 @@ std::ifstream open_or_throw(const std::string& path, std::ios::openmode mode = s
 void read_position(const TextTokenizer& text, const std::vector<std::string>& tokens, size_t first, int count,
                    RawMesh& raw);
 
-/// Gmsh .msh, format 2.2 or 4.1 (gmsh_reader.cpp).
+/// Gmsh .msh: ASCII 2.2 or 4.1 (gmsh_reader.cpp), binary 4.1 (gmsh_binary_reader.cpp).
 RawMesh read_gmsh(const std::string& path);
+RawMesh read_gmsh_binary(const std::string& path);
+/// "triangle" / "triangles", "element of type 99", ...: gmsh element types in notes.
+std::string gmsh_element_type_name(long long type, long long count);
 /// Legacy VTK .vtk, ASCII or binary (vtk_reader.cpp).
 RawMesh read_legacy_vtk(const std::string& path);
 /// VTK XML .vtu (vtu_reader.cpp).

@@ -4,6 +4,7 @@
 // Compressed files and base64 AppendedData are refused with what to save instead.
 // vtk_to_raw (vtk_content.h) decides what becomes the mesh.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -252,7 +253,7 @@ class VtuReader {
         if (values.size() == count) fail(array.content, what + " has more than the " + std::to_string(count) + " values expected");
         double value = 0.0;
         if (!parse_double(token, value)) fail(array.content, "malformed value '" + token + "' in " + what);
-        if (size <= 8 && type[0] != 'F' && value != static_cast<double>(static_cast<long long>(value)))
+        if (type[0] != 'F' && value != std::floor(value))
           fail(array.content, "value '" + token + "' of " + what + " is not an integer (type " + type + ")");
         values.push_back(value);
       }

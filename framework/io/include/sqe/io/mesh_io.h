@@ -56,7 +56,7 @@ struct ReadResult {
 /// negative indices), .off (also COFF/NOFF headers), .ply (ascii, binary_little_endian,
 /// binary_big_endian), .mesh (Medit: Triangles or Tetrahedra, 1-based), .node/.ele (TetGen; either
 /// name of the pair; index base 0 or 1, taken from the first node), .msh (Gmsh, ASCII format 2.2
-/// or 4.1; binary is refused: linear tetrahedra (type 4) make the mesh, or without them linear
+/// or 4.1, binary 4.1: linear tetrahedra (type 4) make the mesh, or without them linear
 /// triangles (type 2); every other element is ignored with a note; node tags, which need not be
 /// contiguous, are mapped to 0-based indices in file order; $PhysicalNames, $Entities and other
 /// sections are skipped). Tets keep the file's vertex order (Medit, TetGen and Gmsh all use the
@@ -64,8 +64,13 @@ struct ReadResult {
 /// 3D even when every z is 0 (to_planar drops it); Medit "Dimension 2" and 2D TetGen give 2D.
 /// Indices and counts must be integers written as integers ("2.0", "1e3", "nan" are refused)
 /// within kMaxMeshCount; PLY vertex properties u/v (or s/t, texture_u/texture_v) become mesh.uv.
+/// .stl: ASCII or binary, corners with equal coordinates welded into one vertex (a note says how
+/// many). .vtk (legacy, ASCII or BINARY, UNSTRUCTURED_GRID or POLYDATA, 2.0 to 5.1) and .vtu (XML,
+/// ascii / base64 / raw appended, uncompressed): the tetrahedra, or without them the triangles and
+/// polygons (other cells ignored with a note); texture coordinates become mesh.uv, other arrays
+/// ReadResult::point_fields and element_fields.
 /// Throws ParseError whose message starts with the file and the line ("FILE:LINE: ") or, in binary
-/// PLY, the byte offset ("FILE: byte N: "); running out of memory is a ParseError naming the file too.
+/// PLY, STL, legacy VTK and Gmsh, the byte offset ("FILE: byte N: "); running out of memory is a ParseError naming the file too.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 
 /// The files read_mesh(path) opens: `path`, or for TetGen (.node or .ele) both files of the pair,
