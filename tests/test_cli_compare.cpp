@@ -36,6 +36,7 @@ const Json* row_of(const Json& report, const std::string& method) {
 
 TEST_F(CliCompare, TableAgreesWithWhatTheMethodsAre) {
   const std::string dir = test::temp_path("compare");
+  std::filesystem::remove_all(dir);  // a folder of an earlier run would hold its files
   const CliRun run = run_cli("compare " + mesh_ + " --handles " + handles_ +
                              " --methods asap,asap:beta=0.4,arap:iterations=400,ceres-arap,ceres-injective --out-dir " + dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;

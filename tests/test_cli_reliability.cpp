@@ -81,9 +81,9 @@ TEST_F(CliOutputs, ABadOutputLeavesEveryExistingOutputUntouched) {
       EXPECT_EQ(temporaries_in(dir_), std::vector<std::string>()) << command << " " << c.options;
     }
   }
-  const CliRun bad_mesh_format = run_cli("deform " + mesh_ + " --handles " + handles_ + " --out " + test::temp_path("x.stl"));
+  const CliRun bad_mesh_format = run_cli("deform " + mesh_ + " --handles " + handles_ + " --out " + test::temp_path("x.step"));
   EXPECT_EQ(bad_mesh_format.exit_code, 1);
-  EXPECT_NE(bad_mesh_format.output.find("unknown output format '.stl'"), std::string::npos) << bad_mesh_format.output;
+  EXPECT_NE(bad_mesh_format.output.find("unknown output format '.step' (known: .obj .off .ply .mesh .stl .vtk .vtu)"), std::string::npos) << bad_mesh_format.output;
   std::filesystem::create_directories(dir_ + "/folder.v2");
   const CliRun no_extension =
       run_cli("deform " + mesh_ + " --handles " + handles_ + " --out " + dir_ + "/folder.v2/result");
