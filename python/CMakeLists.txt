@@ -6,6 +6,8 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(sqe_python
   src/module.cpp
   src/array_checks.cpp
+  src/arrays_out.cpp
+  src/progress_bridge.cpp
   src/call_options.cpp
   src/mesh_arrays.cpp
   src/report_dict.cpp
@@ -14,8 +16,11 @@ pybind11_add_module(sqe_python
   src/bind_mesh_io.cpp
   src/bind_pipelines.cpp
   src/bind_problems.cpp
+  src/bind_flow.cpp
+  src/bind_handles.cpp
   src/bind_norm.cpp
   src/bind_minimizers.cpp
+  src/bind_builtin_energy.cpp
   src/bind_generators.cpp)
 # The package sqe/: the extension sqe._sqe beside __init__.py, py.typed and the stubs _sqe.pyi,
 # laid out in the build tree as it is installed (PYTHONPATH=build/python/site).
@@ -25,6 +30,12 @@ set_target_properties(sqe_python PROPERTIES OUTPUT_NAME _sqe
 foreach(file IN LISTS SQE_PYTHON_PACKAGE_FILES)
   configure_file(sqe/${file} ${CMAKE_CURRENT_BINARY_DIR}/site/sqe/${file} COPYONLY)
 endforeach()
+# Figures and glTF (sqe.render, render_panels, write_gltf) when sqe::render is built (Cairo).
+if(TARGET sqe::render)
+  target_sources(sqe_python PRIVATE src/bind_render.cpp)
+  target_compile_definitions(sqe_python PRIVATE SQE_PYTHON_WITH_RENDER)
+  target_link_libraries(sqe_python PRIVATE sqe::render)
+endif()
 target_compile_options(sqe_python PRIVATE -Wall -Wextra)
 sqe_add_version(sqe_python)  # sqe.__version__
 target_link_libraries(sqe_python PRIVATE sqe::apps sqe::io sqe::energies sqe::backends sqe::core)

@@ -118,7 +118,9 @@ if(TARGET sqe_cli)
     test_beta_search.cpp
     test_per_vertex.cpp
     test_volume.cpp
-    test_docs.cpp)
+    test_docs.cpp
+    test_docs_options.cpp
+    test_tutorial.cpp)
   target_compile_definitions(sqe_cli_tests PRIVATE SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>")
   add_dependencies(sqe_cli_tests sqe_cli)
   # On that file only, so that a version change recompiles nothing else.
@@ -132,6 +134,26 @@ if(TARGET sqe_cli)
     target_sources(sqe_cli_tests PRIVATE test_cli_registered_energy.cpp)
     target_compile_definitions(sqe_cli_tests PRIVATE SQE_CUSTOM_ENERGY_CLI_PATH="$<TARGET_FILE:example_custom_energy_cli>")
     add_dependencies(sqe_cli_tests example_custom_energy_cli)
+  endif()
+endif()
+
+# `sqe edit`: its session and server (sqe_editor_tests), and the page in headless Chromium driven
+# by puppeteer-core (tests/node, installed by scripts/install-deps.sh; exit 77: skipped).
+if(TARGET sqe::editor)
+  pkg_check_modules(SQE_TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  sqe_test_program(sqe_editor_tests LINKS sqe::editor PkgConfig::SQE_TEST_HTTPLIB nlohmann_json::nlohmann_json SOURCES
+    register_builtin_solvers.cpp
+    test_editor.cpp)
+  if(TARGET sqe_cli)
+    target_sources(sqe_cli_tests PRIVATE test_cli_edit.cpp)
+    find_program(SQE_NODE node)
+    if(SQE_NODE)
+      add_test(NAME editor_browser COMMAND ${SQE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/node/editor_browser_test.mjs
+        $<TARGET_FILE:sqe_cli> ${CMAKE_CURRENT_BINARY_DIR}/tmp/editor_browser ${CMAKE_CURRENT_BINARY_DIR}/editor_screenshots)
+    else()
+      add_test(NAME editor_browser COMMAND sh -c "echo 'SKIP: no node (the browser test drives Chromium from node)'; exit 77")
+    endif()
+    set_tests_properties(editor_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS browser)
   endif()
 endif()
 

@@ -3,6 +3,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "arrays_out.h"
 #include "sqe/parallelism.h"
 
 namespace sqe::python {
@@ -15,13 +16,40 @@ py::dict summary_dict(const Summary& s) {
   return d;
 }
 
+py::dict beta_search_dict(const BetaSearchResult& search, const BetaSearchOptions& options) {
+  py::list trials;
+  for (const BetaTrial& t : search.trials) {
+    py::dict trial;
+    trial["beta"] = t.beta;
+    trial["flips"] = t.flips;
+    trial["max_distortion"] = t.max_distortion;
+    trial["iterations"] = t.iterations;
+    trial["converged"] = t.converged;
+    trial["analyses"] = t.analyses;
+    trial["factorizations"] = t.factorizations;
+    trial["seconds"] = t.seconds;
+    trials.append(trial);
+  }
+  py::dict d;
+  d["outcome"] = to_string(search.outcome);
+  d["beta"] = search.beta;
+  d["distortion_metric"] = search.distortion_metric;
+  d["analyses"] = search.analyses;
+  d["factorizations"] = search.factorizations;
+  d["seconds"] = search.seconds;
+  d["beta_max"] = options.beta_max;
+  d["tolerance"] = options.tolerance;
+  d["trials"] = trials;
+  return d;
+}
+
 py::dict solve_report(const SolveSummary& solved, const Mesh& mesh, const std::vector<Index>& flipped) {
   py::dict r;
   r["E_P"] = solved.result.integral_energy;
   r["E_R"] = solved.result.variation_energy;
   r["E"] = solved.result.energy;
   r["flips"] = flipped.size();
-  r["flipped"] = flipped;
+  r["flipped"] = index_vector_out(flipped);
   r["element_energy"] = solved.result.element_energy;
   r["vertices"] = mesh.vertex_count();
   r["triangles"] = mesh.element_count();

@@ -119,10 +119,10 @@ def test_parametrize_equals_program(tmp_path, method):
     V, F = sqe.read_mesh(str(tmp_path / "patch.obj"))
     run("parametrize", tmp_path / "patch.obj", "--method", method, "--beta", 0.1, "--out", tmp_path / "uv.obj",
         "--report", tmp_path / "report.json")
-    _, _, program_uv = sqe.read_mesh(str(tmp_path / "uv.obj"))
+    program_uv = sqe.read_mesh(str(tmp_path / "uv.obj")).uv
     report = json.loads((tmp_path / "report.json").read_text())
 
     uv, ours = sqe.parametrize(V, F, method=method, beta=0.1)
     assert np.array_equal(uv, program_uv)
-    assert ours["pins"] == report["pins"]
+    assert ours["pins"].dtype == np.int64 and list(ours["pins"]) == report["pins"]
     assert ours["flips"] == report["flips"] == 0
