@@ -326,10 +326,11 @@ DeformOutcome run_volume_deform(CommandRun& run, DeformRequest& r, RunOptions& o
   const EnergyDescription energy = set_energy(r, MeshKind::tet, options);
   const bool iterates = energy.solve == EnergySolve::local_global;
   const std::string format = lowercase_extension(r.out_path);
-  // OBJ, OFF and PLY hold the boundary surface (PLY: the fields per boundary face), as write_mesh writes tets.
-  if (format != "vtk" && format != "mesh" && format != "obj" && format != "off" && format != "ply")
-    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk or .mesh, or their boundary as .obj, .off or "
-                          ".ply (--out)");
+  // OBJ, OFF, PLY and STL hold the boundary surface (PLY: the fields per boundary face), as write_mesh writes tets.
+  if (format != "vtk" && format != "vtu" && format != "mesh" && format != "obj" && format != "off" && format != "ply" &&
+      format != "stl")
+    throw InvalidArgument(r.out_path + ": tet meshes are written as .vtk, .vtu or .mesh, or their boundary as .obj, .off, "
+                          ".ply or .stl (--out)");
   const Regularizer regularizer = soft_handle_regularizer(r);
   o.refuse("triangulate", "to a tet mesh (it splits polygons)");
   o.refuse("reference", "to a tet mesh (the Ceres references are planar and surface ARAP)");

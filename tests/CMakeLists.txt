@@ -52,6 +52,7 @@ sqe_test_program(sqe_io_tests LINKS sqe::io SOURCE_DIR SOURCES
   test_mesh_io.cpp
   test_mesh_io_hostile.cpp
   test_mesh_io_meshio.cpp
+  test_mesh_io_roundtrip.cpp
   test_gmsh_reader.cpp
   test_boundary_surface.cpp
   test_text_tokenizer.cpp
@@ -79,8 +80,12 @@ if(TARGET sqe::render)
   # test_render reads the PNGs back with Cairo.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-  sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCES
-    test_render.cpp test_figure_options.cpp)
+  sqe_test_program(sqe_render_tests LINKS sqe::render PkgConfig::CAIRO SOURCE_DIR SOURCES
+    test_render.cpp
+    test_figure_options.cpp
+    test_gltf_validator.cpp)
+  # The Khronos glTF validator (npm): tests/node/node_modules, installed by scripts/install-deps.sh.
+  target_compile_definitions(sqe_render_tests PRIVATE SQE_GLTF_VALIDATOR_DIR="${PROJECT_SOURCE_DIR}/tests/node")
   # The glTF writer is checked with an independent reader when Debian's libtinygltf-dev is there.
   find_package(TinyGLTF CONFIG QUIET)
   if(TinyGLTF_FOUND)
