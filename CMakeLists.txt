@@ -21,6 +21,8 @@ option(SQE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${SQE_TOP_LEVE
 option(SQE_BUILD_CLI "Build the sqe command-line program" ON)
 # CHOLMOD's supernodal module is GPL: OFF builds a binary with permissive dependencies only.
 option(SQE_WITH_CHOLMOD "Build the CHOLMOD backend (SuiteSparse)" ON)
+# The "petsc" backend (Krylov + AMG, MUMPS, under MPI): on when PETSc (Debian petsc-dev) is found.
+option(SQE_WITH_PETSC "Build the PETSc backend when PETSc is found" ON)
 
 # libFuzzer targets of the mesh readers; need clang (see fuzz/README.md). Not run by ctest.
 option(SQE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
@@ -52,6 +54,19 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 if(SQE_WITH_CHOLMOD)
   find_package(CHOLMOD REQUIRED)
+endif()
+if(SQE_WITH_PETSC)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(PETSC QUIET IMPORTED_TARGET PETSc)
+  endif()
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(PETSC_FOUND AND MPI_CXX_FOUND)
+    message(STATUS "sqe: PETSc ${PETSC_VERSION} found: the petsc backend is built")
+  else()
+    message(STATUS "sqe: PETSc or MPI not found; the petsc backend is disabled")
+    set(SQE_WITH_PETSC OFF)
+  endif()
 endif()
 # Ceres provides the nonlinear reference solutions; the core library does not need it.
 find_package(Ceres QUIET)

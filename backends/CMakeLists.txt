@@ -1,4 +1,4 @@
-# sqe::backends — one adapter per linear solver (Eigen LDLT, CHOLMOD, CG), registered by name in
+# sqe::backends — one adapter per linear solver (Eigen LDLT, CHOLMOD, CG, PETSc), registered by name in
 # sqe::solve's registry. CHOLMOD stays private: no SuiteSparse header is public.
 sqe_add_component(backends
   src/builtin_solvers.cpp
@@ -19,4 +19,9 @@ if(SQE_WITH_CHOLMOD)
     target_compile_definitions(sqe_backends PRIVATE SQE_CHOLMOD_OPENMP_API)
     set(SQE_BACKENDS_OPENMP ON CACHE INTERNAL "sqe::backends links OpenMP")
   endif()
+endif()
+if(SQE_WITH_PETSC)
+  add_subdirectory(petsc)
+  target_link_libraries(sqe_backends PRIVATE sqe::backend_petsc)
+  target_compile_definitions(sqe_backends PRIVATE SQE_WITH_PETSC)
 endif()

@@ -6,6 +6,7 @@ packages=(
   cmake make g++ pkg-config
   libeigen3-dev        # Eigen 3.4
   libsuitesparse-dev   # CHOLMOD
+  petsc-dev openmpi-bin  # the petsc backend (PETSc 3.18 with MUMPS, hypre, PT-Scotch) and mpirun for its tests
   libtbb-dev           # oneTBB
   libceres-dev         # Ceres Solver (nonlinear references)
   libgtest-dev         # GoogleTest

@@ -3,6 +3,7 @@
 // no NaN, concurrent const solves. The direct backends report one pivot ratio (min D / max D),
 // and the default threshold accepts well-posed but ill-conditioned systems.
 #include <Eigen/Dense>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -268,6 +269,19 @@ TEST_P(RegisteredSolver, PreparedSolvesFromParallelTasksOfTheCallerAgree) {
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 INSTANTIATE_TEST_SUITE_P(Registry, RegisteredSolver, ::testing::ValuesIn(linear_solver_names()), test_name);
+
+// The petsc backend's other solver choices (the registry's "petsc" is its default, MUMPS); each
+// is skipped, saying why, in a build without PETSc or without the package it needs.
+std::string config_test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+INSTANTIATE_TEST_SUITE_P(PetscChoices, RegisteredSolver,
+                         ::testing::Values("petsc:direct=petsc", "petsc:ksp=cg,pc=gamg", "petsc:pc=hypre",
+                                           "petsc:pc=jacobi"),
+                         config_test_name);
 
 // --- Pivot ratios: one measure for the direct backends ---
 

@@ -5,6 +5,9 @@
 
 #include "solvers.h"
 #include "sqe/errors.h"
+#ifdef SQE_WITH_PETSC
+#include "sqe/backends/petsc_solver.h"
+#endif
 
 namespace sqe {
 
@@ -31,6 +34,14 @@ bool register_builtin_solvers() {
     });
 #endif
     register_linear_solver("cg", make_cg_solver);
+#ifdef SQE_WITH_PETSC
+    register_linear_solver("petsc", make_petsc_solver, petsc_option_keys());
+    set_linear_solver_processes("petsc", petsc_processes);
+#else
+    register_linear_solver("petsc", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
+      throw InvalidArgument("solver 'petsc' is not available: sqe was built without PETSc (SQE_WITH_PETSC=OFF or PETSc not found)");
+    }, {"direct", "ksp", "pc", "rtol"});
+#endif
   });
   return true;
 }

@@ -22,6 +22,7 @@ struct Entry {
   std::string name;
   LinearSolverFactory factory;
   std::vector<std::string> option_keys;
+  std::function<SolverProcesses()> processes;  // empty: one process
 };
 
 struct Registry {
@@ -172,9 +173,27 @@ void register_linear_solver(const std::string& name, LinearSolverFactory factory
     if (entry.name == name) {
       entry.factory = std::move(factory);
       entry.option_keys = std::move(option_keys);
+      entry.processes = nullptr;  // a replaced solver declares its own
       return;
     }
-  r.entries.push_back({name, std::move(factory), std::move(option_keys)});
+  r.entries.push_back({name, std::move(factory), std::move(option_keys), nullptr});
+}
+
+void set_linear_solver_processes(const std::string& name, std::function<SolverProcesses()> processes) {
+  if (!processes) throw InvalidArgument("solver '" + name + "': no processes function");
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  for (auto& entry : r.entries)
+    if (entry.name == name) {
+      entry.processes = std::move(processes);
+      return;
+    }
+  throw InvalidArgument("solver '" + name + "' is not registered");
+}
+
+SolverProcesses linear_solver_processes(const std::string& name) {
+  const auto entry = find_entry(name);
+  return entry && entry->processes ? entry->processes() : SolverProcesses{};
 }
 
 bool unregister_linear_solver(const std::string& name) {

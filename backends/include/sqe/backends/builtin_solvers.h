@@ -3,6 +3,7 @@
 //   "ldlt"    Eigen SimplicialLDLT (AMD ordering)
 //   "cholmod" CHOLMOD supernodal Cholesky (builds with SQE_WITH_CHOLMOD)
 //   "cg"      Eigen conjugate gradients (incomplete Cholesky or Jacobi preconditioner)
+//   "petsc"   PETSc: Krylov + AMG or MUMPS, under MPI (builds with PETSc: sqe/backends/petsc_solver.h)
 //   "auto"    cholmod, or ldlt in a build without CHOLMOD
 #include "sqe/linear_solver.h"
 

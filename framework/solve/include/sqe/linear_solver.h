@@ -157,6 +157,24 @@ using LinearSolverFactory = std::function<std::unique_ptr<LinearSolver>(const So
 void register_linear_solver(const std::string& name, LinearSolverFactory factory,
                             std::vector<std::string> option_keys = {});
 
+/// The processes a backend's solves run on together: this process's rank among `size` (all of
+/// MPI_COMM_WORLD for a distributed backend, e.g. petsc under mpirun), {0, 1} for one process.
+/// Every process of a distributed solve calls the same solver calls in the same order.
+struct SolverProcesses {
+  int rank = 0;
+  int size = 1;
+};
+
+/// Declares that the registered solver `name` solves on several processes: `processes` starts its
+/// runtime (e.g. MPI) when it has not started and says which processes there are. Thread-safe.
+/// Throws InvalidArgument for a name that is not registered or an empty function.
+void set_linear_solver_processes(const std::string& name, std::function<SolverProcesses()> processes);
+
+/// The processes of the registered solver `name` (starting its runtime the first time), {0, 1}
+/// for a solver that did not declare any or an unknown name. A program writes its outputs on
+/// rank 0 only.
+SolverProcesses linear_solver_processes(const std::string& name);
+
 /// Removes `name` from the registry (a plug-in unloading, a test cleaning up); returns whether
 /// it was there. Solvers already made are unaffected. Thread-safe.
 bool unregister_linear_solver(const std::string& name);

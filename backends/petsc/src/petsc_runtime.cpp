@@ -1,0 +1,88 @@
+#include "petsc_runtime.h"
+
+#include <cstdlib>
+#include <mutex>
+
+#include "sqe/backends/petsc_solver.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+namespace {
+
+SolverProcesses started_processes;
+
+void finalize_petsc() { PetscFinalize(); }
+
+void start_petsc() {
+  PetscBool initialized = PETSC_FALSE;
+  petsc_check(PetscInitialized(&initialized), "PetscInitialized");
+  if (!initialized) {
+    // Solves may come from any thread, one at a time (the solver's lock).
+    PETSC_MPI_THREAD_REQUIRED = MPI_THREAD_SERIALIZED;
+    // sqe handles its own signals; PETSC_OPTIONS from the environment is still read.
+    static char program[] = "sqe", no_signals[] = "-no_signal_handler";
+    static char* arguments[] = {program, no_signals, nullptr};
+    int argc = 2;
+    char** argv = arguments;
+    if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0) throw Error("petsc: PetscInitialize failed");
+    std::atexit(finalize_petsc);
+  }
+  // Errors come back as codes (turned into statuses and exceptions here), not printed tracebacks.
+  petsc_check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+  PetscMPIInt rank = 0, size = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  started_processes = {rank, size};
+}
+
+}  // namespace
+
+void petsc_check(PetscErrorCode code, const char* what) {
+  if (code == 0) return;
+  const char* text = nullptr;
+  PetscErrorMessage(code, &text, nullptr);
+  throw Error(std::string("petsc: ") + what + ": " + (text ? text : "error " + std::to_string(code)));
+}
+
+bool petsc_finalized() {
+  PetscBool finalized = PETSC_FALSE;
+  PetscFinalized(&finalized);
+  return finalized;
+}
+
+void ensure_petsc_started() {
+  static std::once_flag once;
+  std::call_once(once, start_petsc);
+}
+
+SolverProcesses petsc_processes() {
+  ensure_petsc_started();
+  return started_processes;
+}
+
+const std::vector<std::string>& petsc_option_keys() {
+  static const std::vector<std::string> keys = {"direct", "ksp", "pc", "rtol"};
+  return keys;
+}
+
+std::vector<std::string> petsc_packages() {
+  std::vector<std::string> packages;
+#ifdef PETSC_HAVE_HYPRE
+  packages.push_back("hypre");
+#endif
+#ifdef PETSC_HAVE_MUMPS
+  packages.push_back("mumps");
+#endif
+#ifdef PETSC_HAVE_PARMETIS
+  packages.push_back("parmetis");
+#endif
+#ifdef PETSC_HAVE_PTSCOTCH
+  packages.push_back("ptscotch");
+#endif
+#ifdef PETSC_HAVE_SUPERLU_DIST
+  packages.push_back("superlu_dist");
+#endif
+  return packages;
+}
+
+}  // namespace sqe

@@ -1,0 +1,258 @@
+#include "sqe/backends/petsc_solver.h"
+
+#include <petscksp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <type_traits>
+
+#include "petsc_options.h"
+#include "petsc_runtime.h"
+#include "sqe/errors.h"
+
+namespace sqe {
+namespace {
+
+static_assert(std::is_same_v<PetscScalar, double>, "the petsc backend needs PETSc built with real double scalars");
+
+/// A direct solve whose relative residual |A x - b| / |b| is above this is reported as failed:
+/// the factorisation of a (numerically) singular matrix, whose pivots MUMPS does not report.
+constexpr double direct_residual_limit = 1e-6;
+
+/// The rows [begin, end) of an n-row matrix this process owns: PETSc's default split, n / size
+/// rows each and one more on the first n % size ranks.
+struct OwnedRows {
+  PetscInt begin = 0, end = 0;
+};
+
+OwnedRows owned_rows(PetscInt n, const SolverProcesses& p) {
+  const PetscInt base = n / p.size, extra = n % p.size;
+  OwnedRows rows;
+  rows.begin = p.rank * base + std::min<PetscInt>(p.rank, extra);
+  rows.end = rows.begin + base + (p.rank < extra ? 1 : 0);
+  return rows;
+}
+
+/// "petsc: what: message" as a failure status.
+SolverStatus failed(const std::string& what) { return SolverStatus::failure("petsc: " + what); }
+
+class PetscSolver final : public LinearSolver {
+ public:
+  explicit PetscSolver(PetscChoice choice) : choice_(std::move(choice)), processes_(petsc_processes()) {}
+  ~PetscSolver() override { release(); }
+  std::string name() const override { return "petsc"; }
+
+ private:
+  SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
+    try {
+      release();
+      if (choice_.direct == "petsc" && processes_.size > 1)
+        return failed("direct=petsc is PETSc's sequential Cholesky: use direct=mumps on " +
+                      std::to_string(processes_.size) + " processes");
+      const auto n = static_cast<PetscInt>(matrix.rows());
+      rows_ = owned_rows(n, processes_);
+      // Row i of the symmetric matrix is its column i (both triangles stored).
+      const PetscInt local = rows_.end - rows_.begin;
+      std::vector<PetscInt> diagonal(local, 0), off_diagonal(local, 0);
+      for (PetscInt i = rows_.begin; i < rows_.end; ++i)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, i); it; ++it) {
+          const bool own = it.row() >= rows_.begin && it.row() < rows_.end;
+          ++(own ? diagonal : off_diagonal)[i - rows_.begin];
+        }
+      petsc_check(MatCreateAIJ(PETSC_COMM_WORLD, local, local, n, n, 0, diagonal.data(), 0, off_diagonal.data(), &A_),
+                  "MatCreateAIJ");
+      petsc_check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+      petsc_check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption");
+      petsc_check(MatSetOption(A_, MAT_SPD_ETERNAL, PETSC_TRUE), "MatSetOption");
+      petsc_check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+      petsc_check(VecDuplicate(b_, &r_), "VecDuplicate");
+      petsc_check(VecScatterCreateToAll(x_, &to_all_, &all_), "VecScatterCreateToAll");
+      petsc_check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
+      configure_ksp();
+      return {};
+    } catch (const Error& e) {
+      release();
+      return SolverStatus::failure(e.what());
+    }
+  }
+
+  void configure_ksp() {
+    PC pc = nullptr;
+    petsc_check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+    if (!choice_.direct.empty()) {
+      petsc_check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
+      petsc_check(PCSetType(pc, PCCHOLESKY), "PCSetType");
+      if (choice_.direct == "mumps") {
+        petsc_check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
+      } else {
+        petsc_check(PCFactorSetMatSolverType(pc, MATSOLVERPETSC), "PCFactorSetMatSolverType");
+        petsc_check(PCFactorSetMatOrderingType(pc, MATORDERINGND), "PCFactorSetMatOrderingType");
+      }
+    } else {
+      petsc_check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+      // rtol on |A x - b| / |b|, as the other iterative backend measures it.
+      petsc_check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+      petsc_check(KSPSetTolerances(ksp_, choice_.rtol, 0.0, PETSC_DEFAULT, choice_.max_iterations), "KSPSetTolerances");
+      if (choice_.pc == "gamg") {
+        petsc_check(PCSetType(pc, PCGAMG), "PCSetType");
+      } else if (choice_.pc == "hypre") {
+        petsc_check(PCSetType(pc, PCHYPRE), "PCSetType");
+        petsc_check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+      } else {
+        petsc_check(PCSetType(pc, choice_.pc == "jacobi" ? PCJACOBI : PCNONE), "PCSetType");
+      }
+    }
+    petsc_check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+  }
+
+  SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
+    if (!A_) return failed("factorize without a successful analyze");
+    try {
+      std::vector<PetscInt> columns;
+      std::vector<PetscScalar> values;
+      for (PetscInt i = rows_.begin; i < rows_.end; ++i) {
+        columns.clear();
+        values.clear();
+        for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, i); it; ++it) {
+          columns.push_back(static_cast<PetscInt>(it.row()));
+          values.push_back(it.value());
+        }
+        petsc_check(MatSetValues(A_, 1, &i, static_cast<PetscInt>(columns.size()), columns.data(), values.data(),
+                                 INSERT_VALUES),
+                    "MatSetValues (a pattern other than the analysed one?)");
+      }
+      petsc_check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+      petsc_check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+      // Same matrix, new values: the PC keeps its symbolic analysis (ordering, MUMPS's analysis).
+      petsc_check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+      petsc_check(KSPSetUp(ksp_), choice_.direct.empty() ? "preconditioner set-up" : "factorisation");
+      PC pc = nullptr;
+      petsc_check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+      PCFailedReason reason = PC_NOERROR;
+      petsc_check(PCGetFailedReason(pc, &reason), "PCGetFailedReason");
+      if (reason != PC_NOERROR) {
+        factored_ = false;
+        return failed(std::string(choice_.direct.empty() ? "preconditioner set-up" : "factorisation") +
+                      " failed (" + PCFailedReasons[reason] + "): matrix not positive definite or singular?");
+      }
+      if (choice_.direct == "mumps" && negative_pivots(pc) > 0) {
+        factored_ = false;
+        return failed("factorisation has negative pivots: matrix not positive definite");
+      }
+      factored_ = true;
+      return {};
+    } catch (const Error& e) {
+      factored_ = false;
+      return SolverStatus::failure(e.what());
+    }
+  }
+
+  /// MUMPS's INFOG(12) of the factor of `pc`: its number of negative pivots.
+  static PetscInt negative_pivots(PC pc) {
+    PetscInt count = 0;
+#ifdef PETSC_HAVE_MUMPS
+    Mat factor = nullptr;
+    petsc_check(PCFactorGetMatrix(pc, &factor), "PCFactorGetMatrix");
+    petsc_check(MatMumpsGetInfog(factor, 12, &count), "MatMumpsGetInfog");
+#else
+    (void)pc;
+#endif
+    return count;
+  }
+
+  SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!factored_) return failed("solve without a valid factorisation");
+    try {
+      const Eigen::Index n = rhs.rows(), m = rhs.cols();
+      const bool warm = choice_.direct.empty() && choice_.warm_start && solution.rows() == n && solution.cols() == m;
+      Eigen::MatrixXd result(n, m);
+      SolverStatus status;
+      for (Eigen::Index c = 0; c < m; ++c) {
+        set_owned(b_, rhs.col(c));
+        if (warm) set_owned(x_, solution.col(c));
+        petsc_check(KSPSetInitialGuessNonzero(ksp_, warm ? PETSC_TRUE : PETSC_FALSE), "KSPSetInitialGuessNonzero");
+        petsc_check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+        KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+        PetscInt iterations = 0;
+        petsc_check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+        petsc_check(KSPGetIterationNumber(ksp_, &iterations), "KSPGetIterationNumber");
+        status.iterations = std::max(status.iterations, static_cast<int>(iterations));
+        const double residual = relative_residual();
+        status.residual = std::max(status.residual, residual);
+        if (reason < 0)
+          return failed(std::string("no convergence (") + KSPConvergedReasons[reason] + ") after " +
+                        std::to_string(iterations) + " iterations, relative residual " + std::to_string(residual));
+        if (!std::isfinite(residual) || (!choice_.direct.empty() && residual > direct_residual_limit))
+          return failed("relative residual " + std::to_string(residual) +
+                        " after the direct solve: matrix numerically singular?");
+        gather(result.col(c));
+      }
+      if (!all_finite(result)) return failed("solution has NaN or Inf entries");
+      solution = std::move(result);
+      if (choice_.direct.empty()) return status;
+      return SolverStatus{};
+    } catch (const Error& e) {
+      return SolverStatus::failure(e.what());
+    }
+  }
+
+  /// The owned rows of `v` from the global column `values`.
+  void set_owned(Vec v, const Eigen::Ref<const Eigen::VectorXd>& values) const {
+    PetscScalar* data = nullptr;
+    petsc_check(VecGetArray(v, &data), "VecGetArray");
+    std::copy(values.data() + rows_.begin, values.data() + rows_.end, data);
+    petsc_check(VecRestoreArray(v, &data), "VecRestoreArray");
+  }
+
+  /// |A x - b| / |b| of the last solve (0 for b = 0), on every process.
+  double relative_residual() const {
+    PetscReal b_norm = 0, r_norm = 0;
+    petsc_check(MatMult(A_, x_, r_), "MatMult");
+    petsc_check(VecAYPX(r_, -1.0, b_), "VecAYPX");
+    petsc_check(VecNorm(r_, NORM_2, &r_norm), "VecNorm");
+    petsc_check(VecNorm(b_, NORM_2, &b_norm), "VecNorm");
+    return b_norm > 0 ? r_norm / b_norm : r_norm;
+  }
+
+  /// The whole of x on every process, into `out`.
+  void gather(Eigen::Ref<Eigen::VectorXd> out) const {
+    petsc_check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    petsc_check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    const PetscScalar* data = nullptr;
+    petsc_check(VecGetArrayRead(all_, &data), "VecGetArrayRead");
+    std::copy(data, data + out.size(), out.data());
+    petsc_check(VecRestoreArrayRead(all_, &data), "VecRestoreArrayRead");
+  }
+
+  void release() {
+    factored_ = false;
+    if (petsc_finalized()) return;  // PETSc freed everything at exit already
+    KSPDestroy(&ksp_);
+    VecScatterDestroy(&to_all_);
+    VecDestroy(&all_);
+    VecDestroy(&r_);
+    VecDestroy(&b_);
+    VecDestroy(&x_);
+    MatDestroy(&A_);
+  }
+
+  PetscChoice choice_;
+  SolverProcesses processes_;
+  OwnedRows rows_;
+  Mat A_ = nullptr;
+  KSP ksp_ = nullptr;
+  Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, all_ = nullptr;
+  VecScatter to_all_ = nullptr;
+  bool factored_ = false;
+  mutable std::mutex mutex_;  // PETSc objects are not thread-safe: one solve at a time
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& options) {
+  return std::make_unique<PetscSolver>(petsc_choice(options));
+}
+
+}  // namespace sqe

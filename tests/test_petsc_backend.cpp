@@ -1,0 +1,108 @@
+// The petsc backend's own options: the solver choices its config names, the errors for choices
+// it does not have, the Krylov tolerance it is given. Skipped in a build without PETSc (whose
+// "petsc" says so when made).
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "sqe/backends.h"
+#include "sqe/errors.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+using Sparse = Eigen::SparseMatrix<double>;
+
+/// The 5-point Laplacian of an n x n grid with u = 0 outside it: SPD.
+Sparse dirichlet_laplacian(int n) {
+  std::vector<Eigen::Triplet<double>> entries;
+  auto node = [n](int i, int j) { return j * n + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      entries.emplace_back(node(i, j), node(i, j), 4.0);
+      if (i + 1 < n) entries.emplace_back(node(i, j), node(i + 1, j), -1.0), entries.emplace_back(node(i + 1, j), node(i, j), -1.0);
+      if (j + 1 < n) entries.emplace_back(node(i, j), node(i, j + 1), -1.0), entries.emplace_back(node(i, j + 1), node(i, j), -1.0);
+    }
+  Sparse A(n * n, n * n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+/// The message of making `config`'s solver, or "" when it was made.
+std::string make_error(const std::string& config) {
+  try {
+    make_linear_solver(parse_solver_config(config));
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class PetscBackend : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string error = make_error("petsc");
+    if (!error.empty()) {
+      EXPECT_NE(error.find("solver 'petsc' is not available"), std::string::npos) << error;
+      GTEST_SKIP() << error;
+    }
+  }
+};
+
+TEST_F(PetscBackend, RefusesChoicesItDoesNotHave) {
+  EXPECT_NE(make_error("petsc:pc=ilu").find("petsc: unknown pc 'ilu' (known in this build: gamg"), std::string::npos);
+  EXPECT_NE(make_error("petsc:ksp=bicg").find("petsc: unknown ksp 'bicg' (known in this build: cg)"), std::string::npos);
+  EXPECT_NE(make_error("petsc:direct=pardiso").find("petsc: unknown direct 'pardiso'"), std::string::npos);
+  EXPECT_NE(make_error("petsc:direct=petsc,ksp=cg").find("direct excludes ksp, pc and rtol"), std::string::npos);
+  EXPECT_NE(make_error("petsc:rtol=2").find("rtol must be a number in (0, 1), got '2'"), std::string::npos);
+  EXPECT_NE(make_error("petsc:rtol=1e-6x").find("got '1e-6x'"), std::string::npos);
+  EXPECT_EQ(linear_solver_option_keys("petsc"), (std::vector<std::string>{"direct", "ksp", "pc", "rtol"}));
+  EXPECT_EQ(linear_solver_processes("petsc").size, 1) << "this test runs without mpirun";
+}
+
+TEST_F(PetscBackend, AmgConjugateGradientsStopsAtTheToleranceAskedFor) {
+  const Sparse A = dirichlet_laplacian(40);
+  const Eigen::MatrixXd B = test::random_matrix(A.rows(), 2, 3);
+  const Eigen::MatrixXd exact = Eigen::MatrixXd(A).llt().solve(B);
+  for (const auto& [text, rtol] : {std::pair<const char*, double>{"1e-4", 1e-4}, {"1e-8", 1e-8}}) {
+    auto solver = make_linear_solver(parse_solver_config(std::string("petsc:ksp=cg,pc=gamg,rtol=") + text));
+    ASSERT_TRUE(solver->analyze(A).success && solver->factorize(A).success);
+    Eigen::MatrixXd X;
+    const SolverStatus status = solver->solve(B, X);
+    ASSERT_TRUE(status.success) << status.message;
+    EXPECT_GT(status.iterations, 0);
+    EXPECT_LE(status.residual, rtol);
+    for (Eigen::Index c = 0; c < B.cols(); ++c)
+      EXPECT_LE((A * X.col(c) - B.col(c)).norm(), rtol * B.col(c).norm() * (1 + 1e-9)) << rtol;
+    // The error is small in proportion (A's condition number here is below 1e3).
+    EXPECT_LT((X - exact).norm(), 1e3 * rtol * exact.norm()) << rtol;
+  }
+}
+
+TEST_F(PetscBackend, WarmStartFromTheSolutionNeedsNoIterations) {
+  const Sparse A = dirichlet_laplacian(30);
+  const Eigen::MatrixXd B = test::random_matrix(A.rows(), 1, 5);
+  auto solver = make_linear_solver(parse_solver_config("petsc:ksp=cg,rtol=1e-8"));
+  ASSERT_TRUE(solver->analyze(A).success && solver->factorize(A).success);
+  Eigen::MatrixXd X;
+  ASSERT_TRUE(solver->solve(B, X).success);
+  const SolverStatus again = solver->solve(B, X);  // X is the initial guess now
+  ASSERT_TRUE(again.success);
+  EXPECT_EQ(again.iterations, 0);
+}
+
+TEST_F(PetscBackend, DirectSolveAgreesWithEigenToRounding) {
+  const Sparse A = dirichlet_laplacian(35);
+  const Eigen::MatrixXd B = test::random_matrix(A.rows(), 3, 9);
+  const Eigen::MatrixXd exact = Eigen::MatrixXd(A).llt().solve(B);
+  for (const char* config : {"petsc", "petsc:direct=petsc"}) {
+    auto solver = make_linear_solver(parse_solver_config(config));
+    ASSERT_TRUE(solver->analyze(A).success && solver->factorize(A).success) << config;
+    Eigen::MatrixXd X;
+    ASSERT_TRUE(solver->solve(B, X).success) << config;
+    EXPECT_LT((X - exact).norm(), 1e-12 * exact.norm()) << config;
+  }
+}
+
+}  // namespace
+}  // namespace sqe
