@@ -111,3 +111,10 @@ if(SQE_LIBIGL_INCLUDE_DIR)
   target_link_libraries(sqe_bench_libigl_peer PRIVATE sqe::sqe)
   set_target_properties(sqe_bench_libigl_peer PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# The PETSc table of docs/scaling.md: one row per run, under mpirun or not (bench/petsc_table.sh).
+if(SQE_WITH_PETSC)
+  add_executable(sqe_bench_petsc bench_petsc.cpp)
+  target_link_libraries(sqe_bench_petsc PRIVATE sqe::sqe MPI::MPI_CXX)
+  set_target_properties(sqe_bench_petsc PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

@@ -2,9 +2,16 @@
 
 #include "beta_normalization_option.h"
 #include "input_mesh.h"
+#include <spdlog/spdlog.h>
+
 #include "sqe/energy_minimizer.h"
 
 namespace sqe::cli {
+namespace {
+int summary_rank = 0;  // the rank of this process in the latest run's solver
+}  // namespace
+
+bool prints_summary() { return summary_rank == 0; }
 
 CommandRun::CommandRun(std::string command, const RunOptions& options)
     : command_(std::move(command)), options_(options), start_(Clock::now()), phase_(start_) {}
@@ -17,6 +24,9 @@ void CommandRun::limit_threads(int& threads) {
 SolverOptions CommandRun::solver(std::string& text) {
   SolverOptions solver = parse_registered_solver_config(text);
   text = solver_config_string(solver);
+  processes_ = linear_solver_processes(solver.name);
+  summary_rank = processes_.rank;
+  if (processes_.rank != 0) spdlog::set_level(spdlog::level::err);
   return solver;
 }
 
@@ -65,7 +75,18 @@ Json CommandRun::timings(const StageTimes& stages) const {
 }
 
 void CommandRun::commit(const std::string& report_path, const Json& report) {
-  if (!report_path.empty()) write_report(outputs_, report_path, report);
+  if (processes_.rank != 0) return;  // rank 0 writes the run's files
+  if (report_path.empty()) {
+    outputs_.commit();
+    return;
+  }
+  if (!processes_.distributed) {
+    write_report(outputs_, report_path, report);
+  } else {
+    Json with_processes = report;
+    with_processes["processes"] = processes_.size;
+    write_report(outputs_, report_path, with_processes);
+  }
   outputs_.commit();
 }
 

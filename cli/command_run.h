@@ -50,7 +50,11 @@ class CommandRun {
   void limit_threads(int& threads);
   /// --solver NAME[:key=value,...] parsed once against the solver registry (InvalidArgument
   /// naming the known solvers or options); `text` becomes the resolved form the report records.
+  /// A solver that runs on several processes (petsc under mpirun) starts its runtime here; the
+  /// processes other than rank 0 then print only errors and write nothing (see commit).
   SolverOptions solver(std::string& text);
+  /// The processes of the run's solver: {0, 1} unless solver() named a distributed one.
+  const SolverProcesses& processes() const { return processes_; }
   /// W_n's options from `beta` and --beta-normalization / --scale-invariant (InvalidArgument for
   /// an unknown normalisation or one that contradicts --scale-invariant), not yet checked: a
   /// command that checks other options first calls check_norm_options (sqe/smoothing_norm.h) after.
@@ -90,7 +94,9 @@ class CommandRun {
   Json config() const { return options_.config(); }
 
   /// Writes `report` to `report_path` (when not empty) as the last output, naming the others,
-  /// and renames every output into place together (OutputFiles::commit).
+  /// and renames every output into place together (OutputFiles::commit). The report gains
+  /// "processes" (P) when the solver is a distributed one. On a rank other than 0 nothing is
+  /// written: its temporaries are removed and rank 0's files are the run's.
   void commit(const std::string& report_path, const Json& report);
 
  private:
@@ -98,9 +104,14 @@ class CommandRun {
   const RunOptions& options_;
   Clock::time_point start_, phase_;
   std::optional<ThreadLimit> threads_;
+  SolverProcesses processes_;
   OutputFiles outputs_;
   double read_seconds_ = 0, validate_seconds_ = 0, write_seconds_ = 0;
 };
+
+/// True on the process that prints the run's summary and writes its outputs: rank 0 of the run's
+/// solver (always, without a distributed solver).
+bool prints_summary();
 
 /// A subcommand whose options are declared once on a RunOptions (flags, run-file keys and the
 /// report's config): `bind` declares them on a `Request`, `execute` runs with them resolved. A run

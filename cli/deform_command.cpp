@@ -474,7 +474,8 @@ void deform(DeformRequest& r, RunOptions& o) {
   if (r.mesh_path.empty()) throw UsageError("deform needs exactly one MESH argument");
   o.require("handles");
   o.require("out");
-  fmt::print("{}\n", run_deform(r, o).summary);
+  const std::string summary = run_deform(r, o).summary;
+  if (prints_summary()) fmt::print("{}\n", summary);
 }
 
 }  // namespace

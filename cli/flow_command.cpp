@@ -245,11 +245,13 @@ void run_flow(FlowRequest& r, RunOptions& o) {
   report["config"] = run.config();
   run.commit(in_dir("report.json"), report);
 
-  fmt::print("{} flow {} steps={} beta={}: flips={} isometric max={:g} analyses={} factorizations={} -> {}{}\n",
-             r.energy, r.integrator, r.steps, r.beta, result.quality.flipped.size(),
-             result.quality.isometric_summary.max, result.analyses, result.factorizations, r.out_dir,
-             result_warning(result.quality.flipped.size(), mesh.element_count(),
-                            std::isfinite(result.quality.isometric_summary.max), true));
+  if (prints_summary()) {
+    fmt::print("{} flow {} steps={} beta={}: flips={} isometric max={:g} analyses={} factorizations={} -> {}{}\n",
+               r.energy, r.integrator, r.steps, r.beta, result.quality.flipped.size(),
+               result.quality.isometric_summary.max, result.analyses, result.factorizations, r.out_dir,
+               result_warning(result.quality.flipped.size(), mesh.element_count(),
+                              std::isfinite(result.quality.isometric_summary.max), true));
+  }
 }
 
 }  // namespace

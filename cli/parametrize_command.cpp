@@ -190,11 +190,13 @@ void parametrize_mesh(ParametrizeRequest& r, RunOptions& o) {
   const auto& d = result.distortion;
   const bool finite = std::isfinite(d.conformal.mean) && std::isfinite(d.conformal.max) && std::isfinite(d.area.mean) &&
                       std::isfinite(d.area.max) && std::isfinite(d.isometric.mean) && std::isfinite(d.isometric.max);
-  fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{}{} -> {}{}\n", r.method, beta, result.flipped.size(),
-             result.distortion.conformal.mean, result.distortion.conformal.max,
-             iteration_note(result, options.iteration, iterative),
-             solved.search ? beta_search_note(*solved.search) : "", r.out_path,
-             result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
+  if (prints_summary()) {
+    fmt::print("{} beta={}: flips={} conformal mean={:g} max={:g}{}{} -> {}{}\n", r.method, beta, result.flipped.size(),
+               result.distortion.conformal.mean, result.distortion.conformal.max,
+               iteration_note(result, options.iteration, iterative),
+               solved.search ? beta_search_note(*solved.search) : "", r.out_path,
+               result_warning(result.flipped.size(), mesh.element_count(), finite, result.converged));
+  }
 }
 
 }  // namespace

@@ -115,8 +115,15 @@ if(TARGET sqe_cli)
     test_beta_search.cpp
     test_per_vertex.cpp
     test_volume.cpp
-    test_docs.cpp)
+    test_docs.cpp
+    test_cli_mpi.cpp)
   target_compile_definitions(sqe_cli_tests PRIVATE SQE_CLI_PATH="$<TARGET_FILE:sqe_cli>")
+  # test_cli_mpi.cpp runs the program under mpirun (skipped when there is none, or no PETSc).
+  find_program(SQE_MPIRUN NAMES mpirun mpiexec)
+  if(NOT SQE_MPIRUN)
+    set(SQE_MPIRUN "")
+  endif()
+  set_source_files_properties(test_cli_mpi.cpp PROPERTIES COMPILE_DEFINITIONS SQE_MPIRUN_PATH="${SQE_MPIRUN}")
   add_dependencies(sqe_cli_tests sqe_cli)
   # On that file only, so that a version change recompiles nothing else.
   set_source_files_properties(test_cli_version.cpp PROPERTIES COMPILE_DEFINITIONS SQE_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -193,7 +193,10 @@ void set_linear_solver_processes(const std::string& name, std::function<SolverPr
 
 SolverProcesses linear_solver_processes(const std::string& name) {
   const auto entry = find_entry(name);
-  return entry && entry->processes ? entry->processes() : SolverProcesses{};
+  if (!entry || !entry->processes) return {};
+  SolverProcesses processes = entry->processes();
+  processes.distributed = true;
+  return processes;
 }
 
 bool unregister_linear_solver(const std::string& name) {

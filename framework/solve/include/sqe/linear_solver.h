@@ -161,8 +161,9 @@ void register_linear_solver(const std::string& name, LinearSolverFactory factory
 /// MPI_COMM_WORLD for a distributed backend, e.g. petsc under mpirun), {0, 1} for one process.
 /// Every process of a distributed solve calls the same solver calls in the same order.
 struct SolverProcesses {
-  int rank = 0;
-  int size = 1;
+  int rank = 0;              // this process's, in [0, size)
+  int size = 1;              // how many processes solve together
+  bool distributed = false;  // the solver declared its processes (it can run on several)
 };
 
 /// Declares that the registered solver `name` solves on several processes: `processes` starts its
