@@ -1,14 +1,12 @@
 // `mpirun -np 2 sqe deform --solver petsc...` against one process with cholmod on generated
 // meshes: planar ASAP and ARAP, a tet box, beta 0 and 0.4. MUMPS agrees with CHOLMOD to 1e-10
-// (relative to the mesh's size), CG with GAMG to what its tolerance allows; two runs on two
-// processes give the same bytes; rank 0 alone writes the files, and its report gives P. Skipped,
+// (relative to the mesh's size), CG with GAMG to what its tolerance allows; two runs of GAMG-CG
+// on two processes give the same bytes (MUMPS's agree to rounding); rank 0 alone writes the files, and its report gives P. Skipped,
 // saying why, without PETSc or without mpirun.
 #include <unistd.h>
 
 #include <fstream>
 
-#include "sqe/backends.h"
-#include "sqe/errors.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_generators.h"
 #include "test_cli_support.h"
@@ -25,15 +23,23 @@ std::string mpirun(int P) {
   return command + " " + SQE_CLI_PATH;
 }
 
+/// Why the program has no petsc solver (its error message), or "" when it has one.
+std::string petsc_absence() {
+  const std::string mesh = test::temp_path("petsc_probe.obj"), handles = test::temp_path("petsc_probe.txt");
+  write_obj(mesh, planar_grid(2, 2));
+  std::ofstream(handles) << "0 0 0\n8 1 1\n";
+  const CliRun run = run_cli("deform " + mesh + " --handles " + handles + " --solver petsc --out " +
+                             test::temp_path("petsc_probe_out.obj"));
+  return run.exit_code == 0 ? "" : run.output;
+}
+
 class MpiCli : public ::testing::Test {
  protected:
   void SetUp() override {
     if (std::string(SQE_MPIRUN_PATH).empty()) GTEST_SKIP() << "mpirun not found when sqe was configured";
-    try {
-      make_linear_solver(parse_solver_config("petsc"));
-    } catch (const InvalidArgument& e) {
-      GTEST_SKIP() << e.what();
-    }
+    // Asked of the program, not of this process: a process that started MPI cannot run mpirun.
+    static const std::string absent = petsc_absence();
+    if (!absent.empty()) GTEST_SKIP() << absent;
     dir_ = test::temp_path("");
   }
 
@@ -113,8 +119,8 @@ TEST_F(MpiCli, TetBoxArapOnTwoProcessesAgreesWithCholmod) {
   }
   for (const char* beta : {"0", "0.4"}) {
     const std::string args = std::string("--energy arap --iterations 5 --beta ") + beta;
-    const Eigen::MatrixXd reference = deform(mesh, handles, args, "cholmod", 0, dir_ + "/cholmod.vtk");
-    const Eigen::MatrixXd mumps = deform(mesh, handles, args, "petsc", 2, dir_ + "/mumps.vtk");
+    const Eigen::MatrixXd reference = deform(mesh, handles, args, "cholmod", 0, dir_ + "/cholmod.mesh");
+    const Eigen::MatrixXd mumps = deform(mesh, handles, args, "petsc", 2, dir_ + "/mumps.mesh");
     EXPECT_LT(relative_difference(mumps, reference), 1e-10) << "beta " << beta;
   }
 }
@@ -127,9 +133,14 @@ TEST_F(MpiCli, RankZeroWritesOnceTheSameBytesEveryRunAndReportsP) {
     std::filesystem::remove_all(dir_ + "/out");
     std::filesystem::create_directories(dir_ + "/out");
     const std::string first = dir_ + "/out/first.obj", second = dir_ + "/out/second.obj", report = dir_ + "/out/r.json";
-    deform(mesh, handles, args, solver, 2, first, report);
-    deform(mesh, handles, args, solver, 2, second);
-    EXPECT_EQ(read_text(first), read_text(second)) << solver << ": two runs on two processes, the same bytes";
+    const Eigen::MatrixXd a = deform(mesh, handles, args, solver, 2, first, report);
+    const Eigen::MatrixXd b = deform(mesh, handles, args, solver, 2, second);
+    if (std::string(solver) == "petsc") {
+      // MUMPS on two processes sums contribution blocks in the order messages arrive: rounding.
+      EXPECT_LT(relative_difference(a, b), 1e-13) << solver;
+    } else {
+      EXPECT_TRUE(read_text(first) == read_text(second)) << solver << ": two runs on two processes, the same bytes";
+    }
     const Json r = read_json(report);
     EXPECT_EQ(r["processes"], 2) << solver;
     int files = 0;  // no temporary of rank 1 left behind
