@@ -197,7 +197,7 @@ TEST_F(Cli, BadInputsFailCleanlyWithoutOutput) {
   const std::string twice = test::temp_path("cli_twice.txt");
   std::ofstream(twice) << "0 0 0\n3 1 1\n0 0.5 0\n";
   const std::vector<Case> cases = {
-      {base() + "--solver magic", "unknown solver 'magic'; known solvers: auto, ldlt, cholmod, cg", 1},
+      {base() + "--solver magic", "unknown solver 'magic'; known solvers: auto, ldlt, cholmod, cg, petsc", 1},
       {base() + "--beta 1", "beta must be in [0, 1), got 1", 1},
       {base() + "--beta -0.5", "beta must be in [0, 1), got -0.5", 1},
       {base() + "--energy arapp", "unknown energy 'arapp'; known energies: asap, larap", 1},

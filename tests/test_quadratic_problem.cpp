@@ -149,7 +149,7 @@ TEST(QuadraticProblem, ConstraintErrors) {
   EXPECT_EQ(message({{-1}, {}, {}}), "hard constraint on unknown -1, out of range [0, 32)");
   EXPECT_EQ(message({{}, {4}, {0.0}}), "soft constraint 0 needs a finite weight > 0");
   EXPECT_EQ(message({{}, {4}, {}}), "soft constraints: 1 unknowns but 0 weights");
-  EXPECT_EQ(message({{0, 1}, {}, {}}, "magic"), "unknown solver 'magic'; known solvers: auto, ldlt, cholmod, cg");
+  EXPECT_EQ(message({{0, 1}, {}, {}}, "magic"), "unknown solver 'magic'; known solvers: auto, ldlt, cholmod, cg, petsc");
   Constraints all;
   for (Index u = 0; u < 32; ++u) all.hard.push_back(u);
   EXPECT_EQ(message(all), "every unknown is fixed by a hard constraint: nothing to solve");
