@@ -121,3 +121,10 @@ if(TARGET sqe::editor)
   target_link_libraries(sqe_bench_editor PRIVATE sqe::editor PkgConfig::SQE_BENCH_HTTPLIB)
   set_target_properties(sqe_bench_editor PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# The PETSc table of docs/scaling.md: one row per run, under mpirun or not (bench/petsc_table.sh).
+if(SQE_WITH_PETSC)
+  add_executable(sqe_bench_petsc bench_petsc.cpp)
+  target_link_libraries(sqe_bench_petsc PRIVATE sqe::sqe MPI::MPI_CXX)
+  set_target_properties(sqe_bench_petsc PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
