@@ -27,7 +27,7 @@ packages=(
   doxygen                        # the API reference (target sqe_api_docs, test api_docs)
   python3-pip python3-venv python3-setuptools python3-wheel  # pip install . (pyproject.toml, setup.py) and its test
   dpkg-dev file                  # cpack -G DEB: dpkg-shlibdeps finds the packages' dependencies
-  libcpp-httplib-dev             # sqe edit: its local HTTP server (header-only)
+  libcpp-httplib-dev             # sqe edit: its local HTTP server (cpp-httplib)
   libjs-three                    # sqe edit: three.js, built into the program (the page works offline)
   chromium                       # the sqe edit browser test: a real browser, headless
 )
