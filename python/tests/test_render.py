@@ -68,13 +68,17 @@ def test_gltf_of_triangles_and_tets(tmp_path):
     sqe.write_gltf(tmp_path / "s.glb", V, F, values=np.arange(len(F), dtype=float))
     doc = glb_json(tmp_path / "s.glb")
     position = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]
-    assert position["count"] == 3 * len(F)
+    assert position["count"] == len(V)  # indexed: each vertex once
+    indices = doc["accessors"][doc["meshes"][0]["primitives"][0]["indices"]]
+    assert indices["count"] == 3 * len(F)
     assert np.allclose(position["min"], V.min(axis=0), atol=1e-6) and np.allclose(position["max"], V.max(axis=0), atol=1e-6)
     W, T = sqe.tet_box(2, 1, 1)
     sqe.write_gltf(tmp_path / "t.glb", W, T, values=np.ones(len(T)))
     doc = glb_json(tmp_path / "t.glb")
     boundary_triangles = 4 * (2 * 1 + 1 * 1 + 2 * 1)  # two per boundary square of the 2 x 1 x 1 box
-    assert doc["accessors"][0]["count"] == 3 * boundary_triangles
+    primitive = doc["meshes"][0]["primitives"][0]
+    assert doc["accessors"][primitive["attributes"]["POSITION"]]["count"] == len(W)  # every vertex is on the boundary
+    assert doc["accessors"][primitive["indices"]]["count"] == 3 * boundary_triangles
 
 
 def test_bad_figures_are_refused(tmp_path):
