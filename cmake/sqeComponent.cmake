@@ -12,6 +12,10 @@ function(sqe_add_component name)
   # (sqeConfigVersion.cmake accepts the same minor version only).
   set_target_properties(sqe_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  # An installed part finds the parts it links in its own folder (the library folder, or the
+  # Python package that carries them): a part another part links privately (the petsc backend)
+  # is not among the module's or the program's own dependencies.
+  set_property(TARGET sqe_${name} PROPERTY INSTALL_RPATH "$ORIGIN" ${CMAKE_INSTALL_RPATH})
   target_include_directories(sqe_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
