@@ -22,10 +22,24 @@
 namespace sqe::cli {
 namespace {
 
-constexpr const char* kFields = "energy|isometric|conformal";
+constexpr const char* kFields = "energy|isometric|conformal|NAME";
 
 /// The per-element field `name` of `result` against `rest` (any kind): the distortions of the
 /// deformation gradients as deform and flow write them.   -> |T|
+/// The per-element field `name` the reader found in the file, or null.
+const ElementField* stored_field(const ReadResult& read, const std::string& name) {
+  for (const ElementField& f : read.element_fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+/// The names of the file's per-element fields, for a message ("none" without).
+std::string field_names(const ReadResult& read) {
+  std::string names;
+  for (const ElementField& f : read.element_fields) names += (names.empty() ? "" : ", ") + f.name;
+  return names.empty() ? "none" : names;
+}
+
 Eigen::VectorXd distortion_field(const std::string& name, const Mesh& rest, const Mesh& result, bool surface) {
   if (rest.is_tetrahedral()) {
     const VolumeQuality q = volume_quality(rest, result.vertices);
@@ -50,8 +64,9 @@ void bind_render_options(RunOptions& o, RenderRequest& r) {
             per_element_energy_names(MeshKind::tet) + " (arap)",
         "NAME[:key=value,...]");
   o.add("field", r.field,
-        "colour by: energy (--energy's density), isometric (max(sigma1, 1/sigma_min)) or conformal "
-        "(sigma_max/sigma_min) distortion of each element, as deform and flow write them",
+        "colour by: a per-element field of that name stored in each result file (.vtk, .vtu), else energy "
+        "(--energy's density), isometric (max(sigma1, 1/sigma_min)) or conformal (sigma_max/sigma_min) distortion "
+        "of each element, computed",
         kFields);
   bind_figure_options(o, r.figure, "");
 }
@@ -69,8 +84,8 @@ std::string render_results(const RenderRequest& r) {
   outputs.add_output(r.out_path, "figure");
   Mesh rest = read_mesh(r.rest_path).mesh;
   validate_mesh(rest, r.rest_path);
-  if (r.field != "energy" && r.field != "isometric" && r.field != "conformal")
-    throw InvalidArgument("--field must be one of " + std::string(kFields) + ", got '" + r.field + "'");
+  const bool computed = r.field == "energy" || r.field == "isometric" || r.field == "conformal";
+  if (r.field.empty()) throw InvalidArgument("--field needs a name (" + std::string(kFields) + ")");
   if (r.field != "energy" && !r.energy.empty())
     throw InvalidArgument("--energy does not apply to --field " + r.field + " (it names the energy of --field energy)");
   const bool tets = rest.is_tetrahedral();
@@ -110,9 +125,11 @@ std::string render_results(const RenderRequest& r) {
   const SmoothingNorm norm(rest);
   const Eigen::VectorXd area = element_measures(rest);
   std::vector<RenderPanel> panels;
+  bool from_file = false;  // the field is read from the result files, not computed
   for (size_t i = 0; i < r.result_paths.size(); ++i) {
     const std::string& path = r.result_paths[i];
-    Mesh result = read_mesh(path).mesh;
+    ReadResult read = read_mesh(path);
+    Mesh result = std::move(read.mesh);
     if (result.vertex_count() != rest.vertex_count() || result.elements != rest.elements)
       throw InvalidArgument(path + ": not a deformation of the rest mesh (different vertices or triangles)");
     if (surface) {
@@ -121,10 +138,21 @@ std::string render_results(const RenderRequest& r) {
     } else {
       result = to_planar(result);
     }
+    const ElementField* stored = stored_field(read, r.field);
+    if (!stored && !computed)
+      throw InvalidArgument(path + ": has no per-element field '" + r.field + "' (its fields: " + field_names(read) +
+                            "; computed: energy, isometric, conformal)");
+    if (stored && stored->values.size() != result.element_count())
+      throw InvalidArgument(path + ": field '" + r.field + "' has " + std::to_string(stored->values.size()) +
+                            " values for " + std::to_string(result.element_count()) + " elements");
+    if (i == 0) from_file = stored != nullptr;
+    else if (from_file != (stored != nullptr))
+      throw InvalidArgument(path + ": --field " + r.field + " is stored in some results and computed for others: one scale needs one kind");
     const Eigen::VectorXd values =
-        r.field == "energy" ? Eigen::VectorXd(evaluate_energy(*energy, norm, result.vertices, result.vertices)
-                                                  .element_energy.cwiseQuotient(area))
-                            : distortion_field(r.field, rest, result, surface);
+        stored                ? stored->values
+        : r.field == "energy" ? Eigen::VectorXd(evaluate_energy(*energy, norm, result.vertices, result.vertices)
+                                                    .element_energy.cwiseQuotient(area))
+                              : distortion_field(r.field, rest, result, surface);
     const std::vector<Index> flipped = tets      ? volume_quality(rest, result.vertices).inverted
                                        : surface ? surface_flipped_triangles(rest, result.vertices)
                                                  : flipped_triangles(rest, result.vertices);
@@ -133,8 +161,8 @@ std::string render_results(const RenderRequest& r) {
     if (r.figure.rest_outline) panel.rest_outline = rest.vertices;
     panels.push_back(std::move(panel));
   }
-  options.colorbar_label = r.field == "energy" ? choice.name + " density" : r.field + " distortion";
-  if (r.field != "energy") options.low = 1.0;  // a rigid motion
+  options.colorbar_label = from_file ? r.field : r.field == "energy" ? choice.name + " density" : r.field + " distortion";
+  if (!from_file && r.field != "energy") options.low = 1.0;  // a rigid motion
   if (gltf) {
     write_gltf(outputs, r.out_path, panels.front().mesh, panels.front().values, panels.front().flipped);
   } else {

@@ -61,7 +61,25 @@ TEST(FigureCli, RenderDrawsTetBoundariesByAField) {
   EXPECT_EQ(magic, "glTF");
   const CliRun bad = run_cli("render " + png + " --rest " + rest + " " + stretched + " --field speed");
   EXPECT_EQ(bad.exit_code, 1);
-  EXPECT_NE(bad.output.find("--field must be one of energy|isometric|conformal, got 'speed'"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("has no per-element field 'speed' (its fields: none; computed: energy, isometric, conformal)"),
+            std::string::npos)
+      << bad.output;
+  // A field the result file stores: 'speed' = minus the height of each tet's centroid, so the top
+  // face seen from above is the lowest colour, where the recomputed isometric distortion was the
+  // top one.
+  const std::string with_field = test::temp_path("fig_box_stretched.vtk");
+  Eigen::VectorXd speed(moved.element_count());
+  for (Index t = 0; t < moved.element_count(); ++t) {
+    speed(t) = 0;
+    for (int k = 0; k < 4; ++k) speed(t) -= moved.vertices(moved.elements(t, k), 2) / 4;
+  }
+  write_vtk(with_field, moved, {{"speed", speed}});
+  const CliRun stored = run_cli("render " + png + " --rest " + rest + " " + with_field + " --field speed --view 0,0");
+  ASSERT_EQ(stored.exit_code, 0) << stored.output;
+  const auto low = Png(png).at(210, 34 + 16 + 177);  // viridis(0) = (68, 1, 84) shaded
+  EXPECT_LT(low[0], 100);
+  EXPECT_LT(low[1], 40);
+  EXPECT_GT(low[2], 40);
   const CliRun outline = run_cli("render " + png + " --rest " + rest + " " + stretched + " --rest-outline");
   EXPECT_EQ(outline.exit_code, 1);
   EXPECT_NE(outline.output.find("--rest-outline is for planar meshes"), std::string::npos) << outline.output;
