@@ -7,7 +7,10 @@
 #   scripts/run-sanitizers.sh
 #   SQE_SANITIZE_FILTER='Cli*' scripts/run-sanitizers.sh   # a gtest filter of your own
 #
-# The figure examples are not built here; the giraffe reference test and the documented CLI
+# The petsc backend is left out: Open MPI and PETSc keep allocations in their dlopen'ed plugins
+# past MPI_Finalize, which LeakSanitizer reports from unknown modules (no suppression can name
+# them); the petsc tests then skip, saying the backend is not available. The figure examples are
+# not built here; the giraffe reference test and the documented CLI
 # walk-through are left out (minutes under the sanitizers, and nothing they run is not run by
 # the other tests), so the whole script stays near 15 minutes on 2 cores.
 set -euo pipefail
@@ -25,7 +28,7 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 $sanitize" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 $sanitize" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
-  -DSQE_BUILD_EXAMPLES=OFF -DSQE_BUILD_BENCHMARKS=OFF >/dev/null
+  -DSQE_BUILD_EXAMPLES=OFF -DSQE_BUILD_BENCHMARKS=OFF -DSQE_WITH_PETSC=OFF >/dev/null
 # sqe_tests: every part's test program; the CLI tests run the program, so it is built (and
 # sanitized) too.
 cmake --build build-asan -j "$jobs" --target sqe_tests sqe_cli
