@@ -200,6 +200,11 @@ TEST(Akap, TenStepsAnalyseOnceAndFactoriseTenTimes) {
     if (name == "cg" || name == "auto") continue;  // direct backends: the counts are exact
     SolverOptions solver;
     solver.name = name;
+    try {
+      make_linear_solver(solver);
+    } catch (const InvalidArgument&) {  // registered, but not in this build (cholmod, petsc)
+      continue;
+    }
     std::unique_ptr<PlanarAkapEnergy> energy = std::make_unique<PlanarAkapEnergy>(rest);
     EnergyMinimizer minimizer(*energy, norm, VertexConstraints::hard(handles), solver);
     for (int step = 0; step < 10; ++step) {

@@ -285,16 +285,20 @@ INSTANTIATE_TEST_SUITE_P(PetscChoices, RegisteredSolver,
 
 // --- Pivot ratios: one measure for the direct backends ---
 
-bool has_cholmod() {
+/// True when `name` is registered and this build has it (cholmod and petsc are registered in
+/// every build, so that asking for one the build lacks says so).
+bool solver_available(const std::string& name) {
   const auto names = linear_solver_names();
-  if (std::find(names.begin(), names.end(), "cholmod") == names.end()) return false;
+  if (std::find(names.begin(), names.end(), name) == names.end()) return false;
   try {
-    make_linear_solver(parse_solver_config("cholmod"));
+    make_linear_solver(parse_solver_config(name));
     return true;
-  } catch (const InvalidArgument&) {  // registered, but the build has no CHOLMOD
+  } catch (const InvalidArgument&) {  // registered, but not in this build
     return false;
   }
 }
+
+bool has_cholmod() { return solver_available("cholmod"); }
 
 /// The factorisation status of `solver_name` on A with the singularity check off.
 SolverStatus unchecked_factorization(const std::string& solver_name, const Sparse& A) {
@@ -361,7 +365,7 @@ TEST(PivotRatio, WellPosedIllConditionedProblemsSolveWithEveryBackend) {
   ASSERT_TRUE(poisson_reference.status.success) << poisson_reference.status.message;
   ASSERT_TRUE(arap_reference.status.success) << arap_reference.status.message;
   for (const std::string& name : linear_solver_names()) {
-    if (name == "cholmod" && !has_cholmod()) continue;
+    if (!solver_available(name)) continue;
     const QuadraticProblem poisson = f.poisson(name), arap = f.arap_tikhonov(name);
     ASSERT_TRUE(poisson.factorization_status().success) << name << ": " << poisson.factorization_status().message;
     ASSERT_TRUE(arap.factorization_status().success) << name << ": " << arap.factorization_status().message;

@@ -33,7 +33,19 @@ Eigen::MatrixXd reference_solution(const Fixture& f, double lift) {
   return ldlt.solve(f.positions(lift)).positions;
 }
 
-class Backend : public ::testing::TestWithParam<std::string> {};
+/// Every registered backend; one the build does not have (registered so that asking for it says
+/// so: cholmod, petsc) is skipped with that message.
+class Backend : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    try {
+      make_linear_solver(options_for(GetParam()));
+    } catch (const InvalidArgument& e) {
+      if (std::string(e.what()).find("is not available") != std::string::npos) GTEST_SKIP() << e.what();
+      throw;
+    }
+  }
+};
 
 TEST_P(Backend, AgreesWithTheOthersAndReusesTheFactorisation) {
   const Fixture f;
