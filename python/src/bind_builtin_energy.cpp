@@ -10,23 +10,14 @@
 #include "mesh_arrays.h"
 #include "sqe/energy_registry.h"
 #include "sqe/errors.h"
-#include "sqe/mesh_validation.h"
 
 namespace sqe::python {
 namespace {
 
 std::shared_ptr<ArrayEnergy> builtin_energy(const std::string& name, const ArrayLike& V, const ArrayLike& F,
                                             const OptionalArrayLike& state) {
-  Mesh mesh = mesh_from_arrays(V, F, {3, 4});
-  validate_mesh(mesh, "mesh");
-  MeshKind kind = mesh.is_tetrahedral() ? MeshKind::tet : MeshKind::surface;
-  if (kind == MeshKind::surface) {
-    try {
-      mesh = to_planar(mesh);
-      kind = MeshKind::planar;
-    } catch (const MeshError&) {
-    }
-  }
+  const Mesh mesh = deformable_mesh_from_arrays(V, F);
+  const MeshKind kind = mesh_kind_of(mesh);
   EnergyParameters parameters;
   const EnergyDescription description = chosen_energy(name, kind, parameters);
   if (description.discretisation != Discretisation::per_element)

@@ -15,6 +15,7 @@
 #include "bindings.h"
 #include "call_options.h"
 #include "mesh_arrays.h"
+#include "sqe/energy_registry.h"
 #include "progress_bridge.h"
 #include "report_dict.h"
 #include "sqe/apps/continuous_deformation.h"
@@ -28,15 +29,11 @@ namespace {
 
 /// A planar triangle mesh or a tet mesh from V, F (the flow refuses surfaces in 3D).
 Mesh flow_mesh(const py::object& V, const py::object& F) {
-  Mesh mesh = mesh_from_arrays(V, F, {3, 4});
-  validate_mesh(mesh, "mesh");
-  if (mesh.is_tetrahedral()) return mesh;
-  try {
-    return to_planar(mesh);
-  } catch (const MeshError&) {
+  Mesh mesh = deformable_mesh_from_arrays(V, F);
+  if (mesh_kind_of(mesh) == MeshKind::surface)
     throw MeshError("mesh: the flow needs a planar triangle mesh (z = 0) or a tet mesh (F of shape (T, 4)), "
                     "not a surface in 3D");
-  }
+  return mesh;
 }
 
 /// Keyframed paths: handle h is at its rest position at s = 0 and at targets[k, h] at times[k]

@@ -13,7 +13,6 @@
 #include "mesh_arrays.h"
 #include "sqe/errors.h"
 #include "sqe/io/handle_regions.h"
-#include "sqe/mesh_validation.h"
 
 namespace sqe::python {
 namespace {
@@ -21,14 +20,7 @@ namespace {
 /// The rest mesh regions select from: tets as given, a triangle mesh in z = 0 as planar (as
 /// `sqe select` and deform() see it), other triangle meshes as surfaces.
 Mesh selection_mesh(const py::object& V, const py::object& F) {
-  Mesh mesh = mesh_from_arrays(V, F, {3, 4});
-  validate_mesh(mesh, "mesh");
-  if (mesh.is_tetrahedral()) return mesh;
-  try {
-    return to_planar(mesh);
-  } catch (const MeshError&) {
-    return mesh;
-  }
+  return deformable_mesh_from_arrays(V, F);
 }
 
 int handle_dimension(const Mesh& mesh, const std::optional<int>& dimension) {

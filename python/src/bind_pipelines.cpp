@@ -219,14 +219,11 @@ py::tuple deform_arrays(const ArrayLike& V, const ArrayLike& F, const ArrayLike&
   call.soft_weight = soft_weight;
   const ThreadLimit limit(checked_threads(threads));
 
-  const Mesh input = mesh_from_arrays(V, F, {3, 4});
-  validate_mesh(input, "mesh");
-  if (input.is_tetrahedral()) return deform_volume_arrays(input, call);
-  Mesh mesh;
-  try {
-    mesh = to_planar(input);
-  } catch (const MeshError&) {
-    return deform_surface_arrays(input, call);
+  const Mesh mesh = deformable_mesh_from_arrays(V, F);
+  switch (mesh_kind_of(mesh)) {
+    case MeshKind::tet: return deform_volume_arrays(mesh, call);
+    case MeshKind::surface: return deform_surface_arrays(mesh, call);
+    case MeshKind::planar: break;
   }
   return deform_planar_arrays(mesh, call);
 }

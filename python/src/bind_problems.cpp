@@ -13,6 +13,7 @@
 #include "bindings.h"
 #include "call_options.h"
 #include "mesh_arrays.h"
+#include "sqe/energy_registry.h"
 #include "progress_bridge.h"
 #include "report_dict.h"
 #include "sqe/apps/problems.h"
@@ -42,16 +43,8 @@ class PythonProblem {
       throw InvalidArgument("soft_handles and soft_targets go together: give both or neither");
     const ThreadLimit limit(threads_);
 
-    Mesh mesh = mesh_from_arrays(V, F, {3, 4});
-    validate_mesh(mesh, "mesh");
-    MeshKind kind = mesh.is_tetrahedral() ? MeshKind::tet : MeshKind::surface;
-    if (kind == MeshKind::surface) {
-      try {
-        mesh = to_planar(mesh);
-        kind = MeshKind::planar;
-      } catch (const MeshError&) {
-      }
-    }
+    Mesh mesh = deformable_mesh_from_arrays(V, F);
+    const MeshKind kind = mesh_kind_of(mesh);
     const int d = kind == MeshKind::planar ? 2 : 3;
     const HandleSet hard = handle_set(handles, targets, "handles", "targets", mesh.vertex_count(), d);
     HandleSet soft;

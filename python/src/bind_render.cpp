@@ -58,14 +58,7 @@ RenderOptions render_options(const FigureOptions& f) {
 /// index lists.
 RenderPanel panel_of(const py::handle& V, const py::handle& F, const py::handle& values, const std::string& title,
                      const py::handle& handles, const py::handle& flipped) {
-  Mesh mesh = mesh_from_arrays(V, F, {3, 4});
-  validate_mesh(mesh, "mesh");
-  if (!mesh.is_tetrahedral()) {
-    try {
-      mesh = to_planar(mesh);
-    } catch (const MeshError&) {
-    }
-  }
+  const Mesh mesh = deformable_mesh_from_arrays(V, F);
   Eigen::VectorXd field;
   if (!values.is_none()) {
     const auto array = real_array(values, "values", "(T,) with T = " + std::to_string(mesh.element_count()),

@@ -1,5 +1,8 @@
 #include "mesh_arrays.h"
 
+#include "sqe/errors.h"
+#include "sqe/mesh_validation.h"
+
 namespace sqe::python {
 
 Mesh mesh_from_arrays(const py::handle& V, const py::handle& F, const std::vector<Eigen::Index>& simplex_sizes) {
@@ -10,6 +13,17 @@ Mesh mesh_from_arrays(const py::handle& V, const py::handle& F, const std::vecto
     expected += (i ? " or " : "") + std::string("(T, ") + std::to_string(simplex_sizes[i]) + ")";
   mesh.elements = index_matrix(F, "F", expected, simplex_sizes, mesh.vertex_count());
   return mesh;
+}
+
+Mesh deformable_mesh_from_arrays(const py::handle& V, const py::handle& F) {
+  Mesh mesh = mesh_from_arrays(V, F, {3, 4});
+  validate_mesh(mesh, "mesh");
+  if (mesh.is_tetrahedral()) return mesh;
+  try {
+    return to_planar(mesh);
+  } catch (const MeshError&) {  // not in z = 0: a surface
+    return mesh;
+  }
 }
 
 }  // namespace sqe::python
