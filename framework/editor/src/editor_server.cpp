@@ -256,7 +256,7 @@ struct EditorServer::State {
                 {"energy", session.energy()},
                 {"beta", session.settings().beta},
                 {"solver", session.settings().solver}};
-    if (find_energy(parse_energy_choice(session.energy()).name, session.kind()).solve == EnergySolve::local_global) {
+    if (session.iterates()) {
       config["tolerance"] = session.settings().tolerance;
       config["max-iterations"] = session.settings().max_iterations;
     }

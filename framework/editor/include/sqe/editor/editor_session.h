@@ -62,6 +62,8 @@ class EditorSession {
   const EditorSettings& settings() const { return settings_; }
   /// The energy actually used (settings().energy or the kind's default).
   const std::string& energy() const { return energy_; }
+  /// The energy is minimised by local/global steps (its frames are previews until settled).
+  bool iterates() const { return iterates_; }
   const std::vector<HandleGroup>& groups() const { return groups_; }
   /// The hard handles of the groups (handle_set).
   HandleSet handles() const { return handle_set(groups_, rest_.dimension()); }
