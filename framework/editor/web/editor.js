@@ -32,7 +32,8 @@
     return { header, buffer, offset };
   }
 
-  function showError(e) { $('error').textContent = e ? String(e.message || e) : ''; }
+  let ended = false;  // Quit: the page's elements are gone, replies still arriving are dropped
+  function showError(e) { if (!ended) $('error').textContent = e ? String(e.message || e) : ''; }
 
   // ---- the scene ----
   const canvas = $('canvas');
@@ -269,6 +270,7 @@
   }
 
   function takeFrame(reply, started, moved) {
+    if (ended) return;
     const h = reply.header;
     const n = h.vertices * h.dimension;
     shown = new Float64Array(reply.buffer.slice(reply.offset, reply.offset + 8 * n));
@@ -318,7 +320,7 @@
   }
 
   async function settle() {
-    if (inFlight || dragging || lastSettled) return;
+    if (ended || inFlight || dragging || lastSettled) return;
     settling = true;
     const started = performance.now();
     $('settled').textContent = 'settling…';
@@ -531,6 +533,8 @@
     } catch (e) { showError(e); }
   };
   $('quit').onclick = async () => {
+    ended = true;
+    clearTimeout(settleTimer);
     try { await request('/api/quit', {}); } catch (e) { /* the server is gone */ }
     document.body.innerHTML = '<p style="padding:2em">sqe edit has ended.</p>';
   };
