@@ -244,12 +244,12 @@ struct EditorServer::State {
 
   Json save(const Json& body) {
     namespace fs = std::filesystem;
-    const fs::path folder = fs::absolute(options.save_folder);
+    const fs::path folder = fs::absolute(options.save_folder).lexically_normal();
     const std::string stem = (folder / options.save_name).string();
     const bool tets = session.kind() == MeshKind::tet;
     const std::string handles = stem + "_handles.txt", run = stem + "_run.json", out = stem + (tets ? ".vtk" : ".obj"),
                       report = stem + "_report.json";
-    Json config{{"mesh", fs::absolute(options.mesh_path).string()},
+    Json config{{"mesh", fs::absolute(options.mesh_path).lexically_normal().string()},
                 {"handles", handles},
                 {"out", out},
                 {"report", report},
