@@ -479,12 +479,8 @@ DeformOutcome run_deform(DeformRequest& r, RunOptions& o) {
     return run_volume_deform(run, r, o, read, options.solver);
   }
   o.refuse("allow-slivers", "to triangle meshes (slivers are tetrahedra)");
-  Mesh mesh;
-  try {
-    mesh = to_planar(read);
-  } catch (const MeshError&) {
-    return run_surface_deform(run, r, o, read, options.solver);
-  }
+  const Mesh mesh = planar_if_flat(read);
+  if (!mesh.is_planar()) return run_surface_deform(run, r, o, read, options.solver);
   return run_planar_deform(run, r, o, mesh, options);
 }
 

@@ -57,13 +57,7 @@ void edit(EditRequest& r, RunOptions& o) {
   if (r.mesh_path.empty()) throw UsageError("edit needs a MESH argument");
   CommandRun run("edit", o);
   run.limit_threads(r.threads);
-  Mesh mesh = run.read_mesh(r.mesh_path, r.triangulate);
-  if (!mesh.is_tetrahedral()) {
-    try {
-      mesh = to_planar(mesh);
-    } catch (const MeshError&) {
-    }
-  }
+  const Mesh mesh = planar_if_flat(run.read_mesh(r.mesh_path, r.triangulate));
   run.validated();
   editor::EditorSettings settings;
   settings.energy = r.energy;

@@ -89,14 +89,8 @@ std::string render_results(const RenderRequest& r) {
   if (r.field != "energy" && !r.energy.empty())
     throw InvalidArgument("--energy does not apply to --field " + r.field + " (it names the energy of --field energy)");
   const bool tets = rest.is_tetrahedral();
-  bool surface = tets;
-  if (!tets) {
-    try {
-      rest = to_planar(rest);
-    } catch (const MeshError&) {
-      surface = true;
-    }
-  }
+  rest = planar_if_flat(std::move(rest));
+  const bool surface = !rest.is_planar();
   if (surface && r.figure.rest_outline)
     throw InvalidArgument("--rest-outline is for planar meshes: " + r.rest_path + " is " + (tets ? "tetrahedral" : "a surface"));
   RenderOptions options = render_options(r.figure);

@@ -58,13 +58,8 @@ void select_vertices(SelectRequest& r, RunOptions& o) {
   run.claim(inputs, "", "", r.report_path);
   run.name();
   run.outputs().add_output(r.out_path, "--out");  // a handle file: any name
-  Mesh mesh = run.read_mesh(r.mesh_path, r.triangulate);
-  if (!mesh.is_tetrahedral()) {
-    try {
-      mesh = to_planar(mesh);  // a planar mesh stored with z = 0 selects with 'x y' coordinates
-    } catch (const MeshError&) {
-    }
-  }
+  // A planar mesh stored with z = 0 selects with 'x y' coordinates.
+  const Mesh mesh = planar_if_flat(run.read_mesh(r.mesh_path, r.triangulate));
   std::string spec_text;
   for (const std::string& word : r.spec) spec_text += (spec_text.empty() ? "" : " ") + word;
   HandleSet handles;

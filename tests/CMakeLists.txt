@@ -25,6 +25,7 @@ endfunction()
 add_custom_target(sqe_tests)
 
 sqe_test_program(sqe_mesh_tests LINKS sqe::mesh SOURCES
+  test_planar_mesh.cpp
   test_tet_quality.cpp
   test_topology.cpp)
 

@@ -18,12 +18,7 @@ Mesh mesh_from_arrays(const py::handle& V, const py::handle& F, const std::vecto
 Mesh deformable_mesh_from_arrays(const py::handle& V, const py::handle& F) {
   Mesh mesh = mesh_from_arrays(V, F, {3, 4});
   validate_mesh(mesh, "mesh");
-  if (mesh.is_tetrahedral()) return mesh;
-  try {
-    return to_planar(mesh);
-  } catch (const MeshError&) {  // not in z = 0: a surface
-    return mesh;
-  }
+  return planar_if_flat(std::move(mesh));
 }
 
 }  // namespace sqe::python

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "sqe/errors.h"
@@ -20,29 +21,49 @@ double bounding_box_diagonal(const Eigen::MatrixXd& vertices) {
   return (vertices.colwise().maxCoeff() - vertices.colwise().minCoeff()).norm();
 }
 
-Mesh to_planar(const Mesh& mesh, double relative_tolerance) {
-  if (mesh.is_tetrahedral()) throw MeshError("a planar triangle mesh is needed, got a tetrahedral mesh");
-  if (mesh.dimension() == 2) return mesh;
-  if (mesh.dimension() != 3) throw MeshError("vertices must have 2 or 3 coordinates");
-  const double limit = relative_tolerance * bounding_box_diagonal(mesh.vertices);
+namespace {
+
+/// The vertex of largest |z| and that |z| (-1, 0 without vertices); `vertices` has 3 columns.
+std::pair<Index, double> farthest_from_plane(const Eigen::MatrixXd& vertices) {
   Index worst = -1;
   double worst_z = 0.0;
-  for (Index i = 0; i < mesh.vertex_count(); ++i) {
-    const double z = std::abs(mesh.vertices(i, 2));
+  for (Index i = 0; i < vertices.rows(); ++i) {
+    const double z = std::abs(vertices(i, 2));
     if (z > worst_z) {
       worst_z = z;
       worst = i;
     }
   }
+  return {worst, worst_z};
+}
+
+Mesh dropped_z(Mesh mesh) {
+  mesh.vertices = mesh.vertices.leftCols(2).eval();
+  return mesh;
+}
+
+}  // namespace
+
+Mesh to_planar(const Mesh& mesh, double relative_tolerance) {
+  if (mesh.is_tetrahedral()) throw MeshError("a planar triangle mesh is needed, got a tetrahedral mesh");
+  if (mesh.dimension() == 2) return mesh;
+  if (mesh.dimension() != 3) throw MeshError("vertices must have 2 or 3 coordinates");
+  const double limit = relative_tolerance * bounding_box_diagonal(mesh.vertices);
+  const auto [worst, worst_z] = farthest_from_plane(mesh.vertices);
   if (worst_z > limit) {
     std::ostringstream msg;
     msg << "mesh is not planar: vertex " << worst << " has |z| = " << worst_z << " > "
         << relative_tolerance << " x bounding-box diagonal = " << limit;
     throw MeshError(msg.str());
   }
-  Mesh planar = mesh;
-  planar.vertices = mesh.vertices.leftCols(2);
-  return planar;
+  return dropped_z(mesh);
+}
+
+Mesh planar_if_flat(Mesh mesh, double relative_tolerance) {
+  if (mesh.is_tetrahedral() || mesh.dimension() != 3) return mesh;
+  const double limit = relative_tolerance * bounding_box_diagonal(mesh.vertices);
+  if (farthest_from_plane(mesh.vertices).second > limit) return mesh;
+  return dropped_z(std::move(mesh));
 }
 
 double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {

@@ -35,6 +35,10 @@ inline constexpr double kPlanarTolerance = 1e-6;
 /// (the message names the vertex and its z).
 Mesh to_planar(const Mesh& mesh, double relative_tolerance = kPlanarTolerance);
 
+/// How the program and the Python module take a triangle mesh: planar (to_planar) when it lies in
+/// z = 0 within `relative_tolerance`, else `mesh` as it is (a surface in 3D; a tet mesh too).
+Mesh planar_if_flat(Mesh mesh, double relative_tolerance = kPlanarTolerance);
+
 /// Length of the bounding-box diagonal of the vertices (0 for an empty mesh).
 double bounding_box_diagonal(const Eigen::MatrixXd& vertices);
 
