@@ -3,12 +3,49 @@
 #include "beta_normalization_option.h"
 #include "input_mesh.h"
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <vector>
 
 #include "sqe/energy_minimizer.h"
+#include "sqe/mesh_part.h"
 
 namespace sqe::cli {
 namespace {
 int summary_rank = 0;  // the rank of this process in the latest run's solver
+
+/// This process's peak resident set size in MB (Linux: ru_maxrss in KB).
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+/// The report's "partition": every rank's figures, gathered by a sum of per-rank slots.
+Json partition_json(const MeshPart& part) {
+  constexpr int fields = 6;
+  std::vector<double> slots(static_cast<size_t>(fields) * part.size, 0.0);
+  double* mine = slots.data() + static_cast<size_t>(fields) * part.rank;
+  mine[0] = static_cast<double>(part.owned);
+  mine[1] = static_cast<double>(part.ghosts);
+  mine[2] = static_cast<double>(part.figures->partial_nonzeros);
+  mine[3] = part.figures->assembly_seconds;
+  mine[4] = part.figures->setup_seconds;
+  mine[5] = peak_rss_mb();
+  part.sum_in_place(slots);
+  Json ranks = Json::array();
+  for (int r = 0; r < part.size; ++r) {
+    const double* f = slots.data() + static_cast<size_t>(fields) * r;
+    ranks.push_back(Json{{"rank", r},
+                         {"elements_owned", static_cast<long long>(f[0])},
+                         {"ghost_elements", static_cast<long long>(f[1])},
+                         {"partial_nonzeros", static_cast<long long>(f[2])},
+                         {"assembly_seconds", f[3]},
+                         {"setup_seconds", f[4]},
+                         {"peak_rss_mb", f[5]}});
+  }
+  return Json{{"method", "contiguous"}, {"ranks", ranks}};
+}
 }  // namespace
 
 bool prints_summary() { return summary_rank == 0; }
@@ -41,6 +78,12 @@ SmoothingNormOptions CommandRun::norm(double beta, const std::string& normalizat
   const SmoothingNormOptions options = norm_options(beta, normalization, scale_invariant);
   check_norm_options(options);
   return options;
+}
+
+std::shared_ptr<const MeshPart> CommandRun::mesh_part(const Mesh& mesh) {
+  if (!processes_.distributed || processes_.size < 2) return nullptr;
+  if (!part_) part_ = std::make_shared<MeshPart>(contiguous_mesh_part(mesh, processes_.rank, processes_.size, processes_.sum));
+  return part_;
 }
 
 void CommandRun::claim(const std::vector<std::pair<std::string, std::string>>& inputs, const std::string& out,
@@ -79,6 +122,7 @@ Json CommandRun::timings(const StageTimes& stages) const {
 }
 
 void CommandRun::commit(const std::string& report_path, const Json& report) {
+  const Json partition = part_ ? partition_json(*part_) : Json();  // on every rank: collective
   if (processes_.rank != 0) return;  // rank 0 writes the run's files
   if (report_path.empty()) {
     outputs_.commit();
@@ -89,6 +133,7 @@ void CommandRun::commit(const std::string& report_path, const Json& report) {
   } else {
     Json with_processes = report;
     with_processes["processes"] = processes_.size;
+    if (part_) with_processes["partition"] = partition;
     write_report(outputs_, report_path, with_processes);
   }
   outputs_.commit();

@@ -63,6 +63,11 @@ class CommandRun {
   /// The same, checked (check_norm_options: InvalidArgument for beta outside [0, 1)).
   static SmoothingNormOptions norm(double beta, const std::string& normalization, bool scale_invariant);
 
+  /// This process's part of `mesh` when the run's solver runs on several processes
+  /// (contiguous_mesh_part, sqe/mesh_part.h: each process assembles its elements only), for
+  /// SmoothingNormOptions::part; null on one process. commit() reports the parts' figures.
+  std::shared_ptr<const MeshPart> mesh_part(const Mesh& mesh);
+
   /// The run's outputs, committed together by commit().
   OutputFiles& outputs() { return outputs_; }
   /// Claims the outputs before any work (claim_outputs in report.h on this run's files).
@@ -99,7 +104,10 @@ class CommandRun {
   /// Writes `report` to `report_path` (when not empty) as the last output, naming the others,
   /// and renames every output into place together (OutputFiles::commit). The report gains
   /// "processes" (P) when the solver is a distributed one. On a rank other than 0 nothing is
-  /// written: its temporaries are removed and rank 0's files are the run's.
+  /// written: its temporaries are removed and rank 0's files are the run's. After mesh_part the
+  /// report gains "partition": the rule and, per rank, the elements owned, the ghost elements,
+  /// the nonzeros of its share of the factorised matrix, its assembly and set-up seconds and
+  /// its peak resident memory (gathered from every process: a collective call).
   void commit(const std::string& report_path, const Json& report);
 
  private:
@@ -108,6 +116,7 @@ class CommandRun {
   Clock::time_point start_, phase_;
   std::optional<ThreadLimit> threads_;
   SolverProcesses processes_;
+  std::shared_ptr<const MeshPart> part_;  // mesh_part's, null on one process
   OutputFiles outputs_;
   double read_seconds_ = 0, validate_seconds_ = 0, write_seconds_ = 0;
 };

@@ -195,6 +195,8 @@ std::pair<HandleSet, HandleSet> soft_handle_run(CommandRun& run, RunOptions& o, 
   run.validated();
   options.norm = CommandRun::norm_options(regularizer == Regularizer::none ? 0.0 : r.beta, r.beta_normalization,
                                           r.scale_invariant);
+  options.norm.part = run.mesh_part(mesh);
+  if (options.norm.part && r.beta_auto) throw InvalidArgument("--beta auto is not supported on several processes");
   options.solver = solver;
   if (iterates) options.iteration = iteration_options(r);
   options.soft_weight = r.soft_weight;
@@ -400,6 +402,8 @@ DeformOutcome run_planar_deform(CommandRun& run, DeformRequest& r, RunOptions& o
   }
   const HandleSet handles = read_handles(r.handles_path, mesh);
   run.validated();
+  options.norm.part = run.mesh_part(mesh);
+  if (options.norm.part && r.beta_auto) throw InvalidArgument("--beta auto is not supported on several processes");
 
   const Solved<PlanarDeformResult> solved = solve_planar(mesh, handles, options, r);
   const PlanarDeformResult& result = solved.result;

@@ -142,6 +142,7 @@ void run_flow(FlowRequest& r, RunOptions& o) {
   const bool tets = mesh.is_tetrahedral();
   const HandlePaths paths = read_handle_paths(r.paths_path, mesh);
   run.validated();
+  options.norm.part = run.mesh_part(mesh);
 
   // Every output is claimed before the flow runs.
   const std::string frame_ext = tets ? ".vtk" : ".obj";

@@ -137,6 +137,9 @@ void parametrize_mesh(ParametrizeRequest& r, RunOptions& o) {
   HandleSet pins;
   if (!r.pins_path.empty()) pins = read_handles(r.pins_path, mesh, 2);
   run.validated();
+  options.norm.part = run.mesh_part(mesh);
+  if (options.norm.part && (slim || r.beta_auto))
+    throw InvalidArgument(std::string(slim ? "--method slim" : "--beta auto") + " is not supported on several processes");
 
   const Solved<ParametrizeResult> solved = solve_parametrization(mesh, r.pins_path.empty() ? nullptr : &pins, options, r);
   const ParametrizeResult& result = solved.result;

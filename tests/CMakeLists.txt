@@ -38,7 +38,8 @@ sqe_test_program(sqe_solve_tests LINKS sqe::solve sqe::backends sqe::energies SO
   test_editable_quadratic_problem.cpp
   test_energy_interface.cpp
   test_coupled_local_step.cpp
-  test_smoothed_normal_matrix.cpp)
+  test_smoothed_normal_matrix.cpp
+  test_mesh_part.cpp)
 
 sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
   register_builtin_solvers.cpp

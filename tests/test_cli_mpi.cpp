@@ -1,5 +1,6 @@
 // `mpirun -np 2 sqe deform --solver petsc...` against one process with cholmod on generated
-// meshes: planar ASAP and ARAP, a tet box, beta 0 and 0.4. MUMPS agrees with CHOLMOD to 1e-10
+// meshes: planar ASAP and ARAP, a tet box, surface ARAP with soft handles, beta 0 and 0.4, each
+// rank assembling its part of the mesh (the report's per-rank figures checked). MUMPS agrees with CHOLMOD to 1e-10
 // (relative to the mesh's size), CG with GAMG to what its tolerance allows; two runs of GAMG-CG
 // on two processes give the same bytes (MUMPS's agree to rounding); rank 0 alone writes the files, and its report gives P. Skipped,
 // saying why, without PETSc or without mpirun.
@@ -7,8 +8,10 @@
 
 #include <fstream>
 
+#include "sqe/energies/planar_arap.h"
 #include "sqe/io/mesh_io.h"
 #include "sqe/mesh_generators.h"
+#include "sqe/smoothing_norm.h"
 #include "test_cli_support.h"
 #include "test_support.h"
 
@@ -151,6 +154,78 @@ TEST_F(MpiCli, RankZeroWritesOnceTheSameBytesEveryRunAndReportsP) {
   const std::string report = dir_ + "/one.json";
   deform(mesh, handles, args, "petsc", 0, dir_ + "/one.obj", report);
   EXPECT_EQ(read_json(report)["processes"], 1);
+}
+
+/// A paraboloid cap (16 x 16 cells): the x = -1 edge fixed, the opposite corner lifted and
+/// pushed, the middle pulled up softly.
+void write_surface_case(const std::string& mesh, const std::string& hard, const std::string& soft) {
+  const Mesh cap = curved_patch(16, 0.3);
+  write_obj(mesh, cap);
+  std::ofstream hard_file(hard), soft_file(soft);
+  hard_file.precision(17);
+  soft_file.precision(17);
+  Index far = 0, middle = 0;
+  for (Index v = 0; v < cap.vertex_count(); ++v) {
+    const Eigen::RowVector3d p = cap.vertices.row(v);
+    if (p.x() < -1 + 1e-9) hard_file << v << " " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    if (p.x() + p.y() > cap.vertices(far, 0) + cap.vertices(far, 1)) far = v;
+    if (p.head<2>().norm() < cap.vertices.row(middle).head<2>().norm()) middle = v;
+  }
+  const Eigen::RowVector3d f = cap.vertices.row(far), m = cap.vertices.row(middle);
+  hard_file << far << " " << f.x() - 0.3 << " " << f.y() << " " << f.z() + 0.6 << "\n";
+  soft_file << middle << " " << m.x() << " " << m.y() << " " << m.z() + 0.3 << "\n";
+}
+
+TEST_F(MpiCli, SurfaceArapWithSoftHandlesOnTwoProcessesAgreesWithCholmod) {
+  const std::string mesh = dir_ + "/cap.obj", hard = dir_ + "/cap_hard.txt", soft = dir_ + "/cap_soft.txt";
+  write_surface_case(mesh, hard, soft);
+  for (const char* beta : {"0", "0.4"}) {
+    const std::string args =
+        std::string("--energy arap --iterations 5 --soft-handles ") + soft + " --soft-weight 10 --beta " + beta;
+    const Eigen::MatrixXd reference = deform(mesh, hard, args, "cholmod", 0, dir_ + "/cap_cholmod.obj");
+    const Eigen::MatrixXd mumps = deform(mesh, hard, args, "petsc", 2, dir_ + "/cap_mumps.obj");
+    EXPECT_LT(relative_difference(mumps, reference), 1e-10) << "beta " << beta;
+    EXPECT_GT((reference - read_mesh(mesh).mesh.vertices).cwiseAbs().maxCoeff(), 0.1) << "the cap moved";
+  }
+}
+
+TEST_F(MpiCli, EachRankAssemblesItsHalfOfTheMesh) {
+  const std::string mesh = dir_ + "/grid.obj", handles = dir_ + "/handles.txt", report = dir_ + "/part.json";
+  write_planar_case(mesh, handles);
+  deform(mesh, handles, "--energy arap --beta 0.4 --iterations 3", "petsc", 2, dir_ + "/part.obj", report);
+  const Json r = read_json(report);
+  ASSERT_TRUE(r.contains("partition")) << r.dump();
+  const Json& ranks = r["partition"]["ranks"];
+  ASSERT_EQ(ranks.size(), 2u);
+  // The whole E^T W_n E of this case, formed here: each rank's share is about half of it.
+  const Mesh grid = planar_grid(30, 12, 6.0, 2.0);
+  SmoothingNormOptions options;
+  options.beta = 0.4;
+  const PlanarArapEnergy arap(grid);
+  const double whole = static_cast<double>(SmoothingNorm(grid, options).normal_matrix(assemble_operator(arap)).nonZeros());
+  long long owned = 0, shares = 0;
+  // Rank 0 owns the facets between the two halves: its ghosts are a row of rank 1's triangles.
+  EXPECT_EQ(ranks[0]["ghost_elements"].get<long long>(), 30) << ranks[0].dump();
+  EXPECT_EQ(ranks[1]["ghost_elements"].get<long long>(), 0) << ranks[1].dump();
+  for (const Json& rank : ranks) {
+    owned += rank["elements_owned"].get<long long>();
+    EXPECT_EQ(rank["elements_owned"].get<long long>(), grid.element_count() / 2) << rank.dump();
+    EXPECT_LT(rank["partial_nonzeros"].get<double>(), 0.65 * whole) << rank.dump();
+    EXPECT_GT(rank["peak_rss_mb"].get<double>(), 0.0) << rank.dump();
+    shares += rank["partial_nonzeros"].get<long long>();
+  }
+  EXPECT_EQ(owned, grid.element_count());
+  EXPECT_GT(static_cast<double>(shares), 0.9 * whole) << "the shares cover the matrix";
+}
+
+TEST_F(MpiCli, WhatAPartitionedRunCannotDoIsRefused) {
+  const std::string mesh = dir_ + "/grid.obj", handles = dir_ + "/handles.txt";
+  write_planar_case(mesh, handles);
+  const CliRun run = run_shell(mpirun(2) + " deform " + mesh + " --handles " + handles +
+                               " --beta auto --solver petsc --out " + dir_ + "/auto.obj");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("--beta auto is not supported on several processes"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/auto.obj"));
 }
 
 }  // namespace

@@ -10,5 +10,6 @@ sqe_add_component(mesh
   src/topology.cpp
   src/boundary_surface.cpp
   src/handles.cpp
-  src/handle_paths.cpp)
+  src/handle_paths.cpp
+  src/mesh_part.cpp)
 target_link_libraries(sqe_mesh PUBLIC Eigen3::Eigen TBB::tbb)

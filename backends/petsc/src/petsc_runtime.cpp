@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "sqe/backends/petsc_solver.h"
 #include "sqe/errors.h"
@@ -12,6 +14,23 @@ namespace {
 SolverProcesses started_processes;
 
 void finalize_petsc() { PetscFinalize(); }
+
+/// ProcessSum over PETSC_COMM_WORLD: every process's values gathered, then added in rank order,
+/// so that every process gets the same bits and a fixed P the same bits run to run.
+void sum_over_world(double* values, std::size_t count) {
+  PetscMPIInt size = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  if (size == 1 || count == 0) return;
+  std::vector<double> all(count * static_cast<std::size_t>(size));
+  if (MPI_Allgather(values, static_cast<int>(count), MPI_DOUBLE, all.data(), static_cast<int>(count), MPI_DOUBLE,
+                    PETSC_COMM_WORLD) != MPI_SUCCESS)
+    throw Error("petsc: MPI_Allgather of " + std::to_string(count) + " values failed");
+  for (std::size_t i = 0; i < count; ++i) {
+    double sum = all[i];
+    for (PetscMPIInt r = 1; r < size; ++r) sum += all[static_cast<std::size_t>(r) * count + i];
+    values[i] = sum;
+  }
+}
 
 void start_petsc() {
   PetscBool initialized = PETSC_FALSE;
@@ -33,6 +52,7 @@ void start_petsc() {
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   started_processes = {rank, size};
+  if (size > 1) started_processes.sum = sum_over_world;
 }
 
 }  // namespace

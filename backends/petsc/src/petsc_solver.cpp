@@ -52,16 +52,11 @@ class PetscSolver final : public LinearSolver {
                       std::to_string(processes_.size) + " processes");
       const auto n = static_cast<PetscInt>(matrix.rows());
       rows_ = owned_rows(n, processes_);
-      // Row i of the symmetric matrix is its column i (both triangles stored).
-      const PetscInt local = rows_.end - rows_.begin;
-      std::vector<PetscInt> diagonal(local, 0), off_diagonal(local, 0);
-      for (PetscInt i = rows_.begin; i < rows_.end; ++i)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, i); it; ++it) {
-          const bool own = it.row() >= rows_.begin && it.row() < rows_.end;
-          ++(own ? diagonal : off_diagonal)[i - rows_.begin];
-        }
-      petsc_check(MatCreateAIJ(PETSC_COMM_WORLD, local, local, n, n, 0, diagonal.data(), 0, off_diagonal.data(), &A_),
-                  "MatCreateAIJ");
+      if (sums_) {
+        create_summed_matrix(matrix);
+      } else {
+        create_owned_rows_matrix(matrix);
+      }
       petsc_check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
       petsc_check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption");
       petsc_check(MatSetOption(A_, MAT_SPD_ETERNAL, PETSC_TRUE), "MatSetOption");
@@ -74,6 +69,70 @@ class PetscSolver final : public LinearSolver {
     } catch (const Error& e) {
       release();
       return SolverStatus::failure(e.what());
+    }
+  }
+
+  bool do_sum_over_processes() override {
+    sums_ = true;
+    return true;
+  }
+
+  /// A_ for a global matrix of which this process keeps its rows, preallocated from them.
+  void create_owned_rows_matrix(const Eigen::SparseMatrix<double>& matrix) {
+    const auto n = static_cast<PetscInt>(matrix.rows());
+    // Row i of the symmetric matrix is its column i (both triangles stored).
+    const PetscInt local = rows_.end - rows_.begin;
+    std::vector<PetscInt> diagonal(local, 0), off_diagonal(local, 0);
+    for (PetscInt i = rows_.begin; i < rows_.end; ++i)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, i); it; ++it) {
+        const bool own = it.row() >= rows_.begin && it.row() < rows_.end;
+        ++(own ? diagonal : off_diagonal)[i - rows_.begin];
+      }
+    petsc_check(MatCreateAIJ(PETSC_COMM_WORLD, local, local, n, n, 0, diagonal.data(), 0, off_diagonal.data(), &A_),
+                "MatCreateAIJ");
+  }
+
+  /// A_ for the sum over the processes of their shares: preallocated from the union of the
+  /// shares' patterns (PETSc's preallocator sends the entries of other processes' rows to them).
+  void create_summed_matrix(const Eigen::SparseMatrix<double>& share) {
+    const auto n = static_cast<PetscInt>(share.rows());
+    const PetscInt local = rows_.end - rows_.begin;
+    Mat pattern = nullptr;
+    petsc_check(MatCreate(PETSC_COMM_WORLD, &pattern), "MatCreate");
+    try {
+      petsc_check(MatSetSizes(pattern, local, local, n, n), "MatSetSizes");
+      petsc_check(MatSetType(pattern, MATPREALLOCATOR), "MatSetType");
+      petsc_check(MatSetUp(pattern), "MatSetUp");
+      add_share(pattern, share);
+      petsc_check(MatAssemblyBegin(pattern, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+      petsc_check(MatAssemblyEnd(pattern, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+      petsc_check(MatCreate(PETSC_COMM_WORLD, &A_), "MatCreate");
+      petsc_check(MatSetSizes(A_, local, local, n, n), "MatSetSizes");
+      petsc_check(MatSetType(A_, MATAIJ), "MatSetType");
+      petsc_check(MatPreallocatorPreallocate(pattern, PETSC_TRUE, A_), "MatPreallocatorPreallocate");
+    } catch (...) {
+      MatDestroy(&pattern);
+      throw;
+    }
+    MatDestroy(&pattern);
+  }
+
+  /// Adds this process's share (symmetric, both triangles: column j is row j) into `target`,
+  /// rows of other processes included (PETSc stashes and sends them at assembly).
+  static void add_share(Mat target, const Eigen::SparseMatrix<double>& share) {
+    std::vector<PetscInt> columns;
+    std::vector<PetscScalar> values;
+    for (PetscInt j = 0; j < static_cast<PetscInt>(share.cols()); ++j) {
+      columns.clear();
+      values.clear();
+      for (Eigen::SparseMatrix<double>::InnerIterator it(share, j); it; ++it) {
+        columns.push_back(static_cast<PetscInt>(it.row()));
+        values.push_back(it.value());
+      }
+      if (columns.empty()) continue;
+      petsc_check(MatSetValues(target, 1, &j, static_cast<PetscInt>(columns.size()), columns.data(), values.data(),
+                               ADD_VALUES),
+                  "MatSetValues (a pattern other than the analysed one?)");
     }
   }
 
@@ -111,7 +170,11 @@ class PetscSolver final : public LinearSolver {
     try {
       std::vector<PetscInt> columns;
       std::vector<PetscScalar> values;
-      for (PetscInt i = rows_.begin; i < rows_.end; ++i) {
+      if (sums_) {
+        petsc_check(MatZeroEntries(A_), "MatZeroEntries");
+        add_share(A_, matrix);
+      }
+      for (PetscInt i = rows_.begin; !sums_ && i < rows_.end; ++i) {
         columns.clear();
         values.clear();
         for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, i); it; ++it) {
@@ -170,7 +233,10 @@ class PetscSolver final : public LinearSolver {
       Eigen::MatrixXd result(n, m);
       SolverStatus status;
       for (Eigen::Index c = 0; c < m; ++c) {
-        set_owned(b_, rhs.col(c));
+        if (sums_)
+          set_summed(b_, rhs.col(c));
+        else
+          set_owned(b_, rhs.col(c));
         if (warm) set_owned(x_, solution.col(c));
         petsc_check(KSPSetInitialGuessNonzero(ksp_, warm ? PETSC_TRUE : PETSC_FALSE), "KSPSetInitialGuessNonzero");
         petsc_check(KSPSolve(ksp_, b_, x_), "KSPSolve");
@@ -204,6 +270,23 @@ class PetscSolver final : public LinearSolver {
     petsc_check(VecGetArray(v, &data), "VecGetArray");
     std::copy(values.data() + rows_.begin, values.data() + rows_.end, data);
     petsc_check(VecRestoreArray(v, &data), "VecRestoreArray");
+  }
+
+  /// `v` = the sum over the processes of their `share`s (global columns): the nonzero entries
+  /// of this process's share are added, PETSc sends those of other processes' rows.
+  void set_summed(Vec v, const Eigen::Ref<const Eigen::VectorXd>& share) const {
+    std::vector<PetscInt> rows;
+    std::vector<PetscScalar> values;
+    for (Eigen::Index i = 0; i < share.size(); ++i)
+      if (share(i) != 0.0) {
+        rows.push_back(static_cast<PetscInt>(i));
+        values.push_back(share(i));
+      }
+    petsc_check(VecSet(v, 0.0), "VecSet");
+    petsc_check(VecSetValues(v, static_cast<PetscInt>(rows.size()), rows.data(), values.data(), ADD_VALUES),
+                "VecSetValues");
+    petsc_check(VecAssemblyBegin(v), "VecAssemblyBegin");
+    petsc_check(VecAssemblyEnd(v), "VecAssemblyEnd");
   }
 
   /// |A x - b| / |b| of the last solve (0 for b = 0), on every process.
@@ -246,6 +329,7 @@ class PetscSolver final : public LinearSolver {
   Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, all_ = nullptr;
   VecScatter to_all_ = nullptr;
   bool factored_ = false;
+  bool sums_ = false;  // the matrices and right-hand sides are this process's shares of their sums
   mutable std::mutex mutex_;  // PETSc objects are not thread-safe: one solve at a time
 };
 

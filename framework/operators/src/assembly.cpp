@@ -71,7 +71,7 @@ void site_stencil(const Energy& energy, Index site, Stencil& stencil) {
 
 }  // namespace
 
-RowMatrix assemble_operator(const Energy& energy) {
+RowMatrix assemble_operator(const Energy& energy, const std::vector<char>* assembled) {
   const int n = energy.components(), d = energy.coordinates();
   const int per_vertex = columns_per_vertex(energy);
   const bool coupled = energy.form() == EnergyForm::coupled;
@@ -82,13 +82,21 @@ RowMatrix assemble_operator(const Energy& energy) {
                           " local operators; at most " + std::to_string(kMaxLocalRows) + " x " +
                           std::to_string(kMaxLocalColumns) + " are supported");
   const Index sites = energy.site_count();
+  if (assembled && assembled->size() != static_cast<size_t>(sites))
+    throw InvalidArgument("assemble_operator: " + std::to_string(assembled->size()) + " site marks for " +
+                          std::to_string(sites) + " sites");
+  auto skipped = [&](Index t) { return assembled && !(*assembled)[static_cast<size_t>(t)]; };
 
   // Row widths: the same for every element (piecewise constant), per stencil otherwise.
   std::vector<int> width(static_cast<size_t>(sites), element_width);
+  if (assembled)
+    for (Index t = 0; t < sites; ++t)
+      if (skipped(t)) width[static_cast<size_t>(t)] = 0;
   if (!constant)
     tbb::parallel_for(tbb::blocked_range<Index>(0, sites), [&](const tbb::blocked_range<Index>& range) {
       Stencil stencil;
       for (Index t = range.begin(); t != range.end(); ++t) {
+        if (skipped(t)) continue;
         site_stencil(energy, t, stencil);
         width[static_cast<size_t>(t)] = per_vertex * stencil.size;
       }
@@ -107,6 +115,7 @@ RowMatrix assemble_operator(const Energy& energy) {
     Stencil stencil;
     std::array<int, kMaxLocalColumns> column{}, order{};
     for (Index t = range.begin(); t != range.end(); ++t) {
+      if (skipped(t)) continue;
       site_stencil(energy, t, stencil);
       const int cols = per_vertex * stencil.size;
       energy.local_operator(t, op);
@@ -141,7 +150,8 @@ namespace {
 /// c of assemble_target, and after each site's target `visit(t, target)` in the task that
 /// computed it (the target still in cache).
 template <class Visit>
-Eigen::MatrixXd assemble_target_visiting(const Energy& energy, const Eigen::MatrixXd& state, const Visit& visit) {
+Eigen::MatrixXd assemble_target_visiting(const Energy& energy, const Eigen::MatrixXd& state, const Visit& visit,
+                                         const std::vector<char>* assembled = nullptr) {
   const int n = energy.components();
   const Index columns = target_columns(energy);
   const Index elements = energy.site_count();
@@ -149,12 +159,17 @@ Eigen::MatrixXd assemble_target_visiting(const Energy& energy, const Eigen::Matr
     throw InvalidArgument("state must be |V| x d = " + std::to_string(energy.mesh().vertex_count()) + " x " +
                           std::to_string(energy.coordinates()));
   const char* site_name = energy.discretization() == Discretization::piecewise_constant ? "element " : "vertex ";
+  if (assembled && assembled->size() != static_cast<size_t>(elements))
+    throw InvalidArgument("assemble_target: " + std::to_string(assembled->size()) + " site marks for " +
+                          std::to_string(elements) + " sites");
   Eigen::MatrixXd c(static_cast<Index>(n) * elements, columns);
+  if (assembled) c.setZero();
   // Work the sites share (per-vertex rotations, say) once per state, not once per site.
   const std::unique_ptr<const TargetCache> cache = state.size() != 0 ? energy.target_cache(state) : nullptr;
   tbb::parallel_for(tbb::blocked_range<Index>(0, elements), [&](const tbb::blocked_range<Index>& range) {
     LocalMatrix target;
     for (Index t = range.begin(); t != range.end(); ++t) {
+      if (assembled && !(*assembled)[static_cast<size_t>(t)]) continue;
       if (cache) energy.cached_local_target(t, state, *cache, target);
       else energy.local_target(t, state, target);
       if (target.rows() != n || target.cols() != columns)
@@ -171,8 +186,8 @@ Eigen::MatrixXd assemble_target_visiting(const Energy& energy, const Eigen::Matr
 
 }  // namespace
 
-Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& state) {
-  return assemble_target_visiting(energy, state, [](Index, const LocalMatrix&) {});
+Eigen::MatrixXd assemble_target(const Energy& energy, const Eigen::MatrixXd& state, const std::vector<char>* sites) {
+  return assemble_target_visiting(energy, state, [](Index, const LocalMatrix&) {}, sites);
 }
 
 Eigen::MatrixXd assemble_target_and_residual_norms(const Energy& energy, const Eigen::MatrixXd& state,

@@ -148,6 +148,17 @@ SmoothingNorm::SmoothingNorm(const Mesh& mesh, const SmoothingNormOptions& optio
   }
   if (normalization_ == BetaNormalization::scale) facet_weights_ *= mean_edge_length(mesh);
   if (normalization_ == BetaNormalization::gradient) facet_weights_ *= squared_shape_length(mesh);
+  if (options.part) {
+    // W_r: the A-terms of this process's elements and the D-terms of its facets.
+    part_ = options.part;
+    if (part_->owner.size() != static_cast<size_t>(mesh.element_count()))
+      throw InvalidArgument("mesh part has " + std::to_string(part_->owner.size()) + " elements, the mesh " +
+                            std::to_string(mesh.element_count()));
+    for (Index t = 0; t < mesh.element_count(); ++t)
+      if (!part_->owns_element(t)) areas_(t) = 0.0;
+    for (Index e = 0; e < facets_.count(); ++e)
+      if (!part_->owns_facet(facets_, e)) facet_weights_(e) = 0.0;
+  }
   // D's columns (one per element: its facets, +1 where it is l(e), -1 where r(e)) written in
   // parallel from the facets around every element: no triplet sort, no serial transpose.
   const ElementFacets around = element_facets(facets_, mesh.element_count());
@@ -209,11 +220,11 @@ Eigen::MatrixXd SmoothingNorm::apply(const Eigen::MatrixXd& r) const {
 }
 
 double SmoothingNorm::integral_part(const Eigen::MatrixXd& r) const {
-  return ordered_sum(weighted_block_norms(areas_, r, components_of(r.rows())));
+  return summed(ordered_sum(weighted_block_norms(areas_, r, components_of(r.rows()))));
 }
 
 double SmoothingNorm::variation_part(const Eigen::MatrixXd& r) const {
-  return ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, components_of(r.rows())));
+  return summed(ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, components_of(r.rows()))));
 }
 
 double SmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {
@@ -223,10 +234,14 @@ double SmoothingNorm::squared_norm(const Eigen::MatrixXd& r) const {
 double SmoothingNorm::residual_squared_norm(const RowMatrix& E, const Eigen::MatrixXd& U, const Eigen::MatrixXd& C) const {
   if (beta_ != 0.0) return squared_norm(product_minus(E, U, C));
   // As integral_part: the same terms, summed in the same order.
-  return combined(ordered_sum(weighted_residual_block_norms(E, U, C, areas_, components_of(E.rows()))), 0.0);
+  return combined(summed(ordered_sum(weighted_residual_block_norms(E, U, C, areas_, components_of(E.rows())))), 0.0);
 }
 
-const Eigen::VectorXd* SmoothingNorm::site_weights() const { return beta_ == 0.0 ? &areas_ : nullptr; }
+const Eigen::VectorXd* SmoothingNorm::site_weights() const {
+  // A share's site terms sum to a share of the energy: the caller's ordered sum would miss the
+  // other processes.
+  return beta_ == 0.0 && !distributed_part() ? &areas_ : nullptr;
+}
 
 double SmoothingNorm::combined(double integral, double variation) const {
   return (1.0 - beta_) * integral + (beta_ == 0.0 ? 0.0 : beta_ * variation);
@@ -236,15 +251,20 @@ NormEnergies SmoothingNorm::energies(const Eigen::MatrixXd& r, bool with_sites) 
   const int n = components_of(r.rows());
   NormEnergies out;
   Eigen::VectorXd sites = weighted_block_norms(areas_, r, n);
-  out.integral = ordered_sum(sites);
-  out.variation = ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, n));
+  out.integral = summed(ordered_sum(sites));
+  out.variation = summed(ordered_sum(weighted_facet_jumps(facets_, facet_weights_, r, n)));
   out.squared_norm = combined(out.integral, out.variation);
-  if (with_sites) out.site_energies = std::move(sites);
+  if (with_sites) {
+    if (distributed_part()) part_->sum(sites.data(), static_cast<size_t>(sites.size()));
+    out.site_energies = std::move(sites);
+  }
   return out;
 }
 
 Eigen::VectorXd SmoothingNorm::element_energies(const Eigen::MatrixXd& r) const {
-  return weighted_block_norms(areas_, r, components_of(r.rows()));
+  Eigen::VectorXd sites = weighted_block_norms(areas_, r, components_of(r.rows()));
+  if (distributed_part()) part_->sum(sites.data(), static_cast<size_t>(sites.size()));
+  return sites;
 }
 
 namespace {

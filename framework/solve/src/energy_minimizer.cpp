@@ -14,6 +14,20 @@ namespace {
 
 bool coupled(const Energy& energy) { return energy.form() == EnergyForm::coupled; }
 
+/// The sites whose rows of E and targets a partitioned norm needs on this process, or null
+/// (every site).
+const std::vector<char>* assembled_sites(const Norm& norm) {
+  const MeshPart* part = norm.distributed_part();
+  return part ? &part->assembled : nullptr;
+}
+
+/// Throws InvalidArgument naming `what` when `norm` is a share of a partitioned mesh.
+void refuse_distributed(const Norm& norm, const char* what) {
+  if (const MeshPart* part = norm.distributed_part())
+    throw InvalidArgument(std::string(what) + " is not supported on a mesh partitioned over " +
+                          std::to_string(part->size) + " processes: run it on one process");
+}
+
 /// Throws InvalidArgument unless `positions` is |V| x d for the energy's mesh.
 void check_positions(const Energy& energy, const Eigen::MatrixXd& positions) {
   if (positions.rows() != energy.mesh().vertex_count() || positions.cols() != energy.coordinates())
@@ -81,9 +95,10 @@ EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const V
     for (int c = 0; c < per_vertex; ++c) unknown_constraints.soft_weights.push_back(w);
 
   auto start = std::chrono::steady_clock::now();
-  E_ = assemble_operator(energy);
+  E_ = assemble_operator(energy, assembled_sites(norm));
   setup_.assembly = seconds_since(start);
   start = std::chrono::steady_clock::now();
+  if (extra) refuse_distributed(norm, "extra rows (a Tikhonov regulariser)");
   if (extra) {
     if (extra->rows.cols() != E_.cols() || extra->weights.size() != extra->rows.rows() ||
         extra->target.rows() != extra->rows.rows() || extra->target.cols() != target_columns(energy))
@@ -98,6 +113,11 @@ EnergyMinimizer::EnergyMinimizer(const Energy& energy, const Norm& norm, const V
                                                   energy.cancelling_couplings());
   }
   setup_.factorization = seconds_since(start);
+  if (const MeshPart* part = norm.distributed_part()) {
+    part->figures->assembly_seconds = setup_.assembly;
+    part->figures->setup_seconds = setup_.factorization;
+    part->figures->partial_nonzeros = problem_->factorized_nonzeros();
+  }
 }
 
 const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
@@ -106,7 +126,7 @@ const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
     throw InvalidArgument("refactorize: the new energy's local operators differ in shape from the minimizer's");
   check_norm_matches(energy, *norm_);
   auto start = std::chrono::steady_clock::now();
-  RowMatrix E = assemble_operator(energy);
+  RowMatrix E = assemble_operator(energy, assembled_sites(*norm_));
   setup_.assembly = seconds_since(start);
   start = std::chrono::steady_clock::now();
   energy_ = &energy;
@@ -124,6 +144,8 @@ const SolverStatus& EnergyMinimizer::refactorize(const Energy& energy) {
 
 const SolverStatus& EnergyMinimizer::refactorize(const Norm& norm) {
   check_norm_matches(*energy_, norm);
+  refuse_distributed(norm, "a new norm (another beta)");
+  refuse_distributed(*norm_, "a new norm (another beta)");
   const auto start = std::chrono::steady_clock::now();
   if (extra_) {
     // The new stacked norm takes over from the old one only once the problem refers to it.
@@ -146,6 +168,7 @@ const SolverStatus& EnergyMinimizer::refactorize(const Norm& norm) {
 
 EditableQuadraticProblem& EnergyMinimizer::edits(const EditOptions& edit) {
   if (!edits_) {
+    refuse_distributed(*norm_, "adding or removing hard handles");
     const RowMatrix& system = extra_ ? system_ : E_;
     const Norm& norm = extra_ ? static_cast<const Norm&>(*system_norm_) : *norm_;
     edits_ = std::make_unique<EditableQuadraticProblem>(std::move(problem_), system, norm, solver_options_, edit);
@@ -256,10 +279,12 @@ Eigen::MatrixXd EnergyMinimizer::constraint_values(const std::vector<Index>& ver
 }
 
 Eigen::MatrixXd EnergyMinimizer::residual(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& state) const {
-  return product_minus(E_, unknowns_from_positions(positions), assemble_target(*energy_, state));
+  return product_minus(E_, unknowns_from_positions(positions), assemble_target(*energy_, state, assembled_sites(*norm_)));
 }
 
-Eigen::MatrixXd EnergyMinimizer::targets(const Eigen::MatrixXd& state) const { return assemble_target(*energy_, state); }
+Eigen::MatrixXd EnergyMinimizer::targets(const Eigen::MatrixXd& state) const {
+  return assemble_target(*energy_, state, assembled_sites(*norm_));
+}
 
 MinimizerResult EnergyMinimizer::solve(const Eigen::MatrixXd& hard_positions, const Eigen::MatrixXd& soft_positions,
                                        const Eigen::MatrixXd& state) const {

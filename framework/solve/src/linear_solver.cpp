@@ -75,6 +75,11 @@ SolverStatus LinearSolver::analyze(const Eigen::SparseMatrix<double>& matrix) {
   return status;
 }
 
+bool LinearSolver::sum_over_processes() {
+  if (!sums_over_processes_) sums_over_processes_ = do_sum_over_processes();
+  return sums_over_processes_;
+}
+
 SolverStatus LinearSolver::factorize(const Eigen::SparseMatrix<double>& matrix) {
   factored_ = false;
   if (!analyzed_) return SolverStatus::failure(name() + ": factorize called before a successful analyze");

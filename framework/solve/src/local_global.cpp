@@ -45,6 +45,11 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   if (options.local_step == LocalStep::coupled) {
     coupled.emplace(minimizer.energy(), minimizer.norm());
     if (!coupled->couples_sites()) coupled.reset();
+    // Its sweeps need every site's neighbours with their weights: the whole W_n.
+    if (coupled && minimizer.norm().distributed_part())
+      throw InvalidArgument("the coupled local step (beta > 0) is not supported on a mesh partitioned over " +
+                            std::to_string(minimizer.norm().distributed_part()->size) +
+                            " processes: use the independent one (--local-step independent)");
   }
   Eigen::MatrixXd state = start;
   const bool soft = !minimizer.constraints().soft_vertices.empty();

@@ -216,6 +216,12 @@ QuadraticProblem::QuadraticProblem(const RowMatrix& E, const Norm& norm, const C
       free_.push_back(u);
     }
   if (free_.empty()) throw InvalidArgument("every unknown is fixed by a hard constraint: nothing to solve");
+  if (const MeshPart* part = norm.distributed_part()) {
+    if (!solver_->sum_over_processes())
+      throw InvalidArgument("solver '" + solver_->name() + "' cannot solve a system assembled in parts on " +
+                            std::to_string(part->size) + " processes (use a distributed one: petsc)");
+    adds_soft_terms_ = part->rank == 0;  // counted once in the sum
+  }
 
   form_and_factorize();
 }
@@ -274,7 +280,10 @@ void QuadraticProblem::form_and_factorize() {
   leaves_out_cancelling_ = cancelling_ && (norm_->integrates_by_measure() ||
                                            (cancelling_->cancel_in_facet_jumps() &&
                                             norm_->integrates_by_measure_and_facet_jumps()));
-  FreeFixedBlocks blocks = split_free_fixed(normal, constraints_, leaves_out_cancelling_ ? cancelling_.get() : nullptr);
+  Constraints without_soft;
+  if (!adds_soft_terms_) without_soft.hard = constraints_.hard;
+  FreeFixedBlocks blocks = split_free_fixed(normal, adds_soft_terms_ ? constraints_ : without_soft,
+                                            leaves_out_cancelling_ ? cancelling_.get() : nullptr);
   free_fixed_ = std::move(blocks.free_fixed);
   hard_columns_ = columns_of(normal, constraints_.hard);
   // Without a refill plan nothing here reads E^T N E again: freed before the factorisation.
@@ -377,7 +386,7 @@ SolveResult QuadraticProblem::solve(const Eigen::MatrixXd& c, const Eigen::Matri
   }
   const Eigen::MatrixXd fixed = hard_values.size() ? hard_values : Eigen::MatrixXd::Zero(0, m);
   if (fixed.rows() > 0) rhs -= free_fixed_ * fixed;
-  for (size_t s = 0; s < constraints_.soft.size(); ++s)
+  for (size_t s = 0; adds_soft_terms_ && s < constraints_.soft.size(); ++s)
     rhs.row(position_[constraints_.soft[s]]) += constraints_.soft_weights[s] * soft_targets.row(static_cast<Index>(s));
 
   // The guess's free rows; an empty matrix tells the solver to start from zero.

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sqe/assembly.h"
+#include "sqe/mesh_part.h"
 
 namespace sqe {
 
@@ -103,6 +104,19 @@ class Norm {
   /// step minimises over one site's target with its neighbours' held, which needs exactly this.
   /// Empty (the default) otherwise.
   virtual SiteGraph site_graph() const { return {}; }
+
+  /// This process's part when the norm is its share of a mesh partitioned over several
+  /// processes (sqe/mesh_part.h): then normal_matrix, apply and matrix give this process's share
+  /// (the shares sum to the whole), the energies (squared_norm, residual_squared_norm,
+  /// integral_part, variation_part, site_energies, energies) are summed over the processes
+  /// (collective calls), and E and the targets are needed only at the sites marked
+  /// part()->assembled. Null (the default): the whole mesh on this process.
+  virtual const MeshPart* part() const { return nullptr; }
+  /// part() when it spans more than one process, else null.
+  const MeshPart* distributed_part() const {
+    const MeshPart* p = part();
+    return p && p->size > 1 ? p : nullptr;
+  }
 
   /// n from the row count of a residual; throws InvalidArgument when it is not a multiple of sites().
   int components_of(Index rows) const;

@@ -28,6 +28,10 @@ struct SmoothingNormOptions {
   /// explicit zeros; the values are E^T A_n E's exactly), so that one symbolic analysis serves
   /// beta = 0 and every beta > 0 (a search over beta). Costs the fill of beta > 0 at beta = 0.
   bool facet_pattern_at_zero = false;
+  /// This process's part of a mesh partitioned over several processes (null: the whole mesh):
+  /// the norm is then W_r, its elements' A-terms and its facets' D-terms (see MeshPart), and its
+  /// energies are summed over the processes (Norm::part).
+  std::shared_ptr<const MeshPart> part;
 };
 
 /// The normalisation `options` select: `scale` when scale_invariant is set, else
@@ -76,6 +80,7 @@ class SmoothingNorm final : public Norm {
   /// The element areas at beta 0, where residual_squared_norm above is the ordered sum of the
   /// weighted block norms (combined(x, 0) is x, bit for bit); null otherwise.
   const Eigen::VectorXd* site_weights() const override;
+  const MeshPart* part() const override { return part_.get(); }
   /// (1-beta) E^T A_n E + beta (D_n E)^T B_n (D_n E), assembled from E per column without
   /// forming D_n E (SmoothedNormalMatrix); the same bits for any thread count.
   SparseMatrix normal_matrix(const RowMatrix& E) const override;
@@ -108,6 +113,8 @@ class SmoothingNorm final : public Norm {
  private:
   /// ||r||^2_{W_n} = (1 - beta) E_P + beta E_R (E_R unused at beta = 0).
   double combined(double integral, double variation) const;
+  /// `value` summed over the processes of part_ (itself without a part).
+  double summed(double value) const { return part_ ? part_->summed(value) : value; }
 
   double beta_;
   BetaNormalization normalization_;
@@ -117,6 +124,7 @@ class SmoothingNorm final : public Norm {
   SparseMatrix difference_;
   ElementCouplings couplings_;        // b_e = beta B_e per element (none at beta = 0)
   Eigen::VectorXd normal_diagonal_;   // c_t = (1 - beta) A_t + sum of b_e around t    |T|
+  std::shared_ptr<const MeshPart> part_;  // null: the whole mesh
 };
 
 /// Checks beta in [0, 1) and throws InvalidArgument saying what it got otherwise.

@@ -120,6 +120,15 @@ class LinearSolver {
   /// nothing without a valid factorisation. The next factorize starts from the analysis again.
   void prepare_repeated_solves() const;
 
+  /// From now on the matrices and right-hand sides this process passes are its share of the
+  /// system, which is their sum over the processes the solver runs on (SolverProcesses): the
+  /// assembly of a mesh partitioned over them (sqe/mesh_part.h). Every process passes a matrix
+  /// of the same size (its share's pattern may differ) and gets the whole solution. Call before
+  /// analyze. Returns whether the backend can (a distributed one); nothing changes when not.
+  bool sum_over_processes();
+  /// Whether sum_over_processes() took effect.
+  bool sums_over_processes() const { return sums_over_processes_; }
+
   /// How many numeric factorisations this solver has performed.
   int factorization_count() const { return factorizations_; }
   /// How many symbolic analyses (analyze calls) this solver has performed.
@@ -137,11 +146,15 @@ class LinearSolver {
   virtual SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const = 0;
   /// Called after a successful do_factorize; the default does nothing. Must lock as do_solve.
   virtual void do_prepare_repeated_solves() const {}
+  /// Called by sum_over_processes before any analyze; true when the backend adds the processes'
+  /// shares from now on. The default: false (one process's whole system only).
+  virtual bool do_sum_over_processes() { return false; }
 
   int factorizations_ = 0;
   int analyses_ = 0;
   Eigen::Index size_ = -1;
   bool analyzed_ = false, factored_ = false;
+  bool sums_over_processes_ = false;
 };
 
 /// Makes a solver from its options (already validated, name already looked up).
@@ -164,6 +177,9 @@ struct SolverProcesses {
   int rank = 0;              // this process's, in [0, size)
   int size = 1;              // how many processes solve together
   bool distributed = false;  // the solver declared its processes (it can run on several)
+  /// Adds `count` doubles entry by entry over the processes, in place, the same bits on every
+  /// process, in rank order (collective); empty for one process.
+  std::function<void(double* values, std::size_t count)> sum;
 };
 
 /// Declares that the registered solver `name` solves on several processes: `processes` starts its

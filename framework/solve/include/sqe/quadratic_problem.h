@@ -54,6 +54,9 @@ class QuadraticProblem {
   /// outlive the problem. Forms E^T N E, eliminates the hard unknowns (split_free_fixed) and
   /// factorises with the
   /// solver registered under solver.name.
+  /// A norm that is a process's share of a partitioned mesh (Norm::distributed_part) makes every
+  /// matrix and right-hand side this process's share: the solver must sum them over the
+  /// processes (LinearSolver::sum_over_processes), and the soft terms are rank 0's.
   /// Throws InvalidArgument for shapes that do not match, out-of-range or repeated constraint
   /// indices, an unknown both hard and soft (conflicting), non-positive soft weights, no free
   /// unknown left, or invalid solver options / an unknown solver name. A numerical failure of the
@@ -105,6 +108,8 @@ class QuadraticProblem {
   void prepare_repeated_solves() const;
 
   Index unknowns() const { return unknowns_; }
+  /// Entries of the factorised block (this process's share of it under a partitioned norm).
+  Index factorized_nonzeros() const { return static_cast<Index>(analysed_inner_.size()); }
   const LinearSolver& solver() const { return *solver_; }
   /// Number of numeric factorisations so far (1 after construction).
   int factorization_count() const { return solver_->factorization_count(); }
@@ -189,6 +194,7 @@ class QuadraticProblem {
   };
   std::unique_ptr<RhsOperator> rhs_operator_ = std::make_unique<RhsOperator>();
   bool leaves_out_cancelling_ = false;
+  bool adds_soft_terms_ = true;  // false on the ranks other than 0 of a partitioned norm
   SolverStatus factorization_status_;
 
   /// E^T N E, its split, and the factorisation of the free block (analysed first when its
