@@ -1,6 +1,7 @@
 // `mpirun -np 2 sqe deform --solver petsc...` against one process with cholmod on generated
 // meshes: planar ASAP and ARAP, a tet box, surface ARAP with soft handles, beta 0 and 0.4, each
-// rank assembling its part of the mesh (the report's per-rank figures checked). MUMPS agrees with CHOLMOD to 1e-10
+// rank assembling its part of the mesh (the report's per-rank figures checked); parametrize (LSCM,
+// ARAP) and flow the same way. MUMPS agrees with CHOLMOD to 1e-10
 // (relative to the mesh's size), CG with GAMG to what its tolerance allows; two runs of GAMG-CG
 // on two processes give the same bytes (MUMPS's agree to rounding); rank 0 alone writes the files, and its report gives P. Skipped,
 // saying why, without PETSc or without mpirun.
@@ -218,6 +219,48 @@ TEST_F(MpiCli, EachRankAssemblesItsHalfOfTheMesh) {
   EXPECT_GT(static_cast<double>(shares), 0.9 * whole) << "the shares cover the matrix";
 }
 
+/// The texture coordinates of an OBJ.
+Eigen::MatrixXd read_uv(const std::string& path) { return read_mesh(path).mesh.uv; }
+
+TEST_F(MpiCli, ParametrizationOnTwoProcessesAgreesWithCholmod) {
+  const std::string mesh = dir_ + "/cap.obj", hard = dir_ + "/cap_hard.txt", soft = dir_ + "/cap_soft.txt";
+  write_surface_case(mesh, hard, soft);
+  // ARAP with the independent local step: the coupled one (the default at beta > 0) is refused.
+  for (const char* method : {"lscm", "arap --local-step independent"})
+    for (const char* beta : {"0", "0.4"}) {
+      auto run = [&](const std::string& solver, int P, const std::string& out) {
+        const std::string command = "parametrize " + mesh + " --method " + method + " --beta " + beta +
+                                    " --threads 1 --solver " + solver + " --out " + out;
+        const CliRun r = P == 0 ? run_cli(command) : run_shell(mpirun(P) + " " + command);
+        EXPECT_EQ(r.exit_code, 0) << command << "\n" << r.output;
+        return r.exit_code == 0 ? read_uv(out) : Eigen::MatrixXd();
+      };
+      const Eigen::MatrixXd reference = run("cholmod", 0, dir_ + "/uv_cholmod.obj");
+      const Eigen::MatrixXd mumps = run("petsc", 2, dir_ + "/uv_mumps.obj");
+      EXPECT_LT(relative_difference(mumps, reference), 1e-10) << method << " beta " << beta;
+    }
+}
+
+TEST_F(MpiCli, FlowOnTwoProcessesAgreesWithCholmod) {
+  const std::string mesh = dir_ + "/flow_grid.obj", paths = dir_ + "/paths.txt";
+  write_obj(mesh, planar_grid(8, 4, 4.0, 2.0));
+  std::ofstream(paths) << "rigid 0,36 angle 0\n1 44 5 3\n1 8 5 -1\n";  // left corners fixed, right ones pulled
+  for (const char* beta : {"0", "0.3"}) {
+    auto run = [&](const std::string& solver, int P, const std::string& out) {
+      std::filesystem::remove_all(out);
+      const std::string command = "flow " + mesh + " --paths " + paths + " --steps 4 --integrator rk4 --beta " + beta +
+                                  " --threads 1 --solver " + solver + " --out-dir " + out;
+      const CliRun r = P == 0 ? run_cli(command) : run_shell(mpirun(P) + " " + command);
+      EXPECT_EQ(r.exit_code, 0) << command << "\n" << r.output;
+      return r.exit_code == 0 ? read_mesh(out + "/final.obj").mesh.vertices : Eigen::MatrixXd();
+    };
+    const Eigen::MatrixXd reference = run("cholmod", 0, dir_ + "/flow_cholmod");
+    const Eigen::MatrixXd mumps = run("petsc", 2, dir_ + "/flow_mumps");
+    EXPECT_LT(relative_difference(mumps, reference), 1e-10) << "beta " << beta;
+    EXPECT_EQ(read_json(dir_ + "/flow_mumps/report.json")["partition"]["ranks"].size(), 2u);
+  }
+}
+
 TEST_F(MpiCli, WhatAPartitionedRunCannotDoIsRefused) {
   const std::string mesh = dir_ + "/grid.obj", handles = dir_ + "/handles.txt";
   write_planar_case(mesh, handles);
@@ -226,6 +269,13 @@ TEST_F(MpiCli, WhatAPartitionedRunCannotDoIsRefused) {
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.output.find("--beta auto is not supported on several processes"), std::string::npos) << run.output;
   EXPECT_FALSE(std::filesystem::exists(dir_ + "/auto.obj"));
+  const std::string cap = dir_ + "/cap.obj";
+  write_surface_case(cap, dir_ + "/cap_hard.txt", dir_ + "/cap_soft.txt");
+  const CliRun coupled = run_shell(mpirun(2) + " parametrize " + cap + " --method arap --beta 0.4 --solver petsc --out " +
+                                   dir_ + "/coupled.obj");
+  EXPECT_NE(coupled.exit_code, 0);
+  EXPECT_NE(coupled.output.find("the coupled local step (beta > 0) is not supported"), std::string::npos) << coupled.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/coupled.obj"));
 }
 
 }  // namespace

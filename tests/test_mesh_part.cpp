@@ -40,8 +40,11 @@ TEST(MeshPart, ContiguousPartsOwnEveryElementAndFacetOnce) {
     owned += part->owned;
     EXPECT_LE(std::abs(part->owned * P - mesh.element_count()), P) << "rank " << r << ": a third of the elements";
     // The facets between two blocks belong to the lower rank: its ghosts are the next block's edge.
-    if (r + 1 < P) EXPECT_GT(part->ghosts, 0) << "rank " << r;
-    else EXPECT_EQ(part->ghosts, 0) << "the last rank owns no facet to a later block";
+    if (r + 1 < P) {
+      EXPECT_GT(part->ghosts, 0) << "rank " << r;
+    } else {
+      EXPECT_EQ(part->ghosts, 0) << "the last rank owns no facet to a later block";
+    }
     EXPECT_LT(part->ghosts, part->owned / 2) << "rank " << r << ": a layer, not a copy";
     for (Index e = 0; e < facets.count(); ++e)
       if (part->owns_facet(facets, e)) {
@@ -97,7 +100,7 @@ TEST(MeshPart, TargetsOfAPartAreTheWholeTargetsAtItsSites) {
   const int n = arap.components();
   for (Index t = 0; t < mesh.element_count(); ++t) {
     const Eigen::MatrixXd expected =
-        part->assembled[t] ? whole.middleRows(n * t, n) : Eigen::MatrixXd::Zero(n, whole.cols());
+        part->assembled[t] ? Eigen::MatrixXd(whole.middleRows(n * t, n)) : Eigen::MatrixXd::Zero(n, whole.cols());
     EXPECT_TRUE(mine.middleRows(n * t, n) == expected) << "element " << t;
   }
 }
