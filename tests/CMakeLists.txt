@@ -45,7 +45,8 @@ sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
   register_builtin_solvers.cpp
   test_backends.cpp
   test_backend_conformance.cpp
-  test_petsc_backend.cpp)
+  test_petsc_backend.cpp
+  test_petsc_shares.cpp)
 
 sqe_test_program(sqe_energy_tests LINKS sqe::energies SOURCES
   test_rotation_fit.cpp)
