@@ -128,3 +128,26 @@ if(SQE_WITH_PETSC)
   target_link_libraries(sqe_bench_petsc PRIVATE sqe::sqe MPI::MPI_CXX)
   set_target_properties(sqe_bench_petsc PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# The library call of `sqe parametrize --method lscm`, one run per process (bench/program_table.py
+# --library interleaves it with the program's runs).
+add_executable(sqe_bench_parametrize_call bench_parametrize_call.cpp)
+target_link_libraries(sqe_bench_parametrize_call PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_parametrize_call PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# libigl's whole LSCM run (read, lscm, write: one process per run), the peer row of
+# bench/program_table.py --libigl-run. Only with -DSQE_LIBIGL_INCLUDE_DIR, like the peer bench.
+if(SQE_LIBIGL_INCLUDE_DIR)
+  add_executable(sqe_bench_libigl_lscm_run bench_libigl_lscm_run.cpp)
+  target_include_directories(sqe_bench_libigl_lscm_run SYSTEM PRIVATE "${SQE_LIBIGL_INCLUDE_DIR}")
+  target_link_libraries(sqe_bench_libigl_lscm_run PRIVATE Eigen3::Eigen)
+  set_target_properties(sqe_bench_libigl_lscm_run PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
+
+# The cholmod backend's fixed choices (split, ordering) against split=auto on LSCM's free block,
+# in process (docs/benchmarks.md, "The factorisation choice").
+if(TARGET SuiteSparse::CHOLMOD)
+  add_executable(sqe_bench_cholmod_choice bench_cholmod_choice.cpp)
+  target_link_libraries(sqe_bench_cholmod_choice PRIVATE sqe::sqe SuiteSparse::CHOLMOD)
+  set_target_properties(sqe_bench_cholmod_choice PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

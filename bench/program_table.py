@@ -14,7 +14,17 @@ the vertices along the longest axis fixed, the highest 10 % moved by 0.2 of its 
 parametrisation of disks (lscm; arap with --iterations K). Per-iteration figures are
 (assembly + solve) / K: assembly holds the local steps, solve the back-substitutions.
 
+With --library (build/bench/sqe_bench_parametrize_call), every lscm task also runs the library
+call the program makes (read_mesh, then parametrize(), one process per run) in the same rounds,
+and a second table gives program / library: the processes' wall times, and the program's total
+timer against the library's read + parametrize().
+
+With --libigl-run (build/bench/sqe_bench_libigl_lscm_run: read, igl::lscm, write, one thread),
+every lscm task also runs libigl's whole run once per round, and a third table gives each
+program's wall time at each thread count over libigl's (the median of the per-round ratios).
+
     python3 bench/program_table.py [--sqe build/cli/sqe] [--baseline OTHER_SQE [--baseline-libs DIR]]
+        [--library build/bench/sqe_bench_parametrize_call] [--libigl-run build/bench/sqe_bench_libigl_lscm_run]
         [--data $SQE_DATA_DIR] [--rounds 5] [--iterations 10] [--threads 1,2] [--tasks lscm,arap-spokes,...]
 """
 import argparse
@@ -104,6 +114,42 @@ def run_once(program, libs, args, threads, folder, suffix):
     return timings
 
 
+def run_library(program, mesh, threads):
+    """One run of the library call (sqe_bench_parametrize_call): its timers and wall time."""
+    start = time.perf_counter()
+    out = subprocess.run([program, mesh, str(threads)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                         check=True, text=True).stdout
+    timings = json.loads(out)
+    timings["wall"] = time.perf_counter() - start
+    return timings
+
+
+def run_peer(command):
+    """Wall and CPU (user + sys) seconds of one run of a peer's whole program."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return {"wall": wall, "cpu": after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime}
+
+
+def library_rows(runs, library, programs, threads):
+    """Rows program / library for one lscm task: medians over the rounds of the per-round ratios."""
+    rows = []
+    for t in threads:
+        lib = library[t]
+        cells = []
+        for p, _, _ in programs:
+            prog = runs[(p, t)]
+            wall = statistics.median(x["wall"] / y["wall"] for x, y in zip(prog, lib))
+            total = statistics.median(x["total"] / (y["read"] + y["parametrize"]) for x, y in zip(prog, lib))
+            cells.append("%.3f / %.3f" % (wall, total))
+        med = statistics.median(y["read"] + y["parametrize"] for y in lib)
+        rows.append((t, "%.3f" % statistics.median(y["wall"] for y in lib), "%.3f" % med, cells))
+    return rows
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sqe", default="build/cli/sqe")
@@ -114,19 +160,39 @@ def main():
     parser.add_argument("--iterations", type=int, default=10)
     parser.add_argument("--threads", default="1,2")
     parser.add_argument("--tasks", default="lscm,arap-spokes,arap,arap-param")
+    parser.add_argument("--libigl-run", help="sqe_bench_libigl_lscm_run: libigl's whole lscm run, in the same rounds")
+    parser.add_argument("--library", help="sqe_bench_parametrize_call: the lscm tasks' library call, in the same rounds")
     a = parser.parse_args()
     threads = [int(t) for t in a.threads.split(",")]
     programs = [("this", a.sqe, None)] + ([("baseline", a.baseline, a.baseline_libs)] if a.baseline else [])
     print(f"load before: {os.getloadavg()[0]:.1f}")
     with tempfile.TemporaryDirectory() as folder:
-        rows = []
+        rows, versus_library, versus_peer = [], [], []
         for name, iterations, args, suffix in tasks(a.data, a.tasks.split(","), a.iterations, folder):
             runs = {(p, t): [] for p, _, _ in programs for t in threads}
+            with_library = a.library and name.endswith(" lscm")
+            library = {t: [] for t in threads}
+            with_peer = a.libigl_run and name.endswith(" lscm")
+            peer = []
             for r in range(a.rounds):
                 order = programs if r % 2 == 0 else programs[::-1]
+                if with_peer:
+                    peer.append(run_peer([a.libigl_run, args[1], os.path.join(folder, "libigl.obj")]))
                 for t in threads:
+                    if with_library and r % 2 == 1:
+                        library[t].append(run_library(a.library, args[1], t))
                     for p, program, libs in order:
                         runs[(p, t)].append(run_once(program, libs, args, t, folder, suffix))
+                    if with_library and r % 2 == 0:
+                        library[t].append(run_library(a.library, args[1], t))
+            if with_peer:
+                for t in threads:
+                    versus_peer.append((name, t, statistics.median(y["wall"] for y in peer),
+                                        statistics.median(y["cpu"] for y in peer), [
+                        (statistics.median(x["wall"] / y["wall"] for x, y in zip(runs[(p, t)], peer)),
+                         statistics.median(x["cpu"] / y["cpu"] for x, y in zip(runs[(p, t)], peer))) for p, _, _ in programs]))
+            if with_library:
+                versus_library += [(name,) + row for row in library_rows(runs, library, programs, threads)]
             for t in threads:
                 this = runs[("this", t)]
                 med = {k: statistics.median(x[k] for x in this) for k in STAGES + ["wall", "cpu"]}
@@ -149,6 +215,18 @@ def main():
             if a.baseline:
                 cells.append(ratio)
             print("| " + " | ".join(cells) + " |")
+        if versus_library:
+            print("\n| task | threads | library wall (s) | library read + parametrize() (s) | " +
+                  " | ".join(f"{p} / library: wall / total timer" for p, _, _ in programs) + " |")
+            print("|---|---:|---:|---:|" + "---|" * len(programs))
+            for name, t, wall, call, cells in versus_library:
+                print(f"| {name} | {t} | {wall} | {call} | " + " | ".join(cells) + " |")
+        if versus_peer:
+            print("\n| task | sqe threads | libigl run (1 thread): wall / CPU (s) | " +
+                  " | ".join(f"{p} / libigl: wall / CPU" for p, _, _ in programs) + " |")
+            print("|---|---:|---:|" + "---:|" * len(programs))
+            for name, t, wall, cpu, ratios in versus_peer:
+                print(f"| {name} | {t} | {wall:.3f} / {cpu:.3f} | " + " | ".join("%.3f / %.3f" % x for x in ratios) + " |")
         sys.stdout.flush()
 
 

@@ -49,12 +49,22 @@ void CommandRun::claim(const std::vector<std::pair<std::string, std::string>>& i
 }
 
 ReadResult CommandRun::read(const std::string& path, bool triangulate, const ValidationOptions& validation) {
+  InteriorFacets facets;
+  return read(path, triangulate, validation, facets);
+}
+
+ReadResult CommandRun::read(const std::string& path, bool triangulate, const ValidationOptions& validation,
+                            InteriorFacets& facets) {
   auto t = Clock::now();
   ReadResult read = read_input_mesh(path, triangulate);
   read_seconds_ = seconds_since(t);
   phase_ = Clock::now();
-  validate_mesh(read.mesh, path, validation);
+  facets = validated_interior_facets(read.mesh, path, validation);
   return read;
+}
+
+Mesh CommandRun::read_mesh(const std::string& path, bool triangulate, InteriorFacets& facets) {
+  return std::move(read(path, triangulate, {}, facets).mesh);
 }
 
 Mesh CommandRun::read_mesh(const std::string& path, bool triangulate, const ValidationOptions& validation) {

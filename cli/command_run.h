@@ -75,6 +75,9 @@ class CommandRun {
   Mesh read_mesh(const std::string& path, bool triangulate, const ValidationOptions& validation = {});
   /// read_mesh with what else the reader returned (notes, a tet file's own triangles).
   ReadResult read(const std::string& path, bool triangulate, const ValidationOptions& validation = {});
+  /// read_mesh, with the mesh's interior facets the validation built (validated_interior_facets)
+  /// in `facets`, for the topology checks after it.
+  Mesh read_mesh(const std::string& path, bool triangulate, InteriorFacets& facets);
   /// Ends the "validate" time (the mesh and what is read against it, e.g. handles, checked).
   void validated();
 
@@ -103,6 +106,8 @@ class CommandRun {
   void commit(const std::string& report_path, const Json& report);
 
  private:
+  ReadResult read(const std::string& path, bool triangulate, const ValidationOptions& validation, InteriorFacets& facets);
+
   std::string command_;
   const RunOptions& options_;
   Clock::time_point start_, phase_;

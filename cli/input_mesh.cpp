@@ -14,12 +14,28 @@ ReadResult read_input_mesh(const std::string& path, bool triangulate_polygons) {
   return read;
 }
 
-Mesh disk_surface(Mesh mesh, const std::string& path) {
+namespace {
+
+/// A planar mesh as a surface in z = 0 (its connectivity unchanged).
+Mesh in_3d(Mesh mesh) {
   if (mesh.dimension() == 2) {
     mesh.vertices.conservativeResize(Eigen::NoChange, 3);
     mesh.vertices.col(2).setZero();
   }
+  return mesh;
+}
+
+}  // namespace
+
+Mesh disk_surface(Mesh mesh, const std::string& path) {
+  mesh = in_3d(std::move(mesh));
   check_disk_topology(mesh, path);
+  return mesh;
+}
+
+Mesh disk_surface(Mesh mesh, const InteriorFacets& facets, const std::string& path) {
+  mesh = in_3d(std::move(mesh));
+  check_disk_topology(mesh, facets, path);
   return mesh;
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "sqe/io/mesh_io.h"
+#include "sqe/topology.h"
 
 namespace sqe::cli {
 
@@ -14,5 +15,7 @@ ReadResult read_input_mesh(const std::string& path, bool triangulate_polygons);
 /// mesh becomes a surface in z = 0. Throws MeshError naming `path` unless it has disk topology
 /// (check_disk_topology).
 Mesh disk_surface(Mesh mesh, const std::string& path);
+/// The same with the mesh's interior facets known (validated_interior_facets): no sort of all edges.
+Mesh disk_surface(Mesh mesh, const InteriorFacets& facets, const std::string& path);
 
 }  // namespace sqe::cli

@@ -131,9 +131,10 @@ void parametrize_mesh(ParametrizeRequest& r, RunOptions& o) {
     throw InvalidArgument(r.out_path + " (--out): ." + out_format +
                           " cannot store texture coordinates, the result of parametrize (write .obj, .ply, .vtk or .vtu)");
 
-  Mesh mesh = run.read_mesh(r.mesh_path, r.triangulate);
+  InteriorFacets facets;
+  Mesh mesh = run.read_mesh(r.mesh_path, r.triangulate, facets);
   if (mesh.is_tetrahedral()) throw MeshError(r.mesh_path + ": parametrisation needs a triangle mesh, got tetrahedra");
-  mesh = disk_surface(std::move(mesh), r.mesh_path);
+  mesh = disk_surface(std::move(mesh), facets, r.mesh_path);
   HandleSet pins;
   if (!r.pins_path.empty()) pins = read_handles(r.pins_path, mesh, 2);
   run.validated();

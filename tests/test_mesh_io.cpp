@@ -1,4 +1,5 @@
 // Readers and writers: round trips, the OBJ face forms, binary PLY, Medit, TetGen, atomic writes.
+#include <cstdio>
 #include <fstream>
 
 #include "sqe/io/atomic_file.h"
@@ -56,6 +57,34 @@ TEST(MeshIo, ObjUvRoundTripAndTetMedit) {
   EXPECT_TRUE(box_back.is_tetrahedral());
   EXPECT_EQ(box_back.elements, box.elements);
   EXPECT_EQ(box_back.vertices, box.vertices);
+}
+
+TEST(MeshIo, ObjBytesAreThoseOfPrintfOverManyBlocksOfLines) {
+  // More lines than the writer formats at once (16 blocks of 4096), numbers of every kind.
+  Mesh mesh = jittered_planar_grid(270, 250, 3.0, 2.0, 0.3, 7);
+  mesh.vertices.conservativeResize(Eigen::NoChange, 3);
+  mesh.vertices.col(2).setLinSpaced(-1e-300, 1e300);
+  mesh.vertices(5, 2) = -0.0;
+  mesh.vertices(6, 2) = 0.1;
+  mesh.uv = mesh.vertices.leftCols(2) * (1.0 / 3.0);
+  const std::string path = test::temp_path("printf.obj");
+  write_obj(path, mesh);
+  std::string expected = "# written by sqe\n";
+  char line[256];
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
+    expected += line;
+  }
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    std::snprintf(line, sizeof line, "vt %.17g %.17g\n", mesh.uv(v, 0), mesh.uv(v, 1));
+    expected += line;
+  }
+  for (Index t = 0; t < mesh.element_count(); ++t) {
+    const int a = mesh.elements(t, 0) + 1, b = mesh.elements(t, 1) + 1, c = mesh.elements(t, 2) + 1;
+    std::snprintf(line, sizeof line, "f %d/%d %d/%d %d/%d\n", a, a, b, b, c, c);
+    expected += line;
+  }
+  EXPECT_EQ(read_text(path), expected);
 }
 
 TEST(MeshIo, ObjFaceFormsNegativeIndicesAndComments) {

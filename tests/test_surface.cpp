@@ -2,6 +2,9 @@
 // ARAP parametrisation, ARAP surface deformation, refusals of non-disk meshes.
 #include <Eigen/Dense>
 #include <complex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sqe/apps/parametrization.h"
 #include "sqe/apps/surface_deformation.h"
@@ -330,6 +333,37 @@ TEST(Parametrization, RefusesMeshesThatAreNotDisks) {
   cut.elements.conservativeResize(k, 3);
   EXPECT_NE(message(cut).find("boundary loops"), std::string::npos) << message(cut);
   EXPECT_THROW(parse_name<ParametrizeMethod>("conformal"), InvalidArgument);  // an enum cannot hold an unknown method
+}
+
+TEST(Parametrization, DiskCheckOnTheValidationsFacetsSaysWhatTheCheckAloneSays) {
+  auto message = [](auto&& check) {
+    try {
+      check();
+    } catch (const MeshError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  Mesh two_components = curved_patch(3, 0.2);
+  const Mesh second = curved_patch(3, 0.2);
+  two_components.vertices.conservativeResize(2 * second.vertex_count(), 3);
+  two_components.vertices.bottomRows(second.vertex_count()) = second.vertices.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  two_components.elements.conservativeResize(2 * second.element_count(), 3);
+  two_components.elements.bottomRows(second.element_count()) = second.elements.array() + static_cast<int>(second.vertex_count());
+  const std::vector<std::pair<Mesh, std::string>> cases = {{curved_patch(6, 0.3), "(accepted)"},
+                                                           {uv_sphere(6, 8), "closed (no boundary), genus 0"},
+                                                           {torus(12, 8), "closed (no boundary), genus 1"},
+                                                           {two_components, "2 connected components"}};
+  for (const auto& [m, expected] : cases) {
+    const InteriorFacets facets = validated_interior_facets(m, "m.obj");
+    const InteriorFacets again = interior_facets(m);
+    EXPECT_EQ(facets.vertices, again.vertices);
+    EXPECT_EQ(facets.left, again.left);
+    EXPECT_EQ(facets.right, again.right);
+    const std::string alone = message([&] { check_disk_topology(m, "m.obj"); });
+    EXPECT_EQ(message([&] { check_disk_topology(m, facets, "m.obj"); }), alone);
+    EXPECT_NE(alone.find(expected), std::string::npos) << alone;
+  }
 }
 
 }  // namespace

@@ -54,6 +54,13 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
     analyzePattern(matrix);
     if (info() == Eigen::Success) symbolic_ = cholmod_copy_factor(m_cholmodFactor, &cholmod());
   }
+  /// Frees the analysis (and any factor): the solver factorises some other way now.
+  void release() {
+    cholmod_free_factor(&symbolic_, &cholmod());
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    m_cholmodFactor = nullptr;
+    m_isInitialized = false;
+  }
   /// factorize on the supernodal analysis, also after a to_simplicial().
   void factorize_supernodal(const Eigen::SparseMatrix<double>& matrix) {
     restore_supernodal_analysis(m_cholmodFactor, symbolic_, &cholmod());
@@ -85,6 +92,10 @@ constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 /// unknowns on, when ordering is auto. Below it METIS's bisection costs about what the second
 /// thread saves (docs/benchmarks.md).
 constexpr Eigen::Index kSplitFromUnknowns = 50000;
+/// ... and only when AMD's factor of the whole costs this many flops per unknown or more: the
+/// bisection and the halves' analyses cost in proportion to the unknowns, the second thread
+/// saves in proportion to the flops (LSCM's disks, a few thousand flops per unknown, lose).
+constexpr double kSplitFromFlopsPerUnknown = 2e4;
 /// The largest separator split=auto takes: its dense blocks (S and the two T_k) take 24 s^2
 /// bytes; the separators of the meshes the benchmarks run are well below it (docs/benchmarks.md).
 constexpr Eigen::Index kLargestAutoSeparator = 4000;
@@ -118,28 +129,45 @@ class CholmodSolver final : public LinearSolver {
   std::string name() const override { return "cholmod"; }
 
  private:
+  /// The split factorisation of `matrix` (split=always: any separator; auto: the limits above),
+  /// null when it is not made (`why_not` says why).
+  std::unique_ptr<BisectedCholesky> analyze_split(const Eigen::SparseMatrix<double>& matrix, std::string* why_not) const {
+    const bool always = split_mode_ == "always";
+    Eigen::SparseMatrix<double> copy;
+    return BisectedCholesky::analyze(compressed(matrix, copy), always ? kLargestSeparator : kLargestAutoSeparator,
+                                     always ? std::numeric_limits<double>::infinity() : kLargestDenseShare,
+                                     kNestedDissectionFlopsPerUnknown, why_not);
+  }
+
   SolverStatus do_analyze(const Eigen::SparseMatrix<double>& matrix) override {
     split_.reset();
-    if (split_mode_ == "always" || (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns)) {
+    if (split_mode_ == "always") {
       std::string why_not;
-      const bool always = split_mode_ == "always";
-      Eigen::SparseMatrix<double> copy;
-      split_ = BisectedCholesky::analyze(compressed(matrix, copy), always ? kLargestSeparator : kLargestAutoSeparator,
-                                         always ? std::numeric_limits<double>::infinity() : kLargestDenseShare,
-                                         kNestedDissectionFlopsPerUnknown, &why_not);
+      split_ = analyze_split(matrix, &why_not);
       if (split_) return {};
-      if (always) return SolverStatus::failure("cholmod: split=always: " + why_not);
+      return SolverStatus::failure("cholmod: split=always: " + why_not);
     }
     const FewerOpenMpThreads openmp;
     set_ordering(llt_.cholmod(), ordering_);
     llt_.analyze_and_keep(matrix);
+    const double rows = static_cast<double>(matrix.rows());
+    const cholmod_common& common = llt_.cholmod();
+    // split=auto: the split only for a large matrix whose AMD factor is costly enough per
+    // unknown (the choice depends on the matrix alone: the same bits for any thread count).
+    if (split_mode_ == "auto" && ordering_ == "auto" && llt_.info() == Eigen::Success &&
+        matrix.rows() >= kSplitFromUnknowns && common.fl >= kSplitFromFlopsPerUnknown * rows) {
+      std::string why_not;
+      split_ = analyze_split(matrix, &why_not);
+      if (split_) {
+        llt_.release();
+        return {};
+      }
+    }
     // "auto": nested dissection when AMD's factorisation would cost more than about 60 000
     // flops per unknown. Its analysis takes time in proportion to the unknowns (several times
     // AMD's), what it saves in proportion to the flops, so it pays only for dense enough
     // factors (docs/benchmarks.md has the systems this threshold was chosen on).
-    const cholmod_common& common = llt_.cholmod();
-    if (ordering_ == "auto" && llt_.info() == Eigen::Success &&
-        common.fl >= kNestedDissectionFlopsPerUnknown * static_cast<double>(matrix.rows())) {
+    if (ordering_ == "auto" && llt_.info() == Eigen::Success && common.fl >= kNestedDissectionFlopsPerUnknown * rows) {
       set_ordering(llt_.cholmod(), "nesdis");
       llt_.analyze_and_keep(matrix);
     }

@@ -77,7 +77,11 @@ HandleSet default_pins(const Mesh& surface, const std::vector<std::vector<Index>
 }  // namespace
 
 void check_disk_topology(const Mesh& surface, const std::string& source) {
-  check_disk_topology(surface, boundary_loops(surface), interior_facets(surface).count(), source);
+  check_disk_topology(surface, interior_facets(surface), source);
+}
+
+void check_disk_topology(const Mesh& surface, const InteriorFacets& facets, const std::string& source) {
+  check_disk_topology(surface, boundary_loops(surface, facets), facets.count(), source);
 }
 
 HandleSet default_pins(const Mesh& surface) { return default_pins(surface, boundary_loops(surface)); }

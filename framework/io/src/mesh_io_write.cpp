@@ -5,7 +5,12 @@
 #include <functional>
 #include <locale>
 #include <ostream>
+#include <string>
 #include <type_traits>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "sqe/boundary_surface.h"
 #include "sqe/io/atomic_file.h"
@@ -44,6 +49,53 @@ std::ostream& operator<<(std::ostream& out, Formatted<T> number) {
   if (written.ec != std::errc()) return out << number.value;
   return out.write(text, written.ptr - text);
 }
+
+/// Lines of text formatted into memory, in parallel over blocks of lines, and written in order:
+/// the bytes of `out << ...` line by line when the stream is in the classic locale with the
+/// default float format (what the writers here set up), without the stream's per-call cost.
+class LineBlocks {
+ public:
+  /// Whether `out` formats numbers as append() does; else the caller writes through the stream.
+  static bool formats_like(const std::ostream& out) {
+    return (out.flags() & std::ios_base::floatfield) == std::ios_base::fmtflags{} && out.getloc() == std::locale::classic();
+  }
+
+  explicit LineBlocks(const std::ostream& out) : precision_(static_cast<int>(out.precision())) {}
+
+  /// Writes lines [0, count) to `out`, line(i, text) appending line i (with its newline) to text.
+  template <class Line>
+  void write(std::ostream& out, Index count, const Line& line) const {
+    constexpr Index kBlock = 4096, kBlocksAtOnce = 16;  // lines per block; blocks formatted before a write
+    std::vector<std::string> blocks(static_cast<size_t>(kBlocksAtOnce));
+    for (Index first = 0; first < count; first += kBlock * kBlocksAtOnce) {
+      const Index blocks_now = std::min(kBlocksAtOnce, (count - first + kBlock - 1) / kBlock);
+      tbb::parallel_for(tbb::blocked_range<Index>(0, blocks_now, 1), [&](const tbb::blocked_range<Index>& range) {
+        for (Index b = range.begin(); b != range.end(); ++b) {
+          std::string& text = blocks[static_cast<size_t>(b)];
+          text.clear();
+          const Index begin = first + b * kBlock, end = std::min(count, begin + kBlock);
+          for (Index i = begin; i < end; ++i) line(i, text);
+        }
+      });
+      for (Index b = 0; b < blocks_now; ++b) out.write(blocks[static_cast<size_t>(b)].data(), static_cast<std::streamsize>(blocks[static_cast<size_t>(b)].size()));
+    }
+  }
+
+  /// Appends `value` as the stream would write it (%.{precision}g for a double).
+  template <class T>
+  void append(std::string& text, T value) const {
+    char digits[64];
+    std::to_chars_result written;
+    if constexpr (std::is_floating_point_v<T>)
+      written = std::to_chars(digits, digits + sizeof digits, value, std::chars_format::general, precision_);
+    else
+      written = std::to_chars(digits, digits + sizeof digits, value);
+    text.append(digits, written.ptr);
+  }
+
+ private:
+  int precision_;
+};
 
 void check_fields(const std::string& path, const Mesh& mesh, const std::vector<ElementField>& fields) {
   for (const auto& f : fields)
@@ -107,6 +159,39 @@ void obj(OutputFiles* files, const std::string& path, const Mesh& input) {
   const bool with_uv = has_uv(mesh);
   emit(files, path, [&](std::ostream& out) {
     out << "# " << written_by(files) << "\n";
+    if (LineBlocks::formats_like(out)) {
+      const LineBlocks lines(out);
+      lines.write(out, mesh.vertex_count(), [&](Index v, std::string& text) {
+        text += "v ";
+        for (int a = 0; a < 3; ++a) {
+          if (a) text += ' ';
+          lines.append(text, a < mesh.dimension() ? mesh.vertices(v, a) : 0.0);
+        }
+        text += '\n';
+      });
+      if (with_uv)
+        lines.write(out, mesh.vertex_count(), [&](Index v, std::string& text) {
+          text += "vt ";
+          lines.append(text, mesh.uv(v, 0));
+          text += ' ';
+          lines.append(text, mesh.uv(v, 1));
+          text += '\n';
+        });
+      lines.write(out, mesh.element_count(), [&](Index t, std::string& text) {
+        text += 'f';
+        for (int a = 0; a < 3; ++a) {
+          const Index v = mesh.elements(t, a) + 1;
+          text += ' ';
+          lines.append(text, v);
+          if (with_uv) {
+            text += '/';
+            lines.append(text, v);
+          }
+        }
+        text += '\n';
+      });
+      return;
+    }
     for (Index v = 0; v < mesh.vertex_count(); ++v) {
       out << "v ";
       write_position(out, mesh, v);

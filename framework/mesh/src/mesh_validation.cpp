@@ -8,31 +8,42 @@
 #include <sstream>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "sqe/errors.h"
-#include "sqe/topology.h"
 
 namespace sqe {
 
-Eigen::VectorXd element_quality(const Mesh& mesh) {
-  const Eigen::VectorXd measure = element_measures(mesh);
+namespace {
+
+/// element_quality from the element measures (element_measures(mesh)), in parallel over
+/// elements: each value depends on its element only.   |T|
+Eigen::VectorXd element_quality(const Mesh& mesh, const Eigen::VectorXd& measure) {
   const int k = mesh.simplex_size();
   Eigen::VectorXd quality(mesh.element_count());
-  for (Index t = 0; t < mesh.element_count(); ++t) {
-    double squared = 0.0;
-    for (int a = 0; a < k; ++a)
-      for (int b = a + 1; b < k; ++b)
-        squared += (mesh.vertices.row(mesh.elements(t, a)) - mesh.vertices.row(mesh.elements(t, b))).squaredNorm();
-    if (squared == 0.0) {
-      quality(t) = 0.0;
-    } else if (k == 3) {
-      quality(t) = 4.0 * std::sqrt(3.0) * measure(t) / squared;
-    } else {
-      const double rms = std::sqrt(squared / 6.0);
-      quality(t) = 6.0 * std::sqrt(2.0) * measure(t) / (rms * rms * rms);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, mesh.element_count(), 4096), [&](const tbb::blocked_range<Index>& range) {
+    for (Index t = range.begin(); t != range.end(); ++t) {
+      double squared = 0.0;
+      for (int a = 0; a < k; ++a)
+        for (int b = a + 1; b < k; ++b)
+          squared += (mesh.vertices.row(mesh.elements(t, a)) - mesh.vertices.row(mesh.elements(t, b))).squaredNorm();
+      if (squared == 0.0) {
+        quality(t) = 0.0;
+      } else if (k == 3) {
+        quality(t) = 4.0 * std::sqrt(3.0) * measure(t) / squared;
+      } else {
+        const double rms = std::sqrt(squared / 6.0);
+        quality(t) = 6.0 * std::sqrt(2.0) * measure(t) / (rms * rms * rms);
+      }
     }
-  }
+  });
   return quality;
 }
+
+}  // namespace
+
+Eigen::VectorXd element_quality(const Mesh& mesh) { return element_quality(mesh, element_measures(mesh)); }
 
 namespace {
 
@@ -73,6 +84,10 @@ std::string QualitySummary::describe_below() const {
 }
 
 void validate_mesh(const Mesh& mesh, const std::string& source, const ValidationOptions& options) {
+  validated_interior_facets(mesh, source, options);
+}
+
+InteriorFacets validated_interior_facets(const Mesh& mesh, const std::string& source, const ValidationOptions& options) {
   auto fail = [&](const std::string& what) { throw MeshError(located(source, what)); };
   const int k = mesh.simplex_size();
   if (mesh.element_count() > 0 && k != 3 && k != 4) fail("elements must be triangles (3) or tetrahedra (4)");
@@ -125,7 +140,7 @@ void validate_mesh(const Mesh& mesh, const std::string& source, const Validation
       }
     }
   }
-  const Eigen::VectorXd quality = element_quality(mesh);
+  const Eigen::VectorXd quality = element_quality(mesh, measure);
   for (Index t = 0; t < mesh.element_count(); ++t)
     if (quality(t) < options.minimum_quality) {
       std::ostringstream msg;
@@ -164,6 +179,7 @@ void validate_mesh(const Mesh& mesh, const std::string& source, const Validation
         fail("non-manifold vertex " + std::to_string(v) + ": " + std::to_string(fans(v)) +
              " separate fans of triangles meet there (bow-tie)");
   }
+  return facets;
 }
 
 Index coincident_vertex_count(const Mesh& mesh) {

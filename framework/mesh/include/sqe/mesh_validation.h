@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sqe/mesh.h"
+#include "sqe/topology.h"
 
 namespace sqe {
 
@@ -37,6 +38,11 @@ struct ValidationOptions {
 /// inverted tets, near-degenerate elements, slivers (when sliver_quality > 0), unreferenced
 /// vertices, non-manifold edges / faces, inconsistent orientation, non-manifold vertices (bow-ties).
 void validate_mesh(const Mesh& mesh, const std::string& source = "", const ValidationOptions& options = {});
+/// validate_mesh, returning the interior facets (interior_facets(mesh)) it built for its edge and
+/// face checks: the topology checks after it (boundary loops, a disk's check) reuse them instead
+/// of sorting every facet again.
+InteriorFacets validated_interior_facets(const Mesh& mesh, const std::string& source = "",
+                                         const ValidationOptions& options = {});
 
 /// Shape quality of every element as defined in ValidationOptions::minimum_quality, in [0, 1]
 /// (for tets the volume-length ratio 6 sqrt(2) V / l_rms^3, which goes to 0 for every kind of

@@ -16,6 +16,9 @@ namespace sqe {
 /// Euler characteristic 1); the message says what it is instead: closed (with its genus),
 /// several boundary loops, several components, or a disk with handles (genus > 0).
 void check_disk_topology(const Mesh& surface, const std::string& source = "");
+/// The same check on the surface's interior facets, built already (interior_facets(surface), e.g.
+/// by validated_interior_facets): no sort of all edges.
+void check_disk_topology(const Mesh& surface, const InteriorFacets& facets, const std::string& source = "");
 
 /// Two boundary vertices far apart (the ends of a double sweep of farthest boundary vertices),
 /// placed at (0, 0) and (d, 0) with d their distance in 3D.
