@@ -201,6 +201,20 @@ TEST(CholmodSplit, ReportsWhatItCannotDo) {
   EXPECT_EQ(linear_solver_option_keys("cholmod"), (std::vector<std::string>{"ordering", "split"}));
 }
 
+// split=auto reads AMD's flops per unknown: an LSCM disk (a few thousand) is factorised whole
+// even above the 50 000 unknowns the split starts from, so its bits are split=never's.
+TEST(CholmodSplit, AutoFactorisesALscmDiskWhole) {
+  if (!has_cholmod()) GTEST_SKIP() << "no cholmod backend in this build";
+  const Mesh disk = curved_patch(160, 0.3);  // 25 921 vertices: 51 838 free unknowns
+  ParametrizeOptions options;
+  options.solver = parse_solver_config("cholmod");
+  const Eigen::MatrixXd automatic = parametrize(disk, nullptr, options).uv;
+  options.solver = parse_solver_config("cholmod:split=never");
+  const Eigen::MatrixXd whole = parametrize(disk, nullptr, options).uv;
+  ASSERT_EQ(automatic.rows(), disk.vertex_count());
+  EXPECT_EQ((automatic - whole).cwiseAbs().maxCoeff(), 0.0);
+}
+
 // Each half's nested dissection calls METIS, whose random state is global: run at once, the
 // halves' orderings (and so the factor's bits) varied from run to run on this 160k-triangle
 // system (every run differed; the analyses now take turns).
