@@ -95,7 +95,7 @@ constexpr Eigen::Index kSplitFromUnknowns = 50000;
 /// ... and only when AMD's factor of the whole costs this many flops per unknown or more: the
 /// bisection and the halves' analyses cost in proportion to the unknowns, the second thread
 /// saves in proportion to the flops (LSCM's disks, 4 000-24 000 flops per unknown, lose).
-constexpr double kSplitFromFlopsPerUnknown = 3e4;
+constexpr double kSplitFromFlopsPerUnknown = 2.5e4;
 /// The largest separator split=auto takes: its dense blocks (S and the two T_k) take 24 s^2
 /// bytes; the separators of the meshes the benchmarks run are well below it (docs/benchmarks.md).
 constexpr Eigen::Index kLargestAutoSeparator = 4000;
