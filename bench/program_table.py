@@ -11,7 +11,8 @@ average) is printed before and after.
 
 Tasks: surface deformation (arap-spokes and arap, --iterations K; handles: the lowest 10 % of
 the vertices along the longest axis fixed, the highest 10 % moved by 0.2 of its length), and
-parametrisation of disks (lscm; arap with --iterations K). Per-iteration figures are
+parametrisation of disks (lscm; arap with --iterations K), and tet-arap: volume ARAP on a generated
+box of 96 000 tets (the same handles). Per-iteration figures are
 (assembly + solve) / K: assembly holds the local steps, solve the back-substitutions.
 
     python3 bench/program_table.py [--sqe build/cli/sqe] [--baseline OTHER_SQE [--baseline-libs DIR]]
@@ -36,7 +37,11 @@ def read_vertices(path):
     """Vertex positions of an OBJ or OFF file (the handles' source)."""
     vertices = []
     with open(path) as f:
-        if path.endswith(".obj"):
+        if path.endswith(".mesh"):
+            lines = f.read().split("\n")
+            at = lines.index("Vertices")
+            vertices = [[float(x) for x in l.split()[:3]] for l in lines[at + 2:at + 2 + int(lines[at + 1])]]
+        elif path.endswith(".obj"):
             for line in f:
                 if line.startswith("v "):
                     vertices.append([float(x) for x in line.split()[1:4]])
@@ -62,8 +67,41 @@ def write_handles(mesh, out):
                 f.write("%d %.17g %.17g %.17g\n" % (i, w[0], w[1], w[2]))
 
 
+def write_tet_box(out, nx, ny, nz):
+    """A Medit .mesh of the box [0, 2] x [0, 1] x [0, 1] cut into nx x ny x nz cubes of six Kuhn
+    tets each, all positively oriented; returns its vertex positions."""
+    import itertools
+    vertices = [(2.0 * i / nx, j / ny, k / nz) for k in range(nz + 1) for j in range(ny + 1) for i in range(nx + 1)]
+    index = lambda i, j, k: (k * (ny + 1) + j) * (nx + 1) + i
+    tets = []
+    for k, j, i in itertools.product(range(nz), range(ny), range(nx)):
+        for order in itertools.permutations(range(3)):
+            corner, path = [i, j, k], [index(i, j, k)]
+            for axis in order:
+                corner[axis] += 1
+                path.append(index(*corner))
+            a, b, c, d = (vertices[v] for v in path)
+            u, v, w = ([q[x] - a[x] for x in range(3)] for q in (b, c, d))
+            det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])
+            tets.append(path if det > 0 else [path[1], path[0], path[2], path[3]])
+    with open(out, "w") as f:
+        f.write("MeshVersionFormatted 1\nDimension 3\nVertices\n%d\n" % len(vertices))
+        f.writelines("%.17g %.17g %.17g 0\n" % v for v in vertices)
+        f.write("Tetrahedra\n%d\n" % len(tets))
+        f.writelines("%d %d %d %d 0\n" % tuple(v + 1 for v in t) for t in tets)
+        f.write("End\n")
+
+
 def tasks(data, names, iterations, folder):
     out = []
+    if "tet-arap" in names:
+        # A generated box of 96 000 tets (the shared tet meshes have 8 000).
+        mesh = os.path.join(folder, "tet_box_40x20x20.mesh")
+        write_tet_box(mesh, 40, 20, 20)
+        handles = os.path.join(folder, "tet_box.handles.txt")
+        write_handles(mesh, handles)
+        out.append(("tet box 96k arap", iterations,
+                    ["deform", mesh, "--handles", handles, "--energy", "arap", "--iterations", str(iterations)], ".vtk"))
     for rel in SURFACES:
         mesh = os.path.join(data, rel)
         if not os.path.exists(mesh):

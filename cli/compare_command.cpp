@@ -12,6 +12,7 @@
 
 #include "command_run.h"
 #include "input_mesh.h"
+#include "iteration_options.h"
 #include "method_spec.h"
 #include "progress.h"
 #include "usage_error.h"
@@ -81,9 +82,7 @@ struct Row {
 /// --time-limit.
 void set_method_iteration(LocalGlobalOptions& iteration, const MethodSpec& spec) {
   if (spec.iterations > 0) iteration.iterations = spec.iterations;
-  iteration.on_iteration =
-      iteration_progress(spec.text, iteration.iterations >= 0 ? iteration.iterations : iteration.max_iterations,
-                         iteration.iterations < 0);
+  set_progress(iteration, spec.text);
 }
 
 CeresOptions ceres_options(const MethodSpec& spec, const CompareRequest& r) {

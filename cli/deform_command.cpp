@@ -73,7 +73,10 @@ namespace {
 /// The iteration of a local/global deformation, its stopping rule checked first.
 LocalGlobalOptions iteration_options(const DeformRequest& r) {
   check_stopping_rule(r.iterations, r.tolerance, r.max_iterations);
-  return local_global_options("arap", r.iterations, r.tolerance, r.max_iterations, r.local_step, r.sweeps);
+  LocalGlobalOptions iteration =
+      local_global_options("arap", r.iterations, r.tolerance, r.max_iterations, r.local_step, r.sweeps);
+  iteration.evaluate_every_iteration = !r.reference.empty();  // the gap to the reference of every step
+  return iteration;
 }
 
 /// The keys of a local/global run's start (`default_start` when not given) and stopping rule

@@ -1,6 +1,7 @@
 #include "iteration_options.h"
 
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -27,13 +28,25 @@ void apply_local_step(LocalGlobalOptions& iteration, const std::string& local_st
   iteration.sweeps = sweeps;
 }
 
+void set_progress(LocalGlobalOptions& iteration, const std::string& stage) {
+  const bool tolerance_ends = iteration.iterations < 0;
+  auto progress = iteration_progress(stage, tolerance_ends ? iteration.max_iterations : iteration.iterations, tolerance_ends);
+  // A fixed number of steps: the progress line counts them, so the states in between need no
+  // evaluation (LocalGlobalOptions::evaluate_every_iteration); a tolerance evaluates them anyway.
+  if (tolerance_ends) {
+    iteration.on_iteration = std::move(progress);
+  } else {
+    iteration.on_step = [progress = std::move(progress)](int step) { progress(step, kUnknownObjective); };
+  }
+}
+
 LocalGlobalOptions local_global_options(const std::string& stage, int iterations, double tolerance,
                                         int max_iterations, const std::string& local_step, int sweeps) {
   LocalGlobalOptions iteration;
   iteration.iterations = iterations;
   iteration.tolerance = tolerance;
   iteration.max_iterations = max_iterations;
-  iteration.on_iteration = iteration_progress(stage, iterations >= 0 ? iterations : max_iterations, iterations < 0);
+  set_progress(iteration, stage);
   apply_local_step(iteration, local_step, sweeps);
   return iteration;
 }

@@ -27,6 +27,11 @@ void apply_local_step(LocalGlobalOptions& iteration, const std::string& local_st
 LocalGlobalOptions local_global_options(const std::string& stage, int iterations, double tolerance,
                                         int max_iterations, const std::string& local_step, int sweeps);
 
+/// The progress line and --time-limit of `iteration`'s stopping rule, shown as `stage`: with a
+/// fixed number of steps through on_step (the objective left out, so the states in between are
+/// not evaluated for it), with a tolerance through on_iteration.
+void set_progress(LocalGlobalOptions& iteration, const std::string& stage);
+
 /// The stopping and local-step keys that take part in an iterating run's config: --sweeps only
 /// with the coupled local step (refused otherwise), --iterations or else --tolerance and
 /// --max-iterations (the other left out).

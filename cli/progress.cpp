@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -45,15 +47,16 @@ std::function<void(int, double)> iteration_progress(const std::string& stage, in
     const double elapsed = seconds_since(start);
     // Steps so far at their mean pace: the cap is an upper bound when a tolerance ends the run.
     const double left = iteration > 0 ? elapsed / iteration * std::max(cap - iteration, 0) : 0.0;
+    const std::string shown_objective = std::isnan(objective) ? "" : fmt::format("  objective {:.6g}", objective);
     if (terminal) {
-      fmt::print(stderr, "\r{}: step {}/{}  objective {:.6g}  {:.0f} s, {}{:.0f} s left   ", stage, iteration, cap,
-                 objective, elapsed, tolerance_ends ? "at most " : "", left);
+      fmt::print(stderr, "\r{}: step {}/{}{}  {:.0f} s, {}{:.0f} s left   ", stage, iteration, cap, shown_objective,
+                 elapsed, tolerance_ends ? "at most " : "", left);
       std::fflush(stderr);
       progress_drawn = true;
     } else if (seconds_since(last_note) >= kProgressNoteSeconds) {
       last_note = Clock::now();
-      fmt::print(stderr, "{}: step {}/{}  objective {:.6g}  ({:.0f} s, {}{:.0f} s left)\n", stage, iteration, cap,
-                 objective, elapsed, tolerance_ends ? "at most " : "", left);
+      fmt::print(stderr, "{}: step {}/{}{}  ({:.0f} s, {}{:.0f} s left)\n", stage, iteration, cap, shown_objective,
+                 elapsed, tolerance_ends ? "at most " : "", left);
       std::fflush(stderr);
     }
   };

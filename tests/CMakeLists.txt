@@ -75,7 +75,8 @@ sqe_test_program(sqe_apps_tests LINKS sqe::apps sqe::io SOURCE_DIR SOURCES
   test_akap.cpp
   test_beta_normalization.cpp
   test_energy_registry.cpp
-  test_problems.cpp)
+  test_problems.cpp
+  test_energy_evaluation.cpp)
 
 if(TARGET sqe::render)
   # test_render reads the PNGs back with Cairo.

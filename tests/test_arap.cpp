@@ -66,6 +66,7 @@ TEST(Arap, EnergyNeverIncreasesForBetaZeroAndFactorisesOnce) {
     options.energy = "arap";
     options.init = parse_name<ArapStart>(init);
     options.iteration.iterations = 30;
+    options.iteration.evaluate_every_iteration = true;  // the whole curve
     const PlanarDeformResult r = deform_planar(mesh, handles, options);
     ASSERT_EQ(r.energy_history.size(), 31u);
     EXPECT_EQ(r.iterations, 30);
@@ -73,6 +74,11 @@ TEST(Arap, EnergyNeverIncreasesForBetaZeroAndFactorisesOnce) {
       EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12)) << init << " step " << k;
     EXPECT_LT(r.energy_history.back(), r.energy_history.front()) << init;
     EXPECT_EQ(r.factorizations, 1) << init;  // every global step is back-substitution only
+    // By default a fixed number of steps at beta 0 evaluates the start and the last state only.
+    options.iteration.evaluate_every_iteration = false;
+    const PlanarDeformResult ends = deform_planar(mesh, handles, options);
+    EXPECT_EQ(ends.energy_history_steps, (std::vector<int>{0, 30})) << init;
+    EXPECT_EQ(ends.energy_history, (std::vector<double>{r.energy_history.front(), r.energy_history.back()})) << init;
   }
 }
 
@@ -105,19 +111,25 @@ TEST(Arap, IteratesToToleranceWithACap) {
   // states in between had theirs computed alone), and a fixed run of as many steps ends there too.
   EXPECT_EQ(converged.result.energy, converged.energy_history.back());
   EXPECT_GT(converged.result.variation_energy, 0.0);
+  // A tolerance evaluates every step; a fixed number of steps at beta 0 the start and the last.
+  EXPECT_EQ(converged.energy_history_steps.size(), static_cast<size_t>(converged.iterations) + 1);
   options.iteration.iterations = converged.iterations;
   const PlanarDeformResult fixed = deform_planar(mesh, handles, options);
   EXPECT_EQ(fixed.result.positions, converged.result.positions);
-  EXPECT_EQ(fixed.energy_history, converged.energy_history);
+  EXPECT_EQ(fixed.energy_history, (std::vector<double>{converged.energy_history.front(), converged.energy_history.back()}));
+  EXPECT_EQ(fixed.energy_history_steps, (std::vector<int>{0, converged.iterations}));
   EXPECT_EQ(fixed.result.element_energy, converged.result.element_energy);
+  options.iteration.evaluate_every_iteration = true;
+  EXPECT_EQ(deform_planar(mesh, handles, options).energy_history, converged.energy_history);
 }
 
-TEST(Arap, FixedIterationsWithoutEveryEvaluationGiveTheSameBits) {
+TEST(Arap, FixedIterationsAtBetaZeroEvaluateTheEndsAndGiveTheSameBits) {
   const Mesh mesh = planar_grid(20, 4, 5.0, 1.0);
   const HandleSet handles = stretched_corners();
   PlanarDeformOptions options;
   options.energy = "arap";
   options.iteration.iterations = 12;
+  options.iteration.evaluate_every_iteration = true;
   const PlanarDeformResult every = deform_planar(mesh, handles, options);
   options.iteration.evaluate_every_iteration = false;
   const PlanarDeformResult ends = deform_planar(mesh, handles, options);
@@ -127,9 +139,23 @@ TEST(Arap, FixedIterationsWithoutEveryEvaluationGiveTheSameBits) {
   EXPECT_EQ(ends.energy_history.front(), every.energy_history.front());
   EXPECT_EQ(ends.energy_history.back(), every.energy_history.back());
   EXPECT_EQ(ends.result.element_energy, every.result.element_energy);
-  // The stopping rule needs every energy: refused with a tolerance.
+  EXPECT_EQ(ends.energy_history_steps, (std::vector<int>{0, 12}));
+  // The stopping rule or a callback that reads the objective needs every state's energy.
   options.iteration.iterations = -1;
-  EXPECT_THROW(deform_planar(mesh, handles, options), InvalidArgument);
+  EXPECT_EQ(deform_planar(mesh, handles, options).energy_history_steps.size(),
+            static_cast<size_t>(deform_planar(mesh, handles, options).iterations) + 1);
+  options.iteration.iterations = 12;
+  std::vector<double> heard;
+  options.iteration.on_iteration = [&](int, double objective) { heard.push_back(objective); };
+  const PlanarDeformResult watched = deform_planar(mesh, handles, options);
+  EXPECT_EQ(watched.energy_history, every.energy_history);
+  EXPECT_EQ(std::vector<double>(every.energy_history.begin() + 1, every.energy_history.end()), heard);
+  // A step counter needs none: called once a step, the states in between not evaluated.
+  options.iteration.on_iteration = nullptr;
+  int counted = 0;
+  options.iteration.on_step = [&](int step) { EXPECT_EQ(step, ++counted); };
+  EXPECT_EQ(deform_planar(mesh, handles, options).energy_history_steps, (std::vector<int>{0, 12}));
+  EXPECT_EQ(counted, 12);
 }
 
 }  // namespace

@@ -240,6 +240,7 @@ TEST(ArapParametrization, LowersTheArapEnergyOfLscmAndDecreasesMonotonically) {
   ParametrizeOptions options;
   options.method = ParametrizeMethod::arap;
   options.iteration.iterations = 25;
+  options.iteration.evaluate_every_iteration = true;  // the whole curve (by default the ends only at beta 0)
   const ParametrizeResult r = parametrize(patch, nullptr, options);
   ASSERT_EQ(r.energy_history.size(), 26u);
   for (size_t k = 1; k < r.energy_history.size(); ++k) EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12));
@@ -300,7 +301,9 @@ TEST(SurfaceArap, EnergyDoesNotIncreaseForBetaZero) {
   soft.positions = patch.vertices.row(60) + Eigen::RowVector3d(0, 0, 0.8);
   SurfaceDeformOptions options;
   options.iteration.iterations = 20;
+  options.iteration.evaluate_every_iteration = true;  // the whole curve
   const SurfaceDeformResult r = deform_surface(patch, hard, soft, options);
+  ASSERT_EQ(r.energy_history.size(), 21u);
   for (size_t k = 1; k < r.energy_history.size(); ++k) EXPECT_LE(r.energy_history[k], r.energy_history[k - 1] * (1 + 1e-12));
   EXPECT_GT(r.result.positions(60, 2), patch.vertices(60, 2) + 0.5);
   EXPECT_EQ(r.factorizations, 1);

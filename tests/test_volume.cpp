@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <algorithm>
@@ -15,9 +16,11 @@
 
 #include "sqe/apps/surface_deformation.h"
 #include "sqe/apps/volume_deformation.h"
+#include "sqe/assembly.h"
 #include "sqe/energies/volume_arap.h"
 #include "sqe/boundary_surface.h"
 #include "sqe/io/mesh_io.h"
+#include "sqe/parallelism.h"
 #include "sqe/smoothing_norm.h"
 #include "test_cli_support.h"
 #include "test_support.h"
@@ -202,6 +205,7 @@ TEST(VolumeArap, EnergyNeverIncreasesOverLocalGlobalSteps) {
       options.norm.beta = beta;
       options.init = SurfaceStart::rest;
       options.iteration.iterations = 40;
+      options.iteration.evaluate_every_iteration = true;  // the whole curve (by default the ends only at beta 0)
       const VolumeDeformResult r = deform_volume(bar, handles, {}, options);
       ASSERT_EQ(r.energy_history.size(), 41u);
       const double start = r.energy_history.front();
@@ -470,6 +474,49 @@ TEST(VolumeCli, DeformWritesVtkCellFieldsAndTheVolumeMetrics) {
       EXPECT_EQ(hi, 0.0);
     } else if (field == "conformal") {
       EXPECT_GE(lo, 1.0 - 1e-12);
+    }
+  }
+}
+
+TEST(VolumeArap, LocalStepFitsTheTetsInBatchesWithTheTargetsOfEachTetBitForBit) {
+  // assemble_target fits the tets' rotations in batches (target_cache, in parallel);
+  // local_target fits each tet alone. The same numbers for any thread count, and the rotations
+  // the SVD's to round-off, an inverted tet and a flattened one among them.
+  const Mesh box = tet_box(5, 3, 3);
+  Eigen::MatrixXd state = box.vertices;
+  for (Index v = 0; v < box.vertex_count(); ++v)
+    state.row(v) += Eigen::RowVector3d(0.3 * std::sin(3.0 * box.vertices(v, 1)), 0.2 * std::cos(2.0 * box.vertices(v, 2)),
+                                       0.4 * box.vertices(v, 0) * box.vertices(v, 1));
+  const Eigen::Vector4i first = box.elements.row(0).transpose();
+  std::swap(state.row(first(0)), state.row(first(1)));  // turns the first tet inside out
+  const Eigen::Vector4i last = box.elements.row(box.element_count() - 1).transpose();
+  state.row(last(3)) = (state.row(last(0)) + state.row(last(1)) + state.row(last(2))) / 3.0 +
+                       Eigen::RowVector3d(0, 0, 1e-6);  // flattens the last one to a sliver
+  const VolumeArapEnergy arap(box);
+  const VolumeAsapEnergy asap(box);
+  for (const GradientFieldEnergy* energy : std::initializer_list<const GradientFieldEnergy*>{&arap, &asap}) {
+    ASSERT_NE(energy->target_cache(state), nullptr);
+    Eigen::MatrixXd each(3 * box.element_count(), 3);
+    LocalMatrix target;
+    for (Index t = 0; t < box.element_count(); ++t) {
+      energy->local_target(t, state, target);
+      each.middleRows(3 * t, 3) = target;
+    }
+    const Eigen::MatrixXd all_threads = assemble_target(*energy, state);
+    EXPECT_EQ((all_threads - each).cwiseAbs().maxCoeff(), 0.0);
+    {
+      const ThreadLimit one(1);
+      EXPECT_EQ((assemble_target(*energy, state) - all_threads).cwiseAbs().maxCoeff(), 0.0);
+    }
+    for (Index t = 0; t < box.element_count(); ++t) {
+      const Eigen::Matrix3d F = tet_deformation_gradient(box, energy->gradients(), t, state);
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+      D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+      const Eigen::Matrix3d R = svd.matrixU() * D * svd.matrixV().transpose();
+      const double scale = energy == &arap ? 1.0 : std::max(0.0, R.cwiseProduct(F).sum() / 3.0);
+      EXPECT_LT((Eigen::Matrix3d(all_threads.middleRows(3 * t, 3)) - scale * R).cwiseAbs().maxCoeff(), 1e-9)
+          << (energy == &arap ? "arap" : "asap") << " tet " << t;
     }
   }
 }

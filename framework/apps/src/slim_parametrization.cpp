@@ -159,6 +159,7 @@ SlimResult minimize_slim(const Mesh& surface, const Eigen::MatrixXd& start, Inde
     out.step_lengths.push_back(step);
     out.step_caps.push_back(step_cap);
     out.iterations = k;
+    if (iteration.on_step) iteration.on_step(k);
     if (iteration.on_iteration) iteration.on_iteration(k, energy);
     if (observer) observer(k, uv, energy);
     if (iteration.iterations < 0 && std::abs(previous - energy) <= iteration.tolerance * std::abs(energy)) {

@@ -1,5 +1,6 @@
 #include "sqe/local_global.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -17,8 +18,13 @@ Eigen::MatrixXd times_of(const EnergyMinimizer& minimizer, const Eigen::MatrixXd
   return times(minimizer.energy_operator(), unknowns_from_positions(minimizer.energy(), x));
 }
 
-}  // namespace
+/// The energy_history entry of the last step evaluated up to `step` (the start always is).
+double history_entry_of_step(const LocalGlobalResult& out, int step) {
+  const auto after = std::upper_bound(out.energy_history_steps.begin(), out.energy_history_steps.end(), step);
+  return out.energy_history[static_cast<size_t>(after - out.energy_history_steps.begin() - 1)];
+}
 
+}  // namespace
 
 const char* to_string(LocalStep step) { return step == LocalStep::coupled ? "coupled" : "independent"; }
 
@@ -33,10 +39,6 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
                                         const LocalGlobalOptions& options) {
   if (options.iterations < 0 && (!(options.tolerance > 0.0) || options.max_iterations < 1))
     throw InvalidArgument("local/global iteration needs a tolerance > 0 and max_iterations >= 1");
-  if (!options.evaluate_every_iteration && (options.iterations < 0 || options.on_iteration || options.keep_going))
-    throw InvalidArgument(
-        "evaluate_every_iteration = false needs a fixed number of iterations and no on_iteration or keep_going "
-        "callback (the stopping rule and the callbacks need every state's energy)");
   if (options.sweeps < 1) throw InvalidArgument("local/global iteration needs sweeps >= 1, got " + std::to_string(options.sweeps));
   LocalGlobalResult out;
   out.local_step = options.local_step;
@@ -46,6 +48,11 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     coupled.emplace(minimizer.energy(), minimizer.norm());
     if (!coupled->couples_sites()) coupled.reset();
   }
+  // The states between the start and the last need their energy for a tolerance, a callback
+  // that reads it, and the best-step return of a step that is not a descent method (the
+  // independent step with a norm coupling sites); the coupled step computes it anyway.
+  const bool every_state = options.evaluate_every_iteration || options.iterations < 0 || options.on_iteration ||
+                           options.keep_going || coupled || !minimizer.norm().integrates_by_measure();
   Eigen::MatrixXd state = start;
   const bool soft = !minimizer.constraints().soft_vertices.empty();
   // The energy plus the soft penalty of the positions: what the stopping rule compares.
@@ -89,6 +96,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   Eigen::MatrixXd targets = local_step(state, nullptr);
   out.result = minimizer.evaluate_with_targets(state, targets);
   out.energy_history.push_back(objective(out.result.energy, state));
+  out.energy_history_steps.push_back(0);
   const int cap = options.iterations >= 0 ? options.iterations : options.max_iterations;
   if (cap > 1) minimizer.prepare_repeated_solves();  // pays for itself from about the second solve
   out.converged = options.iterations >= 0;
@@ -115,10 +123,11 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
     const bool last = k + 1 == cap;
     // The last state gets the whole evaluation below; the ones before it their energy alone.
     double energy = 0.0;
-    targets = local_step(state, &previous_targets, options.evaluate_every_iteration && !last ? &energy : nullptr);
+    targets = local_step(state, &previous_targets, every_state && !last ? &energy : nullptr);
     ++out.iterations;
     evaluated = false;
-    if (!options.evaluate_every_iteration && !last) continue;
+    if (options.on_step) options.on_step(out.iterations);
+    if (!every_state && !last) continue;
     const double before = out.energy_history.back();
     double after;
     if (last) {
@@ -129,6 +138,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       after = objective(energy, state);
     }
     out.energy_history.push_back(after);
+    out.energy_history_steps.push_back(out.iterations);
     out.last_relative_decrease = (before - after) / std::max(std::abs(before), 1e-300);
     if (out.iterations > 1 && after > before) {
       ++out.increases;
@@ -141,7 +151,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
       out.best_step = out.iterations;
       best_state.resize(0, 0);
       best_targets.resize(0, 0);
-    } else if (out.best_step == out.iterations - 1 && options.evaluate_every_iteration) {
+    } else if (out.best_step == out.iterations - 1 && every_state) {
       best_state = std::move(previous_state);  // the state before this step stays the best
       best_targets = std::move(previous_targets);
     }
@@ -167,8 +177,7 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
   }
   const Eigen::MatrixXd& returned = out.result.positions;
   out.fitted_objective = coupled ? objective(minimizer.energy_with_targets(returned, minimizer.targets(returned)), returned)
-                                 : out.energy_history[static_cast<size_t>(std::min<int>(
-                                       out.best_step, static_cast<int>(out.energy_history.size()) - 1))];
+                                 : history_entry_of_step(out, out.best_step);
   out.result.times = times;
   return out;
 }
@@ -183,6 +192,7 @@ void iterate_into(SolveSummary& out, const EnergyMinimizer& minimizer, const Eig
   out.times += iterated.result.times;
   out.result = std::move(iterated.result);
   out.energy_history = std::move(iterated.energy_history);
+  out.energy_history_steps = std::move(iterated.energy_history_steps);
   out.iterations = iterated.iterations;
   out.converged = iterated.converged;
   out.stopped = iterated.stopped;

@@ -17,7 +17,7 @@ struct Similarity {
 };
 
 /// Minimises |F - s R|^2_F over s >= 0 and rotations R. For every s > 0 the best R is
-/// closest_rotation_3d(F) (|F - s R|^2 = |F|^2 - 2 s tr(R^T F) + 3 s^2, and R maximises tr(R^T F)
+/// the closest rotation to F (closest_rotations_3d, the volume energies' fit) (|F - s R|^2 = |F|^2 - 2 s tr(R^T F) + 3 s^2, and R maximises tr(R^T F)
 /// independently of s); then s = tr(R^T F) / 3 = (sigma_1 + sigma_2 + d sigma_3) / 3 with
 /// d = sign det(S T^T) — trace(Sigma) / 3 for a non-inverted F, and never negative because
 /// sigma_3 <= sigma_1 (clamped at 0 against round-off).
@@ -28,11 +28,17 @@ Similarity closest_similarity(const Eigen::Matrix3d& F);
 /// (|V| x 3); an empty state means the rest pose (target identity). The global step's kernel is
 /// the translations, so constrained_vertices_needed() is 1, as for planar and surface ARAP (a
 /// rotation about too few handles is fixed by the local step, not by the linear system).
+/// The rotations come from closest_rotations_3d; assemble_target fits them in batches of tets
+/// (target_cache, in parallel) and the targets read them: the bits of local_target.
 class VolumeArapEnergy final : public GradientFieldEnergy {
  public:
   /// Throws MeshError unless the mesh is tetrahedral (3 coordinates).
   explicit VolumeArapEnergy(Mesh tets);
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  /// Every tet's rotation for `state`, fitted in batches.
+  std::unique_ptr<const TargetCache> target_cache(const Eigen::MatrixXd& state) const override;
+  void cached_local_target(Index t, const Eigen::MatrixXd& state, const TargetCache& cache,
+                           LocalMatrix& target) const override;
   bool has_target_projection() const override { return true; }
   /// The closest rotation to `value` (3 x 3).
   void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,
@@ -43,11 +49,16 @@ class VolumeArapEnergy final : public GradientFieldEnergy {
 /// of 3D are not a linear space, so unlike planar ASAP this is a local/global iteration too).
 /// constrained_vertices_needed() is 2, as for planar ASAP: the scale of every target is free, so
 /// one handle (or coincident ones) would let the iteration shrink the mesh toward a point.
+/// Its rotations are fitted in batches as VolumeArapEnergy's.
 class VolumeAsapEnergy final : public GradientFieldEnergy {
  public:
   /// Throws MeshError unless the mesh is tetrahedral (3 coordinates).
   explicit VolumeAsapEnergy(Mesh tets);
   void local_target(Index t, const Eigen::MatrixXd& state, LocalMatrix& target) const override;
+  /// Every tet's similarity for `state`, the rotations fitted in batches.
+  std::unique_ptr<const TargetCache> target_cache(const Eigen::MatrixXd& state) const override;
+  void cached_local_target(Index t, const Eigen::MatrixXd& state, const TargetCache& cache,
+                           LocalMatrix& target) const override;
   bool has_target_projection() const override { return true; }
   /// s R, the closest similarity with s >= 0 to `value` (3 x 3).
   void project_target(Index t, const LocalMatrix& value, const Eigen::MatrixXd& state,

@@ -30,17 +30,29 @@ struct LocalGlobalOptions {
   double tolerance = 1e-8;
   int max_iterations = 1000;
   /// Called after every step with the number of steps done and the objective (progress
-  /// reporting); empty: nothing is called. Runs on the calling thread.
+  /// reporting); empty: nothing is called. Runs on the calling thread. Needs every state's
+  /// energy: set, every state is evaluated.
   std::function<void(int iteration, double objective)> on_iteration;
+  /// Called after every step with the number of steps done (before on_iteration): progress and
+  /// time limits that need no energy, so they do not make the iteration evaluate the states in
+  /// between. Empty: nothing is called. Runs on the calling thread.
+  std::function<void(int iteration)> on_step;
   /// Asked after every step but the last (after on_iteration) with the steps done and the
   /// objective; returning false ends the iteration there: the result holds the best state so far and says
-  /// `stopped`. Empty: never stops early. Runs on the calling thread.
+  /// `stopped`. Empty: never stops early. Runs on the calling thread. Needs every state's energy.
   std::function<bool(int iteration, double objective)> keep_going;
-  /// false (with iterations >= 0 and no on_iteration): evaluate only the start and the final
-  /// state, so energy_history has two entries: what CGAL's deform(N, 0) does. The positions
-  /// are the same bits either way; what it saves is the evaluation of every state in between
-  /// (residual, E_P, E_R, element energies; its share of an iteration: docs/benchmarks.md).
-  bool evaluate_every_iteration = true;
+  /// false (the default): evaluate the states something needs and no others. The start and the
+  /// final state always; the states in between when a tolerance ends the run (the independent
+  /// step then has their energy from its own pass over the sites where the norm weights each
+  /// site alone), when on_iteration or keep_going is set, when the step is not a descent method
+  /// (the independent step with a norm coupling sites, beta > 0: the best-step return compares
+  /// them) and with the coupled step (it computes them anyway). So a fixed number of independent
+  /// steps at beta = 0 evaluates the start and the final state only, what CGAL's deform(N, 0)
+  /// does; energy_history_steps says which steps energy_history holds. The positions are the
+  /// same bits as with true: only a step that is not a descent method can return an earlier
+  /// state, and those are evaluated. true: every state evaluated (the curve of the energy, say
+  /// for a comparison with a reference optimum).
+  bool evaluate_every_iteration = false;
   LocalStep local_step = LocalStep::independent;
   /// Coupled local step: passes over the elements per iteration, >= 1.
   int sweeps = 1;
@@ -49,10 +61,13 @@ struct LocalGlobalOptions {
 struct LocalGlobalResult {
   /// Final positions and their energies, evaluated with the targets of the final state.
   MinimizerResult result;
-  /// Objective of the start and after every step (start and end only without
-  /// evaluate_every_iteration): the energy with the targets of its own state
-  /// plus the soft-constraint penalty (the quantity every step can only lower for beta = 0).
+  /// Objective of the start and of the steps evaluated (LocalGlobalOptions::
+  /// evaluate_every_iteration: every step, or the start and the last only): the energy with
+  /// the targets of its own state plus the soft-constraint penalty (the quantity every step can
+  /// only lower for beta = 0).
   std::vector<double> energy_history;
+  /// The step of every entry of energy_history (0: the start), increasing.
+  std::vector<int> energy_history_steps;
   int iterations = 0;
   /// Tolerance reached (always true for a fixed number of iterations that all succeeded).
   bool converged = false;
@@ -63,10 +78,12 @@ struct LocalGlobalResult {
   /// unless an earlier step's objective is lower than the last one's by more than the tolerance
   /// (relative): then that state is returned.
   int best_step = 0;
-  /// Steps after the first whose objective rose, and the longest run of them in a row.
+  /// Entries of energy_history after the first step's whose objective rose, and the longest run of
+  /// them in a row (over the steps evaluated).
   int increases = 0;
   int longest_increase_run = 0;
-  /// (before - after) / |before| of the last step; 0 without steps.
+  /// (before - after) / |before| of the last two entries of energy_history (the last step when
+  /// every step is evaluated); 0 without steps.
   double last_relative_decrease = 0;
   /// The objective of the returned state with every target fitted to its own element (the
   /// independent local step's objective, ||F - R(F)||^2_{W_n} for ARAP, plus the soft penalty):
@@ -96,7 +113,8 @@ LocalGlobalResult minimize_local_global(const EnergyMinimizer& minimizer, const 
 /// What the applications (planar and surface deformation, parametrisation) report of a solve.
 struct SolveSummary {
   MinimizerResult result;              // positions and energies
-  std::vector<double> energy_history;  // iterative methods: the objective at the start and after every step
+  std::vector<double> energy_history;  // iterative methods: the objective at the start and after the steps evaluated
+  std::vector<int> energy_history_steps;  // local/global methods: the step of each entry (0: the start)
   int iterations = 0;                  // local/global steps run
   bool converged = true;
   bool stopped = false;                // a progress callback ended the solve early
@@ -115,7 +133,8 @@ struct SolveSummary {
 
 /// The local/global fields of `solved`, when it ran a local step, into a report keyed by
 /// strings (the program's JSON report, the Python report dict): local_step, best_step,
-/// last_step, increases, longest_increase_run, last_relative_decrease, fitted_objective.
+/// last_step, increases, longest_increase_run, last_relative_decrease, fitted_objective,
+/// energy_history_steps.
 template <class Report>
 void put_local_step_fields(Report& report, const SolveSummary& solved) {
   if (!solved.local_step) return;
@@ -126,6 +145,7 @@ void put_local_step_fields(Report& report, const SolveSummary& solved) {
   report["longest_increase_run"] = solved.longest_increase_run;
   report["last_relative_decrease"] = solved.last_relative_decrease;
   report["fitted_objective"] = solved.fitted_objective;
+  report["energy_history_steps"] = solved.energy_history_steps;
 }
 
 /// Records which backend solved `minimizer`'s system in `out`: solver, factorizations, pivot_ratio.
