@@ -128,3 +128,9 @@ if(SQE_WITH_PETSC)
   target_link_libraries(sqe_bench_petsc PRIVATE sqe::sqe MPI::MPI_CXX)
   set_target_properties(sqe_bench_petsc PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# The volume ARAP local step on a 96k-tet box: per-tet vs batched rotation fits, and
+# assemble_target on 1 and 2 threads (docs/benchmarks.md, "Program level").
+add_executable(sqe_bench_tet_local_step bench_tet_local_step.cpp)
+target_link_libraries(sqe_bench_tet_local_step PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_tet_local_step PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -488,7 +488,9 @@ TEST(VolumeArap, LocalStepFitsTheTetsInBatchesWithTheTargetsOfEachTetBitForBit) 
     state.row(v) += Eigen::RowVector3d(0.3 * std::sin(3.0 * box.vertices(v, 1)), 0.2 * std::cos(2.0 * box.vertices(v, 2)),
                                        0.4 * box.vertices(v, 0) * box.vertices(v, 1));
   const Eigen::Vector4i first = box.elements.row(0).transpose();
-  std::swap(state.row(first(0)), state.row(first(1)));  // turns the first tet inside out
+  const Eigen::RowVector3d corner = state.row(first(0));  // swapping two corners turns the first tet inside out
+  state.row(first(0)) = state.row(first(1));
+  state.row(first(1)) = corner;
   const Eigen::Vector4i last = box.elements.row(box.element_count() - 1).transpose();
   state.row(last(3)) = (state.row(last(0)) + state.row(last(1)) + state.row(last(2))) / 3.0 +
                        Eigen::RowVector3d(0, 0, 1e-6);  // flattens the last one to a sliver
