@@ -134,3 +134,9 @@ endif()
 add_executable(sqe_bench_tet_local_step bench_tet_local_step.cpp)
 target_link_libraries(sqe_bench_tet_local_step PRIVATE sqe::sqe)
 set_target_properties(sqe_bench_tet_local_step PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Every state evaluated against the states the stopping rule needs: 10 steps of surface and volume
+# ARAP at beta 0 (docs/benchmarks.md, "Program level").
+add_executable(sqe_bench_energy_evaluation bench_energy_evaluation.cpp)
+target_link_libraries(sqe_bench_energy_evaluation PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_energy_evaluation PROPERTIES EXCLUDE_FROM_ALL ON)

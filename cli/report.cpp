@@ -181,8 +181,11 @@ std::string iteration_note(const SolveSummary& solved, const LocalGlobalOptions&
 
 void log_solve(const std::string& what, const SolveSummary& solved) {
   end_terminal_progress();
+  // The steps evaluated (LocalGlobalResult::energy_history_steps), or every one.
+  const std::vector<int>& steps = solved.energy_history_steps;
   for (size_t k = 0; k < solved.energy_history.size() && solved.energy_history.size() > 1; ++k)
-    spdlog::debug("{}: step {}: objective {:.12g}", what, k, solved.energy_history[k]);
+    spdlog::debug("{}: step {}: objective {:.12g}", what, k < steps.size() ? static_cast<size_t>(steps[k]) : k,
+                  solved.energy_history[k]);
   spdlog::debug("{}: solver {}, {} factorization(s); assembly {:.3f} s, factorization {:.3f} s, solve {:.3f} s", what,
                 solved.solver, solved.factorizations, solved.times.assembly, solved.times.factorization,
                 solved.times.solve);

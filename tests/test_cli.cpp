@@ -388,8 +388,11 @@ TEST_F(Cli, IterationCapIsOnTheSummaryLine) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("iterations=2 (stopped at the cap of 2 steps"), std::string::npos) << run.output;
   EXPECT_EQ(read_json(report_)["converged"], false);
-  const CliRun verbose = run_cli(base() + "--energy arap --iterations 2 --verbose");
+  const CliRun verbose = run_cli(base() + "--energy arap --iterations 2 --verbose --report " + report_);
   EXPECT_NE(verbose.output.find("arap: step 2: objective"), std::string::npos) << verbose.output;
+  // Two steps at beta 0: the start and the last evaluated, the step in between not.
+  EXPECT_EQ(verbose.output.find("arap: step 1: objective"), std::string::npos) << verbose.output;
+  EXPECT_EQ(read_json(report_)["energy_history_steps"], Json::array({0, 2}));
 }
 
 TEST_F(Cli, CoupledLocalStepDescendsAndIsReported) {
