@@ -151,3 +151,15 @@ if(TARGET SuiteSparse::CHOLMOD)
   target_link_libraries(sqe_bench_cholmod_choice PRIVATE sqe::sqe SuiteSparse::CHOLMOD)
   set_target_properties(sqe_bench_cholmod_choice PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# The volume ARAP local step on a 96k-tet box: per-tet vs batched rotation fits, and
+# assemble_target on 1 and 2 threads (docs/benchmarks.md, "Program level").
+add_executable(sqe_bench_tet_local_step bench_tet_local_step.cpp)
+target_link_libraries(sqe_bench_tet_local_step PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_tet_local_step PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Every state evaluated against the states the stopping rule needs: 10 steps of surface and volume
+# ARAP at beta 0 (docs/benchmarks.md, "Program level").
+add_executable(sqe_bench_energy_evaluation bench_energy_evaluation.cpp)
+target_link_libraries(sqe_bench_energy_evaluation PRIVATE sqe::sqe)
+set_target_properties(sqe_bench_energy_evaluation PROPERTIES EXCLUDE_FROM_ALL ON)
