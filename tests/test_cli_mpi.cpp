@@ -1,5 +1,6 @@
-// `mpirun -np 2 sqe deform --solver petsc...` against one process with cholmod on generated
-// meshes: planar ASAP and ARAP, a tet box, beta 0 and 0.4. MUMPS agrees with CHOLMOD to 1e-10
+// `mpirun -np 2 sqe deform|parametrize|flow --solver petsc...` against one process with cholmod
+// on generated meshes: planar ASAP and ARAP, surface ARAP, a tet box, beta 0 and 0.4; LSCM and
+// ARAP parametrisations; an AKAP flow. MUMPS agrees with CHOLMOD to 1e-10
 // (relative to the mesh's size), CG with GAMG to what its tolerance allows; two runs of GAMG-CG
 // on two processes give the same bytes (MUMPS's agree to rounding); rank 0 alone writes the files, and its report gives P. Skipped,
 // saying why, without PETSc or without mpirun.
@@ -55,6 +56,15 @@ class MpiCli : public ::testing::Test {
     return read_mesh(out).mesh.vertices;
   }
 
+  /// `sqe COMMAND` with `--threads 1 --solver SOLVER` on P processes (P = 0: without mpirun);
+  /// true when it succeeded.
+  bool run(const std::string& command, const std::string& solver, int P) {
+    const std::string line = command + " --threads 1 --solver " + solver;
+    const CliRun result = P == 0 ? run_cli(line) : run_shell(mpirun(P) + " " + line);
+    EXPECT_EQ(result.exit_code, 0) << line << "\n" << result.output;
+    return result.exit_code == 0;
+  }
+
   /// max |a - b| / max |b| over the vertices.
   static double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
     if (a.rows() != b.rows() || a.cols() != b.cols() || b.size() == 0) return 1e300;
@@ -97,6 +107,53 @@ TEST_F(MpiCli, AmgConjugateGradientsOnTwoProcessesMeetsItsTolerance) {
       EXPECT_LT(relative_difference(cg, reference), bound) << "beta " << beta << " rtol " << rtol;
     }
   }
+}
+
+TEST_F(MpiCli, SurfaceArapOnTwoProcessesAgreesWithCholmod) {
+  // A paraboloid cap whose rim's four extreme vertices are held and whose apex is pushed down.
+  const Mesh patch = curved_patch(12, 0.4);
+  const std::string mesh = dir_ + "/cap.obj", handles = dir_ + "/cap_handles.txt";
+  write_obj(mesh, patch);
+  {
+    std::ofstream file(handles);
+    file.precision(17);
+    for (Index v : {0, 12, 156, 168}) file << v << " " << patch.vertices.row(v) << "\n";
+    file << 84 << " " << 0.1 << " " << 0.2 << " " << -0.5 << "\n";
+  }
+  for (const char* beta : {"0", "0.4"}) {
+    const std::string args = std::string("--energy arap --iterations 5 --beta ") + beta;
+    const Eigen::MatrixXd reference = deform(mesh, handles, args, "cholmod", 0, dir_ + "/cholmod.obj");
+    const Eigen::MatrixXd mumps = deform(mesh, handles, args, "petsc", 2, dir_ + "/mumps.obj");
+    EXPECT_LT(relative_difference(mumps, reference), 1e-10) << "beta " << beta;
+    EXPECT_GT(relative_difference(reference, patch.vertices), 0.05) << "the surface moved";
+  }
+}
+
+TEST_F(MpiCli, ParametrizeOnTwoProcessesAgreesWithCholmod) {
+  const std::string mesh = dir_ + "/cap.obj";
+  write_obj(mesh, curved_patch(12, 0.4));
+  for (const char* method : {"lscm --beta 0.2", "arap --iterations 5 --beta 0.2"}) {
+    const std::string command = "parametrize " + mesh + " --method " + method + " --out ";
+    ASSERT_TRUE(run(command + dir_ + "/cholmod_uv.obj", "cholmod", 0));
+    ASSERT_TRUE(run(command + dir_ + "/mumps_uv.obj", "petsc", 2));
+    const Eigen::MatrixXd reference = read_mesh(dir_ + "/cholmod_uv.obj").mesh.uv;
+    EXPECT_EQ(reference.rows(), 169);
+    EXPECT_LT(relative_difference(read_mesh(dir_ + "/mumps_uv.obj").mesh.uv, reference), 1e-10) << method;
+  }
+}
+
+TEST_F(MpiCli, FlowOnTwoProcessesAgreesWithCholmod) {
+  // The left end of a 4 x 2 strip held, its right corners lifted and pulled over s in [0, 1].
+  const std::string mesh = dir_ + "/strip.obj", paths = dir_ + "/paths.txt";
+  write_obj(mesh, planar_grid(8, 4, 4.0, 2.0));
+  std::ofstream(paths) << "rigid 0,36 angle 0\n1 44 5 3\n1 8 5 -1\n";
+  const std::string command = "flow " + mesh + " --paths " + paths + " --steps 3 --beta 0.4 --out-dir ";
+  ASSERT_TRUE(run(command + dir_ + "/flow_cholmod", "cholmod", 0));
+  ASSERT_TRUE(run(command + dir_ + "/flow_mumps", "petsc", 2));
+  const Eigen::MatrixXd reference = read_mesh(dir_ + "/flow_cholmod/final.obj").mesh.vertices;
+  EXPECT_LT(relative_difference(read_mesh(dir_ + "/flow_mumps/final.obj").mesh.vertices, reference), 1e-10);
+  EXPECT_GT(relative_difference(reference, planar_grid(8, 4, 4.0, 2.0).vertices), 0.1) << "the strip moved";
+  EXPECT_EQ(read_json(dir_ + "/flow_mumps/report.json")["processes"], 2);
 }
 
 TEST_F(MpiCli, TetBoxArapOnTwoProcessesAgreesWithCholmod) {

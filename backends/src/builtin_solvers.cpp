@@ -40,7 +40,7 @@ bool register_builtin_solvers() {
 #else
     register_linear_solver("petsc", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
       throw InvalidArgument("solver 'petsc' is not available: sqe was built without PETSc (SQE_WITH_PETSC=OFF or PETSc not found)");
-    }, {"direct", "ksp", "pc", "rtol"});
+    }, {"direct", "ordering", "ksp", "pc", "rtol", "block"});
 #endif
   });
   return true;

@@ -39,7 +39,26 @@ std::vector<std::string> preconditioners() {
 #endif
 }
 
+std::vector<std::string> ordering_names() {
+  std::vector<std::string> names;
+  for (const auto& o : mumps_orderings()) names.push_back(o.name);
+  return names;
+}
+
 }  // namespace
+
+const std::vector<MumpsOrdering>& mumps_orderings() {
+  static const std::vector<MumpsOrdering> orderings = {
+      {"amf", 2, 0},  {"amd", 0, 0},    {"qamd", 6, 0},     {"pord", 4, 0},     {"scotch", 3, 0},
+      {"metis", 5, 0}, {"auto", 7, 0}, {"ptscotch", 7, 1}, {"parmetis", 7, 2}};
+  return orderings;
+}
+
+const MumpsOrdering& mumps_ordering(const std::string& name) {
+  for (const auto& o : mumps_orderings())
+    if (o.name == name) return o;
+  throw InvalidArgument("petsc: unknown ordering '" + name + "'");
+}
 
 PetscChoice petsc_choice(const SolverOptions& options) {
   PetscChoice choice;
@@ -61,6 +80,12 @@ PetscChoice petsc_choice(const SolverOptions& options) {
       throw InvalidArgument("petsc: rtol must be a number in (0, 1), got '" + text + "'");
     choice.rtol = value;
   }
+  if (given("block")) {
+    const std::string& text = keys.at("block");
+    if (text == "auto") choice.block = 0;
+    else if (text == "1" || text == "2" || text == "3") choice.block = text[0] - '0';
+    else throw InvalidArgument("petsc: block must be auto, 1, 2 or 3, got '" + text + "'");
+  }
   if (given("direct") && (given("ksp") || given("pc") || given("rtol")))
     throw InvalidArgument("petsc: direct excludes ksp, pc and rtol (a factorisation or a Krylov method)");
   if (given("ksp") || given("pc")) {
@@ -72,6 +97,10 @@ PetscChoice petsc_choice(const SolverOptions& options) {
   } else {
     choice.direct = given("direct") ? one_of("direct", keys.at("direct"), direct_packages()) : direct_packages().front();
   }
+  if (given("ordering") && choice.direct != "mumps")
+    throw InvalidArgument("petsc: ordering is MUMPS's: it goes with direct=mumps only");
+  if (choice.direct == "mumps")
+    choice.ordering = given("ordering") ? one_of("ordering", keys.at("ordering"), ordering_names()) : "amf";
   return choice;
 }
 

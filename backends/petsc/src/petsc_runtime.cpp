@@ -61,7 +61,7 @@ SolverProcesses petsc_processes() {
 }
 
 const std::vector<std::string>& petsc_option_keys() {
-  static const std::vector<std::string> keys = {"direct", "ksp", "pc", "rtol"};
+  static const std::vector<std::string> keys = {"direct", "ordering", "ksp", "pc", "rtol", "block"};
   return keys;
 }
 

@@ -20,22 +20,86 @@ static_assert(std::is_same_v<PetscScalar, double>, "the petsc backend needs PETS
 /// the factorisation of a (numerically) singular matrix, whose pivots MUMPS does not report.
 constexpr double direct_residual_limit = 1e-6;
 
-/// The rows [begin, end) of an n-row matrix this process owns: PETSc's default split, n / size
-/// rows each and one more on the first n % size ranks.
+/// The rows [begin, end) of an n-row matrix this process owns: PETSc's default split of the
+/// n / block blocks of `block` rows, blocks / size each and one more on the first blocks % size
+/// ranks (n is a multiple of block).
 struct OwnedRows {
   PetscInt begin = 0, end = 0;
 };
 
-OwnedRows owned_rows(PetscInt n, const SolverProcesses& p) {
-  const PetscInt base = n / p.size, extra = n % p.size;
+OwnedRows owned_rows(PetscInt n, const SolverProcesses& p, PetscInt block) {
+  const PetscInt blocks = n / block, base = blocks / p.size, extra = blocks % p.size;
   OwnedRows rows;
-  rows.begin = p.rank * base + std::min<PetscInt>(p.rank, extra);
-  rows.end = rows.begin + base + (p.rank < extra ? 1 : 0);
+  rows.begin = block * (p.rank * base + std::min<PetscInt>(p.rank, extra));
+  rows.end = rows.begin + block * (base + (p.rank < extra ? 1 : 0));
   return rows;
+}
+
+/// True when the pattern of `matrix` (n x n, symmetric) is made of b x b blocks: n is a multiple
+/// of b and the columns b k .. b k + b - 1 have the same rows once divided by b. Then the b
+/// unknowns of a block are taken for one node's (x, y[, z]) by AMG.
+bool pattern_has_blocks(const Eigen::SparseMatrix<double>& matrix, Eigen::Index b) {
+  const Eigen::Index n = matrix.cols();
+  if (n < b || n % b != 0) return false;
+  std::vector<Eigen::Index> first, other;
+  auto block_rows = [&](Eigen::Index column, std::vector<Eigen::Index>& rows) {
+    rows.clear();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, column); it; ++it)
+      if (rows.empty() || rows.back() != it.row() / b) rows.push_back(it.row() / b);
+  };
+  for (Eigen::Index k = 0; k < n; k += b) {
+    block_rows(k, first);
+    for (Eigen::Index j = 1; j < b; ++j) {
+      block_rows(k + j, other);
+      if (other != first) return false;
+    }
+  }
+  return true;
+}
+
+/// The block size for `choice`: its block, or when 0 (auto) 2 or 3 if the pattern has such
+/// blocks (the coupled x, y[, z] of planar or volume unknowns), else 1.
+PetscInt block_size_of_pattern(const Eigen::SparseMatrix<double>& matrix, int block) {
+  if (block > 0) return block;
+  for (int b : {2, 3})
+    if (pattern_has_blocks(matrix, b)) return b;
+  return 1;
+}
+
+/// MUMPS's name of its ICNTL(7) / INFOG(7) ordering code.
+std::string mumps_ordering_name(PetscInt code) {
+  for (const auto& o : mumps_orderings())
+    if (o.parallel_tool == 0 && o.icntl7 == code) return o.name;
+  return "code " + std::to_string(code);
 }
 
 /// "petsc: what: message" as a failure status.
 SolverStatus failed(const std::string& what) { return SolverStatus::failure("petsc: " + what); }
+
+/// A PETSc option (no prefix) set for the life of this object and removed after, unless the
+/// options (PETSC_OPTIONS) have it already: PETSC_OPTIONS's choice wins, and nothing is left
+/// for other solvers. `name` null: nothing.
+class TemporaryOption {
+ public:
+  TemporaryOption(const char* name, const std::string& value) {
+    if (!name) return;
+    PetscBool given = PETSC_FALSE;
+    petsc_check(PetscOptionsHasName(nullptr, nullptr, name, &given), "PetscOptionsHasName");
+    if (given) return;
+    petsc_check(PetscOptionsSetValue(nullptr, name, value.c_str()), "PetscOptionsSetValue");
+    name_ = name;
+  }
+  TemporaryOption(TemporaryOption&& other) noexcept : name_(std::move(other.name_)) { other.name_.clear(); }
+  TemporaryOption(const TemporaryOption&) = delete;
+  TemporaryOption& operator=(const TemporaryOption&) = delete;
+  TemporaryOption& operator=(TemporaryOption&&) = delete;
+  ~TemporaryOption() {
+    if (!name_.empty()) PetscOptionsClearValue(nullptr, name_.c_str());
+  }
+
+ private:
+  std::string name_;
+};
 
 class PetscSolver final : public LinearSolver {
  public:
@@ -51,7 +115,10 @@ class PetscSolver final : public LinearSolver {
         return failed("direct=petsc is PETSc's sequential Cholesky: use direct=mumps on " +
                       std::to_string(processes_.size) + " processes");
       const auto n = static_cast<PetscInt>(matrix.rows());
-      rows_ = owned_rows(n, processes_);
+      block_ = block_size_of_pattern(matrix, choice_.block);
+      if (n % block_ != 0)
+        return failed("block=" + std::to_string(block_) + " does not divide the " + std::to_string(n) + " unknowns");
+      rows_ = owned_rows(n, processes_, block_);
       // Row i of the symmetric matrix is its column i (both triangles stored).
       const PetscInt local = rows_.end - rows_.begin;
       std::vector<PetscInt> diagonal(local, 0), off_diagonal(local, 0);
@@ -62,6 +129,7 @@ class PetscSolver final : public LinearSolver {
         }
       petsc_check(MatCreateAIJ(PETSC_COMM_WORLD, local, local, n, n, 0, diagonal.data(), 0, off_diagonal.data(), &A_),
                   "MatCreateAIJ");
+      petsc_check(MatSetBlockSize(A_, block_), "MatSetBlockSize");
       petsc_check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
       petsc_check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption");
       petsc_check(MatSetOption(A_, MAT_SPD_ETERNAL, PETSC_TRUE), "MatSetOption");
@@ -103,7 +171,45 @@ class PetscSolver final : public LinearSolver {
         petsc_check(PCSetType(pc, choice_.pc == "jacobi" ? PCJACOBI : PCNONE), "PCSetType");
       }
     }
+    // BoomerAMG coarsens the nodes of `block_` unknowns together (GAMG reads the matrix's block
+    // size itself); PCHYPRE has this only as an option.
+    const bool nodal = choice_.pc == "hypre" && block_ > 1;
+    const TemporaryOption nodal_coarsening(nodal ? "-pc_hypre_boomeramg_nodal_coarsen" : nullptr, "1");
     petsc_check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+  }
+
+  /// The options that set MUMPS's ordering of choice_, read by its first analysis (options, not
+  /// MatMumpsSetIcntl: PETSc 3.18 resets a cached ICNTL(7) to 7 on one process).
+  std::vector<TemporaryOption> mumps_ordering_options() const {
+    std::vector<TemporaryOption> options;
+    const MumpsOrdering& ordering = mumps_ordering(choice_.ordering);
+    if (ordering.parallel_tool > 0) {
+      options.emplace_back("-mat_mumps_icntl_28", "2");
+      options.emplace_back("-mat_mumps_icntl_29", std::to_string(ordering.parallel_tool));
+    } else {
+      options.emplace_back("-mat_mumps_icntl_7", std::to_string(ordering.icntl7));
+    }
+    return options;
+  }
+
+  /// Empty when MUMPS ordered with the ordering asked for (auto: any), else why not: a sequential
+  /// ordering this MUMPS was built without falls back to another (INFOG(7) tells which).
+  std::string mumps_ordering_mismatch(PC pc) const {
+#ifdef PETSC_HAVE_MUMPS
+    const MumpsOrdering& asked = mumps_ordering(choice_.ordering);
+    if (asked.parallel_tool > 0 || asked.icntl7 == 7) return "";
+    Mat factor = nullptr;
+    PetscInt used = 0, icntl7 = 0;
+    petsc_check(PCFactorGetMatrix(pc, &factor), "PCFactorGetMatrix");
+    petsc_check(MatMumpsGetInfog(factor, 7, &used), "MatMumpsGetInfog");
+    petsc_check(MatMumpsGetIcntl(factor, 7, &icntl7), "MatMumpsGetIcntl");
+    if (icntl7 != asked.icntl7 || used == asked.icntl7) return "";  // PETSC_OPTIONS chose another
+    return "ordering=" + asked.name + " is not in this MUMPS (it ordered with " + mumps_ordering_name(used) +
+           " instead): use one it has, e.g. ordering=amf";
+#else
+    (void)pc;
+    return "";
+#endif
   }
 
   SolverStatus do_factorize(const Eigen::SparseMatrix<double>& matrix) override {
@@ -126,15 +232,31 @@ class PetscSolver final : public LinearSolver {
       petsc_check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
       // Same matrix, new values: the PC keeps its symbolic analysis (ordering, MUMPS's analysis).
       petsc_check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
-      petsc_check(KSPSetUp(ksp_), choice_.direct.empty() ? "preconditioner set-up" : "factorisation");
       PC pc = nullptr;
       petsc_check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+      std::vector<TemporaryOption> ordering;
+      if (choice_.direct == "mumps" && !mumps_analysed_) ordering = mumps_ordering_options();
+      mumps_analysed_ = true;
+      const std::string step = choice_.direct.empty()       ? "preconditioner set-up"
+                               : choice_.direct == "mumps" ? "factorisation (MUMPS, ordering=" + choice_.ordering + ")"
+                                                           : "factorisation";
+      petsc_check(KSPSetUp(ksp_), step.c_str());
+      ordering.clear();
       PCFailedReason reason = PC_NOERROR;
       petsc_check(PCGetFailedReason(pc, &reason), "PCGetFailedReason");
       if (reason != PC_NOERROR) {
         factored_ = false;
+        if (choice_.direct == "mumps" && mumps_infog(pc, 1) == -38)  // MUMPS: the ordering tool is missing
+          return failed("ordering=" + choice_.ordering + " is not in this MUMPS (INFOG(1) = -38): use a sequential one, e.g. ordering=amf");
         return failed(std::string(choice_.direct.empty() ? "preconditioner set-up" : "factorisation") +
                       " failed (" + PCFailedReasons[reason] + "): matrix not positive definite or singular?");
+      }
+      if (choice_.direct == "mumps") {
+        const std::string mismatch = mumps_ordering_mismatch(pc);
+        if (!mismatch.empty()) {
+          factored_ = false;
+          return failed(mismatch);
+        }
       }
       if (choice_.direct == "mumps" && negative_pivots(pc) > 0) {
         factored_ = false;
@@ -148,18 +270,21 @@ class PetscSolver final : public LinearSolver {
     }
   }
 
-  /// MUMPS's INFOG(12) of the factor of `pc`: its number of negative pivots.
-  static PetscInt negative_pivots(PC pc) {
-    PetscInt count = 0;
+  /// MUMPS's INFOG(`which`) of the factor of `pc` (0 without MUMPS).
+  static PetscInt mumps_infog(PC pc, PetscInt which) {
+    PetscInt value = 0;
 #ifdef PETSC_HAVE_MUMPS
     Mat factor = nullptr;
     petsc_check(PCFactorGetMatrix(pc, &factor), "PCFactorGetMatrix");
-    petsc_check(MatMumpsGetInfog(factor, 12, &count), "MatMumpsGetInfog");
+    petsc_check(MatMumpsGetInfog(factor, which, &value), "MatMumpsGetInfog");
 #else
-    (void)pc;
+    (void)pc, (void)which;
 #endif
-    return count;
+    return value;
   }
+
+  /// MUMPS's number of negative pivots of the factor of `pc` (INFOG(12)).
+  static PetscInt negative_pivots(PC pc) { return mumps_infog(pc, 12); }
 
   SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -228,6 +353,7 @@ class PetscSolver final : public LinearSolver {
 
   void release() {
     factored_ = false;
+    mumps_analysed_ = false;
     if (petsc_finalized()) return;  // PETSc freed everything at exit already
     KSPDestroy(&ksp_);
     VecScatterDestroy(&to_all_);
@@ -241,6 +367,8 @@ class PetscSolver final : public LinearSolver {
   PetscChoice choice_;
   SolverProcesses processes_;
   OwnedRows rows_;
+  PetscInt block_ = 1;            // the matrix's block size (unknowns per node)
+  bool mumps_analysed_ = false;   // MUMPS's first factorisation (its analysis) was asked for
   Mat A_ = nullptr;
   KSP ksp_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, all_ = nullptr;

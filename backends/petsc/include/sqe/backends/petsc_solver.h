@@ -7,9 +7,14 @@
 // solution back. Without mpirun it runs on one process. Config keys:
 //   direct=mumps|petsc     Cholesky by MUMPS (parallel) or PETSc's own (one process only);
 //                          the default when no key is given (mumps when this PETSc has it)
+//   ordering=amf|amd|qamd|pord|scotch|metis|auto|ptscotch|parmetis
+//                          MUMPS's fill-reducing ordering (default amf; ptscotch and parmetis:
+//                          its parallel analysis); one its MUMPS lacks fails, naming it
 //   ksp=cg                 conjugate gradients instead (pc=gamg when pc is not given)
 //   pc=gamg|hypre|jacobi|none  its preconditioner (hypre: BoomerAMG, when this PETSc has it)
 //   rtol=R                 the Krylov relative residual |A x - b| / |b| (default: tolerance)
+//   block=auto|1|2|3       unknowns per node, the matrix's block size (AMG aggregates nodes);
+//                          auto: 2 or 3 when the pattern is made of such blocks, else 1
 // The environment variable PETSC_OPTIONS is read after these (e.g. "-ksp_monitor").
 #include <memory>
 #include <string>
@@ -19,7 +24,7 @@
 
 namespace sqe {
 
-/// The keys of the petsc solver's config: direct, ksp, pc, rtol.
+/// The keys of the petsc solver's config: direct, ordering, ksp, pc, rtol, block.
 const std::vector<std::string>& petsc_option_keys();
 
 /// A petsc solver for `options` (SolverOptions::backend holds the keys above). Starts PETSc (and
