@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sqe/energy_minimizer.h"
+#include "sqe/element_partitioner.h"
 #include "sqe/mesh_part.h"
 
 namespace sqe::cli {
@@ -22,7 +23,7 @@ double peak_rss_mb() {
 }
 
 /// The report's "partition": every rank's figures, gathered by a sum of per-rank slots.
-Json partition_json(const MeshPart& part) {
+Json partition_json(const MeshPart& part, const std::string& method) {
   constexpr int fields = 6;
   std::vector<double> slots(static_cast<size_t>(fields) * part.size, 0.0);
   double* mine = slots.data() + static_cast<size_t>(fields) * part.rank;
@@ -44,7 +45,7 @@ Json partition_json(const MeshPart& part) {
                          {"setup_seconds", f[4]},
                          {"peak_rss_mb", f[5]}});
   }
-  return Json{{"method", "contiguous"}, {"ranks", ranks}};
+  return Json{{"method", method}, {"ranks", ranks}};
 }
 }  // namespace
 
@@ -62,6 +63,7 @@ SolverOptions CommandRun::solver(std::string& text) {
   SolverOptions solver = parse_registered_solver_config(text);
   text = solver_config_string(solver);
   processes_ = linear_solver_processes(solver.name);
+  solver_name_ = solver.name;
   summary_rank = processes_.rank;
   if (processes_.rank != 0) spdlog::set_level(spdlog::level::err);
   return solver;
@@ -82,7 +84,18 @@ SmoothingNormOptions CommandRun::norm(double beta, const std::string& normalizat
 
 std::shared_ptr<const MeshPart> CommandRun::mesh_part(const Mesh& mesh) {
   if (!processes_.distributed || processes_.size < 2) return nullptr;
-  if (!part_) part_ = std::make_shared<MeshPart>(contiguous_mesh_part(mesh, processes_.rank, processes_.size, processes_.sum));
+  if (!part_) {
+    const ElementPartitioner partitioner = element_partitioner(solver_name_);
+    if (partitioner.partition && mesh.element_count() >= processes_.size) {
+      part_ = std::make_shared<MeshPart>(mesh_part_of_owners(mesh, processes_.rank, processes_.size,
+                                                             partitioner.partition(element_dual_graph(mesh), processes_.size),
+                                                             processes_.sum));
+      partitioner_ = partitioner.name;
+    } else {
+      part_ = std::make_shared<MeshPart>(contiguous_mesh_part(mesh, processes_.rank, processes_.size, processes_.sum));
+      partitioner_ = "contiguous";
+    }
+  }
   return part_;
 }
 
@@ -132,7 +145,7 @@ Json CommandRun::timings(const StageTimes& stages) const {
 }
 
 void CommandRun::commit(const std::string& report_path, const Json& report) {
-  const Json partition = part_ ? partition_json(*part_) : Json();  // on every rank: collective
+  const Json partition = part_ ? partition_json(*part_, partitioner_) : Json();  // on every rank: collective
   if (processes_.rank != 0) return;  // rank 0 writes the run's files
   if (report_path.empty()) {
     outputs_.commit();

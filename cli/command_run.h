@@ -63,8 +63,9 @@ class CommandRun {
   /// The same, checked (check_norm_options: InvalidArgument for beta outside [0, 1)).
   static SmoothingNormOptions norm(double beta, const std::string& normalization, bool scale_invariant);
 
-  /// This process's part of `mesh` when the run's solver runs on several processes
-  /// (contiguous_mesh_part, sqe/mesh_part.h: each process assembles its elements only), for
+  /// This process's part of `mesh` when the run's solver runs on several processes (each process
+  /// assembles its elements only): by the solver's element partitioner (sqe/element_partitioner.h;
+  /// petsc: PETSc's MatPartitioning), else contiguous blocks (contiguous_mesh_part), for
   /// SmoothingNormOptions::part; null on one process. commit() reports the parts' figures.
   std::shared_ptr<const MeshPart> mesh_part(const Mesh& mesh);
 
@@ -122,6 +123,8 @@ class CommandRun {
   std::optional<ThreadLimit> threads_;
   SolverProcesses processes_;
   std::shared_ptr<const MeshPart> part_;  // mesh_part's, null on one process
+  std::string solver_name_;              // solver()'s registry name
+  std::string partitioner_;              // how part_ was made: the partitioner's name or "contiguous"
   OutputFiles outputs_;
   double read_seconds_ = 0, validate_seconds_ = 0, write_seconds_ = 0;
 };

@@ -205,18 +205,51 @@ TEST_F(MpiCli, EachRankAssemblesItsHalfOfTheMesh) {
   const PlanarArapEnergy arap(grid);
   const double whole = static_cast<double>(SmoothingNorm(grid, options).normal_matrix(assemble_operator(arap)).nonZeros());
   long long owned = 0, shares = 0;
-  // Rank 0 owns the facets between the two halves: its ghosts are a row of rank 1's triangles.
-  EXPECT_EQ(ranks[0]["ghost_elements"].get<long long>(), 30) << ranks[0].dump();
-  EXPECT_EQ(ranks[1]["ghost_elements"].get<long long>(), 0) << ranks[1].dump();
+  // PETSc's partitioner cuts the grid in two halves; the ghosts are the triangles across the cut
+  // (a straight cut across the grid has 30 or 12 x 2 facets: far fewer than the 720 triangles).
+  EXPECT_EQ(r["partition"]["method"], "ptscotch") << r["partition"].dump();
+  const long long ghosts = ranks[0]["ghost_elements"].get<long long>() + ranks[1]["ghost_elements"].get<long long>();
+  EXPECT_GE(ghosts, 12) << r["partition"].dump();
+  EXPECT_LE(ghosts, 45) << r["partition"].dump();
   for (const Json& rank : ranks) {
     owned += rank["elements_owned"].get<long long>();
-    EXPECT_EQ(rank["elements_owned"].get<long long>(), grid.element_count() / 2) << rank.dump();
+    EXPECT_NEAR(rank["elements_owned"].get<double>(), grid.element_count() / 2.0, 0.03 * grid.element_count())
+        << rank.dump();
     EXPECT_LT(rank["partial_nonzeros"].get<double>(), 0.65 * whole) << rank.dump();
     EXPECT_GT(rank["peak_rss_mb"].get<double>(), 0.0) << rank.dump();
     shares += rank["partial_nonzeros"].get<long long>();
   }
   EXPECT_EQ(owned, grid.element_count());
   EXPECT_GT(static_cast<double>(shares), 0.9 * whole) << "the shares cover the matrix";
+}
+
+TEST_F(MpiCli, TheElementsArePartitionedByTheirGraphNotTheirFileOrder) {
+  // A 40 x 20 grid with its triangles in shuffled order: contiguous blocks of the file would give
+  // each rank triangles all over the grid (most facets cut); the dual graph's partition does not.
+  Mesh grid = planar_grid(40, 20, 4.0, 2.0);
+  std::vector<Index> order(static_cast<size_t>(grid.element_count()));
+  for (size_t t = 0; t < order.size(); ++t) order[t] = static_cast<Index>((t * 677) % order.size());  // 677 coprime to 1600
+  Eigen::MatrixXi shuffled(grid.elements.rows(), 3);
+  for (size_t t = 0; t < order.size(); ++t) shuffled.row(static_cast<Index>(t)) = grid.elements.row(order[t]);
+  grid.elements = shuffled;
+  const std::string mesh = dir_ + "/shuffled.obj", handles = dir_ + "/shuffled_handles.txt";
+  write_obj(mesh, grid);
+  std::ofstream(handles) << "0 0 0\n40 4 0\n860 4.6 2.5\n820 -0.3 2.3\n";
+  const std::string args = "--energy arap --beta 0.4 --iterations 4";
+  const Eigen::MatrixXd reference = deform(mesh, handles, args, "cholmod", 0, dir_ + "/shuffled_cholmod.obj");
+  const std::string report = dir_ + "/shuffled.json";
+  const Eigen::MatrixXd mumps = deform(mesh, handles, args, "petsc", 2, dir_ + "/shuffled_mumps.obj", report);
+  EXPECT_LT(relative_difference(mumps, reference), 1e-10);
+  const Json partition = read_json(report)["partition"];
+  long long ghosts = 0;
+  for (const Json& rank : partition["ranks"]) ghosts += rank["ghost_elements"].get<long long>();
+  // A cut across the grid has 2 x 20 or 2 x 40 facets; the shuffled file's halves would cut ~1200.
+  EXPECT_LE(ghosts, 100) << partition.dump();
+  // The same partition, so the same bytes, run to run (GAMG-CG is bit-reproducible at P = 2).
+  const std::string cg = "petsc:ksp=cg,pc=gamg,rtol=1e-10";
+  deform(mesh, handles, args, cg, 2, dir_ + "/shuffled_cg1.obj");
+  deform(mesh, handles, args, cg, 2, dir_ + "/shuffled_cg2.obj");
+  EXPECT_TRUE(read_text(dir_ + "/shuffled_cg1.obj") == read_text(dir_ + "/shuffled_cg2.obj")) << "two runs, the same bytes";
 }
 
 /// The texture coordinates of an OBJ.

@@ -5,11 +5,16 @@
 // shares is refused.
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <set>
+#include <utility>
+
 #include "sqe/energies/linear_planar_deformation.h"
 #include "sqe/energies/planar_arap.h"
 #include "sqe/energy_minimizer.h"
 #include "sqe/errors.h"
 #include "sqe/mesh_part.h"
+#include "sqe/mesh_partition.h"
 #include "sqe/quadratic_problem.h"
 #include "sqe/smoothing_norm.h"
 #include "test_support.h"
@@ -56,6 +61,51 @@ TEST(MeshPart, ContiguousPartsOwnEveryElementAndFacetOnce) {
   for (Index e = 0; e < facets.count(); ++e) EXPECT_EQ(facet_owners[static_cast<size_t>(e)], 1) << "facet " << e;
   EXPECT_THROW(contiguous_mesh_part(mesh, 0, 2, nullptr), InvalidArgument);
   EXPECT_THROW(contiguous_mesh_part(mesh, 2, 2, [](double*, std::size_t) {}), InvalidArgument);
+}
+
+TEST(MeshPart, DualGraphIsTheInteriorFacetsBothWays) {
+  const Mesh mesh = test::jittered_grid(7, 5);
+  const InteriorFacets facets = interior_facets(mesh);
+  const DualGraph graph = element_dual_graph(mesh);
+  ASSERT_EQ(graph.vertices(), mesh.element_count());
+  ASSERT_EQ(static_cast<Index>(graph.neighbours.size()), 2 * facets.count());
+  std::set<std::pair<Index, Index>> from_facets, from_graph;
+  for (Index e = 0; e < facets.count(); ++e) {
+    from_facets.insert({facets.left(e), facets.right(e)});
+    from_facets.insert({facets.right(e), facets.left(e)});
+  }
+  for (Index t = 0; t < graph.vertices(); ++t) {
+    const auto begin = graph.neighbours.begin() + graph.offsets[static_cast<size_t>(t)];
+    const auto end = graph.neighbours.begin() + graph.offsets[static_cast<size_t>(t) + 1];
+    EXPECT_TRUE(std::is_sorted(begin, end)) << "element " << t;
+    EXPECT_LE(end - begin, 3) << "a triangle has at most three neighbours";
+    for (auto it = begin; it != end; ++it) from_graph.insert({t, *it});
+  }
+  EXPECT_EQ(from_graph, from_facets);
+}
+
+TEST(MeshPart, AnyOwnersGiveTheSameRuleAsContiguousBlocks) {
+  const Mesh mesh = test::jittered_grid(12, 9);
+  const auto none = [](double*, std::size_t) {};
+  const Index T = mesh.element_count();
+  std::vector<int> blocks(static_cast<size_t>(T));
+  for (Index t = 0; t < T; ++t) blocks[static_cast<size_t>(t)] = t < (T + 1) / 2 ? 0 : 1;
+  for (int r = 0; r < 2; ++r) {
+    const MeshPart a = contiguous_mesh_part(mesh, r, 2, none), b = mesh_part_of_owners(mesh, r, 2, blocks, none);
+    EXPECT_EQ(a.owner, b.owner);
+    EXPECT_EQ(a.assembled, b.assembled);
+    EXPECT_EQ(a.ghosts, b.ghosts);
+  }
+  // Interleaved owners (every other element): nearly every facet is cut, so the ghosts are many.
+  std::vector<int> interleaved(static_cast<size_t>(T));
+  for (Index t = 0; t < T; ++t) interleaved[static_cast<size_t>(t)] = static_cast<int>(t % 2);
+  const MeshPart cut = mesh_part_of_owners(mesh, 0, 2, interleaved, none);
+  EXPECT_GT(cut.ghosts, cut.owned / 2);
+  EXPECT_THROW(mesh_part_of_owners(mesh, 0, 2, std::vector<int>(static_cast<size_t>(T), 0), none), InvalidArgument)
+      << "rank 1 owns nothing";
+  interleaved[3] = 2;
+  EXPECT_THROW(mesh_part_of_owners(mesh, 0, 2, interleaved, none), InvalidArgument) << "owner out of range";
+  EXPECT_THROW(mesh_part_of_owners(mesh, 0, 2, std::vector<int>(3, 0), none), InvalidArgument) << "wrong length";
 }
 
 TEST(MeshPart, SharesOfTheNormalMatrixAndOfTheEnergySumToTheWhole) {

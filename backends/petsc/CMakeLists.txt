@@ -5,5 +5,6 @@
 sqe_add_component(backend_petsc
   src/petsc_runtime.cpp
   src/petsc_solver.cpp
-  src/petsc_options.cpp)
+  src/petsc_options.cpp
+  src/petsc_partition.cpp)
 target_link_libraries(sqe_backend_petsc PUBLIC sqe::solve PRIVATE PkgConfig::PETSC MPI::MPI_CXX)

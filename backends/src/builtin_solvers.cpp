@@ -37,6 +37,7 @@ bool register_builtin_solvers() {
 #ifdef SQE_WITH_PETSC
     register_linear_solver("petsc", make_petsc_solver, petsc_option_keys());
     set_linear_solver_processes("petsc", petsc_processes);
+    set_element_partitioner("petsc", petsc_element_partitioner());
 #else
     register_linear_solver("petsc", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
       throw InvalidArgument("solver 'petsc' is not available: sqe was built without PETSc (SQE_WITH_PETSC=OFF or PETSc not found)");

@@ -11,5 +11,6 @@ sqe_add_component(mesh
   src/boundary_surface.cpp
   src/handles.cpp
   src/handle_paths.cpp
-  src/mesh_part.cpp)
+  src/mesh_part.cpp
+  src/mesh_partition.cpp)
 target_link_libraries(sqe_mesh PUBLIC Eigen3::Eigen TBB::tbb)

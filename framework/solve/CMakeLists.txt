@@ -10,5 +10,6 @@ sqe_add_component(solve
   src/problem.cpp
   src/coupled_local_step.cpp
   src/energy_registry.cpp
+  src/element_partitioner.cpp
 )
 target_link_libraries(sqe_solve PUBLIC sqe::operators)

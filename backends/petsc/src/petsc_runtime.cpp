@@ -35,6 +35,9 @@ void sum_over_world(double* values, std::size_t count) {
 void start_petsc() {
   PetscBool initialized = PETSC_FALSE;
   petsc_check(PetscInitialized(&initialized), "PetscInitialized");
+  // Scotch 7 partitions with several threads by default, and then differently run to run; on one
+  // thread (unless the user asked otherwise) a fixed P gives the same partition every run.
+  setenv("SCOTCH_PTHREAD_NUMBER", "1", 0);
   if (!initialized) {
     // Solves may come from any thread, one at a time (the solver's lock).
     PETSC_MPI_THREAD_REQUIRED = MPI_THREAD_SERIALIZED;
@@ -51,7 +54,8 @@ void start_petsc() {
   PetscMPIInt rank = 0, size = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  started_processes = {rank, size};
+  started_processes.rank = rank;
+  started_processes.size = size;
   if (size > 1) started_processes.sum = sum_over_world;
 }
 

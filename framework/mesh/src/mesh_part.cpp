@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sqe/errors.h"
+#include "sqe/mesh_partition.h"
 
 namespace sqe {
 
@@ -23,30 +24,12 @@ MeshPart contiguous_mesh_part(const Mesh& mesh, int rank, int size, ProcessSum s
   if (size > elements)
     throw InvalidArgument("mesh part: " + std::to_string(size) + " processes for " + std::to_string(elements) +
                           " elements: at least one element per process");
-  if (size > 1 && !sum) throw InvalidArgument("mesh part: no sum over the processes");
-  MeshPart part;
-  part.rank = rank;
-  part.size = size;
-  part.sum = std::move(sum);
-  part.owner.resize(static_cast<size_t>(elements));
+  std::vector<int> owner(static_cast<size_t>(elements));
   const Index base = elements / size, extra = elements % size;
   Index t = 0;
   for (int r = 0; r < size; ++r)
-    for (Index k = 0; k < base + (r < extra ? 1 : 0); ++k) part.owner[static_cast<size_t>(t++)] = r;
-  part.assembled.assign(static_cast<size_t>(elements), 0);
-  for (Index e = 0; e < elements; ++e)
-    if (part.owns_element(e)) part.assembled[static_cast<size_t>(e)] = 1;
-  const InteriorFacets facets = interior_facets(mesh);
-  for (Index e = 0; e < facets.count(); ++e)
-    if (part.owns_facet(facets, e)) {
-      part.assembled[static_cast<size_t>(facets.left(e))] = 1;
-      part.assembled[static_cast<size_t>(facets.right(e))] = 1;
-    }
-  for (Index e = 0; e < elements; ++e) {
-    if (part.owns_element(e)) ++part.owned;
-    else if (part.assembled[static_cast<size_t>(e)]) ++part.ghosts;
-  }
-  return part;
+    for (Index k = 0; k < base + (r < extra ? 1 : 0); ++k) owner[static_cast<size_t>(t++)] = r;
+  return mesh_part_of_owners(mesh, rank, size, std::move(owner), std::move(sum));
 }
 
 }  // namespace sqe

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "sqe/element_partitioner.h"
 #include "sqe/linear_solver.h"
 
 namespace sqe {
@@ -35,6 +36,11 @@ std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& options);
 /// This process's rank and the size of MPI_COMM_WORLD; initialises PETSc (MPI too when it is not
 /// initialised yet) the first time, and finalises it at exit. Throws Error when PETSc cannot start.
 SolverProcesses petsc_processes();
+
+/// PETSc's MatPartitioning of a mesh's elements over MPI_COMM_WORLD (ParMETIS where this PETSc
+/// has it, else PT-Scotch), computed on rank 0 and broadcast; an empty `partition` when this PETSc
+/// has neither (the program then splits the elements in contiguous blocks).
+ElementPartitioner petsc_element_partitioner();
 
 /// The external packages this PETSc was built with, of those the backend can use or the docs
 /// mention: e.g. {"hypre", "mumps", "ptscotch", "superlu_dist"}.
