@@ -64,6 +64,9 @@ file(RELATIVE_PATH package_to_lib /prefix/${package_dir} /prefix/${CMAKE_INSTALL
 set_target_properties(sqe_python PROPERTIES INSTALL_RPATH "$ORIGIN;$ORIGIN/${package_to_lib}")
 if(BUILD_SHARED_LIBS)
   sqe_linked_components(sqe_python parts)
+  if(TARGET sqe_backend_petsc)
+    list(APPEND parts sqe_backend_petsc)  # loaded by sqe::backends from its own folder, not linked
+  endif()
   install(TARGETS ${parts} LIBRARY DESTINATION ${package_dir} COMPONENT python NAMELINK_SKIP EXCLUDE_FROM_ALL)
 endif()
 message(STATUS "sqe: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}); "

@@ -4,7 +4,11 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "sqe/backends.h"
+#include "sqe/element_partitioner.h"
 #include "sqe/errors.h"
 #include "test_support.h"
 
@@ -48,6 +52,28 @@ class PetscBackend : public ::testing::Test {
     }
   }
 };
+
+/// Whether a PETSc library is mapped into this process.
+bool petsc_is_loaded() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line))
+    if (line.find("libpetsc") != std::string::npos) return true;
+  return false;
+}
+
+TEST(PetscModule, LoadsPetscOnlyWhenAPetscSolverIsMade) {
+  if (petsc_is_loaded()) GTEST_SKIP() << "PETSc is linked into this program or an earlier test in this process loaded it";
+  EXPECT_FALSE(linear_solver_names().empty());
+  make_linear_solver(parse_solver_config("cholmod"));
+  EXPECT_FALSE(petsc_is_loaded()) << "another solver loaded PETSc";
+  const std::string error = make_error("petsc");
+  if (!error.empty()) GTEST_SKIP() << error;
+  EXPECT_TRUE(petsc_is_loaded());
+  const std::string partitioner = element_partitioner("petsc").name;
+  EXPECT_TRUE(partitioner == "ptscotch" || partitioner == "parmetis" || partitioner.empty())
+      << partitioner << ": the module declares its own partitioner when it loads";
+}
 
 TEST_F(PetscBackend, RefusesChoicesItDoesNotHave) {
   EXPECT_NE(make_error("petsc:pc=ilu").find("petsc: unknown pc 'ilu' (known in this build: gamg"), std::string::npos);

@@ -2,14 +2,24 @@
 
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "solvers.h"
+#include "sqe/element_partitioner.h"
 #include "sqe/errors.h"
-#ifdef SQE_WITH_PETSC
+#if defined(SQE_PETSC_MODULE_FILE)
+#include "petsc_module_loader.h"
+#elif defined(SQE_WITH_PETSC)
 #include "sqe/backends/petsc_solver.h"
 #endif
 
 namespace sqe {
+
+namespace {
+/// The petsc solver's config keys (sqe/backends/petsc_solver.h), known without loading it. A
+/// function: the registration may run in another file's static initialisation, before this one's.
+std::vector<std::string> petsc_keys() { return {"direct", "ordering", "ksp", "pc", "rtol", "block"}; }
+}  // namespace
 
 const std::vector<std::string>& cholmod_orderings() {
   static const std::vector<std::string> names = {"auto", "default", "amd", "metis", "nesdis"};
@@ -34,14 +44,25 @@ bool register_builtin_solvers() {
     });
 #endif
     register_linear_solver("cg", make_cg_solver);
-#ifdef SQE_WITH_PETSC
+#if defined(SQE_PETSC_MODULE_FILE)
+    // Loaded when first asked for (sqe/backends/petsc_module.h): its partitioner, named by what
+    // this PETSc has, is declared then; until then one that loads the module and asks it.
+    register_linear_solver("petsc", [](const SolverOptions& options) { return petsc_backend_module().make_solver(options); },
+                           petsc_keys());
+    set_linear_solver_processes("petsc", [] { return petsc_backend_module().processes(); });
+    set_element_partitioner("petsc", {"petsc", [](const DualGraph& graph, int parts) {
+                                        const ElementPartitioner loaded = petsc_backend_module().partitioner();
+                                        if (!loaded.partition) return std::vector<int>();
+                                        return loaded.partition(graph, parts);
+                                      }});
+#elif defined(SQE_WITH_PETSC)
     register_linear_solver("petsc", make_petsc_solver, petsc_option_keys());
     set_linear_solver_processes("petsc", petsc_processes);
     set_element_partitioner("petsc", petsc_element_partitioner());
 #else
     register_linear_solver("petsc", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
       throw InvalidArgument("solver 'petsc' is not available: sqe was built without PETSc (SQE_WITH_PETSC=OFF or PETSc not found)");
-    }, {"direct", "ordering", "ksp", "pc", "rtol", "block"});
+    }, petsc_keys());
 #endif
   });
   return true;

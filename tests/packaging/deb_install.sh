@@ -34,6 +34,12 @@ grep -q "/usr/bin/sqe$" "$work/runtime.list" || { echo "deb_install: no /usr/bin
 for part in mesh operators solve backends energies io apps; do
   grep -q "/usr/lib/libsqe_$part.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no libsqe_$part in $runtime"; exit 1; }
 done
+# The petsc backend is a module the program loads from its library folder (not a link of it).
+petsc_module=""
+if ls "$build"/backends/libsqe_backend_petsc.so.* >/dev/null 2>&1; then
+  petsc_module=yes
+  grep -q "/usr/lib/libsqe_backend_petsc.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no petsc module in $runtime"; exit 1; }
+fi
 grep -q "/usr/include/sqe/version.h$" "$work/dev.list" || { echo "deb_install: no headers in $dev"; exit 1; }
 grep -q "/usr/lib/cmake/sqe/sqeConfig.cmake$" "$work/dev.list" || { echo "deb_install: no CMake package in $dev"; exit 1; }
 t1=$(date +%s.%N)
@@ -55,6 +61,11 @@ for library in $(ldd /usr/bin/sqe | awk '/libsqe_/ { print $3 }'); do
 done
 (cd "$work" && /usr/bin/sqe demo --out-dir demo >"$work/demo.log" 2>&1) || { cat "$work/demo.log"; exit 1; }
 ls "$work/demo" | grep -q . || { echo "deb_install: sqe demo wrote nothing"; exit 1; }
+if [ -n "$petsc_module" ]; then
+  (cd "$work" && /usr/bin/sqe demo --solver petsc --out-dir demo_petsc >"$work/demo_petsc.log" 2>&1) \
+    || { cat "$work/demo_petsc.log"; exit 1; }
+  grep -q '"solver": "petsc"' "$work/demo_petsc/bar_beta0.4.json" || { echo "deb_install: the petsc demo did not solve with petsc"; exit 1; }
+fi
 grep -rq --include=*.json "\"version\": \"$version\"" "$work/demo" || { echo "deb_install: no version $version in the demo's reports"; exit 1; }
 cmake -DSOURCE_DIR="$source/examples/consumer" -DWORK_DIR="$work/consumer" -DPREFIX=/usr \
   -P "$source/tests/consumer_project.cmake"
