@@ -10,7 +10,7 @@ find_package(spdlog REQUIRED)
 
 add_library(sqe_cli_library STATIC run.cpp run_options.cpp run_file.cpp report.cpp command_run.cpp iteration_options.cpp deform_command.cpp parametrize_command.cpp
   render_command.cpp figure_options.cpp demo_command.cpp check_command.cpp mesh_quality_options.cpp progress.cpp input_mesh.cpp
-  flow_command.cpp select_command.cpp registry_commands.cpp version.cpp)
+  flow_command.cpp select_command.cpp registry_commands.cpp version.cpp allocator_policy.cpp)
 add_library(sqe::cli ALIAS sqe_cli_library)
 target_include_directories(sqe_cli_library PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 if(TARGET CLI11::CLI11)

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "allocator_policy.h"
 #include "progress.h"
 #include "run_file.h"
 #include "sqe/errors.h"
@@ -209,6 +210,7 @@ void RunOptions::resolve() {
   }
   if (verbose_ && quiet_) throw UsageError("--verbose and --quiet exclude each other");
   spdlog::set_level(verbose_ ? spdlog::level::debug : quiet_ ? spdlog::level::warn : spdlog::level::info);
+  spdlog::debug("allocator: {}", allocator_policy_note());
   if (!(std::isfinite(time_limit_) && time_limit_ >= 0))
     throw UsageError(fmt::format("--time-limit needs a finite number of seconds >= 0, got {}", time_limit_));
   if (command_) set_time_limit(time_limit_);  // a run built in code keeps its program's limit

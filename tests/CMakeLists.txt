@@ -121,6 +121,7 @@ if(TARGET sqe_cli)
     test_cli_flow.cpp
     test_cli_beta_normalization.cpp
     test_cli_version.cpp
+    test_cli_allocator.cpp
     test_beta_search.cpp
     test_per_vertex.cpp
     test_volume.cpp

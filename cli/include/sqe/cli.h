@@ -9,4 +9,12 @@ namespace sqe::cli {
 /// input or a failed solve, 2 a usage error. Messages go to stderr, results to stdout.
 int run(int argc, char** argv);
 
+/// The allocator policy of a program that builds large arrays once (cli/allocator_policy.cpp):
+/// unless GLIBC_TUNABLES already names glibc.malloc.hugetlb or SQE_ALLOCATOR=default, runs this
+/// program again (execv of /proc/self/exe, same arguments) with glibc's malloc told to back its
+/// memory with transparent huge pages and to keep what is freed. Call it first in main(); it
+/// returns (doing nothing) when it did not re-run: for `--help` / `--version` (arguments starting
+/// with '-'), under a sanitizer, or when the exec fails. Results do not depend on it.
+void use_large_array_allocator(int argc, char** argv);
+
 }  // namespace sqe::cli

@@ -1,0 +1,11 @@
+#pragma once
+// What use_large_array_allocator (sqe/cli.h) did for this process, for the --verbose notes.
+#include <string>
+
+namespace sqe::cli {
+
+/// "huge pages: ..." when this process runs with the policy's malloc tunables, else which
+/// allocator settings it has and why (SQE_ALLOCATOR, the user's own GLIBC_TUNABLES).
+std::string allocator_policy_note();
+
+}  // namespace sqe::cli

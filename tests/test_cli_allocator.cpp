@@ -1,0 +1,55 @@
+// The program's allocator policy (use_large_array_allocator, sqe/cli.h): `sqe` runs itself again
+// with glibc's malloc on transparent huge pages, says so under --verbose, leaves a user's own
+// GLIBC_TUNABLES alone, and writes the same bytes either way.
+#include <fstream>
+
+#include "sqe/io/mesh_io.h"
+#include "test_cli_support.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+const char* const kPolicyNote = "allocator: malloc on transparent huge pages, freed memory kept";
+
+/// `sqe deform` of a 60 x 30 grid at beta 0.4 on 2 threads with `environment` before the
+/// program; returns the run and the output mesh's bytes.
+std::pair<CliRun, std::string> deform_grid(const std::string& environment, const std::string& name) {
+  const std::string mesh = test::temp_path("allocator_grid.obj");
+  const std::string handles = test::temp_path("allocator_handles.txt");
+  write_obj(mesh, planar_grid(60, 30, 2.0, 1.0));
+  std::ofstream(handles) << "0 0 0\n60 2 0.5\n1890 0 1.2\n";
+  const std::string out = test::temp_path(name + ".obj");
+  std::remove(out.c_str());
+  const CliRun run = run_shell(environment + " " SQE_CLI_PATH " deform " + mesh + " --handles " + handles +
+                               " --energy arap --iterations 5 --beta 0.4 --threads 2 --verbose --out " + out);
+  return {run, read_text(out)};
+}
+
+TEST(CliAllocator, RunsOnHugePagesAndWritesTheSameBytesAsGlibcsDefaults) {
+  const auto [policy, policy_bytes] = deform_grid("env -u GLIBC_TUNABLES -u SQE_ALLOCATOR", "allocator_policy");
+  ASSERT_EQ(policy.exit_code, 0) << policy.output;
+  const auto [plain, plain_bytes] = deform_grid("env -u GLIBC_TUNABLES SQE_ALLOCATOR=default", "allocator_default");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  ASSERT_FALSE(policy_bytes.empty());
+  EXPECT_EQ(policy_bytes, plain_bytes) << "the allocator changed the result";
+  EXPECT_NE(plain.output.find("allocator: glibc's defaults (SQE_ALLOCATOR=default)"), std::string::npos) << plain.output;
+  if (policy.output.find("allocator: the sanitizer's") != std::string::npos)
+    GTEST_SKIP() << "a sanitizer build keeps the sanitizer's allocator";
+  EXPECT_NE(policy.output.find(kPolicyNote), std::string::npos) << policy.output;
+  EXPECT_NE(policy.output.find("glibc.malloc.hugetlb=1"), std::string::npos) << policy.output;
+}
+
+TEST(CliAllocator, AUsersOwnHugePageTunableIsLeftAsItIs) {
+  const auto [run, bytes] = deform_grid("env GLIBC_TUNABLES=glibc.malloc.hugetlb=0", "allocator_user");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_FALSE(bytes.empty());
+  EXPECT_EQ(run.output.find(kPolicyNote), std::string::npos) << run.output;
+  if (run.output.find("allocator: the sanitizer's") == std::string::npos) {
+    EXPECT_NE(run.output.find("allocator: glibc's, as GLIBC_TUNABLES=glibc.malloc.hugetlb=0 sets it"), std::string::npos)
+        << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace sqe
