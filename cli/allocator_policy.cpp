@@ -39,15 +39,17 @@ constexpr const char* kTunables =
 
 void use_large_array_allocator(int argc, char** argv) {
   if (kSanitized || argc < 2 || !argv || !argv[1] || argv[1][0] == '-') return;
-  const char* policy = std::getenv("SQE_ALLOCATOR");
-  if (policy && std::strcmp(policy, "default") == 0) return;
+  // Set by the first run for the second (and any sqe it starts): never more than one exec, even
+  // where the loader drops GLIBC_TUNABLES.
+  if (std::getenv("SQE_ALLOCATOR")) return;
   const char* current = std::getenv("GLIBC_TUNABLES");
   const std::string before = current ? current : "";
   if (before.find("glibc.malloc.hugetlb") != std::string::npos) return;  // set: by us, or the user's choice
   const std::string tunables = before.empty() ? kTunables : before + ":" + kTunables;
-  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0 || setenv("SQE_ALLOCATOR", "huge-pages", 1) != 0) return;
   execv("/proc/self/exe", argv);
   // Not re-run (no /proc, say): go on with the default allocator and the environment as it was.
+  unsetenv("SQE_ALLOCATOR");
   if (current)
     setenv("GLIBC_TUNABLES", before.c_str(), 1);
   else

@@ -10,9 +10,10 @@ namespace sqe::cli {
 int run(int argc, char** argv);
 
 /// The allocator policy of a program that builds large arrays once (cli/allocator_policy.cpp):
-/// unless GLIBC_TUNABLES already names glibc.malloc.hugetlb or SQE_ALLOCATOR=default, runs this
-/// program again (execv of /proc/self/exe, same arguments) with glibc's malloc told to back its
-/// memory with transparent huge pages and to keep what is freed. Call it first in main(); it
+/// unless GLIBC_TUNABLES already names glibc.malloc.hugetlb or SQE_ALLOCATOR is set (=default:
+/// glibc's defaults; the second run has it =huge-pages), runs this program again (execv of
+/// /proc/self/exe, same arguments) with glibc's malloc told to back its memory with transparent
+/// huge pages and to keep what is freed. Call it first in main(); it
 /// returns (doing nothing) when it did not re-run: for `--help` / `--version` (arguments starting
 /// with '-'), under a sanitizer, or when the exec fails. Results do not depend on it.
 void use_large_array_allocator(int argc, char** argv);
