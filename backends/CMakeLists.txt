@@ -5,6 +5,9 @@ sqe_add_component(backends
   src/ldlt_solver.cpp
   src/cg_solver.cpp)
 target_link_libraries(sqe_backends PUBLIC sqe::solve)
+# petsc/src/petsc_module.h: the petsc solver's config keys (every build) and the module's entry.
+target_include_directories(sqe_backends PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/petsc/src")
+sqe_add_version(sqe_backends)
 if(SQE_WITH_CHOLMOD)
   target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp src/cholmod_bisected.cpp src/cholmod_support.cpp)
   target_link_libraries(sqe_backends PRIVATE SuiteSparse::CHOLMOD)
@@ -27,9 +30,8 @@ if(SQE_WITH_PETSC)
     # Shared: a module loaded on first use, from the folder libsqe_backends is in (built there
     # too), so that a process that does not solve with petsc does not load PETSc and MPI.
     add_dependencies(sqe_backends sqe_backend_petsc)
-    set_target_properties(sqe_backend_petsc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_target_properties(sqe_backend_petsc PROPERTIES LIBRARY_OUTPUT_DIRECTORY "$<TARGET_FILE_DIR:sqe_backends>")
     target_sources(sqe_backends PRIVATE src/petsc_module_loader.cpp)
-    target_include_directories(sqe_backends PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/petsc/include)
     target_compile_definitions(sqe_backends PRIVATE "SQE_PETSC_MODULE_FILE=\"$<TARGET_SONAME_FILE_NAME:sqe_backend_petsc>\"")
     target_link_libraries(sqe_backends PRIVATE ${CMAKE_DL_LIBS})
   else()

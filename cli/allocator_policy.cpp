@@ -3,6 +3,7 @@
 // factor, each once). glibc's malloc returns large blocks to the kernel when they are freed
 // and takes fresh pages for the next, so a run faults in its working set several times over.
 // glibc reads its malloc tunables only when a process starts, hence the exec.
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -37,17 +38,20 @@ constexpr const char* kTunables =
 
 }  // namespace
 
-void use_large_array_allocator(int argc, char** argv) {
+void rerun_with_huge_page_allocator(int argc, char** argv) {
   if (kSanitized || argc < 2 || !argv || !argv[1] || argv[1][0] == '-') return;
+  // Started as `ld.so sqe ...` (no interpreter base): /proc/self/exe is the loader, not sqe.
+  if (getauxval(AT_BASE) == 0) return;
   // Set by the first run for the second (and any sqe it starts): never more than one exec, even
   // where the loader drops GLIBC_TUNABLES.
   if (std::getenv("SQE_ALLOCATOR")) return;
   const char* current = std::getenv("GLIBC_TUNABLES");
   const std::string before = current ? current : "";
   if (before.find("glibc.malloc.hugetlb") != std::string::npos) return;  // set: by us, or the user's choice
-  const std::string tunables = before.empty() ? kTunables : before + ":" + kTunables;
-  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0 || setenv("SQE_ALLOCATOR", "huge-pages", 1) != 0) return;
-  execv("/proc/self/exe", argv);
+  // Ours first: glibc applies the entries in order, so the user's own malloc tunables win.
+  const std::string tunables = before.empty() ? kTunables : std::string(kTunables) + ":" + before;
+  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) == 0 && setenv("SQE_ALLOCATOR", "huge-pages", 1) == 0)
+    execv("/proc/self/exe", argv);
   // Not re-run (no /proc, say): go on with the default allocator and the environment as it was.
   unsetenv("SQE_ALLOCATOR");
   if (current)
@@ -65,6 +69,7 @@ std::string allocator_policy_note() {
   if (kSanitized) return "the sanitizer's";
   const char* policy = std::getenv("SQE_ALLOCATOR");
   if (policy && std::strcmp(policy, "default") == 0) return "glibc's defaults (SQE_ALLOCATOR=default)";
+  if (policy) return std::string("glibc's defaults (SQE_ALLOCATOR=") + policy + " and GLIBC_TUNABLES without the policy's)";
   if (!current.empty()) return "glibc's, as GLIBC_TUNABLES=" + current + " sets it";
   return "glibc's defaults";
 }

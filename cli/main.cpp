@@ -2,6 +2,6 @@
 #include "sqe/cli.h"
 
 int main(int argc, char** argv) {
-  sqe::cli::use_large_array_allocator(argc, argv);
+  sqe::cli::rerun_with_huge_page_allocator(argc, argv);
   return sqe::cli::run(argc, argv);
 }

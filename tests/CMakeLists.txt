@@ -49,6 +49,11 @@ sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
   test_petsc_backend.cpp
   test_petsc_shares.cpp)
 
+# With PETSc the petsc tests fail, not skip, when its solver cannot be made (a module not found).
+if(SQE_WITH_PETSC)
+  set_source_files_properties(test_petsc_backend.cpp PROPERTIES COMPILE_DEFINITIONS SQE_TESTS_WITH_PETSC)
+endif()
+
 sqe_test_program(sqe_energy_tests LINKS sqe::energies SOURCES
   test_rotation_fit.cpp)
 

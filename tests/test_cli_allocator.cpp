@@ -1,4 +1,4 @@
-// The program's allocator policy (use_large_array_allocator, sqe/cli.h): `sqe` runs itself again
+// The program's allocator policy (rerun_with_huge_page_allocator, sqe/cli.h): `sqe` runs itself again
 // with glibc's malloc on transparent huge pages, says so under --verbose, leaves a user's own
 // GLIBC_TUNABLES alone, and writes the same bytes either way.
 #include <fstream>
@@ -33,15 +33,15 @@ TEST(CliAllocator, RunsOnHugePagesAndWritesTheSameBytesAsGlibcsDefaults) {
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   ASSERT_FALSE(policy_bytes.empty());
   EXPECT_EQ(policy_bytes, plain_bytes) << "the allocator changed the result";
-  EXPECT_NE(plain.output.find("allocator: glibc's defaults (SQE_ALLOCATOR=default)"), std::string::npos) << plain.output;
   if (policy.output.find("allocator: the sanitizer's") != std::string::npos)
     GTEST_SKIP() << "a sanitizer build keeps the sanitizer's allocator";
+  EXPECT_NE(plain.output.find("allocator: glibc's defaults (SQE_ALLOCATOR=default)"), std::string::npos) << plain.output;
   EXPECT_NE(policy.output.find(kPolicyNote), std::string::npos) << policy.output;
   EXPECT_NE(policy.output.find("glibc.malloc.hugetlb=1"), std::string::npos) << policy.output;
 }
 
 TEST(CliAllocator, AUsersOwnHugePageTunableIsLeftAsItIs) {
-  const auto [run, bytes] = deform_grid("env GLIBC_TUNABLES=glibc.malloc.hugetlb=0", "allocator_user");
+  const auto [run, bytes] = deform_grid("env -u SQE_ALLOCATOR GLIBC_TUNABLES=glibc.malloc.hugetlb=0", "allocator_user");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_FALSE(bytes.empty());
   EXPECT_EQ(run.output.find(kPolicyNote), std::string::npos) << run.output;
@@ -49,6 +49,30 @@ TEST(CliAllocator, AUsersOwnHugePageTunableIsLeftAsItIs) {
     EXPECT_NE(run.output.find("allocator: glibc's, as GLIBC_TUNABLES=glibc.malloc.hugetlb=0 sets it"), std::string::npos)
         << run.output;
   }
+}
+
+TEST(CliAllocator, RunsAgainAtMostOnce) {
+  // SQE_ALLOCATOR is what the first run leaves for the second: with it set and no tunables (a
+  // loader that dropped them), the program runs as it is rather than once more.
+  const auto [run, bytes] = deform_grid("env -u GLIBC_TUNABLES SQE_ALLOCATOR=huge-pages", "allocator_once");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_FALSE(bytes.empty());
+  EXPECT_EQ(run.output.find(kPolicyNote), std::string::npos) << run.output;
+  if (run.output.find("allocator: the sanitizer's") == std::string::npos) {
+    EXPECT_NE(run.output.find("allocator: glibc's defaults (SQE_ALLOCATOR=huge-pages and GLIBC_TUNABLES without"),
+              std::string::npos)
+        << run.output;
+  }
+}
+
+TEST(CliAllocator, TheUsersOwnMallocTunablesWinOverThePolicys) {
+  const auto [run, bytes] =
+      deform_grid("env -u SQE_ALLOCATOR GLIBC_TUNABLES=glibc.malloc.top_pad=4096", "allocator_user_pad");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_FALSE(bytes.empty());
+  if (run.output.find("allocator: the sanitizer's") != std::string::npos) GTEST_SKIP() << "a sanitizer build";
+  // glibc applies the entries in order: the user's, after the policy's, decides.
+  EXPECT_NE(run.output.find("glibc.malloc.top_pad=67108864:glibc.malloc.top_pad=4096"), std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -242,12 +242,12 @@ TEST(NewReadersHostile, RefusalsNameTheFileAndTheLineOrByte) {
                   "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray>\n"
                   "<DataArray type=\"Float64\" Name=\"types\" format=\"ascii\">2.5</DataArray></Cells>\n"
                   "</Piece></UnstructuredGrid>\n</VTKFile>\n");
-  EXPECT_EQ(read_error(type), type + ":6: cell 0 has type 2.500000, not a VTK cell type");
+  EXPECT_EQ(read_error(type), type + ":6: cell 0 has type 2.5, not a VTK cell type");
   std::ifstream type_file(type);
   std::string huge_type((std::istreambuf_iterator<char>(type_file)), std::istreambuf_iterator<char>());
   huge_type.replace(huge_type.find(">2.5<"), 5, ">1e9<");
   const std::string huge_path = write_temp("huge_type.vtu", huge_type);
-  EXPECT_EQ(read_error(huge_path), huge_path + ":6: cell 0 has type 1000000000.000000, not a VTK cell type");
+  EXPECT_EQ(read_error(huge_path), huge_path + ":6: cell 0 has type 1e+09, not a VTK cell type");
   const std::string stl = write_temp("bad.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 nan\n");
   EXPECT_EQ(read_error(stl), stl + ":5: non-finite coordinate 'nan'");
 }

@@ -46,10 +46,14 @@ class PetscBackend : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string error = make_error("petsc");
+#ifdef SQE_TESTS_WITH_PETSC
+    ASSERT_EQ(error, "") << "sqe was built with PETSc: its module must load";
+#else
     if (!error.empty()) {
       EXPECT_NE(error.find("solver 'petsc' is not available"), std::string::npos) << error;
       GTEST_SKIP() << error;
     }
+#endif
   }
 };
 
@@ -65,10 +69,14 @@ bool petsc_is_loaded() {
 TEST(PetscModule, LoadsPetscOnlyWhenAPetscSolverIsMade) {
   if (petsc_is_loaded()) GTEST_SKIP() << "PETSc is linked into this program or an earlier test in this process loaded it";
   EXPECT_FALSE(linear_solver_names().empty());
-  make_linear_solver(parse_solver_config("cholmod"));
+  make_linear_solver(parse_solver_config("ldlt"));
   EXPECT_FALSE(petsc_is_loaded()) << "another solver loaded PETSc";
   const std::string error = make_error("petsc");
+#ifdef SQE_TESTS_WITH_PETSC
+  ASSERT_EQ(error, "") << "sqe was built with PETSc";
+#else
   if (!error.empty()) GTEST_SKIP() << error;
+#endif
   EXPECT_TRUE(petsc_is_loaded());
   const std::string partitioner = element_partitioner("petsc").name;
   EXPECT_TRUE(partitioner == "ptscotch" || partitioner == "parmetis" || partitioner.empty())

@@ -7,6 +7,7 @@
 #include "solvers.h"
 #include "sqe/element_partitioner.h"
 #include "sqe/errors.h"
+#include "petsc_module.h"  // the petsc config keys, in every build
 #if defined(SQE_PETSC_MODULE_FILE)
 #include "petsc_module_loader.h"
 #elif defined(SQE_WITH_PETSC)
@@ -14,12 +15,6 @@
 #endif
 
 namespace sqe {
-
-namespace {
-/// The petsc solver's config keys (sqe/backends/petsc_solver.h), known without loading it. A
-/// function: the registration may run in another file's static initialisation, before this one's.
-std::vector<std::string> petsc_keys() { return {"direct", "ordering", "ksp", "pc", "rtol", "block"}; }
-}  // namespace
 
 const std::vector<std::string>& cholmod_orderings() {
   static const std::vector<std::string> names = {"auto", "default", "amd", "metis", "nesdis"};
@@ -45,10 +40,10 @@ bool register_builtin_solvers() {
 #endif
     register_linear_solver("cg", make_cg_solver);
 #if defined(SQE_PETSC_MODULE_FILE)
-    // Loaded when first asked for (sqe/backends/petsc_module.h): its partitioner, named by what
-    // this PETSc has, is declared then; until then one that loads the module and asks it.
+    // Loaded when first asked for (petsc_module_loader.h): its partitioner, named by what this
+    // PETSc has, is declared then; until then one that loads the module and asks it.
     register_linear_solver("petsc", [](const SolverOptions& options) { return petsc_backend_module().make_solver(options); },
-                           petsc_keys());
+                           petsc_config_keys());
     set_linear_solver_processes("petsc", [] { return petsc_backend_module().processes(); });
     set_element_partitioner("petsc", {"petsc", [](const DualGraph& graph, int parts) {
                                         const ElementPartitioner loaded = petsc_backend_module().partitioner();
@@ -62,7 +57,7 @@ bool register_builtin_solvers() {
 #else
     register_linear_solver("petsc", [](const SolverOptions&) -> std::unique_ptr<LinearSolver> {
       throw InvalidArgument("solver 'petsc' is not available: sqe was built without PETSc (SQE_WITH_PETSC=OFF or PETSc not found)");
-    }, petsc_keys());
+    }, petsc_config_keys());
 #endif
   });
   return true;

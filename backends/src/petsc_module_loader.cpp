@@ -5,16 +5,19 @@
 #include <mutex>
 #include <string>
 
-#include "sqe/backends/builtin_solvers.h"
 #include "sqe/errors.h"
+#include "sqe/version.h"
 
 namespace sqe {
 namespace {
 
-/// The folder of the shared library this function is in ("" when dladdr cannot say).
+/// The address dladdr looks up: this file's own, so that no other object can interpose it.
+const char kHere = 0;
+
+/// The folder of the shared library this file is in ("" when dladdr cannot say).
 std::string own_folder() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&register_builtin_solvers), &info) == 0 || !info.dli_fname) return "";
+  if (dladdr(&kHere, &info) == 0 || !info.dli_fname) return "";
   const std::string path = info.dli_fname;
   const size_t slash = path.rfind('/');
   return slash == std::string::npos ? "" : path.substr(0, slash + 1);
@@ -32,10 +35,11 @@ const PetscBackendModule* load_module() {
   using Entry = const PetscBackendModule* (*)();
   const auto entry = reinterpret_cast<Entry>(dlsym(handle, "sqe_petsc_backend_module"));
   const PetscBackendModule* module = entry ? entry() : nullptr;
-  if (!module || module->version != kPetscBackendModuleVersion || !module->make_solver || !module->processes ||
+  if (!module || module->layout != kPetscBackendModuleLayout || !module->version ||
+      std::string(module->version) != SQE_VERSION_STRING || !module->make_solver || !module->processes ||
       !module->partitioner)
-    throw InvalidArgument("solver 'petsc' is not available: " + path +
-                          " is not the petsc module of this sqe build (reinstall sqe)");
+    throw InvalidArgument("solver 'petsc' is not available: " + path + " is not the petsc module of sqe " +
+                          SQE_VERSION_STRING + " (reinstall sqe)");
   return module;
 }
 

@@ -28,6 +28,9 @@ PARTS = {
     "sqe": ("framework", ["core", "io", "backends", "energies", "apps", "render"]),
 }
 
+# Generated in the build folder (cmake/sqeVersion.cmake), for any part that adds it.
+GENERATED = {"sqe/version.h"}
+
 INCLUDE = re.compile(r'^\s*#\s*include\s+[<"](sqe/[^">]+)[">]')
 
 
@@ -63,6 +66,8 @@ def main():
                 if not match:
                     continue
                 header = match.group(1)
+                if header in GENERATED:
+                    continue
                 where = f"{path.relative_to(root)}:{number}"
                 if header not in owner:
                     problems.append(f"{where}: {header} is in no part")

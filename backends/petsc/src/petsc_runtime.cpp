@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "petsc_module.h"
 #include "sqe/backends/petsc_solver.h"
 #include "sqe/errors.h"
 
@@ -84,10 +85,7 @@ SolverProcesses petsc_processes() {
   return started_processes;
 }
 
-const std::vector<std::string>& petsc_option_keys() {
-  static const std::vector<std::string> keys = {"direct", "ordering", "ksp", "pc", "rtol", "block"};
-  return keys;
-}
+const std::vector<std::string>& petsc_option_keys() { return petsc_config_keys(); }
 
 std::vector<std::string> petsc_packages() {
   std::vector<std::string> packages;

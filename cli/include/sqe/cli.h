@@ -14,8 +14,10 @@ int run(int argc, char** argv);
 /// glibc's defaults; the second run has it =huge-pages), runs this program again (execv of
 /// /proc/self/exe, same arguments) with glibc's malloc told to back its memory with transparent
 /// huge pages and to keep what is freed. Call it first in main(); it
-/// returns (doing nothing) when it did not re-run: for `--help` / `--version` (arguments starting
-/// with '-'), under a sanitizer, or when the exec fails. Results do not depend on it.
-void use_large_array_allocator(int argc, char** argv);
+/// returns (doing nothing) when it did not re-run: for `--help` / `--version` (a first argument
+/// starting with '-'), under a sanitizer, when started through the dynamic loader, or when the
+/// exec fails. Results do not depend on it. Debuggers and valgrind see the exec: run them with
+/// SQE_ALLOCATOR=default.
+void rerun_with_huge_page_allocator(int argc, char** argv);
 
 }  // namespace sqe::cli

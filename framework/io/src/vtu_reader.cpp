@@ -64,10 +64,13 @@ class VtuReader {
       const XmlTag& offsets = array_named("Cells", "offsets");
       const XmlTag& types = array_named("Cells", "types");
       const std::vector<double> type_values = decode(types, cells, 1);
-      // VTK's cell types are small integers (1-255); anything else is not a cell type.
+      // VTK's cell types are integers in [0, 255] (a UInt8 array); anything else is not one.
       for (size_t c = 0; c < type_values.size(); ++c)
-        if (!(type_values[c] >= 0.0 && type_values[c] <= 255.0) || type_values[c] != std::floor(type_values[c]))
-          fail(types.content, "cell " + std::to_string(c) + " has type " + std::to_string(type_values[c]) + ", not a VTK cell type");
+        if (!(type_values[c] >= 0.0 && type_values[c] <= 255.0) || type_values[c] != std::floor(type_values[c])) {
+          std::ostringstream value;
+          value << type_values[c];
+          fail(types.content, "cell " + std::to_string(c) + " has type " + value.str() + ", not a VTK cell type");
+        }
       add_cells(content, connectivity, offsets, cells, points, [&](long long c) { return type_values[c]; });
     } else {  // PolyData: cells in the order Verts, Lines, Polys, Strips
       const std::pair<const char*, int> kinds[] = {{"Verts", kVtkVertex}, {"Lines", kVtkLine}, {"Polys", kVtkPolygon},
