@@ -201,18 +201,23 @@ TEST(CholmodSplit, ReportsWhatItCannotDo) {
   EXPECT_EQ(linear_solver_option_keys("cholmod"), (std::vector<std::string>{"ordering", "split"}));
 }
 
-// split=auto reads AMD's flops per unknown: an LSCM disk (a few thousand) is factorised whole
-// even above the 50 000 unknowns the split starts from, so its bits are split=never's.
-TEST(CholmodSplit, AutoFactorisesALscmDiskWhole) {
+// split=auto splits from 50 000 unknowns on, whatever the factor's flops: an LSCM disk of
+// 51 838 free unknowns gets split=always's bits, one of 45 598 split=never's.
+TEST(CholmodSplit, AutoSplitsFromFiftyThousandUnknowns) {
   if (!has_cholmod()) GTEST_SKIP() << "no cholmod backend in this build";
-  const Mesh disk = curved_patch(160, 0.3);  // 25 921 vertices: 51 838 free unknowns
-  ParametrizeOptions options;
-  options.solver = parse_solver_config("cholmod");
-  const Eigen::MatrixXd automatic = parametrize(disk, nullptr, options).uv;
-  options.solver = parse_solver_config("cholmod:split=never");
-  const Eigen::MatrixXd whole = parametrize(disk, nullptr, options).uv;
-  ASSERT_EQ(automatic.rows(), disk.vertex_count());
-  EXPECT_EQ((automatic - whole).cwiseAbs().maxCoeff(), 0.0);
+  for (const auto& [cells, split] : {std::pair<int, bool>{160, true}, {150, false}}) {
+    const Mesh disk = curved_patch(cells, 0.3);  // (cells + 1)^2 vertices, two of them pinned
+    ParametrizeOptions options;
+    options.solver = parse_solver_config("cholmod");
+    const Eigen::MatrixXd automatic = parametrize(disk, nullptr, options).uv;
+    options.solver = parse_solver_config(split ? "cholmod:split=always" : "cholmod:split=never");
+    const Eigen::MatrixXd fixed = parametrize(disk, nullptr, options).uv;
+    ASSERT_EQ(automatic.rows(), disk.vertex_count());
+    EXPECT_EQ((automatic - fixed).cwiseAbs().maxCoeff(), 0.0) << cells;
+    options.solver = parse_solver_config(split ? "cholmod:split=never" : "cholmod:split=always");
+    const Eigen::MatrixXd other = parametrize(disk, nullptr, options).uv;
+    EXPECT_LT((automatic - other).cwiseAbs().maxCoeff(), 1e-8) << cells << ": the two factorisations agree to round-off";
+  }
 }
 
 // Each half's nested dissection calls METIS, whose random state is global: run at once, the

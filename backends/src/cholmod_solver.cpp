@@ -90,12 +90,9 @@ constexpr double kNestedDissectionFlopsPerUnknown = 6e4;
 
 /// split=auto splits the factorisation in two halves (cholmod_bisected.h) from this many
 /// unknowns on, when ordering is auto. Below it METIS's bisection costs about what the second
-/// thread saves (docs/benchmarks.md).
+/// thread saves (docs/benchmarks.md). The choice reads the size alone: on an idle machine the
+/// split wins on every system measured, on a loaded one it loses a little (its extra CPU).
 constexpr Eigen::Index kSplitFromUnknowns = 50000;
-/// ... and only when AMD's factor of the whole costs this many flops per unknown or more: the
-/// bisection and the halves' analyses cost in proportion to the unknowns, the second thread
-/// saves in proportion to the flops (LSCM's disks, 4 000-24 000 flops per unknown, lose).
-constexpr double kSplitFromFlopsPerUnknown = 2.5e4;
 /// The largest separator split=auto takes: its dense blocks (S and the two T_k) take 24 s^2
 /// bytes; the separators of the meshes the benchmarks run are well below it (docs/benchmarks.md).
 constexpr Eigen::Index kLargestAutoSeparator = 4000;
@@ -148,21 +145,17 @@ class CholmodSolver final : public LinearSolver {
       return SolverStatus::failure("cholmod: split=always: " + why_not);
     }
     const FewerOpenMpThreads openmp;
+    // split=auto: the split for a large matrix (the choice depends on the matrix alone: the
+    // same bits for any thread count); the whole factorisation when the split declines.
+    if (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns) {
+      std::string why_not;
+      split_ = analyze_split(matrix, &why_not);
+      if (split_) return {};
+    }
     set_ordering(llt_.cholmod(), ordering_);
     llt_.analyze_and_keep(matrix);
     const double rows = static_cast<double>(matrix.rows());
     const cholmod_common& common = llt_.cholmod();
-    // split=auto: the split only for a large matrix whose AMD factor is costly enough per
-    // unknown (the choice depends on the matrix alone: the same bits for any thread count).
-    if (split_mode_ == "auto" && ordering_ == "auto" && llt_.info() == Eigen::Success &&
-        matrix.rows() >= kSplitFromUnknowns && common.fl >= kSplitFromFlopsPerUnknown * rows) {
-      std::string why_not;
-      split_ = analyze_split(matrix, &why_not);
-      if (split_) {
-        llt_.release();
-        return {};
-      }
-    }
     // "auto": nested dissection when AMD's factorisation would cost more than about 60 000
     // flops per unknown. Its analysis takes time in proportion to the unknowns (several times
     // AMD's), what it saves in proportion to the flops, so it pays only for dense enough
