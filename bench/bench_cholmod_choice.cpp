@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_disks.h"
 #include "sqe/sqe.h"
 
 namespace {
@@ -117,16 +118,7 @@ int main(int argc, char** argv) {
   std::printf("threads %d\n| mesh | unknowns | AMD flops / unknown | cholmod choice | analyse + factorise, wall (s) | CPU (s) | "
               "wall / best fixed |\n|---|---:|---:|---|---:|---:|---:|\n",
               sqe::active_thread_count());
-  if (argc <= 4) {
-    for (int n : {283, 566}) measure("cap " + std::to_string(n), sqe::curved_patch(n, 0.3), rounds);
-    return 0;
-  }
-  for (int i = 4; i < argc; ++i) {
-    sqe::Mesh surface = sqe::read_mesh(argv[i]).mesh;
-    for (int l = 0; l < levels; ++l) surface = sqe::subdivide_triangles(surface);
-    std::string name = argv[i];
-    name = name.substr(name.find_last_of('/') + 1) + (levels ? " L" + std::to_string(levels) : "");
-    measure(name, surface, rounds);
-  }
+  sqe::bench::for_each_disk(argc, argv, 4, levels,
+                            [&](const std::string& name, const sqe::Mesh& mesh) { measure(name, mesh, rounds); });
   return 0;
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_disks.h"
 #include "sqe/sqe.h"
 
 namespace {
@@ -143,16 +144,7 @@ int main(int argc, char** argv) {
   const int levels = argc > 2 ? std::max(0, std::atoi(argv[2])) : 0;
   std::printf("| mesh | triangles | factorised block | nnz | E, W_n (s) | E^T A_n E, elimination | analyse | "
               "factorise | solve | total |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  if (argc <= 3) {
-    for (int n : {283, 566}) measure("cap " + std::to_string(n), sqe::curved_patch(n, 0.3), rounds);
-    return 0;
-  }
-  for (int i = 3; i < argc; ++i) {
-    sqe::Mesh surface = sqe::read_mesh(argv[i]).mesh;
-    for (int l = 0; l < levels; ++l) surface = sqe::subdivide_triangles(surface);
-    std::string name = argv[i];
-    name = name.substr(name.find_last_of('/') + 1) + (levels ? " L" + std::to_string(levels) : "");
-    measure(name, surface, rounds);
-  }
+  sqe::bench::for_each_disk(argc, argv, 3, levels,
+                            [&](const std::string& name, const sqe::Mesh& mesh) { measure(name, mesh, rounds); });
   return 0;
 }
