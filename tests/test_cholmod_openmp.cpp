@@ -1,0 +1,82 @@
+// CHOLMOD's OpenMP regions under the cholmod backend: the regions that get one thread run as a
+// plain call (backends/src/openmp_inline_regions.cpp). Checked: the process's GOMP_parallel is
+// sqe's (the dynamic linker put it before libgomp's), and the factor has the same bits on one
+// thread (every region inline) as on two (the large supernodes' regions through libgomp), with
+// a residual a correct factorisation has.
+#include <dlfcn.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "sqe/linear_solver.h"
+#include "sqe/parallelism.h"
+#include "test_support.h"
+
+namespace sqe {
+namespace {
+
+bool has_cholmod() {
+  const auto names = linear_solver_names();
+  return std::find(names.begin(), names.end(), "cholmod") != names.end();
+}
+
+/// The 7-point Laplacian of an n^3 grid plus the identity: nested dissection's top separators
+/// are supernodes of n^2 columns, past CHOLMOD's thresholds for a parallel region.
+Eigen::SparseMatrix<double> grid_laplacian(int n) {
+  auto index = [n](int i, int j, int k) { return (k * n + j) * n + i; };
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int p = index(i, j, k);
+        entries.emplace_back(p, p, 7.0);
+        const int neighbours[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
+        for (const auto& q : neighbours)
+          if (q[0] < n && q[1] < n && q[2] < n) {
+            entries.emplace_back(p, index(q[0], q[1], q[2]), -1.0);
+            entries.emplace_back(index(q[0], q[1], q[2]), p, -1.0);
+          }
+      }
+  Eigen::SparseMatrix<double> A(n * n * n, n * n * n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+Eigen::MatrixXd solve_with_threads(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& b, int threads) {
+  const ThreadLimit limit(threads);
+  std::unique_ptr<LinearSolver> solver = make_linear_solver(parse_solver_config("cholmod:split=never"));
+  EXPECT_TRUE(solver->analyze(A).success);
+  EXPECT_TRUE(solver->factorize(A).success);
+  Eigen::MatrixXd x;
+  EXPECT_TRUE(solver->solve(b, x).success);
+  return x;
+}
+
+TEST(CholmodOpenMp, TheProcessEntersParallelRegionsThroughSqe) {
+  if (!has_cholmod()) GTEST_SKIP() << "this build has no cholmod backend";
+  void* entry = dlsym(RTLD_DEFAULT, "GOMP_parallel");
+  if (!entry) GTEST_SKIP() << "no OpenMP runtime in this process (the backend was built without OpenMP)";
+  Dl_info info{};
+  ASSERT_NE(dladdr(entry, &info), 0);
+  const std::string file = info.dli_fname ? info.dli_fname : "";
+  EXPECT_EQ(file.find("libgomp"), std::string::npos) << "GOMP_parallel resolves to " << file;
+}
+
+TEST(CholmodOpenMp, OneThreadAndTwoGiveTheSameFactor) {
+  if (!has_cholmod()) GTEST_SKIP() << "this build has no cholmod backend";
+  const Eigen::SparseMatrix<double> A = grid_laplacian(22);
+  Eigen::MatrixXd b(A.rows(), 2);
+  for (Eigen::Index r = 0; r < b.rows(); ++r) {
+    b(r, 0) = std::sin(0.37 * static_cast<double>(r));
+    b(r, 1) = 1.0 + static_cast<double>(r % 11);
+  }
+  const Eigen::MatrixXd one = solve_with_threads(A, b, 1);
+  const Eigen::MatrixXd two = solve_with_threads(A, b, 2);
+  EXPECT_TRUE(one == two) << "max difference " << (one - two).cwiseAbs().maxCoeff();
+  EXPECT_LT((A * one - b).norm() / b.norm(), 1e-13);
+}
+
+}  // namespace
+}  // namespace sqe
