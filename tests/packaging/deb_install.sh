@@ -31,7 +31,8 @@ done
 dpkg-deb -c "$runtime" >"$work/runtime.list"
 dpkg-deb -c "$dev" >"$work/dev.list"
 grep -q "/usr/bin/sqe$" "$work/runtime.list" || { echo "deb_install: no /usr/bin/sqe in $runtime"; exit 1; }
-for part in mesh operators solve backends energies io apps; do
+# /usr/bin/sqe is the launcher; the program (every command) is libsqe_program, which it loads.
+for part in mesh operators solve backends energies io apps program; do
   grep -q "/usr/lib/libsqe_$part.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no libsqe_$part in $runtime"; exit 1; }
 done
 # The petsc backend is a module the program loads from its library folder (not a link of it).
@@ -53,12 +54,14 @@ t2=$(date +%s.%N)
 
 # The installed program, its libraries from /usr, not from the build folder.
 env -u LD_LIBRARY_PATH /usr/bin/sqe --version
-for library in $(ldd /usr/bin/sqe | awk '/libsqe_/ { print $3 }'); do
+program_library=$(ls /usr/lib/libsqe_program.so.* | head -n 1)
+for library in $(ldd /usr/bin/sqe "$program_library" | awk '/libsqe_/ { print $3 }'); do
   case "$(readlink -f "$library")" in
     /usr/lib/*) ;;
     *) echo "deb_install: /usr/bin/sqe loads $library, not one of /usr/lib"; exit 1 ;;
   esac
 done
+ldd "$program_library" | grep -q "libsqe_apps" || { echo "deb_install: $program_library does not link the sqe parts"; exit 1; }
 (cd "$work" && /usr/bin/sqe demo --out-dir demo >"$work/demo.log" 2>&1) || { cat "$work/demo.log"; exit 1; }
 ls "$work/demo" | grep -q . || { echo "deb_install: sqe demo wrote nothing"; exit 1; }
 if [ -n "$petsc_module" ]; then
