@@ -1,8 +1,8 @@
-// CHOLMOD's OpenMP regions under the cholmod backend: the regions that get one thread run as a
-// plain call (backends/src/openmp_inline_regions.cpp). Checked: the process's GOMP_parallel is
-// sqe's (the dynamic linker put it before libgomp's), and the factor has the same bits on one
-// thread (every region inline) as on two (the large supernodes' regions through libgomp), with
-// a residual a correct factorisation has.
+// CHOLMOD's OpenMP regions under the cholmod backend run as a plain call on the calling thread
+// (backends/src/openmp_inline_regions.cpp). Checked: the process's GOMP_parallel is sqe's (the
+// dynamic linker put it before libgomp's), and a factorisation with supernodes large enough for
+// CHOLMOD's parallel loops solves to a residual a correct factor has, with the same bits on one
+// thread and on two.
 #include <dlfcn.h>
 
 #include <Eigen/Dense>

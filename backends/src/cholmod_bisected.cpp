@@ -100,7 +100,7 @@ std::unique_ptr<BisectedCholesky> BisectedCholesky::analyze(const Eigen::SparseM
   std::string why[2];
   bool ok[2] = {false, false};
   on_both_halves([&](int k) {
-    const FewerOpenMpThreads openmp(/*calling_thread_only=*/true);
+    const FewerOpenMpThreads openmp;
     ok[k] = split->analyze_half(split->halves_[k], matrix, part, k, nested_dissection_from, &why[k]);
   });
   for (int k = 0; k < 2; ++k)
@@ -265,7 +265,7 @@ SolverStatus BisectedCholesky::factorize(const Eigen::SparseMatrix<double>& matr
   bool ok[2] = {false, false};
   double low[2], high[2];
   on_both_halves([&](int k) {
-    const FewerOpenMpThreads openmp(/*calling_thread_only=*/true);
+    const FewerOpenMpThreads openmp;
     ok[k] = factorize_half(halves_[k], matrix.valuePtr(), low[k], high[k]);
   });
   const SolverStatus not_positive_definite = SolverStatus::failure(

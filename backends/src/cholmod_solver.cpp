@@ -144,7 +144,7 @@ class CholmodSolver final : public LinearSolver {
       if (split_) return {};
       return SolverStatus::failure("cholmod: split=always: " + why_not);
     }
-    const FewerOpenMpThreads openmp(/*calling_thread_only=*/active_thread_count() <= 1);
+    const FewerOpenMpThreads openmp;
     // split=auto: the split for a large matrix (the choice depends on the matrix alone: the
     // same bits for any thread count); the whole factorisation when the split declines.
     if (split_mode_ == "auto" && ordering_ == "auto" && matrix.rows() >= kSplitFromUnknowns) {
@@ -174,7 +174,7 @@ class CholmodSolver final : public LinearSolver {
       Eigen::SparseMatrix<double> copy;
       return split_->factorize(compressed(matrix, copy), options_);
     }
-    const FewerOpenMpThreads openmp(/*calling_thread_only=*/active_thread_count() <= 1);
+    const FewerOpenMpThreads openmp;
     llt_.factorize_supernodal(matrix);
     if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(

@@ -9,40 +9,34 @@
 namespace sqe {
 
 namespace detail {
-/// Guards alive on this thread that run OpenMP's one-thread regions inline (openmp_inline_regions.cpp).
+/// FewerOpenMpThreads guards alive on this thread (openmp_inline_regions.cpp reads it).
 extern thread_local int openmp_inline_depth;
-/// Of those, guards that run every region inline (the calling thread is the whole team).
-extern thread_local int openmp_calling_thread_only_depth;
 }  // namespace detail
 
-/// While alive, lets OpenMP give the calling thread's parallel regions fewer threads than they
-/// ask for (dynamic adjustment: no more than the idle cores). CHOLMOD's factorisation asks for
-/// CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) in its gather and scatter loops whatever the
-/// machine; on few cores beside oneTBB's workers the surplus threads spin and wait. Those loops
-/// write disjoint entries, so the factor has the same bits for any team size. The thread's
-/// setting is restored afterwards; the setting is per thread, so every thread that factorises
-/// makes its own.
+/// While alive, the OpenMP parallel regions this thread opens (CHOLMOD's) run as a plain call
+/// on it (openmp_inline_regions.cpp) instead of through libgomp. CHOLMOD's factorisation opens
+/// up to three per supernode, each a loop over one supernode's entries (zero it, map its rows,
+/// copy the matrix in), asking for CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) threads when
+/// the supernode is large and one otherwise; libgomp ends every region, even a team of one,
+/// with a futex wake (a system call), and a larger team with threads woken and waited for.
+/// The loops write disjoint entries: the factor has the same bits either way.
 ///
-/// Also, while alive, the regions that would get one thread (CHOLMOD's small supernodes, whose
-/// `if` clause is false; every region when `calling_thread_only`) run as a plain call on this
-/// thread instead of through libgomp's team of one, which ends each region in a futex wake
-/// (a system call; CHOLMOD opens up to three regions per supernode).
+/// Where libgomp's entry is found before sqe's (a process that loaded another OpenMP user
+/// first), the guard instead lets OpenMP give those regions no more threads than the idle
+/// cores (dynamic adjustment); the thread's setting is restored afterwards.
 class FewerOpenMpThreads {
  public:
 #ifdef SQE_CHOLMOD_OPENMP_API
-  explicit FewerOpenMpThreads(bool calling_thread_only)
-      : was_dynamic_(omp_get_dynamic()), calling_thread_only_(calling_thread_only) {
+  FewerOpenMpThreads() : was_dynamic_(omp_get_dynamic()) {
     omp_set_dynamic(1);
     ++detail::openmp_inline_depth;
-    detail::openmp_calling_thread_only_depth += calling_thread_only_;
   }
   ~FewerOpenMpThreads() {
-    detail::openmp_calling_thread_only_depth -= calling_thread_only_;
     --detail::openmp_inline_depth;
     omp_set_dynamic(was_dynamic_);
   }
 #else
-  explicit FewerOpenMpThreads(bool /*calling_thread_only*/) {}
+  FewerOpenMpThreads() = default;
 #endif
   FewerOpenMpThreads(const FewerOpenMpThreads&) = delete;
   FewerOpenMpThreads& operator=(const FewerOpenMpThreads&) = delete;
@@ -50,7 +44,6 @@ class FewerOpenMpThreads {
  private:
 #ifdef SQE_CHOLMOD_OPENMP_API
   int was_dynamic_;
-  int calling_thread_only_;
 #endif
 };
 

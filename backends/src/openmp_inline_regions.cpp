@@ -1,6 +1,6 @@
 // libgomp's entry to a parallel region, GOMP_parallel, defined here so that the regions CHOLMOD
-// opens under a FewerOpenMpThreads guard (cholmod_support.h) run as a plain call when they would
-// get one thread. Every other region, and every region outside such a guard, goes to libgomp.
+// opens under a FewerOpenMpThreads guard (cholmod_support.h) run as a plain call on the calling
+// thread. Every region outside such a guard goes to libgomp.
 //
 // A region run this way is what a team of one runs: omp_get_num_threads() is 1 and
 // omp_get_thread_num() 0 in it, worksharing loops give the calling thread every iteration and
@@ -16,7 +16,6 @@
 
 namespace sqe::detail {
 thread_local int openmp_inline_depth = 0;
-thread_local int openmp_calling_thread_only_depth = 0;
 }  // namespace sqe::detail
 
 namespace {
@@ -37,10 +36,7 @@ ParallelEntry libgomp_parallel() {
 
 /// `fn(data)` on `num_threads` threads (0: OpenMP's default), `flags` libgomp's (proc_bind).
 extern "C" void GOMP_parallel(void (*fn)(void*), void* data, unsigned num_threads, unsigned flags) {
-  using sqe::detail::openmp_calling_thread_only_depth;
-  using sqe::detail::openmp_inline_depth;
-  const bool inline_here = openmp_inline_depth > 0 && (num_threads == 1 || openmp_calling_thread_only_depth > 0);
-  const ParallelEntry libgomp = inline_here ? nullptr : libgomp_parallel();
+  const ParallelEntry libgomp = sqe::detail::openmp_inline_depth > 0 ? nullptr : libgomp_parallel();
   if (!libgomp) {
     fn(data);  // a team of one: also the only choice if no OpenMP runtime is loaded
     return;
