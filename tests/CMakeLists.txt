@@ -169,6 +169,9 @@ if(TARGET sqe::editor)
   sqe_test_program(sqe_editor_tests LINKS sqe::editor PkgConfig::SQE_TEST_HTTPLIB nlohmann_json::nlohmann_json SOURCES
     register_builtin_solvers.cpp
     test_editor.cpp)
+  if(TARGET sqe_editor_http)
+    add_dependencies(sqe_editor_tests sqe_editor_http)
+  endif()
   if(TARGET sqe_cli)
     target_sources(sqe_cli_tests PRIVATE test_cli_edit.cpp)
     find_program(SQE_NODE node)

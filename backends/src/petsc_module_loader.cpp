@@ -6,39 +6,28 @@
 #include <string>
 
 #include "sqe/errors.h"
+#include "sqe/loadable_module.h"
 #include "sqe/version.h"
 
 namespace sqe {
 namespace {
 
-/// The address dladdr looks up: this file's own, so that no other object can interpose it.
+/// The address the module's folder is found from: this file's own, so that no other object can
+/// interpose it.
 const char kHere = 0;
 
-/// The folder of the shared library this file is in ("" when dladdr cannot say).
-std::string own_folder() {
-  Dl_info info{};
-  if (dladdr(&kHere, &info) == 0 || !info.dli_fname) return "";
-  const std::string path = info.dli_fname;
-  const size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
 const PetscBackendModule* load_module() {
-  const std::string path = own_folder() + SQE_PETSC_MODULE_FILE;
+  std::string why;
   // RTLD_GLOBAL: Open MPI's own plug-ins, loaded later, resolve MPI's symbols globally.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
-  if (!handle) {
-    const char* why = dlerror();
-    throw InvalidArgument("solver 'petsc' is not available: its module " + path + " did not load (" +
-                          (why ? why : "no reason given") + ")");
-  }
+  void* handle = load_module_beside(&kHere, SQE_PETSC_MODULE_FILE, RTLD_NOW | RTLD_GLOBAL, why);
+  if (!handle) throw InvalidArgument("solver 'petsc' is not available: its module " + why);
   using Entry = const PetscBackendModule* (*)();
   const auto entry = reinterpret_cast<Entry>(dlsym(handle, "sqe_petsc_backend_module"));
   const PetscBackendModule* module = entry ? entry() : nullptr;
   if (!module || module->layout != kPetscBackendModuleLayout || !module->version ||
       std::string(module->version) != SQE_VERSION_STRING || !module->make_solver || !module->processes ||
       !module->partitioner)
-    throw InvalidArgument("solver 'petsc' is not available: " + path + " is not the petsc module of sqe " +
+    throw InvalidArgument(std::string("solver 'petsc' is not available: ") + SQE_PETSC_MODULE_FILE + " is not the petsc module of sqe " +
                           SQE_VERSION_STRING + " (reinstall sqe)");
   return module;
 }

@@ -20,12 +20,37 @@ find_package(Threads REQUIRED)
 sqe_add_component(editor
   src/handle_groups.cpp
   src/editor_session.cpp
-  src/editor_server.cpp
-  src/editor_assets.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/editor_assets.S)
-target_link_libraries(sqe_editor PUBLIC sqe::apps sqe::io PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+  src/editor_server.cpp)
+target_link_libraries(sqe_editor PUBLIC sqe::apps sqe::io PRIVATE Threads::Threads)
+sqe_add_version(sqe_editor)
+# The web server (cpp-httplib with OpenSSL and brotli, the page's files): in a shared build a
+# module beside libsqe_editor, loaded when the first server is made (src/editor_server.cpp), so
+# that a process that does not serve the page does not load them; linked in a static build.
+set(http_sources src/editor_http_server.cpp src/editor_assets.cpp ${CMAKE_CURRENT_BINARY_DIR}/editor_assets.S)
+if(BUILD_SHARED_LIBS)
+  add_library(sqe_editor_http SHARED ${http_sources})
+  target_link_libraries(sqe_editor_http PRIVATE sqe_editor PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_definitions(sqe_editor_http PRIVATE SQE_EDITOR_HTTP_MODULE)
+  sqe_add_version(sqe_editor_http)
+  target_compile_options(sqe_editor_http PRIVATE -Wall -Wextra -Wpedantic)
+  # As a part (sqeComponent.cmake): no undefined symbol, except under clang's sanitizers.
+  if(NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_FLAGS MATCHES "sanitize"))
+    target_link_options(sqe_editor_http PRIVATE LINKER:--no-undefined)
+  endif()
+  set_target_properties(sqe_editor_http PROPERTIES LIBRARY_OUTPUT_DIRECTORY "$<TARGET_FILE_DIR:sqe_editor>"
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  set_property(TARGET sqe_editor_http PROPERTY INSTALL_RPATH "$ORIGIN" ${CMAKE_INSTALL_RPATH})
+  target_compile_definitions(sqe_editor PRIVATE "SQE_EDITOR_HTTP_MODULE_FILE=\"$<TARGET_SONAME_FILE_NAME:sqe_editor_http>\"")
+  target_link_libraries(sqe_editor PRIVATE ${CMAKE_DL_LIBS})
+  install(TARGETS sqe_editor_http LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_SKIP)
+  set(http_target sqe_editor_http)
+else()
+  target_sources(sqe_editor PRIVATE ${http_sources})
+  target_link_libraries(sqe_editor PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+  set(http_target sqe_editor)
+endif()
 if(TARGET sqe::render)
-  target_link_libraries(sqe_editor PRIVATE sqe::render)
-  target_compile_definitions(sqe_editor PRIVATE SQE_EDITOR_WITH_RENDER)
+  target_link_libraries(${http_target} PRIVATE sqe::render)
+  target_compile_definitions(${http_target} PRIVATE SQE_EDITOR_WITH_RENDER)
 endif()
 set(SQE_WITH_EDITOR ON PARENT_SCOPE)

@@ -12,5 +12,6 @@ sqe_add_component(mesh
   src/handles.cpp
   src/handle_paths.cpp
   src/mesh_part.cpp
-  src/mesh_partition.cpp)
-target_link_libraries(sqe_mesh PUBLIC Eigen3::Eigen TBB::tbb)
+  src/mesh_partition.cpp
+  src/loadable_module.cpp)
+target_link_libraries(sqe_mesh PUBLIC Eigen3::Eigen TBB::tbb PRIVATE ${CMAKE_DL_LIBS})

@@ -41,6 +41,10 @@ if ls "$build"/backends/libsqe_backend_petsc.so.* >/dev/null 2>&1; then
   petsc_module=yes
   grep -q "/usr/lib/libsqe_backend_petsc.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no petsc module in $runtime"; exit 1; }
 fi
+# So is the editor's web server (cpp-httplib, OpenSSL), loaded by libsqe_editor.
+if ls "$build"/framework/editor/libsqe_editor_http.so.* >/dev/null 2>&1; then
+  grep -q "/usr/lib/libsqe_editor_http.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no editor server module in $runtime"; exit 1; }
+fi
 grep -q "/usr/include/sqe/version.h$" "$work/dev.list" || { echo "deb_install: no headers in $dev"; exit 1; }
 grep -q "/usr/lib/cmake/sqe/sqeConfig.cmake$" "$work/dev.list" || { echo "deb_install: no CMake package in $dev"; exit 1; }
 t1=$(date +%s.%N)

@@ -1,0 +1,24 @@
+#include "sqe/loadable_module.h"
+
+#include <dlfcn.h>
+
+namespace sqe {
+
+void* load_module_beside(const void* address, const std::string& file, int flags, std::string& error) {
+  std::string folder;
+  Dl_info info{};
+  if (dladdr(address, &info) != 0 && info.dli_fname) {
+    const std::string path = info.dli_fname;
+    const size_t slash = path.rfind('/');
+    if (slash != std::string::npos) folder = path.substr(0, slash + 1);
+  }
+  const std::string path = folder + file;
+  void* handle = dlopen(path.c_str(), flags);
+  if (!handle) {
+    const char* why = dlerror();
+    error = path + " did not load (" + (why ? why : "no reason given") + ")";
+  }
+  return handle;
+}
+
+}  // namespace sqe
