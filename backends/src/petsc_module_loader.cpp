@@ -19,11 +19,11 @@ const char kHere = 0;
 const PetscBackendModule* load_module() {
   std::string why;
   // RTLD_GLOBAL: Open MPI's own plug-ins, loaded later, resolve MPI's symbols globally.
-  void* handle = load_module_beside(&kHere, SQE_PETSC_MODULE_FILE, RTLD_NOW | RTLD_GLOBAL, why);
-  if (!handle) throw InvalidArgument("solver 'petsc' is not available: its module " + why);
   using Entry = const PetscBackendModule* (*)();
-  const auto entry = reinterpret_cast<Entry>(dlsym(handle, "sqe_petsc_backend_module"));
-  const PetscBackendModule* module = entry ? entry() : nullptr;
+  const auto entry = reinterpret_cast<Entry>(
+      load_module_entry(&kHere, SQE_PETSC_MODULE_FILE, RTLD_NOW | RTLD_GLOBAL, "sqe_petsc_backend_module", why));
+  if (!entry) throw InvalidArgument("solver 'petsc' is not available: its module " + why);
+  const PetscBackendModule* module = entry();
   if (!module || module->layout != kPetscBackendModuleLayout || !module->version ||
       std::string(module->version) != SQE_VERSION_STRING || !module->make_solver || !module->processes ||
       !module->partitioner)

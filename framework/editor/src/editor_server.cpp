@@ -30,11 +30,11 @@ const EditorHttpModule& http_module() {
   std::lock_guard<std::mutex> lock(mutex);
   if (module) return *module;
   std::string why;
-  void* handle = load_module_beside(&kHere, SQE_EDITOR_HTTP_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, why);
-  if (!handle) throw Error("sqe edit: the editor's web server is not available: its module " + why);
   using Entry = const EditorHttpModule* (*)();
-  const auto entry = reinterpret_cast<Entry>(dlsym(handle, "sqe_editor_http_module"));
-  const EditorHttpModule* loaded = entry ? entry() : nullptr;
+  const auto entry = reinterpret_cast<Entry>(
+      load_module_entry(&kHere, SQE_EDITOR_HTTP_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, "sqe_editor_http_module", why));
+  if (!entry) throw Error("sqe edit: the editor's web server is not available: its module " + why);
+  const EditorHttpModule* loaded = entry();
   if (!loaded || loaded->layout != kEditorHttpModuleLayout || !loaded->version ||
       std::string(loaded->version) != SQE_VERSION_STRING || !loaded->make)
     throw Error(std::string("sqe edit: ") + SQE_EDITOR_HTTP_MODULE_FILE + " is not the editor server of sqe " +

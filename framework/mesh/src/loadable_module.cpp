@@ -4,7 +4,7 @@
 
 namespace sqe {
 
-void* load_module_beside(const void* address, const std::string& file, int flags, std::string& error) {
+void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& error) {
   std::string folder;
   Dl_info info{};
   if (dladdr(address, &info) != 0 && info.dli_fname) {
@@ -17,8 +17,11 @@ void* load_module_beside(const void* address, const std::string& file, int flags
   if (!handle) {
     const char* why = dlerror();
     error = path + " did not load (" + (why ? why : "no reason given") + ")";
+    return nullptr;
   }
-  return handle;
+  void* symbol = dlsym(handle, entry);
+  if (!symbol) error = path + " has no " + entry;
+  return symbol;
 }
 
 }  // namespace sqe

@@ -6,9 +6,10 @@
 
 namespace sqe {
 
-/// dlopen(FOLDER + file, flags), FOLDER being the folder of the shared library (or program)
-/// that holds `address` (pass an object of the caller's own library, so that no other object
-/// can stand in for it). Returns the handle, or null with dlerror()'s reason in `error`.
-void* load_module_beside(const void* address, const std::string& file, int flags, std::string& error);
+/// The symbol `entry` of dlopen(FOLDER + file, flags), FOLDER being the folder of the shared
+/// library (or program) that holds `address` (pass an object of the caller's own library, so
+/// that no other object can stand in for it). Null, with the reason in `error`, when the module
+/// does not load or has no such symbol.
+void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& error);
 
 }  // namespace sqe
