@@ -50,6 +50,13 @@ sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
   test_petsc_backend.cpp
   test_petsc_shares.cpp)
 
+# CHOLMOD's OpenMP regions (test_cholmod_openmp.cpp) are checked with OpenMP in the test too.
+if(SQE_BACKENDS_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(sqe_backend_tests PRIVATE OpenMP::OpenMP_CXX)
+  set_source_files_properties(test_cholmod_openmp.cpp PROPERTIES COMPILE_DEFINITIONS SQE_TESTS_CHOLMOD_OPENMP)
+endif()
+
 # With PETSc the petsc tests fail, not skip, when its solver cannot be made (a module not found).
 if(SQE_WITH_PETSC)
   set_source_files_properties(test_petsc_backend.cpp PROPERTIES COMPILE_DEFINITIONS SQE_TESTS_WITH_PETSC)

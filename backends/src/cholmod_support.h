@@ -13,8 +13,9 @@ namespace detail {
 extern thread_local int openmp_inline_depth;
 }  // namespace detail
 
-/// While alive, the OpenMP parallel regions this thread opens (CHOLMOD's) run as a plain call
-/// on it (openmp_inline_regions.cpp) instead of through libgomp. CHOLMOD's factorisation opens
+/// While alive, the OpenMP parallel regions CHOLMOD's own code opens on this thread run as a
+/// plain call on it (openmp_inline_regions.cpp: not inside an OpenMP team, not the BLAS's)
+/// instead of through libgomp. CHOLMOD's factorisation opens
 /// up to three per supernode, each a loop over one supernode's entries (zero it, map its rows,
 /// copy the matrix in), asking for CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) threads when
 /// the supernode is large and one otherwise; libgomp ends every region, even a team of one,

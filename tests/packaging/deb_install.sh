@@ -37,6 +37,7 @@ for part in mesh operators solve backends energies io apps program; do
 done
 # The petsc backend is a module the program loads from its library folder (not a link of it).
 petsc_module=""
+editor_module=""
 if ls "$build"/backends/libsqe_backend_petsc.so.* >/dev/null 2>&1; then
   petsc_module=yes
   grep -q "/usr/lib/libsqe_backend_petsc.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no petsc module in $runtime"; exit 1; }
@@ -44,6 +45,7 @@ fi
 # So is the editor's web server (cpp-httplib, OpenSSL), loaded by libsqe_editor.
 if ls "$build"/framework/editor/libsqe_editor_http.so.* >/dev/null 2>&1; then
   grep -q "/usr/lib/libsqe_editor_http.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no editor server module in $runtime"; exit 1; }
+  editor_module=yes
 fi
 grep -q "/usr/include/sqe/version.h$" "$work/dev.list" || { echo "deb_install: no headers in $dev"; exit 1; }
 grep -q "/usr/lib/cmake/sqe/sqeConfig.cmake$" "$work/dev.list" || { echo "deb_install: no CMake package in $dev"; exit 1; }
@@ -66,6 +68,11 @@ for library in $(ldd /usr/bin/sqe "$program_library" | awk '/libsqe_/ { print $3
   esac
 done
 ldd "$program_library" | grep -q "libsqe_apps" || { echo "deb_install: $program_library does not link the sqe parts"; exit 1; }
+# The installed modules load (their dependencies resolve from /usr) and have their entries.
+if [ -n "$editor_module" ]; then
+  python3 -c "import ctypes; ctypes.CDLL('/usr/lib/libsqe_editor_http.so.$version').sqe_editor_http_module" \
+    || { echo "deb_install: /usr/lib/libsqe_editor_http.so.$version does not load"; exit 1; }
+fi
 (cd "$work" && /usr/bin/sqe demo --out-dir demo >"$work/demo.log" 2>&1) || { cat "$work/demo.log"; exit 1; }
 ls "$work/demo" | grep -q . || { echo "deb_install: sqe demo wrote nothing"; exit 1; }
 if [ -n "$petsc_module" ]; then

@@ -29,16 +29,16 @@ const EditorHttpModule& http_module() {
   static const EditorHttpModule* module = nullptr;
   std::lock_guard<std::mutex> lock(mutex);
   if (module) return *module;
-  std::string why;
+  std::string path, why;
   using Entry = const EditorHttpModule* (*)();
   const auto entry = reinterpret_cast<Entry>(
-      load_module_entry(&kHere, SQE_EDITOR_HTTP_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, "sqe_editor_http_module", why));
-  if (!entry) throw Error("sqe edit: the editor's web server is not available: its module " + why);
+      load_module_entry(&kHere, SQE_EDITOR_HTTP_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, "sqe_editor_http_module", path, why));
+  if (!entry) throw Error("the editor's web server is not available: its module " + why);
   const EditorHttpModule* loaded = entry();
   if (!loaded || loaded->layout != kEditorHttpModuleLayout || !loaded->version ||
       std::string(loaded->version) != SQE_VERSION_STRING || !loaded->make)
-    throw Error(std::string("sqe edit: ") + SQE_EDITOR_HTTP_MODULE_FILE + " is not the editor server of sqe " +
-                SQE_VERSION_STRING + " (reinstall sqe)");
+    throw Error("the editor's web server is not available: " + path + " is not the one of sqe " + SQE_VERSION_STRING +
+                " (reinstall sqe)");
   module = loaded;
   return *module;
 }

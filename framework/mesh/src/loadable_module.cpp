@@ -4,7 +4,8 @@
 
 namespace sqe {
 
-void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& error) {
+void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& path,
+                        std::string& error) {
   std::string folder;
   Dl_info info{};
   if (dladdr(address, &info) != 0 && info.dli_fname) {
@@ -12,7 +13,8 @@ void* load_module_entry(const void* address, const std::string& file, int flags,
     const size_t slash = path.rfind('/');
     if (slash != std::string::npos) folder = path.substr(0, slash + 1);
   }
-  const std::string path = folder + file;
+  path = folder + file;
+  dlerror();  // a reason left by an earlier call is not this one's
   void* handle = dlopen(path.c_str(), flags);
   if (!handle) {
     const char* why = dlerror();

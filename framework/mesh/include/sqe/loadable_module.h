@@ -8,8 +8,9 @@ namespace sqe {
 
 /// The symbol `entry` of dlopen(FOLDER + file, flags), FOLDER being the folder of the shared
 /// library (or program) that holds `address` (pass an object of the caller's own library, so
-/// that no other object can stand in for it). Null, with the reason in `error`, when the module
-/// does not load or has no such symbol.
-void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& error);
+/// that no other object can stand in for it); `path` is set to FOLDER + file. Null, with the
+/// reason in `error`, when the module does not load or has no such symbol.
+void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& path,
+                        std::string& error);
 
 }  // namespace sqe
