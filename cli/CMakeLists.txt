@@ -51,7 +51,9 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(sqe_cli_library PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_executable(sqe_cli launcher.cpp allocator_policy.cpp)
   target_include_directories(sqe_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_definitions(sqe_cli PRIVATE "SQE_PROGRAM_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:sqe_program>\"")
+  file(RELATIVE_PATH bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  target_compile_definitions(sqe_cli PRIVATE "SQE_PROGRAM_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:sqe_program>\""
+                                             "SQE_BIN_TO_LIB=\"${bin_to_lib}/\"")
   target_link_libraries(sqe_cli PRIVATE ${CMAKE_DL_LIBS})
   add_dependencies(sqe_cli sqe_program)
   # The build tree's launcher finds the program beside it; the installed one in the library folder.
