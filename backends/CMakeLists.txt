@@ -20,7 +20,7 @@ if(SQE_WITH_CHOLMOD)
   if(OpenMP_CXX_FOUND)
     target_link_libraries(sqe_backends PRIVATE OpenMP::OpenMP_CXX)
     target_compile_definitions(sqe_backends PRIVATE SQE_CHOLMOD_OPENMP_API)
-    # CHOLMOD's one-thread regions as plain calls under the guard (openmp_inline_regions.cpp).
+    # CHOLMOD's own OpenMP regions as plain calls under the guard (openmp_inline_regions.cpp).
     target_sources(sqe_backends PRIVATE src/openmp_inline_regions.cpp)
     target_link_libraries(sqe_backends PRIVATE ${CMAKE_DL_LIBS})
     set(SQE_BACKENDS_OPENMP ON CACHE INTERNAL "sqe::backends links OpenMP")

@@ -15,9 +15,8 @@ extern thread_local int openmp_inline_depth;
 
 /// While alive, the OpenMP parallel regions CHOLMOD's own code opens on this thread run as a
 /// plain call on it (openmp_inline_regions.cpp: not inside an OpenMP team, not the BLAS's)
-/// instead of through libgomp. CHOLMOD's factorisation opens
-/// up to three per supernode, each a loop over one supernode's entries (zero it, map its rows,
-/// copy the matrix in), asking for CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) threads when
+/// instead of through libgomp. CHOLMOD's factorisation opens up to three per supernode, each a
+/// loop over one supernode's entries (zero it, map its rows, copy the matrix in), asking for CHOLMOD_OMP_NUM_THREADS (4 in Debian's build) threads when
 /// the supernode is large and one otherwise; libgomp ends every region, even a team of one,
 /// with a futex wake (a system call), and a larger team with threads woken and waited for.
 /// The loops write disjoint entries: the factor has the same bits either way.
