@@ -42,12 +42,8 @@ if(BUILD_SHARED_LIBS)
   # `sqe` is a small launcher (libc and the allocator policy) that loads the program,
   # libsqe_program, after choosing the allocator: the one exec it may make then costs the load of
   # a small executable, not of the program's libraries (launcher.cpp).
-  add_library(sqe_program SHARED program.cpp)
+  sqe_add_module(sqe_program program.cpp)
   target_link_libraries(sqe_program PRIVATE sqe::cli)
-  target_compile_options(sqe_program PRIVATE -Wall -Wextra -Wpedantic)
-  set_target_properties(sqe_program PROPERTIES
-    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-  set_property(TARGET sqe_program PROPERTY INSTALL_RPATH "$ORIGIN" ${CMAKE_INSTALL_RPATH})
   set_target_properties(sqe_cli_library PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_executable(sqe_cli launcher.cpp allocator_policy.cpp)
   target_include_directories(sqe_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -58,7 +54,6 @@ if(BUILD_SHARED_LIBS)
   add_dependencies(sqe_cli sqe_program)
   # The build tree's launcher finds the program beside it; the installed one in the library folder.
   set_target_properties(sqe_cli PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:sqe_program>")
-  install(TARGETS sqe_program LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_SKIP)
 else()
   add_executable(sqe_cli main.cpp)
   target_link_libraries(sqe_cli PRIVATE sqe::cli)

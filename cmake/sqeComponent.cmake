@@ -5,28 +5,43 @@
 #
 # Install components: the shared library in "runtime", its namelink, a static library, the headers
 # and the CMake files in "dev" (the Debian packages sqe and sqe-dev, cmake/packaging.cmake).
-function(sqe_add_component name)
-  add_library(sqe_${name} ${ARGN})
-  add_library(sqe::${name} ALIAS sqe_${name})
+# _sqe_library_settings(TARGET): what every sqe library file has, a part's or a module's.
+function(_sqe_library_settings target)
   # VERSION names the file, SOVERSION the ABI: before 1.0 every minor version may break it
   # (sqeConfigVersion.cmake accepts the same minor version only).
-  set_target_properties(sqe_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   # An installed part finds the parts it links in its own folder (the library folder, or the
   # Python package that carries them): a part another part links privately (the petsc backend)
   # is not among the module's or the program's own dependencies.
-  set_property(TARGET sqe_${name} PROPERTY INSTALL_RPATH "$ORIGIN" ${CMAKE_INSTALL_RPATH})
-  target_include_directories(sqe_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_compile_features(sqe_${name} PUBLIC cxx_std_17)
-  target_compile_options(sqe_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  set_property(TARGET ${target} PROPERTY INSTALL_RPATH "$ORIGIN" ${CMAKE_INSTALL_RPATH})
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   # A shared part must name every part it uses (the dependencies point one way): an undefined
   # symbol fails its link instead of its consumers'. Not with clang's sanitizers, whose runtime
   # only the executables link.
   if(BUILD_SHARED_LIBS AND NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_FLAGS MATCHES "sanitize"))
-    target_link_options(sqe_${name} PRIVATE LINKER:--no-undefined)
+    target_link_options(${target} PRIVATE LINKER:--no-undefined)
   endif()
+endfunction()
+
+# sqe_add_module(TARGET SOURCES...): a shared library that another sqe library or the program
+# loads with dlopen (not linked, not exported, no headers): the settings of a part, installed in
+# "runtime" without a namelink.
+function(sqe_add_module target)
+  add_library(${target} SHARED ${ARGN})
+  _sqe_library_settings(${target})
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_SKIP)
+endfunction()
+
+function(sqe_add_component name)
+  add_library(sqe_${name} ${ARGN})
+  add_library(sqe::${name} ALIAS sqe_${name})
+  set_target_properties(sqe_${name} PROPERTIES EXPORT_NAME ${name})
+  _sqe_library_settings(sqe_${name})
+  target_include_directories(sqe_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(sqe_${name} PUBLIC cxx_std_17)
   install(TARGETS sqe_${name} EXPORT sqe-${name}-targets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
