@@ -27,4 +27,7 @@ set(SQE_WITH_EDITOR ${SQE_WITH_EDITOR} PARENT_SCOPE)
 sqe_add_interface_component(sqe sqe::core sqe::io sqe::backends sqe::energies sqe::apps)
 if(SQE_WITH_RENDER)
   target_link_libraries(sqe_sqe INTERFACE sqe::render)
+  if(TARGET sqe_render_cairo)
+    add_dependencies(sqe_sqe sqe_render_cairo)  # loaded by sqe::render, not linked
+  endif()
 endif()

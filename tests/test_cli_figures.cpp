@@ -113,6 +113,28 @@ TEST(FigureCli, DpiAndPanelSizeSetThePixels) {
   EXPECT_NE(tiny.output.find("too small"), std::string::npos) << tiny.output;
 }
 
+#ifdef SQE_TESTS_RENDER_MODULE
+// Cairo is the drawing module's: a run without a figure does not load it (nor the module), a run
+// with one does. The dynamic loader's own record of the files it opened (LD_DEBUG=files).
+TEST(FigureCli, CairoIsLoadedOnlyForAFigure) {
+  const std::string mesh = test::temp_path("fig_lazy_grid.obj"), handles = test::temp_path("fig_lazy_handles.txt");
+  write_obj(mesh, planar_grid(4, 2, 2.0, 1.0));
+  std::ofstream(handles) << "0 0 0\n14 2 1.5\n";
+  const std::string out = test::temp_path("fig_lazy_out.obj"), png = test::temp_path("fig_lazy.png");
+  const std::string deform = "deform " + mesh + " --handles " + handles + " --out " + out;
+  const CliRun plain = run_program("LD_DEBUG=files " SQE_CLI_PATH, deform);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  ASSERT_NE(plain.output.find("libsqe_program"), std::string::npos) << "no loader record:\n" << plain.output;
+  EXPECT_EQ(plain.output.find("libcairo"), std::string::npos) << plain.output;
+  EXPECT_EQ(plain.output.find("libsqe_render_cairo"), std::string::npos) << plain.output;
+  const CliRun figure = run_program("LD_DEBUG=files " SQE_CLI_PATH, deform + " --png " + png);
+  ASSERT_EQ(figure.exit_code, 0) << figure.output;
+  EXPECT_NE(figure.output.find("libsqe_render_cairo"), std::string::npos) << figure.output;
+  EXPECT_NE(figure.output.find("libcairo"), std::string::npos) << figure.output;
+  EXPECT_TRUE(Png(png).ok());
+}
+#endif
+
 // --view turns the camera of deform's surface figure: another view, other pixels; the same view,
 // the same bytes.
 TEST(FigureCli, ViewTurnsTheCameraOfDeformAndFlow) {

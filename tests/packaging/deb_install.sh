@@ -47,6 +47,12 @@ if ls "$build"/framework/editor/libsqe_editor_http.so.* >/dev/null 2>&1; then
   grep -q "/usr/lib/libsqe_editor_http.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no editor server module in $runtime"; exit 1; }
   editor_module=yes
 fi
+# And the drawing (Cairo), loaded by libsqe_render on the first figure.
+render_module=""
+if ls "$build"/framework/render/libsqe_render_cairo.so.* >/dev/null 2>&1; then
+  grep -q "/usr/lib/libsqe_render_cairo.so.[0-9.]* ->" "$work/runtime.list" || { echo "deb_install: no drawing module in $runtime"; exit 1; }
+  render_module=yes
+fi
 grep -q "/usr/include/sqe/version.h$" "$work/dev.list" || { echo "deb_install: no headers in $dev"; exit 1; }
 grep -q "/usr/lib/cmake/sqe/sqeConfig.cmake$" "$work/dev.list" || { echo "deb_install: no CMake package in $dev"; exit 1; }
 t1=$(date +%s.%N)
@@ -73,8 +79,13 @@ if [ -n "$editor_module" ]; then
   python3 -c "import ctypes; ctypes.CDLL('/usr/lib/libsqe_editor_http.so.$version').sqe_editor_http_module" \
     || { echo "deb_install: /usr/lib/libsqe_editor_http.so.$version does not load"; exit 1; }
 fi
+if [ -n "$render_module" ]; then
+  python3 -c "import ctypes; ctypes.CDLL('/usr/lib/libsqe_render_cairo.so.$version').sqe_render_cairo_module" \
+    || { echo "deb_install: /usr/lib/libsqe_render_cairo.so.$version does not load"; exit 1; }
+fi
 (cd "$work" && /usr/bin/sqe demo --out-dir demo >"$work/demo.log" 2>&1) || { cat "$work/demo.log"; exit 1; }
 ls "$work/demo" | grep -q . || { echo "deb_install: sqe demo wrote nothing"; exit 1; }
+find "$work/demo" -name "*.png" | grep -q . || { echo "deb_install: sqe demo drew no figure"; exit 1; }
 if [ -n "$petsc_module" ]; then
   (cd "$work" && /usr/bin/sqe demo --solver petsc --out-dir demo_petsc >"$work/demo_petsc.log" 2>&1) \
     || { cat "$work/demo_petsc.log"; exit 1; }

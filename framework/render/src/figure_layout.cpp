@@ -9,7 +9,6 @@
 namespace sqe::render_detail {
 namespace {
 
-constexpr double kMargin = 16;
 constexpr double kTextPad = 4;  // between a text and the edge of its box
 constexpr const char* kWidestNumber = "-8.8888e-88";
 
@@ -85,8 +84,6 @@ void show_text(cairo_t* cr, const TextPlacement& t) {
   cairo_show_text(cr, t.text.c_str());
   cairo_restore(cr);
 }
-
-double title_band_height(const RenderOptions& options) { return std::ceil(1.6 * options.font_size + 10); }
 
 double colorbar_column_width(const RenderOptions& options) {
   Measurer m;

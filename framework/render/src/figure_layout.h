@@ -1,11 +1,13 @@
 #pragma once
-// Internal to sqe::render: where a figure's parts and texts go, in points (1/96 inch; the drawing
-// is scaled by dpi / 96), so that drawing and figure_texts agree and no text leaves its box.
+// Internal to sqe::render (with cairo_figure.cpp, in the Cairo module): where a figure's parts and
+// texts go, in points (1/96 inch; the drawing is scaled by dpi / 96), so that drawing and
+// figure_texts agree and no text leaves its box.
 #include <cairo.h>
 
 #include <string>
 #include <vector>
 
+#include "figure_drawing.h"
 #include "sqe/render/render.h"
 
 namespace sqe::render_detail {
@@ -30,8 +32,6 @@ struct FigureLayout {
 
 /// Width in points of the colour bar's column (the bar, its numbers and its turned label).
 double colorbar_column_width(const RenderOptions& options);
-/// Height in points of the title band above each panel.
-double title_band_height(const RenderOptions& options);
 
 /// Where everything goes for `titles` (one per panel) on `scale`.
 FigureLayout figure_layout(const std::vector<std::string>& titles, const RenderOptions& options, const ColourScale& scale);

@@ -1,7 +1,8 @@
 #pragma once
 // Parts of sqe that a shared build loads on first use (the petsc backend, the editor's web
-// server): the shared library beside the one asking for it, so that a process that never uses
-// them does not load their dependencies (PETSc and MPI; cpp-httplib and OpenSSL).
+// server, the figures' drawing): the shared library beside the one asking for it, so that a
+// process that never uses them does not load their dependencies (PETSc and MPI; cpp-httplib and
+// OpenSSL; Cairo).
 #include <string>
 
 namespace sqe {
