@@ -9,8 +9,9 @@ target_link_libraries(sqe_backends PUBLIC sqe::solve)
 target_include_directories(sqe_backends PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/petsc/src")
 sqe_add_version(sqe_backends)
 if(SQE_WITH_CHOLMOD)
-  target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp src/cholmod_bisected.cpp src/cholmod_support.cpp)
-  target_link_libraries(sqe_backends PRIVATE SuiteSparse::CHOLMOD)
+  target_sources(sqe_backends PRIVATE src/cholmod_solver.cpp src/cholmod_bisected.cpp src/cholmod_support.cpp
+    src/openblas_threads.cpp)
+  target_link_libraries(sqe_backends PRIVATE SuiteSparse::CHOLMOD ${CMAKE_DL_LIBS})
   target_compile_definitions(sqe_backends PRIVATE SQE_WITH_CHOLMOD)
   # CHOLMOD's own OpenMP loops: with OpenMP's API the adapter caps their team at the idle cores
   # (cholmod_solver.cpp). Optional: without it (a compiler with no OpenMP) nothing else changes.

@@ -91,10 +91,12 @@ void measure(const std::string& name, const sqe::Mesh& surface, int rounds) {
       auto solver = sqe::make_linear_solver(sqe::parse_solver_config(kChoices[c]));
       const double cpu_start = cpu_seconds();
       const auto start = Clock::now();
-      const bool ok = solver->analyze(A).success && solver->factorize(A).success;
+      const sqe::SolverStatus analysed = solver->analyze(A);
+      const sqe::SolverStatus status = analysed.success ? solver->factorize(A) : analysed;
       wall[c].push_back(since(start));
       cpu[c].push_back(cpu_seconds() - cpu_start);
-      if (!ok) std::fprintf(stderr, "%s: %s failed\n", name.c_str(), kChoices[c].c_str());
+      if (!status.success)
+        std::fprintf(stderr, "%s: %s failed: %s\n", name.c_str(), kChoices[c].c_str(), status.message.c_str());
     }
   for (size_t c = 0; c < kChoices.size(); ++c) {
     std::vector<double> ratio;

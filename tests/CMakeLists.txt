@@ -50,6 +50,7 @@ sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
   test_backends.cpp
   test_backend_conformance.cpp
   test_cholmod_openmp.cpp
+  test_cholmod_openblas.cpp
   test_petsc_backend.cpp
   test_petsc_shares.cpp)
 

@@ -10,16 +10,23 @@
 #include <tbb/task_arena.h>
 
 #include "cholmod_support.h"
+#include "openblas_threads.h"
 #include "solvers.h"
 
 namespace sqe {
 namespace {
 
-/// Both halves' work at once, `work(half index)`. Isolated: a thread waiting for its sibling
-/// must not pick up a caller's task that could use this factorisation (its caller holds the
-/// backend's lock).
+/// Both halves' work at once, `work(half index)`; one after the other where the BLAS must not be
+/// called from two threads at once (openblas_threads.h). Isolated: a thread waiting for its
+/// sibling must not pick up a caller's task that could use this factorisation (its caller holds
+/// the backend's lock).
 template <class Work>
 void on_both_halves(const Work& work) {
+  if (!blas_threading().concurrent_calls) {
+    work(0);
+    work(1);
+    return;
+  }
   tbb::this_task_arena::isolate([&] { tbb::parallel_invoke([&] { work(0); }, [&] { work(1); }); });
 }
 
@@ -266,6 +273,7 @@ SolverStatus BisectedCholesky::factorize(const Eigen::SparseMatrix<double>& matr
   double low[2], high[2];
   on_both_halves([&](int k) {
     const FewerOpenMpThreads openmp;
+    const SingleThreadedBlas blas;
     ok[k] = factorize_half(halves_[k], matrix.valuePtr(), low[k], high[k]);
   });
   const SolverStatus not_positive_definite = SolverStatus::failure(

@@ -11,6 +11,7 @@
 
 #include "cholmod_bisected.h"
 #include "cholmod_support.h"
+#include "openblas_threads.h"
 #include "solvers.h"
 #include "sqe/parallelism.h"
 #include "sqe/errors.h"
@@ -175,6 +176,7 @@ class CholmodSolver final : public LinearSolver {
       return split_->factorize(compressed(matrix, copy), options_);
     }
     const FewerOpenMpThreads openmp;
+    const SingleThreadedBlas blas;
     llt_.factorize_supernodal(matrix);
     if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(
