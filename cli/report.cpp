@@ -42,6 +42,7 @@ void add_solve_keys(Json& report, const SolveSummary& solved, const Mesh& mesh, 
   report["solver"] = solved.solver;
   report["factorizations"] = solved.factorizations;
   if (solved.pivot_ratio) report["pivot_ratio"] = *solved.pivot_ratio;
+  if (solved.factor_entries) report["factor_entries"] = *solved.factor_entries;
   report["threads"] = active_thread_count();
 }
 

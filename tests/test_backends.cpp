@@ -124,6 +124,38 @@ INSTANTIATE_TEST_SUITE_P(AllBackends, Backend, ::testing::ValuesIn(backend_confi
                            return info.param == "cg:preconditioner=jacobi" ? std::string("cg_jacobi") : info.param;
                          });
 
+// The factor's size: a dense n x n matrix is one supernode of n x n values in CHOLMOD (also when
+// split: the halves' bordered blocks and the separator's dense factor) and n (n - 1) / 2 entries
+// below the diagonal plus n pivots in ldlt; a tridiagonal one has n - 1 + n in ldlt. cg has none.
+TEST(Backends, DirectSolversReportTheEntriesTheirFactorStores) {
+  auto entries = [](const std::string& config, const Eigen::SparseMatrix<double>& A) -> long long {
+    std::unique_ptr<LinearSolver> solver = make_linear_solver(parse_solver_config(config));
+    EXPECT_TRUE(solver->analyze(A).success) << config;
+    const SolverStatus status = solver->factorize(A);
+    EXPECT_TRUE(status.success) << config << ": " << status.message;
+    return status.factor_entries ? *status.factor_entries : -1;
+  };
+  const int n = 12;
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Constant(n, n, 1.0);
+  dense.diagonal().array() += n;
+  const Eigen::SparseMatrix<double> A = dense.sparseView();
+  Eigen::SparseMatrix<double> T(n, n);
+  for (int i = 0; i < n; ++i) {
+    T.insert(i, i) = 2.0;
+    if (i + 1 < n) {
+      T.insert(i + 1, i) = -1.0;
+      T.insert(i, i + 1) = -1.0;
+    }
+  }
+  T.makeCompressed();
+  EXPECT_EQ(entries("ldlt", A), n * (n - 1) / 2 + n);
+  EXPECT_EQ(entries("ldlt", T), (n - 1) + n);
+  EXPECT_EQ(entries("cg", A), -1);
+  const auto names = linear_solver_names();
+  if (std::find(names.begin(), names.end(), "cholmod") == names.end()) GTEST_SKIP() << "this build has no cholmod backend";
+  EXPECT_EQ(entries("cholmod:split=never", A), n * n);
+}
+
 TEST(Backends, UnknownNameListsTheKnownOnes) {
   try {
     make_linear_solver(parse_solver_config("umfpack"));

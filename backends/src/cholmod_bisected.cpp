@@ -301,7 +301,9 @@ SolverStatus BisectedCholesky::factorize(const Eigen::SparseMatrix<double>& matr
     max_diagonal = std::max(max_diagonal, schur_.matrixLLT().diagonal().maxCoeff());
   }
   const double ratio = min_diagonal / max_diagonal;
-  return pivot_ratio_status("cholmod", ratio * ratio, options, n_);
+  SolverStatus status = pivot_ratio_status("cholmod", ratio * ratio, options, n_);
+  status.factor_entries = factor_values(halves_[0].factor) + factor_values(halves_[1].factor) + static_cast<long long>(s) * s;
+  return status;
 }
 
 bool BisectedCholesky::solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const {

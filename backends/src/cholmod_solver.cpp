@@ -31,6 +31,8 @@ class SupernodalLlt : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<dou
   /// (min diag L / max diag L)^2 of the LL^T factor (cholmod_rcond), which is min D / max D of
   /// the equivalent LDL^T factor: the measure the ldlt backend reports.
   double pivot_ratio() { return cholmod_rcond(m_cholmodFactor, &cholmod()); }
+  /// The values the numeric factor stores (SolverStatus::factor_entries).
+  long long factor_entries() const { return factor_values(m_cholmodFactor); }
 
   /// True once to_simplicial() has run on the current factor.
   bool is_simplicial() const { return m_cholmodFactor && !m_cholmodFactor->is_super; }
@@ -181,7 +183,9 @@ class CholmodSolver final : public LinearSolver {
     if (llt_.info() != Eigen::Success)
       return SolverStatus::failure(
           "cholmod: matrix is not positive definite; an unconstrained component or a degenerate element?");
-    return pivot_ratio_status("cholmod", llt_.pivot_ratio(), options_, matrix.rows());
+    SolverStatus status = pivot_ratio_status("cholmod", llt_.pivot_ratio(), options_, matrix.rows());
+    status.factor_entries = llt_.factor_entries();
+    return status;
   }
   SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {
     // cholmod_solve writes to the cholmod_common (status, workspace) and Eigen's wrapper to its

@@ -47,6 +47,13 @@ class FewerOpenMpThreads {
 #endif
 };
 
+/// The values a numeric factor stores: a supernodal one's dense blocks (xsize), a simplicial
+/// one's entries (nzmax); 0 for none.
+inline long long factor_values(const cholmod_factor* L) {
+  if (!L) return 0;
+  return static_cast<long long>(L->is_super ? L->xsize : L->nzmax);
+}
+
 /// Turns the numeric supernodal LL^T factor `L` into a simplicial LL^T one (the same numbers)
 /// without the entries that the relaxed supernodes store as exact zeros. CHOLMOD's simplicial
 /// solve with 1-3 columns runs about twice as fast as its supernodal one (BLAS calls on small

@@ -30,7 +30,9 @@ class LdltSolver final : public LinearSolver {
         return SolverStatus::failure(msg.str());
       }
     // min D / max D, no square root: the number cholmod_rcond gives for CHOLMOD's LL^T factor.
-    return pivot_ratio_status("ldlt", d.minCoeff() / d.maxCoeff(), options_, matrix.rows());
+    SolverStatus status = pivot_ratio_status("ldlt", d.minCoeff() / d.maxCoeff(), options_, matrix.rows());
+    status.factor_entries = ldlt_.matrixL().nestedExpression().nonZeros() + d.size();
+    return status;
   }
   // SimplicialLDLT's solve only reads the factor: safe concurrently.
   SolverStatus do_solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) const override {

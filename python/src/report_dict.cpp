@@ -60,6 +60,7 @@ py::dict solve_report(const SolveSummary& solved, const Mesh& mesh, const std::v
   r["solver"] = solved.solver;
   r["factorizations"] = solved.factorizations;
   if (solved.pivot_ratio) r["pivot_ratio"] = *solved.pivot_ratio;
+  if (solved.factor_entries) r["factor_entries"] = *solved.factor_entries;
   r["threads"] = active_thread_count();
   py::dict times;
   times["assembly"] = solved.times.assembly;

@@ -215,6 +215,7 @@ void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer) {
   out.solver = minimizer.problem().solver().name();
   out.factorizations = minimizer.factorization_count();
   out.pivot_ratio = minimizer.factorization_status().pivot_ratio;
+  out.factor_entries = minimizer.factorization_status().factor_entries;
 }
 
 }  // namespace sqe

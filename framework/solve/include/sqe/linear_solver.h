@@ -24,6 +24,12 @@ struct SolverStatus {
   /// DirectOptions::singular_pivot_ratio is compared with. Empty when not measured (cg, or a
   /// factorisation that failed before the pivots were known).
   std::optional<double> pivot_ratio;
+  /// Direct solvers, after factorize: the values the factor stores (ldlt: the entries of L below
+  /// the diagonal and D; cholmod: its supernodes' dense blocks, the relaxed supernodes' zeros
+  /// included, and with split the separator's dense factor): 8 bytes each of the factor's memory,
+  /// its indices besides. Empty when not measured (cg, a factorisation that failed before it
+  /// had a factor).
+  std::optional<long long> factor_entries;
   static SolverStatus failure(std::string why) {
     SolverStatus s;
     s.success = false;

@@ -128,6 +128,7 @@ struct SolveSummary {
   std::string solver;                  // backend that ran
   int factorizations = 0;              // numeric factorisations of the last system (1)
   std::optional<double> pivot_ratio;   // direct backends: min D / max D of the last factorisation
+  std::optional<long long> factor_entries;  // direct backends: SolverStatus::factor_entries of it
   StageTimes times;                    // all stages summed
 };
 
@@ -148,7 +149,8 @@ void put_local_step_fields(Report& report, const SolveSummary& solved) {
   report["energy_history_steps"] = solved.energy_history_steps;
 }
 
-/// Records which backend solved `minimizer`'s system in `out`: solver, factorizations, pivot_ratio.
+/// Records which backend solved `minimizer`'s system in `out`: solver, factorizations, pivot_ratio,
+/// factor_entries.
 void record_solver(SolveSummary& out, const EnergyMinimizer& minimizer);
 
 /// Runs minimize_local_global with `minimizer` and records it in `out` (times add up, the
