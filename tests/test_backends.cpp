@@ -154,6 +154,22 @@ TEST(Backends, DirectSolversReportTheEntriesTheirFactorStores) {
   const auto names = linear_solver_names();
   if (std::find(names.begin(), names.end(), "cholmod") == names.end()) GTEST_SKIP() << "this build has no cholmod backend";
   EXPECT_EQ(entries("cholmod:split=never", A), n * n);
+  // Split, on a 60 x 60 grid Laplacian: at least the lower triangle's entries, and more than the
+  // separator's three dense s x s blocks alone.
+  const int g = 60;
+  std::vector<Eigen::Triplet<double>> grid;
+  for (int j = 0; j < g; ++j)
+    for (int i = 0; i < g; ++i) {
+      const int p = j * g + i;
+      grid.emplace_back(p, p, 4.5);
+      if (i + 1 < g) grid.insert(grid.end(), {{p, p + 1, -1.0}, {p + 1, p, -1.0}});
+      if (j + 1 < g) grid.insert(grid.end(), {{p, p + g, -1.0}, {p + g, p, -1.0}});
+    }
+  Eigen::SparseMatrix<double> G(g * g, g * g);
+  G.setFromTriplets(grid.begin(), grid.end());
+  const long long split = entries("cholmod:split=always", G);
+  EXPECT_GE(split, (G.nonZeros() + g * g) / 2);
+  EXPECT_GT(split, 3LL * g * g);  // the separator of a g x g grid has about g unknowns
 }
 
 TEST(Backends, UnknownNameListsTheKnownOnes) {

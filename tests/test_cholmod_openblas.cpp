@@ -171,7 +171,7 @@ TEST(CholmodOpenBlas, UnderEveryOpenBlasBuildOfThisMachine) {
     GTEST_SKIP() << "no OpenBLAS build here (Debian's libopenblas0-pthread / -serial / -openmp, or SQE_TEST_OPENBLAS_DIRS)";
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   for (const auto& folder : folders) {
-    const auto [exit_code, output] = run_shell("LD_LIBRARY_PATH='" + folder + "' SQE_TEST_EXPECT_OPENBLAS=1 OPENBLAS_NUM_THREADS=2 '" +
+    const auto [exit_code, output] = run_shell("LD_LIBRARY_PATH='" + folder + "'${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} SQE_TEST_EXPECT_OPENBLAS=1 OPENBLAS_NUM_THREADS=2 '" +
                                  self + "' --gtest_filter=CholmodOpenBlas.SplitFactorisationsOnTwoThreadsSolveAsTheWholeOne");
     EXPECT_EQ(exit_code, 0) << folder << ":\n" << output;
     EXPECT_NE(output.find("[  PASSED  ] 1 test"), std::string::npos) << folder << ":\n" << output;

@@ -302,7 +302,8 @@ SolverStatus BisectedCholesky::factorize(const Eigen::SparseMatrix<double>& matr
   }
   const double ratio = min_diagonal / max_diagonal;
   SolverStatus status = pivot_ratio_status("cholmod", ratio * ratio, options, n_);
-  status.factor_entries = factor_values(halves_[0].factor) + factor_values(halves_[1].factor) + static_cast<long long>(s) * s;
+  // The halves' factors, their trailing blocks T (s x s each) and chol(S).
+  status.factor_entries = factor_values(halves_[0].factor) + factor_values(halves_[1].factor) + 3LL * s * s;
   return status;
 }
 

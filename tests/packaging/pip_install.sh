@@ -34,5 +34,9 @@ V = np.array([[0., 0.], [1., 0.], [0., 1.], [1., 1.]])
 F = np.array([[0, 1, 2], [1, 3, 2]])
 U, report = sqe.deform(V, F, [0, 3], [[0., 0.], [2., 2.]])
 assert np.allclose(U, 2 * V), U
+if hasattr(sqe, "render"):  # the figures' drawing is a module the wheel carries beside the parts
+    sqe.render("pip_render.png", V, F)
+    with open("pip_render.png", "rb") as png:
+        assert png.read(8) == b"\x89PNG\r\n\x1a\n", "pip_render.png is no PNG"
 print("pip_install: sqe %s from %s, a deformation ok (%s)" % (sqe.__version__, package, sorted(os.listdir(package))))
 PY

@@ -26,7 +26,7 @@ struct SolverStatus {
   std::optional<double> pivot_ratio;
   /// Direct solvers, after factorize: the values the factor stores (ldlt: the entries of L below
   /// the diagonal and D; cholmod: its supernodes' dense blocks, the relaxed supernodes' zeros
-  /// included, and with split the separator's dense factor): 8 bytes each of the factor's memory,
+  /// included, and with split the separator's dense blocks): 8 bytes each of the factor's memory,
   /// its indices besides. Empty when not measured (cg, a factorisation that failed before it
   /// had a factor).
   std::optional<long long> factor_entries;
