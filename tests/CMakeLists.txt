@@ -58,7 +58,7 @@ sqe_test_program(sqe_backend_tests LINKS sqe::backends sqe::energies SOURCES
 if(SQE_BACKENDS_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
   target_link_libraries(sqe_backend_tests PRIVATE OpenMP::OpenMP_CXX)
-  set_source_files_properties(test_cholmod_openmp.cpp PROPERTIES COMPILE_DEFINITIONS SQE_TESTS_CHOLMOD_OPENMP)
+  set_source_files_properties(test_cholmod_openmp.cpp test_cli_allocator.cpp PROPERTIES COMPILE_DEFINITIONS SQE_TESTS_CHOLMOD_OPENMP)
 endif()
 
 # With PETSc the petsc tests fail, not skip, when its solver cannot be made (a module not found).

@@ -1,6 +1,6 @@
 // The program's allocator policy (rerun_with_huge_page_allocator, sqe/cli.h): `sqe` runs itself again
 // with glibc's malloc on transparent huge pages, says so under --verbose, leaves a user's own
-// GLIBC_TUNABLES alone, and writes the same bytes either way.
+// GLIBC_TUNABLES alone, and writes the same bytes either way. And the process's OpenMP entry.
 #include <fstream>
 
 #include "sqe/io/mesh_io.h"
@@ -74,6 +74,28 @@ TEST(CliAllocator, TheUsersOwnMallocTunablesWinOverThePolicys) {
   // glibc applies the entries in order: the user's, after the policy's, decides.
   EXPECT_NE(run.output.find("glibc.malloc.top_pad=67108864:glibc.malloc.top_pad=4096"), std::string::npos) << run.output;
 }
+
+#ifdef SQE_TESTS_CHOLMOD_OPENMP
+// In the program too, CHOLMOD's OpenMP regions enter through sqe's GOMP_parallel
+// (backends/src/openmp_inline_regions.cpp), not libgomp's: the dynamic loader's record of the
+// binding (LD_DEBUG=bindings) for an LSCM run, whose factorisation opens them.
+TEST(CliProcess, CholmodsOpenMpRegionsEnterThroughSqe) {
+  const std::string mesh = test::temp_path("openmp_disk.obj"), out = test::temp_path("openmp_uv.obj");
+  write_obj(mesh, planar_grid(20, 20, 1.0, 1.0));
+  const CliRun run = run_shell("LD_DEBUG=bindings " SQE_CLI_PATH " parametrize " + mesh + " --method lscm --solver cholmod --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 4000 ? run.output.size() - 4000 : 0);
+  std::string cholmods_binding;
+  for (size_t at = run.output.find("`GOMP_parallel'"); at != std::string::npos; at = run.output.find("`GOMP_parallel'", at + 1)) {
+    const size_t start = run.output.rfind('\n', at) + 1;
+    const std::string line = run.output.substr(start, at - start);
+    if (line.find("libcholmod") != std::string::npos) cholmods_binding = line;
+  }
+  ASSERT_FALSE(cholmods_binding.empty()) << "no binding of CHOLMOD's GOMP_parallel recorded";
+  const size_t to = cholmods_binding.find(" to ");
+  ASSERT_NE(to, std::string::npos) << cholmods_binding;
+  EXPECT_NE(cholmods_binding.find("libsqe_backends", to), std::string::npos) << cholmods_binding;
+}
+#endif
 
 }  // namespace
 }  // namespace sqe
