@@ -36,27 +36,6 @@ bool has_cholmod() {
   return std::find(names.begin(), names.end(), "cholmod") != names.end();
 }
 
-/// The 7-point Laplacian of an n^3 grid plus the identity.
-Eigen::SparseMatrix<double> grid_laplacian(int n) {
-  auto index = [n](int i, int j, int k) { return (k * n + j) * n + i; };
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const int p = index(i, j, k);
-        entries.emplace_back(p, p, 7.0);
-        const int neighbours[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
-        for (const auto& q : neighbours)
-          if (q[0] < n && q[1] < n && q[2] < n) {
-            entries.emplace_back(p, index(q[0], q[1], q[2]), -1.0);
-            entries.emplace_back(index(q[0], q[1], q[2]), p, -1.0);
-          }
-      }
-  Eigen::SparseMatrix<double> A(n * n * n, n * n * n);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
-}
-
 Eigen::MatrixXd solve_with(const std::string& config, const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& b) {
   std::unique_ptr<LinearSolver> solver = make_linear_solver(parse_solver_config(config));
   const SolverStatus analysed = solver->analyze(A);

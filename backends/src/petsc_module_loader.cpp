@@ -19,16 +19,11 @@ const char kHere = 0;
 const PetscBackendModule* load_module() {
   std::string path, why;
   // RTLD_GLOBAL: Open MPI's own plug-ins, loaded later, resolve MPI's symbols globally.
-  using Entry = const PetscBackendModule* (*)();
-  const auto entry = reinterpret_cast<Entry>(
-      load_module_entry(&kHere, SQE_PETSC_MODULE_FILE, RTLD_NOW | RTLD_GLOBAL, "sqe_petsc_backend_module", path, why));
-  if (!entry) throw InvalidArgument("solver 'petsc' is not available: its module " + why);
-  const PetscBackendModule* module = entry();
-  if (!module || module->layout != kPetscBackendModuleLayout || !module->version ||
-      std::string(module->version) != SQE_VERSION_STRING || !module->make_solver || !module->processes ||
-      !module->partitioner)
-    throw InvalidArgument("solver 'petsc' is not available: " + path + " is not the petsc module of sqe " +
-                          SQE_VERSION_STRING + " (reinstall sqe)");
+  const PetscBackendModule* module = load_module_table<PetscBackendModule>(
+      &kHere, SQE_PETSC_MODULE_FILE, RTLD_NOW | RTLD_GLOBAL, "sqe_petsc_backend_module", kPetscBackendModuleLayout,
+      SQE_VERSION_STRING, [](const PetscBackendModule& m) { return m.make_solver && m.processes && m.partitioner; }, path,
+      why);
+  if (!module) throw InvalidArgument("solver 'petsc' is not available: its module " + why);
   return module;
 }
 

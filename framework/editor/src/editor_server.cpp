@@ -30,16 +30,10 @@ const EditorHttpModule& http_module() {
   std::lock_guard<std::mutex> lock(mutex);
   if (module) return *module;
   std::string path, why;
-  using Entry = const EditorHttpModule* (*)();
-  const auto entry = reinterpret_cast<Entry>(
-      load_module_entry(&kHere, SQE_EDITOR_HTTP_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, "sqe_editor_http_module", path, why));
-  if (!entry) throw Error("the editor's web server is not available: its module " + why);
-  const EditorHttpModule* loaded = entry();
-  if (!loaded || loaded->layout != kEditorHttpModuleLayout || !loaded->version ||
-      std::string(loaded->version) != SQE_VERSION_STRING || !loaded->make)
-    throw Error("the editor's web server is not available: " + path + " is not the one of sqe " + SQE_VERSION_STRING +
-                " (reinstall sqe)");
-  module = loaded;
+  module = load_module_table<EditorHttpModule>(&kHere, SQE_EDITOR_HTTP_MODULE_FILE, RTLD_NOW | RTLD_LOCAL,
+                                               "sqe_editor_http_module", kEditorHttpModuleLayout, SQE_VERSION_STRING,
+                                               [](const EditorHttpModule& m) { return m.make != nullptr; }, path, why);
+  if (!module) throw Error("the editor's web server is not available: its module " + why);
   return *module;
 }
 

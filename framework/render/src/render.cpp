@@ -40,16 +40,10 @@ const FigureDrawing& figure_drawing() {
   std::lock_guard<std::mutex> lock(mutex);
   if (drawing) return *drawing;
   std::string path, why;
-  using Entry = const FigureDrawing* (*)();
-  const auto entry = reinterpret_cast<Entry>(
-      load_module_entry(&kHere, SQE_RENDER_CAIRO_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, "sqe_render_cairo_module", path, why));
-  if (!entry) throw Error("figures are not available: the drawing module " + why);
-  const FigureDrawing* loaded = entry();
-  if (!loaded || loaded->layout != kFigureDrawingLayout || !loaded->version ||
-      std::string(loaded->version) != SQE_VERSION_STRING || !loaded->encode || !loaded->texts ||
-      !loaded->colorbar_column_width)
-    throw Error("figures are not available: " + path + " is not the one of sqe " + SQE_VERSION_STRING + " (reinstall sqe)");
-  drawing = loaded;
+  drawing = load_module_table<FigureDrawing>(
+      &kHere, SQE_RENDER_CAIRO_MODULE_FILE, RTLD_NOW | RTLD_LOCAL, "sqe_render_cairo_module", kFigureDrawingLayout,
+      SQE_VERSION_STRING, [](const FigureDrawing& d) { return d.encode && d.texts && d.colorbar_column_width; }, path, why);
+  if (!drawing) throw Error("figures are not available: the drawing module " + why);
   return *drawing;
 }
 #else

@@ -14,4 +14,23 @@ namespace sqe {
 void* load_module_entry(const void* address, const std::string& file, int flags, const char* entry, std::string& path,
                         std::string& error);
 
+/// The table that the module's `entry()` returns (load_module_entry), when it is the one of this
+/// build: its `layout` and `version` members equal `layout` and `version` (the table's types
+/// cross between the two libraries, so only the same sqe will do) and `complete(table)` holds
+/// (its functions are there). Null otherwise, with the reason in `error`, naming `path`.
+template <class Table, class Complete>
+const Table* load_module_table(const void* address, const std::string& file, int flags, const char* entry, int layout,
+                               const char* version, Complete complete, std::string& path, std::string& error) {
+  using Entry = const Table* (*)();
+  const auto make = reinterpret_cast<Entry>(load_module_entry(address, file, flags, entry, path, error));
+  if (!make) return nullptr;
+  const Table* table = make();
+  if (!table || table->layout != layout || !table->version || std::string(table->version) != version ||
+      !complete(*table)) {
+    error = path + " is not the one of sqe " + version + " (reinstall sqe)";
+    return nullptr;
+  }
+  return table;
+}
+
 }  // namespace sqe
