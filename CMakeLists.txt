@@ -72,6 +72,20 @@ endif()
 find_package(Ceres QUIET)
 if(Ceres_FOUND)
   message(STATUS "sqe: Ceres Solver ${Ceres_VERSION} found")
+  # Ceres's package names the BLAS Ceres was built with, ATLAS's libf77blas and libatlas, on its
+  # own target, on CHOLMOD's and on CMake's BLAS and LAPACK targets. Linked into a part, they
+  # would bind CHOLMOD's BLAS calls to ATLAS whatever libblas.so.3 the system's alternatives
+  # choose, and make the package depend on ATLAS. liblapack.so.3 (Ceres's and sqe's LAPACK calls)
+  # and libblas.so.3 (CHOLMOD's) stay.
+  foreach(target Ceres::ceres SuiteSparse::CHOLMOD BLAS::BLAS LAPACK::LAPACK)
+    if(TARGET ${target})
+      get_target_property(linked ${target} INTERFACE_LINK_LIBRARIES)
+      if(linked)
+        list(FILTER linked EXCLUDE REGEX "/lib(f77blas|atlas|ptf77blas)\\.so$")
+        set_target_properties(${target} PROPERTIES INTERFACE_LINK_LIBRARIES "${linked}")
+      endif()
+    endif()
+  endforeach()
 else()
   message(STATUS "sqe: Ceres Solver not found; nonlinear references are disabled")
 endif()

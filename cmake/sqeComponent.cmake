@@ -22,6 +22,13 @@ function(_sqe_library_settings target)
   if(BUILD_SHARED_LIBS AND NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_FLAGS MATCHES "sanitize"))
     target_link_options(${target} PRIVATE LINKER:--no-undefined)
   endif()
+  # Only the libraries whose symbols the part uses are recorded: Ceres's CMake package adds the
+  # BLAS it was built with (ATLAS's libf77blas and libatlas) to CHOLMOD's target, and a part that
+  # recorded them would bind CHOLMOD's BLAS calls to ATLAS whatever libblas.so.3 the system's
+  # alternatives choose (and make the package depend on ATLAS).
+  if(BUILD_SHARED_LIBS)
+    target_link_options(${target} PRIVATE LINKER:--as-needed)
+  endif()
 endfunction()
 
 # sqe_add_module(TARGET SOURCES...): a shared library that another sqe library or the program

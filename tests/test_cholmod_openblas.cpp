@@ -105,20 +105,22 @@ TEST(CholmodOpenBlas, SplitFactorisationsOnTwoThreadsSolveAsTheWholeOne) {
     ASSERT_NE(openblas_threads, nullptr) << "the BLAS is not OpenBLAS";
   }
   const int threads_before = openblas_threads ? openblas_threads() : 0;
-  const Eigen::SparseMatrix<double> A = lscm_system(80);
+  const Eigen::SparseMatrix<double> A = lscm_system(160);
   Eigen::MatrixXd b(A.rows(), 2);
   for (Eigen::Index r = 0; r < A.rows(); ++r) {
     b(r, 0) = std::sin(0.37 * static_cast<double>(r));
     b(r, 1) = 1.0 + static_cast<double>(r % 11);
   }
   const ThreadLimit limit(2);
-  // The split first: the process's first BLAS calls are its two halves' at once.
+  // The split first: the process's first BLAS calls are its two halves' at once. Several
+  // times: two calls that overlap in the single-threaded build's buffers fail at random.
+  constexpr int kRounds = 8;
   std::vector<Eigen::MatrixXd> split;
-  for (int round = 0; round < 3; ++round) split.push_back(solve_with("cholmod:split=always", A, b));
+  for (int round = 0; round < kRounds; ++round) split.push_back(solve_with("cholmod:split=always", A, b));
   const Eigen::MatrixXd whole = solve_with("cholmod:split=never", A, b);
   ASSERT_EQ(whole.rows(), A.rows());
   EXPECT_LT((A * whole - b).norm() / b.norm(), 1e-7);  // LSCM's system: condition number ~1e7
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < kRounds; ++round) {
     ASSERT_EQ(split[round].rows(), A.rows()) << "round " << round;
     EXPECT_LT((split[round] - whole).norm() / whole.norm(), 1e-8) << "round " << round;
   }

@@ -97,5 +97,25 @@ TEST(CliProcess, CholmodsOpenMpRegionsEnterThroughSqe) {
 }
 #endif
 
+// CHOLMOD's BLAS calls go to the system's libblas.so.3 (whichever the alternatives choose), not
+// to a BLAS that sqe's own libraries recorded (ATLAS's libf77blas, which Ceres's CMake package
+// names): the loader's bindings with every symbol bound at load (LD_BIND_NOW).
+TEST(CliProcess, CholmodsBlasIsTheSystemsLibblas) {
+  const CliRun run = run_shell("LD_BIND_NOW=1 LD_DEBUG=bindings " SQE_CLI_PATH " --version");
+  ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 4000 ? run.output.size() - 4000 : 0);
+  std::string binding;
+  for (size_t at = run.output.find("`dgemm_'"); at != std::string::npos; at = run.output.find("`dgemm_'", at + 1)) {
+    const size_t start = run.output.rfind('\n', at) + 1;
+    const std::string line = run.output.substr(start, at - start);
+    if (line.find("libcholmod") != std::string::npos) binding = line;
+  }
+  if (binding.empty()) GTEST_SKIP() << "no binding of CHOLMOD's dgemm_ recorded (a build without CHOLMOD?)";
+  const size_t to = binding.find(" to ");
+  ASSERT_NE(to, std::string::npos) << binding;
+  EXPECT_TRUE(binding.find("libblas.so.3", to) != std::string::npos || binding.find("openblas", to) != std::string::npos)
+      << binding;
+  EXPECT_EQ(binding.find("f77blas", to), std::string::npos) << binding;
+}
+
 }  // namespace
 }  // namespace sqe
