@@ -75,6 +75,22 @@ TEST(CliAllocator, TheUsersOwnMallocTunablesWinOverThePolicys) {
   EXPECT_NE(run.output.find("glibc.malloc.top_pad=67108864:glibc.malloc.top_pad=4096"), std::string::npos) << run.output;
 }
 
+/// The end of a long LD_DEBUG record, for a failure message.
+std::string last_lines(const std::string& output) { return output.substr(output.size() > 4000 ? output.size() - 4000 : 0); }
+
+/// The last LD_DEBUG=bindings line in `output` that binds libcholmod's `symbol` ("binding file
+/// .../libcholmod.so.3 [0] to LIBRARY [0]: normal symbol"), up to the symbol; empty if none.
+std::string cholmods_binding_of(const std::string& output, const std::string& symbol) {
+  const std::string quoted = "`" + symbol + "'";
+  std::string binding;
+  for (size_t at = output.find(quoted); at != std::string::npos; at = output.find(quoted, at + 1)) {
+    const size_t start = output.rfind('\n', at) + 1;
+    const std::string line = output.substr(start, at - start);
+    if (line.find("libcholmod") != std::string::npos) binding = line;
+  }
+  return binding;
+}
+
 #ifdef SQE_TESTS_CHOLMOD_OPENMP
 // In the program too, CHOLMOD's OpenMP regions enter through sqe's GOMP_parallel
 // (backends/src/openmp_inline_regions.cpp), not libgomp's: the dynamic loader's record of the
@@ -83,13 +99,8 @@ TEST(CliProcess, CholmodsOpenMpRegionsEnterThroughSqe) {
   const std::string mesh = test::temp_path("openmp_disk.obj"), out = test::temp_path("openmp_uv.obj");
   write_obj(mesh, planar_grid(20, 20, 1.0, 1.0));
   const CliRun run = run_shell("LD_DEBUG=bindings " SQE_CLI_PATH " parametrize " + mesh + " --method lscm --solver cholmod --out " + out);
-  ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 4000 ? run.output.size() - 4000 : 0);
-  std::string cholmods_binding;
-  for (size_t at = run.output.find("`GOMP_parallel'"); at != std::string::npos; at = run.output.find("`GOMP_parallel'", at + 1)) {
-    const size_t start = run.output.rfind('\n', at) + 1;
-    const std::string line = run.output.substr(start, at - start);
-    if (line.find("libcholmod") != std::string::npos) cholmods_binding = line;
-  }
+  ASSERT_EQ(run.exit_code, 0) << last_lines(run.output);
+  const std::string cholmods_binding = cholmods_binding_of(run.output, "GOMP_parallel");
   ASSERT_FALSE(cholmods_binding.empty()) << "no binding of CHOLMOD's GOMP_parallel recorded";
   const size_t to = cholmods_binding.find(" to ");
   ASSERT_NE(to, std::string::npos) << cholmods_binding;
@@ -102,13 +113,8 @@ TEST(CliProcess, CholmodsOpenMpRegionsEnterThroughSqe) {
 // names): the loader's bindings with every symbol bound at load (LD_BIND_NOW).
 TEST(CliProcess, CholmodsBlasIsTheSystemsLibblas) {
   const CliRun run = run_shell("LD_BIND_NOW=1 LD_DEBUG=bindings " SQE_CLI_PATH " --version");
-  ASSERT_EQ(run.exit_code, 0) << run.output.substr(run.output.size() > 4000 ? run.output.size() - 4000 : 0);
-  std::string binding;
-  for (size_t at = run.output.find("`dgemm_'"); at != std::string::npos; at = run.output.find("`dgemm_'", at + 1)) {
-    const size_t start = run.output.rfind('\n', at) + 1;
-    const std::string line = run.output.substr(start, at - start);
-    if (line.find("libcholmod") != std::string::npos) binding = line;
-  }
+  ASSERT_EQ(run.exit_code, 0) << last_lines(run.output);
+  const std::string binding = cholmods_binding_of(run.output, "dgemm_");
   if (binding.empty()) GTEST_SKIP() << "no binding of CHOLMOD's dgemm_ recorded (a build without CHOLMOD?)";
   const size_t to = binding.find(" to ");
   ASSERT_NE(to, std::string::npos) << binding;

@@ -22,7 +22,7 @@ namespace {
 /// the backend's lock).
 template <class Work>
 void on_both_halves(const Work& work) {
-  if (!blas_threading().concurrent_calls) {
+  if (!blas_takes_concurrent_calls()) {
     work(0);
     work(1);
     return;

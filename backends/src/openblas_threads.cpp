@@ -47,15 +47,9 @@ std::mutex serial_blas;  // held by a guard under the single-threaded build
 
 }  // namespace
 
-const BlasThreading& blas_threading() {
-  static const BlasThreading threading = [] {
-    BlasThreading t;
-    const OpenBlasApi& api = openblas();
-    t.openblas = api.get_parallel != nullptr;
-    t.concurrent_calls = !t.openblas || api.get_parallel() != 0;
-    return t;
-  }();
-  return threading;
+bool blas_takes_concurrent_calls() {
+  static const bool concurrent = !openblas().get_parallel || openblas().get_parallel() != 0;
+  return concurrent;
 }
 
 SingleThreadedBlas::SingleThreadedBlas() {

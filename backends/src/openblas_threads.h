@@ -9,13 +9,9 @@
 
 namespace sqe {
 
-/// What CHOLMOD's BLAS is, looked up once among CHOLMOD's own dependencies.
-struct BlasThreading {
-  bool openblas = false;
-  /// False for OpenBLAS's single-threaded build: the split's halves factorise one after the other.
-  bool concurrent_calls = true;
-};
-const BlasThreading& blas_threading();
+/// False when CHOLMOD's BLAS (looked up once among CHOLMOD's own dependencies) is OpenBLAS's
+/// single-threaded build: the split's halves factorise one after the other.
+bool blas_takes_concurrent_calls();
 
 /// Around a factorisation's BLAS calls. Under OpenBLAS's pthreads build, while any guard is
 /// alive every BLAS call of the process runs on its calling thread (one BLAS thread), and the
